@@ -1,0 +1,35 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself here at static-init time:
+//   static const fapkit::cli::Registration reg{"info", "Describe a FAP stream", setup_info};
+// setup() declares the options on its CLI11 subcommand and returns the action to run
+// after parsing; the action returns the exit code (0 ok, 1 bad input or failed check).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fapkit/error.hpp"
+
+namespace fapkit::cli {
+
+using Action = std::function<int()>;
+using Setup = Action (*)(CLI::App& command);
+
+struct Command {
+  std::string name;
+  std::string help;
+  Setup setup;
+};
+
+std::vector<Command>& commands();
+
+struct Registration {
+  Registration(std::string name, std::string help, Setup setup) {
+    commands().push_back({std::move(name), std::move(help), setup});
+  }
+};
+
+// Prints a warning to stderr in the one format the command line uses.
+void print_warning(const Warning& warning);
+
+}  // namespace fapkit::cli

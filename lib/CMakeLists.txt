@@ -1,0 +1,33 @@
+file(GLOB FAPKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB FAPKIT_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.xml)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_specs.cpp)
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} "-DSPECS=${FAPKIT_SPECS}" -DOUTPUT=${embedded} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${FAPKIT_SPECS} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding specs/ into the library"
+  VERBATIM)
+
+add_library(fapkit ${FAPKIT_SOURCES} ${embedded})
+add_library(fapkit::fapkit ALIAS fapkit)
+target_include_directories(fapkit
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(fapkit PUBLIC cxx_std_20)
+target_compile_options(fapkit PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt)
+set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  POSITION_INDEPENDENT_CODE ON)
+
+include(CMakePackageConfigHelpers)
+install(TARGETS fapkit EXPORT fapkitTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/fapkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT fapkitTargets NAMESPACE fapkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapkit)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fapkitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapkit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fapkitConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapkit)

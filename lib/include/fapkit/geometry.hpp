@@ -1,0 +1,27 @@
+#pragma once
+// Small value types for points. Eigen stays inside the library's sources.
+#include <cmath>
+
+namespace fapkit {
+
+struct Vec2 {
+  double x = 0, y = 0;
+  friend constexpr Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+  friend constexpr Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+  friend constexpr Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+  friend constexpr bool operator==(Vec2, Vec2) = default;
+};
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+  friend constexpr Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  friend constexpr Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+  friend constexpr Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+  friend constexpr bool operator==(Vec3, Vec3) = default;
+};
+
+inline double norm(Vec2 v) { return std::hypot(v.x, v.y); }
+inline double norm(Vec3 v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+constexpr Vec2 frontal(Vec3 v) { return {v.x, v.y}; }
+
+}  // namespace fapkit

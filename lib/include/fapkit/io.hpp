@@ -1,0 +1,36 @@
+#pragma once
+// Whole-or-nothing output files and plain file reading. "-" names standard input/output.
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace fapkit {
+
+// Reads a whole file ("-" = standard input). Throws IoError.
+std::string read_file(const std::string& path);
+
+// Writes content to path through a temporary file in the same folder and a rename, so that
+// path holds either its old content or all of the new one. "-" writes to standard output.
+void write_file_atomic(const std::string& path, std::string_view content);
+
+// A stream onto a temporary file that becomes `path` on commit(); destroyed without
+// commit() (an exception on the way), it removes the temporary and leaves path untouched.
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::string path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  std::ostream& stream();
+  void commit();
+  const std::string& path() const { return path_; }
+
+ private:
+  struct State;
+  std::string path_;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace fapkit

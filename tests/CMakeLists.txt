@@ -1,0 +1,39 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE have_discover)
+
+# One executable per tests/test_*.cpp, so that each module's tests build and fail alone.
+add_library(fapkit_test_support STATIC main.cpp support.cpp)
+target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
+target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
+target_compile_definitions(fapkit_test_support PUBLIC
+  FAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FAPKIT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
+  FAPKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FAPKIT_BIN="$<IF:$<TARGET_EXISTS:fapkit_cli>,$<TARGET_FILE:fapkit_cli>,fapkit>")
+
+file(GLOB FAPKIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source IN LISTS FAPKIT_TEST_SOURCES)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE fapkit_test_support)
+  target_precompile_headers(${name} REUSE_FROM fapkit_test_support)
+  if(TARGET fapkit_cli)
+    add_dependencies(${name} fapkit_cli)
+  endif()
+  if(have_discover)
+    doctest_discover_tests(${name} TEST_PREFIX "${name}: ")
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+endforeach()
+
+# The installed tree works for another project: install into a scratch prefix, then
+# configure and build tests/consumer against it with find_package(fapkit).
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
