@@ -6,6 +6,9 @@ add_library(fapkit_test_support STATIC main.cpp support.cpp)
 target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
 target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
+# main.cpp defines DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before including doctest: the
+# precompiled header would include it first and leave the test runner out.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(fapkit_test_support PUBLIC
   FAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FAPKIT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
@@ -37,3 +40,10 @@ add_test(NAME install_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+
+# The HTML player in headless chromium (skipped when chromium is not installed).
+if(TARGET fapkit_cli)
+  add_test(NAME player_browser
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/player_browser.sh $<TARGET_FILE:fapkit_cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/wave.fap)
+  set_tests_properties(player_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/fap_dialect.hpp"
 #include "fapkit/spec.hpp"
 
 namespace fapkit {
@@ -59,6 +60,7 @@ struct FapHeader {
 struct FapStream {
   FapHeader header;
   std::vector<FapFrame> frames;
+  FapDialect dialect;  // how the source file was written (filled by the reader)
 };
 
 }  // namespace fapkit

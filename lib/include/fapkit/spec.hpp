@@ -21,15 +21,15 @@ struct FapInfo {
   std::string name;
   std::string description;
   Fapu unit = Fapu::none;
-  bool bidirectional = true;
+  bool bidirectional = true;  // false: only values >= 0 (FAPs 1-2 too: their fields are >= 0)
   Motion motion = Motion::translation;
   Axis axis = Axis::none;  // translation axis, or rotation axis
-  int sign = 0;            // +1 / -1: positive FAP values move along +axis / -axis
-  std::string direction;   // the standard's words: "down", "left", "forward", ...
+  int sign = 0;            // +1 / -1: positive FAP values move along +axis / -axis; 0: no axis
+  std::string direction;   // the standard's words: "down", "left", "forward", ...; FAPs 1-2: "na"
   int group = 0;           // FAP group 1..10
   std::vector<std::string> feature_points;  // the points it moves ("2.1"); empty for high-level
   int quant_step = 1;
-  int range = 0;           // default I-frame range, quantised (visage decoder)
+  int range = 0;           // default I-frame range, quantised (visage decoder); 0 for FAPs 1-2
   Side side = Side::center;
   int mirror = 0;          // FAP number of the left/right twin, 0 when none
 };
@@ -59,8 +59,19 @@ const std::vector<FeaturePointInfo>& feature_point_table();
 int feature_point_index(std::string_view id);
 const FeaturePointInfo* find_feature_point(std::string_view id);
 
-std::string_view to_string(Fapu unit);
-std::string_view to_string(Side side);
-std::string_view to_string(Axis axis);
+std::string_view to_string(Fapu unit);      // "IRISD", "ES", ... "AU"; "na" for none
+std::string_view to_string(Side side);      // "left", "right", "center"
+std::string_view to_string(Axis axis);      // "x", "y", "z"; "none"
+std::string_view to_string(Motion motion);  // "high_level", "translation", "rotation", "dilation"
+
+// The two tables parsed from the texts of faps.xml and feature_points.xml and checked
+// against each other (numbering, sides, mirrors, which FAP moves which point). Throws Error
+// naming the file and element of the first inconsistency. The functions above use the
+// copies embedded in the library; this is for checking an edited copy.
+struct SpecTables {
+  std::vector<FapInfo> faps;
+  std::vector<FeaturePointInfo> feature_points;
+};
+SpecTables parse_spec_tables(std::string_view faps_xml, std::string_view feature_points_xml);
 
 }  // namespace fapkit

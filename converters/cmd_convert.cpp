@@ -1,0 +1,49 @@
+// fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N]: re-emit a FAP stream
+// canonically. Without --fps it streams frame by frame in constant memory.
+#include <memory>
+
+#include "command.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/fap_resample.hpp"
+#include "fapkit/fap_writer.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct ConvertOptions {
+  std::string input, output, dialect = "mpeg4";
+  std::optional<double> fps;
+};
+
+int convert(const ConvertOptions& o) {
+  ReadOptions read;
+  read.warnings = print_warning;
+  WriteOptions write;
+  write.dialect = parse_output_dialect(o.dialect);
+  write.warnings = print_warning;
+  if (o.fps) {
+    write_fap_file(o.output, resample(read_fap_file(o.input, read), *o.fps), write);
+    return 0;
+  }
+  FapReader reader(o.input, read);
+  FapWriter writer(o.output, reader.header(), write);
+  FapFrame frame;
+  while (reader.next(frame)) writer.write(frame);
+  writer.finish();
+  return 0;
+}
+
+Action setup_convert(CLI::App& command) {
+  auto o = std::make_shared<ConvertOptions>();
+  command.add_option("input", o->input, "FAP file to read (- = standard input)")->required();
+  command.add_option("-o,--output", o->output, "FAP file to write (- = standard output)")->required();
+  command.add_option("--dialect", o->dialect, "Output dialect")->check(CLI::IsMember({"mpeg4", "greta"}));
+  command.add_option("--fps", o->fps, "Resample to this frame rate (linear interpolation)")
+      ->check(CLI::PositiveNumber);
+  return [o] { return convert(*o); };
+}
+
+const Registration registration{"convert", "Re-emit a FAP stream canonically (MPEG-4 2.1 or Greta)", setup_convert};
+
+}  // namespace
+}  // namespace fapkit::cli

@@ -1,0 +1,115 @@
+// fapkit fap2fdt IN.fap... -o OUT.fdt: FAP frames to Facial Deformation Tables.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "command.hpp"
+#include "fapkit/convert.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/io.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::optional<std::size_t> frame;
+  bool apex = false, plateau = false, all = false, quiet = false;
+  std::string expression;
+  ModelOptions model;
+};
+
+void print_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
+  fmt::print(stderr, "{}: {}\n", input, which);
+  fmt::print(stderr, "  region points rank  condition  rms residual  model{}\n", "");
+  for (const RegionFitReport& region : fdt.report) {
+    fmt::print(stderr, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
+               region.condition, region.rms_residual, to_string(region.model),
+               region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
+  }
+}
+
+std::string default_expression(const Options& options) {
+  if (!options.expression.empty()) return options.expression;
+  return std::filesystem::path(options.inputs.front()).stem().string();
+}
+
+// Every frame of one stream, one CSV row per frame and region: the stream is read and
+// written a frame at a time.
+int convert_all(const Options& options, const Face& face, const RegionSet& regions) {
+  if (options.inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
+  FapToFdtConverter converter(face, regions);
+  ReadOptions read;
+  read.warnings = print_warning;
+  FapReader reader(options.inputs.front(), read);
+  AtomicOutput out(options.output);
+  std::ostream& stream = out.stream();
+  stream << "frame,region";
+  for (auto name : quadratic_parameter_names) stream << ',' << name;
+  stream << '\n';
+  FapFrame frame;
+  std::string line;
+  while (reader.next(frame)) {
+    FrameFdt fdt = converter.convert(frame);
+    for (int region = 1; region <= region_count; ++region) {
+      line = fmt::format("{},{}", frame.number, region);
+      for (double value : fdt.table.region(region).parameters()) line += fmt::format(",{:.9g}", value + 0.0);
+      line += '\n';
+      stream << line;
+    }
+  }
+  out.commit();
+  return 0;
+}
+
+int run(const Options& options) {
+  Face face = options.model.load_face();
+  RegionSet regions = options.model.load_regions();
+  if (options.all) return convert_all(options, face, regions);
+
+  FapToFdtConverter converter(face, regions);
+  FrameChoice choice = options.frame ? FrameChoice::index : options.plateau ? FrameChoice::plateau : FrameChoice::apex;
+  std::vector<Fdt> tables;
+  for (const auto& input : options.inputs) {
+    ReadOptions read;
+    read.warnings = print_warning;
+    FapStream stream = read_fap_file(input, read);
+    FapFrame frame = select_frame(stream, converter, choice, options.frame.value_or(0));
+    FrameFdt fdt = converter.convert(frame);
+    if (!options.quiet) {
+      std::string which = options.frame ? fmt::format("frame index {}", *options.frame)
+                          : options.plateau ? fmt::format("plateau median around frame {}", frame.number)
+                                            : fmt::format("apex, frame {}", frame.number);
+      print_report(input, which, fdt);
+    }
+    fdt.table.expression = default_expression(options);
+    tables.push_back(fdt.table);
+  }
+  Fdt result = tables.size() == 1 ? tables.front() : mean_fdt(tables);
+  write_fdt(result, options.output);
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("inputs", options->inputs, "FAP streams (several: the mean and std table)")->required();
+  command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
+  auto* frame = command.add_option("--frame", options->frame, "Convert this frame (0-based index)");
+  auto* apex = command.add_flag("--apex", options->apex, "Convert the apex: the frame of largest in-plane motion (default)");
+  auto* plateau = command.add_flag("--plateau", options->plateau, "Convert the per-FAP median of the frames near the apex");
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
+  frame->excludes(apex, plateau, all);
+  apex->excludes(plateau, all);
+  plateau->excludes(all);
+  command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
+  command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
+  options->model.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"fap2fdt", "Convert FAP streams to a Facial Deformation Table", setup};
+
+}  // namespace
+}  // namespace fapkit::cli

@@ -1,0 +1,46 @@
+// fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
+#include "command.hpp"
+#include "fapkit/convert.hpp"
+#include "fapkit/fap_writer.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::string input, output;
+  AnimationOptions animation;
+  std::string dialect = "mpeg4";
+  ModelOptions model;
+};
+
+int run(const Options& options) {
+  Fdt table = read_fdt(options.input);
+  Face face = options.model.load_face();
+  FapStream stream = animate_fdt(table, face, options.model.load_regions(), options.animation);
+  WriteOptions write;
+  write.dialect = parse_output_dialect(options.dialect);
+  write.warnings = print_warning;
+  write_fap_file(options.output, stream, write);
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  auto& animation = options->animation;
+  command.add_option("input", options->input, "Facial Deformation Table (.fdt, .csv, .txt)")->required();
+  command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
+  command.add_option("--fps", animation.fps, "Frames per second")->capture_default_str()->check(CLI::PositiveNumber);
+  command.add_option("--onset", animation.onset, "Seconds from neutral to the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(CLI::NonNegativeNumber);
+  command.add_option("--intensity", animation.intensity, "Blend toward neutral: 0 none, 1 the table")->capture_default_str();
+  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember({"mpeg4", "greta"}));
+  options->model.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"fdt2fap", "Animate a Facial Deformation Table as a FAP stream", setup};
+
+}  // namespace
+}  // namespace fapkit::cli

@@ -1,0 +1,44 @@
+// fapkit player IN.fap [-o OUT.html] [--face FACE]: a self-contained HTML page that plays the
+// stream on a face.
+#include <filesystem>
+#include <memory>
+
+#include "command.hpp"
+#include "fapkit/face.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/io.hpp"
+#include "fapkit/player.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlayerCommandOptions {
+  std::string input, output;
+  ModelOptions model;
+};
+
+int player(const PlayerCommandOptions& o) {
+  const Face face = o.model.load_face();
+  const FapStream stream = read_fap_file(o.input, {print_warning, {}});
+  PlayerOptions options;
+  options.title = stream.header.name.empty() ? fs::path(o.input).filename().string() : stream.header.name;
+  const std::string output = o.output.empty() ? fs::path(o.input).replace_extension(".html").string() : o.output;
+  write_file_atomic(output, player_html(face, stream, options));
+  return 0;
+}
+
+Action setup_player(CLI::App& command) {
+  auto options = std::make_shared<PlayerCommandOptions>();
+  command.add_option("IN", options->input, "FAP stream (.fap)")->required();
+  command.add_option("-o,--output", options->output, "HTML file to write (- = stdout); default: IN with .html");
+  options->model.add_to(command, false);
+  return [options] { return player(*options); };
+}
+
+const Registration registration{"player", "Write an HTML page that plays a FAP stream", setup_player};
+
+}  // namespace
+}  // namespace fapkit::cli

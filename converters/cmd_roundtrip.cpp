@@ -1,0 +1,73 @@
+// fapkit roundtrip IN.fap: FAP -> FDT -> FAP on the same face, and the error it makes.
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "fapkit/convert.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::string input;
+  std::optional<std::size_t> frame;
+  bool apex = false, plateau = false;
+  std::string format = "table";
+  std::optional<double> max_error;
+  ModelOptions model;
+};
+
+int run(const Options& options) {
+  Face face = options.model.load_face();
+  RegionSet regions = options.model.load_regions();
+  FapToFdtConverter converter(face, regions);
+  ReadOptions read;
+  read.warnings = print_warning;
+  FapStream stream = read_fap_file(options.input, read);
+  FrameChoice choice = options.frame ? FrameChoice::index : options.plateau ? FrameChoice::plateau : FrameChoice::apex;
+  FapFrame frame = select_frame(stream, converter, choice, options.frame.value_or(0));
+  RoundTrip trip = round_trip(frame, converter, face, regions);
+
+  if (options.format == "csv") {
+    fmt::print("fap,name,original,result,error\n");
+    for (const auto& row : trip.rows)
+      fmt::print("{},{},{},{},{}\n", row.fap, fap_info(row.fap).name, row.original, row.result, row.error());
+  } else {
+    fmt::print("{}: frame {} ({} in-plane FAPs)\n", options.input, frame.number, trip.rows.size());
+    fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", "fap", "name", "original", "result", "error");
+    for (const auto& row : trip.rows)
+      fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", row.fap, fap_info(row.fap).name, row.original, row.result,
+                 row.error());
+    fmt::print("per region relative RMS error:");
+    for (int region = 1; region <= region_count; ++region)
+      fmt::print(" {}:{:.2f}%", region, 100 * trip.region_relative_error[static_cast<std::size_t>(region - 1)]);
+    fmt::print("\nRMS error {:.3f} over RMS value {:.3f}: relative error {:.3f}%\n", trip.rms_error, trip.rms_original,
+               100 * trip.relative_error());
+  }
+  if (options.max_error && trip.relative_error() > *options.max_error) {
+    fmt::print(stderr, "{}: relative error {:.4f} is above {}\n", options.input, trip.relative_error(),
+               *options.max_error);
+    return 1;
+  }
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("input", options->input, "FAP stream")->required();
+  auto* frame = command.add_option("--frame", options->frame, "Use this frame (0-based index)");
+  auto* apex = command.add_flag("--apex", options->apex, "Use the apex (default)");
+  auto* plateau = command.add_flag("--plateau", options->plateau, "Use the per-FAP median near the apex");
+  frame->excludes(apex, plateau);
+  apex->excludes(plateau);
+  command.add_option("--format", options->format, "table or csv")->capture_default_str()->check(CLI::IsMember({"table", "csv"}));
+  command.add_option("--max-error", options->max_error, "Exit 1 when the relative RMS error is above this (0.02 = 2%)");
+  options->model.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"roundtrip", "FAP -> FDT -> FAP on one face, with the error per FAP", setup};
+
+}  // namespace
+}  // namespace fapkit::cli

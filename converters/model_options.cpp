@@ -1,0 +1,23 @@
+#include "model_options.hpp"
+
+#include "command.hpp"
+
+namespace fapkit::cli {
+
+void ModelOptions::add_to(CLI::App& command, bool with_regions) {
+  command.add_option("--face", face, "Neutral face: a face file, or 'default' for the built-in one")
+      ->capture_default_str();
+  if (with_regions) command.add_option("--regions", regions, "Regions file (default: the built-in regions)");
+}
+
+Face ModelOptions::load_face() const {
+  Face loaded = fapkit::load_face(face, print_warning);
+  check_face(loaded);
+  return loaded;
+}
+
+RegionSet ModelOptions::load_regions() const {
+  return regions.empty() ? default_regions() : fapkit::load_regions(regions);
+}
+
+}  // namespace fapkit::cli

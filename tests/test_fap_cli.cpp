@@ -1,0 +1,197 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "fap_text.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::size_t count_occurrences(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+std::string joy() { return (corpus_dir() / "xface/Faps/joy.fap").string(); }
+
+}  // namespace
+
+TEST_CASE("info: dialect, version, fps, frames, duration, FAP ranges, quirks") {
+  FAPKIT_REQUIRE_CORPUS();
+  CommandResult r = run_fapkit({"info", joy()});
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "dialect: MPEG-4 (68-entry masks)\n"));
+  CHECK(contains(r.out, "version: 2.1\n"));
+  CHECK(contains(r.out, "fps: 25\n"));
+  CHECK(contains(r.out, "frames: 108 (header declares 108)\n"));
+  CHECK(contains(r.out, "duration: 4.320 s\n"));
+  CHECK(contains(r.out, "masked FAPs: 42\n"));
+  CHECK(contains(r.out, "open_jaw"));
+  CHECK(contains(r.out, "quirks: CRLF line endings; trailing whitespace"));
+  CHECK(contains(r.err, "[W-CRLF]"));
+
+  r = run_fapkit({"info", (corpus_dir() / "greta/bin/faps/AU Interpolation_1111.fap").string()});
+  CHECK(contains(r.out, "dialect: Greta (69-entry masks)\n"));
+  CHECK(contains(r.out, "name: AU Interpolation_1111.fap\n"));
+}
+
+TEST_CASE("validate: one summary line per file, exit 0 valid, --strict") {
+  TempDir dir;
+  write_text(dir / "good.fap", "2.1 x 25 1\n" + mask_line({3}) + "\n0 5\n");
+  write_text(dir / "crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
+  write_text(dir / "rot.fap", "2.1 x 25 1\n" + mask_line({48}) + "\n0 400000\n");
+  CommandResult r = run_fapkit({"validate", (dir / "good.fap").string(), (dir / "crlf.fap").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(count_lines(r.out) == 2);
+  r = run_fapkit({"validate", "--strict", (dir / "good.fap").string(), (dir / "crlf.fap").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.out, "crlf.fap: invalid: "));
+  r = run_fapkit({"validate", (dir / "rot.fap").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.out, "rot.fap:3: [E-ROTATION]"));
+}
+
+TEST_CASE("every corpus file validates and round-trips exactly through convert") {
+  FAPKIT_REQUIRE_CORPUS();
+  TempDir dir;
+  auto files = corpus_files(".fap");
+  std::vector<std::string> args{"validate"};
+  for (const auto& f : files) args.push_back(f.string());
+  CommandResult all = run_fapkit(args);
+  CHECK(all.exit_code == 0);
+  CHECK(count_lines(all.out) == files.size());
+
+  for (const auto& path : files) {
+    INFO(path.string());
+    auto out = (dir / "out.fap").string();
+    CommandResult r = run_fapkit({"convert", path.string(), "-o", out});
+    REQUIRE(r.exit_code == 0);
+    FapStream before = read_fap_file(path.string());
+    FapStream after = read_fap_file(out);
+    CHECK(after.frames == before.frames);
+    CHECK(after.dialect.mask68);
+    CHECK_FALSE(after.dialect.crlf);
+    CHECK(read_text(out).rfind("2.1 ", 0) == 0);
+  }
+}
+
+TEST_CASE("convert --dialect greta and --fps") {
+  FAPKIT_REQUIRE_CORPUS();
+  TempDir dir;
+  auto greta = (dir / "g.fap").string();
+  CHECK(run_fapkit({"convert", joy(), "-o", greta, "--dialect", "greta"}).exit_code == 0);
+  FapStream g = read_fap_file(greta);
+  CHECK(g.dialect.mask69);
+  CHECK(g.frames == read_fap_file(joy()).frames);
+
+  auto fifty = (dir / "50.fap").string();
+  CHECK(run_fapkit({"convert", joy(), "-o", fifty, "--fps", "50"}).exit_code == 0);
+  FapStream f = read_fap_file(fifty);
+  CHECK(f.header.fps == 50);
+  CHECK(f.frames.size() == 2 * 107 + 1);
+  CHECK(run_fapkit({"convert", joy(), "-o", fifty, "--dialect", "xface"}).exit_code == 2);
+}
+
+TEST_CASE("compare: identical within 0, a changed value exceeds") {
+  TempDir dir;
+  write_text(dir / "a.fap", "2.1 a 25 2\n" + mask_line({3}) + "\n0 10\n" + mask_line({3}) + "\n1 20\n");
+  write_text(dir / "b.fap", "2.1 b 25 2\n" + mask_line({3}) + "\n0 10\n" + mask_line({3}) + "\n1 25\n");
+  CommandResult same = run_fapkit({"compare", (dir / "a.fap").string(), (dir / "a.fap").string()});
+  CHECK(same.exit_code == 0);
+  CommandResult differ = run_fapkit({"compare", (dir / "a.fap").string(), (dir / "b.fap").string()});
+  CHECK(differ.exit_code == 1);
+  CHECK(contains(differ.out, "frames: 2 in A, 2 in B, 2 in common"));
+  CHECK(contains(differ.out, "frame 1: FAP 3 (open_jaw) differs by 5"));
+  CHECK(run_fapkit({"compare", (dir / "a.fap").string(), (dir / "b.fap").string(), "--tolerance", "5"}).exit_code == 0);
+}
+
+namespace {
+
+struct Malformed {
+  const char* name;
+  std::function<std::string()> text;
+  int line, column;
+  const char* says;
+};
+
+const std::string header = "2.1 x 25 1\n";
+std::string mask3() { return mask_line({3, 4, 5}); }
+
+const std::vector<Malformed>& malformed_table() {
+  static const std::vector<Malformed> table = {
+      {"empty file", [] { return std::string(); }, 1, 1, "empty file"},
+      {"only comments", [] { return std::string("# nothing\n"); }, 2, 1, "empty file"},
+      {"truncated data line", [] { return header + mask3() + "\n0 1 2\n"; }, 3, 6, "data line ends early"},
+      {"mask of 67 tokens", [] { return header + mask3().substr(2) + "\n0 1 2\n"; }, 2, 134, "67 entries"},
+      {"mask of 70 tokens", [] { return header + mask3() + " 0 0\n0 1 2 3\n"; }, 2, 139, "more than 69"},
+      {"letters in a value", [] { return header + mask3() + "\n0 1 abc 3\n"; }, 3, 5, "expected a number, found 'abc'"},
+      {"value past int32", [] { return header + mask3() + "\n0 1 2147483648 3\n"; }, 3, 5, "32-bit"},
+      {"value past int64", [] { return header + mask3() + "\n0 1 2 99999999999999999999\n"; }, 3, 7, "32-bit"},
+      {"nan value", [] { return header + mask3() + "\n0 nan 2 3\n"; }, 3, 3, "expected a number"},
+      {"negative fps", [] { return std::string("2.1 x -25 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 7, "must be positive"},
+      {"fps not a number", [] { return std::string("2.1 x fast 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 7, "frame rate"},
+      {"negative frame count", [] { return std::string("2.1 x 25 -1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 10, "frame count"},
+      {"header claims more frames", [] { return std::string("2.1 x 25 3\n") + mask3() + "\n0 1 2 3\n"; }, 1, 10,
+       "declares 3 frames, the file has 1"},
+      {"binary garbage", [] { return std::string("\x7f" "ELF\x02\x01\x01\x00\x00\xff\xfe junk\n", 16); }, 1, 1,
+       "expected a header"},
+      {"100 MB line", [] { return std::string(100u << 20, '1'); }, 1, 1048577, "longer than"},
+      {"mask line where a data line belongs", [] { return header + mask3() + "\n" + mask3() + "\n0 1 2 3\n"; }, 3, 9,
+       "looks like a mask line"},
+      {"data line where a mask line belongs", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n0 1 2 3\n1 1 2 3\n"; },
+       4, 5, "expected a mask line"},
+      {"file ends after a mask", [] { return header + mask3() + "\n"; }, 3, 1, "expected its data line"},
+      {"2 in a mask", [] { return header + "2" + mask3().substr(1) + "\n0 1 2 3\n"; }, 2, 1, "found '2'"},
+      {"negative frame number", [] { return header + mask3() + "\n-1 1 2 3\n"; }, 3, 1, "negative"},
+      {"decimal frame number", [] { return header + mask3() + "\n0.5 1 2 3\n"; }, 3, 1, "frame number"},
+      {"too many values", [] { return header + mask3() + "\n0 1 2 3 4\n"; }, 3, 9, "too many values"},
+      {"BAP file", [] { return std::string("3.1 body 25 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 1, "unsupported version"},
+      {"header too short", [] { return std::string("2.1 25\n") + mask3() + "\n0 1 2 3\n"; }, 1, 1, "expected a header"},
+      {"decimal viseme field", [] { return header + test::mask_line({1}) + "\n0 1.5 2 3 1\n"; }, 3, 3,
+       "integer viseme_select1"},
+      {"lone integer and nothing else", [] { return std::string("960\n"); }, 2, 1, "no frames"},
+  };
+  return table;
+}
+
+}  // namespace
+
+TEST_CASE("malformed input: exit 1, one message with line and column, no output file") {
+  REQUIRE(malformed_table().size() >= 20);
+  for (const Malformed& m : malformed_table()) {
+    INFO(std::string(m.name));
+    TempDir in, out;
+    auto path = (in / "bad.fap").string();
+    write_text(path, m.text());
+    const std::string where = fmt::format("{}:{}:{}: ", path, m.line, m.column);
+
+    CommandResult v = run_fapkit({"validate", path});
+    INFO(v.out);
+    CHECK(v.exit_code == 1);
+    CHECK(count_lines(v.out) == 1);
+    CHECK(contains(v.out, where));
+    CHECK(contains(v.out, m.says));
+
+    auto target = (out / "out.fap").string();
+    CommandResult c = run_fapkit({"convert", path, "-o", target});
+    CHECK(c.exit_code == 1);
+    CHECK(contains(c.err, "fapkit: error: " + where));
+    CHECK(contains(c.err, m.says));
+    CHECK(count_occurrences(c.err, "fapkit: error: ") == 1);
+    CHECK(std::filesystem::is_empty(out.path()));
+
+    CommandResult i = run_fapkit({"info", path});
+    CHECK(i.exit_code == 1);
+    CHECK(contains(i.err, "fapkit: error: " + where));
+  }
+}

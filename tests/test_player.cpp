@@ -1,0 +1,122 @@
+#include <fmt/format.h>
+#include <pugixml.hpp>
+
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/player.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+// The page is also well-formed XML, so that it can be checked here without a browser.
+pugi::xml_document parse_page(const std::string& html) {
+  pugi::xml_document document;
+  const pugi::xml_parse_result parsed = document.load_string(html.c_str());
+  REQUIRE_MESSAGE(parsed, parsed.description() << " at offset " << parsed.offset);
+  REQUIRE(std::string(document.document_element().name()) == "html");
+  return document;
+}
+
+pugi::xml_node by_id(const pugi::xml_document& document, const std::string& id) {
+  return document.select_node(fmt::format("//*[@id='{}']", id).c_str()).node();
+}
+
+std::string embedded_data(const pugi::xml_document& document) {
+  const pugi::xml_node data = by_id(document, "fap-data");
+  REQUIRE(data);
+  CHECK(std::string(data.attribute("type").value()) == "application/json");
+  return data.child_value();
+}
+
+FapStream two_frames() {
+  FapStream stream;
+  stream.header.name = "two";
+  stream.header.fps = 30;
+  FapFrame first, second;
+  first.number = 0;
+  first.set(53, 200);
+  first.set(3, 100);
+  second.number = 1;
+  second.set(53, -50);  // FAP 3 is not set: it holds 100
+  stream.frames = {first, second};
+  return stream;
+}
+
+int shown_index(const Face& face, const std::string& id) {
+  int index = 0;
+  for (int i = 0; i < feature_point_index(id); ++i)
+    if (face.points[std::size_t(i)]) ++index;
+  return index;
+}
+
+}  // namespace
+
+TEST_CASE("the player is one self-contained page with its controls") {
+  const std::string html = player_html(default_face(), two_frames());
+  const auto document = parse_page(html);
+  for (const char* id : {"face", "frame-counter", "play", "slider", "speed", "loop", "values", "plot", "errors"})
+    CHECK_MESSAGE(by_id(document, id), id);
+  CHECK(std::string(by_id(document, "slider").attribute("type").value()) == "range");
+  CHECK(document.select_nodes("//*[@src]").empty());
+  CHECK(document.select_nodes("//*[@href]").empty());
+  CHECK(document.select_nodes("//*[local-name()='link']").empty());
+  for (const char* outside : {"http://", "https://", "url(", "@import", "fetch(", "XMLHttpRequest"}) {
+    // Namespace names are identifiers, not addresses the page loads.
+    std::string stripped = html;
+    for (const char* ns : {"http://www.w3.org/1999/xhtml", "http://www.w3.org/2000/svg"})
+      for (std::size_t at; (at = stripped.find(ns)) != std::string::npos;) stripped.erase(at, std::string(ns).size());
+    CHECK_MESSAGE(stripped.find(outside) == std::string::npos, outside);
+  }
+  CHECK(std::string(document.select_node("//*[local-name()='title']").node().child_value()).find("two") != std::string::npos);
+}
+
+TEST_CASE("the page carries the face, each FAP's steps and the resolved values") {
+  const Face& face = default_face();
+  const std::string data = embedded_data(parse_page(player_html(face, two_frames())));
+  CHECK(data.find("\"fps\":30") != std::string::npos);
+  CHECK(data.find("\"numbers\":[0,1]") != std::string::npos);
+  CHECK(data.find(fmt::format("\"points\":[[\"2.1\",{},{}]", face.at("2.1")->x, face.at("2.1")->y)) != std::string::npos);
+  // FAP 53 moves 8.3 by MW0 / 1024 per unit along +x; FAP 3 moves 2.1 by MNS0 / 1024 along -y.
+  const FapuDistances units = fapu(face);
+  CHECK(data.find(fmt::format("{{\"n\":53,\"name\":\"stretch_l_cornerlip_o\",\"unit\":\"MW\",\"moves\":[[{},{},0]]}}",
+                              shown_index(face, "8.3"), units.mw0 / 1024)) != std::string::npos);
+  CHECK(data.find(fmt::format("{{\"n\":3,\"name\":\"open_jaw\",\"unit\":\"MNS\",\"moves\":[[{},0,{}]]}}",
+                              shown_index(face, "2.1"), -units.mns0 / 1024)) != std::string::npos);
+  // Columns in FAP order (3, then 53); unmasked FAP 3 holds its value.
+  CHECK(data.find("\"values\":[[100,100],[200,-50]]") != std::string::npos);
+}
+
+TEST_CASE("names cannot break out of the page") {
+  FapStream stream = two_frames();
+  stream.header.name = "</script><b>&\"x\"";
+  const auto document = parse_page(player_html(default_face(), stream));
+  const std::string data = embedded_data(document);
+  CHECK(data.find("\\u003c/script\\u003e\\u003cb\\u003e\\u0026\\\"x\\\"") != std::string::npos);
+  CHECK(document.select_nodes("//*[local-name()='b']").empty());
+}
+
+TEST_CASE("a stream without frames has nothing to play") {
+  FapStream stream;
+  CHECK_THROWS_AS(player_html(default_face(), stream), InvalidArgument);
+}
+
+TEST_CASE("fapkit player writes the page") {
+  TempDir dir;
+  const std::string wave = (test_data() / "wave.fap").string();
+  const auto result = run_fapkit({"player", wave, "-o", (dir / "wave.html").string()});
+  REQUIRE(result.exit_code == 0);
+  const auto document = parse_page(read_text(dir / "wave.html"));
+  const std::string data = embedded_data(document);
+  CHECK(data.find("\"n\":50,\"name\":\"head_roll\"") != std::string::npos);
+  const FapStream stream = read_fap_file(wave);
+  CHECK(data.find(fmt::format("\"numbers\":[0,1,2,")) != std::string::npos);
+  CHECK(std::string(document.select_node("//*[local-name()='h1']").node().child_value()).find("wave") != std::string::npos);
+  CHECK(stream.frames.size() == 100);
+
+  write_text(dir / "copy.fap", read_text(wave));
+  REQUIRE(run_fapkit({"player", (dir / "copy.fap").string()}).exit_code == 0);
+  CHECK(fs::exists(dir / "copy.html"));
+  CHECK(run_fapkit({"player", (dir / "missing.fap").string()}).exit_code == 1);
+}
