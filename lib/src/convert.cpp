@@ -79,18 +79,16 @@ void FapToFdtConverter::targets(const FapFrame& frame, std::array<Vec2, feature_
   }
 }
 
-void FapToFdtConverter::fit_points(int region, const FapFrame& frame, std::vector<int>& points) const {
-  points.clear();
-  std::array<bool, feature_point_count> observed{};
+std::array<bool, feature_point_count> FapToFdtConverter::observed(const FapFrame& frame) const {
+  std::array<bool, feature_point_count> seen{};
   for (int fap = 3; fap <= fap_count; ++fap) {
     const Step& step = steps_[at(fap)];
-    if (step.point >= 0 && frame.has(fap)) observed[at(step.point)] = true;
+    if (step.point >= 0 && frame.has(fap)) seen[at(step.point)] = true;
   }
   // In-plane FAPs never move the pupils, and the normalisation pins them: a shared pupil is
   // a known fixed point in every frame.
-  for (const char* pupil : {"3.5", "3.6"}) observed[at(feature_point_index(pupil))] = true;
-  for (int point : candidates_[at(region - 1)])
-    if (observed[at(point)]) points.push_back(point);
+  for (const char* pupil : {"3.5", "3.6"}) seen[at(feature_point_index(pupil))] = true;
+  return seen;
 }
 
 const QuadraticFitter& FapToFdtConverter::fitter(int region, std::uint64_t observed_key,
@@ -108,18 +106,22 @@ FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
   FrameFdt result;
   std::array<Vec2, feature_point_count> moved;
   targets(frame, moved);
+  const auto seen = observed(frame);
   std::vector<int> points;
   std::vector<Vec2> goal;
   for (int region = 1; region <= region_count; ++region) {
-    fit_points(region, frame, points);
+    // The fit takes the region's observed candidates; the key names that subset for the cache.
+    points.clear();
+    goal.clear();
     std::uint64_t key = 0;
     const auto& candidates = candidates_[at(region - 1)];
-    for (int point : points) {
-      auto position = std::find(candidates.begin(), candidates.end(), point) - candidates.begin();
+    for (std::size_t position = 0; position < candidates.size(); ++position) {
+      int point = candidates[position];
+      if (!seen[at(point)]) continue;
       key |= std::uint64_t{1} << position;
+      points.push_back(point);
+      goal.push_back(moved[at(point)]);
     }
-    goal.clear();
-    for (int point : points) goal.push_back(moved[at(point)]);
     FitResult fit = fitter(region, key, points).fit(goal);
     result.table.region(region) = fit.map;
     result.report[at(region - 1)] = {region, fit.points, fit.rank, fit.condition, fit.rms_residual, fit.model,

@@ -81,8 +81,8 @@ class FapToFdtConverter {
     Vec2 per_unit;   // normalised displacement for a FAP value of 1
   };
   const QuadraticFitter& fitter(int region, std::uint64_t observed_key, const std::vector<int>& points) const;
-  // Observed points of the region (fit order) for this frame's mask.
-  void fit_points(int region, const FapFrame& frame, std::vector<int>& points) const;
+  // The feature points this frame's mask observes.
+  std::array<bool, feature_point_count> observed(const FapFrame& frame) const;
   void targets(const FapFrame& frame, std::array<Vec2, feature_point_count>& moved) const;
 
   RegionSet regions_;

@@ -1,9 +1,9 @@
 #pragma once
 // Still pictures as SVG: the frontal view of a face's feature points (x right = the subject's
 // left, y up, so the subject's right is the image's left), the 16 regions as numbered
-// outlines, and for a deformation (an FDT, a FAP frame) the neutral and the deformed face over
-// each other with an arrow per moved point and each region's map as a warped grid (the
-// paper's Fig. 8). The SVG is self-contained (no fonts, images or scripts).
+// outlines around their owned points, and for a deformation (an FDT, a FAP frame) the
+// neutral and the deformed face over each other with an arrow per moved point and each
+// region's map as a warped grid (the paper's Fig. 8). The SVG is self-contained (no fonts, images or scripts).
 //
 // Element classes, for tests and style sheets: "fp" (a neutral feature-point marker, one per
 // point present, id "fp-<point>"), "fp-deformed" (one per point present, deformations only),

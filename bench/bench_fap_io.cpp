@@ -1,0 +1,151 @@
+// FAP stream I/O throughput on a generated stream with every low-level FAP masked:
+// streaming parse (MB/s, frames/s) beside `wc -w` on the same file, in-memory parse,
+// streaming write, and the streaming reader's peak memory at two stream lengths.
+// FAPKIT_BENCH_DIR chooses where the generated files go (default: the temp folder).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/fap_writer.hpp"
+
+namespace fs = std::filesystem;
+using namespace fapkit;
+
+namespace {
+
+constexpr long long million = 1'000'000;
+
+fs::path bench_dir() {
+  static const fs::path dir = [] {
+    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
+    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
+    fs::create_directories(path);
+    return path;
+  }();
+  return dir;
+}
+
+FapFrame generated_frame(long long number, std::mt19937& random) {
+  std::uniform_int_distribution<int> value(-999, 999);
+  FapFrame frame;
+  frame.number = number;
+  for (int fap = 3; fap <= fap_count; ++fap) frame.set(fap, value(random));
+  return frame;
+}
+
+void write_stream(const std::string& path, long long frames) {
+  FapHeader header;
+  header.name = "generated";
+  FapWriter writer(path, header);
+  std::mt19937 random(42);
+  for (long long i = 0; i < frames; ++i) writer.write(generated_frame(i, random));
+  writer.finish();
+}
+
+// The generated stream of this length, made once.
+const std::string& stream_file(long long frames) {
+  static std::map<long long, std::string> made;
+  auto found = made.find(frames);
+  if (found != made.end()) return found->second;
+  std::string path = (bench_dir() / ("stream-" + std::to_string(frames) + ".fap")).string();
+  if (!fs::exists(path)) write_stream(path, frames);
+  return made.emplace(frames, path).first->second;
+}
+
+long long read_streaming(const std::string& path) {
+  FapReader reader(path);
+  FapFrame frame;
+  long long frames = 0;
+  while (reader.next(frame)) ++frames;
+  return frames;
+}
+
+void parse_streaming(benchmark::State& state) {
+  const std::string& path = stream_file(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(read_streaming(path));
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(path)));
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+}
+
+void wc_words(benchmark::State& state) {
+  const std::string& path = stream_file(state.range(0));
+  std::string command = "wc -w '" + path + "' >/dev/null";
+  for (auto _ : state)
+    if (std::system(command.c_str()) != 0) state.SkipWithError("wc -w failed");
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(path)));
+}
+
+void parse_in_memory(benchmark::State& state) {
+  const std::string& path = stream_file(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(read_fap_file(path).frames.size());
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(path)));
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+}
+
+void write_streaming(benchmark::State& state) {
+  const long long frames = state.range(0);
+  std::mt19937 random(7);
+  std::vector<FapFrame> pool;
+  for (int i = 0; i < 1000; ++i) pool.push_back(generated_frame(i, random));
+  const std::string path = (bench_dir() / "written.fap").string();
+  for (auto _ : state) {
+    FapWriter writer(path, FapHeader{});
+    for (long long i = 0; i < frames; ++i) writer.write(pool[static_cast<std::size_t>(i % 1000)]);
+    writer.finish();
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(path)));
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
+  fs::remove(path);
+}
+
+// The streaming reader's peak resident memory, measured in a fresh process (this
+// executable run with --stream-rss FILE) so that nothing else inflates the high-water.
+void streaming_peak_memory(benchmark::State& state) {
+  const std::string& path = stream_file(state.range(0));
+  double peak_kib = 0;
+  for (auto _ : state) {
+    std::string command = "/proc/self/exe --stream-rss '" + path + "'";
+    std::FILE* child = popen(command.c_str(), "r");
+    if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
+    if (child) pclose(child);
+  }
+  state.counters["peak_rss_KiB"] = peak_kib;
+  state.counters["file_MiB"] = static_cast<double>(fs::file_size(path)) / (1 << 20);
+}
+
+int measure_stream_rss(const char* path) {
+  long long frames = read_streaming(path);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("%ld %lld\n", usage.ru_maxrss, frames);
+  return 0;
+}
+
+}  // namespace
+
+BENCHMARK(parse_streaming)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(wc_words)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(parse_in_memory)->Arg(100'000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(write_streaming)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(streaming_peak_memory)->Arg(100'000)->Arg(million)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--stream-rss") == 0) return measure_stream_rss(argv[2]);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  return 0;
+}

@@ -1,0 +1,190 @@
+#pragma once
+// What each fuzz target does with one input, shared by the libFuzzer targets and by
+// tests/test_fuzz_regressions.cpp (which replays tests/data/fuzz/<target>/*).
+//
+// fapkit::Error is the expected answer to bad input and is swallowed here. Anything else is
+// a finding: another exception escapes (libFuzzer reports it as a crash, doctest as a
+// failure), and so does a broken promise of the API that an accepted input reveals
+// (violated() throws std::logic_error).
+#include <algorithm>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/convert.hpp"
+#include "fapkit/error.hpp"
+#include "fapkit/face.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "fapkit/fdt.hpp"
+#include "fapkit/regions.hpp"
+
+namespace fapkit::fuzz {
+
+[[noreturn]] inline void violated(const std::string& promise) { throw std::logic_error("fuzz finding: " + promise); }
+
+// Runs one step that bad input may legitimately refuse; false when it did.
+template <class Step>
+bool accepted(Step&& step) {
+  try {
+    step();
+    return true;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+// "Each code once per stream" (fap_reader.hpp).
+inline WarningSink unique_warning_codes(std::set<std::string>& seen) {
+  return [&seen](const Warning& warning) {
+    if (!seen.insert(warning.code).second) violated("warning " + warning.code + " given twice in one stream");
+  };
+}
+
+// A frame that moves every point a FAP can move, to drive the conversions of what was parsed.
+inline FapFrame every_fap_frame(double value) {
+  FapFrame frame;
+  for (int fap = 3; fap <= fap_count; ++fap) frame.set(fap, fap % 2 ? value : -value);
+  return frame;
+}
+
+// A table that moves every region a little, for the FDT -> FAP direction.
+inline Fdt gentle_fdt() {
+  Fdt table;
+  for (auto& map : table.regions) {
+    map.a = {0.01, 0, -0.02, 1.02, 0.01, 0.005};
+    map.b = {0, 0.01, 0.01, -0.01, 0.98, -0.004};
+  }
+  return table;
+}
+
+// Converts both ways on a parsed face and regions; refusals (a face lacking its pupils, ...)
+// are fine, crashes and undefined behaviour are not.
+inline void exercise_conversions(const Face& face, const RegionSet& regions) {
+  accepted([&] {
+    FapToFdtConverter converter(face, regions);
+    converter.convert(every_fap_frame(120));
+    converter.displacement(every_fap_frame(-40));
+  });
+  accepted([&] { fdt_to_faps(gentle_fdt(), face, regions); });
+}
+
+inline const FapToFdtConverter& default_converter() {
+  static const FapToFdtConverter converter(default_face());
+  return converter;
+}
+
+// --- one function per target ---
+
+// The whole stream in memory, as written (no unmasked policy): unmasked FAPs read 0.
+inline void fap_text(std::string_view input) {
+  std::set<std::string> codes;
+  ReadOptions options{.warnings = unique_warning_codes(codes)};
+  FapStream stream;
+  if (!accepted([&] { stream = read_fap_text(std::string(input), "fuzz.fap", options); })) return;
+  for (const FapFrame& frame : stream.frames)
+    for (int fap = 1; fap <= fap_count; ++fap)
+      if (!frame.has(fap) && frame.value(fap) != 0) violated("an unmasked FAP has a value");
+  const std::size_t converted = std::min<std::size_t>(stream.frames.size(), 4);
+  for (std::size_t i = 0; i < converted; ++i) accepted([&] { default_converter().convert(stream.frames[i]); });
+}
+
+// Frame at a time over a stream, with unmasked FAPs resolved: every low-level FAP is set.
+inline void fap_reader(std::string_view input) {
+  std::istringstream in{std::string(input)};
+  std::set<std::string> codes;
+  ReadOptions options{.warnings = unique_warning_codes(codes), .unmasked = UnmaskedPolicy::hold};
+  accepted([&] {
+    FapReader reader(in, "fuzz.fap", options);
+    FapFrame frame;
+    long long count = 0;
+    while (reader.next(frame)) {
+      if (reader.frames_read() != ++count) violated("frames_read() does not count the frames");
+      for (int fap = 3; fap <= fap_count; ++fap)
+        if (!frame.has(fap)) violated("a low-level FAP stays unmasked under an unmasked policy");
+      if (count <= 4) accepted([&] { default_converter().convert(frame); });
+    }
+  });
+}
+
+// A table that parses writes back in its own format and reads back the same.
+inline void fdt(std::string_view input, FdtFormat format) {
+  const std::string name = std::string("fuzz.") + std::string(to_string(format));
+  Fdt table;
+  if (!accepted([&] { table = parse_fdt(input, name, format); })) return;
+  const std::string written = format_fdt(table, format);
+  Fdt again;
+  try {
+    again = parse_fdt(written, name, format);
+  } catch (const Error& error) {
+    violated(std::string("a table read from ") + name + " does not read back once written: " + error.what());
+  }
+  if (!(again == table)) violated(std::string("a table read from ") + name + " reads back different once written");
+  accepted([&] { animate_fdt(table, default_face(), default_regions(), {}); });
+}
+inline void fdt_xml(std::string_view input) { fdt(input, FdtFormat::xml); }
+inline void fdt_csv(std::string_view input) { fdt(input, FdtFormat::csv); }
+inline void fdt_table(std::string_view input) { fdt(input, FdtFormat::table); }
+
+inline void face_parsed(std::function<Face()> parse) {
+  Face face;
+  if (!accepted([&] { face = parse(); })) return;
+  face_problems(face);
+  exercise_conversions(face, default_regions());
+}
+inline void face_xml(std::string_view input) { face_parsed([&] { return parse_face_xml(input, "fuzz.xml"); }); }
+inline void face_csv(std::string_view input) { face_parsed([&] { return parse_face_csv(input, "fuzz.csv"); }); }
+inline void visage_fdp(std::string_view input) {
+  face_parsed([&] { return parse_visage_fdp(input, "fuzz.fdp", [](const Warning&) {}); });
+}
+// Both ways Greta points are placed: from the written coordinates, and from a mesh.
+inline void greta_fdps(std::string_view input) {
+  static const std::vector<Vec3> mesh = [] {
+    std::vector<Vec3> vertices;
+    for (int i = 0; i < 400; ++i) vertices.push_back({0.01 * (i % 20) - 0.1, 0.01 * (i / 20) - 0.1, 0.001 * i});
+    return vertices;
+  }();
+  const WarningSink ignore = [](const Warning&) {};
+  face_parsed([&] { return parse_greta_fdps(input, "fuzz_FDPs.txt", ignore); });
+  face_parsed([&] { return parse_greta_fdps(input, "fuzz_FDPs.txt", ignore, &mesh); });
+}
+inline void greta_vertices(std::string_view input) {
+  std::vector<Vec3> vertices;
+  if (!accepted([&] { vertices = parse_greta_vertices(input, "fuzz_vertices.vtx"); })) return;
+  if (vertices.empty()) violated("a mesh with no vertices was accepted");
+}
+
+inline void regions(std::string_view input) {
+  RegionSet set;
+  if (!accepted([&] { set = parse_regions(input, "fuzz_regions.xml"); })) return;
+  for (int point = 0; point < feature_point_count; ++point) {
+    const int owner = set.owner(point);
+    if (owner == -1) continue;
+    const auto& owned = set.region(owner).owned;
+    if (std::find(owned.begin(), owned.end(), point) == owned.end()) violated("owners[] names a region that does not own the point");
+  }
+  exercise_conversions(default_face(), set);
+}
+
+struct Target {
+  std::string_view name;  // also the folder of its reproducers under tests/data/fuzz/
+  void (*run)(std::string_view input);
+};
+
+inline constexpr Target targets[] = {
+    {"fap_text", fap_text},     {"fap_reader", fap_reader},         {"fdt_xml", fdt_xml},
+    {"fdt_csv", fdt_csv},       {"fdt_table", fdt_table},           {"face_xml", face_xml},
+    {"face_csv", face_csv},     {"greta_fdps", greta_fdps},         {"greta_vertices", greta_vertices},
+    {"visage_fdp", visage_fdp}, {"regions", regions},
+};
+
+inline const Target* find_target(std::string_view name) {
+  for (const Target& target : targets)
+    if (target.name == name) return &target;
+  return nullptr;
+}
+
+}  // namespace fapkit::fuzz

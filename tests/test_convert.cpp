@@ -1,0 +1,291 @@
+// FAP <-> FDT conversion: the checks of the issue (a smile comes out of Table I, Xface
+// emotions survive FAP -> FDT -> FAP, mirror, transfer, intensity) and the rules behind them.
+#include <algorithm>
+#include <cmath>
+
+#include "fapkit/convert.hpp"
+#include "fapkit/fap_geometry.hpp"
+#include "fapkit/fap_reader.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+
+namespace {
+
+Fdt smile() { return read_fdt((test::source_dir() / "samples" / "smile.fdt").string()); }
+
+// A frame with every representable FAP of the default face set to a spread of values.
+FapFrame busy_frame() {
+  FapFrame frame;
+  int k = 0;
+  for (int fap : representable_faps(default_face())) frame.set(fap, ((k++ * 37) % 200) - 60);
+  return frame;
+}
+
+double mean_corner_motion(const FapFrame& apex) {
+  return (apex.value(53) + apex.value(54) + apex.value(59) + apex.value(60)) / 4;
+}
+
+}  // namespace
+
+TEST_CASE("Table I on the default face is a smile") {
+  FapFrame apex = fdt_to_faps(smile(), default_face());
+  for (int fap : {53, 54, 59, 60, 6, 7, 12, 13}) {
+    CAPTURE(fap);
+    REQUIRE(apex.has(fap));
+    CHECK(apex.value(fap) > 0);
+  }
+  double limit = mean_corner_motion(apex) / 10;
+  for (int fap = 31; fap <= 38; ++fap) {
+    CAPTURE(fap);
+    CHECK(std::abs(apex.value(fap)) <= limit);
+  }
+  // A 2D model cannot give depth or rotations: those stay unmasked.
+  for (int fap : {14, 16, 17, 23, 24, 25, 26, 27, 28, 48, 49, 50}) CHECK_FALSE(apex.has(fap));
+}
+
+TEST_CASE("fdt2fap animates the smile: neutral, apex, neutral; validate --strict passes") {
+  test::TempDir dir;
+  auto out = (dir / "smile.fap").string();
+  auto result = test::run_fapkit({"fdt2fap", (test::source_dir() / "samples" / "smile.fdt").string(), "-o", out});
+  REQUIRE(result.exit_code == 0);
+  FapStream stream = read_fap_file(out);
+  REQUIRE(stream.frames.size() == 51);  // 2 s at 25 fps, both ends included
+  CHECK(stream.header.fps == 25);
+  FapFrame apex = fdt_to_faps(smile(), default_face());
+  CHECK(stream.frames.front().value(59) == 0);
+  CHECK(stream.frames.back().value(59) == 0);
+  CHECK(stream.frames[25].value(59) == std::round(apex.value(59)));
+  CHECK(stream.frames[5].value(59) > 0);
+  CHECK(stream.frames[5].value(59) < stream.frames[12].value(59));
+
+  auto validate = test::run_fapkit({"validate", "--strict", out});
+  CAPTURE(validate.out);
+  CAPTURE(validate.err);
+  CHECK(validate.exit_code == 0);
+}
+
+TEST_CASE("the envelope rises, holds and falls smoothly") {
+  AnimationOptions options;
+  CHECK(envelope(options, 0) == 0);
+  CHECK(envelope(options, 0.25) == doctest::Approx(0.5));
+  CHECK(envelope(options, 0.5) == 1);
+  CHECK(envelope(options, 1.2) == 1);
+  CHECK(envelope(options, 1.75) == doctest::Approx(0.5));
+  CHECK(envelope(options, 2.0) == doctest::Approx(0).epsilon(1e-12));
+  CHECK(envelope(options, 3.0) == 0);
+  CHECK_THROWS_AS(animate_fdt(smile(), default_face(), default_regions(), {.fps = 0}), InvalidArgument);
+  CHECK_THROWS_AS(animate_fdt(smile(), default_face(), default_regions(), {.onset = -1}), InvalidArgument);
+}
+
+TEST_CASE("intensity is exactly linear: blending the table scales every FAP value") {
+  Fdt table = smile();
+  FapFrame full = fdt_to_faps(table, default_face());
+  for (double t : {0.0, 0.25, 0.5, 1.5}) {
+    Fdt blended = table;
+    for (auto& map : blended.regions) map = map.blend(t);
+    FapFrame scaled = fdt_to_faps(blended, default_face());
+    for (int fap : representable_faps(default_face())) {
+      CAPTURE(fap);
+      CHECK(scaled.value(fap) == doctest::Approx(t * full.value(fap)).epsilon(1e-9).scale(1));
+    }
+  }
+  AnimationOptions half;
+  half.intensity = 0.5;
+  FapStream stream = animate_fdt(table, default_face(), default_regions(), half);
+  CHECK(stream.frames[25].value(60) == std::round(0.5 * full.value(60)));
+}
+
+TEST_CASE("FAP -> FDT -> FAP is exact on a frame that sets every representable FAP") {
+  FapToFdtConverter converter(default_face());
+  FapFrame frame = busy_frame();
+  RoundTrip trip = round_trip(frame, converter, default_face());
+  REQUIRE(trip.rows.size() == representable_faps(default_face()).size());
+  CHECK(trip.relative_error() < 1e-9);
+}
+
+TEST_CASE("the fast path agrees with applying the FAPs to the face and normalising") {
+  const Face& face = default_face();
+  FapToFdtConverter converter(face);
+  FapFrame frame = busy_frame();
+  DisplacedFace moved = apply_faps(face, frame);
+  PupilFrame pupils(frontal(*face.at("3.6")), frontal(*face.at("3.5")));
+  PupilFrame moved_pupils(frontal(*moved.face.at("3.6")), frontal(*moved.face.at("3.5")));
+  FrameFdt fdt = converter.convert(frame);
+  for (const Region& region : default_regions().regions) {
+    for (int point : region.owned) {
+      if (!face.points[std::size_t(point)]) continue;
+      Vec2 expected = moved_pupils.forward(frontal(*moved.face.points[std::size_t(point)]));
+      Vec2 got = fdt.table.region(region.number).apply(pupils.forward(frontal(*face.points[std::size_t(point)])));
+      const auto& info = feature_point_table()[std::size_t(point)];
+      bool observed = false;
+      for (int fap : info.faps) observed = observed || (is_in_plane(fap) && frame.has(fap));
+      if (!observed) continue;
+      CAPTURE(info.id);
+      CHECK(got.x == doctest::Approx(expected.x).epsilon(1e-9));
+      CHECK(got.y == doctest::Approx(expected.y).epsilon(1e-9));
+    }
+  }
+}
+
+TEST_CASE("points no present FAP moves stay out of the fit; a FAP present with 0 counts") {
+  FapToFdtConverter converter(default_face());
+  FapFrame jaw;
+  jaw.set(3, 300);  // open_jaw moves 2.1 only
+  FrameFdt fdt = converter.convert(jaw);
+  const RegionFitReport& chin = fdt.report[15];
+  CHECK(chin.points == 1);  // 2.10 (FAP 18 absent) is unknown, not fixed
+  CHECK(chin.model == FitModel::translation);
+  jaw.set(18, 0);  // depress_chin present with 0: 2.10 stays put and counts
+  fdt = converter.convert(jaw);
+  CHECK(fdt.report[15].points == 2);
+  CHECK(fdt.report[15].model == FitModel::similarity);
+  // Regions the frame says nothing about stay the identity.
+  CHECK(fdt.table.region(1) == QuadraticMap::identity());
+}
+
+TEST_CASE("the apex is chosen by in-plane motion, not by the sum of FAP values") {
+  FapStream stream;
+  FapFrame turn;
+  turn.number = 0;
+  turn.set(48, 20000);  // a head pitch of 0.2 rad: large numbers, no in-plane motion
+  turn.set(23, 30000);
+  FapFrame smile_frame;
+  smile_frame.number = 1;
+  smile_frame.set(59, 120);
+  smile_frame.set(60, 120);
+  FapFrame small;
+  small.number = 2;
+  small.set(59, 40);
+  stream.frames = {turn, smile_frame, small};
+  FapToFdtConverter converter(default_face());
+  CHECK(apex_frame(stream, converter) == 1);
+  CHECK(converter.displacement(turn) == 0);
+}
+
+TEST_CASE("the plateau is the per-FAP median of the frames near the apex") {
+  FapStream stream;
+  std::vector<double> values{0, 90, 100, 95, 92, 10};
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    FapFrame frame;
+    frame.number = static_cast<long long>(k);
+    frame.set(59, values[k]);
+    frame.set(51, k == 3 ? 24 : 20);  // a speech track over the plateau
+    stream.frames.push_back(frame);
+  }
+  FapToFdtConverter converter(default_face());
+  Plateau plateau = plateau_frame(stream, converter, 0.8);
+  CHECK(plateau.apex == 2);
+  CHECK(plateau.first == 1);
+  CHECK(plateau.last == 4);
+  CHECK(plateau.median.value(59) == doctest::Approx(93.5));
+  CHECK(plateau.median.value(51) == 20);
+}
+
+TEST_CASE("mirror: left and right FAPs exchanged give the mirrored FDT") {
+  FapToFdtConverter converter(default_face());
+  FapFrame frame = busy_frame();
+  frame.set(48, 1000);
+  frame.set(23, 500);
+  Fdt plain = converter.convert(frame).table;
+  Fdt mirror = converter.convert(mirrored(frame)).table;
+  for (int region = 1; region <= region_count; ++region) {
+    CAPTURE(region);
+    auto expected = plain.region(mirror_region(region)).mirror().parameters();
+    auto got = mirror.region(region).parameters();
+    for (std::size_t k = 0; k < expected.size(); ++k) CHECK(got[k] == doctest::Approx(expected[k]).scale(1).epsilon(1e-9));
+  }
+  FapFrame back = mirrored(mirrored(frame));
+  CHECK(back == frame);
+  CHECK(mirrored(frame).value(24) == -500);  // gaze to the left becomes gaze to the right
+  CHECK(mirrored(frame).value(48) == 1000);  // nodding is its own mirror image
+}
+
+TEST_CASE("transfer: one FDT gives each face its own FAPs, which realise the table on that face") {
+  Face wide = default_face();
+  wide.name = "wide";
+  for (auto& point : wide.points)
+    if (point) point = Vec3{point->x * 1.25, point->y * 0.9 - 3, point->z};
+  Fdt table = smile();
+  for (const Face* face : std::vector<const Face*>{&default_face(), &wide}) {
+    CAPTURE(face->name);
+    FapFrame faps = fdt_to_faps(table, *face);
+    DisplacedFace moved = apply_faps(*face, faps);
+    PupilFrame pupils(frontal(*face->at("3.6")), frontal(*face->at("3.5")));
+    for (int fap : representable_faps(*face)) {
+      int point = feature_point_index(fap_info(fap).feature_points.front());
+      Vec2 neutral = pupils.forward(frontal(*face->points[std::size_t(point)]));
+      Vec2 target = table.region(default_regions().owner(point)).apply(neutral);
+      Vec2 reached = pupils.forward(frontal(*moved.face.points[std::size_t(point)]));
+      // Each FAP carries one axis of its point's motion; that axis must match.
+      bool along_x = fap_info(fap).axis == Axis::x;
+      CHECK((along_x ? reached.x : reached.y) == doctest::Approx(along_x ? target.x : target.y).epsilon(1e-9));
+    }
+  }
+  FapFrame on_default = fdt_to_faps(table, default_face());
+  FapFrame on_wide = fdt_to_faps(table, wide);
+  CHECK(on_default.value(53) != doctest::Approx(on_wide.value(53)));  // the faces differ, so do their FAPs
+}
+
+TEST_CASE("compare_fdt measures tables by what they do to points") {
+  Fdt table = smile();
+  CHECK(compare_fdt(table, table, default_face()).rms == 0);
+  Fdt identity;
+  auto difference = compare_fdt(table, identity, default_face());
+  CHECK(difference.rms > 0.05);
+  CHECK(difference.region_rms[13] > difference.region_rms[0]);  // mouth corners move more than brows
+}
+
+TEST_CASE("Xface emotion streams: FAP -> FDT -> FAP at the apex within 2%") {
+  FAPKIT_REQUIRE_CORPUS();
+  auto dir = test::corpus_dir() / "xface" / "Faps";
+  FapToFdtConverter converter(default_face());
+  int streams = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".fap") continue;
+    FapStream stream = read_fap_file(entry.path().string());
+    for (FrameChoice choice : {FrameChoice::apex, FrameChoice::plateau}) {
+      FapFrame frame = select_frame(stream, converter, choice);
+      RoundTrip trip = round_trip(frame, converter, default_face());
+      CAPTURE(entry.path().filename().string());
+      CHECK(trip.rows.size() > 20);
+      CHECK(trip.relative_error() < 0.02);
+    }
+    ++streams;
+  }
+  CHECK(streams == 8);
+}
+
+TEST_CASE("fap2fdt and roundtrip on the command line") {
+  test::TempDir dir;
+  auto fap = (dir / "smile.fap").string();
+  auto smile_path = (test::source_dir() / "samples" / "smile.fdt").string();
+  REQUIRE(test::run_fapkit({"fdt2fap", smile_path, "-o", fap}).exit_code == 0);
+
+  auto fdt = (dir / "back.fdt").string();
+  auto back = test::run_fapkit({"fap2fdt", fap, "--apex", "-o", fdt});
+  REQUIRE(back.exit_code == 0);
+  CHECK(back.err.find("region points rank") != std::string::npos);
+  Fdt table = read_fdt(fdt);
+  CHECK(table.expression == "smile");
+
+  auto csv = test::run_fapkit({"roundtrip", fap, "--format", "csv"});
+  REQUIRE(csv.exit_code == 0);
+  CHECK(csv.out.rfind("fap,name,original,result,error\n", 0) == 0);
+  CHECK(csv.out.find("\n53,stretch_l_cornerlip_o,") != std::string::npos);
+
+  auto all = (dir / "all.csv").string();
+  REQUIRE(test::run_fapkit({"fap2fdt", fap, "--all", "-q", "-o", all}).exit_code == 0);
+  std::string text = test::read_text(all);
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 51 * 16);
+
+  auto mean = (dir / "mean.fdt").string();
+  REQUIRE(test::run_fapkit({"fap2fdt", fap, fap, "-q", "-o", mean}).exit_code == 0);
+  CHECK(read_fdt(mean).subjects == 2);
+
+  auto bad = test::run_fapkit({"fap2fdt", fap, "--frame", "999", "-o", (dir / "none.fdt").string()});
+  CHECK(bad.exit_code == 1);
+  CHECK(bad.err.find("frame 999") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "none.fdt"));
+  CHECK(test::run_fapkit({"fap2fdt", fap, "--apex", "--all", "-o", "x.fdt"}).exit_code == 2);
+}
