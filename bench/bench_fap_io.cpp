@@ -115,7 +115,7 @@ void streaming_peak_memory(benchmark::State& state) {
   const std::string& path = stream_file(state.range(0));
   double peak_kib = 0;
   for (auto _ : state) {
-    std::string command = "/proc/self/exe --stream-rss '" + path + "'";
+    std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --stream-rss '" + path + "'";
     std::FILE* child = popen(command.c_str(), "r");
     if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
     if (child) pclose(child);

@@ -28,12 +28,15 @@ struct RenderCommandOptions {
 
 enum class InputKind { face, fdt, fap };
 
+// Faces and FDTs share extensions; their content tells them apart.
 InputKind kind_of(const std::string& path) {
   const std::string extension = fs::path(path).extension().string();
   if (extension == ".fap") return InputKind::fap;
   if (extension == ".fdt") return InputKind::fdt;
-  // An .xml file is an FDT when its root element says so; everything else is a face file.
-  if (extension == ".xml" && read_file(path).find("<fdt") != std::string::npos) return InputKind::fdt;
+  if (extension == ".xml") return read_file(path).find("<fdt") != std::string::npos ? InputKind::fdt : InputKind::face;
+  if (extension == ".csv") return read_file(path).starts_with("region,") ? InputKind::fdt : InputKind::face;
+  if (extension == ".txt")  // a Greta *_FDPs.txt face, or an FDT text table
+    return read_file(path).find("#START") != std::string::npos ? InputKind::face : InputKind::fdt;
   return InputKind::face;
 }
 
@@ -89,7 +92,7 @@ int render(const RenderCommandOptions& o) {
 
 Action setup_render(CLI::App& command) {
   auto options = std::make_shared<RenderCommandOptions>();
-  command.add_option("INPUT", options->input, "A face file, an FDT (.fdt, or .xml with <fdt>) or a FAP stream (.fap)")
+  command.add_option("INPUT", options->input, "A face file, an FDT (.fdt, .xml, .csv, .txt) or a FAP stream (.fap)")
       ->required();
   command.add_option("-o,--output", options->output, "SVG file to write (- = stdout); default: INPUT with .svg");
   options->model.add_to(command);

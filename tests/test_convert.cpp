@@ -234,6 +234,8 @@ TEST_CASE("compare_fdt measures tables by what they do to points") {
   auto difference = compare_fdt(table, identity, default_face());
   CHECK(difference.rms > 0.05);
   CHECK(difference.region_rms[13] > difference.region_rms[0]);  // mouth corners move more than brows
+  CHECK(difference.points == 60);
+  CHECK(compare_fdt(table, identity, default_face(), default_regions(), true).points == 35);
 }
 
 TEST_CASE("Xface emotion streams: FAP -> FDT -> FAP at the apex within 2%") {

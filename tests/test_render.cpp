@@ -203,6 +203,18 @@ TEST_CASE("fapkit render: faces, FDTs and frames of streams") {
   REQUIRE(run_fapkit({"render", (dir / "copy.fap").string(), "--frame", "40"}).exit_code == 0);
   CHECK(count_class(parse_svg(read_text(dir / "copy.svg")), "arrow") > 5);
 
+  // .csv and .txt hold faces or FDTs: the content decides.
+  write_fdt(read_fdt(smile), (dir / "smile.csv").string());
+  result = run_fapkit({"render", (dir / "smile.csv").string(), "-o", "-"});
+  REQUIRE(result.exit_code == 0);
+  CHECK(count_class(parse_svg(result.out), "grid") == region_count);
+  write_text(dir / "face.csv", "fp,x,y,z\n3.5,30,0,0\n3.6,-30,0,0\n2.1,0,-100,0\n");
+  result = run_fapkit({"render", (dir / "face.csv").string(), "-o", "-"});
+  REQUIRE(result.exit_code == 0);
+  const auto small = parse_svg(result.out);
+  CHECK(count_class(small, "fp") == 3);
+  CHECK(count_class(small, "region") == 1);  // only region 16 (2.1) has points; the pupils are unowned
+
   CHECK(run_fapkit({"render", wave, "--frame", "100", "-o", "-"}).exit_code == 1);
   CHECK(run_fapkit({"render", wave, "--frame", "3", "--apex"}).exit_code == 2);
 }

@@ -286,7 +286,8 @@ RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& converter, 
   return trip;
 }
 
-FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const RegionSet& regions) {
+FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const RegionSet& regions,
+                          bool fap_points_only) {
   PupilFrame pupils = pupil_frame_of(face);
   FdtDifference difference;
   double total = 0;
@@ -296,6 +297,8 @@ FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const Re
     std::size_t points = 0;
     for (int point : region.owned) {
       if (!usable_face_point(face, point)) continue;
+      const auto& faps = feature_point_table()[at(point)].faps;
+      if (fap_points_only && std::none_of(faps.begin(), faps.end(), is_in_plane)) continue;
       Vec2 neutral = pupils.forward(frontal(*face.points[at(point)]));
       Vec2 gap = a.region(region.number).apply(neutral) - b.region(region.number).apply(neutral);
       sum += dot(gap, gap);
@@ -306,6 +309,7 @@ FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const Re
     total_points += points;
   }
   difference.rms = total_points ? std::sqrt(total / static_cast<double>(total_points)) : 0;
+  difference.points = total_points;
   return difference;
 }
 

@@ -592,8 +592,15 @@ namespace {
 FapStream read_all(FapReader& reader) {
   FapStream stream;
   stream.header = reader.header();
-  FapFrame frame;
-  while (reader.next(frame)) stream.frames.push_back(frame);
+  // Growing a vector of large frames costs more than parsing them; trust the header's
+  // count, up to a bound so that a lying header cannot exhaust memory.
+  constexpr long long reserve_limit = 1 << 22;
+  if (stream.header.declared_frames)
+    stream.frames.reserve(static_cast<std::size_t>(std::min(*stream.header.declared_frames, reserve_limit)));
+  // Parse straight into the vector's last slot: no copy of each frame.
+  while (reader.next(stream.frames.emplace_back())) {
+  }
+  stream.frames.pop_back();
   stream.dialect = reader.dialect();
   return stream;
 }

@@ -164,6 +164,11 @@ const size = Math.max(maxX - minX, maxY - minY, 1e-9);
 const pad = 0.12 * size;
 face.setAttribute("viewBox", [minX - pad, -maxY - pad, maxX - minX + 2 * pad, maxY - minY + 2 * pad].join(" "));
 const pivot = [(minX + maxX) / 2, (minY + maxY) / 2];
+// The neutral face stays behind the moving one, for comparison.
+const neutral = element("g", {id: "neutral", fill: "none", stroke: "#b0b0b0", "stroke-width": size / 400}, face);
+for (const contour of data.contours) {
+  element("polyline", {points: contour.map((i) => data.points[i][1] + "," + -data.points[i][2]).join(" ")}, neutral);
+}
 const head = element("g", {id: "head"}, face);
 const contours = data.contours.map(() =>
   element("polyline", {fill: "none", stroke: "#404040", "stroke-width": size / 300, "stroke-linejoin": "round"}, head));

@@ -22,6 +22,7 @@ constexpr double pi = 3.14159265358979323846;
 // Page layout, in pixels.
 constexpr double face_width = 720, face_height_max = 900, margin = 28, panel_width = 300;
 constexpr double region_padding = 11;  // outline distance around a region's points
+constexpr double small_region = 24;    // extent of points below which a number goes outside
 constexpr double marker_radius = 3.2;
 constexpr int grid_lines = 6, grid_samples = 24;
 
@@ -165,9 +166,17 @@ void draw_region_numbers(SvgWriter& svg, const Face& face, const RegionSet& regi
   svg.line("<g id=\"region-numbers\" font-family=\"sans-serif\" font-size=\"15\" font-weight=\"bold\" "
            "text-anchor=\"middle\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">");
   for (const Region& region : regions.regions) {
-    std::vector<Vec2> points = present_frontal(face, region.owned);
-    if (points.empty()) continue;
-    const Vec2 at = page(centroid(points));
+    std::vector<Vec2> pixels;
+    for (Vec2 p : present_frontal(face, region.owned)) pixels.push_back(page(p));
+    if (pixels.empty()) continue;
+    Vec2 at = centroid(pixels);
+    // A small region's number would hide its points: it goes below the outline.
+    const auto [top, bottom] =
+        std::minmax_element(pixels.begin(), pixels.end(), [](Vec2 a, Vec2 b) { return a.y < b.y; });
+    const auto [left, right] =
+        std::minmax_element(pixels.begin(), pixels.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; });
+    if (right->x - left->x < small_region && bottom->y - top->y < small_region)
+      at.y = bottom->y + region_padding + 9;
     svg.line("<text class=\"region-number\" x=\"{:.1f}\" y=\"{:.1f}\" fill=\"{}\">{}</text>", at.x, at.y + 5,
              colour_of_region(region.number), region.number);
   }
@@ -248,10 +257,15 @@ void draw_markers(SvgWriter& svg, const Face& face, const Page& page, const char
 void draw_labels(SvgWriter& svg, const Face& face, const Page& page) {
   svg.line("<g id=\"labels\" font-family=\"sans-serif\" font-size=\"10\" fill=\"#202020\" stroke=\"#ffffff\" "
            "stroke-width=\"2.5\" paint-order=\"stroke\">");
+  std::vector<Vec2> placed;
   for (std::size_t i = 0; i < face.points.size(); ++i)
     if (const auto& p = face.points[i]) {
       const Vec2 at = page(frontal(*p));
-      svg.line("<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", at.x + 4.5, at.y - 4.5, point_id(i));
+      // Points that coincide (a closed mouth's inner lips) stack their labels downwards.
+      const auto same_place = std::count_if(placed.begin(), placed.end(), [&](Vec2 q) { return norm(q - at) < 0.5; });
+      placed.push_back(at);
+      svg.line("<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>", at.x + 4.5,
+               at.y - 4.5 + 10.0 * double(same_place), point_id(i));
     }
   svg.line("</g>");
 }

@@ -167,11 +167,14 @@ RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& converter, 
 
 // How far apart two tables are by what they do: per region, the RMS distance between the
 // positions each gives to the region's owned points of the face (normalised units).
+// fap_points_only: only points that an in-plane FAP moves, the ones a FAP stream carries.
 struct FdtDifference {
   std::array<double, region_count> region_rms{};
-  double rms = 0;  // over all owned points of all regions
+  double rms = 0;  // over all compared points of all regions
+  std::size_t points = 0;
 };
-FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const RegionSet& regions = default_regions());
+FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const RegionSet& regions = default_regions(),
+                          bool fap_points_only = false);
 
 // The frame seen in a mirror (x -> -x): every FAP's value moves to its left/right twin, with
 // the sign that the twin's direction needs (shift_jaw, head yaw and roll change sign).
