@@ -15,8 +15,8 @@ namespace {
 struct Options {
   std::vector<std::string> inputs;
   std::string output;
-  std::optional<std::size_t> frame;
-  bool apex = false, plateau = false, all = false, quiet = false;
+  FrameOptions which;
+  bool all = false, quiet = false;
   std::string expression;
   ModelOptions model;
 };
@@ -70,20 +70,14 @@ int run(const Options& options) {
   if (options.all) return convert_all(options, face, regions);
 
   FapToFdtConverter converter(face, regions);
-  FrameChoice choice = options.frame ? FrameChoice::index : options.plateau ? FrameChoice::plateau : FrameChoice::apex;
   std::vector<Fdt> tables;
   for (const auto& input : options.inputs) {
     ReadOptions read;
     read.warnings = print_warning;
     FapStream stream = read_fap_file(input, read);
-    FapFrame frame = select_frame(stream, converter, choice, options.frame.value_or(0));
+    FapFrame frame = select_frame(stream, converter, options.which.choice(), options.which.index());
     FrameFdt fdt = converter.convert(frame);
-    if (!options.quiet) {
-      std::string which = options.frame ? fmt::format("frame index {}", *options.frame)
-                          : options.plateau ? fmt::format("plateau median around frame {}", frame.number)
-                                            : fmt::format("apex, frame {}", frame.number);
-      print_report(input, which, fdt);
-    }
+    if (!options.quiet) print_report(input, options.which.describe(frame), fdt);
     fdt.table.expression = default_expression(options);
     tables.push_back(fdt.table);
   }
@@ -96,13 +90,8 @@ Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   command.add_option("inputs", options->inputs, "FAP streams (several: the mean and std table)")->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
-  auto* frame = command.add_option("--frame", options->frame, "Convert this frame (0-based index)");
-  auto* apex = command.add_flag("--apex", options->apex, "Convert the apex: the frame of largest in-plane motion (default)");
-  auto* plateau = command.add_flag("--plateau", options->plateau, "Convert the per-FAP median of the frames near the apex");
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
-  frame->excludes(apex, plateau, all);
-  apex->excludes(plateau, all);
-  plateau->excludes(all);
+  for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->model.add_to(command);

@@ -11,8 +11,7 @@ namespace {
 
 struct Options {
   std::string input;
-  std::optional<std::size_t> frame;
-  bool apex = false, plateau = false;
+  FrameOptions which;
   std::string format = "table";
   std::optional<double> max_error;
   ModelOptions model;
@@ -25,8 +24,7 @@ int run(const Options& options) {
   ReadOptions read;
   read.warnings = print_warning;
   FapStream stream = read_fap_file(options.input, read);
-  FrameChoice choice = options.frame ? FrameChoice::index : options.plateau ? FrameChoice::plateau : FrameChoice::apex;
-  FapFrame frame = select_frame(stream, converter, choice, options.frame.value_or(0));
+  FapFrame frame = select_frame(stream, converter, options.which.choice(), options.which.index());
   RoundTrip trip = round_trip(frame, converter, face, regions);
 
   if (options.format == "csv") {
@@ -34,7 +32,7 @@ int run(const Options& options) {
     for (const auto& row : trip.rows)
       fmt::print("{},{},{},{},{}\n", row.fap, fap_info(row.fap).name, row.original, row.result, row.error());
   } else {
-    fmt::print("{}: frame {} ({} in-plane FAPs)\n", options.input, frame.number, trip.rows.size());
+    fmt::print("{}: {} ({} in-plane FAPs)\n", options.input, options.which.describe(frame), trip.rows.size());
     fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", "fap", "name", "original", "result", "error");
     for (const auto& row : trip.rows)
       fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", row.fap, fap_info(row.fap).name, row.original, row.result,
@@ -56,11 +54,7 @@ int run(const Options& options) {
 Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   command.add_option("input", options->input, "FAP stream")->required();
-  auto* frame = command.add_option("--frame", options->frame, "Use this frame (0-based index)");
-  auto* apex = command.add_flag("--apex", options->apex, "Use the apex (default)");
-  auto* plateau = command.add_flag("--plateau", options->plateau, "Use the per-FAP median near the apex");
-  frame->excludes(apex, plateau);
-  apex->excludes(plateau);
+  options->which.add_to(command);
   command.add_option("--format", options->format, "table or csv")->capture_default_str()->check(CLI::IsMember({"table", "csv"}));
   command.add_option("--max-error", options->max_error, "Exit 1 when the relative RMS error is above this (0.02 = 2%)");
   options->model.add_to(command);

@@ -1,5 +1,7 @@
 #include "model_options.hpp"
 
+#include <fmt/core.h>
+
 #include "command.hpp"
 
 namespace fapkit::cli {
@@ -18,6 +20,25 @@ Face ModelOptions::load_face() const {
 
 RegionSet ModelOptions::load_regions() const {
   return regions.empty() ? default_regions() : fapkit::load_regions(regions);
+}
+
+std::vector<CLI::Option*> FrameOptions::add_to(CLI::App& command) {
+  auto* index = command.add_option("--frame", frame, "Use this frame (0-based index)");
+  auto* at_apex = command.add_flag("--apex", apex, "Use the apex: the frame of largest in-plane motion (default)");
+  auto* median = command.add_flag("--plateau", plateau, "Use the per-FAP median of the frames near the apex");
+  index->excludes(at_apex, median);
+  at_apex->excludes(median);
+  return {index, at_apex, median};
+}
+
+FrameChoice FrameOptions::choice() const {
+  return frame ? FrameChoice::index : plateau ? FrameChoice::plateau : FrameChoice::apex;
+}
+
+std::string FrameOptions::describe(const FapFrame& chosen) const {
+  if (frame) return fmt::format("frame index {}", *frame);
+  if (plateau) return fmt::format("plateau median around frame {}", chosen.number);
+  return fmt::format("apex, frame {}", chosen.number);
 }
 
 }  // namespace fapkit::cli

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "fapkit/convert.hpp"
 #include "fapkit/face.hpp"
 #include "fapkit/regions.hpp"
 
@@ -16,6 +17,20 @@ struct ModelOptions {
   // Loads and checks the face (warnings to stderr); throws on a face with problems.
   Face load_face() const;
   RegionSet load_regions() const;
+};
+
+// --frame N | --apex | --plateau: which frame of a stream a command works on (default apex).
+struct FrameOptions {
+  std::optional<std::size_t> frame;
+  bool apex = false, plateau = false;
+
+  // Adds the three options, mutually exclusive; returns them so that a command can exclude
+  // its own options from them too.
+  std::vector<CLI::Option*> add_to(CLI::App& command);
+  FrameChoice choice() const;
+  std::size_t index() const { return frame.value_or(0); }
+  // How the chosen frame is described in reports.
+  std::string describe(const FapFrame& chosen) const;
 };
 
 }  // namespace fapkit::cli

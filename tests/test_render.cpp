@@ -66,6 +66,9 @@ TEST_CASE("a face: one marker per point present, 16 regions, no arrows, the lege
   CHECK(count_class(document, "grid") == 0);
   CHECK(count_class(document, "fp-deformed") == 0);
   CHECK(count_class(document, "label") == 0);
+  // Self-contained: no links, images, scripts or fonts to fetch.
+  CHECK(document.select_nodes("//*[@href or @xlink:href]").empty());
+  CHECK(document.select_nodes("//image | //script | //style").empty());
   const std::string legend = legend_text(document);
   CHECK(legend.find("neutral.xml") != std::string::npos);
   CHECK(legend.find("the face") != std::string::npos);
@@ -73,7 +76,7 @@ TEST_CASE("a face: one marker per point present, 16 regions, no arrows, the lege
   CHECK(legend.find("frame:") != std::string::npos);
 }
 
-TEST_CASE("labels name every point present; absent points get no marker") {
+TEST_CASE("labels name every point present, and absent points get no marker") {
   Face face = default_face();
   for (const char* id : {"10.1", "10.2", "10.3", "11.4", "11.5"}) face.at(id).reset();
   const auto document = parse_svg(render_svg(face_scene(face), {}, {.labels = true}));

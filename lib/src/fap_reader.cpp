@@ -267,10 +267,8 @@ struct FapReader::Impl {
   void note_line_ending(bool newline) {
     if (!line.empty() && line.back() == '\r') {
       line.remove_suffix(1);
-      if (!dialect.crlf) {
-        dialect.crlf = true;
-        warn(Quirk::crlf, static_cast<int>(line.size()) + 1, "CRLF line ending");
-      }
+      dialect.crlf = true;
+      warn(Quirk::crlf, static_cast<int>(line.size()) + 1, "CRLF line ending");
     } else if (newline) {
       dialect.lf = true;
     }

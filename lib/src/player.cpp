@@ -331,13 +331,18 @@ std::string player_html(const Face& face, const FapStream& stream, const PlayerO
 <div id="side">
 <div id="controls">
 <button id="play" type="button">Play</button>
-<label>speed <select id="speed"><option value="0.25">0.25x</option><option value="0.5">0.5x</option><option value="1" selected="selected">1x</option><option value="2">2x</option><option value="4">4x</option></select></label>
+<label>speed <select id="speed">
+<option value="0.25">0.25x</option><option value="0.5">0.5x</option>
+<option value="1" selected="selected">1x</option><option value="2">2x</option><option value="4">4x</option>
+</select></label>
 <label><input id="loop" type="checkbox" checked="checked"/> loop</label>
 <span id="frame-counter">frame 0 of {frames}</span>
 </div>
 <input id="slider" type="range" min="0" max="0" step="1" value="0"/>
 <div class="hint">Click rows to add or remove FAPs from the plot; space plays and pauses.</div>
-<div id="table-box"><table id="values"><thead><tr><th>FAP</th><th>name</th><th>unit</th><th>value</th></tr></thead><tbody id="value-rows"></tbody></table></div>
+<div id="table-box"><table id="values">
+<thead><tr><th>FAP</th><th>name</th><th>unit</th><th>value</th></tr></thead><tbody id="value-rows"></tbody>
+</table></div>
 </div>
 </div>
 <svg id="plot" xmlns="http://www.w3.org/2000/svg"></svg>

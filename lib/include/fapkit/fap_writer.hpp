@@ -8,7 +8,6 @@
 //     and FAP 2, so their records are left out (warning W-GRETA-RECORD).
 // Decimal values are rounded to the nearest integer (warning W-ROUNDED, once per file).
 // Files are written whole or not at all (fapkit/io.hpp); "-" is standard output.
-#include <cstdio>
 #include <memory>
 #include <string>
 
