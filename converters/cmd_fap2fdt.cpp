@@ -1,8 +1,13 @@
-// fapkit fap2fdt IN.fap... -o OUT.fdt: FAP frames to Facial Deformation Tables.
+// fapkit fap2fdt IN.fap|FOLDER... -o OUT.fdt: FAP frames to Facial Deformation Tables. Several
+// streams (a folder: every *.fap below it) are read and converted in parallel; when any fails,
+// the others are still reported and no table is written.
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <iterator>
+#include <optional>
 
+#include "batch_run.hpp"
 #include "command.hpp"
 #include "fapkit/convert.hpp"
 #include "fapkit/fap_reader.hpp"
@@ -19,31 +24,38 @@ struct Options {
   bool all = false, quiet = false;
   std::string expression;
   ModelOptions model;
+  unsigned jobs = 0;
 };
 
-void print_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
-  fmt::print(stderr, "{}: {}\n", input, which);
-  fmt::print(stderr, "  region points rank  condition  rms residual  model{}\n", "");
+std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
+  std::string text;
+  auto out = std::back_inserter(text);
+  fmt::format_to(out, "{}: {}\n", input, which);
+  fmt::format_to(out, "  region points rank  condition  rms residual  model{}\n", "");
   for (const RegionFitReport& region : fdt.report) {
-    fmt::print(stderr, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
-               region.condition, region.rms_residual, to_string(region.model),
-               region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
+    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
+                   region.condition, region.rms_residual, to_string(region.model),
+                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
   }
+  return text;
 }
 
 std::string default_expression(const Options& options) {
   if (!options.expression.empty()) return options.expression;
-  return std::filesystem::path(options.inputs.front()).stem().string();
+  std::filesystem::path first(options.inputs.front());
+  if (!first.has_filename()) first = first.parent_path();  // a folder given as "joy/"
+  return first.stem().string();
 }
 
 // Every frame of one stream, one CSV row per frame and region: the stream is read and
 // written a frame at a time.
-int convert_all(const Options& options, const Face& face, const RegionSet& regions) {
-  if (options.inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
+int convert_all(const Options& options, const std::vector<std::string>& inputs, const Face& face,
+                const RegionSet& regions) {
+  if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
   FapToFdtConverter converter(face, regions);
   ReadOptions read;
   read.warnings = print_warning;
-  FapReader reader(options.inputs.front(), read);
+  FapReader reader(inputs.front(), read);
   AtomicOutput out(options.output);
   std::ostream& stream = out.stream();
   stream << "frame,region";
@@ -67,19 +79,29 @@ int convert_all(const Options& options, const Face& face, const RegionSet& regio
 int run(const Options& options) {
   Face face = options.model.load_face();
   RegionSet regions = options.model.load_regions();
-  if (options.all) return convert_all(options, face, regions);
+  const std::vector<std::string> inputs = fap_inputs(options.inputs);
+  if (options.all) return convert_all(options, inputs, face, regions);
 
-  FapToFdtConverter converter(face, regions);
-  std::vector<Fdt> tables;
-  for (const auto& input : options.inputs) {
+  // One converter per worker thread, made on first use: a converter is not thread-safe.
+  std::vector<std::optional<FapToFdtConverter>> converters(batch_workers(options.jobs, inputs.size()));
+  std::vector<Fdt> tables(inputs.size());
+  auto convert_one = [&](std::size_t item, FileOutput& output, unsigned worker) {
+    if (!converters[worker]) converters[worker].emplace(face, regions);
+    const FapToFdtConverter& converter = *converters[worker];
     ReadOptions read;
-    read.warnings = print_warning;
-    FapStream stream = read_fap_file(input, read);
+    read.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
+    FapStream stream = read_fap_file(inputs[item], read);
     FapFrame frame = select_frame(stream, converter, options.which.choice(), options.which.index());
     FrameFdt fdt = converter.convert(frame);
-    if (!options.quiet) print_report(input, options.which.describe(frame), fdt);
+    if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(frame), fdt);
     fdt.table.expression = default_expression(options);
-    tables.push_back(fdt.table);
+    tables[item] = std::move(fdt.table);
+  };
+  std::size_t failed = count_failed(run_files(inputs, convert_one, options.jobs));
+  if (failed > 0) {
+    if (inputs.size() > 1)
+      fmt::print(stderr, "fapkit: {} of {} inputs failed; {} not written\n", failed, inputs.size(), options.output);
+    return 1;
   }
   Fdt result = tables.size() == 1 ? tables.front() : mean_fdt(tables);
   write_fdt(result, options.output);
@@ -88,13 +110,15 @@ int run(const Options& options) {
 
 Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
-  command.add_option("inputs", options->inputs, "FAP streams (several: the mean and std table)")->required();
+  command.add_option("inputs", options->inputs, "FAP streams or folders of them (several: the mean and std table)")
+      ->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->model.add_to(command);
+  add_jobs_option(command, options->jobs);
   return [options] { return run(*options); };
 }
 

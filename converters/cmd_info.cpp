@@ -1,8 +1,11 @@
-// fapkit info FILE...: what a FAP stream is and holds.
+// fapkit info FILE|FOLDER...: what FAP streams are and hold, one block per file in input order
+// (a folder: every *.fap below it, sorted).
 #include <fmt/core.h>
 
+#include <iterator>
 #include <memory>
 
+#include "batch_run.hpp"
 #include "command.hpp"
 #include "fapkit/fap_reader.hpp"
 #include "fapkit/fap_summary.hpp"
@@ -26,9 +29,10 @@ std::string high_level_forms(const FapDialect& d) {
   return forms.empty() ? "not set" : join(forms, ", ");
 }
 
-void describe(const std::string& path) {
+void describe(const std::string& path, FileOutput& output) {
   ReadOptions options;
-  options.warnings = print_warning;
+  options.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
+  auto out = std::back_inserter(output.out);
   FapReader reader(path, options);
   FapSummaryBuilder builder;
   FapFrame frame;
@@ -37,40 +41,50 @@ void describe(const std::string& path) {
   const FapDialect& dialect = reader.dialect();
   const FapSummary summary = builder.finish(header, dialect);
 
-  fmt::print("file: {}\n", path);
-  fmt::print("dialect: {}\n", dialect_name(dialect));
+  fmt::format_to(out, "file: {}\n", path);
+  fmt::format_to(out, "dialect: {}\n", dialect_name(dialect));
   if (header.present) {
-    fmt::print("version: {}\n", header.version);
-    fmt::print("name: {}\n", header.name);
-    fmt::print("fps: {}\n", header.fps);
+    fmt::format_to(out, "version: {}\n", header.version);
+    fmt::format_to(out, "name: {}\n", header.name);
+    fmt::format_to(out, "fps: {}\n", header.fps);
   } else {
-    fmt::print("version: none (no header)\nfps: {} (assumed)\n", header.fps);
+    fmt::format_to(out, "version: none (no header)\nfps: {} (assumed)\n", header.fps);
   }
   std::string declared = header.declared_frames ? fmt::format(" (header declares {})", *header.declared_frames) : "";
-  fmt::print("frames: {}{}\n", summary.frames, declared);
+  fmt::format_to(out, "frames: {}{}\n", summary.frames, declared);
   if (summary.first_number)
-    fmt::print("frame numbers: {}..{}{}\n", *summary.first_number, *summary.last_number,
-               dialect.millisecond_frames ? " (milliseconds)" : "");
-  fmt::print("duration: {:.3f} s\n", summary.duration_seconds);
-  fmt::print("FAP 1/2: {}\n", high_level_forms(dialect));
-  fmt::print("masked FAPs: {}\n", summary.faps.size());
+    fmt::format_to(out, "frame numbers: {}..{}{}\n", *summary.first_number, *summary.last_number,
+                   dialect.millisecond_frames ? " (milliseconds)" : "");
+  fmt::format_to(out, "duration: {:.3f} s\n", summary.duration_seconds);
+  fmt::format_to(out, "FAP 1/2: {}\n", high_level_forms(dialect));
+  fmt::format_to(out, "masked FAPs: {}\n", summary.faps.size());
   for (const FapValueRange& range : summary.faps)
-    fmt::print("  {:2} {:<22} frames {:<8} min {:<10} max {}\n", range.fap, fap_info(range.fap).name, range.frames,
-               range.min, range.max);
+    fmt::format_to(out, "  {:2} {:<22} frames {:<8} min {:<10} max {}\n", range.fap, fap_info(range.fap).name,
+                   range.frames, range.min, range.max);
   auto found = quirks(dialect);
-  fmt::print("quirks: {}\n", found.empty() ? "none" : join(found, "; "));
+  fmt::format_to(out, "quirks: {}\n", found.empty() ? "none" : join(found, "; "));
+}
+
+struct Options {
+  std::vector<std::string> inputs;
+  unsigned jobs = 0;
+};
+
+int run(const Options& options) {
+  const std::vector<std::string> files = fap_inputs(options.inputs);
+  auto results = run_files(
+      files, [&](std::size_t item, FileOutput& output, unsigned) { describe(files[item], output); }, options.jobs,
+      "\n");
+  std::size_t failed = count_failed(results);
+  if (files.size() > 1) fmt::print(stderr, "{} files, {} failed\n", files.size(), failed);
+  return failed == 0 ? 0 : 1;
 }
 
 Action setup_info(CLI::App& command) {
-  auto files = std::make_shared<std::vector<std::string>>();
-  command.add_option("files", *files, "FAP files (- = standard input)")->required();
-  return [files] {
-    for (std::size_t i = 0; i < files->size(); ++i) {
-      if (i > 0) fmt::print("\n");
-      describe((*files)[i]);
-    }
-    return 0;
-  };
+  auto options = std::make_shared<Options>();
+  command.add_option("files", options->inputs, "FAP files or folders of them (- = standard input)")->required();
+  add_jobs_option(command, options->jobs);
+  return [options] { return run(*options); };
 }
 
 const Registration registration{"info", "Describe FAP streams: dialect, frames, FAP ranges, quirks", setup_info};

@@ -30,9 +30,9 @@ struct BatchOptions {
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
-// The number of worker threads run_batch uses for `items` items (at least 1), so that a
-// caller can prepare one piece of per-thread state (e.g. a converter) per worker.
-unsigned batch_workers(const BatchOptions& options, std::size_t items);
+// The number of worker threads run_batch uses for `items` items with options.threads =
+// threads (at least 1), so that a caller can prepare per-thread state (e.g. a converter).
+unsigned batch_workers(unsigned threads, std::size_t items);
 
 // Runs work(item, worker) for every item in 0..items-1; worker is in 0..batch_workers()-1
 // and no two calls with the same worker overlap. An exception from an item is caught and

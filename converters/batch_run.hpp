@@ -1,0 +1,36 @@
+#pragma once
+// Running a subcommand's per-file job over many files in parallel. Each job writes into its
+// own buffers; they are printed in input order as files complete (stderr, then stdout), so the
+// output is the same whatever the thread count. A failing file prints
+// "fapkit: error: <what>" after its buffered stderr and the batch goes on.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fapkit/batch.hpp"
+
+namespace fapkit::cli {
+
+struct FileOutput {
+  std::string out;
+  std::string err;
+};
+
+// item: the index into the files; worker: as for run_batch (one per thread).
+using FileJob = std::function<void(std::size_t item, FileOutput& output, unsigned worker)>;
+
+// The .fap files the command line names (folders: every *.fap below them). Throws
+// InvalidArgument when that is none at all (an empty folder).
+std::vector<std::string> fap_inputs(const std::vector<std::string>& paths);
+
+// Declares --jobs N (0 = one per core) on the command.
+void add_jobs_option(CLI::App& command, unsigned& jobs);
+
+// separator: printed on stdout between the stdout texts of successive files.
+std::vector<BatchResult> run_files(const std::vector<std::string>& files, const FileJob& job, unsigned jobs,
+                                   const std::string& separator = "");
+
+std::size_t count_failed(const std::vector<BatchResult>& results);
+
+}  // namespace fapkit::cli
