@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -15,6 +14,7 @@
 
 #include "embedded_specs.hpp"
 #include "fapkit/error.hpp"
+#include "text_input.hpp"
 
 namespace fapkit {
 namespace {
@@ -72,28 +72,15 @@ std::vector<std::string_view> split_words(std::string_view text) {
   return words;
 }
 
-std::optional<int> to_int(std::string_view text) {
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  int value = 0;
-  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || text.empty()) return std::nullopt;
-  return value;
-}
-
 // One parsed spec file. Every complaint names the file, the line and column, and the
 // element ("<fap number="19">") it is about.
 class SpecReader {
  public:
-  SpecReader(const char* file, std::string_view text) : file_(file), text_(text) {
-    if (text.empty()) throw Error({file_}, "empty (or not embedded in the library)");
-    pugi::xml_parse_result result = document_.load_buffer(text.data(), text.size());
-    if (!result)
-      throw ParseError(location(result.offset), fmt::format("malformed XML: {}", result.description()));
-  }
+  SpecReader(const char* file, std::string_view text) : xml_(non_empty(file, text), file) {}
 
   // The root element, checked for its name and version.
   pugi::xml_node root(const char* name) const {
-    pugi::xml_node node = document_.document_element();
+    pugi::xml_node node = xml_.root();
     if (std::string_view(node.name()) != name) fail(node, fmt::format("the root element must be <{}>", name));
     if (integer(node, "version") != spec_version)
       fail(node,
@@ -101,29 +88,10 @@ class SpecReader {
     return node;
   }
 
-  // pugixml gives the offset of an element's name; the location is that of its '<'.
-  SourceLocation where(pugi::xml_node node) const {
-    return location(node.offset_debug() - (node.type() == pugi::node_element ? 1 : 0));
-  }
-
-  [[noreturn]] void fail(pugi::xml_node node, const std::string& message) const {
-    std::string element = fmt::format("<{}", node.name());
-    if (pugi::xml_attribute first = node.first_attribute())
-      element += fmt::format(" {}=\"{}\"", first.name(), first.value());
-    throw Error(where(node), fmt::format("{}>: {}", element, message));
-  }
-
-  std::string_view text(pugi::xml_node node, const char* attribute) const {
-    pugi::xml_attribute found = node.attribute(attribute);
-    if (!found) fail(node, fmt::format("attribute {} is missing", attribute));
-    return found.value();
-  }
-
-  int integer(pugi::xml_node node, const char* attribute) const {
-    std::string_view value = text(node, attribute);
-    if (auto number = to_int(value)) return *number;
-    fail(node, fmt::format("{}=\"{}\" is not an integer", attribute, value));
-  }
+  SourceLocation where(pugi::xml_node node) const { return xml_.where(node); }
+  [[noreturn]] void fail(pugi::xml_node node, const std::string& message) const { xml_.fail(node, message); }
+  std::string_view text(pugi::xml_node node, const char* attribute) const { return xml_.text(node, attribute); }
+  int integer(pugi::xml_node node, const char* attribute) const { return xml_.integer(node, attribute); }
 
   template <class Enum>
   Enum choice(pugi::xml_node node, const char* attribute, Names<Enum> names) const {
@@ -142,18 +110,12 @@ class SpecReader {
   }
 
  private:
-  SourceLocation location(ptrdiff_t offset) const {
-    if (offset < 0 || size_t(offset) > text_.size()) return {file_};
-    std::string_view before = text_.substr(0, size_t(offset));
-    size_t line_start = before.rfind('\n');
-    int line = int(std::count(before.begin(), before.end(), '\n')) + 1;
-    int column = int(line_start == std::string_view::npos ? offset : offset - ptrdiff_t(line_start) - 1) + 1;
-    return {file_, line, column};
+  static std::string_view non_empty(const char* file, std::string_view text) {
+    if (text.empty()) throw Error({file}, "empty (or not embedded in the library)");
+    return text;
   }
 
-  std::string file_;
-  std::string_view text_;
-  pugi::xml_document document_;
+  detail::XmlInput xml_;
 };
 
 using PointIndex = std::map<std::string, int, std::less<>>;
@@ -222,12 +184,12 @@ FeaturePointInfo read_point(const SpecReader& reader, pugi::xml_node node, const
     reader.fail(node,
                 fmt::format("expected feature point {} here: points go by group, then index", expected_id));
   size_t dot = point.id.find('.');
-  point.group = *to_int(std::string_view(point.id).substr(0, dot));
-  point.index = *to_int(std::string_view(point.id).substr(dot + 1));
+  point.group = *detail::parse_int(std::string_view(point.id).substr(0, dot));
+  point.index = *detail::parse_int(std::string_view(point.id).substr(dot + 1));
   point.description = reader.description(node);
   point.side = reader.choice<Side>(node, "side", side_codes);
   for (std::string_view word : split_words(reader.text(node, "faps"))) {
-    auto number = to_int(word);
+    auto number = detail::parse_int(word);
     if (!number || *number < 1 || *number > fap_count)
       reader.fail(node, fmt::format("\"{}\" is not a FAP number", word));
     point.faps.push_back(*number);
