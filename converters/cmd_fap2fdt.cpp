@@ -64,10 +64,10 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   FapFrame frame;
   std::string line;
   while (reader.next(frame)) {
-    FrameFdt fdt = converter.convert(frame);
+    const Fdt table = converter.convert_table(frame);
     for (int region = 1; region <= region_count; ++region) {
       line = fmt::format("{},{}", frame.number, region);
-      for (double value : fdt.table.region(region).parameters()) line += fmt::format(",{:.9g}", value + 0.0);
+      for (double value : table.region(region).parameters()) line += fmt::format(",{:.9g}", value + 0.0);
       line += '\n';
       stream << line;
     }

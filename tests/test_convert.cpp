@@ -104,6 +104,15 @@ TEST_CASE("FAP -> FDT -> FAP is exact on a frame that sets every representable F
   CHECK(trip.relative_error() < 1e-9);
 }
 
+TEST_CASE("the bulk path gives the same maps as the reported one, whatever the mask") {
+  FapToFdtConverter converter(default_face());
+  FapFrame busy = busy_frame();
+  FapFrame sparse;
+  sparse.set(3, 120);
+  sparse.set(59, -40);
+  for (const FapFrame* frame : {&busy, &sparse, &busy}) CHECK(converter.convert_table(*frame) == converter.convert(*frame).table);
+}
+
 TEST_CASE("the fast path agrees with applying the FAPs to the face and normalising") {
   const Face& face = default_face();
   FapToFdtConverter converter(face);

@@ -44,7 +44,10 @@ std::vector<int> representable_faps(const Face& face, const RegionSet& regions) 
 }
 
 FapToFdtConverter::FapToFdtConverter(const Face& face, const RegionSet& regions, ConvertOptions options)
-    : regions_(regions), options_(options), pupils_(pupil_frame_of(face)) {
+    : regions_(regions),
+      options_(options),
+      pupils_(pupil_frame_of(face)),
+      pupil_points_{feature_point_index("3.5"), feature_point_index("3.6")} {
   for (int point = 0; point < feature_point_count; ++point) {
     present_[at(point)] = usable_face_point(face, point);
     if (present_[at(point)]) neutral_[at(point)] = pupils_.forward(frontal(*face.points[at(point)]));
@@ -87,47 +90,66 @@ std::array<bool, feature_point_count> FapToFdtConverter::observed(const FapFrame
   }
   // In-plane FAPs never move the pupils, and the normalisation pins them: a shared pupil is
   // a known fixed point in every frame.
-  for (const char* pupil : {"3.5", "3.6"}) seen[at(feature_point_index(pupil))] = true;
+  for (int pupil : pupil_points_) seen[at(pupil)] = true;
   return seen;
 }
 
 const QuadraticFitter& FapToFdtConverter::fitter(int region, std::uint64_t observed_key,
-                                                 const std::vector<int>& points) const {
+                                                 std::span<const int> points) const {
+  auto& last = last_[at(region - 1)];
+  if (last.second && last.first == observed_key) return *last.second;
   auto& cache = fitters_[at(region - 1)];
   auto found = cache.find(observed_key);
-  if (found != cache.end()) return found->second;
-  std::vector<Vec2> sources;
-  sources.reserve(points.size());
-  for (int point : points) sources.push_back(neutral_[at(point)]);
-  return cache.emplace(observed_key, QuadraticFitter(sources, options_.fit)).first->second;
+  if (found == cache.end()) {
+    std::vector<Vec2> sources;
+    sources.reserve(points.size());
+    for (int point : points) sources.push_back(neutral_[at(point)]);
+    found = cache.emplace(observed_key, QuadraticFitter(sources, options_.fit)).first;
+  }
+  last = {observed_key, &found->second};
+  return found->second;
 }
 
-FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
-  FrameFdt result;
+template <class Visit>
+void FapToFdtConverter::fit_regions(const FapFrame& frame, Visit&& visit) const {
   std::array<Vec2, feature_point_count> moved;
   targets(frame, moved);
   const auto seen = observed(frame);
-  std::vector<int> points;
-  std::vector<Vec2> goal;
+  std::array<int, 64> points;
+  std::array<Vec2, 64> goal;
   for (int region = 1; region <= region_count; ++region) {
     // The fit takes the region's observed candidates; the key names that subset for the cache.
-    points.clear();
-    goal.clear();
+    std::size_t count = 0;
     std::uint64_t key = 0;
     const auto& candidates = candidates_[at(region - 1)];
     for (std::size_t position = 0; position < candidates.size(); ++position) {
       int point = candidates[position];
       if (!seen[at(point)]) continue;
       key |= std::uint64_t{1} << position;
-      points.push_back(point);
-      goal.push_back(moved[at(point)]);
+      points[count] = point;
+      goal[count++] = moved[at(point)];
     }
-    FitResult fit = fitter(region, key, points).fit(goal);
+    visit(region, fitter(region, key, {points.data(), count}), std::span<const Vec2>(goal.data(), count));
+  }
+}
+
+FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
+  FrameFdt result;
+  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
+    FitResult fit = fitter.fit(goal);
     result.table.region(region) = fit.map;
     result.report[at(region - 1)] = {region, fit.points, fit.rank, fit.condition, fit.rms_residual, fit.model,
                                      fit.bounded};
-  }
+  });
   return result;
+}
+
+Fdt FapToFdtConverter::convert_table(const FapFrame& frame) const {
+  Fdt table;
+  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
+    table.region(region) = fitter.solve(goal);
+  });
+  return table;
 }
 
 double FapToFdtConverter::displacement(const FapFrame& frame) const {
@@ -202,18 +224,32 @@ FapFrame select_frame(const FapStream& stream, const FapToFdtConverter& converte
   return stream.frames[frame_index];
 }
 
-FapFrame fdt_to_faps(const Fdt& table, const Face& face, const RegionSet& regions) {
+FdtToFapConverter::FdtToFapConverter(const Face& face, const RegionSet& regions) {
   PupilFrame pupils = pupil_frame_of(face);
   FapuDistances units = fapu(face);
-  FapFrame frame;
   for (int fap : representable_faps(face, regions)) {
     const FapInfo& info = fap_info(fap);
     int point = feature_point_index(info.feature_points.front());
     Vec2 model = frontal(*face.points[at(point)]);
-    Vec2 moved = pupils.inverse(table.region(regions.owner(point)).apply(pupils.forward(model)));
-    frame.set(fap, dot(moved - model, frontal_direction(info)) / units.unit(info.unit));
+    // A normalised displacement d moves the model point by inverse(p + d) - inverse(p), a
+    // rotation and scale of d; the FAP reads its component along the FAP's direction.
+    Vec2 origin = pupils.inverse({0, 0});
+    Vec2 along_x = pupils.inverse({1, 0}) - origin;
+    Vec2 along_y = pupils.inverse({0, 1}) - origin;
+    Vec2 direction = (1 / units.unit(info.unit)) * frontal_direction(info);
+    targets_.push_back({fap, regions.owner(point), pupils.forward(model), {dot(along_x, direction), dot(along_y, direction)}});
   }
+}
+
+FapFrame FdtToFapConverter::convert(const Fdt& table) const {
+  FapFrame frame;
+  for (const Target& target : targets_)
+    frame.set(target.fap, dot(table.region(target.region).displacement(target.neutral), target.weight));
   return frame;
+}
+
+FapFrame fdt_to_faps(const Fdt& table, const Face& face, const RegionSet& regions) {
+  return FdtToFapConverter(face, regions).convert(table);
 }
 
 double envelope(const AnimationOptions& options, double t) {

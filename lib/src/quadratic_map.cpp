@@ -1,5 +1,7 @@
 #include "fapkit/quadratic_map.hpp"
 
+#include <cassert>
+
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
@@ -255,6 +257,7 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
 }
 
 QuadraticMap QuadraticFitter::solve(std::span<const Vec2> targets) const {
+  assert(targets.size() == sources_.size());
   QuadraticMap map;
   if (model_ == FitModel::similarity) {
     // z' = s z + h as complex numbers; with displacements d = z' - z, s - 1 = (d1 - d0) / (z1 - z0).

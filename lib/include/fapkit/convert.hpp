@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -66,6 +67,8 @@ class FapToFdtConverter {
 
   // table.expression stays empty: the caller names the expression.
   FrameFdt convert(const FapFrame& frame) const;
+  // The maps alone, without the fit report: the bulk path (fap2fdt --all).
+  Fdt convert_table(const FapFrame& frame) const;
 
   // In-plane displacement of the frame in normalised units: the root of the sum of squared
   // point displacements. Rotations (head, eyeballs) do not count.
@@ -80,7 +83,11 @@ class FapToFdtConverter {
     int point = -1;  // dense feature-point index
     Vec2 per_unit;   // normalised displacement for a FAP value of 1
   };
-  const QuadraticFitter& fitter(int region, std::uint64_t observed_key, const std::vector<int>& points) const;
+  // Calls visit(region, fitter, targets) for each region with the fitter of its observed
+  // points and where the frame moves them.
+  template <class Visit>
+  void fit_regions(const FapFrame& frame, Visit&& visit) const;
+  const QuadraticFitter& fitter(int region, std::uint64_t observed_key, std::span<const int> points) const;
   // The feature points this frame's mask observes.
   std::array<bool, feature_point_count> observed(const FapFrame& frame) const;
   void targets(const FapFrame& frame, std::array<Vec2, feature_point_count>& moved) const;
@@ -88,12 +95,15 @@ class FapToFdtConverter {
   RegionSet regions_;
   ConvertOptions options_;
   PupilFrame pupils_;
+  std::array<int, 2> pupil_points_;
   std::array<Vec2, feature_point_count> neutral_{};
   std::array<bool, feature_point_count> present_{};
   std::array<Step, fap_count + 1> steps_{};  // by FAP number; point -1 for FAPs that are not in-plane
   // Per region: the candidate points in fit order, and a fitter per set of observed ones.
   std::array<std::vector<int>, region_count> candidates_;
   mutable std::array<std::unordered_map<std::uint64_t, QuadraticFitter>, region_count> fitters_;
+  // The last fitter used per region: a stream's mask rarely changes between frames.
+  mutable std::array<std::pair<std::uint64_t, const QuadraticFitter*>, region_count> last_{};
 };
 
 // Which frame of a stream to convert.
@@ -119,8 +129,28 @@ FapFrame select_frame(const FapStream& stream, const FapToFdtConverter& converte
 
 // --- FDT -> FAP ---
 
-// The FAP values (unrounded) that the FDT gives on the face: one per representable FAP.
-// Unidirectional FAPs (open_jaw, lift cheek) are not clamped here.
+// Turns tables into FAP values on one face. Each representable FAP's value is linear in its
+// point's normalised displacement, so the weights are computed once per face and a table
+// costs one map application per point. Thread-safe (no state changes after construction).
+class FdtToFapConverter {
+ public:
+  explicit FdtToFapConverter(const Face& face, const RegionSet& regions = default_regions());
+
+  // The FAP values (unrounded) that the table gives: one per representable FAP.
+  // Unidirectional FAPs (open_jaw, lift cheek) are not clamped here.
+  FapFrame convert(const Fdt& table) const;
+
+ private:
+  struct Target {
+    int fap = 0;
+    int region = 0;
+    Vec2 neutral;  // the FAP's point on the normalised neutral face
+    Vec2 weight;   // FAP value per unit of normalised displacement
+  };
+  std::vector<Target> targets_;
+};
+
+// FdtToFapConverter(face, regions).convert(table).
 FapFrame fdt_to_faps(const Fdt& table, const Face& face, const RegionSet& regions = default_regions());
 
 struct AnimationOptions {

@@ -86,6 +86,10 @@ class QuadraticFitter {
   // non-finite points.
   FitResult fit(std::span<const Vec2> targets) const;
 
+  // The fitted map alone: no residual, no checks of the targets beyond their count (debug
+  // builds assert it). For bulk work whose targets are known to be finite.
+  QuadraticMap solve(std::span<const Vec2> targets) const;
+
   std::size_t size() const { return sources_.size(); }
   FitModel model() const { return model_; }
   int rank() const { return rank_; }
@@ -93,8 +97,6 @@ class QuadraticFitter {
   bool bounded() const { return bounded_; }
 
  private:
-  QuadraticMap solve(std::span<const Vec2> targets) const;
-
   std::vector<Vec2> sources_;
   // weights_[i][k]: the share of point i's displacement in coefficient k of P - P_identity
   // (the same for x and y). Unused by the similarity model, which mixes x and y.
