@@ -1,6 +1,7 @@
 // Conversion speed on the default face and regions: one region fit (ns), one frame of FAP to
 // FDT (us), and FAP -> FDT and FDT -> FAP in frames per second over one-million-frame streams
-// (in memory, and read from a generated .fap file with the streaming reader).
+// (in memory, and read from a generated .fap file with the streaming reader; FDT -> FAP per
+// call of fdt_to_faps and through one FdtToFapConverter).
 // FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
 #include <benchmark/benchmark.h>
 
@@ -99,6 +100,13 @@ void fap_to_fdt_frame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(converter().convert(pool[i++ % pool_size]));
 }
 
+// The bulk path: the maps without the fit report.
+void fap_to_fdt_table_frame(benchmark::State& state) {
+  const auto& pool = frame_pool();
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(converter().convert_table(pool[i++ % pool_size]));
+}
+
 void frames_per_second(benchmark::State& state, long long frames) {
   state.counters["frames/s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * frames), benchmark::Counter::kIsRate);
@@ -112,6 +120,25 @@ void fap_to_fdt_stream(benchmark::State& state) {
   frames_per_second(state, state.range(0));
 }
 
+void fap_to_fdt_table_stream(benchmark::State& state) {
+  const auto& pool = frame_pool();
+  for (auto _ : state)
+    for (long long i = 0; i < state.range(0); ++i)
+      benchmark::DoNotOptimize(converter().convert_table(pool[static_cast<std::size_t>(i) % pool_size]));
+  frames_per_second(state, state.range(0));
+}
+
+// The per-face work done once: what a stream of tables should use.
+void fdt_to_fap_converter_stream(benchmark::State& state) {
+  const auto& tables = table_pool();
+  const FdtToFapConverter to_faps(default_face());
+  for (auto _ : state)
+    for (long long i = 0; i < state.range(0); ++i)
+      benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
+  frames_per_second(state, state.range(0));
+}
+
+// fdt_to_faps prepares the face on every call.
 void fdt_to_fap_stream(benchmark::State& state) {
   const auto& tables = table_pool();
   const Face& face = default_face();
@@ -155,7 +182,7 @@ fs::path generated_stream(long long frames) {
   return path;
 }
 
-// What `fapkit fap2fdt --all` does less the output: read a frame, convert it.
+// What `fapkit fap2fdt --all` does less the output: read a frame, convert it (bulk path).
 void fap_file_to_fdt_stream(benchmark::State& state) {
   const fs::path path = generated_stream(state.range(0));
   for (auto _ : state) {
@@ -163,7 +190,7 @@ void fap_file_to_fdt_stream(benchmark::State& state) {
     FapFrame frame;
     long long frames = 0;
     while (reader.next(frame)) {
-      benchmark::DoNotOptimize(converter().convert(frame));
+      benchmark::DoNotOptimize(converter().convert_table(frame));
       ++frames;
     }
     if (frames != state.range(0)) state.SkipWithError("wrong frame count");
@@ -178,7 +205,10 @@ void fap_file_to_fdt_stream(benchmark::State& state) {
 BENCHMARK(region_fit)->Unit(benchmark::kNanosecond);
 BENCHMARK(region_fit_one_shot)->Unit(benchmark::kNanosecond);
 BENCHMARK(fap_to_fdt_frame)->Unit(benchmark::kMicrosecond);
+BENCHMARK(fap_to_fdt_table_frame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(fap_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(fap_to_fdt_table_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(fdt_to_fap_converter_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fdt_to_fap_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(animate_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fap_file_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

@@ -3,6 +3,8 @@
 // the others are still reported and no table is written.
 #include <fmt/core.h>
 
+#include <array>
+#include <charconv>
 #include <filesystem>
 #include <iterator>
 #include <optional>
@@ -62,14 +64,22 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   for (auto name : quadratic_parameter_names) stream << ',' << name;
   stream << '\n';
   FapFrame frame;
-  std::string line;
+  // to_chars writes the shortest text that reads back the same double; formatting is most
+  // of the cost of this path, so it goes into one reused buffer.
+  std::array<char, 64 * (quadratic_parameter_count + 2)> line;
   while (reader.next(frame)) {
     const Fdt table = converter.convert_table(frame);
     for (int region = 1; region <= region_count; ++region) {
-      line = fmt::format("{},{}", frame.number, region);
-      for (double value : table.region(region).parameters()) line += fmt::format(",{:.9g}", value + 0.0);
-      line += '\n';
-      stream << line;
+      char* end = line.data() + line.size();
+      char* at = std::to_chars(line.data(), end, frame.number).ptr;
+      *at++ = ',';
+      at = std::to_chars(at, end, region).ptr;
+      for (double value : table.region(region).parameters()) {
+        *at++ = ',';
+        at = std::to_chars(at, end, value + 0.0).ptr;
+      }
+      *at++ = '\n';
+      stream.write(line.data(), at - line.data());
     }
   }
   out.commit();

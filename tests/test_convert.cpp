@@ -8,6 +8,8 @@
 #include "fapkit/fap_reader.hpp"
 #include "support.hpp"
 
+#include <fmt/format.h>
+
 using namespace fapkit;
 
 namespace {
@@ -289,6 +291,10 @@ TEST_CASE("fap2fdt and roundtrip on the command line") {
   REQUIRE(test::run_fapkit({"fap2fdt", fap, "--all", "-q", "-o", all}).exit_code == 0);
   std::string text = test::read_text(all);
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 51 * 16);
+  // Frame 0 is neutral: every region is the identity, written in the shortest exact form.
+  CHECK(text.find("\n0,1,0,0,0,1,0,0,0,0,0,0,1,0\n") != std::string::npos);
+  Fdt apex = FapToFdtConverter(default_face()).convert_table(read_fap_file(fap).frames[25]);
+  CHECK(text.find(fmt::format("\n25,14,{},", apex.region(14).a[0] + 0.0)) != std::string::npos);
 
   auto mean = (dir / "mean.fdt").string();
   REQUIRE(test::run_fapkit({"fap2fdt", fap, fap, "-q", "-o", mean}).exit_code == 0);

@@ -587,14 +587,20 @@ int FapReader::line() const { return impl_->data_line; }
 const std::string& FapReader::name() const { return impl_->name; }
 
 namespace {
-FapStream read_all(FapReader& reader) {
+// Every frame takes at least a mask line of 68 one-character tokens.
+constexpr std::uintmax_t smallest_frame_bytes = 2 * fap_count;
+
+// input_bytes: the size of the input when known (0 otherwise).
+FapStream read_all(FapReader& reader, std::uintmax_t input_bytes) {
   FapStream stream;
   stream.header = reader.header();
   // Growing a vector of large frames costs more than parsing them; trust the header's
-  // count, up to a bound so that a lying header cannot exhaust memory.
-  constexpr long long reserve_limit = 1 << 22;
-  if (stream.header.declared_frames)
-    stream.frames.reserve(static_cast<std::size_t>(std::min(*stream.header.declared_frames, reserve_limit)));
+  // count, but no further than the input could hold, so that a lying header cannot make a
+  // small file allocate gigabytes.
+  if (stream.header.declared_frames && input_bytes > 0) {
+    auto could_hold = static_cast<long long>(input_bytes / smallest_frame_bytes + 1);
+    stream.frames.reserve(static_cast<std::size_t>(std::min(*stream.header.declared_frames, could_hold)));
+  }
   // Parse straight into the vector's last slot: no copy of each frame.
   while (reader.next(stream.frames.emplace_back())) {
   }
@@ -606,13 +612,15 @@ FapStream read_all(FapReader& reader) {
 
 FapStream read_fap_file(const std::string& path, const ReadOptions& options) {
   FapReader reader(path, options);
-  return read_all(reader);
+  std::error_code no_size;
+  std::uintmax_t bytes = path == "-" ? 0 : std::filesystem::file_size(path, no_size);
+  return read_all(reader, no_size ? 0 : bytes);
 }
 
 FapStream read_fap_text(const std::string& text, const std::string& name, const ReadOptions& options) {
   std::istringstream in(text);
   FapReader reader(in, name, options);
-  return read_all(reader);
+  return read_all(reader, text.size());
 }
 
 }  // namespace fapkit
