@@ -65,21 +65,25 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   stream << '\n';
   FapFrame frame;
   // to_chars writes the shortest text that reads back the same double; formatting is most
-  // of the cost of this path, so it goes into one reused buffer.
-  std::array<char, 64 * (quadratic_parameter_count + 2)> line;
+  // of the cost of this path, so each line goes into one reused string.
+  std::string line;
+  auto append = [&line](auto value) {
+    std::array<char, 32> text;
+    line.append(text.data(), std::to_chars(text.data(), text.data() + text.size(), value).ptr);
+  };
   while (reader.next(frame)) {
     const Fdt table = converter.convert_table(frame);
     for (int region = 1; region <= region_count; ++region) {
-      char* end = line.data() + line.size();
-      char* at = std::to_chars(line.data(), end, frame.number).ptr;
-      *at++ = ',';
-      at = std::to_chars(at, end, region).ptr;
+      line.clear();
+      append(frame.number);
+      line += ',';
+      append(region);
       for (double value : table.region(region).parameters()) {
-        *at++ = ',';
-        at = std::to_chars(at, end, value + 0.0).ptr;
+        line += ',';
+        append(value + 0.0);
       }
-      *at++ = '\n';
-      stream.write(line.data(), at - line.data());
+      line += '\n';
+      stream << line;
     }
   }
   out.commit();

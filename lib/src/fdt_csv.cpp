@@ -102,9 +102,9 @@ std::string format_fdt_csv(const Fdt& table) {
   std::string out = fmt::format("{}\n", fmt::join(csv_columns(table.std_dev.has_value()), ","));
   for (int k = 0; k < fdt_region_count; ++k) {
     out += std::to_string(k + 1);
-    for (double value : table.regions[k].parameters()) out += "," + format_number(value, style);
+    for (double value : table.regions[k].parameters()) out.append(",").append(format_number(value, style));
     if (table.std_dev)
-      for (double value : (*table.std_dev)[k]) out += "," + format_number(value, std_style);
+      for (double value : (*table.std_dev)[k]) out.append(",").append(format_number(value, std_style));
     out += '\n';
   }
   return out;
