@@ -325,3 +325,15 @@ TEST_CASE("every corpus file reads, and its dialect is recognised") {
   CHECK(zeros.frames[0].mask.count() == 66);
   CHECK(zeros.frames[1].value(3) == 125);
 }
+
+TEST_CASE("a read failure names the file") {
+  // Reading /proc/self/mem at offset 0 fails: the reader must say which input failed.
+  if (!std::filesystem::exists("/proc/self/mem")) return;
+  try {
+    fapkit::read_fap_file("/proc/self/mem");
+    FAIL("reading /proc/self/mem should fail");
+  } catch (const fapkit::IoError& error) {
+    CHECK(error.where().file == "/proc/self/mem");
+    CHECK(std::string(error.what()) == "/proc/self/mem: read failed");
+  }
+}

@@ -82,7 +82,8 @@ class LineSource {
  public:
   enum class Status { line, end, too_long };
 
-  explicit LineSource(std::istream& in) : in_(in), buffer_(chunk) {}
+  // name: the input's name for the message of a read failure.
+  LineSource(std::istream& in, const std::string& name) : in_(in), name_(name), buffer_(chunk) {}
 
   // The next line without its LF; newline tells whether an LF ended it.
   Status next(std::string_view& line, bool& newline) {
@@ -122,12 +123,13 @@ class LineSource {
     if (buffer_.size() - end_ < chunk / 2) buffer_.resize(end_ + chunk);
     in_.read(buffer_.data() + end_, static_cast<std::streamsize>(buffer_.size() - end_));
     std::streamsize got = in_.gcount();
-    if (in_.bad()) throw IoError({}, "read failed");
+    if (in_.bad()) throw IoError({name_}, "read failed");
     end_ += static_cast<std::size_t>(got);
     eof_ = got == 0 || in_.eof();
   }
 
   std::istream& in_;
+  const std::string& name_;
   std::vector<char> buffer_;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   bool eof_ = false;
@@ -185,15 +187,15 @@ std::istream& open_input(const std::string& path, std::unique_ptr<std::ifstream>
 
 struct FapReader::Impl {
   Impl(std::istream& in, std::string name_, ReadOptions options_)
-      : source(in), name(std::move(name_)), options(std::move(options_)),
+      : name(std::move(name_)), source(in, name), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
   Impl(const std::string& path, ReadOptions options_)
-      : source(open_input(path, file)), name(path), options(std::move(options_)),
+      : name(path), source(open_input(path, file), name), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
 
   std::unique_ptr<std::ifstream> file;  // when the reader opened the input itself
-  LineSource source;
   std::string name;
+  LineSource source;
   ReadOptions options;
   UnmaskedResolver resolver;
   FapHeader header;
