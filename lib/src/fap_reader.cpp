@@ -83,12 +83,14 @@ class LineSource {
   enum class Status { line, end, too_long };
 
   // name: the input's name for the message of a read failure.
-  LineSource(std::istream& in, const std::string& name) : in_(in), name_(name), buffer_(chunk) {}
+  // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
+  LineSource(std::istream& in, const std::string& name)
+      : in_(in), name_(name), buffer_(new char[chunk]), capacity_(chunk) {}
 
   // The next line without its LF; newline tells whether an LF ended it.
   Status next(std::string_view& line, bool& newline) {
     for (;;) {
-      const char* base = buffer_.data();
+      const char* base = buffer_.get();
       if (const void* lf = std::memchr(base + scanned_, '\n', end_ - scanned_)) {
         std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - base);
         line = {base + begin_, at - begin_};
@@ -114,14 +116,19 @@ class LineSource {
 
   void refill() {
     if (begin_ > 0) {
-      std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+      std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
       end_ -= begin_;
       scanned_ -= begin_;
       begin_ = 0;
     }
     // Grows only while one line is longer than a chunk, and never past the line limit.
-    if (buffer_.size() - end_ < chunk / 2) buffer_.resize(end_ + chunk);
-    in_.read(buffer_.data() + end_, static_cast<std::streamsize>(buffer_.size() - end_));
+    if (capacity_ - end_ < chunk / 2) {
+      std::unique_ptr<char[]> larger(new char[end_ + chunk]);
+      std::memcpy(larger.get(), buffer_.get(), end_);
+      buffer_ = std::move(larger);
+      capacity_ = end_ + chunk;
+    }
+    in_.read(buffer_.get() + end_, static_cast<std::streamsize>(capacity_ - end_));
     std::streamsize got = in_.gcount();
     if (in_.bad()) throw IoError({name_}, "read failed");
     end_ += static_cast<std::size_t>(got);
@@ -130,7 +137,8 @@ class LineSource {
 
   std::istream& in_;
   const std::string& name_;
-  std::vector<char> buffer_;
+  std::unique_ptr<char[]> buffer_;
+  std::size_t capacity_;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   bool eof_ = false;
 };
