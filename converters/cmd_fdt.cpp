@@ -20,6 +20,7 @@ namespace {
 struct FdtOptions {
   std::string file;
   std::string show_format = "table";
+  std::optional<int> decimals;
   std::vector<std::string> inputs;
   std::string output;
   std::string mean_format;
@@ -33,7 +34,8 @@ const std::vector<std::string> format_names{"table", "csv", "xml"};
 
 int show(const FdtOptions& options) {
   const Fdt table = read_fdt(options.file);
-  fmt::print("{}", format_fdt(table, *parse_fdt_format(options.show_format)));
+  const FdtFormat format = *parse_fdt_format(options.show_format);
+  fmt::print("{}", options.decimals ? format_fdt(table, format, *options.decimals) : format_fdt(table, format));
   return 0;
 }
 
@@ -74,6 +76,8 @@ Action setup_fdt(CLI::App& command) {
   show_command->add_option("--format", options->show_format, "How to print it")
       ->check(CLI::IsMember(format_names))
       ->capture_default_str();
+  show_command->add_option("--decimals", options->decimals, "Round every number to this many decimals (default: exact)")
+      ->check(CLI::Range(0, 12));
 
   CLI::App* mean_command =
       command.add_subcommand("mean", "The mean table over subjects, with the sample std (n - 1) of every parameter");

@@ -354,3 +354,20 @@ TEST_CASE("Table I: left/right region pairs are mirror images, regions 1 and 2 n
   CHECK(smile.region(1).distance_from_identity() < 0.05);
   CHECK(smile.region(2).distance_from_identity() < 0.05);
 }
+
+TEST_CASE("fdt show --decimals rounds a fitted table for display") {
+  Fdt table;
+  table.expression = "fitted";
+  table.region(14).a[0] = 0.31812345678;
+  table.region(3).b[5] = -0.0004;
+  std::string text = format_fdt(table, FdtFormat::csv, 3);
+  CHECK(text.find("\n14,0.318,0.000,0.000,1.000,") != std::string::npos);
+  CHECK(text.find("\n3,0.000,0.000,0.000,1.000,0.000,0.000,0.000,0.000,0.000,0.000,1.000,0.000\n") != std::string::npos);
+  CHECK_THROWS_AS(format_fdt(table, FdtFormat::csv, 13), InvalidArgument);
+  fapkit::test::TempDir dir;
+  write_fdt(table, (dir / "fitted.fdt").string());
+  auto shown = fapkit::test::run_fapkit({"fdt", "show", (dir / "fitted.fdt").string(), "--decimals", "2"});
+  CHECK(shown.exit_code == 0);
+  CHECK(shown.out.find("0.318") == std::string::npos);
+  CHECK(fapkit::test::run_fapkit({"fdt", "show", (dir / "fitted.fdt").string(), "--decimals", "20"}).exit_code == 2);
+}

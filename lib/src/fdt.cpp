@@ -159,6 +159,21 @@ std::string format_fdt(const Fdt& table, FdtFormat format) {
   throw InvalidArgument({}, "unknown FDT format");
 }
 
+std::string format_fdt(const Fdt& table, FdtFormat format, int decimals) {
+  if (decimals < 0 || decimals > 12) throw InvalidArgument({}, fmt::format("decimals must be 0..12, not {}", decimals));
+  const double scale = std::pow(10.0, decimals);
+  auto rounded = [scale](double value) { return std::round(value * scale) / scale + 0.0; };
+  Fdt shown = table;
+  for (auto& map : shown.regions) {
+    for (double& value : map.a) value = rounded(value);
+    for (double& value : map.b) value = rounded(value);
+  }
+  if (shown.std_dev)
+    for (auto& row : *shown.std_dev)
+      for (double& value : row) value = rounded(value);
+  return format_fdt(shown, format);
+}
+
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format) {
   const FdtFormat chosen = format.value_or(fdt_format_for_path(path).value_or(FdtFormat::xml));
   write_file_atomic(path, format_fdt(table, chosen));

@@ -51,6 +51,9 @@ Fdt read_fdt(const std::string& path);
 // with the fewest fixed decimals, at most 12, that give back each value exactly (Table I
 // comes out with its three decimals), or else each number in its shortest exact form.
 std::string format_fdt(const Fdt& table, FdtFormat format);
+// For display: every number rounded to `decimals` (0..12) first, so a fitted table prints
+// as compactly as Table I. Not lossless. Throws InvalidArgument outside 0..12.
+std::string format_fdt(const Fdt& table, FdtFormat format, int decimals);
 // Writes whole or not at all; the format defaults to the extension's, XML for "-" (stdout)
 // or an unknown extension.
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format = {});
