@@ -48,6 +48,14 @@ std::string shell_quote(const std::string& text) {
 }
 }  // namespace
 
+pugi::xml_document parse_xml(const std::string& text, const std::string& root) {
+  pugi::xml_document document;
+  const pugi::xml_parse_result parsed = document.load_string(text.c_str());
+  REQUIRE_MESSAGE(parsed, parsed.description() << " at offset " << parsed.offset);
+  REQUIRE(std::string(document.document_element().name()) == root);
+  return document;
+}
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;

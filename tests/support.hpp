@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <pugixml.hpp>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct CommandResult {
 
 // Runs the built fapkit command with a shell-quoted argument list.
 CommandResult run_fapkit(const std::vector<std::string>& args);
+
+// Parses generated XML (SVG, the player page) and checks its root element's name.
+pugi::xml_document parse_xml(const std::string& text, const std::string& root);
 
 std::string read_text(const fs::path& path);
 void write_text(const fs::path& path, const std::string& text);

@@ -11,13 +11,7 @@ using namespace fapkit::test;
 namespace {
 
 // The page is also well-formed XML, so that it can be checked here without a browser.
-pugi::xml_document parse_page(const std::string& html) {
-  pugi::xml_document document;
-  const pugi::xml_parse_result parsed = document.load_string(html.c_str());
-  REQUIRE_MESSAGE(parsed, parsed.description() << " at offset " << parsed.offset);
-  REQUIRE(std::string(document.document_element().name()) == "html");
-  return document;
-}
+pugi::xml_document parse_page(const std::string& html) { return parse_xml(html, "html"); }
 
 pugi::xml_node by_id(const pugi::xml_document& document, const std::string& id) {
   return document.select_node(fmt::format("//*[@id='{}']", id).c_str()).node();

@@ -15,13 +15,7 @@ using namespace fapkit::test;
 
 namespace {
 
-pugi::xml_document parse_svg(const std::string& svg) {
-  pugi::xml_document document;
-  const pugi::xml_parse_result parsed = document.load_string(svg.c_str());
-  REQUIRE_MESSAGE(parsed, parsed.description() << " at offset " << parsed.offset);
-  REQUIRE(std::string(document.document_element().name()) == "svg");
-  return document;
-}
+pugi::xml_document parse_svg(const std::string& svg) { return parse_xml(svg, "svg"); }
 
 int count_class(const pugi::xml_document& document, const char* cls) {
   return int(document.select_nodes(fmt::format("//*[@class='{}']", cls).c_str()).size());
