@@ -23,6 +23,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::string output;
   FrameOptions which;
+  FitCommandOptions fit;
   bool all = false, quiet = false;
   std::string expression;
   ModelOptions model;
@@ -54,7 +55,7 @@ std::string default_expression(const Options& options) {
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const Face& face,
                 const RegionSet& regions) {
   if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
-  FapToFdtConverter converter(face, regions);
+  FapToFdtConverter converter(face, regions, options.fit.convert_options());
   ReadOptions read;
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
@@ -100,7 +101,7 @@ int run(const Options& options) {
   std::vector<std::optional<FapToFdtConverter>> converters(batch_workers(options.jobs, inputs.size()));
   std::vector<Fdt> tables(inputs.size());
   auto convert_one = [&](std::size_t item, FileOutput& output, unsigned worker) {
-    if (!converters[worker]) converters[worker].emplace(face, regions);
+    if (!converters[worker]) converters[worker].emplace(face, regions, options.fit.convert_options());
     const FapToFdtConverter& converter = *converters[worker];
     ReadOptions read;
     read.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
@@ -132,6 +133,7 @@ Action setup(CLI::App& command) {
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->model.add_to(command);
+  options->fit.add_to(command);
   add_jobs_option(command, options->jobs);
   return [options] { return run(*options); };
 }

@@ -12,6 +12,7 @@ namespace {
 struct Options {
   std::string input;
   FrameOptions which;
+  FitCommandOptions fit;
   std::string format = "table";
   std::optional<double> max_error;
   ModelOptions model;
@@ -20,7 +21,7 @@ struct Options {
 int run(const Options& options) {
   Face face = options.model.load_face();
   RegionSet regions = options.model.load_regions();
-  FapToFdtConverter converter(face, regions);
+  FapToFdtConverter converter(face, regions, options.fit.convert_options());
   ReadOptions read;
   read.warnings = print_warning;
   FapStream stream = read_fap_file(options.input, read);
@@ -58,6 +59,7 @@ Action setup(CLI::App& command) {
   command.add_option("--format", options->format, "table or csv")->capture_default_str()->check(CLI::IsMember({"table", "csv"}));
   command.add_option("--max-error", options->max_error, "Exit 1 when the relative RMS error is above this (0.02 = 2%)");
   options->model.add_to(command);
+  options->fit.add_to(command);
   return [options] { return run(*options); };
 }
 

@@ -22,6 +22,17 @@ RegionSet ModelOptions::load_regions() const {
   return regions.empty() ? default_regions() : fapkit::load_regions(regions);
 }
 
+void FitCommandOptions::add_to(CLI::App& command) {
+  command.add_flag("--shared-points", shared_points,
+                   "Also fit each region's observed shared points (neighbours owned by other regions)");
+}
+
+ConvertOptions FitCommandOptions::convert_options() const {
+  ConvertOptions options;
+  options.use_shared_points = shared_points;
+  return options;
+}
+
 std::vector<CLI::Option*> FrameOptions::add_to(CLI::App& command) {
   auto* index = command.add_option("--frame", frame, "Use this frame (0-based index)");
   auto* at_apex = command.add_flag("--apex", apex, "Use the apex: the frame of largest in-plane motion (default)");

@@ -19,6 +19,14 @@ struct ModelOptions {
   RegionSet load_regions() const;
 };
 
+// --shared-points: how FAP -> FDT fits (fap2fdt, roundtrip).
+struct FitCommandOptions {
+  bool shared_points = false;
+
+  void add_to(CLI::App& command);
+  ConvertOptions convert_options() const;
+};
+
 // --frame N | --apex | --plateau: which frame of a stream a command works on (default apex).
 struct FrameOptions {
   std::optional<std::size_t> frame;

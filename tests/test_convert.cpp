@@ -106,6 +106,21 @@ TEST_CASE("FAP -> FDT -> FAP is exact on a frame that sets every representable F
   CHECK(trip.relative_error() < 1e-9);
 }
 
+TEST_CASE("shared points pull a region toward its neighbour: off by default, and why") {
+  FapFrame frame = busy_frame();
+  FapToFdtConverter owned(default_face());
+  ConvertOptions with_shared;
+  with_shared.use_shared_points = true;
+  FapToFdtConverter shared(default_face(), default_regions(), with_shared);
+  CHECK(round_trip(frame, owned, default_face()).relative_error() < 1e-9);
+  CHECK(round_trip(frame, shared, default_face()).relative_error() > 0.05);
+  test::TempDir dir;
+  auto smile_fap = (dir / "smile.fap").string();
+  REQUIRE(test::run_fapkit({"fdt2fap", (test::source_dir() / "samples" / "smile.fdt").string(), "-o", smile_fap}).exit_code == 0);
+  CHECK(test::run_fapkit({"roundtrip", smile_fap, "--shared-points", "--max-error", "0.02"}).exit_code == 1);
+  CHECK(test::run_fapkit({"roundtrip", smile_fap, "--max-error", "0.02"}).exit_code == 0);
+}
+
 TEST_CASE("the bulk path gives the same maps as the reported one, whatever the mask") {
   FapToFdtConverter converter(default_face());
   FapFrame busy = busy_frame();
