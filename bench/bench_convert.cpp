@@ -14,6 +14,7 @@
 #include "fapkit/convert.hpp"
 #include "fapkit/fap_reader.hpp"
 #include "fapkit/fap_writer.hpp"
+#include "generated_frames.hpp"
 
 namespace fs = std::filesystem;
 using namespace fapkit;
@@ -28,20 +29,12 @@ const FapToFdtConverter& converter() {
   return instance;
 }
 
-// Every low-level FAP set, as the generated streams of bench_fap_io have them.
-FapFrame random_frame(long long number, std::mt19937& random) {
-  std::uniform_int_distribution<int> value(-400, 400);
-  FapFrame frame;
-  frame.number = number;
-  for (int fap = 3; fap <= fap_count; ++fap) frame.set(fap, value(random));
-  return frame;
-}
 
 const std::vector<FapFrame>& frame_pool() {
   static const std::vector<FapFrame> pool = [] {
     std::mt19937 random(42);
     std::vector<FapFrame> frames;
-    for (std::size_t i = 0; i < pool_size; ++i) frames.push_back(random_frame(static_cast<long long>(i), random));
+    for (std::size_t i = 0; i < pool_size; ++i) frames.push_back(bench::random_frame(static_cast<long long>(i), random, 400));
     return frames;
   }();
   return pool;

@@ -15,6 +15,7 @@
 
 #include "fapkit/fap_reader.hpp"
 #include "fapkit/fap_writer.hpp"
+#include "generated_frames.hpp"
 
 namespace fs = std::filesystem;
 using namespace fapkit;
@@ -33,20 +34,12 @@ fs::path bench_dir() {
   return dir;
 }
 
-FapFrame generated_frame(long long number, std::mt19937& random) {
-  std::uniform_int_distribution<int> value(-999, 999);
-  FapFrame frame;
-  frame.number = number;
-  for (int fap = 3; fap <= fap_count; ++fap) frame.set(fap, value(random));
-  return frame;
-}
-
 void write_stream(const std::string& path, long long frames) {
   FapHeader header;
   header.name = "generated";
   FapWriter writer(path, header);
   std::mt19937 random(42);
-  for (long long i = 0; i < frames; ++i) writer.write(generated_frame(i, random));
+  for (long long i = 0; i < frames; ++i) writer.write(bench::random_frame(i, random, 999));
   writer.finish();
 }
 
@@ -96,7 +89,7 @@ void write_streaming(benchmark::State& state) {
   const long long frames = state.range(0);
   std::mt19937 random(7);
   std::vector<FapFrame> pool;
-  for (int i = 0; i < 1000; ++i) pool.push_back(generated_frame(i, random));
+  for (int i = 0; i < 1000; ++i) pool.push_back(bench::random_frame(i, random, 999));
   const std::string path = (bench_dir() / "written.fap").string();
   for (auto _ : state) {
     FapWriter writer(path, FapHeader{});

@@ -135,8 +135,8 @@ TEST_CASE("the fast path agrees with applying the FAPs to the face and normalisi
   FapToFdtConverter converter(face);
   FapFrame frame = busy_frame();
   DisplacedFace moved = apply_faps(face, frame);
-  PupilFrame pupils(frontal(*face.at("3.6")), frontal(*face.at("3.5")));
-  PupilFrame moved_pupils(frontal(*moved.face.at("3.6")), frontal(*moved.face.at("3.5")));
+  PupilFrame pupils = pupil_frame(face);
+  PupilFrame moved_pupils = pupil_frame(moved.face);
   FrameFdt fdt = converter.convert(frame);
   for (const Region& region : default_regions().regions) {
     for (int point : region.owned) {
@@ -237,7 +237,7 @@ TEST_CASE("transfer: one FDT gives each face its own FAPs, which realise the tab
     CAPTURE(face->name);
     FapFrame faps = fdt_to_faps(table, *face);
     DisplacedFace moved = apply_faps(*face, faps);
-    PupilFrame pupils(frontal(*face->at("3.6")), frontal(*face->at("3.5")));
+    PupilFrame pupils = pupil_frame(*face);
     for (int fap : representable_faps(*face)) {
       int point = feature_point_index(fap_info(fap).feature_points.front());
       Vec2 neutral = pupils.forward(frontal(*face->points[std::size_t(point)]));

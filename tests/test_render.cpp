@@ -143,7 +143,7 @@ TEST_CASE("an FDT: each region's map moves its owned points in the pupil frame")
   const Face& face = default_face();
   const Fdt smile = read_fdt((source_dir() / "samples" / "smile.fdt").string());
   const Face deformed = apply_fdt(face, smile);
-  const PupilFrame pupils(frontal(*face.at("3.6")), frontal(*face.at("3.5")));
+  const PupilFrame pupils = pupil_frame(face);
   const Vec2 corner = pupils.inverse(smile.region(15).apply(pupils.forward(frontal(*face.at("8.3")))));
   CHECK(deformed.at("8.3")->x == doctest::Approx(corner.x));
   CHECK(deformed.at("8.3")->y == doctest::Approx(corner.y));

@@ -12,16 +12,6 @@ namespace {
 
 std::size_t at(int index) { return static_cast<std::size_t>(index); }
 
-// The pupils anchor the normalisation, so the face must have both.
-PupilFrame pupil_frame_of(const Face& face) {
-  const auto& right = face.at("3.6");
-  const auto& left = face.at("3.5");
-  if (!right || !left) {
-    throw InvalidArgument({face.source}, "the face '" + face.name + "' lacks a pupil (3.5 and 3.6 are needed)");
-  }
-  return PupilFrame(frontal(*right), frontal(*left));
-}
-
 // The model-space unit vector of a translation FAP's positive direction, in the frontal plane.
 Vec2 frontal_direction(const FapInfo& info) {
   double sign = info.sign;
@@ -46,7 +36,7 @@ std::vector<int> representable_faps(const Face& face, const RegionSet& regions) 
 FapToFdtConverter::FapToFdtConverter(const Face& face, const RegionSet& regions, ConvertOptions options)
     : regions_(regions),
       options_(options),
-      pupils_(pupil_frame_of(face)),
+      pupils_(pupil_frame(face)),
       pupil_points_{feature_point_index("3.5"), feature_point_index("3.6")} {
   for (int point = 0; point < feature_point_count; ++point) {
     present_[at(point)] = usable_face_point(face, point);
@@ -225,7 +215,7 @@ FapFrame select_frame(const FapStream& stream, const FapToFdtConverter& converte
 }
 
 FdtToFapConverter::FdtToFapConverter(const Face& face, const RegionSet& regions) {
-  PupilFrame pupils = pupil_frame_of(face);
+  PupilFrame pupils = pupil_frame(face);
   FapuDistances units = fapu(face);
   for (int fap : representable_faps(face, regions)) {
     const FapInfo& info = fap_info(fap);
@@ -324,7 +314,7 @@ RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& converter, 
 
 FdtDifference compare_fdt(const Fdt& a, const Fdt& b, const Face& face, const RegionSet& regions,
                           bool fap_points_only) {
-  PupilFrame pupils = pupil_frame_of(face);
+  PupilFrame pupils = pupil_frame(face);
   FdtDifference difference;
   double total = 0;
   std::size_t total_points = 0;

@@ -163,6 +163,15 @@ void check_face(const Face& face) {
                         fmt::format("face \"{}\" is not usable: {}", face.name, fmt::join(messages, "; ")));
 }
 
+PupilFrame pupil_frame(const Face& face) {
+  const auto& right = face.at("3.6");
+  const auto& left = face.at("3.5");
+  if (!right || !left) {
+    throw InvalidArgument({face.source}, "the face '" + face.name + "' lacks a pupil (3.5 and 3.6 are needed)");
+  }
+  return PupilFrame(frontal(*right), frontal(*left));
+}
+
 Face mirrored(const Face& face) {
   Face mirror = face;
   mirror.name = face.name + " (mirrored)";

@@ -29,14 +29,6 @@ constexpr int grid_lines = 6, grid_samples = 24;
 // Displacements below this fraction of the pupil distance are rounding, not motion.
 constexpr double moved_tolerance = 1e-9;
 
-PupilFrame pupil_frame(const Face& face) {
-  const auto& p1 = face.at("3.6");
-  const auto& p2 = face.at("3.5");
-  if (!p1 || !p2)
-    throw InvalidArgument({face.source}, "the face has no pupils (3.5, 3.6): no frame to apply region maps in");
-  return PupilFrame(frontal(*p1), frontal(*p2));
-}
-
 std::vector<Vec2> present_frontal(const Face& face, const std::vector<int>& points) {
   std::vector<Vec2> out;
   for (int index : points)

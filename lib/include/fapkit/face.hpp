@@ -9,6 +9,7 @@
 
 #include "fapkit/error.hpp"
 #include "fapkit/geometry.hpp"
+#include "fapkit/normalize.hpp"
 #include "fapkit/spec.hpp"
 
 namespace fapkit {
@@ -57,6 +58,10 @@ struct FaceProblem {
 std::vector<FaceProblem> face_problems(const Face& face);
 // Throws InvalidArgument (located at face.source) listing every problem.
 void check_face(const Face& face);
+
+// The paper's normalisation of this face: its frontal pupils 3.6 (p1) and 3.5 (p2). Throws
+// InvalidArgument (located at face.source) when a pupil is missing.
+PupilFrame pupil_frame(const Face& face);
 
 // The face seen in a mirror: x -> -x, each point trading places with its left/right twin.
 Face mirrored(const Face& face);
