@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fapkit/convert.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_writer.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 #include "generated_frames.hpp"
 
 namespace fs = std::filesystem;

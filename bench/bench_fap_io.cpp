@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_writer.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 #include "generated_frames.hpp"
 
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 // The frames the benchmarks feed on: every low-level FAP set, random values.
 #include <random>
 
-#include "fapkit/fap_stream.hpp"
+#include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit::bench {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "fapkit/error.hpp"
+#include "fapkit/core/error.hpp"
 #include "progress.hpp"
 
 namespace fapkit::cli {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fapkit/batch.hpp"
+#include "fapkit/core/batch.hpp"
 
 namespace fapkit::cli {
 

@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/fap_compare.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/spec.hpp"
+#include "fapkit/streams/fap_compare.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/faces/spec.hpp"
 
 namespace fapkit::cli {
 namespace {

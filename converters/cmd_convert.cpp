@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_resample.hpp"
-#include "fapkit/fap_writer.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_resample.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 
 namespace fapkit::cli {
 namespace {

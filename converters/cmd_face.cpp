@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/face.hpp"
+#include "fapkit/faces/face.hpp"
 
 namespace fapkit::cli {
 namespace {

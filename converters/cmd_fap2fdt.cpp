@@ -11,9 +11,9 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
-#include "fapkit/convert.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/io.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/core/io.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "command.hpp"
-#include "fapkit/convert.hpp"
-#include "fapkit/fdt.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/model/fdt.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

@@ -1,7 +1,7 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
-#include "fapkit/convert.hpp"
-#include "fapkit/fap_writer.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

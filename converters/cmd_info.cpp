@@ -7,9 +7,9 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_summary.hpp"
-#include "fapkit/spec.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_summary.hpp"
+#include "fapkit/faces/spec.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -4,10 +4,10 @@
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/face.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/io.hpp"
-#include "fapkit/player.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/core/io.hpp"
+#include "fapkit/pictures/player.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/convert.hpp"
-#include "fapkit/face.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fdt.hpp"
-#include "fapkit/io.hpp"
-#include "fapkit/render.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/core/io.hpp"
+#include "fapkit/pictures/render.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

@@ -2,8 +2,8 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
-#include "fapkit/convert.hpp"
-#include "fapkit/fap_reader.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {

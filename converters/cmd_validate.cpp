@@ -7,7 +7,7 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
-#include "fapkit/fap_validate.hpp"
+#include "fapkit/streams/fap_validate.hpp"
 
 namespace fapkit::cli {
 namespace {

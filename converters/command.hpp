@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fapkit/error.hpp"
+#include "fapkit/core/error.hpp"
 
 namespace fapkit::cli {
 

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "command.hpp"
-#include "fapkit/error.hpp"
+#include "fapkit/core/error.hpp"
 
 namespace fapkit::cli {
 

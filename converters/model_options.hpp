@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "fapkit/convert.hpp"
-#include "fapkit/face.hpp"
-#include "fapkit/regions.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/faces/regions.hpp"
 
 namespace fapkit::cli {
 

@@ -4,8 +4,8 @@
 #include <thread>
 
 #include "fap_text.hpp"
-#include "fapkit/batch.hpp"
-#include "fapkit/fdt.hpp"
+#include "fapkit/core/batch.hpp"
+#include "fapkit/model/fdt.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

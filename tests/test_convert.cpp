@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fapkit/convert.hpp"
-#include "fapkit/fap_geometry.hpp"
-#include "fapkit/fap_reader.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_geometry.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
 
 #include <fmt/format.h>

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <set>
 
-#include "fapkit/face.hpp"
-#include "fapkit/fap_geometry.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/conversion/fap_geometry.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

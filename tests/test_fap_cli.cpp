@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "fap_text.hpp"
-#include "fapkit/fap_reader.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -1,11 +1,11 @@
 #include <cmath>
 
 #include "fap_text.hpp"
-#include "fapkit/fap_compare.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_resample.hpp"
-#include "fapkit/fap_summary.hpp"
-#include "fapkit/fap_timing.hpp"
+#include "fapkit/streams/fap_compare.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_resample.hpp"
+#include "fapkit/streams/fap_summary.hpp"
+#include "fapkit/streams/fap_timing.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "fapkit/fap_reader.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
 
 namespace {

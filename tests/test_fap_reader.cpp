@@ -1,7 +1,7 @@
 #include <sstream>
 
 #include "fap_text.hpp"
-#include "fapkit/fap_reader.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -1,6 +1,6 @@
 #include "fap_text.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fap_validate.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_validate.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "fapkit/error.hpp"
-#include "fapkit/fdt.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/model/fdt.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

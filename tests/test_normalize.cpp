@@ -1,8 +1,8 @@
 #include <cmath>
 #include <random>
 
-#include "fapkit/error.hpp"
-#include "fapkit/normalize.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/model/normalize.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -1,8 +1,8 @@
 #include <fmt/format.h>
 #include <pugixml.hpp>
 
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/player.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/pictures/player.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -3,8 +3,8 @@
 #include <random>
 #include <vector>
 
-#include "fapkit/error.hpp"
-#include "fapkit/quadratic_map.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/model/quadratic_map.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

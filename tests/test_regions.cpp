@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <set>
 
-#include "fapkit/regions.hpp"
+#include "fapkit/faces/regions.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -5,9 +5,9 @@
 #include <set>
 #include <sstream>
 
-#include "fapkit/fdt.hpp"
-#include "fapkit/normalize.hpp"
-#include "fapkit/render.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/model/normalize.hpp"
+#include "fapkit/pictures/render.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -1,6 +1,6 @@
 #include <algorithm>
-#include <fapkit/error.hpp>
-#include <fapkit/spec.hpp>
+#include <fapkit/core/error.hpp>
+#include <fapkit/faces/spec.hpp>
 #include <set>
 #include <string>
 

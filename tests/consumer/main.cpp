@@ -1,5 +1,5 @@
 // Built against an installed fapkit: proves headers, library and CMake package agree.
-#include <fapkit/spec.hpp>
+#include <fapkit/faces/spec.hpp>
 
 #include <cstdio>
 

@@ -15,12 +15,12 @@
 #include <string_view>
 #include <vector>
 
-#include "fapkit/convert.hpp"
-#include "fapkit/error.hpp"
-#include "fapkit/face.hpp"
-#include "fapkit/fap_reader.hpp"
-#include "fapkit/fdt.hpp"
-#include "fapkit/regions.hpp"
+#include "fapkit/conversion/convert.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/faces/regions.hpp"
 
 namespace fapkit::fuzz {
 

@@ -1,0 +1,67 @@
+#pragma once
+// Facial Deformation Tables: one quadratic map per face region (16 regions, numbered
+// 1..16 as in the paper) for one expression, and the files that hold them
+// (docs/fdt-format.md): the project's XML .fdt, CSV, and a text table like the paper's
+// Table I.
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/model/quadratic_map.hpp"
+
+namespace fapkit {
+
+inline constexpr int fdt_region_count = 16;
+inline constexpr int fdt_format_version = 1;
+
+using FdtParameters = std::array<double, quadratic_parameter_count>;  // a1..a6, b1..b6
+
+struct Fdt {
+  std::string expression;
+  std::optional<int> subjects;  // how many per-subject tables were averaged
+  std::array<QuadraticMap, fdt_region_count> regions;  // regions[k - 1] is region k
+  // Per-parameter standard deviation over the subjects, when known; [k - 1] is region k.
+  std::optional<std::array<FdtParameters, fdt_region_count>> std_dev;
+
+  // Region by the paper's number 1..16; throws InvalidArgument otherwise.
+  const QuadraticMap& region(int number) const;
+  QuadraticMap& region(int number);
+
+  friend bool operator==(const Fdt&, const Fdt&) = default;
+};
+
+enum class FdtFormat { xml, csv, table };
+std::string_view to_string(FdtFormat format);
+// "xml", "csv", "table"; nullopt otherwise.
+std::optional<FdtFormat> parse_fdt_format(std::string_view name);
+// By extension: .fdt and .xml are XML, .csv CSV, .txt the text table; nullopt otherwise.
+std::optional<FdtFormat> fdt_format_for_path(std::string_view path);
+
+// Parses a table held in memory; `source_name` names it in error messages (and, for CSV,
+// which carries no metadata, gives the expression name: its file stem). When format is
+// not given it is told from the content. Throws ParseError with file, line and column.
+Fdt parse_fdt(std::string_view text, const std::string& source_name = {}, std::optional<FdtFormat> format = {});
+// Reads a file ("-" = standard input) in the format of its extension, or told from the
+// content when the extension says nothing. Throws IoError or ParseError.
+Fdt read_fdt(const std::string& path);
+
+// The text of the table. Numbers are lossless: every group (parameters, std) is written
+// with the fewest fixed decimals, at most 12, that give back each value exactly (Table I
+// comes out with its three decimals), or else each number in its shortest exact form.
+std::string format_fdt(const Fdt& table, FdtFormat format);
+// For display: every number rounded to `decimals` (0..12) first, so a fitted table prints
+// as compactly as Table I. Not lossless. Throws InvalidArgument outside 0..12.
+std::string format_fdt(const Fdt& table, FdtFormat format, int decimals);
+// Writes whole or not at all; the format defaults to the extension's, XML for "-" (stdout)
+// or an unknown extension.
+void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format = {});
+
+// The mean table over subjects: parameter means, their sample standard deviation (divided
+// by n - 1; absent for a single table) and subjects = the number of tables. The tables'
+// own std and subject counts are not used. Throws InvalidArgument on an empty list or
+// tables of different expressions.
+Fdt mean_fdt(const std::vector<Fdt>& tables);
+
+}  // namespace fapkit

@@ -1,0 +1,113 @@
+#pragma once
+// The second-degree "rubber-sheet" map of the quadratic deformation model and its
+// least-squares fit from point pairs:
+//   x' = a1 x² + a2 xy + a3 y² + a4 x + a5 y + a6
+//   y' = b1 x² + b2 xy + b3 y² + b4 x + b5 y + b6
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/core/geometry.hpp"
+
+namespace fapkit {
+
+inline constexpr int quadratic_parameter_count = 12;
+// The order of QuadraticMap::parameters(): a1..a6, b1..b6.
+inline constexpr std::array<std::string_view, quadratic_parameter_count> quadratic_parameter_names{
+    "a1", "a2", "a3", "a4", "a5", "a6", "b1", "b2", "b3", "b4", "b5", "b6"};
+
+struct QuadraticMap {
+  // Default-constructed, the map is the identity.
+  std::array<double, 6> a{0, 0, 0, 1, 0, 0};
+  std::array<double, 6> b{0, 0, 0, 0, 1, 0};
+
+  static QuadraticMap identity() { return {}; }
+  static QuadraticMap from_parameters(const std::array<double, quadratic_parameter_count>& parameters);
+  std::array<double, quadratic_parameter_count> parameters() const;
+
+  Vec2 apply(Vec2 point) const;
+  std::vector<Vec2> apply(std::span<const Vec2> points) const;
+  // Allocation-free form; out.size() must equal points.size() (InvalidArgument otherwise).
+  void apply(std::span<const Vec2> points, std::span<Vec2> out) const;
+  // apply(point) - point, computed from P - P_identity so that it stays exact near identity.
+  Vec2 displacement(Vec2 point) const;
+
+  // P_identity + t (P - P_identity): every displacement is t times this map's.
+  QuadraticMap blend(double t) const;
+  // The same deformation seen in a mirror x -> -x (left and right sides of a face swap).
+  QuadraticMap mirror() const;
+  // Euclidean norm of P - P_identity over the 12 parameters.
+  double distance_from_identity() const;
+
+  friend bool operator==(const QuadraticMap&, const QuadraticMap&) = default;
+};
+
+// The model a fit settled on, from the number and layout of the source points:
+// 0 points identity, 1 translation, 2 similarity, 3-5 affine, 6+ quadratic; where the
+// points cannot determine that model (collinear, on one conic), minimum_norm: the
+// quadratic least-squares solution nearest the identity.
+enum class FitModel { identity, translation, similarity, affine, quadratic, minimum_norm };
+std::string_view to_string(FitModel model);
+
+struct FitOptions {
+  // Singular values below rank_tolerance * largest count as zero (centred, scaled frame).
+  double rank_tolerance = 1e-10;
+  // When set, singular values below largest / max_condition are dropped as well, which
+  // bounds |P - P_identity| on badly conditioned point sets at the cost of some residual.
+  std::optional<double> max_condition;
+};
+
+struct FitResult {
+  QuadraticMap map;
+  FitModel model = FitModel::identity;
+  std::size_t points = 0;
+  // Numerical rank of the n x 6 quadratic design matrix in the centred, scaled frame
+  // (0..6), whatever model was used.
+  int rank = 0;
+  // Largest over smallest kept singular value of the design the model solved (1 for
+  // identity, translation and similarity).
+  double condition = 1;
+  double rms_residual = 0;    // sqrt((G_x + G_y) / points)
+  double sum_of_squares = 0;  // G_x + G_y of the paper, for the returned map
+  bool bounded = false;       // max_condition dropped singular values above the rank tolerance
+};
+
+// Fits many target point sets against one fixed source (neutral) point set. The
+// factorisation is done once here; fit() then costs O(n) and allocates nothing.
+class QuadraticFitter {
+ public:
+  // Throws InvalidArgument on non-finite points or options.
+  explicit QuadraticFitter(std::span<const Vec2> sources, const FitOptions& options = {});
+
+  // targets[i] is where sources[i] went. Throws InvalidArgument on a size mismatch or
+  // non-finite points.
+  FitResult fit(std::span<const Vec2> targets) const;
+
+  // The fitted map alone: no residual, no checks of the targets beyond their count (debug
+  // builds assert it). For bulk work whose targets are known to be finite.
+  QuadraticMap solve(std::span<const Vec2> targets) const;
+
+  std::size_t size() const { return sources_.size(); }
+  FitModel model() const { return model_; }
+  int rank() const { return rank_; }
+  double condition() const { return condition_; }
+  bool bounded() const { return bounded_; }
+
+ private:
+  std::vector<Vec2> sources_;
+  // weights_[i][k]: the share of point i's displacement in coefficient k of P - P_identity
+  // (the same for x and y). Unused by the similarity model, which mixes x and y.
+  std::vector<std::array<double, 6>> weights_;
+  FitModel model_ = FitModel::identity;
+  int rank_ = 0;
+  double condition_ = 1;
+  bool bounded_ = false;
+};
+
+// One-shot fit: QuadraticFitter(from, options).fit(to).
+FitResult fit_quadratic_map(std::span<const Vec2> from, std::span<const Vec2> to, const FitOptions& options = {});
+
+}  // namespace fapkit

@@ -1,0 +1,68 @@
+#pragma once
+// Still pictures as SVG: the frontal view of a face's feature points (x right = the subject's
+// left, y up, so the subject's right is the image's left), the 16 regions as numbered
+// outlines around their owned points, and for a deformation (an FDT, a FAP frame) the
+// neutral and the deformed face over each other with an arrow per moved point and each
+// region's map as a warped grid (the paper's Fig. 8). The SVG is self-contained (no fonts, images or scripts).
+//
+// Element classes, for tests and style sheets: "fp" (a neutral feature-point marker, one per
+// point present, id "fp-<point>"), "fp-deformed" (one per point present, deformations only),
+// "region" (one outline per region that has points, id "region-<n>"), "region-number",
+// "grid" (one warped grid per region with a map, id "grid-<n>"), "arrow" (one per moved
+// point, id "arrow-<point>"), "label" (with labels on), "contour"; the legend is the group
+// with id "legend".
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fapkit/faces/face.hpp"
+#include "fapkit/streams/fap_stream.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/model/quadratic_map.hpp"
+#include "fapkit/faces/regions.hpp"
+
+namespace fapkit {
+
+// A face before and, for a deformation, after it.
+struct Scene {
+  Face neutral;
+  std::optional<Face> deformed;
+  // Per region ([k - 1] is region k), the map in the neutral face's pupil frame (PupilFrame
+  // of 3.6 and 3.5) that the picture shows as a warped grid; empty: no grid for that region.
+  std::array<std::optional<QuadraticMap>, region_count> maps;
+};
+
+struct Legend {
+  std::string input;       // what is drawn: a file name
+  std::string frame;       // which frame of a stream; empty when none
+  std::string expression;  // empty when none
+  std::string face;        // the face's name or file
+};
+
+struct RenderOptions {
+  bool labels = false;  // write each feature point's id beside its marker
+};
+
+// The neutral face alone.
+Scene face_scene(const Face& face);
+// An FDT on a face: each region's map moves the region's owned points in the pupil frame.
+// Throws InvalidArgument when the face lacks a pupil.
+Scene fdt_scene(const Face& neutral, const Fdt& table, const RegionSet& regions = default_regions());
+// A FAP frame on a face (apply_faps); each region's grid is the map FapToFdtConverter fits
+// (convert.hpp), for the regions where an owned point moved.
+Scene frame_scene(const Face& neutral, const FapFrame& frame, const RegionSet& regions = default_regions());
+
+std::string render_svg(const Scene& scene, const Legend& legend, const RenderOptions& options = {},
+                       const RegionSet& regions = default_regions());
+
+// The FDT's deformed face: each region's map applied to its owned points, normalised by the
+// face's pupils and back; points no region owns stay put, z is kept. Throws InvalidArgument
+// when the face lacks a pupil.
+Face apply_fdt(const Face& neutral, const Fdt& table, const RegionSet& regions = default_regions());
+
+// Polylines through feature points that outline eyes, brows, nose, lips, jaw and hairline,
+// by point id; a polyline that ends where it starts is closed. Drawn where the points exist.
+const std::vector<std::vector<std::string>>& face_contours();
+
+}  // namespace fapkit

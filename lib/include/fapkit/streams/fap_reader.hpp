@@ -1,0 +1,72 @@
+#pragma once
+// Reading MPEG-4 ASCII .fap files in every dialect that peers write (see fap_dialect.hpp).
+//
+// The format: an optional header `version name fps nframes`, then per frame a mask line
+// (one 0/1 per FAP, FAP 1 first; 68 entries, or 69 as Greta writes) and a data line (frame
+// number, then one value per masked FAP in FAP order). A line's place in the strict
+// mask/data alternation decides what it is: a data line of zeros looks like a mask line.
+// FAP 1 and FAP 2 may be the standard's records (4 and 6 fields) or single values; the
+// data line's token count tells which.
+//
+// Malformed input raises ParseError naming file, line, column and what was expected.
+// Tolerated quirks go to the warning sink, each code once per stream (at its first place).
+// Warning codes:
+//   W-CRLF W-TRAILING-SPACE W-TAB W-COMMENT W-BLANK-LINE W-NO-FINAL-NEWLINE
+//   W-NO-HEADER W-LONE-INTEGER W-NAME-SPACES W-NO-NAME W-VERSION-2.0
+//   W-MASK-69 W-MASK-69-SET W-VISEME-SINGLE W-EXPRESSION-SINGLE W-DECIMAL
+//   W-MS-FRAMES W-FRAME-COUNT (header declares fewer frames than present)
+// A header declaring more frames than present is an error (a truncated file).
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fapkit/core/error.hpp"
+#include "fapkit/streams/fap_stream.hpp"
+#include "fapkit/streams/fap_unmasked.hpp"
+
+namespace fapkit {
+
+struct ReadOptions {
+  WarningSink warnings;  // empty: warnings are dropped
+  // Set: every frame comes out with all low-level FAPs set, resolved by this policy.
+  // Unset (default): frames as written, which is what writing back needs.
+  std::optional<UnmaskedPolicy> unmasked;
+};
+
+// The longest line accepted; longer ones are an error rather than unbounded memory.
+inline constexpr std::size_t max_fap_line_length = 1 << 20;
+
+// Frame-at-a-time reading: holds one frame, so a stream of any length reads in constant
+// memory. The header (or its absence) is read by the constructor.
+class FapReader {
+ public:
+  // name: the file name used in diagnostics.
+  FapReader(std::istream& in, std::string name, ReadOptions options = {});
+  // Opens path ("-" = standard input); throws IoError.
+  explicit FapReader(const std::string& path, ReadOptions options = {});
+  ~FapReader();
+  FapReader(const FapReader&) = delete;
+  FapReader& operator=(const FapReader&) = delete;
+
+  const FapHeader& header() const;
+  // Reads the next frame into frame; false at the end of the stream, after the checks of
+  // the whole file (the header's frame count).
+  bool next(FapFrame& frame);
+  // What was found so far; complete once next() returned false.
+  const FapDialect& dialect() const;
+  long long frames_read() const;
+  // Line of the last data line read (for diagnostics of later checks).
+  int line() const;
+  const std::string& name() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The whole stream in memory. "-" reads standard input.
+FapStream read_fap_file(const std::string& path, const ReadOptions& options = {});
+FapStream read_fap_text(const std::string& text, const std::string& name, const ReadOptions& options = {});
+
+}  // namespace fapkit

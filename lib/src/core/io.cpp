@@ -1,0 +1,89 @@
+#include "fapkit/core/io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <random>
+#include <sstream>
+
+#include "fapkit/core/error.hpp"
+
+namespace fapkit {
+namespace fs = std::filesystem;
+
+namespace {
+std::string temporary_name_for(const std::string& path) {
+  std::random_device device;
+  fs::path target(path);
+  std::string name = "." + target.filename().string() + ".tmp" + std::to_string(device() % 1000000);
+  return (target.parent_path() / name).string();
+}
+}  // namespace
+
+std::string read_file(const std::string& path) {
+  if (path == "-") {
+    return std::string(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  }
+  std::error_code code;
+  if (fs::is_directory(path, code)) throw IoError({path}, "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError({path}, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw IoError({path}, "read failed");
+  return std::move(content).str();
+}
+
+struct AtomicOutput::State {
+  std::string temporary;
+  std::ofstream file;
+  bool to_stdout = false;
+  bool committed = false;
+};
+
+AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), state_(std::make_unique<State>()) {
+  if (path_ == "-") {
+    state_->to_stdout = true;
+    return;
+  }
+  state_->temporary = temporary_name_for(path_);
+  state_->file.open(state_->temporary, std::ios::binary | std::ios::trunc);
+  if (!state_->file) throw IoError({path_}, std::string("cannot create: ") + std::strerror(errno));
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (!state_->to_stdout && !state_->committed) {
+    state_->file.close();
+    std::error_code ignored;
+    fs::remove(state_->temporary, ignored);
+  }
+}
+
+std::ostream& AtomicOutput::stream() { return state_->to_stdout ? std::cout : state_->file; }
+
+void AtomicOutput::commit() {
+  if (state_->to_stdout) {
+    std::cout.flush();
+    state_->committed = true;
+    return;
+  }
+  state_->file.flush();
+  state_->file.close();
+  if (!state_->file) throw IoError({path_}, "write failed");
+  std::error_code code;
+  fs::rename(state_->temporary, path_, code);
+  if (code) throw IoError({path_}, "cannot replace: " + code.message());
+  state_->committed = true;
+}
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  AtomicOutput out(path);
+  out.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.commit();
+}
+
+}  // namespace fapkit

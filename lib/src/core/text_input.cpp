@@ -1,0 +1,109 @@
+#include "core/text_input.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace fapkit::detail {
+
+std::vector<TextLine> split_lines(std::string_view text) {
+  std::vector<TextLine> lines;
+  int number = 1;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = std::min(text.find('\n', start), text.size());
+    std::string_view line = text.substr(start, end - start);
+    while (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back({number++, line});
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::vector<Token> tokenize(std::string_view line, std::string_view separators) {
+  std::vector<Token> tokens;
+  std::size_t start = 0;
+  while ((start = line.find_first_not_of(separators, start)) != std::string_view::npos) {
+    std::size_t end = std::min(line.find_first_of(separators, start), line.size());
+    tokens.push_back({line.substr(start, end - start), int(start) + 1});
+    start = end;
+  }
+  return tokens;
+}
+
+std::string_view trim(std::string_view text) {
+  constexpr std::string_view blanks = " \t\r\n";
+  std::size_t first = text.find_first_not_of(blanks);
+  if (first == std::string_view::npos) return {};
+  return text.substr(first, text.find_last_not_of(blanks) - first + 1);
+}
+
+std::optional<double> parse_double(std::string_view text) {
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+  double value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
+std::optional<int> parse_int(std::string_view text) {
+  if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
+  int value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file) {
+  if (offset > text.size()) return {file};
+  std::string_view before = text.substr(0, offset);
+  std::size_t line_start = before.rfind('\n');
+  int line = int(std::count(before.begin(), before.end(), '\n')) + 1;
+  int column = int(line_start == std::string_view::npos ? offset : offset - line_start - 1) + 1;
+  return {file, line, column};
+}
+
+XmlInput::XmlInput(std::string_view text, std::string file) : file_(std::move(file)), text_(text) {
+  pugi::xml_parse_result result = document_.load_buffer(text.data(), text.size());
+  if (!result)
+    throw ParseError(location_at(text_, std::size_t(std::max<ptrdiff_t>(result.offset, 0)), file_),
+                     fmt::format("malformed XML: {}", result.description()));
+  if (!root()) throw ParseError({file_}, "no XML element in the file");
+}
+
+SourceLocation XmlInput::where(pugi::xml_node node) const {
+  // pugixml gives the offset of an element's name; point at its '<'.
+  ptrdiff_t offset = node.offset_debug() - (node.type() == pugi::node_element ? 1 : 0);
+  if (offset < 0) return {file_};
+  return location_at(text_, std::size_t(offset), file_);
+}
+
+void XmlInput::fail(pugi::xml_node node, const std::string& message) const {
+  std::string element = fmt::format("<{}", node.name());
+  if (pugi::xml_attribute first = node.first_attribute())
+    element += fmt::format(" {}=\"{}\"", first.name(), first.value());
+  throw ParseError(where(node), fmt::format("{}>: {}", element, message));
+}
+
+std::string_view XmlInput::text(pugi::xml_node node, const char* attribute) const {
+  pugi::xml_attribute found = node.attribute(attribute);
+  if (!found) fail(node, fmt::format("attribute {} is missing", attribute));
+  return found.value();
+}
+
+double XmlInput::number(pugi::xml_node node, const char* attribute) const {
+  std::string_view value = text(node, attribute);
+  if (auto parsed = parse_double(trim(value))) return *parsed;
+  fail(node, fmt::format("{}=\"{}\" is not a number", attribute, value));
+}
+
+int XmlInput::integer(pugi::xml_node node, const char* attribute) const {
+  std::string_view value = text(node, attribute);
+  if (auto parsed = parse_int(trim(value))) return *parsed;
+  fail(node, fmt::format("{}=\"{}\" is not an integer", attribute, value));
+}
+
+}  // namespace fapkit::detail

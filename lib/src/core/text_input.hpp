@@ -1,0 +1,54 @@
+#pragma once
+// Helpers shared by the readers of faces and regions: lines and tokens that remember their
+// position, numbers parsed whole, and XML input whose complaints say file:line:column.
+#include <optional>
+#include <pugixml.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/core/error.hpp"
+
+namespace fapkit::detail {
+
+struct TextLine {
+  int number = 0;         // 1-based
+  std::string_view text;  // without the line break (and the CRs before it)
+};
+std::vector<TextLine> split_lines(std::string_view text);
+
+struct Token {
+  std::string_view text;
+  int column = 0;  // 1-based
+};
+// Tokens separated by any of the separator characters (runs count as one).
+std::vector<Token> tokenize(std::string_view line, std::string_view separators = " \t");
+
+std::string_view trim(std::string_view text);
+// The whole text as a number, or nothing ("1.5x", "", "nan" are not numbers).
+std::optional<double> parse_double(std::string_view text);
+std::optional<int> parse_int(std::string_view text);
+
+SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file);
+
+// A parsed XML document. Every complaint names the element at fault and where it is.
+class XmlInput {
+ public:
+  XmlInput(std::string_view text, std::string file);  // throws ParseError when malformed
+
+  pugi::xml_node root() const { return document_.document_element(); }
+  const std::string& file() const { return file_; }
+  SourceLocation where(pugi::xml_node node) const;
+  [[noreturn]] void fail(pugi::xml_node node, const std::string& message) const;
+
+  std::string_view text(pugi::xml_node node, const char* attribute) const;  // required
+  double number(pugi::xml_node node, const char* attribute) const;          // required, finite
+  int integer(pugi::xml_node node, const char* attribute) const;            // required
+
+ private:
+  std::string file_;
+  std::string_view text_;
+  pugi::xml_document document_;
+};
+
+}  // namespace fapkit::detail

@@ -1,0 +1,213 @@
+#include "fapkit/model/fdt.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "fapkit/core/error.hpp"
+#include "fapkit/core/io.hpp"
+#include "model/fdt_formats.hpp"
+#include "core/text_input.hpp"
+
+namespace fapkit {
+
+namespace detail {
+
+void FdtBuilder::add(int number, const FdtParameters& parameters, const std::optional<FdtParameters>& std_dev,
+                     const SourceLocation& where) {
+  if (number < 1 || number > fdt_region_count)
+    throw ParseError(where, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+  auto& seen = seen_[number - 1];
+  if (seen) throw ParseError(where, fmt::format("region {} is given twice (first at {})", number, to_string(seen->where)));
+  seen = Seen{where, std_dev.has_value()};
+  table_.regions[number - 1] = QuadraticMap::from_parameters(parameters);
+  if (std_dev) std_dev_[number - 1] = *std_dev;
+}
+
+Fdt FdtBuilder::finish(std::string expression, std::optional<int> subjects, const SourceLocation& end) {
+  const auto found = std::count_if(seen_.begin(), seen_.end(), [](const auto& s) { return s.has_value(); });
+  for (int k = 0; k < fdt_region_count; ++k)
+    if (!seen_[k])
+      throw ParseError(end, fmt::format("{} regions expected, found {}: region {} is missing", fdt_region_count, found,
+                                        k + 1));
+  const auto with_std = std::find_if(seen_.begin(), seen_.end(), [](const auto& s) { return s->has_std; });
+  if (with_std != seen_.end()) {
+    for (const auto& s : seen_)
+      if (!s->has_std)
+        throw ParseError(s->where, fmt::format("this region has no std while region {} has one",
+                                               with_std - seen_.begin() + 1));
+    table_.std_dev = std_dev_;
+  }
+  if (subjects && *subjects < 1) throw ParseError(end, fmt::format("subject count {} is below 1", *subjects));
+  table_.expression = std::move(expression);
+  table_.subjects = subjects;
+  return table_;
+}
+
+NumberStyle lossless_style(std::span<const double> values) {
+  // Three decimals at least, the paper's own layout; more only when a value needs them.
+  for (int decimals = 3; decimals <= 12; ++decimals) {
+    const bool exact = std::all_of(values.begin(), values.end(), [&](double v) {
+      return parse_double(format_number(v, {decimals})) == v;
+    });
+    if (exact) return {decimals};
+  }
+  return {};
+}
+
+std::string format_number(double value, NumberStyle style) {
+  if (value == 0) value = 0;  // no "-0.000"
+  return style.decimals ? fmt::format("{:.{}f}", value, *style.decimals) : fmt::format("{}", value);
+}
+
+std::array<double, fdt_region_count * quadratic_parameter_count> all_parameters(const Fdt& table) {
+  std::array<double, fdt_region_count * quadratic_parameter_count> values;
+  for (int k = 0; k < fdt_region_count; ++k) {
+    const auto p = table.regions[k].parameters();
+    std::copy(p.begin(), p.end(), values.begin() + k * quadratic_parameter_count);
+  }
+  return values;
+}
+
+std::array<double, fdt_region_count * quadratic_parameter_count> all_std(const Fdt& table) {
+  std::array<double, fdt_region_count * quadratic_parameter_count> values{};
+  if (table.std_dev)
+    for (int k = 0; k < fdt_region_count; ++k)
+      std::copy((*table.std_dev)[k].begin(), (*table.std_dev)[k].end(), values.begin() + k * quadratic_parameter_count);
+  return values;
+}
+
+std::optional<int> parameter_index(std::string_view name) {
+  const auto found = std::find(quadratic_parameter_names.begin(), quadratic_parameter_names.end(), name);
+  if (found == quadratic_parameter_names.end()) return std::nullopt;
+  return static_cast<int>(found - quadratic_parameter_names.begin());
+}
+
+}  // namespace detail
+
+namespace {
+
+void require_region_number(int number) {
+  if (number < 1 || number > fdt_region_count)
+    throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+}
+
+FdtFormat format_from_content(std::string_view text) {
+  const std::string_view start = detail::trim(text.substr(0, 256));
+  if (start.starts_with("<")) return FdtFormat::xml;
+  if (start.starts_with("region,") || start.starts_with("region ,")) return FdtFormat::csv;
+  return FdtFormat::table;
+}
+
+}  // namespace
+
+const QuadraticMap& Fdt::region(int number) const {
+  require_region_number(number);
+  return regions[number - 1];
+}
+
+QuadraticMap& Fdt::region(int number) {
+  require_region_number(number);
+  return regions[number - 1];
+}
+
+std::string_view to_string(FdtFormat format) {
+  switch (format) {
+    case FdtFormat::xml: return "xml";
+    case FdtFormat::csv: return "csv";
+    case FdtFormat::table: return "table";
+  }
+  return "unknown";
+}
+
+std::optional<FdtFormat> parse_fdt_format(std::string_view name) {
+  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table})
+    if (name == to_string(format)) return format;
+  return std::nullopt;
+}
+
+std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".fdt" || extension == ".xml") return FdtFormat::xml;
+  if (extension == ".csv") return FdtFormat::csv;
+  if (extension == ".txt") return FdtFormat::table;
+  return std::nullopt;
+}
+
+Fdt parse_fdt(std::string_view text, const std::string& source_name, std::optional<FdtFormat> format) {
+  switch (format.value_or(format_from_content(text))) {
+    case FdtFormat::xml: return detail::parse_fdt_xml(text, source_name);
+    case FdtFormat::csv: return detail::parse_fdt_csv(text, source_name);
+    case FdtFormat::table: return detail::parse_fdt_table(text, source_name);
+  }
+  throw InvalidArgument({source_name}, "unknown FDT format");
+}
+
+Fdt read_fdt(const std::string& path) {
+  const std::string text = read_file(path);
+  return parse_fdt(text, path, fdt_format_for_path(path));
+}
+
+std::string format_fdt(const Fdt& table, FdtFormat format) {
+  switch (format) {
+    case FdtFormat::xml: return detail::format_fdt_xml(table);
+    case FdtFormat::csv: return detail::format_fdt_csv(table);
+    case FdtFormat::table: return detail::format_fdt_table(table);
+  }
+  throw InvalidArgument({}, "unknown FDT format");
+}
+
+std::string format_fdt(const Fdt& table, FdtFormat format, int decimals) {
+  if (decimals < 0 || decimals > 12) throw InvalidArgument({}, fmt::format("decimals must be 0..12, not {}", decimals));
+  const double scale = std::pow(10.0, decimals);
+  auto rounded = [scale](double value) { return std::round(value * scale) / scale + 0.0; };
+  Fdt shown = table;
+  for (auto& map : shown.regions) {
+    for (double& value : map.a) value = rounded(value);
+    for (double& value : map.b) value = rounded(value);
+  }
+  if (shown.std_dev)
+    for (auto& row : *shown.std_dev)
+      for (double& value : row) value = rounded(value);
+  return format_fdt(shown, format);
+}
+
+void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format) {
+  const FdtFormat chosen = format.value_or(fdt_format_for_path(path).value_or(FdtFormat::xml));
+  write_file_atomic(path, format_fdt(table, chosen));
+}
+
+Fdt mean_fdt(const std::vector<Fdt>& tables) {
+  if (tables.empty()) throw InvalidArgument({}, "the mean of no tables");
+  for (const Fdt& table : tables)
+    if (table.expression != tables.front().expression)
+      throw InvalidArgument({}, fmt::format("tables of different expressions: \"{}\" and \"{}\"",
+                                            tables.front().expression, table.expression));
+  const double n = static_cast<double>(tables.size());
+  Fdt mean;
+  mean.expression = tables.front().expression;
+  mean.subjects = static_cast<int>(tables.size());
+  std::array<FdtParameters, fdt_region_count> spread{};
+  for (int k = 0; k < fdt_region_count; ++k) {
+    FdtParameters sum{};
+    for (const Fdt& table : tables) {
+      const auto p = table.regions[k].parameters();
+      for (int j = 0; j < quadratic_parameter_count; ++j) sum[j] += p[j];
+    }
+    for (double& s : sum) s /= n;
+    FdtParameters squares{};
+    for (const Fdt& table : tables) {
+      const auto p = table.regions[k].parameters();
+      for (int j = 0; j < quadratic_parameter_count; ++j) squares[j] += (p[j] - sum[j]) * (p[j] - sum[j]);
+    }
+    mean.regions[k] = QuadraticMap::from_parameters(sum);
+    for (int j = 0; j < quadratic_parameter_count; ++j)
+      spread[k][j] = tables.size() > 1 ? std::sqrt(squares[j] / (n - 1)) : 0.0;
+  }
+  if (tables.size() > 1) mean.std_dev = spread;
+  return mean;
+}
+
+}  // namespace fapkit

@@ -1,0 +1,636 @@
+#include "fapkit/streams/fap_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <bitset>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <istream>
+#include <limits>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+namespace fapkit {
+namespace {
+
+enum class Quirk {
+  crlf, trailing_space, tab, comment, blank_line, no_final_newline,
+  no_header, lone_integer, name_spaces, no_name, version_2_0,
+  mask69, mask69_set, viseme_single, expression_single, decimal, ms_frames, frame_count,
+  count_
+};
+
+constexpr std::string_view quirk_code(Quirk quirk) {
+  constexpr std::string_view codes[] = {
+      "W-CRLF", "W-TRAILING-SPACE", "W-TAB", "W-COMMENT", "W-BLANK-LINE", "W-NO-FINAL-NEWLINE",
+      "W-NO-HEADER", "W-LONE-INTEGER", "W-NAME-SPACES", "W-NO-NAME", "W-VERSION-2.0",
+      "W-MASK-69", "W-MASK-69-SET", "W-VISEME-SINGLE", "W-EXPRESSION-SINGLE", "W-DECIMAL",
+      "W-MS-FRAMES", "W-FRAME-COUNT"};
+  static_assert(std::size(codes) == static_cast<std::size_t>(Quirk::count_));
+  return codes[static_cast<std::size_t>(quirk)];
+}
+
+constexpr int greta_mask_length = fap_count + 1;
+constexpr long long int32_min = std::numeric_limits<std::int32_t>::min();
+constexpr long long int32_max = std::numeric_limits<std::int32_t>::max();
+// The most tokens a data line can hold: frame number, 69 slots, FAP 1 and 2 records.
+constexpr std::size_t max_data_tokens = 1 + greta_mask_length + 3 + 5;
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+// A token shown in a message: printable, and short even when the input is garbage.
+std::string shown(std::string_view token) {
+  std::string text;
+  for (unsigned char c : token.substr(0, 40)) {
+    if (c >= 0x20 && c < 0x7f) text += static_cast<char>(c);
+    else text += fmt::format("\\x{:02x}", c);
+  }
+  if (token.size() > 40) text += "...";
+  return "'" + text + "'";
+}
+
+class Tokens {
+ public:
+  explicit Tokens(std::string_view line) : begin_(line.data()), p_(line.data()), end_(line.data() + line.size()) {}
+  bool next(std::string_view& token) {
+    while (p_ != end_ && is_blank(*p_)) ++p_;
+    if (p_ == end_) return false;
+    const char* start = p_;
+    while (p_ != end_ && !is_blank(*p_)) ++p_;
+    token = {start, static_cast<std::size_t>(p_ - start)};
+    return true;
+  }
+  int column(std::string_view token) const { return static_cast<int>(token.data() - begin_) + 1; }
+  int end_column() const { return static_cast<int>(end_ - begin_) + 1; }
+
+ private:
+  const char* begin_;
+  const char* p_;
+  const char* end_;
+};
+
+// Whole lines from a stream through a bounded buffer, so that memory stays constant.
+class LineSource {
+ public:
+  enum class Status { line, end, too_long };
+
+  // name: the input's name for the message of a read failure.
+  // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
+  LineSource(std::istream& in, const std::string& name)
+      : in_(in), name_(name), buffer_(new char[chunk]), capacity_(chunk) {}
+
+  // The next line without its LF; newline tells whether an LF ended it.
+  Status next(std::string_view& line, bool& newline) {
+    for (;;) {
+      const char* base = buffer_.get();
+      if (const void* lf = std::memchr(base + scanned_, '\n', end_ - scanned_)) {
+        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - base);
+        line = {base + begin_, at - begin_};
+        begin_ = scanned_ = at + 1;
+        newline = true;
+        return line.size() > max_fap_line_length ? Status::too_long : Status::line;
+      }
+      scanned_ = end_;
+      if (end_ - begin_ > max_fap_line_length) return Status::too_long;
+      if (eof_) {
+        if (begin_ == end_) return Status::end;
+        line = {base + begin_, end_ - begin_};
+        begin_ = scanned_ = end_;
+        newline = false;
+        return Status::line;
+      }
+      refill();
+    }
+  }
+
+ private:
+  static constexpr std::size_t chunk = 256 * 1024;
+
+  void refill() {
+    if (begin_ > 0) {
+      std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
+      end_ -= begin_;
+      scanned_ -= begin_;
+      begin_ = 0;
+    }
+    // Grows only while one line is longer than a chunk, and never past the line limit.
+    if (capacity_ - end_ < chunk / 2) {
+      std::unique_ptr<char[]> larger(new char[end_ + chunk]);
+      std::memcpy(larger.get(), buffer_.get(), end_);
+      buffer_ = std::move(larger);
+      capacity_ = end_ + chunk;
+    }
+    in_.read(buffer_.get() + end_, static_cast<std::streamsize>(capacity_ - end_));
+    std::streamsize got = in_.gcount();
+    if (in_.bad()) throw IoError({name_}, "read failed");
+    end_ += static_cast<std::size_t>(got);
+    eof_ = got == 0 || in_.eof();
+  }
+
+  std::istream& in_;
+  const std::string& name_;
+  std::unique_ptr<char[]> buffer_;
+  std::size_t capacity_;
+  std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
+  bool eof_ = false;
+};
+
+bool parse_integer(std::string_view token, long long& value) {
+  const char* first = token.data();
+  const char* last = first + token.size();
+  if (first != last && *first == '+') ++first;
+  auto [end, error] = std::from_chars(first, last, value);
+  return error == std::errc{} && end == last;
+}
+
+// A decimal number as C writes it: [-]digits[.digits][e[+-]digits], at least one digit.
+bool looks_decimal(std::string_view token) {
+  std::size_t i = 0, n = token.size();
+  if (i < n && (token[i] == '-' || token[i] == '+')) ++i;
+  std::size_t digits = 0;
+  while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++digits;
+  if (i < n && token[i] == '.') {
+    ++i;
+    while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (token[i] == 'e' || token[i] == 'E')) {
+    ++i;
+    if (i < n && (token[i] == '-' || token[i] == '+')) ++i;
+    std::size_t exponent = 0;
+    while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == n;
+}
+
+bool parse_decimal(std::string_view token, double& value) {
+  if (!looks_decimal(token)) return false;
+  const char* first = token.data();
+  if (*first == '+') ++first;
+  auto [end, error] = std::from_chars(first, token.data() + token.size(), value);
+  return error == std::errc{} && end == token.data() + token.size();
+}
+
+bool is_mask_token(std::string_view token) { return token.size() == 1 && (token[0] == '0' || token[0] == '1'); }
+
+std::istream& open_input(const std::string& path, std::unique_ptr<std::ifstream>& file) {
+  if (path == "-") return std::cin;
+  std::error_code code;
+  if (std::filesystem::is_directory(path, code)) throw IoError({path}, "is a folder, not a file");
+  file = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!*file) throw IoError({path}, std::string("cannot open: ") + std::strerror(errno));
+  return *file;
+}
+
+}  // namespace
+
+struct FapReader::Impl {
+  Impl(std::istream& in, std::string name_, ReadOptions options_)
+      : name(std::move(name_)), source(in, name), options(std::move(options_)),
+        resolver(options.unmasked.value_or(default_unmasked_policy)) {}
+  Impl(const std::string& path, ReadOptions options_)
+      : name(path), source(open_input(path, file), name), options(std::move(options_)),
+        resolver(options.unmasked.value_or(default_unmasked_policy)) {}
+
+  std::unique_ptr<std::ifstream> file;  // when the reader opened the input itself
+  std::string name;
+  LineSource source;
+  ReadOptions options;
+  UnmaskedResolver resolver;
+  FapHeader header;
+  FapDialect dialect;
+  std::bitset<static_cast<std::size_t>(Quirk::count_)> warned;
+
+  int line_number = 0;
+  std::string_view line;
+  int header_line = 0, header_count_column = 0;
+
+  // The mask of the frame being read.
+  std::bitset<greta_mask_length + 1> mask;
+  int mask_set = 0;
+  int mask_line = 0;
+  bool mask_pending = false;  // read while looking for the header
+  std::bitset<fap_count + 1> previous_mask;
+
+  long long frames = 0;
+  long long previous_number = 0;
+  bool steps_are_milliseconds = true;
+  int data_line = 0;
+  bool finished = false;
+
+  [[noreturn]] void fail(int column, const std::string& message) const {
+    throw ParseError({name, line_number, column}, message);
+  }
+
+  void warn(Quirk quirk, int line, int column, const std::string& message) {
+    auto index = static_cast<std::size_t>(quirk);
+    if (warned.test(index)) return;
+    warned.set(index);
+    if (options.warnings) options.warnings(Warning{std::string(quirk_code(quirk)), {name, line, column}, message});
+  }
+  void warn(Quirk quirk, int column, const std::string& message) { warn(quirk, line_number, column, message); }
+
+  // The next line that is neither blank nor a comment; false at the end of the input.
+  bool next_line() {
+    for (;;) {
+      bool newline = false;
+      LineSource::Status status = source.next(line, newline);
+      if (status == LineSource::Status::end) return false;
+      ++line_number;
+      if (status == LineSource::Status::too_long)
+        fail(static_cast<int>(max_fap_line_length) + 1,
+             fmt::format("line longer than {} bytes: expected a header, mask or data line", max_fap_line_length));
+      note_line_ending(newline);
+      std::size_t first = 0;
+      while (first < line.size() && is_blank(line[first])) ++first;
+      if (first == line.size()) {
+        dialect.blank_lines = true;
+        warn(Quirk::blank_line, 0, "blank line skipped");
+        continue;
+      }
+      if (line[first] == '#') {
+        dialect.comments = true;
+        warn(Quirk::comment, static_cast<int>(first) + 1, "'#' comment line skipped");
+        continue;
+      }
+      if (is_blank(line.back())) {
+        dialect.trailing_whitespace = true;
+        warn(Quirk::trailing_space, static_cast<int>(line.size()), "trailing whitespace");
+      }
+      if (std::memchr(line.data(), '\t', line.size())) {
+        dialect.tabs = true;
+        warn(Quirk::tab, static_cast<int>(line.find('\t')) + 1, "TAB between tokens");
+      }
+      return true;
+    }
+  }
+
+  void note_line_ending(bool newline) {
+    if (!line.empty() && line.back() == '\r') {
+      line.remove_suffix(1);
+      dialect.crlf = true;
+      warn(Quirk::crlf, static_cast<int>(line.size()) + 1, "CRLF line ending");
+    } else if (newline) {
+      dialect.lf = true;
+    }
+    if (!newline) {
+      dialect.no_final_newline = true;
+      warn(Quirk::no_final_newline, static_cast<int>(line.size()) + 1, "no newline at the end of the file");
+    }
+  }
+
+  // The first line that counts: a header, a lone integer (SEMAINE) or already a mask.
+  void read_start() {
+    if (!next_line())
+      throw ParseError({name, line_number + 1, 1},
+                       "empty file: expected a header `version name fps nframes` or a mask line");
+    Tokens tokens(line);
+    std::vector<std::string_view> words;
+    std::string_view token;
+    bool all_mask_tokens = true;
+    while (tokens.next(token)) {
+      words.push_back(token);
+      all_mask_tokens = all_mask_tokens && is_mask_token(token);
+      if (words.size() > greta_mask_length + 1) break;
+    }
+    long long lone = 0;
+    if (words.size() == 1 && parse_integer(words[0], lone)) {
+      dialect.headerless = true;
+      dialect.lone_integer = lone;
+      warn(Quirk::lone_integer, 1, fmt::format("lone integer {} as first line, no header; taken as a note and skipped", lone));
+      return;
+    }
+    if (all_mask_tokens && words.size() > 1) {
+      dialect.headerless = true;
+      warn(Quirk::no_header, 1, "no header line: the file starts with a mask line (25 fps assumed)");
+      parse_mask();
+      mask_pending = true;
+      return;
+    }
+    parse_header(tokens, words);
+  }
+
+  void parse_header(Tokens& tokens, std::vector<std::string_view>& words) {
+    std::string_view token;
+    while (tokens.next(token)) words.push_back(token);
+    auto version_ok = [](std::string_view v) { return v == "2.0" || v == "2.1"; };
+    if (!looks_decimal(words[0]) || words.size() < 3) {
+      fail(1, fmt::format("expected a header `version name fps nframes` or a mask line of 68 0/1 entries, found {}",
+                          shown(line.substr(0, 40))));
+    }
+    if (!version_ok(words[0]))
+      fail(1, fmt::format("unsupported version {}: FAP files are 2.0 or 2.1 (3.x are BAP files)", shown(words[0])));
+    header.present = true;
+    header.version = std::string(words[0]);
+    header_line = line_number;
+    if (header.version == "2.0") {
+      dialect.version_2_0 = true;
+      warn(Quirk::version_2_0, 1, "version 2.0 (VREng divides its values by 20; fapkit takes them as written)");
+    }
+
+    std::string_view fps_token = words[words.size() - 2];
+    std::string_view count_token = words.back();
+    double fps = 0;
+    if (!parse_decimal(fps_token, fps) || !std::isfinite(fps))
+      fail(tokens.column(fps_token), fmt::format("expected the frame rate (a number), found {}", shown(fps_token)));
+    if (fps <= 0)
+      fail(tokens.column(fps_token), fmt::format("frame rate must be positive, found {}", shown(fps_token)));
+    long long count = 0;
+    if (!parse_integer(count_token, count) || count < 0)
+      fail(tokens.column(count_token),
+           fmt::format("expected the frame count (an integer 0 or more), found {}", shown(count_token)));
+    header.fps = fps;
+    header.declared_frames = count;
+    header_count_column = tokens.column(count_token);
+
+    const char* name_begin = words[0].data() + words[0].size();
+    std::string_view name_text(name_begin, static_cast<std::size_t>(fps_token.data() - name_begin));
+    while (!name_text.empty() && is_blank(name_text.front())) name_text.remove_prefix(1);
+    while (!name_text.empty() && is_blank(name_text.back())) name_text.remove_suffix(1);
+    header.name = std::string(name_text);
+    if (name_text.empty()) {
+      warn(Quirk::no_name, 1, "header has no name: `version fps nframes`");
+    } else if (words.size() > 4) {
+      dialect.name_with_spaces = true;
+      warn(Quirk::name_spaces, tokens.column(words[1]), fmt::format("header name {} contains spaces", shown(name_text)));
+    }
+  }
+
+  void parse_mask() {
+    mask.reset();
+    mask_set = 0;
+    mask_line = line_number;
+    Tokens tokens(line);
+    std::string_view token;
+    int entries = 0;
+    while (tokens.next(token)) {
+      ++entries;
+      if (!is_mask_token(token))
+        fail(tokens.column(token),
+             fmt::format("expected a mask line (68 entries of 0 or 1), found {} (mask and data lines alternate: "
+                         "is a line missing?)",
+                         shown(token)));
+      if (entries > greta_mask_length)
+        fail(tokens.column(token), fmt::format("mask line has more than {} entries: expected 68 (or 69)", greta_mask_length));
+      if (token[0] == '1') {
+        mask.set(static_cast<std::size_t>(entries));
+        ++mask_set;
+      }
+    }
+    if (entries < fap_count)
+      fail(tokens.end_column(), fmt::format("mask line has {} entries, expected 68 (one 0/1 per FAP)", entries));
+    if (entries == fap_count) {
+      dialect.mask68 = true;
+    } else {
+      dialect.mask69 = true;
+      warn(Quirk::mask69, tokens.end_column(), "69-entry mask line (Greta): the 69th entry has no FAP");
+      if (mask.test(greta_mask_length)) {
+        dialect.slot69_set = true;
+        warn(Quirk::mask69_set, 0, "69th mask entry is 1: its value is read and dropped");
+      }
+    }
+  }
+
+  double value_at(std::string_view token, const Tokens& tokens) {
+    long long integer = 0;
+    const char* first = token.data() + (token[0] == '+');
+    auto [end, error] = std::from_chars(first, token.data() + token.size(), integer);
+    if (end == token.data() + token.size() && error == std::errc{}) {
+      if (integer < int32_min || integer > int32_max) out_of_range(token, tokens);
+      return static_cast<double>(integer);
+    }
+    if (error == std::errc::result_out_of_range && end == token.data() + token.size()) out_of_range(token, tokens);
+    double value = 0;
+    if (!parse_decimal(token, value))
+      fail(tokens.column(token), fmt::format("expected a number, found {}", shown(token)));
+    if (!(value >= int32_min && value <= int32_max)) out_of_range(token, tokens);
+    dialect.decimals = true;
+    warn(Quirk::decimal, tokens.column(token), fmt::format("decimal value {}: FAP values are integers", shown(token)));
+    return value;
+  }
+
+  [[noreturn]] void out_of_range(std::string_view token, const Tokens& tokens) const {
+    fail(tokens.column(token), fmt::format("value {} does not fit a 32-bit integer", shown(token)));
+  }
+
+  int field_at(std::string_view token, const Tokens& tokens, const char* what) {
+    long long integer = 0;
+    if (!parse_integer(token, integer))
+      fail(tokens.column(token), fmt::format("expected an integer {} field, found {}", what, shown(token)));
+    if (integer < int32_min || integer > int32_max) out_of_range(token, tokens);
+    return static_cast<int>(integer);
+  }
+
+  void parse_data(FapFrame& frame) {
+    Tokens tokens(line);
+    std::array<std::string_view, max_data_tokens> words;
+    std::size_t count = 0;
+    std::string_view token;
+    while (tokens.next(token)) {
+      if (count == words.size()) {
+        count = max_data_tokens + 1;
+        break;
+      }
+      words[count++] = token;
+    }
+    const bool fap1 = mask.test(1), fap2 = mask.test(2);
+    const long long values = static_cast<long long>(count) - 1;
+    const long long extra = values - mask_set;
+    bool viseme_record = false, expression_record = false;
+    if (extra == 3 && fap1) viseme_record = true;
+    else if (extra == 5 && fap2) expression_record = true;
+    else if (extra == 8 && fap1 && fap2) viseme_record = expression_record = true;
+    else if (extra != 0) data_count_error(values, tokens, words, count);
+
+    long long number = 0;
+    if (!parse_integer(words[0], number))
+      fail(tokens.column(words[0]), fmt::format("expected the frame number (an integer), found {}", shown(words[0])));
+    if (number < 0) fail(tokens.column(words[0]), fmt::format("frame number {} is negative", number));
+
+    frame.number = number;
+    frame.mask.reset();
+    frame.values.fill(0);
+    frame.viseme.reset();
+    frame.expression.reset();
+    std::size_t at = 1;
+    for (int fap = 1; fap <= greta_mask_length; ++fap) {
+      if (!mask.test(static_cast<std::size_t>(fap))) continue;
+      if (fap == 1 && viseme_record) {
+        Viseme v;
+        v.select1 = field_at(words[at], tokens, "viseme_select1");
+        v.select2 = field_at(words[at + 1], tokens, "viseme_select2");
+        v.blend = field_at(words[at + 2], tokens, "viseme_blend");
+        v.def = field_at(words[at + 3], tokens, "viseme_def");
+        frame.mask.set(1);
+        frame.viseme = v;
+        at += 4;
+        continue;
+      }
+      if (fap == 2 && expression_record) {
+        Expression e;
+        e.select1 = field_at(words[at], tokens, "expression_select1");
+        e.intensity1 = field_at(words[at + 1], tokens, "expression_intensity1");
+        e.select2 = field_at(words[at + 2], tokens, "expression_select2");
+        e.intensity2 = field_at(words[at + 3], tokens, "expression_intensity2");
+        e.init_face = field_at(words[at + 4], tokens, "init_face");
+        e.def = field_at(words[at + 5], tokens, "expression_def");
+        frame.mask.set(2);
+        frame.expression = e;
+        at += 6;
+        continue;
+      }
+      double value = value_at(words[at++], tokens);
+      if (fap <= fap_count) frame.set(fap, value);
+    }
+    if (fap1 && !viseme_record) {
+      dialect.viseme_single = true;
+      warn(Quirk::viseme_single, 0, "FAP 1 (viseme) as one value, not the 4-field record");
+    }
+    if (fap2 && !expression_record) {
+      dialect.expression_single = true;
+      warn(Quirk::expression_single, 0, "FAP 2 (expression) as one value, not the 6-field record");
+    }
+    dialect.viseme_records = dialect.viseme_records || viseme_record;
+    dialect.expression_records = dialect.expression_records || expression_record;
+  }
+
+  [[noreturn]] void data_count_error(long long values, const Tokens& tokens,
+                                     const std::array<std::string_view, max_data_tokens>& words,
+                                     std::size_t count) const {
+    std::string forms;
+    if (mask.test(1)) forms += fmt::format(", or {} with FAP 1 as a 4-field viseme", mask_set + 3);
+    if (mask.test(2)) forms += fmt::format(", or {} with FAP 2 as a 6-field expression", mask_set + 5);
+    if (mask.test(1) && mask.test(2)) forms += fmt::format(", or {} with both records", mask_set + 8);
+    bool looks_like_mask = count >= fap_count && count <= greta_mask_length &&
+                           std::all_of(words.begin(), words.begin() + static_cast<long>(count), is_mask_token);
+    std::string hint = looks_like_mask ? " (this looks like a mask line: is a data line missing?)" : "";
+    std::string what = fmt::format("{} values for the {} FAPs masked at line {}: expected {}{}", values < 0 ? 0 : values,
+                                   mask_set, mask_line, mask_set, forms);
+    if (count > max_data_tokens) fail(tokens.column(words.back()), "data line has too many values: " + what + hint);
+    if (values < mask_set) fail(tokens.end_column(), "data line ends early: " + what + hint);
+    fail(tokens.column(words[static_cast<std::size_t>(mask_set) + 1]), "data line has too many values: " + what + hint);
+  }
+
+  bool next(FapFrame& frame) {
+    if (finished) return false;
+    if (mask_pending) {
+      mask_pending = false;
+    } else {
+      if (!next_line()) return finish();
+      parse_mask();
+    }
+    if (!next_line())
+      throw ParseError({name, line_number + 1, 1},
+                       fmt::format("file ends after the mask line at line {}: expected its data line", mask_line));
+    parse_data(frame);
+    data_line = line_number;
+    note_frame(frame);
+    if (options.unmasked) resolver.resolve(frame);
+    return true;
+  }
+
+  void note_frame(const FapFrame& frame) {
+    const long long millisecond_step = std::llround(1000.0 / header.fps);
+    if (frames == 0) {
+      dialect.first_frame = frame.number;
+    } else {
+      if (frame.mask != previous_mask) dialect.mask_changes = true;
+      if (frame.number - previous_number != millisecond_step) steps_are_milliseconds = false;
+    }
+    if (frame.mask.none()) dialect.empty_frames = true;
+    previous_mask = frame.mask;
+    previous_number = frame.number;
+    ++frames;
+  }
+
+  bool finish() {
+    finished = true;
+    if (!header.present && frames == 0)
+      throw ParseError({name, line_number + 1, 1}, "no frames: expected a mask line");
+    if (header.declared_frames) {
+      long long declared = *header.declared_frames;
+      if (declared > frames)
+        throw ParseError({name, header_line, header_count_column},
+                         fmt::format("header declares {} frames, the file has {} (truncated?)", declared, frames));
+      if (declared < frames) {
+        dialect.fewer_frames_declared = true;
+        warn(Quirk::frame_count, header_line, header_count_column,
+             fmt::format("header declares {} frames, the file has {}", declared, frames));
+      }
+    }
+    const long long millisecond_step = std::llround(1000.0 / header.fps);
+    if (frames >= 2 && steps_are_milliseconds && millisecond_step > 1) {
+      dialect.millisecond_frames = true;
+      warn(Quirk::ms_frames, 0, 0,
+           fmt::format("frame numbers step by {}: millisecond timestamps at {} fps", millisecond_step, header.fps));
+    }
+    return false;
+  }
+};
+
+FapReader::FapReader(std::istream& in, std::string name, ReadOptions options)
+    : impl_(std::make_unique<Impl>(in, std::move(name), std::move(options))) {
+  impl_->read_start();
+}
+
+FapReader::FapReader(const std::string& path, ReadOptions options)
+    : impl_(std::make_unique<Impl>(path, std::move(options))) {
+  impl_->read_start();
+}
+
+FapReader::~FapReader() = default;
+
+const FapHeader& FapReader::header() const { return impl_->header; }
+bool FapReader::next(FapFrame& frame) { return impl_->next(frame); }
+const FapDialect& FapReader::dialect() const { return impl_->dialect; }
+long long FapReader::frames_read() const { return impl_->frames; }
+int FapReader::line() const { return impl_->data_line; }
+const std::string& FapReader::name() const { return impl_->name; }
+
+namespace {
+// Every frame takes at least a mask line of 68 one-character tokens.
+constexpr std::uintmax_t smallest_frame_bytes = 2 * fap_count;
+
+// input_bytes: the size of the input when known (0 otherwise).
+FapStream read_all(FapReader& reader, std::uintmax_t input_bytes) {
+  FapStream stream;
+  stream.header = reader.header();
+  // Growing a vector of large frames costs more than parsing them; trust the header's
+  // count, but no further than the input could hold, so that a lying header cannot make a
+  // small file allocate gigabytes.
+  if (stream.header.declared_frames && input_bytes > 0) {
+    auto could_hold = static_cast<long long>(input_bytes / smallest_frame_bytes + 1);
+    stream.frames.reserve(static_cast<std::size_t>(std::min(*stream.header.declared_frames, could_hold)));
+  }
+  // Parse straight into the vector's last slot: no copy of each frame.
+  while (reader.next(stream.frames.emplace_back())) {
+  }
+  stream.frames.pop_back();
+  stream.dialect = reader.dialect();
+  return stream;
+}
+}  // namespace
+
+FapStream read_fap_file(const std::string& path, const ReadOptions& options) {
+  FapReader reader(path, options);
+  std::error_code no_size;
+  std::uintmax_t bytes = path == "-" ? 0 : std::filesystem::file_size(path, no_size);
+  return read_all(reader, no_size ? 0 : bytes);
+}
+
+FapStream read_fap_text(const std::string& text, const std::string& name, const ReadOptions& options) {
+  std::istringstream in(text);
+  FapReader reader(in, name, options);
+  return read_all(reader, text.size());
+}
+
+}  // namespace fapkit
