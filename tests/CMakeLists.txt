@@ -1,6 +1,9 @@
 find_package(doctest REQUIRED)
 include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE have_discover)
 
+set(FAPKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
+  "The real FAP streams and faces; tests that need them are skipped where it is absent")
+
 # One executable per tests/test_*.cpp, so that each module's tests build and fail alone.
 add_library(fapkit_test_support STATIC main.cpp support.cpp)
 target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
@@ -11,7 +14,7 @@ target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(fapkit_test_support PUBLIC
   FAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FAPKIT_CORPUS_DIR="${PROJECT_SOURCE_DIR}/../shared/corpus"
+  FAPKIT_CORPUS_DIR="${FAPKIT_CORPUS_DIR}"
   FAPKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FAPKIT_BIN="$<IF:$<TARGET_EXISTS:fapkit_cli>,$<TARGET_FILE:fapkit_cli>,fapkit>")
 
@@ -25,9 +28,10 @@ foreach(source IN LISTS FAPKIT_TEST_SOURCES)
     add_dependencies(${name} fapkit_cli)
   endif()
   if(have_discover)
-    doctest_discover_tests(${name} TEST_PREFIX "${name}: ")
+    doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
   else()
     add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()
 

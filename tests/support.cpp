@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -16,13 +17,19 @@ fs::path corpus_dir() {
   return fs::is_directory(dir, code) ? fs::canonical(dir) : fs::path();
 }
 
+void skip_test(const std::string& why) {
+  std::fprintf(stderr, "skipped: %s\n", why.c_str());
+  std::fflush(nullptr);
+  std::_Exit(skip_exit_code);
+}
+
 std::vector<fs::path> corpus_files(const std::string& extension) {
+  FAPKIT_REQUIRE_CORPUS();
   std::vector<fs::path> files;
-  fs::path dir = corpus_dir();
-  if (dir.empty()) return files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir))
+  for (const auto& entry : fs::recursive_directory_iterator(corpus_dir()))
     if (entry.is_regular_file() && entry.path().extension() == extension) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
+  REQUIRE_MESSAGE(!files.empty(), "the corpus holds no " << extension << " file");
   return files;
 }
 

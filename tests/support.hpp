@@ -17,16 +17,21 @@ inline fs::path test_data() { return FAPKIT_TEST_DATA; }
 
 // The corpus folder beside the checkout, or empty when this clone has none.
 fs::path corpus_dir();
-// Every file below the corpus with this extension, sorted.
+// Every file below the corpus with this extension, sorted. Skips the test where the corpus
+// is absent and fails it where the corpus holds no such file (a loop over nothing passes).
 std::vector<fs::path> corpus_files(const std::string& extension);
 
+// The exit code ctest reports as "skipped" (SKIP_RETURN_CODE in tests/CMakeLists.txt).
+inline constexpr int skip_exit_code = 77;
+// Ends the test executable with skip_exit_code. ctest runs one test case per process, so
+// exactly the test that needs the missing input is reported as skipped, not as passed.
+[[noreturn]] void skip_test(const std::string& why);
+
 // Use at the top of a test that needs ../shared/corpus.
-#define FAPKIT_REQUIRE_CORPUS()                                                    \
-  do {                                                                            \
-    if (::fapkit::test::corpus_dir().empty()) {                                   \
-      MESSAGE("skipped: ../shared/corpus is not beside this checkout");           \
-      return;                                                                     \
-    }                                                                             \
+#define FAPKIT_REQUIRE_CORPUS()                                                                     \
+  do {                                                                                             \
+    if (::fapkit::test::corpus_dir().empty())                                                      \
+      ::fapkit::test::skip_test("../shared/corpus is not beside this checkout");                   \
   } while (false)
 
 class TempDir {
