@@ -1,7 +1,7 @@
 // Conversion speed on the default face and regions: one region fit (ns), one frame of FAP to
 // FDT (us), and FAP -> FDT and FDT -> FAP in frames per second over one-million-frame streams
-// (in memory, and read from a generated .fap file with the streaming reader; FDT -> FAP per
-// call of fdt_to_faps and through one FdtToFapConverter).
+// (in memory, and read from a generated .fap file with the streaming reader; FDT -> FAP
+// through one FdtToFapConverter).
 // FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
 #include <benchmark/benchmark.h>
 
@@ -11,7 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "generated_frames.hpp"
@@ -25,7 +26,7 @@ constexpr long long million = 1'000'000;
 constexpr std::size_t pool_size = 1024;  // distinct frames, cycled through long streams
 
 const FapToFdtConverter& converter() {
-  static const FapToFdtConverter instance(default_face());
+  static const FapToFdtConverter instance(default_rig());
   return instance;
 }
 
@@ -56,12 +57,9 @@ struct SixPoints {
   std::vector<Vec2> from, to;
 };
 SixPoints six_point_region() {
-  const auto& neutral = converter().neutral();
-  const Face& face = default_face();
-  for (const Region& region : default_regions().regions) {
-    std::vector<int> points;
-    for (int point : region.owned)
-      if (face.points[static_cast<std::size_t>(point)]) points.push_back(point);
+  const auto& neutral = default_rig().neutral();
+  for (int region = 1; region <= region_count; ++region) {
+    const std::vector<int>& points = default_rig().owned(region);
     if (points.size() != 6) continue;
     SixPoints six;
     std::mt19937 random(3);
@@ -124,20 +122,10 @@ void fap_to_fdt_table_stream(benchmark::State& state) {
 // The per-face work done once: what a stream of tables should use.
 void fdt_to_fap_converter_stream(benchmark::State& state) {
   const auto& tables = table_pool();
-  const FdtToFapConverter to_faps(default_face());
+  const FdtToFapConverter to_faps(default_rig());
   for (auto _ : state)
     for (long long i = 0; i < state.range(0); ++i)
       benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
-  frames_per_second(state, state.range(0));
-}
-
-// fdt_to_faps prepares the face on every call.
-void fdt_to_fap_stream(benchmark::State& state) {
-  const auto& tables = table_pool();
-  const Face& face = default_face();
-  for (auto _ : state)
-    for (long long i = 0; i < state.range(0); ++i)
-      benchmark::DoNotOptimize(fdt_to_faps(tables[static_cast<std::size_t>(i) % pool_size], face));
   frames_per_second(state, state.range(0));
 }
 
@@ -148,7 +136,7 @@ void animate_fdt_stream(benchmark::State& state) {
   options.hold = static_cast<double>(state.range(0) - 1) / options.fps - 2;
   const Fdt& table = table_pool().front();
   for (auto _ : state) {
-    FapStream stream = animate_fdt(table, default_face(), default_regions(), options);
+    FapStream stream = animate_fdt(table, FdtToFapConverter(default_rig()), options);
     if (stream.frames.size() != static_cast<std::size_t>(state.range(0))) state.SkipWithError("wrong frame count");
     benchmark::DoNotOptimize(stream.frames.data());
   }
@@ -202,7 +190,6 @@ BENCHMARK(fap_to_fdt_table_frame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(fap_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fap_to_fdt_table_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fdt_to_fap_converter_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(fdt_to_fap_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(animate_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fap_file_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 

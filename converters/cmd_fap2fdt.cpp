@@ -11,7 +11,6 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
-#include "fapkit/conversion/convert.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/core/io.hpp"
 #include "model_options.hpp"
@@ -52,10 +51,9 @@ std::string default_expression(const Options& options) {
 
 // Every frame of one stream, one CSV row per frame and region: the stream is read and
 // written a frame at a time.
-int convert_all(const Options& options, const std::vector<std::string>& inputs, const Face& face,
-                const RegionSet& regions) {
+int convert_all(const Options& options, const std::vector<std::string>& inputs, const FaceRig& rig) {
   if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
-  FapToFdtConverter converter(face, regions, options.fit.convert_options());
+  FapToFdtConverter converter(rig, options.fit.convert_options());
   ReadOptions read;
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
@@ -92,23 +90,22 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
 }
 
 int run(const Options& options) {
-  Face face = options.model.load_face();
-  RegionSet regions = options.model.load_regions();
+  const FaceRig rig = options.model.load_rig();
   const std::vector<std::string> inputs = fap_inputs(options.inputs);
-  if (options.all) return convert_all(options, inputs, face, regions);
+  if (options.all) return convert_all(options, inputs, rig);
 
   // One converter per worker thread, made on first use: a converter is not thread-safe.
   std::vector<std::optional<FapToFdtConverter>> converters(batch_workers(options.jobs, inputs.size()));
   std::vector<Fdt> tables(inputs.size());
   auto convert_one = [&](std::size_t item, FileOutput& output, unsigned worker) {
-    if (!converters[worker]) converters[worker].emplace(face, regions, options.fit.convert_options());
+    if (!converters[worker]) converters[worker].emplace(rig, options.fit.convert_options());
     const FapToFdtConverter& converter = *converters[worker];
     ReadOptions read;
     read.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
-    FapStream stream = read_fap_file(inputs[item], read);
-    FapFrame frame = select_frame(stream, converter, options.which.choice(), options.which.index());
-    FrameFdt fdt = converter.convert(frame);
-    if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(frame), fdt);
+    FapReader reader(inputs[item], read);
+    const ChosenFrame chosen = choose_frame(reader, converter, options.which.choice(), options.which.index());
+    FrameFdt fdt = converter.convert(chosen.frame);
+    if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(chosen), fdt);
     fdt.table.expression = default_expression(options);
     tables[item] = std::move(fdt.table);
   };

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "model_options.hpp"
 
@@ -53,7 +53,7 @@ int mean(const FdtOptions& options) {
 int compare(const FdtOptions& options) {
   const Fdt a = read_fdt(options.pair[0]);
   const Fdt b = read_fdt(options.pair[1]);
-  const FdtDifference difference = compare_fdt(a, b, options.model.load_face(), options.model.load_regions(), options.fap_points);
+  const FdtDifference difference = compare_fdt(a, b, options.model.load_rig(), options.fap_points);
   fmt::print("RMS distance between the positions the two tables give {} {} points (normalised units, 1 = half the pupil distance):\n",
              difference.points, options.fap_points ? "FAP-carried owned" : "owned");
   for (int region = 1; region <= region_count; ++region)

@@ -1,6 +1,6 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
 
@@ -16,8 +16,7 @@ struct Options {
 
 int run(const Options& options) {
   Fdt table = read_fdt(options.input);
-  Face face = options.model.load_face();
-  FapStream stream = animate_fdt(table, face, options.model.load_regions(), options.animation);
+  FapStream stream = animate_fdt(table, FdtToFapConverter(options.model.load_rig()), options.animation);
   WriteOptions write;
   write.dialect = parse_output_dialect(options.dialect);
   write.warnings = print_warning;

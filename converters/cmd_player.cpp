@@ -21,12 +21,12 @@ struct PlayerCommandOptions {
 };
 
 int player(const PlayerCommandOptions& o) {
-  const Face face = o.model.load_face();
+  const FaceRig rig = o.model.load_rig();
   const FapStream stream = read_fap_file(o.input, {print_warning, {}});
   PlayerOptions options;
   options.title = stream.header.name.empty() ? fs::path(o.input).filename().string() : stream.header.name;
   const std::string output = o.output.empty() ? fs::path(o.input).replace_extension(".html").string() : o.output;
-  write_file_atomic(output, player_html(face, stream, options));
+  write_file_atomic(output, player_html(rig, stream, options));
   return 0;
 }
 

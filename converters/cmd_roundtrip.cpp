@@ -2,7 +2,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "model_options.hpp"
 
@@ -19,21 +19,20 @@ struct Options {
 };
 
 int run(const Options& options) {
-  Face face = options.model.load_face();
-  RegionSet regions = options.model.load_regions();
-  FapToFdtConverter converter(face, regions, options.fit.convert_options());
+  const FaceRig rig = options.model.load_rig();
+  const FapToFdtConverter to_fdt(rig, options.fit.convert_options());
   ReadOptions read;
   read.warnings = print_warning;
-  FapStream stream = read_fap_file(options.input, read);
-  FapFrame frame = select_frame(stream, converter, options.which.choice(), options.which.index());
-  RoundTrip trip = round_trip(frame, converter, face, regions);
+  FapReader reader(options.input, read);
+  const ChosenFrame chosen = choose_frame(reader, to_fdt, options.which.choice(), options.which.index());
+  const RoundTrip trip = round_trip(chosen.frame, to_fdt, FdtToFapConverter(rig));
 
   if (options.format == "csv") {
     fmt::print("fap,name,original,result,error\n");
     for (const auto& row : trip.rows)
       fmt::print("{},{},{},{},{}\n", row.fap, fap_info(row.fap).name, row.original, row.result, row.error());
   } else {
-    fmt::print("{}: {} ({} in-plane FAPs)\n", options.input, options.which.describe(frame), trip.rows.size());
+    fmt::print("{}: {} ({} in-plane FAPs)\n", options.input, options.which.describe(chosen), trip.rows.size());
     fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", "fap", "name", "original", "result", "error");
     for (const auto& row : trip.rows)
       fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", row.fap, fap_info(row.fap).name, row.original, row.result,

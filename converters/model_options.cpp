@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <filesystem>
+
 #include "command.hpp"
 
 namespace fapkit::cli {
@@ -20,6 +22,13 @@ Face ModelOptions::load_face() const {
 
 RegionSet ModelOptions::load_regions() const {
   return regions.empty() ? default_regions() : fapkit::load_regions(regions);
+}
+
+FaceRig ModelOptions::load_rig() const { return FaceRig(load_face(), load_regions()); }
+
+std::string ModelOptions::describe_face(const Face& loaded) const {
+  if (face == default_face_path) return loaded.name + " (built in)";
+  return fmt::format("{} ({})", loaded.name, std::filesystem::path(face).filename().string());
 }
 
 void FitCommandOptions::add_to(CLI::App& command) {
@@ -46,10 +55,12 @@ FrameChoice FrameOptions::choice() const {
   return frame ? FrameChoice::index : plateau ? FrameChoice::plateau : FrameChoice::apex;
 }
 
-std::string FrameOptions::describe(const FapFrame& chosen) const {
+std::string FrameOptions::describe(const ChosenFrame& chosen) const {
   if (frame) return fmt::format("frame index {}", *frame);
-  if (plateau) return fmt::format("plateau median around frame {}", chosen.number);
-  return fmt::format("apex, frame {}", chosen.number);
+  if (chosen.plateau)
+    return fmt::format("plateau median of frames {}..{} around frame {}{}", chosen.plateau->first, chosen.plateau->last,
+                       chosen.frame.number, chosen.plateau->cut ? " (cut at the search window)" : "");
+  return fmt::format("apex, frame {}", chosen.frame.number);
 }
 
 }  // namespace fapkit::cli

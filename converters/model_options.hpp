@@ -3,20 +3,26 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/faces/regions.hpp"
 
 namespace fapkit::cli {
 
 struct ModelOptions {
-  std::string face = "default";
+  std::string face{default_face_path};
   std::string regions;  // empty: the built-in regions
 
   void add_to(CLI::App& command, bool with_regions = true);
   // Loads and checks the face (warnings to stderr); throws on a face with problems.
   Face load_face() const;
   RegionSet load_regions() const;
+  // The checked face and the regions, prepared for conversion.
+  FaceRig load_rig() const;
+  // How the face is named in legends and reports: its name and file, or "(built in)".
+  std::string describe_face(const Face& loaded) const;
 };
 
 // --shared-points: how FAP -> FDT fits (fap2fdt, roundtrip).
@@ -38,7 +44,7 @@ struct FrameOptions {
   FrameChoice choice() const;
   std::size_t index() const { return frame.value_or(0); }
   // How the chosen frame is described in reports.
-  std::string describe(const FapFrame& chosen) const;
+  std::string describe(const ChosenFrame& chosen) const;
 };
 
 }  // namespace fapkit::cli

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
+#include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
 
@@ -16,11 +17,17 @@ namespace {
 
 Fdt smile() { return read_fdt((test::source_dir() / "samples" / "smile.fdt").string()); }
 
+FapFrame fdt_to_faps(const Fdt& table, const FaceRig& rig = default_rig()) { return FdtToFapConverter(rig).convert(table); }
+
+RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& to_fdt) {
+  return fapkit::round_trip(frame, to_fdt, FdtToFapConverter(to_fdt.rig()));
+}
+
 // A frame with every representable FAP of the default face set to a spread of values.
 FapFrame busy_frame() {
   FapFrame frame;
   int k = 0;
-  for (int fap : representable_faps(default_face())) frame.set(fap, ((k++ * 37) % 200) - 60);
+  for (int fap : default_rig().representable_faps()) frame.set(fap, ((k++ * 37) % 200) - 60);
   return frame;
 }
 
@@ -31,7 +38,7 @@ double mean_corner_motion(const FapFrame& apex) {
 }  // namespace
 
 TEST_CASE("Table I on the default face is a smile") {
-  FapFrame apex = fdt_to_faps(smile(), default_face());
+  FapFrame apex = fdt_to_faps(smile());
   for (int fap : {53, 54, 59, 60, 6, 7, 12, 13}) {
     CAPTURE(fap);
     REQUIRE(apex.has(fap));
@@ -54,7 +61,7 @@ TEST_CASE("fdt2fap animates the smile: neutral, apex, neutral; validate --strict
   FapStream stream = read_fap_file(out);
   REQUIRE(stream.frames.size() == 51);  // 2 s at 25 fps, both ends included
   CHECK(stream.header.fps == 25);
-  FapFrame apex = fdt_to_faps(smile(), default_face());
+  FapFrame apex = fdt_to_faps(smile());
   CHECK(stream.frames.front().value(59) == 0);
   CHECK(stream.frames.back().value(59) == 0);
   CHECK(stream.frames[25].value(59) == std::round(apex.value(59)));
@@ -76,44 +83,44 @@ TEST_CASE("the envelope rises, holds and falls smoothly") {
   CHECK(envelope(options, 1.75) == doctest::Approx(0.5));
   CHECK(envelope(options, 2.0) == doctest::Approx(0).epsilon(1e-12));
   CHECK(envelope(options, 3.0) == 0);
-  CHECK_THROWS_AS(animate_fdt(smile(), default_face(), default_regions(), {.fps = 0}), InvalidArgument);
-  CHECK_THROWS_AS(animate_fdt(smile(), default_face(), default_regions(), {.onset = -1}), InvalidArgument);
+  CHECK_THROWS_AS(animate_fdt(smile(), FdtToFapConverter(default_rig()), {.fps = 0}), InvalidArgument);
+  CHECK_THROWS_AS(animate_fdt(smile(), FdtToFapConverter(default_rig()), {.onset = -1}), InvalidArgument);
 }
 
 TEST_CASE("intensity is exactly linear: blending the table scales every FAP value") {
   Fdt table = smile();
-  FapFrame full = fdt_to_faps(table, default_face());
+  FapFrame full = fdt_to_faps(table);
   for (double t : {0.0, 0.25, 0.5, 1.5}) {
     Fdt blended = table;
     for (auto& map : blended.regions) map = map.blend(t);
-    FapFrame scaled = fdt_to_faps(blended, default_face());
-    for (int fap : representable_faps(default_face())) {
+    FapFrame scaled = fdt_to_faps(blended);
+    for (int fap : default_rig().representable_faps()) {
       CAPTURE(fap);
       CHECK(scaled.value(fap) == doctest::Approx(t * full.value(fap)).epsilon(1e-9).scale(1));
     }
   }
   AnimationOptions half;
   half.intensity = 0.5;
-  FapStream stream = animate_fdt(table, default_face(), default_regions(), half);
+  FapStream stream = animate_fdt(table, FdtToFapConverter(default_rig()), half);
   CHECK(stream.frames[25].value(60) == std::round(0.5 * full.value(60)));
 }
 
 TEST_CASE("FAP -> FDT -> FAP is exact on a frame that sets every representable FAP") {
-  FapToFdtConverter converter(default_face());
+  FapToFdtConverter converter(default_rig());
   FapFrame frame = busy_frame();
-  RoundTrip trip = round_trip(frame, converter, default_face());
-  REQUIRE(trip.rows.size() == representable_faps(default_face()).size());
+  RoundTrip trip = round_trip(frame, converter);
+  REQUIRE(trip.rows.size() == default_rig().representable_faps().size());
   CHECK(trip.relative_error() < 1e-9);
 }
 
 TEST_CASE("shared points pull a region toward its neighbour: off by default, and why") {
   FapFrame frame = busy_frame();
-  FapToFdtConverter owned(default_face());
+  FapToFdtConverter owned(default_rig());
   ConvertOptions with_shared;
   with_shared.use_shared_points = true;
-  FapToFdtConverter shared(default_face(), default_regions(), with_shared);
-  CHECK(round_trip(frame, owned, default_face()).relative_error() < 1e-9);
-  CHECK(round_trip(frame, shared, default_face()).relative_error() > 0.05);
+  FapToFdtConverter shared(default_rig(), with_shared);
+  CHECK(round_trip(frame, owned).relative_error() < 1e-9);
+  CHECK(round_trip(frame, shared).relative_error() > 0.05);
   test::TempDir dir;
   auto smile_fap = (dir / "smile.fap").string();
   REQUIRE(test::run_fapkit({"fdt2fap", (test::source_dir() / "samples" / "smile.fdt").string(), "-o", smile_fap}).exit_code == 0);
@@ -122,7 +129,7 @@ TEST_CASE("shared points pull a region toward its neighbour: off by default, and
 }
 
 TEST_CASE("the bulk path gives the same maps as the reported one, whatever the mask") {
-  FapToFdtConverter converter(default_face());
+  FapToFdtConverter converter(default_rig());
   FapFrame busy = busy_frame();
   FapFrame sparse;
   sparse.set(3, 120);
@@ -132,9 +139,9 @@ TEST_CASE("the bulk path gives the same maps as the reported one, whatever the m
 
 TEST_CASE("the fast path agrees with applying the FAPs to the face and normalising") {
   const Face& face = default_face();
-  FapToFdtConverter converter(face);
+  FapToFdtConverter converter(default_rig());
   FapFrame frame = busy_frame();
-  DisplacedFace moved = apply_faps(face, frame);
+  DisplacedFace moved = apply_faps(default_rig(), frame);
   PupilFrame pupils = pupil_frame(face);
   PupilFrame moved_pupils = pupil_frame(moved.face);
   FrameFdt fdt = converter.convert(frame);
@@ -145,7 +152,7 @@ TEST_CASE("the fast path agrees with applying the FAPs to the face and normalisi
       Vec2 got = fdt.table.region(region.number).apply(pupils.forward(frontal(*face.points[std::size_t(point)])));
       const auto& info = feature_point_table()[std::size_t(point)];
       bool observed = false;
-      for (int fap : info.faps) observed = observed || (is_in_plane(fap) && frame.has(fap));
+      for (int fap : info.faps) observed = observed || (fap_info(fap).in_plane() && frame.has(fap));
       if (!observed) continue;
       CAPTURE(info.id);
       CHECK(got.x == doctest::Approx(expected.x).epsilon(1e-9));
@@ -155,7 +162,7 @@ TEST_CASE("the fast path agrees with applying the FAPs to the face and normalisi
 }
 
 TEST_CASE("points no present FAP moves stay out of the fit; a FAP present with 0 counts") {
-  FapToFdtConverter converter(default_face());
+  FapToFdtConverter converter(default_rig());
   FapFrame jaw;
   jaw.set(3, 300);  // open_jaw moves 2.1 only
   FrameFdt fdt = converter.convert(jaw);
@@ -184,8 +191,8 @@ TEST_CASE("the apex is chosen by in-plane motion, not by the sum of FAP values")
   small.number = 2;
   small.set(59, 40);
   stream.frames = {turn, smile_frame, small};
-  FapToFdtConverter converter(default_face());
-  CHECK(apex_frame(stream, converter) == 1);
+  FapToFdtConverter converter(default_rig());
+  CHECK(choose_frame(stream, converter, FrameChoice::apex).index == 1);
   CHECK(converter.displacement(turn) == 0);
 }
 
@@ -199,8 +206,8 @@ TEST_CASE("the plateau is the per-FAP median of the frames near the apex") {
     frame.set(51, k == 3 ? 24 : 20);  // a speech track over the plateau
     stream.frames.push_back(frame);
   }
-  FapToFdtConverter converter(default_face());
-  Plateau plateau = plateau_frame(stream, converter, 0.8);
+  FapToFdtConverter converter(default_rig());
+  Plateau plateau = *choose_frame(stream, converter, FrameChoice::plateau).plateau;
   CHECK(plateau.apex == 2);
   CHECK(plateau.first == 1);
   CHECK(plateau.last == 4);
@@ -209,7 +216,7 @@ TEST_CASE("the plateau is the per-FAP median of the frames near the apex") {
 }
 
 TEST_CASE("mirror: left and right FAPs exchanged give the mirrored FDT") {
-  FapToFdtConverter converter(default_face());
+  FapToFdtConverter converter(default_rig());
   FapFrame frame = busy_frame();
   frame.set(48, 1000);
   frame.set(23, 500);
@@ -235,10 +242,11 @@ TEST_CASE("transfer: one FDT gives each face its own FAPs, which realise the tab
   Fdt table = smile();
   for (const Face* face : std::vector<const Face*>{&default_face(), &wide}) {
     CAPTURE(face->name);
-    FapFrame faps = fdt_to_faps(table, *face);
-    DisplacedFace moved = apply_faps(*face, faps);
+    const FaceRig rig(*face);
+    FapFrame faps = fdt_to_faps(table, rig);
+    DisplacedFace moved = apply_faps(rig, faps);
     PupilFrame pupils = pupil_frame(*face);
-    for (int fap : representable_faps(*face)) {
+    for (int fap : rig.representable_faps()) {
       int point = feature_point_index(fap_info(fap).feature_points.front());
       Vec2 neutral = pupils.forward(frontal(*face->points[std::size_t(point)]));
       Vec2 target = table.region(default_regions().owner(point)).apply(neutral);
@@ -248,33 +256,33 @@ TEST_CASE("transfer: one FDT gives each face its own FAPs, which realise the tab
       CHECK((along_x ? reached.x : reached.y) == doctest::Approx(along_x ? target.x : target.y).epsilon(1e-9));
     }
   }
-  FapFrame on_default = fdt_to_faps(table, default_face());
-  FapFrame on_wide = fdt_to_faps(table, wide);
+  FapFrame on_default = fdt_to_faps(table);
+  FapFrame on_wide = fdt_to_faps(table, FaceRig(wide));
   CHECK(on_default.value(53) != doctest::Approx(on_wide.value(53)));  // the faces differ, so do their FAPs
 }
 
 TEST_CASE("compare_fdt measures tables by what they do to points") {
   Fdt table = smile();
-  CHECK(compare_fdt(table, table, default_face()).rms == 0);
+  CHECK(compare_fdt(table, table, default_rig()).rms == 0);
   Fdt identity;
-  auto difference = compare_fdt(table, identity, default_face());
+  auto difference = compare_fdt(table, identity, default_rig());
   CHECK(difference.rms > 0.05);
   CHECK(difference.region_rms[13] > difference.region_rms[0]);  // mouth corners move more than brows
   CHECK(difference.points == 60);
-  CHECK(compare_fdt(table, identity, default_face(), default_regions(), true).points == 35);
+  CHECK(compare_fdt(table, identity, default_rig(), true).points == 35);
 }
 
 TEST_CASE("Xface emotion streams: FAP -> FDT -> FAP at the apex within 2%") {
   FAPKIT_REQUIRE_CORPUS();
   auto dir = test::corpus_dir() / "xface" / "Faps";
-  FapToFdtConverter converter(default_face());
+  FapToFdtConverter converter(default_rig());
   int streams = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".fap") continue;
     FapStream stream = read_fap_file(entry.path().string());
     for (FrameChoice choice : {FrameChoice::apex, FrameChoice::plateau}) {
-      FapFrame frame = select_frame(stream, converter, choice);
-      RoundTrip trip = round_trip(frame, converter, default_face());
+      FapFrame frame = choose_frame(stream, converter, choice).frame;
+      RoundTrip trip = round_trip(frame, converter);
       CAPTURE(entry.path().filename().string());
       CHECK(trip.rows.size() > 20);
       CHECK(trip.relative_error() < 0.02);
@@ -308,7 +316,7 @@ TEST_CASE("fap2fdt and roundtrip on the command line") {
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 51 * 16);
   // Frame 0 is neutral: every region is the identity, written in the shortest exact form.
   CHECK(text.find("\n0,1,0,0,0,1,0,0,0,0,0,0,1,0\n") != std::string::npos);
-  Fdt apex = FapToFdtConverter(default_face()).convert_table(read_fap_file(fap).frames[25]);
+  Fdt apex = FapToFdtConverter(default_rig()).convert_table(read_fap_file(fap).frames[25]);
   CHECK(text.find(fmt::format("\n25,14,{},", apex.region(14).a[0] + 0.0)) != std::string::npos);
 
   auto mean = (dir / "mean.fdt").string();

@@ -343,7 +343,7 @@ TEST_CASE("applying FAPs moves points by value x FAPU along the FAP's direction"
   frame.set(6, 100);    // stretch_l_cornerlip: 2.4 +x
   frame.set(12, -200);  // raise_l_cornerlip: 2.4 down
   frame.set(14, 512);   // thrust_jaw: 2.1 forward by MNS0 / 2
-  DisplacedFace out = apply_faps(neutral, frame);
+  DisplacedFace out = apply_faps(FaceRig(neutral), frame);
   CHECK(point(out.face, "8.3").x == doctest::Approx(25 + 12.5));
   CHECK(point(out.face, "2.1").y == doctest::Approx(-110 - 21));
   CHECK(point(out.face, "2.1").z == doctest::Approx(6 + 10.5));
@@ -361,7 +361,7 @@ TEST_CASE("head and eyeball rotations are rigid channels, not applied to the poi
   frame.set(23, 3000);    // left eyeball yaw
   frame.set(26, -4000);   // right eyeball pitch
   frame.set(29, 300);     // pupil dilation: no point moves either
-  DisplacedFace out = apply_faps(default_face(), frame);
+  DisplacedFace out = apply_faps(FaceRig(default_face()), frame);
   CHECK(out.face.points == default_face().points);
   CHECK(out.rigid.head_pitch == doctest::Approx(0.1));
   CHECK(out.rigid.head_yaw == doctest::Approx(-0.2));
@@ -373,7 +373,7 @@ TEST_CASE("head and eyeball rotations are rigid channels, not applied to the poi
 
 TEST_CASE("apply then recover gives back the FAP values") {
   const Face& neutral = default_face();
-  std::vector<int> faps = in_plane_faps(neutral);
+  const std::vector<int> faps = FaceRig(neutral).in_plane_faps();
   CHECK(std::count(faps.begin(), faps.end(), 3) == 1);
   CHECK(std::count(faps.begin(), faps.end(), 60) == 1);
   for (int out_of_plane : {14, 16, 17, 23, 27, 29, 47, 48})
@@ -384,8 +384,8 @@ TEST_CASE("apply then recover gives back the FAP values") {
   for (int n : faps) frame.set(n, (k++ % 2 ? -1 : 1) * (37 * n % 500 + 1));
   frame.set(48, 9000);
   frame.set(14, 300);
-  DisplacedFace displaced = apply_faps(neutral, frame);
-  RecoveredFaps recovered = recover_faps(neutral, displaced.face);
+  DisplacedFace displaced = apply_faps(FaceRig(neutral), frame);
+  RecoveredFaps recovered = recover_faps(FaceRig(neutral), displaced.face);
   for (int n = 1; n <= fap_count; ++n) {
     bool expected = std::count(faps.begin(), faps.end(), n) == 1;
     CHECK_MESSAGE(recovered.rounded.has(n) == expected, n);
@@ -395,19 +395,19 @@ TEST_CASE("apply then recover gives back the FAP values") {
   }
 
   std::vector<int> depth = {14};
-  RecoveredFaps jaw = recover_faps(neutral, displaced.face, depth);
+  RecoveredFaps jaw = recover_faps(FaceRig(neutral), displaced.face, depth);
   CHECK(jaw.exact.value(14) == doctest::Approx(300));
   std::vector<int> rotation = {48};
-  CHECK_THROWS_AS(recover_faps(neutral, displaced.face, rotation), InvalidArgument);
+  CHECK_THROWS_AS(recover_faps(FaceRig(neutral), displaced.face, rotation), InvalidArgument);
 
   Face partial = neutral;
   partial.at("8.3").reset();
   partial.declared_fapu = fapu(neutral);  // MW0 cannot be measured without 8.3
-  CHECK_FALSE(recover_faps(partial, displaced.face).exact.has(53));
+  CHECK_FALSE(recover_faps(FaceRig(partial), displaced.face).exact.has(53));
 
   Face moved = neutral;
   moved.at("2.4") = point(neutral, "2.4") + Vec3{50.0 / 1024 * 10.4, 0, 0};
-  RecoveredFaps fraction = recover_faps(neutral, moved);
+  RecoveredFaps fraction = recover_faps(FaceRig(neutral), moved);
   CHECK(fraction.exact.value(6) == doctest::Approx(10.4));
   CHECK(fraction.rounded.value(6) == 10);
 }

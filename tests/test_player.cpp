@@ -48,7 +48,7 @@ int shown_index(const Face& face, const std::string& id) {
 }  // namespace
 
 TEST_CASE("the player is one self-contained page with its controls") {
-  const std::string html = player_html(default_face(), two_frames());
+  const std::string html = player_html(default_rig(), two_frames());
   const auto document = parse_page(html);
   for (const char* id : {"face", "frame-counter", "play", "slider", "speed", "loop", "values", "plot", "errors"})
     CHECK_MESSAGE(by_id(document, id), id);
@@ -68,7 +68,7 @@ TEST_CASE("the player is one self-contained page with its controls") {
 
 TEST_CASE("the page carries the face, each FAP's steps and the resolved values") {
   const Face& face = default_face();
-  const std::string data = embedded_data(parse_page(player_html(face, two_frames())));
+  const std::string data = embedded_data(parse_page(player_html(default_rig(), two_frames())));
   CHECK(data.find("\"fps\":30") != std::string::npos);
   CHECK(data.find("\"numbers\":[0,1]") != std::string::npos);
   CHECK(data.find(fmt::format("\"points\":[[\"2.1\",{},{}]", face.at("2.1")->x, face.at("2.1")->y)) != std::string::npos);
@@ -85,7 +85,7 @@ TEST_CASE("the page carries the face, each FAP's steps and the resolved values")
 TEST_CASE("names cannot break out of the page") {
   FapStream stream = two_frames();
   stream.header.name = "</script><b>&\"x\"";
-  const auto document = parse_page(player_html(default_face(), stream));
+  const auto document = parse_page(player_html(default_rig(), stream));
   const std::string data = embedded_data(document);
   CHECK(data.find("\\u003c/script\\u003e\\u003cb\\u003e\\u0026\\\"x\\\"") != std::string::npos);
   CHECK(document.select_nodes("//*[local-name()='b']").empty());
@@ -93,7 +93,7 @@ TEST_CASE("names cannot break out of the page") {
 
 TEST_CASE("a stream without frames has nothing to play") {
   FapStream stream;
-  CHECK_THROWS_AS(player_html(default_face(), stream), InvalidArgument);
+  CHECK_THROWS_AS(player_html(default_rig(), stream), InvalidArgument);
 }
 
 TEST_CASE("fapkit player writes the page") {

@@ -108,7 +108,7 @@ TEST_CASE("a FAP frame: one arrow per moved point, along the FAP's direction") {
   FapFrame frame;
   frame.set(53, 200);  // stretch_l_cornerlip_o: 8.3 to the subject's left
   frame.set(3, 300);   // open_jaw: 2.1 down
-  const Scene scene = frame_scene(face, frame);
+  const Scene scene = frame_scene(default_rig(), frame);
   REQUIRE(scene.deformed);
   std::set<std::string> moved_ids;
   for (int fap : {53, 3})
@@ -142,7 +142,7 @@ TEST_CASE("a FAP frame: one arrow per moved point, along the FAP's direction") {
 TEST_CASE("an FDT: each region's map moves its owned points in the pupil frame") {
   const Face& face = default_face();
   const Fdt smile = read_fdt((source_dir() / "samples" / "smile.fdt").string());
-  const Face deformed = apply_fdt(face, smile);
+  const Face deformed = deformed_face(default_rig(), smile);
   const PupilFrame pupils = pupil_frame(face);
   const Vec2 corner = pupils.inverse(smile.region(15).apply(pupils.forward(frontal(*face.at("8.3")))));
   CHECK(deformed.at("8.3")->x == doctest::Approx(corner.x));
@@ -151,9 +151,9 @@ TEST_CASE("an FDT: each region's map moves its owned points in the pupil frame")
   CHECK(deformed.at("8.3")->y > face.at("8.3")->y);  // a smile lifts the corner
   CHECK(*deformed.at("3.5") == *face.at("3.5"));      // unowned points stay
   CHECK(*deformed.at("10.1") == *face.at("10.1"));
-  CHECK(moved_points(face, apply_fdt(face, Fdt{})) == 0);
+  CHECK(moved_points(face, deformed_face(default_rig(), Fdt{})) == 0);
 
-  const auto document = parse_svg(render_svg(fdt_scene(face, smile), {"smile.fdt", "", smile.expression, "default"}));
+  const auto document = parse_svg(render_svg(fdt_scene(default_rig(), smile), {"smile.fdt", "", smile.expression, "default"}));
   CHECK(count_class(document, "arrow") == moved_points(face, deformed));
   CHECK(count_class(document, "arrow") > 40);
   CHECK(count_class(document, "grid") == region_count);
@@ -164,7 +164,7 @@ TEST_CASE("an FDT: each region's map moves its owned points in the pupil frame")
 TEST_CASE("an FDT needs the pupils") {
   Face face = default_face();
   face.at("3.5").reset();
-  CHECK_THROWS_AS(apply_fdt(face, Fdt{}), InvalidArgument);
+  CHECK_THROWS_AS(FaceRig{face}, InvalidArgument);
 }
 
 TEST_CASE("legend text is escaped") {

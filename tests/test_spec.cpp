@@ -15,15 +15,11 @@ const FeaturePointInfo& point(std::string_view id) {
   return *found;
 }
 
-bool moves_in_plane(const FapInfo& fap) {
-  return fap.motion == Motion::translation && (fap.axis == Axis::x || fap.axis == Axis::y);
-}
-
 // The ids of the points that some x or y translation FAP moves.
 std::set<std::string> in_plane_points() {
   std::set<std::string> ids;
   for (const auto& fap : fap_table())
-    if (moves_in_plane(fap)) ids.insert(fap.feature_points.begin(), fap.feature_points.end());
+    if (fap.in_plane()) ids.insert(fap.feature_points.begin(), fap.feature_points.end());
   return ids;
 }
 

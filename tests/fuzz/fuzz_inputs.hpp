@@ -15,7 +15,8 @@
 #include <string_view>
 #include <vector>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -65,15 +66,16 @@ inline Fdt gentle_fdt() {
 // are fine, crashes and undefined behaviour are not.
 inline void exercise_conversions(const Face& face, const RegionSet& regions) {
   accepted([&] {
-    FapToFdtConverter converter(face, regions);
+    const FaceRig rig(face, regions);
+    FapToFdtConverter converter(rig);
     converter.convert(every_fap_frame(120));
     converter.displacement(every_fap_frame(-40));
+    FdtToFapConverter(rig).convert(gentle_fdt());
   });
-  accepted([&] { fdt_to_faps(gentle_fdt(), face, regions); });
 }
 
 inline const FapToFdtConverter& default_converter() {
-  static const FapToFdtConverter converter(default_face());
+  static const FapToFdtConverter converter(default_rig());
   return converter;
 }
 
@@ -123,7 +125,7 @@ inline void fdt(std::string_view input, FdtFormat format) {
     violated(std::string("a table read from ") + name + " does not read back once written: " + error.what());
   }
   if (!(again == table)) violated(std::string("a table read from ") + name + " reads back different once written");
-  accepted([&] { animate_fdt(table, default_face(), default_regions(), {}); });
+  accepted([&] { animate_fdt(table, FdtToFapConverter(default_rig()), {}); });
 }
 inline void fdt_xml(std::string_view input) { fdt(input, FdtFormat::xml); }
 inline void fdt_csv(std::string_view input) { fdt(input, FdtFormat::csv); }

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace fapkit {
@@ -11,26 +10,9 @@ namespace {
 constexpr int yaw_l_eyeball = 23, yaw_r_eyeball = 24, pitch_l_eyeball = 25, pitch_r_eyeball = 26;
 constexpr int head_pitch = 48, head_yaw = 49, head_roll = 50;
 
-// The unit vector a positive value of a translation FAP moves its points along.
-Vec3 direction_of(const FapInfo& fap) {
-  double s = fap.sign;
-  switch (fap.axis) {
-    case Axis::x:
-      return {s, 0, 0};
-    case Axis::y:
-      return {0, s, 0};
-    case Axis::z:
-      return {0, 0, s};
-    case Axis::none:
-      break;
-  }
-  throw InvalidArgument({}, fmt::format("FAP {} ({}) has no axis", fap.number, fap.name));
-}
+}  // namespace
 
-double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-RigidMotion rigid_motion_of(const FapFrame& frame) {
-  // A FAP absent from the frame has value 0.
+RigidMotion rigid_motion(const FapFrame& frame) {
   auto angle = [&](int fap) { return frame.value(fap) * FapuDistances{}.unit(Fapu::AU); };
   RigidMotion rigid;
   rigid.head_pitch = angle(head_pitch);
@@ -41,72 +23,50 @@ RigidMotion rigid_motion_of(const FapFrame& frame) {
   return rigid;
 }
 
-}  // namespace
-
-bool is_in_plane(int fap) {
-  const FapInfo& info = fap_info(fap);
-  return info.motion == Motion::translation && (info.axis == Axis::x || info.axis == Axis::y);
-}
-
-DisplacedFace apply_faps(const Face& neutral, const FapFrame& frame) {
-  FapuDistances units = fapu(neutral);
-  DisplacedFace result{neutral, rigid_motion_of(frame)};
+DisplacedFace apply_faps(const FaceRig& rig, const FapFrame& frame) {
+  DisplacedFace result{rig.face(), rigid_motion(frame)};
   for (int n = 1; n <= fap_count; ++n) {
-    const FapInfo& fap = fap_info(n);
-    if (!frame.has(n) || fap.motion != Motion::translation) continue;
-    Vec3 step = (frame.value(n) * units.unit(fap.unit)) * direction_of(fap);
-    for (const auto& id : fap.feature_points)
-      if (auto& point = result.face.at(id)) *point = *point + step;
+    if (!frame.has(n)) continue;
+    for (const FapStep& step : rig.steps(n)) {
+      Vec3& point = *result.face.points[std::size_t(step.point)];
+      point = point + frame.value(n) * step.model;
+    }
   }
   return result;
 }
 
-std::vector<int> in_plane_faps(const Face& face) {
-  std::vector<int> faps;
-  for (int n = 1; n <= fap_count; ++n) {
-    if (!is_in_plane(n)) continue;
-    const auto& points = fap_info(n).feature_points;
-    if (std::any_of(points.begin(), points.end(), [&](const std::string& id) { return face.at(id).has_value(); }))
-      faps.push_back(n);
-  }
-  return faps;
-}
-
-RecoveredFaps recover_faps(const Face& neutral, const Face& displaced, std::span<const int> faps) {
-  FapuDistances units = fapu(neutral);
+RecoveredFaps recover_faps(const FaceRig& rig, const Face& displaced, std::span<const int> faps) {
   RecoveredFaps result;
   for (int n : faps) {
     const FapInfo& fap = fap_info(n);
     if (fap.motion != Motion::translation)
       throw InvalidArgument(
           {}, fmt::format("FAP {} ({}) is no translation: it cannot be read from point positions", n, fap.name));
-    Vec3 direction = direction_of(fap);
     double sum = 0;
     int count = 0;
-    for (const auto& id : fap.feature_points) {
-      const auto& before = neutral.at(id);
-      const auto& after = displaced.at(id);
-      if (!before || !after) continue;
-      sum += dot(*after - *before, direction);
+    for (const FapStep& step : rig.steps(n)) {
+      const auto& after = displaced.points[std::size_t(step.point)];
+      if (!after) continue;
+      const Vec3 moved = *after - *rig.face().points[std::size_t(step.point)];
+      sum += dot(moved, step.model) / dot(step.model, step.model);
       ++count;
     }
     if (count == 0) continue;
-    double value = sum / count / units.unit(fap.unit);
+    const double value = sum / count;
     result.exact.set(n, value);
     result.rounded.set(n, std::round(value));
   }
   return result;
 }
 
-RecoveredFaps recover_faps(const Face& neutral, const Face& displaced) {
-  std::vector<int> faps = in_plane_faps(neutral);
-  return recover_faps(neutral, displaced, faps);
+RecoveredFaps recover_faps(const FaceRig& rig, const Face& displaced) {
+  return recover_faps(rig, displaced, rig.in_plane_faps());
 }
 
 std::bitset<feature_point_count> observable_points(const FapFrame& frame) {
   std::bitset<feature_point_count> observable;
   for (int n = 1; n <= fap_count; ++n) {
-    if (!frame.has(n) || !is_in_plane(n)) continue;
+    if (!frame.has(n) || !fap_info(n).in_plane()) continue;
     for (const auto& id : fap_info(n).feature_points) observable.set(std::size_t(feature_point_index(id)));
   }
   return observable;

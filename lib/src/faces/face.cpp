@@ -43,7 +43,7 @@ int checked_index(std::string_view id) {
 
 void add_pupil_problems(const Face& face, std::vector<FaceProblem>& problems) {
   std::vector<std::string> missing;
-  for (const char* pupil : {"3.5", "3.6"})
+  for (std::string_view pupil : {left_pupil_id, right_pupil_id})
     if (!face.at(pupil)) missing.emplace_back(pupil);
   if (!missing.empty())
     problems.push_back({fmt::format("pupil {} missing: the pupils anchor the normalisation and ES0, ENS0",
@@ -164,10 +164,11 @@ void check_face(const Face& face) {
 }
 
 PupilFrame pupil_frame(const Face& face) {
-  const auto& right = face.at("3.6");
-  const auto& left = face.at("3.5");
+  const auto& right = face.at(right_pupil_id);
+  const auto& left = face.at(left_pupil_id);
   if (!right || !left) {
-    throw InvalidArgument({face.source}, "the face '" + face.name + "' lacks a pupil (3.5 and 3.6 are needed)");
+    throw InvalidArgument({face.source}, fmt::format("the face '{}' lacks a pupil ({} and {} are needed)", face.name,
+                                                     left_pupil_id, right_pupil_id));
   }
   return PupilFrame(frontal(*right), frontal(*left));
 }

@@ -6,8 +6,9 @@
 #include <filesystem>
 #include <map>
 
-#include "fapkit/faces/face.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/faces/face.hpp"
 #include "core/text_input.hpp"
 
 namespace fapkit {
@@ -45,20 +46,6 @@ bool starts_with_xml(std::string_view text) {
   std::string_view body = detail::trim(text);
   if (body.starts_with("\xEF\xBB\xBF")) body.remove_prefix(3);
   return body.starts_with('<');
-}
-
-// The first line that is neither blank nor a comment.
-const TextLine* first_content_line(const std::vector<TextLine>& lines) {
-  for (const auto& line : lines) {
-    std::string_view text = detail::trim(line.text);
-    if (!text.empty() && !text.starts_with('#')) return &line;
-  }
-  return nullptr;
-}
-
-bool has_line(const std::vector<TextLine>& lines, std::string_view wanted) {
-  return std::any_of(lines.begin(), lines.end(),
-                     [&](const TextLine& line) { return detail::trim(line.text) == wanted; });
 }
 
 double number_at(const std::string& source, const TextLine& line, const Token& token, const char* what) {
@@ -384,32 +371,43 @@ Face parse_visage_fdp(std::string_view text, const std::string& source, const Wa
   return face;
 }
 
-Face load_face(const std::string& path, const WarningSink& warn) {
-  if (path == "default") return default_face();
-  std::string text = read_file(path);
-  std::string extension = lower(fs::path(path).extension().string());
-  std::vector<TextLine> lines = detail::split_lines(text);
-  if (starts_with_xml(text)) return parse_face_xml(text, path);
-  const TextLine* first = first_content_line(lines);
-  if (extension == ".csv" || (first && lower(detail::trim(first->text)).starts_with("fp,")))
-    return parse_face_csv(text, path);
-  if (has_line(lines, "#START")) {
-    std::string file = fs::path(path).filename().string();
-    std::vector<Vec3> mesh;
-    if (file.ends_with("_FDPs.txt")) {
-      fs::path vertices = fs::path(path).parent_path() / (file.substr(0, file.size() - 9) + "_vertices.vtx");
-      std::error_code code;
-      if (fs::is_regular_file(vertices, code))
-        mesh = parse_greta_vertices(read_file(vertices.string()), vertices.string());
-    }
-    if (mesh.empty() && warn)
-      warn({"W-GRETA-NO-MESH",
-            {path},
-            "no *_vertices.vtx beside this file: the written coordinates are used, though Greta takes each point "
-            "from its mesh vertex"});
-    return parse_greta_fdps(text, path, warn, mesh.empty() ? nullptr : &mesh);
+namespace {
+// Greta's player takes each point from the mesh beside the *_FDPs.txt: its *_vertices.vtx.
+std::vector<Vec3> greta_mesh_beside(const std::string& path, const WarningSink& warn) {
+  std::vector<Vec3> mesh;
+  const std::string file = fs::path(path).filename().string();
+  if (file.ends_with("_FDPs.txt")) {
+    const fs::path vertices = fs::path(path).parent_path() / (file.substr(0, file.size() - 9) + "_vertices.vtx");
+    std::error_code code;
+    if (fs::is_regular_file(vertices, code)) mesh = parse_greta_vertices(read_file(vertices.string()), vertices.string());
   }
-  if (extension == ".fdp") return parse_visage_fdp(text, path, warn);
+  if (mesh.empty() && warn)
+    warn({"W-GRETA-NO-MESH",
+          {path},
+          "no *_vertices.vtx beside this file: the written coordinates are used, though Greta takes each point "
+          "from its mesh vertex"});
+  return mesh;
+}
+}  // namespace
+
+Face load_face(const std::string& path, const WarningSink& warn) {
+  if (path == default_face_path) return default_face();
+  std::string text = read_file(path);
+  const FileKind kind = detect_file_kind(text, path);
+  require_family(kind, FileFamily::face, path);
+  switch (kind) {
+    case FileKind::face_greta: {
+      const std::vector<Vec3> mesh = greta_mesh_beside(path, warn);
+      return parse_greta_fdps(text, path, warn, mesh.empty() ? nullptr : &mesh);
+    }
+    case FileKind::face_visage: return parse_visage_fdp(text, path, warn);
+    case FileKind::face_csv: return parse_face_csv(text, path);
+    default: break;
+  }
+  // The XML reader names a wrong root element (and refuses Xface's); a damaged CSV gets the
+  // CSV reader's line and column.
+  if (starts_with_xml(text)) return parse_face_xml(text, path);
+  if (lower(fs::path(path).extension().string()) == ".csv") return parse_face_csv(text, path);
   throw ParseError({path},
                    "not a face file: expected the project's XML, CSV (fp,x,y,z), a Greta *_FDPs.txt or a "
                    "visage text .fdp");

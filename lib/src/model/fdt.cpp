@@ -10,6 +10,7 @@
 #include "fapkit/core/io.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
+#include "fapkit/core/file_kind.hpp"
 
 namespace fapkit {
 
@@ -94,11 +95,18 @@ void require_region_number(int number) {
     throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
 }
 
-FdtFormat format_from_content(std::string_view text) {
-  const std::string_view start = detail::trim(text.substr(0, 256));
-  if (start.starts_with("<")) return FdtFormat::xml;
-  if (start.starts_with("region,") || start.starts_with("region ,")) return FdtFormat::csv;
-  return FdtFormat::table;
+// The format the content shows (an FDT of another format, or another kind of file, is
+// refused); where the content says nothing, the extension's, else the text table, whose
+// reader then says what it expected.
+FdtFormat format_of(std::string_view text, const std::string& source_name) {
+  const FileKind kind = detect_file_kind(text, source_name);
+  require_family(kind, FileFamily::fdt, source_name);
+  switch (kind) {
+    case FileKind::fdt_xml: return FdtFormat::xml;
+    case FileKind::fdt_csv: return FdtFormat::csv;
+    case FileKind::fdt_table: return FdtFormat::table;
+    default: return fdt_format_for_path(source_name).value_or(FdtFormat::table);
+  }
 }
 
 }  // namespace
@@ -137,7 +145,7 @@ std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
 }
 
 Fdt parse_fdt(std::string_view text, const std::string& source_name, std::optional<FdtFormat> format) {
-  switch (format.value_or(format_from_content(text))) {
+  switch (format ? *format : format_of(text, source_name)) {
     case FdtFormat::xml: return detail::parse_fdt_xml(text, source_name);
     case FdtFormat::csv: return detail::parse_fdt_csv(text, source_name);
     case FdtFormat::table: return detail::parse_fdt_table(text, source_name);
@@ -147,7 +155,7 @@ Fdt parse_fdt(std::string_view text, const std::string& source_name, std::option
 
 Fdt read_fdt(const std::string& path) {
   const std::string text = read_file(path);
-  return parse_fdt(text, path, fdt_format_for_path(path));
+  return parse_fdt(text, path);
 }
 
 std::string format_fdt(const Fdt& table, FdtFormat format) {

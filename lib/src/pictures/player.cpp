@@ -48,24 +48,17 @@ std::string json_array(const Range& items, Format format) {
 
 // The frontal step of each point a FAP moves, per unit of its value; empty for FAPs that move
 // no point in the frontal plane.
-std::string fap_moves(const Face& face, const FapuDistances& units, const FapInfo& fap,
-                      const std::vector<int>& shown_index) {
+std::string fap_moves(const FaceRig& rig, int fap, const std::vector<int>& shown_index) {
   std::vector<std::string> moves;
-  if (is_in_plane(fap.number)) {
-    const double step = fap.sign * units.unit(fap.unit);
-    const bool along_x = fap.axis == Axis::x;
-    for (const auto& id : fap.feature_points) {
-      const int index = feature_point_index(id);
-      if (!face.points[std::size_t(index)]) continue;
-      moves.push_back(fmt::format("[{},{},{}]", shown_index[std::size_t(index)], json_number(along_x ? step : 0),
-                                  json_number(along_x ? 0 : step)));
-    }
-  }
+  if (fap_info(fap).in_plane())
+    for (const FapStep& step : rig.steps(fap))
+      moves.push_back(fmt::format("[{},{},{}]", shown_index[std::size_t(step.point)], json_number(step.model.x),
+                                  json_number(step.model.y)));
   return json_array(moves, [](const std::string& s) { return s; });
 }
 
-std::string player_data(const Face& face, const FapStream& stream, const std::string& title) {
-  const FapuDistances units = fapu(face);
+std::string player_data(const FaceRig& rig, const FapStream& stream, const std::string& title) {
+  const Face& face = rig.face();
   std::vector<int> shown_index(feature_point_count, -1);
   std::vector<std::string> points;
   for (std::size_t i = 0; i < face.points.size(); ++i)
@@ -99,7 +92,7 @@ std::string player_data(const Face& face, const FapStream& stream, const std::st
   for (int n : faps) {
     const FapInfo& fap = fap_info(n);
     fap_entries.push_back(fmt::format("{{\"n\":{},\"name\":{},\"unit\":{},\"moves\":{}}}", n, json_string(fap.name),
-                                      json_string(to_string(fap.unit)), fap_moves(face, units, fap, shown_index)));
+                                      json_string(to_string(fap.unit)), fap_moves(rig, n, shown_index)));
     value_columns.push_back(json_array(frames, [n](const FapFrame& f) { return json_number(f.value(n)); }));
   }
 
@@ -310,7 +303,7 @@ if (document.body.dataset.autoplay === "1") play();
 
 }  // namespace
 
-std::string player_html(const Face& face, const FapStream& stream, const PlayerOptions& options) {
+std::string player_html(const FaceRig& rig, const FapStream& stream, const PlayerOptions& options) {
   if (stream.frames.empty()) throw InvalidArgument({}, "the stream has no frames: nothing to play");
   const std::string title = options.title.empty() ? stream.header.name : options.title;
   const std::string shown_title = detail::svg_escape(title.empty() ? std::string("FAP stream") : title);
@@ -354,8 +347,8 @@ std::string player_html(const Face& face, const FapStream& stream, const PlayerO
 </html>
 )html",
       fmt::arg("title", shown_title), fmt::arg("style", page_style), fmt::arg("autoplay", options.autoplay ? 1 : 0),
-      fmt::arg("face", detail::svg_escape(face.name)), fmt::arg("fps", stream.header.fps),
-      fmt::arg("frames", stream.frames.size()), fmt::arg("data", player_data(face, stream, title)),
+      fmt::arg("face", detail::svg_escape(rig.face().name)), fmt::arg("fps", stream.header.fps),
+      fmt::arg("frames", stream.frames.size()), fmt::arg("data", player_data(rig, stream, title)),
       fmt::arg("script", page_script));
 }
 

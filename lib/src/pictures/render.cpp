@@ -8,8 +8,7 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
-#include "fapkit/conversion/convert.hpp"
-#include "fapkit/model/normalize.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
 #include "pictures/svg_text.hpp"
 
 namespace fapkit {
@@ -177,8 +176,9 @@ void draw_region_numbers(SvgWriter& svg, const Face& face, const RegionSet& regi
 
 // The region's bounding box in the pupil frame, padded, as grid lines bent by its map.
 void draw_grids(SvgWriter& svg, const Scene& scene, const RegionSet& regions, const Page& page) {
-  if (std::none_of(scene.maps.begin(), scene.maps.end(), [](const auto& map) { return map.has_value(); })) return;
-  const PupilFrame frame = pupil_frame(scene.neutral);
+  if (!scene.pupils || std::none_of(scene.maps.begin(), scene.maps.end(), [](const auto& map) { return map.has_value(); }))
+    return;
+  const PupilFrame& frame = *scene.pupils;
   const double pad = region_padding / page.scale() / frame.scale();
   svg.line("<g id=\"grids\" fill=\"none\" stroke-width=\"0.9\" stroke-opacity=\"0.85\">");
   for (const Region& region : regions.regions) {
@@ -335,37 +335,24 @@ const std::vector<std::vector<std::string>>& face_contours() {
   return contours;
 }
 
-Face apply_fdt(const Face& neutral, const Fdt& table, const RegionSet& regions) {
-  const PupilFrame pupils = pupil_frame(neutral);
-  Face deformed = neutral;
-  for (const Region& region : regions.regions)
-    for (int index : region.owned)
-      if (auto& p = deformed.points[std::size_t(index)]) {
-        const Vec2 moved_to = pupils.inverse(table.region(region.number).apply(pupils.forward(frontal(*p))));
-        *p = {moved_to.x, moved_to.y, p->z};
-      }
-  return deformed;
-}
+Scene face_scene(const Face& face) { return {face, std::nullopt, std::nullopt, {}}; }
 
-Scene face_scene(const Face& face) { return {face, std::nullopt, {}}; }
-
-Scene fdt_scene(const Face& neutral, const Fdt& table, const RegionSet& regions) {
-  Scene scene{neutral, apply_fdt(neutral, table, regions), {}};
+Scene fdt_scene(const FaceRig& rig, const Fdt& table) {
+  Scene scene{rig.face(), deformed_face(rig, table), rig.pupils(), {}};
   for (int k = 1; k <= region_count; ++k) scene.maps[std::size_t(k - 1)] = table.region(k);
   return scene;
 }
 
-Scene frame_scene(const Face& neutral, const FapFrame& frame, const RegionSet& regions) {
-  Scene scene{neutral, apply_faps(neutral, frame).face, {}};
-  const FrameFdt fitted = FapToFdtConverter(neutral, regions).convert(frame);
-  const double tolerance = moved_tolerance * pupil_frame(neutral).scale();
-  for (const Region& region : regions.regions) {
-    const bool any_moved = std::any_of(region.owned.begin(), region.owned.end(), [&](int index) {
-      const auto& from = neutral.points[std::size_t(index)];
-      const auto& to = scene.deformed->points[std::size_t(index)];
-      return from && to && moved(*from, *to, tolerance);
+Scene frame_scene(const FaceRig& rig, const FapFrame& frame) {
+  Scene scene{rig.face(), apply_faps(rig, frame).face, rig.pupils(), {}};
+  const FrameFdt fitted = FapToFdtConverter(rig).convert(frame);
+  const double tolerance = moved_tolerance * rig.pupils().scale();
+  for (int region = 1; region <= region_count; ++region) {
+    const auto& owned = rig.owned(region);
+    const bool any_moved = std::any_of(owned.begin(), owned.end(), [&](int index) {
+      return moved(*rig.face().points[std::size_t(index)], *scene.deformed->points[std::size_t(index)], tolerance);
     });
-    if (any_moved) scene.maps[std::size_t(region.number - 1)] = fitted.table.region(region.number);
+    if (any_moved) scene.maps[std::size_t(region - 1)] = fitted.table.region(region);
   }
   return scene;
 }
@@ -390,7 +377,8 @@ std::string render_svg(const Scene& scene, const Legend& legend, const RenderOpt
   draw_regions(svg, scene.neutral, regions, page);
   draw_grids(svg, scene, regions, page);
   if (scene.deformed) {
-    const double tolerance = moved_tolerance * pupil_frame(scene.neutral).scale();
+    // A scene built by hand without its pupil frame draws every move.
+    const double tolerance = scene.pupils ? moved_tolerance * scene.pupils->scale() : 0;
     draw_contours(svg, scene.neutral, page, "neutral-contours", "#9a9a9a", " stroke-dasharray=\"4 3\"");
     draw_contours(svg, *scene.deformed, page, "deformed-contours", "#c0182a", "");
     draw_arrows(svg, scene.neutral, *scene.deformed, page, tolerance);

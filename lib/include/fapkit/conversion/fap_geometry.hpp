@@ -1,12 +1,12 @@
 #pragma once
-// FAPs to feature-point positions and back. A translation FAP moves its feature point by
-// value x FAPU along its axis and sign (fap_info()); head rotations (48-50) and eyeball
-// rotations (23-26) are rigid channels, returned apart and never applied to the points.
+// FAPs to feature-point positions and back, on a prepared face. A translation FAP moves its
+// feature points by value x their step (FaceRig::steps: FAPU along the FAP's axis and sign);
+// head rotations (48-50) and eyeball rotations (23-26) are rigid channels, returned apart and
+// never applied to the points.
 #include <bitset>
 #include <span>
-#include <vector>
 
-#include "fapkit/faces/face.hpp"
+#include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -23,34 +23,30 @@ struct RigidMotion {
   friend bool operator==(const RigidMotion&, const RigidMotion&) = default;
 };
 
+// The rigid channels of a frame; a FAP absent from the frame has value 0.
+RigidMotion rigid_motion(const FapFrame& frame);
+
 struct DisplacedFace {
-  Face face;  // the neutral face with every translation FAP of the frame applied
+  Face face;  // the rig's face with every translation FAP of the frame applied
   RigidMotion rigid;
 };
 
-// True for FAPs that translate a point within the frontal plane (axis x or y).
-bool is_in_plane(int fap);
-
-// Applies a frame's low-level translation FAPs to a neutral face, in the units fapu(neutral)
-// gives; FAPs whose point is absent move nothing. High-level FAPs (1, 2), pupil dilation and
-// tongue roll do not move points. Throws InvalidArgument when the face has no FAPU.
-DisplacedFace apply_faps(const Face& neutral, const FapFrame& frame);
-
-// The in-plane translation FAPs whose feature points the face has, ascending.
-std::vector<int> in_plane_faps(const Face& face);
+// Applies a frame's low-level translation FAPs to the rig's face; FAPs whose points are
+// absent move nothing. High-level FAPs (1, 2), pupil dilation and tongue roll move no point.
+DisplacedFace apply_faps(const FaceRig& rig, const FapFrame& frame);
 
 struct RecoveredFaps {
   FapFrame exact;    // the values as measured
   FapFrame rounded;  // the same, rounded to integers
 };
-// The FAP values that move `neutral` to `displaced`: each FAP's displacement of its point
-// along its axis and sign, over its unit (the mean over its points where it moves several).
-// Only the translation FAPs listed are set, and only those whose points both faces have;
-// values are not clamped to a FAP's direction or range. Throws InvalidArgument for a FAP
-// that is no translation.
-RecoveredFaps recover_faps(const Face& neutral, const Face& displaced, std::span<const int> faps);
-// The same for in_plane_faps(neutral).
-RecoveredFaps recover_faps(const Face& neutral, const Face& displaced);
+// The FAP values that move the rig's face to `displaced`: each FAP's displacement of its
+// points along its step, over the step's length (the mean over its points where it moves
+// several). Only the translation FAPs listed are set, and only where both faces have the
+// points; values are not clamped to a FAP's direction or range. Throws InvalidArgument for
+// a FAP that is no translation.
+RecoveredFaps recover_faps(const FaceRig& rig, const Face& displaced, std::span<const int> faps);
+// The same for rig.in_plane_faps().
+RecoveredFaps recover_faps(const FaceRig& rig, const Face& displaced);
 
 // The feature points (by dense index) a frame observes: those with at least one in-plane
 // FAP present in the frame, whatever its value (a FAP present with value 0 says that the

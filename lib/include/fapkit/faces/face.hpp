@@ -14,6 +14,13 @@
 
 namespace fapkit {
 
+// The pupils anchor the paper's normalisation: FP 3.6 is the subject's right pupil (the image's
+// left, p1), FP 3.5 the left one (p2).
+inline constexpr std::string_view right_pupil_id = "3.6";
+inline constexpr std::string_view left_pupil_id = "3.5";
+// The path that names the built-in face wherever a face file is asked for.
+inline constexpr std::string_view default_face_path = "default";
+
 // The five FAPU distances of a neutral face (X0, in the face's own length unit).
 struct FapuDistances {
   double irisd0 = 0, es0 = 0, ens0 = 0, mns0 = 0, mw0 = 0;
@@ -73,7 +80,7 @@ const Face& default_face();
 
 // By extension and content: .xml (the project's format; an Xface .fdp in XML is refused),
 // .csv, Greta *_FDPs.txt (with its *_vertices.vtx beside it when present), .fdp (visage
-// text, or Xface XML, which is refused: it has no coordinates). "default" is default_face().
+// text, or Xface XML, which is refused: it has no coordinates). default_face_path is default_face().
 Face load_face(const std::string& path, const WarningSink& warn = {});
 
 // <face name="..."><fapu .../>? <point id="2.1" x= y= z= [vertex=]/>...</face>

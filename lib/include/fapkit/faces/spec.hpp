@@ -32,6 +32,9 @@ struct FapInfo {
   int range = 0;           // default I-frame range, quantised (visage decoder); 0 for FAPs 1-2
   Side side = Side::center;
   int mirror = 0;          // FAP number of the left/right twin, 0 when none
+
+  // A translation within the frontal plane (axis x or y): what the 2D model sees.
+  bool in_plane() const { return motion == Motion::translation && (axis == Axis::x || axis == Axis::y); }
 };
 
 struct FeaturePointInfo {

@@ -41,10 +41,11 @@ std::optional<FdtFormat> fdt_format_for_path(std::string_view path);
 
 // Parses a table held in memory; `source_name` names it in error messages (and, for CSV,
 // which carries no metadata, gives the expression name: its file stem). When format is
-// not given it is told from the content. Throws ParseError with file, line and column.
+// not given it is told as read_fdt tells it. Throws ParseError with file, line and column.
 Fdt parse_fdt(std::string_view text, const std::string& source_name = {}, std::optional<FdtFormat> format = {});
-// Reads a file ("-" = standard input) in the format of its extension, or told from the
-// content when the extension says nothing. Throws IoError or ParseError.
+// Reads a file ("-" = standard input) in the format its content shows (detect_file_kind), or
+// its extension's when the content says nothing. A file of another kind (a FAP stream, a
+// face) is refused with a message that names it. Throws IoError or ParseError.
 Fdt read_fdt(const std::string& path);
 
 // The text of the table. Numbers are lossless: every group (parameters, std) is written

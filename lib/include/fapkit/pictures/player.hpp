@@ -12,7 +12,7 @@
 // "values", "plot", "errors" (script errors are written there).
 #include <string>
 
-#include "fapkit/faces/face.hpp"
+#include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -22,7 +22,7 @@ struct PlayerOptions {
   bool autoplay = true;
 };
 
-// Throws InvalidArgument when the face has no FAPU or the stream has no frames.
-std::string player_html(const Face& face, const FapStream& stream, const PlayerOptions& options = {});
+// Throws InvalidArgument when the stream has no frames.
+std::string player_html(const FaceRig& rig, const FapStream& stream, const PlayerOptions& options = {});
 
 }  // namespace fapkit

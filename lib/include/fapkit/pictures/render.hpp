@@ -16,11 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/faces/face.hpp"
-#include "fapkit/streams/fap_stream.hpp"
-#include "fapkit/model/fdt.hpp"
-#include "fapkit/model/quadratic_map.hpp"
 #include "fapkit/faces/regions.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/model/normalize.hpp"
+#include "fapkit/model/quadratic_map.hpp"
+#include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
 
@@ -28,8 +30,10 @@ namespace fapkit {
 struct Scene {
   Face neutral;
   std::optional<Face> deformed;
-  // Per region ([k - 1] is region k), the map in the neutral face's pupil frame (PupilFrame
-  // of 3.6 and 3.5) that the picture shows as a warped grid; empty: no grid for that region.
+  // The neutral face's pupil frame, for a deformation: the frame its maps work in.
+  std::optional<PupilFrame> pupils;
+  // Per region ([k - 1] is region k), the map in the pupil frame that the picture shows as a
+  // warped grid; empty: no grid for that region.
   std::array<std::optional<QuadraticMap>, region_count> maps;
 };
 
@@ -46,20 +50,14 @@ struct RenderOptions {
 
 // The neutral face alone.
 Scene face_scene(const Face& face);
-// An FDT on a face: each region's map moves the region's owned points in the pupil frame.
-// Throws InvalidArgument when the face lacks a pupil.
-Scene fdt_scene(const Face& neutral, const Fdt& table, const RegionSet& regions = default_regions());
+// An FDT on a face: each region's map moves the region's owned points (deformed_face).
+Scene fdt_scene(const FaceRig& rig, const Fdt& table);
 // A FAP frame on a face (apply_faps); each region's grid is the map FapToFdtConverter fits
-// (convert.hpp), for the regions where an owned point moved.
-Scene frame_scene(const Face& neutral, const FapFrame& frame, const RegionSet& regions = default_regions());
+// (fap_to_fdt.hpp), for the regions where an owned point moved.
+Scene frame_scene(const FaceRig& rig, const FapFrame& frame);
 
 std::string render_svg(const Scene& scene, const Legend& legend, const RenderOptions& options = {},
                        const RegionSet& regions = default_regions());
-
-// The FDT's deformed face: each region's map applied to its owned points, normalised by the
-// face's pupils and back; points no region owns stay put, z is kept. Throws InvalidArgument
-// when the face lacks a pupil.
-Face apply_fdt(const Face& neutral, const Fdt& table, const RegionSet& regions = default_regions());
 
 // Polylines through feature points that outline eyes, brows, nose, lips, jaw and hairline,
 // by point id; a polyline that ends where it starts is closed. Drawn where the points exist.

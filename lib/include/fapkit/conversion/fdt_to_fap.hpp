@@ -1,0 +1,56 @@
+#pragma once
+// Facial Deformation Tables to FAP values on a prepared face, and animations of a table.
+//
+// Each region's map moves the region's owned points of the normalised neutral face
+// (deformed_points); each representable FAP reads its point's displacement along its step.
+// FAPs a 2D model cannot give (depth, rotations) stay unmasked.
+#include <vector>
+
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/streams/fap_stream.hpp"
+
+namespace fapkit {
+
+// A FAP's value is linear in its point's normalised displacement d: value = d . step / |step|^2
+// with the FAP's normalised step, so the weights come from the rig once and a table costs one
+// map application per owned point. Thread-safe (no state changes after construction).
+class FdtToFapConverter {
+ public:
+  explicit FdtToFapConverter(FaceRig rig);
+
+  // The FAP values (unrounded) that the table gives: one per representable FAP.
+  // Unidirectional FAPs (open_jaw, lift cheek) are not clamped here.
+  FapFrame convert(const Fdt& table) const;
+
+  const FaceRig& rig() const { return rig_; }
+
+ private:
+  struct Target {
+    int fap = 0;
+    int point = 0;
+    Vec2 weight;  // FAP value per unit of normalised displacement
+  };
+  FaceRig rig_;
+  std::vector<Target> targets_;
+};
+
+struct AnimationOptions {
+  double fps = 25;
+  double onset = 0.5;   // seconds from neutral to apex
+  double hold = 1.0;    // seconds at the apex
+  double offset = 0.5;  // seconds back to neutral
+  double intensity = 1; // blends the FDT toward identity: 0 neutral, 1 the table as it is
+};
+
+// The envelope weight (0..1) at time t seconds: a raised-cosine onset, a hold, a
+// raised-cosine offset.
+double envelope(const AnimationOptions& options, double t);
+
+// An animation of the table: round((onset + hold + offset) * fps) + 1 frames numbered from 0,
+// each FAP value = round(envelope x intensity x apex value), which is exactly the FDT blended
+// toward identity by that weight. Negative values of unidirectional FAPs become 0. Throws
+// InvalidArgument for fps <= 0, negative durations or a non-finite intensity.
+FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options);
+
+}  // namespace fapkit

@@ -1,0 +1,108 @@
+#include "fapkit/conversion/face_rig.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace fapkit {
+namespace {
+
+std::size_t at(int index) { return static_cast<std::size_t>(index); }
+
+// The unit vector a positive value of a translation FAP moves its points along.
+Vec3 direction_of(const FapInfo& fap) {
+  const double sign = fap.sign;
+  switch (fap.axis) {
+    case Axis::x: return {sign, 0, 0};
+    case Axis::y: return {0, sign, 0};
+    case Axis::z: return {0, 0, sign};
+    case Axis::none: break;
+  }
+  throw InvalidArgument({}, fmt::format("FAP {} ({}) is a translation without an axis", fap.number, fap.name));
+}
+
+FapuDistances checked_units(const Face& face) {
+  const FapuDistances units = fapu(face);
+  for (double distance : {units.irisd0, units.es0, units.ens0, units.mns0, units.mw0})
+    if (!(distance > 0) || !std::isfinite(distance))
+      throw InvalidArgument({face.source}, fmt::format("the face '{}' has a FAPU distance that is not a positive "
+                                                       "length (IRISD0 {:g}, ES0 {:g}, ENS0 {:g}, MNS0 {:g}, MW0 {:g})",
+                                                       face.name, units.irisd0, units.es0, units.ens0, units.mns0,
+                                                       units.mw0));
+  return units;
+}
+
+}  // namespace
+
+FaceRig::Data::Data(const Face& face, const RegionSet& regions)
+    : face(face), regions(regions), pupils(pupil_frame(face)), units(checked_units(face)) {}
+
+FaceRig::FaceRig(const Face& face, const RegionSet& regions) {
+  auto data = std::make_shared<Data>(face, regions);
+  for (int point = 0; point < feature_point_count; ++point) {
+    if (const auto& position = face.points[at(point)]) {
+      data->present[at(point)] = true;
+      data->neutral[at(point)] = data->pupils.forward(frontal(*position));
+    }
+  }
+  for (int n = 1; n <= fap_count; ++n) {
+    data->first_step[at(n)] = data->steps.size();
+    const FapInfo& fap = fap_info(n);
+    if (fap.motion != Motion::translation) continue;
+    const Vec3 step = data->units.unit(fap.unit) * direction_of(fap);
+    for (const std::string& id : fap.feature_points) {
+      const int point = feature_point_index(id);
+      if (!data->present[at(point)]) continue;
+      const Vec2 model = frontal(*face.points[at(point)]);
+      const Vec2 normalised = data->pupils.forward(model + frontal(step)) - data->pupils.forward(model);
+      data->steps.push_back({point, step, normalised});
+    }
+    const bool moves_a_point = data->steps.size() > data->first_step[at(n)];
+    if (moves_a_point && fap.in_plane()) {
+      data->in_plane_faps.push_back(n);
+      if (regions.owner(data->steps[data->first_step[at(n)]].point) > 0) data->representable_faps.push_back(n);
+    }
+  }
+  data->first_step[at(fap_count + 1)] = data->steps.size();
+  for (const Region& region : regions.regions) {
+    for (int point : region.owned)
+      if (data->present[at(point)]) data->owned[at(region.number - 1)].push_back(point);
+    for (int point : region.shared)
+      if (data->present[at(point)]) data->shared[at(region.number - 1)].push_back(point);
+  }
+  data_ = std::move(data);
+}
+
+std::span<const FapStep> FaceRig::steps(int fap) const {
+  if (fap < 1 || fap > fap_count) throw InvalidArgument({}, fmt::format("FAP {} is outside 1..{}", fap, fap_count));
+  const std::size_t first = data_->first_step[at(fap)], last = data_->first_step[at(fap + 1)];
+  return {data_->steps.data() + first, last - first};
+}
+
+const FaceRig& default_rig() {
+  static const FaceRig rig(default_face(), default_regions());
+  return rig;
+}
+
+RigPoints deformed_points(const FaceRig& rig, const Fdt& table) {
+  RigPoints moved = rig.neutral();
+  for (int region = 1; region <= region_count; ++region) {
+    const QuadraticMap& map = table.region(region);
+    for (int point : rig.owned(region)) moved[at(point)] = map.apply(moved[at(point)]);
+  }
+  return moved;
+}
+
+Face deformed_face(const FaceRig& rig, const Fdt& table) {
+  const RigPoints moved = deformed_points(rig, table);
+  Face deformed = rig.face();
+  for (int region = 1; region <= region_count; ++region)
+    for (int point : rig.owned(region)) {
+      Vec3& position = *deformed.points[at(point)];
+      const Vec2 model = rig.pupils().inverse(moved[at(point)]);
+      position = {model.x, model.y, position.z};
+    }
+  return deformed;
+}
+
+}  // namespace fapkit

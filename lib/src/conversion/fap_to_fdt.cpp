@@ -1,0 +1,114 @@
+#include "fapkit/conversion/fap_to_fdt.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace fapkit {
+namespace {
+std::size_t at(int index) { return static_cast<std::size_t>(index); }
+}  // namespace
+
+FapToFdtConverter::FapToFdtConverter(FaceRig rig, ConvertOptions options)
+    : rig_(std::move(rig)),
+      options_(options),
+      pupil_points_{feature_point_index(left_pupil_id), feature_point_index(right_pupil_id)} {
+  for (int region = 1; region <= region_count; ++region) {
+    auto& candidates = candidates_[at(region - 1)];
+    candidates = rig_.owned(region);
+    if (options_.use_shared_points)
+      candidates.insert(candidates.end(), rig_.shared(region).begin(), rig_.shared(region).end());
+    if (candidates.size() > 64)
+      throw InvalidArgument({}, "region " + std::to_string(region) + " has more than 64 points");
+  }
+}
+
+void FapToFdtConverter::targets(const FapFrame& frame, RigPoints& moved) const {
+  moved = rig_.neutral();
+  for (int fap : rig_.in_plane_faps()) {
+    if (!frame.has(fap)) continue;
+    for (const FapStep& step : rig_.steps(fap))
+      moved[at(step.point)] = moved[at(step.point)] + frame.value(fap) * step.normalised;
+  }
+}
+
+std::array<bool, feature_point_count> FapToFdtConverter::observed(const FapFrame& frame) const {
+  std::array<bool, feature_point_count> seen{};
+  for (int fap : rig_.in_plane_faps())
+    if (frame.has(fap))
+      for (const FapStep& step : rig_.steps(fap)) seen[at(step.point)] = true;
+  // In-plane FAPs never move the pupils, and the normalisation pins them: a shared pupil is
+  // a known fixed point in every frame.
+  for (int pupil : pupil_points_) seen[at(pupil)] = true;
+  return seen;
+}
+
+const QuadraticFitter& FapToFdtConverter::fitter(int region, std::uint64_t observed_key,
+                                                 std::span<const int> points) const {
+  auto& last = last_[at(region - 1)];
+  if (last.second && last.first == observed_key) return *last.second;
+  auto& cache = fitters_[at(region - 1)];
+  auto found = cache.find(observed_key);
+  if (found == cache.end()) {
+    std::vector<Vec2> sources;
+    sources.reserve(points.size());
+    for (int point : points) sources.push_back(rig_.neutral(point));
+    found = cache.emplace(observed_key, QuadraticFitter(sources, options_.fit)).first;
+  }
+  last = {observed_key, &found->second};
+  return found->second;
+}
+
+template <class Visit>
+void FapToFdtConverter::fit_regions(const FapFrame& frame, Visit&& visit) const {
+  RigPoints moved;
+  targets(frame, moved);
+  const auto seen = observed(frame);
+  std::array<int, 64> points;
+  std::array<Vec2, 64> goal;
+  for (int region = 1; region <= region_count; ++region) {
+    // The fit takes the region's observed candidates; the key names that subset for the cache.
+    std::size_t count = 0;
+    std::uint64_t key = 0;
+    const auto& candidates = candidates_[at(region - 1)];
+    for (std::size_t position = 0; position < candidates.size(); ++position) {
+      const int point = candidates[position];
+      if (!seen[at(point)]) continue;
+      key |= std::uint64_t{1} << position;
+      points[count] = point;
+      goal[count++] = moved[at(point)];
+    }
+    visit(region, fitter(region, key, {points.data(), count}), std::span<const Vec2>(goal.data(), count));
+  }
+}
+
+FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
+  FrameFdt result;
+  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
+    FitResult fit = fitter.fit(goal);
+    result.table.region(region) = fit.map;
+    result.report[at(region - 1)] = {region, fit.points, fit.rank, fit.condition, fit.rms_residual, fit.model,
+                                     fit.bounded};
+  });
+  return result;
+}
+
+Fdt FapToFdtConverter::convert_table(const FapFrame& frame) const {
+  Fdt table;
+  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
+    table.region(region) = fitter.solve(goal);
+  });
+  return table;
+}
+
+double FapToFdtConverter::displacement(const FapFrame& frame) const {
+  RigPoints moved;
+  targets(frame, moved);
+  double sum = 0;
+  for (int point = 0; point < feature_point_count; ++point) {
+    const Vec2 delta = moved[at(point)] - rig_.neutral(point);
+    sum += dot(delta, delta);
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace fapkit

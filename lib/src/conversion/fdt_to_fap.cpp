@@ -1,0 +1,67 @@
+#include "fapkit/conversion/fdt_to_fap.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace fapkit {
+
+FdtToFapConverter::FdtToFapConverter(FaceRig rig) : rig_(std::move(rig)) {
+  for (int fap : rig_.representable_faps()) {
+    const FapStep& step = rig_.steps(fap).front();
+    targets_.push_back({fap, step.point, (1 / dot(step.normalised, step.normalised)) * step.normalised});
+  }
+}
+
+FapFrame FdtToFapConverter::convert(const Fdt& table) const {
+  const RigPoints moved = deformed_points(rig_, table);
+  FapFrame frame;
+  for (const Target& target : targets_)
+    frame.set(target.fap, dot(moved[std::size_t(target.point)] - rig_.neutral(target.point), target.weight));
+  return frame;
+}
+
+double envelope(const AnimationOptions& options, double t) {
+  auto rise = [](double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * s); };
+  if (t < 0) return 0;
+  if (t < options.onset) return rise(t / options.onset);
+  t -= options.onset;
+  if (t <= options.hold) return 1;
+  t -= options.hold;
+  if (t < options.offset) return rise(1 - t / options.offset);
+  return 0;
+}
+
+FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options) {
+  if (!(options.fps > 0) || !std::isfinite(options.fps))
+    throw InvalidArgument({}, "fps must be a positive number");
+  if (!(options.onset >= 0 && options.hold >= 0 && options.offset >= 0))
+    throw InvalidArgument({}, "onset, hold and offset must be non-negative seconds");
+  if (!std::isfinite(options.intensity)) throw InvalidArgument({}, "intensity must be a finite number");
+  const double duration = options.onset + options.hold + options.offset;
+  if (!std::isfinite(duration) || duration * options.fps > 1e8)
+    throw InvalidArgument({}, "the animation would be longer than 10^8 frames");
+
+  const FapFrame apex = converter.convert(table);
+  FapStream stream;
+  stream.header.present = true;
+  stream.header.name = table.expression.empty() ? "fdt2fap" : table.expression;
+  stream.header.fps = options.fps;
+  const auto last = static_cast<long long>(std::llround(duration * options.fps));
+  stream.frames.reserve(static_cast<std::size_t>(last + 1));
+  for (long long index = 0; index <= last; ++index) {
+    const double weight = envelope(options, static_cast<double>(index) / options.fps) * options.intensity;
+    FapFrame frame;
+    frame.number = index;
+    for (int fap = 3; fap <= fap_count; ++fap) {
+      if (!apex.has(fap)) continue;
+      double value = std::round(weight * apex.value(fap));
+      if (!fap_info(fap).bidirectional && value < 0) value = 0;
+      frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
+    }
+    stream.frames.push_back(frame);
+  }
+  stream.header.declared_frames = last + 1;
+  return stream;
+}
+
+}  // namespace fapkit

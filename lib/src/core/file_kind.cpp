@@ -1,0 +1,188 @@
+#include "fapkit/core/file_kind.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+#include "core/text_input.hpp"
+#include "fapkit/core/error.hpp"
+
+namespace fapkit {
+namespace {
+
+constexpr std::string_view stream_commands = "fapkit info, validate, convert, compare, fap2fdt, roundtrip, render, player";
+constexpr std::string_view fdt_commands = "fapkit fdt show, fdt compare, fdt mean, fdt2fap, render";
+constexpr std::string_view face_commands = "fapkit face info, render, and --face of every command";
+
+constexpr std::array<FileKindInfo, 11> kinds = {{
+    {FileKind::unknown, FileFamily::none, "of no kind fapkit knows", "no fapkit command"},
+    {FileKind::fap_stream, FileFamily::stream, "a FAP stream", stream_commands},
+    {FileKind::fdt_xml, FileFamily::fdt, "an FDT (XML)", fdt_commands},
+    {FileKind::fdt_csv, FileFamily::fdt, "an FDT (CSV)", fdt_commands},
+    {FileKind::fdt_table, FileFamily::fdt, "an FDT (text table)", fdt_commands},
+    {FileKind::fdt_frames_csv, FileFamily::fdt_frames, "a per-frame FDT CSV (fap2fdt --all)",
+     "a program that reads CSV (fapkit writes it)"},
+    {FileKind::face_xml, FileFamily::face, "a face (XML)", face_commands},
+    {FileKind::face_csv, FileFamily::face, "a face (CSV)", face_commands},
+    {FileKind::face_greta, FileFamily::face, "a Greta face (*_FDPs.txt)", face_commands},
+    {FileKind::face_visage, FileFamily::face, "a visage face (text .fdp)", face_commands},
+    {FileKind::face_xface, FileFamily::face, "an Xface face (XML .fdp, no coordinates)", "no fapkit command"},
+}};
+
+struct FamilyName {
+  FileFamily family;
+  std::string_view name;
+};
+constexpr std::array<FamilyName, 5> family_names = {{
+    {FileFamily::none, "a file fapkit knows"},
+    {FileFamily::stream, "a FAP stream"},
+    {FileFamily::fdt, "an FDT"},
+    {FileFamily::fdt_frames, "a per-frame FDT CSV"},
+    {FileFamily::face, "a face"},
+}};
+
+struct ExtensionRule {
+  std::string_view extension;
+  FileKind kind;
+};
+// Where the content is silent: the extension's usual kind.
+constexpr std::array<ExtensionRule, 3> extension_rules = {{
+    {".fap", FileKind::fap_stream},
+    {".fdt", FileKind::fdt_xml},
+    {".fdp", FileKind::face_visage},
+}};
+
+struct RootRule {
+  std::string_view element;
+  FileKind kind;
+};
+constexpr std::array<RootRule, 3> xml_roots = {{
+    {"fdt", FileKind::fdt_xml},
+    {"face", FileKind::face_xml},
+    {"xfdp", FileKind::face_xface},
+}};
+
+struct HeaderRule {
+  std::string_view prefix;  // of the first content line, lower case, spaces removed
+  FileKind kind;
+};
+constexpr std::array<HeaderRule, 5> header_rules = {{
+    {"frame,region,", FileKind::fdt_frames_csv},
+    {"region,", FileKind::fdt_csv},
+    {"fp,", FileKind::face_csv},
+    {"expression:", FileKind::fdt_table},
+    {"subjects:", FileKind::fdt_table},
+}};
+
+std::string squeezed_lower(std::string_view text) {
+  std::string out;
+  for (char c : text)
+    if (c != ' ' && c != '\t') out += char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return out;
+}
+
+// The name of the first element after the prolog (declarations, comments, doctype).
+std::string_view xml_root(std::string_view text) {
+  std::size_t at = 0;
+  while ((at = text.find('<', at)) != std::string_view::npos) {
+    const std::string_view rest = text.substr(at + 1);
+    if (rest.starts_with("?") || rest.starts_with("!")) {
+      const std::size_t end = text.find(rest.starts_with("!--") ? "-->" : ">", at);
+      if (end == std::string_view::npos) return {};
+      at = end + 1;
+      continue;
+    }
+    const std::size_t end = rest.find_first_of(" \t\r\n/>");
+    return rest.substr(0, end);
+  }
+  return {};
+}
+
+bool all_digits(std::string_view token) {
+  return !token.empty() && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool is_number(std::string_view token) { return detail::parse_double(token).has_value(); }
+
+// A FAP stream starts with a header "version name... fps frames", a mask line (68 or 69
+// entries of 0/1) or, as SEMAINE writes, a lone frame count.
+bool looks_like_fap_start(std::string_view line) {
+  const auto tokens = detail::tokenize(line);
+  if (tokens.empty()) return false;
+  if (tokens.size() == 1) return all_digits(tokens[0].text);
+  if (tokens.size() >= 68 && std::all_of(tokens.begin(), tokens.end(), [](const detail::Token& t) {
+        return t.text == "0" || t.text == "1";
+      }))
+    return true;
+  return tokens.size() >= 3 && (tokens[0].text == "2.1" || tokens[0].text == "2.0") &&
+         is_number(tokens[tokens.size() - 1].text) && is_number(tokens[tokens.size() - 2].text);
+}
+
+FileKind by_content(std::string_view text) {
+  std::string_view body = text;
+  if (body.starts_with("\xEF\xBB\xBF")) body.remove_prefix(3);
+  body = detail::trim(body);
+  if (body.starts_with('<')) {
+    const std::string_view root = xml_root(body);
+    for (const RootRule& rule : xml_roots)
+      if (root == rule.element) return rule.kind;
+    return FileKind::unknown;
+  }
+  const auto lines = detail::split_lines(body);
+  if (std::any_of(lines.begin(), lines.end(), [](const auto& l) { return detail::trim(l.text) == "#START"; }))
+    return FileKind::face_greta;
+  for (const auto& line : lines) {
+    const std::string_view content = detail::trim(line.text);
+    if (content.empty() || content.starts_with('#')) continue;
+    const std::string header = squeezed_lower(content);
+    for (const HeaderRule& rule : header_rules)
+      if (header.starts_with(rule.prefix)) return rule.kind;
+    return looks_like_fap_start(content) ? FileKind::fap_stream : FileKind::unknown;
+  }
+  return FileKind::unknown;
+}
+
+}  // namespace
+
+const FileKindInfo& file_kind_info(FileKind kind) {
+  for (const FileKindInfo& info : kinds)
+    if (info.kind == kind) return info;
+  return kinds.front();
+}
+
+std::span<const FileKindInfo> file_kinds() { return kinds; }
+
+FileKind detect_file_kind(std::string_view text, std::string_view path) {
+  if (const FileKind kind = by_content(text); kind != FileKind::unknown) return kind;
+  const std::string extension = squeezed_lower(std::filesystem::path(path).extension().string());
+  for (const ExtensionRule& rule : extension_rules)
+    if (extension == rule.extension) return rule.kind;
+  return FileKind::unknown;
+}
+
+FileKind detect_file_kind_of(const std::string& path) {
+  if (path == "-") return detect_file_kind({}, path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError({path}, "cannot open the file");
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  // A cut last line would look like another kind of line: keep whole lines only.
+  if (!in.eof())
+    if (const std::size_t end = head.rfind('\n'); end != std::string::npos) head.resize(end + 1);
+  return detect_file_kind(head, path);
+}
+
+void require_family(FileKind kind, FileFamily wanted, const std::string& path) {
+  const FileKindInfo& info = file_kind_info(kind);
+  if (info.family == FileFamily::none || info.family == wanted) return;
+  const auto named = std::find_if(family_names.begin(), family_names.end(),
+                                  [&](const FamilyName& entry) { return entry.family == wanted; });
+  const std::string_view wanted_name = named == family_names.end() ? family_names.front().name : named->name;
+  throw ParseError({path}, fmt::format("this is {}, not {}: {} take it", info.description, wanted_name, info.commands));
+}
+
+}  // namespace fapkit
