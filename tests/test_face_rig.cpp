@@ -1,0 +1,108 @@
+// The prepared face: one place for each FAP's step, the normalised neutral points and the
+// regions' points, and the one function that applies a table to them.
+#include <algorithm>
+
+#include "fapkit/conversion/evaluation.hpp"
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fap_geometry.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+
+TEST_CASE("a FAP's step is its FAPU along its axis and sign, in model and in pupil-normalised units") {
+  const FaceRig& rig = default_rig();
+  const FapuDistances units = fapu(default_face());
+  REQUIRE(rig.steps(53).size() == 1);
+  CHECK(rig.steps(53)[0].point == feature_point_index("8.3"));
+  CHECK(rig.steps(53)[0].model.x == doctest::Approx(units.mw0 / 1024));  // to the subject's left: +x
+  CHECK(rig.steps(3)[0].model.y == doctest::Approx(-units.mns0 / 1024));  // open_jaw: down
+  CHECK(rig.steps(14)[0].model.z == doctest::Approx(units.mns0 / 1024));  // thrust_jaw: forward
+  CHECK(rig.steps(14)[0].normalised == Vec2{});                          // depth is not in the frontal plane
+  for (int none : {1, 2, 23, 29, 47, 48, 50}) CHECK(rig.steps(none).empty());
+  CHECK_THROWS_AS(rig.steps(0), InvalidArgument);
+  CHECK_THROWS_AS(rig.steps(69), InvalidArgument);
+
+  // The normalised step is what the pupil frame makes of the model step, for every FAP.
+  for (int fap : rig.in_plane_faps()) {
+    CAPTURE(fap);
+    FapFrame one;
+    one.set(fap, 1);
+    const Face moved = apply_faps(rig, one).face;
+    for (const FapStep& step : rig.steps(fap)) {
+      const Vec2 expected = rig.pupils().forward(frontal(*moved.points[std::size_t(step.point)])) - rig.neutral(step.point);
+      CHECK(step.normalised.x == doctest::Approx(expected.x).epsilon(1e-12).scale(1e-9));
+      CHECK(step.normalised.y == doctest::Approx(expected.y).epsilon(1e-12).scale(1e-9));
+    }
+  }
+}
+
+TEST_CASE("the rig lists what conversions need and nothing a face lacks") {
+  const FaceRig& rig = default_rig();
+  for (int fap : rig.representable_faps()) {
+    CAPTURE(fap);
+    CHECK(fap_info(fap).in_plane());
+    CHECK(rig.regions().owner(rig.steps(fap).front().point) > 0);
+  }
+  // Every in-plane FAP with an owned point is representable; the others are not.
+  for (int fap : rig.in_plane_faps()) {
+    const bool owned = rig.regions().owner(rig.steps(fap).front().point) > 0;
+    CHECK(owned == std::binary_search(rig.representable_faps().begin(), rig.representable_faps().end(), fap));
+  }
+  std::size_t owned_points = 0;
+  for (int region = 1; region <= region_count; ++region) owned_points += rig.owned(region).size();
+  CHECK(owned_points == 60);
+
+  Face partial = default_face();
+  partial.at("8.3").reset();
+  partial.declared_fapu = fapu(default_face());  // MW0 cannot be measured without 8.3
+  const FaceRig without(partial);
+  CHECK(without.steps(53).empty());
+  CHECK_FALSE(without.has(feature_point_index("8.3")));
+  CHECK(without.representable_faps().size() + 2 == rig.representable_faps().size());  // 53 and 59 move 8.3
+  const auto& lip = without.owned(default_regions().owner(feature_point_index("8.3")));
+  CHECK(std::count(lip.begin(), lip.end(), feature_point_index("8.3")) == 0);
+}
+
+TEST_CASE("a rig refuses faces that no FAP value can be measured on") {
+  Face no_pupil = default_face();
+  no_pupil.at(left_pupil_id).reset();
+  CHECK_THROWS_AS(FaceRig{no_pupil}, InvalidArgument);
+  Face same_pupils = default_face();
+  same_pupils.at(left_pupil_id) = same_pupils.at(right_pupil_id);
+  CHECK_THROWS_AS(FaceRig{same_pupils}, InvalidArgument);
+  Face flat = default_face();
+  flat.declared_fapu = FapuDistances{10, 60, 40, 0, 50};  // MNS0 = 0: a FAP step of no length
+  CHECK_THROWS_WITH_AS(FaceRig{flat}, doctest::Contains("MNS0 0"), InvalidArgument);
+}
+
+TEST_CASE("copies of a rig are the same preparation; round trips need one") {
+  const FaceRig rig(default_face());
+  const FaceRig copy = rig;
+  CHECK(copy.same_as(rig));
+  CHECK_FALSE(FaceRig(default_face()).same_as(rig));
+  FapFrame frame;
+  frame.set(53, 100);
+  CHECK_NOTHROW(round_trip(frame, FapToFdtConverter(rig), FdtToFapConverter(copy)));
+  CHECK_THROWS_AS(round_trip(frame, FapToFdtConverter(rig), FdtToFapConverter(FaceRig(default_face()))),
+                  InvalidArgument);
+}
+
+TEST_CASE("a table moves each region's owned points by that region's map, and only those") {
+  const FaceRig& rig = default_rig();
+  Fdt shift;
+  shift.region(15).a[5] = 0.1;  // a6: region 15 (left lip corner) moves right by 0.1
+  const RigPoints moved = deformed_points(rig, shift);
+  for (int point = 0; point < feature_point_count; ++point) {
+    if (!rig.has(point)) continue;
+    CAPTURE(feature_point_table()[std::size_t(point)].id);
+    const bool in_15 = rig.regions().owner(point) == 15;
+    CHECK(moved[std::size_t(point)].x == doctest::Approx(rig.neutral(point).x + (in_15 ? 0.1 : 0)));
+    CHECK(moved[std::size_t(point)].y == rig.neutral(point).y);
+  }
+  const Face face = deformed_face(rig, shift);
+  const int corner = feature_point_index("8.3");
+  CHECK(face.points[std::size_t(corner)]->x == doctest::Approx(default_face().points[std::size_t(corner)]->x +
+                                                                0.1 * rig.pupils().scale()));
+  CHECK(face.points[std::size_t(corner)]->z == default_face().points[std::size_t(corner)]->z);
+  CHECK(deformed_face(rig, Fdt{}).points == default_face().points);
+}
