@@ -19,10 +19,14 @@ ensure_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
-build_preset() {
+configure_preset() {
   local preset=$1
   if [ ! -f "build/$preset/build.ninja" ]; then
     cmake --preset "$preset" >&2
   fi
-  cmake --build --preset "$preset" >&2
+}
+
+build_preset() {
+  configure_preset "$1"
+  cmake --build --preset "$1" >&2
 }

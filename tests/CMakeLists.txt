@@ -43,6 +43,7 @@ add_test(NAME install_consumer
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DSAMPLE_STREAM=${CMAKE_CURRENT_SOURCE_DIR}/data/wave.fap
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 
 # The HTML player in headless chromium (skipped when chromium is not installed).
