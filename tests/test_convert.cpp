@@ -329,3 +329,17 @@ TEST_CASE("fap2fdt and roundtrip on the command line") {
   CHECK_FALSE(std::filesystem::exists(dir / "none.fdt"));
   CHECK(test::run_fapkit({"fap2fdt", fap, "--apex", "--all", "-o", "x.fdt"}).exit_code == 2);
 }
+
+TEST_CASE("FDT -> FAP -> FDT keeps about half of Table I's motion where FAPs carry it, a quarter overall") {
+  const Fdt table = smile();
+  const FapToFdtConverter to_fdt(default_rig());
+  const Fdt back = to_fdt.convert(fdt_to_faps(table)).table;
+  // kept = 1 - |back - table| / |table - identity|, RMS over the points, in normalised units.
+  auto kept = [&](bool fap_points_only) {
+    return 1 - compare_fdt(table, back, default_rig(), fap_points_only).rms /
+                   compare_fdt(table, Fdt{}, default_rig(), fap_points_only).rms;
+  };
+  MESSAGE("motion kept on owned points: " << kept(false) << ", on FAP-carried points: " << kept(true));
+  CHECK(kept(false) == doctest::Approx(0.229).epsilon(0.02));
+  CHECK(kept(true) == doctest::Approx(0.476).epsilon(0.02));
+}
