@@ -44,32 +44,26 @@ constexpr std::array<FamilyName, 5> family_names = {{
     {FileFamily::face, "a face"},
 }};
 
-struct ExtensionRule {
-  std::string_view extension;
+// A text that names a kind: an extension, an XML root element, the start of a first line.
+struct KindRule {
+  std::string_view text;
   FileKind kind;
 };
 // Where the content is silent: the extension's usual kind.
-constexpr std::array<ExtensionRule, 3> extension_rules = {{
+constexpr std::array<KindRule, 3> extension_rules = {{
     {".fap", FileKind::fap_stream},
     {".fdt", FileKind::fdt_xml},
     {".fdp", FileKind::face_visage},
 }};
 
-struct RootRule {
-  std::string_view element;
-  FileKind kind;
-};
-constexpr std::array<RootRule, 3> xml_roots = {{
+constexpr std::array<KindRule, 3> xml_roots = {{
     {"fdt", FileKind::fdt_xml},
     {"face", FileKind::face_xml},
     {"xfdp", FileKind::face_xface},
 }};
 
-struct HeaderRule {
-  std::string_view prefix;  // of the first content line, lower case, spaces removed
-  FileKind kind;
-};
-constexpr std::array<HeaderRule, 5> header_rules = {{
+// The first content line, in lower case without spaces, starts with the text.
+constexpr std::array<KindRule, 5> header_rules = {{
     {"frame,region,", FileKind::fdt_frames_csv},
     {"region,", FileKind::fdt_csv},
     {"fp,", FileKind::face_csv},
@@ -127,8 +121,8 @@ FileKind by_content(std::string_view text) {
   body = detail::trim(body);
   if (body.starts_with('<')) {
     const std::string_view root = xml_root(body);
-    for (const RootRule& rule : xml_roots)
-      if (root == rule.element) return rule.kind;
+    for (const KindRule& rule : xml_roots)
+      if (root == rule.text) return rule.kind;
     return FileKind::unknown;
   }
   const auto lines = detail::split_lines(body);
@@ -138,8 +132,8 @@ FileKind by_content(std::string_view text) {
     const std::string_view content = detail::trim(line.text);
     if (content.empty() || content.starts_with('#')) continue;
     const std::string header = squeezed_lower(content);
-    for (const HeaderRule& rule : header_rules)
-      if (header.starts_with(rule.prefix)) return rule.kind;
+    for (const KindRule& rule : header_rules)
+      if (header.starts_with(rule.text)) return rule.kind;
     return looks_like_fap_start(content) ? FileKind::fap_stream : FileKind::unknown;
   }
   return FileKind::unknown;
@@ -158,8 +152,8 @@ std::span<const FileKindInfo> file_kinds() { return kinds; }
 FileKind detect_file_kind(std::string_view text, std::string_view path) {
   if (const FileKind kind = by_content(text); kind != FileKind::unknown) return kind;
   const std::string extension = squeezed_lower(std::filesystem::path(path).extension().string());
-  for (const ExtensionRule& rule : extension_rules)
-    if (extension == rule.extension) return rule.kind;
+  for (const KindRule& rule : extension_rules)
+    if (extension == rule.text) return rule.kind;
   return FileKind::unknown;
 }
 
