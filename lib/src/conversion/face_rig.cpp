@@ -84,12 +84,15 @@ const FaceRig& default_rig() {
   return rig;
 }
 
+Vec2 point_motion(const FaceRig& rig, const Fdt& table, int point) {
+  const int region = rig.regions().owner(point);
+  return region > 0 ? table.region(region).displacement(rig.neutral(point)) : Vec2{};
+}
+
 RigPoints deformed_points(const FaceRig& rig, const Fdt& table) {
   RigPoints moved = rig.neutral();
-  for (int region = 1; region <= region_count; ++region) {
-    const QuadraticMap& map = table.region(region);
-    for (int point : rig.owned(region)) moved[at(point)] = map.apply(moved[at(point)]);
-  }
+  for (int region = 1; region <= region_count; ++region)
+    for (int point : rig.owned(region)) moved[at(point)] = moved[at(point)] + point_motion(rig, table, point);
   return moved;
 }
 

@@ -13,10 +13,8 @@ FdtToFapConverter::FdtToFapConverter(FaceRig rig) : rig_(std::move(rig)) {
 }
 
 FapFrame FdtToFapConverter::convert(const Fdt& table) const {
-  const RigPoints moved = deformed_points(rig_, table);
   FapFrame frame;
-  for (const Target& target : targets_)
-    frame.set(target.fap, dot(moved[std::size_t(target.point)] - rig_.neutral(target.point), target.weight));
+  for (const Target& target : targets_) frame.set(target.fap, dot(point_motion(rig_, table, target.point), target.weight));
   return frame;
 }
 

@@ -82,8 +82,11 @@ class FaceRig {
 // The built-in face and regions, prepared once.
 const FaceRig& default_rig();
 
-// Where a table puts the rig's points, in the pupil frame: each region's map moves the
-// points it owns; points no region owns keep their neutral position.
+// How far a table moves one point of the rig, in the pupil frame: its owning region's map
+// applied to its neutral position, as a displacement (QuadraticMap::displacement, exact near
+// the identity); zero for points no region owns.
+Vec2 point_motion(const FaceRig& rig, const Fdt& table, int point);
+// Where a table puts the rig's points: each neutral point plus its point_motion.
 RigPoints deformed_points(const FaceRig& rig, const Fdt& table);
 // The same as a face in model coordinates: the owned points moved in the frontal plane, z kept.
 Face deformed_face(const FaceRig& rig, const Fdt& table);

@@ -2,7 +2,7 @@
 // Facial Deformation Tables to FAP values on a prepared face, and animations of a table.
 //
 // Each region's map moves the region's owned points of the normalised neutral face
-// (deformed_points); each representable FAP reads its point's displacement along its step.
+// (point_motion); each representable FAP reads its point's displacement along its step.
 // FAPs a 2D model cannot give (depth, rotations) stay unmasked.
 #include <vector>
 
@@ -14,7 +14,7 @@ namespace fapkit {
 
 // A FAP's value is linear in its point's normalised displacement d: value = d . step / |step|^2
 // with the FAP's normalised step, so the weights come from the rig once and a table costs one
-// map application per owned point. Thread-safe (no state changes after construction).
+// map application per representable FAP. Thread-safe (no state changes after construction).
 class FdtToFapConverter {
  public:
   explicit FdtToFapConverter(FaceRig rig);
