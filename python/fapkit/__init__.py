@@ -1,0 +1,384 @@
+"""fapkit: MPEG-4 facial animation (FAP streams) and quadratic deformation tables (FDTs).
+
+Streams are numpy arrays: ``values`` is frames x 68 (FAP n in column n - 1) and ``mask``
+says which FAPs each frame sets. A Facial Deformation Table is a (16, 12) array: one
+quadratic map (a1..a6, b1..b6) per face region, in pupil-normalised coordinates.
+
+    >>> import fapkit
+    >>> stream = fapkit.read_fap("joy.fap")
+    >>> tables = fapkit.fap_to_fdt(stream.values, stream.mask)   # (frames, 16, 12)
+    >>> smile = fapkit.load_fdt("smile.fdt")
+    >>> values, mask = fapkit.fdt_to_fap(smile)                 # on the built-in face
+
+Everything runs in the C++ library (the GIL is released during reads and conversions).
+Bad input raises :class:`ParseError` (a ValueError) with ``file``, ``line`` and ``column``;
+tolerated quirks of a file are :class:`FapWarning` warnings with their ``code``.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Iterator, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+FAP_COUNT = 68
+REGION_COUNT = 16
+PARAMETER_NAMES = ("a1", "a2", "a3", "a4", "a5", "a6", "b1", "b2", "b3", "b4", "b5", "b6")
+
+
+class FapkitError(Exception):
+    """An error of the fapkit library, with where it happened (file, line and column; 0 = unknown)."""
+
+    def __init__(self, text: str, file: str = "", line: int = 0, column: int = 0, message: str = ""):
+        super().__init__(text)
+        self.file = file
+        self.line = line
+        self.column = column
+        self.message = message or text
+
+
+class ParseError(FapkitError, ValueError):
+    """The input is malformed or out of range: ``file``, ``line`` and ``column`` say where."""
+
+
+class FapIOError(FapkitError, OSError):
+    """A file could not be opened, read or written."""
+
+
+class InvalidArgument(FapkitError, ValueError):
+    """The arguments of a call make no sense (a face without pupils, a wrong array shape, ...)."""
+
+
+class FapWarning(UserWarning):
+    """A quirk of an input that fapkit tolerates; ``code`` is stable (``W-CRLF``, ``W-MASK-69``, ...)."""
+
+    def __init__(self, text: str, code: str = "", file: str = "", line: int = 0, column: int = 0):
+        super().__init__(text)
+        self.code = code
+        self.file = file
+        self.line = line
+        self.column = column
+
+
+from . import _fapkit  # noqa: E402  (the exceptions above must exist before the module raises them)
+
+FEATURE_POINT_IDS: Tuple[str, ...] = tuple(_fapkit._feature_point_ids())
+FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
+
+PathLike = Union[str, os.PathLike]
+
+
+def _path(path: PathLike) -> str:
+    return os.fspath(path)
+
+
+# --- streams ---
+
+
+@dataclass
+class FapStream:
+    """A FAP stream in memory. ``visemes`` rows: (frame index, select1, select2, blend, def);
+    ``expressions`` rows: (frame index, select1, intensity1, select2, intensity2, init_face, def)."""
+
+    values: np.ndarray
+    mask: np.ndarray
+    frame_numbers: np.ndarray
+    fps: float = 25.0
+    name: str = ""
+    version: str = "2.1"
+    dialect: str = ""
+    quirks: Tuple[str, ...] = ()
+    visemes: np.ndarray = field(default_factory=lambda: np.zeros((0, 5), dtype=np.int64))
+    expressions: np.ndarray = field(default_factory=lambda: np.zeros((0, 7), dtype=np.int64))
+    has_header: bool = True
+    declared_frames: Optional[int] = None
+
+    def __len__(self) -> int:
+        return int(self.values.shape[0])
+
+    def fap(self, number: int) -> np.ndarray:
+        """The values of FAP ``number`` (1..68) in every frame."""
+        if not 1 <= number <= FAP_COUNT:
+            raise InvalidArgument(f"FAP {number} is outside 1..68")
+        return self.values[:, number - 1]
+
+
+@dataclass
+class FapChunk:
+    """Consecutive frames of a stream read by :func:`iter_fap`; ``first_index`` is the index
+    of its first frame in the stream, and record rows count frames within the chunk."""
+
+    values: np.ndarray
+    mask: np.ndarray
+    frame_numbers: np.ndarray
+    first_index: int
+    visemes: np.ndarray
+    expressions: np.ndarray
+
+
+def _records(rows: Sequence[Sequence[int]], width: int) -> np.ndarray:
+    return np.asarray(rows, dtype=np.int64).reshape(-1, width)
+
+
+def read_fap(path: PathLike, unmasked: Optional[str] = None) -> FapStream:
+    """Reads a .fap file in any dialect (MPEG-4, Greta, Xface, SEMAINE); ``"-"`` is standard input.
+
+    unmasked: None keeps frames as written (values 0 where the mask is 0); ``"hold"`` gives a
+    FAP the last value the stream set (MPEG-4 decoders), ``"zero"`` makes it 0 (Xface).
+    Raises ParseError with the line and column of malformed input.
+    """
+    data = _fapkit._read_fap(_path(path), unmasked)
+    header = data["header"]
+    return FapStream(
+        values=data["values"], mask=data["mask"], frame_numbers=data["frame_numbers"], fps=header["fps"],
+        name=header["name"], version=header["version"], dialect=data["dialect"], quirks=tuple(data["quirks"]),
+        visemes=_records(data["visemes"], 5), expressions=_records(data["expressions"], 7),
+        has_header=header["has_header"], declared_frames=header["declared_frames"])
+
+
+def iter_fap(path: PathLike, chunk_frames: int = 65536, unmasked: Optional[str] = None) -> Iterator[FapChunk]:
+    """Reads a stream in chunks of at most ``chunk_frames`` frames, in constant memory."""
+    reader = _fapkit._ChunkReader(_path(path), chunk_frames, unmasked)
+    while True:
+        try:
+            data = reader.next()
+        except StopIteration:
+            return
+        yield FapChunk(values=data["values"], mask=data["mask"], frame_numbers=data["frame_numbers"],
+                       first_index=data["first_index"], visemes=_records(data["visemes"], 5),
+                       expressions=_records(data["expressions"], 7))
+
+
+def write_fap(path: PathLike, values, mask=None, fps: float = 25, dialect: str = "mpeg4", name: str = "",
+              frame_numbers=None) -> None:
+    """Writes frames x 68 values (integers, as every peer reads them; decimals are rounded with
+    a warning) as a .fap file, whole or not at all. Without a mask every low-level FAP 3..68 is
+    set (FAP 1 and 2 only where a mask sets them). dialect: ``"mpeg4"`` (canonical 2.1) or ``"greta"``."""
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim == 1:
+        values = values.reshape(1, -1)
+    if mask is not None:
+        mask = np.asarray(mask, dtype=bool)
+        if mask.ndim == 1:
+            mask = mask.reshape(1, -1)
+    if frame_numbers is not None:
+        frame_numbers = np.asarray(frame_numbers, dtype=np.int64)
+    _fapkit._write_fap(_path(path), values, mask, float(fps), dialect, name, frame_numbers)
+
+
+@dataclass
+class Finding:
+    """One finding of :func:`validate`: its stable code, severity and first place."""
+
+    code: str
+    severity: str
+    file: str
+    line: int
+    column: int
+    message: str
+    occurrences: int = 1
+
+
+@dataclass
+class ValidationReport:
+    file: str
+    frames: int
+    findings: Tuple[Finding, ...]
+    summary: str
+
+    @property
+    def errors(self) -> Tuple[Finding, ...]:
+        return tuple(f for f in self.findings if f.severity == "error")
+
+    @property
+    def warnings(self) -> Tuple[Finding, ...]:
+        return tuple(f for f in self.findings if f.severity == "warning")
+
+    def valid(self, strict: bool = False) -> bool:
+        """No errors (and, when strict, no warnings either), as ``fapkit validate [--strict]``."""
+        return not self.errors and not (strict and self.warnings)
+
+
+def validate(path: PathLike) -> ValidationReport:
+    """Checks a .fap file against the format and the FAP table; never raises for bad input."""
+    data = _fapkit._validate(_path(path))
+    return ValidationReport(file=data["file"], frames=data["frames"],
+                            findings=tuple(Finding(**finding) for finding in data["findings"]),
+                            summary=data["summary"])
+
+
+# --- faces ---
+
+
+@dataclass
+class Face:
+    """A neutral face: ``points`` is (84, 3), rows in FEATURE_POINT_IDS order, NaN where absent;
+    MPEG-4 axes (+x the subject's left, +y up, +z forward)."""
+
+    name: str
+    points: np.ndarray
+    fapu: Optional[dict] = None
+    problems: Tuple[str, ...] = ()
+    source: str = ""
+
+    def point(self, point_id: str) -> Optional[np.ndarray]:
+        """The position of a feature point ("3.5"), or None when the face lacks it."""
+        row = self.points[FEATURE_POINT_IDS.index(point_id)]
+        return None if np.isnan(row[0]) else row
+
+    def as_dict(self) -> dict:
+        """The points the face has, by id."""
+        return {pid: row.copy() for pid, row in zip(FEATURE_POINT_IDS, self.points) if not np.isnan(row[0])}
+
+
+def _face_of(data: dict) -> Face:
+    return Face(name=data["name"], points=data["points"], fapu=data["fapu"], problems=tuple(data["problems"]),
+                source=data["source"])
+
+
+def load_face(path: PathLike = "default") -> Face:
+    """Reads a face (the project's XML or CSV, Greta *_FDPs.txt, visage .fdp); "default" is the built-in one."""
+    return _face_of(_fapkit._load_face(_path(path)))
+
+
+def face_from_points(points, name: str = "face") -> Face:
+    """A face from an (84, 3) or (84, 2) array in FEATURE_POINT_IDS order (NaN where absent)."""
+    return _face_of(_fapkit._check_face_points(name, np.asarray(points, dtype=np.float64)))
+
+
+# --- tables ---
+
+
+@dataclass
+class Fdt:
+    """A Facial Deformation Table: ``parameters`` (16, 12), row k - 1 for region k, columns a1..a6, b1..b6."""
+
+    parameters: np.ndarray
+    std: Optional[np.ndarray] = None
+    expression: str = ""
+    subjects: Optional[int] = None
+
+    @staticmethod
+    def identity(expression: str = "neutral") -> "Fdt":
+        parameters = np.zeros((REGION_COUNT, 12))
+        parameters[:, 3] = 1  # a4: x' = x
+        parameters[:, 10] = 1  # b5: y' = y
+        return Fdt(parameters, expression=expression)
+
+    def save(self, path: PathLike, format: Optional[str] = None) -> None:
+        save_fdt(self, path, format)
+
+    def text(self, format: str = "table") -> str:
+        """The table as the file of that format would hold it (xml, csv or table)."""
+        return _fapkit._format_fdt(self.expression, self.subjects, self.parameters, self.std, format)
+
+
+def _fdt_of(data) -> Fdt:
+    expression, subjects, parameters, std = data
+    return Fdt(parameters=parameters, std=std, expression=expression, subjects=subjects)
+
+
+def _parameters(table) -> np.ndarray:
+    return np.asarray(table.parameters if isinstance(table, Fdt) else table, dtype=np.float64)
+
+
+def load_fdt(path: PathLike) -> Fdt:
+    """Reads an FDT in any of its formats (.fdt/.xml, .csv, the .txt text table)."""
+    return _fdt_of(_fapkit._load_fdt(_path(path)))
+
+
+def save_fdt(table: Fdt, path: PathLike, format: Optional[str] = None) -> None:
+    """Writes an FDT whole or not at all; the format follows the extension unless given."""
+    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, format)
+
+
+# --- conversion ---
+
+
+class Rig:
+    """A face prepared for conversion (its pupil frame, FAPU, each FAP's step, the regions'
+    points): build one per face and reuse it. face: a path, "default" or a :class:`Face`."""
+
+    def __init__(self, face: Union[PathLike, Face] = "default", regions: Optional[PathLike] = None):
+        regions_path = None if regions is None else _path(regions)
+        if isinstance(face, Face):
+            self._rig = _fapkit._Rig(face.name, face.points, regions_path)
+        else:
+            self._rig = _fapkit._Rig(_path(face), regions_path)
+        info = self._rig.info()
+        self.face = _face_of(info["face"])
+        self.neutral: np.ndarray = info["neutral"]  # (84, 2) pupil-normalised frontal points, NaN where absent
+        self.representable_faps: Tuple[int, ...] = tuple(info["representable_faps"])
+
+    def fap_to_fdt(self, values, mask=None, shared_points: bool = False) -> np.ndarray:
+        """FAP values of one frame (68,) -> (16, 12), or of frames (n, 68) -> (n, 16, 12).
+        mask: which FAPs each frame sets (default: all of 3..68); only set in-plane FAPs enter the fit."""
+        values = np.asarray(values, dtype=np.float64)
+        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points)
+
+    def fdt_to_fap(self, table) -> Tuple[np.ndarray, np.ndarray]:
+        """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
+        return self._rig.fdt_to_fap(_parameters(table))
+
+    def animate(self, table: Fdt, fps: float = 25, onset: float = 0.5, hold: float = 1.0, offset: float = 0.5,
+                intensity: float = 1.0) -> FapStream:
+        """The table as an animation: raised-cosine onset, hold, offset; integer FAP values."""
+        expression = table.expression if isinstance(table, Fdt) else ""
+        data = self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity)
+        return FapStream(values=data["values"], mask=data["mask"], frame_numbers=data["frame_numbers"],
+                         fps=data["fps"], name=data["name"])
+
+    def stream_to_fdt(self, path: PathLike, frame: Union[str, int] = "apex",
+                      shared_points: bool = False) -> Tuple[Fdt, dict]:
+        """The FDT of one frame of a .fap file, read in one streaming pass: frame is "apex",
+        "plateau" or a frame index. Returns the table and how it was chosen and fitted."""
+        choice, index = ("index", int(frame)) if isinstance(frame, int) else (frame, 0)
+        data = self._rig.stream_to_fdt(_path(path), choice, index, shared_points)
+        table = _fdt_of(data.pop("table"))
+        table.expression = os.path.splitext(os.path.basename(_path(path)))[0]
+        return table, data
+
+    def compare(self, a, b, fap_points_only: bool = False) -> dict:
+        """How far apart two tables move this face's owned points (RMS, normalised units), per region."""
+        return self._rig.compare(_parameters(a), _parameters(b), fap_points_only)
+
+
+_default_rig: Optional[Rig] = None
+
+
+def default_rig() -> Rig:
+    """The built-in face and regions, prepared once."""
+    global _default_rig
+    if _default_rig is None:
+        _default_rig = Rig()
+    return _default_rig
+
+
+def _rig_for(face) -> Rig:
+    if isinstance(face, Rig):
+        return face
+    if isinstance(face, str) and face == "default":
+        return default_rig()
+    return Rig(face)
+
+
+def fap_to_fdt(values, mask=None, face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False) -> np.ndarray:
+    """FAP values to FDT parameters on a face: (68,) -> (16, 12), (n, 68) -> (n, 16, 12)."""
+    return _rig_for(face).fap_to_fdt(values, mask, shared_points)
+
+
+def fdt_to_fap(table, face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
+    """An FDT (an Fdt or a (16, 12) array) to FAP values (68,) and their mask on a face."""
+    return _rig_for(face).fdt_to_fap(table)
+
+
+def animate(table: Fdt, face: Union[PathLike, Face, Rig] = "default", **timing) -> FapStream:
+    """An FDT as a FAP animation on a face (fps, onset, hold, offset, intensity as in ``fapkit fdt2fap``)."""
+    return _rig_for(face).animate(table, **timing)
+
+
+def stream_to_fdt(path: PathLike, frame: Union[str, int] = "apex", face: Union[PathLike, Face, Rig] = "default",
+                  shared_points: bool = False) -> Tuple[Fdt, dict]:
+    """The FDT of a stream's apex, plateau or indexed frame, as ``fapkit fap2fdt``."""
+    return _rig_for(face).stream_to_fdt(path, frame, shared_points)

@@ -1,0 +1,47 @@
+#pragma once
+// Shared by the binding files: fapkit's errors become the Python exceptions of the fapkit
+// package (fapkit.ParseError is a ValueError with file, line and column), and warnings
+// collected while the GIL is released go to Python's warnings module afterwards.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "fapkit/core/error.hpp"
+
+namespace fapkit::python {
+
+namespace py = pybind11;
+
+// Collects warnings where Python cannot be called (the GIL released); emit() hands them to
+// warnings.warn as fapkit.FapWarning, with their code and place.
+class Warnings {
+ public:
+  WarningSink sink() {
+    return [this](const Warning& warning) { collected_.push_back(warning); };
+  }
+  void emit() const;
+
+ private:
+  std::vector<Warning> collected_;
+};
+
+// Registers the translation of fapkit::Error and its subclasses.
+void register_errors();
+
+// A C-contiguous array that owns the vector it views (no copy).
+template <class T>
+py::array_t<T> owned_array(std::vector<T>&& data, std::vector<py::ssize_t> shape) {
+  auto* owner = new std::vector<T>(std::move(data));
+  py::capsule release(owner, [](void* pointer) { delete static_cast<std::vector<T>*>(pointer); });
+  return py::array_t<T>(shape, owner->data(), release);
+}
+
+void bind_streams(py::module_& module);
+void bind_faces(py::module_& module);
+void bind_tables(py::module_& module);
+void bind_conversion(py::module_& module);
+
+}  // namespace fapkit::python

@@ -1,0 +1,220 @@
+// A prepared face (FaceRig) and the conversions on it: FAP values to FDTs for one frame or
+// many, FDTs to FAP values, animations, frame choice in a stream file, table comparison.
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "bindings.hpp"
+#include "face_data.hpp"
+#include "fapkit/conversion/evaluation.hpp"
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
+#include "fapkit/conversion/frame_choice.hpp"
+#include "table_data.hpp"
+
+namespace fapkit::python {
+namespace {
+
+using ValueArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using MaskArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
+
+RegionSet regions_at(const std::optional<std::string>& path) {
+  return path ? load_regions(*path) : default_regions();
+}
+
+FrameChoice choice_named(const std::string& name) {
+  constexpr std::pair<std::string_view, FrameChoice> names[] = {
+      {"apex", FrameChoice::apex}, {"plateau", FrameChoice::plateau}, {"index", FrameChoice::index}};
+  for (const auto& [known, choice] : names)
+    if (name == known) return choice;
+  throw InvalidArgument({}, "frame must be \"apex\", \"plateau\" or a frame index, not \"" + name + "\"");
+}
+
+class Rig {
+ public:
+  Rig(const std::string& face_path, const std::optional<std::string>& regions_path)
+      : Rig(load_checked(face_path), regions_path) {}
+  Rig(const std::string& name, const ValueArray& points, const std::optional<std::string>& regions_path)
+      : Rig(face_from_python(name, points), regions_path) {}
+
+  // values: (68,) or (frames, 68); mask alike, or None (every FAP 3..68 set).
+  py::array fap_to_fdt(const ValueArray& values, const std::optional<MaskArray>& mask, bool shared_points) {
+    const bool one = values.ndim() == 1;
+    if (!(one ? values.shape(0) == fap_count : values.ndim() == 2 && values.shape(1) == fap_count))
+      throw InvalidArgument({}, "values must be an array of 68 FAP values, or of frames x 68");
+    const py::ssize_t frames = one ? 1 : values.shape(0);
+    if (mask && (mask->size() != values.size() || mask->ndim() != values.ndim()))
+      throw InvalidArgument({}, "mask must have the shape of values");
+    std::vector<double> out(std::size_t(frames) * region_count * quadratic_parameter_count);
+    {
+      const double* value = values.data();
+      const bool* masked = mask ? mask->data() : nullptr;
+      py::gil_scoped_release released;
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const FapToFdtConverter& converter = converter_for(shared_points);
+      FapFrame frame;
+      double* into = out.data();
+      for (py::ssize_t i = 0; i < frames; ++i) {
+        frame.mask.reset();
+        for (int fap = 1; fap <= fap_count; ++fap) {
+          const py::ssize_t at = i * fap_count + fap - 1;
+          if (masked ? masked[at] : fap > 2) frame.set(fap, value[at]);
+        }
+        const Fdt table = converter.convert_table(frame);
+        for (const QuadraticMap& map : table.regions)
+          for (double parameter : map.parameters()) *into++ = parameter;
+      }
+    }
+    if (one) return owned_array(std::move(out), {region_count, quadratic_parameter_count});
+    return owned_array(std::move(out), {frames, region_count, quadratic_parameter_count});
+  }
+
+  py::tuple fdt_to_fap(const ParameterArray& parameters) const {
+    const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt);
+    FapFrame frame;
+    {
+      py::gil_scoped_release released;
+      frame = FdtToFapConverter(rig_).convert(table);
+    }
+    return frame_arrays(frame);
+  }
+
+  py::dict animate(const ParameterArray& parameters, const std::string& expression, double fps, double onset,
+                   double hold, double offset, double intensity) const {
+    Fdt table = fdt_from_python(expression, std::nullopt, parameters, std::nullopt);
+    FapStream stream;
+    {
+      py::gil_scoped_release released;
+      stream = animate_fdt(table, FdtToFapConverter(rig_), {fps, onset, hold, offset, intensity});
+    }
+    const auto frames = static_cast<py::ssize_t>(stream.frames.size());
+    std::vector<double> values;
+    std::vector<std::int64_t> numbers;
+    py::array_t<bool> mask({frames, py::ssize_t(fap_count)});
+    bool* bits = mask.mutable_data();
+    for (const FapFrame& frame : stream.frames) {
+      numbers.push_back(frame.number);
+      for (int fap = 1; fap <= fap_count; ++fap) {
+        values.push_back(frame.value(fap));
+        *bits++ = frame.has(fap);
+      }
+    }
+    py::dict result;
+    result["values"] = owned_array(std::move(values), {frames, py::ssize_t(fap_count)});
+    result["mask"] = mask;
+    result["frame_numbers"] = owned_array(std::move(numbers), {frames});
+    result["fps"] = stream.header.fps;
+    result["name"] = stream.header.name;
+    return result;
+  }
+
+  py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points) {
+    const FrameChoice chosen_by = choice_named(choice);
+    Warnings warnings;
+    FrameFdt fdt;
+    ChosenFrame chosen;
+    {
+      py::gil_scoped_release released;
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const FapToFdtConverter& converter = converter_for(shared_points);
+      FapReader reader(path, {warnings.sink(), std::nullopt});
+      chosen = choose_frame(reader, converter, chosen_by, index);
+      fdt = converter.convert(chosen.frame);
+    }
+    warnings.emit();
+    py::list report;
+    for (const RegionFitReport& region : fdt.report)
+      report.append(py::dict(py::arg("region") = region.region, py::arg("points") = region.points,
+                             py::arg("rank") = region.rank, py::arg("condition") = region.condition,
+                             py::arg("rms_residual") = region.rms_residual,
+                             py::arg("model") = std::string(to_string(region.model)),
+                             py::arg("bounded") = region.bounded));
+    py::dict result;
+    result["table"] = fdt_to_python(fdt.table);
+    result["frame_index"] = chosen.index;
+    result["frame_number"] = chosen.frame.number;
+    result["stream_frames"] = chosen.stream_frames;
+    result["report"] = report;
+    if (chosen.plateau)
+      result["plateau"] = py::make_tuple(chosen.plateau->first, chosen.plateau->last, chosen.plateau->cut);
+    return result;
+  }
+
+  py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only) const {
+    const FdtDifference difference = compare_fdt(fdt_from_python({}, std::nullopt, a, std::nullopt),
+                                                 fdt_from_python({}, std::nullopt, b, std::nullopt), rig_,
+                                                 fap_points_only);
+    py::dict result;
+    result["rms"] = difference.rms;
+    result["points"] = difference.points;
+    result["region_rms"] = std::vector<double>(difference.region_rms.begin(), difference.region_rms.end());
+    return result;
+  }
+
+  py::dict info() const {
+    std::vector<double> neutral(std::size_t(feature_point_count) * 2, std::numeric_limits<double>::quiet_NaN());
+    for (int point = 0; point < feature_point_count; ++point)
+      if (rig_.has(point)) {
+        neutral[2 * std::size_t(point)] = rig_.neutral(point).x;
+        neutral[2 * std::size_t(point) + 1] = rig_.neutral(point).y;
+      }
+    py::dict result;
+    result["face"] = face_to_python(rig_.face());
+    result["neutral"] = owned_array(std::move(neutral), {feature_point_count, 2});
+    result["representable_faps"] = rig_.representable_faps();
+    result["pupil_scale"] = rig_.pupils().scale();
+    return result;
+  }
+
+ private:
+  Rig(Face face, const std::optional<std::string>& regions_path)
+      : rig_(face, regions_at(regions_path)), owned_only_(rig_), with_shared_(rig_, shared_options()) {}
+
+  static Face load_checked(const std::string& path) {
+    Face face = load_face(path);
+    check_face(face);
+    return face;
+  }
+  static ConvertOptions shared_options() {
+    ConvertOptions options;
+    options.use_shared_points = true;
+    return options;
+  }
+  const FapToFdtConverter& converter_for(bool shared_points) const { return shared_points ? with_shared_ : owned_only_; }
+
+  static py::tuple frame_arrays(const FapFrame& frame) {
+    std::vector<double> values(static_cast<std::size_t>(fap_count));
+    py::array_t<bool> mask(static_cast<py::ssize_t>(fap_count));
+    bool* bits = mask.mutable_data();
+    for (int fap = 1; fap <= fap_count; ++fap) {
+      values[std::size_t(fap - 1)] = frame.value(fap);
+      bits[fap - 1] = frame.has(fap);
+    }
+    return py::make_tuple(owned_array(std::move(values), {py::ssize_t(fap_count)}), mask);
+  }
+
+  FaceRig rig_;
+  // The converters cache factorisations and are not thread-safe: one caller at a time.
+  FapToFdtConverter owned_only_, with_shared_;
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+void bind_conversion(py::module_& module) {
+  py::class_<Rig>(module, "_Rig")
+      .def(py::init<const std::string&, const std::optional<std::string>&>(), py::arg("face"), py::arg("regions"))
+      .def(py::init<const std::string&, const ValueArray&, const std::optional<std::string>&>(), py::arg("name"),
+           py::arg("points"), py::arg("regions"))
+      .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"))
+      .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"))
+      .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
+           py::arg("hold"), py::arg("offset"), py::arg("intensity"))
+      .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
+           py::arg("shared_points"))
+      .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
+      .def("info", &Rig::info);
+}
+
+}  // namespace fapkit::python

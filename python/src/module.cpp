@@ -1,0 +1,47 @@
+#include "bindings.hpp"
+
+namespace fapkit::python {
+
+void Warnings::emit() const {
+  if (collected_.empty()) return;
+  const py::object category = py::module_::import("fapkit").attr("FapWarning");
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const Warning& warning : collected_)
+    warn(category(to_string(warning), warning.code, warning.where.file, warning.where.line, warning.where.column),
+         py::none(), 2);
+}
+
+void register_errors() {
+  py::register_exception_translator([](std::exception_ptr pointer) {
+    if (!pointer) return;
+    auto raise = [](const char* name, const Error& error) {
+      const py::object type = py::module_::import("fapkit").attr(name);
+      const SourceLocation& where = error.where();
+      const py::object instance = type(error.what(), where.file, where.line, where.column, error.message());
+      PyErr_SetObject(type.ptr(), instance.ptr());
+    };
+    try {
+      std::rethrow_exception(pointer);
+    } catch (const ParseError& error) {
+      raise("ParseError", error);
+    } catch (const IoError& error) {
+      raise("FapIOError", error);
+    } catch (const InvalidArgument& error) {
+      raise("InvalidArgument", error);
+    } catch (const Error& error) {
+      raise("FapkitError", error);
+    }
+  });
+}
+
+}  // namespace fapkit::python
+
+PYBIND11_MODULE(_fapkit, module) {
+  using namespace fapkit::python;
+  module.doc() = "The C++ core of the fapkit package; use the names that `import fapkit` gives.";
+  register_errors();
+  bind_streams(module);
+  bind_faces(module);
+  bind_tables(module);
+  bind_conversion(module);
+}

@@ -1,0 +1,220 @@
+// Streams as numpy arrays: values (frames x 68, FAP n in column n - 1), mask (frames x 68,
+// bool), frame numbers, the header and the FAP 1 / FAP 2 records; reading whole or in chunks
+// of frames (constant memory), writing, validating.
+#include <memory>
+#include <optional>
+
+#include "bindings.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_validate.hpp"
+#include "fapkit/streams/fap_writer.hpp"
+
+namespace fapkit::python {
+namespace {
+
+constexpr py::ssize_t columns = fap_count;
+
+std::optional<UnmaskedPolicy> policy_named(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  if (*name == "hold") return UnmaskedPolicy::hold;
+  if (*name == "zero") return UnmaskedPolicy::zero;
+  throw InvalidArgument({}, "unmasked must be None, \"hold\" or \"zero\", not \"" + *name + "\"");
+}
+
+// Frames gathered in flat arrays while the GIL is released.
+struct FrameColumns {
+  std::vector<double> values;
+  std::vector<bool> mask_bits;  // turned into a bool array at the end
+  std::vector<long long> numbers;
+  std::vector<std::array<long long, 5>> visemes;      // frame index, select1, select2, blend, def
+  std::vector<std::array<long long, 7>> expressions;  // frame index, select1, intensity1, select2, intensity2, init_face, def
+
+  void add(const FapFrame& frame) {
+    const auto index = static_cast<long long>(numbers.size());
+    numbers.push_back(frame.number);
+    for (int fap = 1; fap <= fap_count; ++fap) {
+      values.push_back(frame.value(fap));
+      mask_bits.push_back(frame.has(fap));
+    }
+    if (const auto& v = frame.viseme) visemes.push_back({index, v->select1, v->select2, v->blend, v->def});
+    if (const auto& e = frame.expression)
+      expressions.push_back({index, e->select1, e->intensity1, e->select2, e->intensity2, e->init_face, e->def});
+  }
+  std::size_t size() const { return numbers.size(); }
+
+  py::dict to_python() {
+    const auto frames = static_cast<py::ssize_t>(numbers.size());
+    py::array_t<bool> mask({frames, columns});
+    bool* out = mask.mutable_data();
+    for (std::size_t i = 0; i < mask_bits.size(); ++i) out[i] = mask_bits[i];
+    std::vector<std::int64_t> frame_numbers(numbers.begin(), numbers.end());
+    py::dict result;
+    result["values"] = owned_array(std::move(values), {frames, columns});
+    result["mask"] = mask;
+    result["frame_numbers"] = owned_array(std::move(frame_numbers), {frames});
+    result["visemes"] = visemes;
+    result["expressions"] = expressions;
+    return result;
+  }
+};
+
+py::dict header_dict(const FapHeader& header) {
+  py::dict result;
+  result["version"] = header.version;
+  result["name"] = header.name;
+  result["fps"] = header.fps;
+  result["declared_frames"] = header.declared_frames;
+  result["has_header"] = header.present;
+  return result;
+}
+
+void add_dialect(py::dict& result, const FapDialect& dialect) {
+  result["dialect"] = dialect_name(dialect);
+  result["quirks"] = quirks(dialect);
+}
+
+py::dict read_whole(const std::string& path, const std::optional<std::string>& unmasked) {
+  Warnings warnings;
+  FrameColumns columns;
+  FapHeader header;
+  FapDialect dialect;
+  {
+    py::gil_scoped_release released;
+    FapReader reader(path, {warnings.sink(), policy_named(unmasked)});
+    FapFrame frame;
+    while (reader.next(frame)) columns.add(frame);
+    header = reader.header();
+    dialect = reader.dialect();
+  }
+  warnings.emit();
+  py::dict result = columns.to_python();
+  result["header"] = header_dict(header);
+  add_dialect(result, dialect);
+  return result;
+}
+
+// Chunks of at most `frames` frames, each a dict like read_whole's without the header.
+class ChunkReader {
+ public:
+  ChunkReader(const std::string& path, std::size_t frames, const std::optional<std::string>& unmasked)
+      : frames_(frames) {
+    if (frames == 0) throw InvalidArgument({}, "chunk_frames must be at least 1");
+    py::gil_scoped_release released;
+    reader_ = std::make_unique<FapReader>(path, ReadOptions{warnings_.sink(), policy_named(unmasked)});
+  }
+
+  py::dict next() {
+    FrameColumns columns;
+    {
+      py::gil_scoped_release released;
+      columns.values.reserve(frames_ * std::size_t(fap_count));
+      FapFrame frame;
+      while (!finished_ && columns.size() < frames_) {
+        if (reader_->next(frame))
+          columns.add(frame);
+        else
+          finished_ = true;
+      }
+    }
+    warnings_.emit();
+    warnings_ = {};
+    if (columns.size() == 0) throw py::stop_iteration();
+    py::dict chunk = columns.to_python();
+    chunk["first_index"] = read_;
+    read_ += columns.size();
+    return chunk;
+  }
+
+  py::dict header() const { return header_dict(reader_->header()); }
+
+ private:
+  std::size_t frames_;
+  std::size_t read_ = 0;
+  bool finished_ = false;
+  Warnings warnings_;
+  std::unique_ptr<FapReader> reader_;
+};
+
+void write_stream(const std::string& path, py::array_t<double, py::array::c_style | py::array::forcecast> values,
+                  std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>> mask, double fps,
+                  const std::string& dialect, const std::string& name,
+                  std::optional<py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>> frame_numbers) {
+  if (values.ndim() != 2 || values.shape(1) != columns)
+    throw InvalidArgument({path}, "values must be an array of frames x 68 (FAP n in column n - 1)");
+  const auto frames = values.shape(0);
+  if (mask && (mask->ndim() != 2 || mask->shape(0) != frames || mask->shape(1) != columns))
+    throw InvalidArgument({path}, "mask must have the shape of values");
+  if (frame_numbers && (frame_numbers->ndim() != 1 || frame_numbers->shape(0) != frames))
+    throw InvalidArgument({path}, "frame_numbers must hold one number per frame");
+  FapHeader header;
+  header.present = true;
+  header.name = name;
+  header.fps = fps;
+  WriteOptions options;
+  options.dialect = parse_output_dialect(dialect);
+  Warnings warnings;
+  options.warnings = warnings.sink();
+  {
+    const double* value = values.data();
+    const bool* masked = mask ? mask->data() : nullptr;
+    const std::int64_t* number = frame_numbers ? frame_numbers->data() : nullptr;
+    py::gil_scoped_release released;
+    FapWriter writer(path, header, options);
+    FapFrame frame;
+    for (py::ssize_t i = 0; i < frames; ++i) {
+      frame = {};
+      frame.number = number ? number[i] : i;
+      for (int fap = 1; fap <= fap_count; ++fap) {
+        const py::ssize_t at = i * columns + fap - 1;
+        // Without a mask, the low-level FAPs 3..68 are set; FAP 1 and 2 need one.
+        const bool set = masked ? masked[at] : fap > 2;
+        if (set) frame.set(fap, value[at]);
+      }
+      writer.write(frame);
+    }
+    writer.finish();
+  }
+  warnings.emit();
+}
+
+py::dict validate(const std::string& path) {
+  ValidationReport report;
+  {
+    py::gil_scoped_release released;
+    report = validate_fap_file(path);
+  }
+  py::list findings;
+  for (const Finding& finding : report.findings) {
+    py::dict item;
+    item["code"] = finding.code;
+    item["severity"] = finding.severity == Severity::error ? "error" : "warning";
+    item["file"] = finding.where.file;
+    item["line"] = finding.where.line;
+    item["column"] = finding.where.column;
+    item["message"] = finding.message;
+    item["occurrences"] = finding.occurrences;
+    findings.append(item);
+  }
+  py::dict result;
+  result["file"] = report.file;
+  result["frames"] = report.frames;
+  result["findings"] = findings;
+  result["summary"] = summary_line(report);
+  return result;
+}
+
+}  // namespace
+
+void bind_streams(py::module_& module) {
+  module.def("_read_fap", &read_whole, py::arg("path"), py::arg("unmasked") = py::none());
+  py::class_<ChunkReader>(module, "_ChunkReader")
+      .def(py::init<const std::string&, std::size_t, const std::optional<std::string>&>(), py::arg("path"),
+           py::arg("chunk_frames"), py::arg("unmasked") = py::none())
+      .def("next", &ChunkReader::next)
+      .def("header", &ChunkReader::header);
+  module.def("_write_fap", &write_stream, py::arg("path"), py::arg("values"), py::arg("mask"), py::arg("fps"),
+             py::arg("dialect"), py::arg("name"), py::arg("frame_numbers"));
+  module.def("_validate", &validate, py::arg("path"));
+}
+
+}  // namespace fapkit::python

@@ -1,0 +1,17 @@
+#pragma once
+// FDTs between C++ and the Python package's plain data.
+#include <optional>
+
+#include "bindings.hpp"
+#include "fapkit/model/fdt.hpp"
+
+namespace fapkit::python {
+
+using ParameterArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// (expression, subjects, parameters (16, 12), std (16, 12) or None).
+py::tuple fdt_to_python(const Fdt& table);
+Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
+                    const std::optional<ParameterArray>& std_dev);
+
+}  // namespace fapkit::python

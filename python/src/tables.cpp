@@ -1,0 +1,87 @@
+// Facial Deformation Tables as plain data: (expression, subjects, parameters (16, 12),
+// std (16, 12) or None), read and written in every FDT format.
+#include "bindings.hpp"
+#include "table_data.hpp"
+
+namespace fapkit::python {
+
+py::tuple fdt_to_python(const Fdt& table) {
+  std::vector<double> parameters, spread;
+  for (const QuadraticMap& map : table.regions)
+    for (double value : map.parameters()) parameters.push_back(value);
+  py::object std_dev = py::none();
+  if (table.std_dev) {
+    for (const auto& row : *table.std_dev) spread.insert(spread.end(), row.begin(), row.end());
+    std_dev = owned_array(std::move(spread), {fdt_region_count, quadratic_parameter_count});
+  }
+  return py::make_tuple(table.expression, table.subjects,
+                        owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev);
+}
+
+namespace {
+void copy_rows(const ParameterArray& array, const char* what, std::array<FdtParameters, fdt_region_count>& rows) {
+  if (array.ndim() != 2 || array.shape(0) != fdt_region_count || array.shape(1) != quadratic_parameter_count)
+    throw InvalidArgument({}, std::string(what) + " must be an array of 16 regions x 12 parameters (a1..a6, b1..b6)");
+  const double* data = array.data();
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (std::size_t j = 0; j < std::size_t(quadratic_parameter_count); ++j)
+      rows[k][j] = data[k * std::size_t(quadratic_parameter_count) + j];
+}
+}  // namespace
+
+Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
+                    const std::optional<ParameterArray>& std_dev) {
+  Fdt table;
+  table.expression = expression;
+  table.subjects = subjects;
+  std::array<FdtParameters, fdt_region_count> rows{};
+  copy_rows(parameters, "parameters", rows);
+  for (std::size_t k = 0; k < rows.size(); ++k) table.regions[k] = QuadraticMap::from_parameters(rows[k]);
+  if (std_dev) {
+    table.std_dev.emplace();
+    copy_rows(*std_dev, "std", *table.std_dev);
+  }
+  return table;
+}
+
+namespace {
+
+std::optional<FdtFormat> format_named(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  if (auto format = parse_fdt_format(*name)) return format;
+  throw InvalidArgument({}, "unknown FDT format \"" + *name + "\"");
+}
+
+std::vector<std::string> format_names() {
+  std::vector<std::string> names;
+  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table}) names.emplace_back(to_string(format));
+  return names;
+}
+
+}  // namespace
+
+void bind_tables(py::module_& module) {
+  module.def("_load_fdt", [](const std::string& path) {
+    Fdt table;
+    {
+      py::gil_scoped_release released;
+      table = read_fdt(path);
+    }
+    return fdt_to_python(table);
+  });
+  module.def("_save_fdt", [](const std::string& path, const std::string& expression, std::optional<int> subjects,
+                             const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
+                             const std::optional<std::string>& format) {
+    const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev);
+    py::gil_scoped_release released;
+    write_fdt(table, path, format_named(format));
+  });
+  module.def("_format_fdt", [](const std::string& expression, std::optional<int> subjects,
+                               const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
+                               const std::string& format) {
+    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev), *format_named(format));
+  });
+  module.def("_fdt_formats", &format_names);
+}
+
+}  // namespace fapkit::python
