@@ -311,11 +311,12 @@ class Rig:
         self.neutral: np.ndarray = info["neutral"]  # (84, 2) pupil-normalised frontal points, NaN where absent
         self.representable_faps: Tuple[int, ...] = tuple(info["representable_faps"])
 
-    def fap_to_fdt(self, values, mask=None, shared_points: bool = False) -> np.ndarray:
+    def fap_to_fdt(self, values, mask=None, shared_points: bool = False, out: Optional[np.ndarray] = None) -> np.ndarray:
         """FAP values of one frame (68,) -> (16, 12), or of frames (n, 68) -> (n, 16, 12).
-        mask: which FAPs each frame sets (default: all of 3..68); only set in-plane FAPs enter the fit."""
+        mask: which FAPs each frame sets (default: all of 3..68); only set in-plane FAPs enter the fit.
+        out: an array of the result's shape (float64, C-contiguous) to write into and return."""
         values = np.asarray(values, dtype=np.float64)
-        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points)
+        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points, out)
 
     def fdt_to_fap(self, table) -> Tuple[np.ndarray, np.ndarray]:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
@@ -363,9 +364,10 @@ def _rig_for(face) -> Rig:
     return Rig(face)
 
 
-def fap_to_fdt(values, mask=None, face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False) -> np.ndarray:
-    """FAP values to FDT parameters on a face: (68,) -> (16, 12), (n, 68) -> (n, 16, 12)."""
-    return _rig_for(face).fap_to_fdt(values, mask, shared_points)
+def fap_to_fdt(values, mask=None, face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False,
+               out: Optional[np.ndarray] = None) -> np.ndarray:
+    """FAP values to FDT parameters on a face: (68,) -> (16, 12), (n, 68) -> (n, 16, 12); see Rig.fap_to_fdt."""
+    return _rig_for(face).fap_to_fdt(values, mask, shared_points, out)
 
 
 def fdt_to_fap(table, face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:

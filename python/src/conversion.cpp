@@ -39,22 +39,31 @@ class Rig {
       : Rig(face_from_python(name, points), regions_path) {}
 
   // values: (68,) or (frames, 68); mask alike, or None (every FAP 3..68 set).
-  py::array fap_to_fdt(const ValueArray& values, const std::optional<MaskArray>& mask, bool shared_points) {
+  // out: where to write, (frames, 16, 12) float64 C-contiguous (a fresh array when None):
+  // reusing one spares the page faults of fresh memory, which cost more than the fits.
+  py::array fap_to_fdt(const ValueArray& values, const std::optional<MaskArray>& mask, bool shared_points,
+                       std::optional<py::array_t<double>> out_array) {
     const bool one = values.ndim() == 1;
     if (!(one ? values.shape(0) == fap_count : values.ndim() == 2 && values.shape(1) == fap_count))
       throw InvalidArgument({}, "values must be an array of 68 FAP values, or of frames x 68");
     const py::ssize_t frames = one ? 1 : values.shape(0);
     if (mask && (mask->size() != values.size() || mask->ndim() != values.ndim()))
       throw InvalidArgument({}, "mask must have the shape of values");
-    std::vector<double> out(std::size_t(frames) * region_count * quadratic_parameter_count);
+    std::vector<py::ssize_t> shape{frames, region_count, quadratic_parameter_count};
+    if (one) shape.erase(shape.begin());
+    py::array_t<double> out = out_array ? *out_array : py::array_t<double>(shape);  // every parameter is written below
+    const bool fits = out.ndim() == py::ssize_t(shape.size()) &&
+                      std::equal(shape.begin(), shape.end(), out.shape()) &&
+                      (out.flags() & py::array::c_style) && out.writeable();
+    if (!fits) throw InvalidArgument({}, "out must be a writable C-contiguous float64 array of frames x 16 x 12");
     {
       const double* value = values.data();
       const bool* masked = mask ? mask->data() : nullptr;
+      double* into = out.mutable_data();
       py::gil_scoped_release released;
       const std::lock_guard<std::mutex> lock(mutex_);
       const FapToFdtConverter& converter = converter_for(shared_points);
       FapFrame frame;
-      double* into = out.data();
       for (py::ssize_t i = 0; i < frames; ++i) {
         frame.mask.reset();
         for (int fap = 1; fap <= fap_count; ++fap) {
@@ -62,12 +71,14 @@ class Rig {
           if (masked ? masked[at] : fap > 2) frame.set(fap, value[at]);
         }
         const Fdt table = converter.convert_table(frame);
-        for (const QuadraticMap& map : table.regions)
-          for (double parameter : map.parameters()) *into++ = parameter;
+        for (const QuadraticMap& map : table.regions) {
+          std::copy(map.a.begin(), map.a.end(), into);
+          std::copy(map.b.begin(), map.b.end(), into + map.a.size());
+          into += quadratic_parameter_count;
+        }
       }
     }
-    if (one) return owned_array(std::move(out), {region_count, quadratic_parameter_count});
-    return owned_array(std::move(out), {frames, region_count, quadratic_parameter_count});
+    return out;
   }
 
   py::tuple fdt_to_fap(const ParameterArray& parameters) const {
@@ -207,7 +218,8 @@ void bind_conversion(py::module_& module) {
       .def(py::init<const std::string&, const std::optional<std::string>&>(), py::arg("face"), py::arg("regions"))
       .def(py::init<const std::string&, const ValueArray&, const std::optional<std::string>&>(), py::arg("name"),
            py::arg("points"), py::arg("regions"))
-      .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"))
+      .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"),
+           py::arg("out") = py::none())
       .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"))
       .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
            py::arg("hold"), py::arg("offset"), py::arg("intensity"))

@@ -1,6 +1,7 @@
 // Streams as numpy arrays: values (frames x 68, FAP n in column n - 1), mask (frames x 68,
 // bool), frame numbers, the header and the FAP 1 / FAP 2 records; reading whole or in chunks
 // of frames (constant memory), writing, validating.
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -24,18 +25,22 @@ std::optional<UnmaskedPolicy> policy_named(const std::optional<std::string>& nam
 // Frames gathered in flat arrays while the GIL is released.
 struct FrameColumns {
   std::vector<double> values;
-  std::vector<bool> mask_bits;  // turned into a bool array at the end
-  std::vector<long long> numbers;
+  std::vector<std::uint8_t> mask;  // 0/1 bytes: numpy's bool layout
+  std::vector<std::int64_t> numbers;
   std::vector<std::array<long long, 5>> visemes;      // frame index, select1, select2, blend, def
   std::vector<std::array<long long, 7>> expressions;  // frame index, select1, intensity1, select2, intensity2, init_face, def
+
+  void reserve(std::size_t frames) {
+    values.reserve(frames * fap_count);
+    mask.reserve(frames * fap_count);
+    numbers.reserve(frames);
+  }
 
   void add(const FapFrame& frame) {
     const auto index = static_cast<long long>(numbers.size());
     numbers.push_back(frame.number);
-    for (int fap = 1; fap <= fap_count; ++fap) {
-      values.push_back(frame.value(fap));
-      mask_bits.push_back(frame.has(fap));
-    }
+    values.insert(values.end(), frame.values.begin() + 1, frame.values.end());
+    for (int fap = 1; fap <= fap_count; ++fap) mask.push_back(frame.has(fap));
     if (const auto& v = frame.viseme) visemes.push_back({index, v->select1, v->select2, v->blend, v->def});
     if (const auto& e = frame.expression)
       expressions.push_back({index, e->select1, e->intensity1, e->select2, e->intensity2, e->init_face, e->def});
@@ -44,19 +49,26 @@ struct FrameColumns {
 
   py::dict to_python() {
     const auto frames = static_cast<py::ssize_t>(numbers.size());
-    py::array_t<bool> mask({frames, columns});
-    bool* out = mask.mutable_data();
-    for (std::size_t i = 0; i < mask_bits.size(); ++i) out[i] = mask_bits[i];
-    std::vector<std::int64_t> frame_numbers(numbers.begin(), numbers.end());
+    auto* bytes = new std::vector<std::uint8_t>(std::move(mask));
+    py::capsule release(bytes, [](void* pointer) { delete static_cast<std::vector<std::uint8_t>*>(pointer); });
     py::dict result;
     result["values"] = owned_array(std::move(values), {frames, columns});
-    result["mask"] = mask;
-    result["frame_numbers"] = owned_array(std::move(frame_numbers), {frames});
+    result["mask"] = py::array(py::dtype("bool"), {frames, columns}, {}, bytes->data(), release);
+    result["frame_numbers"] = owned_array(std::move(numbers), {frames});
     result["visemes"] = visemes;
     result["expressions"] = expressions;
     return result;
   }
 };
+
+// What a header's frame count lets a reader reserve: no more than the file can hold (a
+// frame takes at least a 136-byte mask line and a frame number), so a false claim costs nothing.
+std::size_t frames_to_reserve(const FapHeader& header, const std::string& path) {
+  std::error_code failed;
+  const auto size = path == "-" ? 0 : std::filesystem::file_size(path, failed);
+  if (failed || !header.declared_frames || *header.declared_frames <= 0) return 0;
+  return std::min<std::size_t>(std::size_t(*header.declared_frames), std::size_t(size / 138));
+}
 
 py::dict header_dict(const FapHeader& header) {
   py::dict result;
@@ -81,6 +93,7 @@ py::dict read_whole(const std::string& path, const std::optional<std::string>& u
   {
     py::gil_scoped_release released;
     FapReader reader(path, {warnings.sink(), policy_named(unmasked)});
+    columns.reserve(frames_to_reserve(reader.header(), path));
     FapFrame frame;
     while (reader.next(frame)) columns.add(frame);
     header = reader.header();
@@ -107,7 +120,7 @@ class ChunkReader {
     FrameColumns columns;
     {
       py::gil_scoped_release released;
-      columns.values.reserve(frames_ * std::size_t(fap_count));
+      columns.reserve(frames_);
       FapFrame frame;
       while (!finished_ && columns.size() < frames_) {
         if (reader_->next(frame))
@@ -119,9 +132,10 @@ class ChunkReader {
     warnings_.emit();
     warnings_ = {};
     if (columns.size() == 0) throw py::stop_iteration();
+    const std::size_t frames = columns.size();
     py::dict chunk = columns.to_python();
     chunk["first_index"] = read_;
-    read_ += columns.size();
+    read_ += frames;
     return chunk;
   }
 
@@ -203,9 +217,21 @@ py::dict validate(const std::string& path) {
   return result;
 }
 
+// The C++ streaming reader alone, frame by frame into one FapFrame: the baseline that
+// bench/bench_python.py compares read_fap with.
+std::size_t stream_frames(const std::string& path) {
+  py::gil_scoped_release released;
+  FapReader reader(path);
+  FapFrame frame;
+  std::size_t frames = 0;
+  while (reader.next(frame)) ++frames;
+  return frames;
+}
+
 }  // namespace
 
 void bind_streams(py::module_& module) {
+  module.def("_stream_frames", &stream_frames, py::arg("path"));
   module.def("_read_fap", &read_whole, py::arg("path"), py::arg("unmasked") = py::none());
   py::class_<ChunkReader>(module, "_ChunkReader")
       .def(py::init<const std::string&, std::size_t, const std::optional<std::string>&>(), py::arg("path"),

@@ -96,3 +96,12 @@ def test_compare_and_rigs_of_other_faces():
     no_pupil[fapkit.FEATURE_POINT_IDS.index("3.5")] = np.nan
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.Rig(fapkit.face_from_points(no_pupil))
+
+
+def test_help_explains_and_stubs_ship():
+    import pydoc
+    import pathlib
+    text = pydoc.render_doc(fapkit.read_fap)
+    assert "unmasked" in text and "ParseError" in text
+    package = pathlib.Path(fapkit.__file__).parent
+    assert (package / "py.typed").exists() and (package / "_fapkit.pyi").exists()

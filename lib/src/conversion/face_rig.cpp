@@ -73,10 +73,8 @@ FaceRig::FaceRig(const Face& face, const RegionSet& regions) {
   data_ = std::move(data);
 }
 
-std::span<const FapStep> FaceRig::steps(int fap) const {
-  if (fap < 1 || fap > fap_count) throw InvalidArgument({}, fmt::format("FAP {} is outside 1..{}", fap, fap_count));
-  const std::size_t first = data_->first_step[at(fap)], last = data_->first_step[at(fap + 1)];
-  return {data_->steps.data() + first, last - first};
+void FaceRig::throw_fap_out_of_range(int fap) {
+  throw InvalidArgument({}, fmt::format("FAP {} is outside 1..{}", fap, fap_count));
 }
 
 const FaceRig& default_rig() {

@@ -49,7 +49,11 @@ class FaceRig {
 
   // The steps of a translation FAP on the points of it that the face has; empty for the
   // other FAPs (rotations, high-level FAPs, pupil dilation) and for FAPs whose points are absent.
-  std::span<const FapStep> steps(int fap) const;
+  std::span<const FapStep> steps(int fap) const {
+    if (fap < 1 || fap > fap_count) throw_fap_out_of_range(fap);
+    const std::size_t first = data_->first_step[std::size_t(fap)], last = data_->first_step[std::size_t(fap) + 1];
+    return {data_->steps.data() + first, last - first};
+  }
   // Translation FAPs within the frontal plane (axis x or y) that move a point of this face, ascending.
   const std::vector<int>& in_plane_faps() const { return data_->in_plane_faps; }
   // Those of them whose point a region owns: the FAPs an FDT gives on this face, ascending.
@@ -63,6 +67,7 @@ class FaceRig {
   bool same_as(const FaceRig& other) const { return data_ == other.data_; }
 
  private:
+  [[noreturn]] static void throw_fap_out_of_range(int fap);
   struct Data {
     Data(const Face& face, const RegionSet& regions);
     Face face;
