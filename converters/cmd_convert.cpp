@@ -37,7 +37,7 @@ Action setup_convert(CLI::App& command) {
   auto o = std::make_shared<ConvertOptions>();
   command.add_option("input", o->input, "FAP file to read (- = standard input)")->required();
   command.add_option("-o,--output", o->output, "FAP file to write (- = standard output)")->required();
-  command.add_option("--dialect", o->dialect, "Output dialect")->check(CLI::IsMember({"mpeg4", "greta"}));
+  command.add_option("--dialect", o->dialect, "Output dialect")->check(CLI::IsMember(output_dialect_names()));
   command.add_option("--fps", o->fps, "Resample to this frame rate (linear interpolation)")
       ->check(CLI::PositiveNumber);
   return [o] { return convert(*o); };

@@ -35,7 +35,7 @@ Action setup(CLI::App& command) {
   command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--intensity", animation.intensity, "Blend toward neutral: 0 none, 1 the table")->capture_default_str();
-  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember({"mpeg4", "greta"}));
+  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember(output_dialect_names()));
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

@@ -1,6 +1,7 @@
 // fapkit info FILE|FOLDER...: what FAP streams are and hold, one block per file in input order
 // (a folder: every *.fap below it, sorted).
-#include <fmt/core.h>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iterator>
 #include <memory>
@@ -13,21 +14,6 @@
 
 namespace fapkit::cli {
 namespace {
-
-std::string join(const std::vector<std::string>& parts, const char* separator) {
-  std::string text;
-  for (const auto& part : parts) text += (text.empty() ? "" : separator) + part;
-  return text;
-}
-
-std::string high_level_forms(const FapDialect& d) {
-  std::vector<std::string> forms;
-  if (d.viseme_records) forms.push_back("FAP 1 as viseme records");
-  if (d.viseme_single) forms.push_back("FAP 1 as single values");
-  if (d.expression_records) forms.push_back("FAP 2 as expression records");
-  if (d.expression_single) forms.push_back("FAP 2 as single values");
-  return forms.empty() ? "not set" : join(forms, ", ");
-}
 
 void describe(const std::string& path, FileOutput& output) {
   ReadOptions options;
@@ -62,7 +48,7 @@ void describe(const std::string& path, FileOutput& output) {
     fmt::format_to(out, "  {:2} {:<22} frames {:<8} min {:<10} max {}\n", range.fap, fap_info(range.fap).name,
                    range.frames, range.min, range.max);
   auto found = quirks(dialect);
-  fmt::format_to(out, "quirks: {}\n", found.empty() ? "none" : join(found, "; "));
+  fmt::format_to(out, "quirks: {}\n", found.empty() ? "none" : fmt::format("{}", fmt::join(found, "; ")));
 }
 
 struct Options {

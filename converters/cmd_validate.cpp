@@ -15,7 +15,7 @@ namespace {
 std::string finding_line(const Finding& finding) {
   std::string repeats = finding.occurrences > 1 ? fmt::format(" ({} times)", finding.occurrences) : "";
   return fmt::format("{}: {} [{}]: {}{}\n", to_string(finding.where),
-                     finding.severity == Severity::error ? "error" : "warning", finding.code, finding.message, repeats);
+                     finding.severity() == Severity::error ? "error" : "warning", finding.id(), finding.message, repeats);
 }
 
 struct Options {

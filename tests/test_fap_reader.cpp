@@ -84,7 +84,7 @@ TEST_CASE("a data line of zeros after a mask is data, not a mask") {
   CHECK(r.stream.frames[0].number == 0);
   CHECK(r.stream.frames[0].mask.count() == 66);
   CHECK(r.stream.frames[1].number == 1);
-  CHECK(r.stream.dialect.headerless);
+  CHECK(r.stream.dialect.headerless());
 }
 
 TEST_CASE("Xface dialect: CRLF, trailing spaces, Windows path as name") {
@@ -173,8 +173,9 @@ TEST_CASE("SEMAINE dialect: lone integer, millisecond frames, no final newline, 
   std::string all = mask_line({3, 4});
   Read r = read("960\r\n" + all + "\r\n1720 1 2\r\n" + all + "\r\n1760 3 4\r\n" + mask_line({3}) + "\r\n1800 5");
   CHECK_FALSE(r.stream.header.present);
-  CHECK(r.stream.dialect.headerless);
-  CHECK(r.stream.dialect.lone_integer == 960);
+  CHECK(r.stream.dialect.headerless());
+  CHECK(r.stream.dialect.lone_integer_line);
+  CHECK(warning(r, "W-LONE-INTEGER")->message.find(": 960") != std::string::npos);
   CHECK(r.stream.dialect.millisecond_frames);
   CHECK(r.stream.dialect.no_final_newline);
   CHECK(r.stream.dialect.mask_changes);
@@ -315,11 +316,11 @@ TEST_CASE("every corpus file reads, and its dialect is recognised") {
 
   FapStream ms = read_fap_file((dir / "semaine/java/src/eu/semaine/components/dummy/example3.fap").string());
   CHECK(ms.dialect.millisecond_frames);
-  CHECK(ms.dialect.lone_integer == 960);
+  CHECK(ms.dialect.lone_integer_line);
   CHECK(ms.frames.at(0).number == 1720);
 
   FapStream zeros = read_fap_file((dir / "semaine/java/src/eu/semaine/components/dummy/example2.fap").string());
-  CHECK(zeros.dialect.headerless);
+  CHECK(zeros.dialect.headerless());
   CHECK(zeros.dialect.mask_changes);
   CHECK(zeros.frames.size() == 50);
   CHECK(zeros.frames[0].mask.count() == 66);

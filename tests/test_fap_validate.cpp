@@ -17,7 +17,7 @@ ValidationReport validate_text(const std::string& text) {
 
 const Finding* finding(const ValidationReport& report, const std::string& code) {
   for (const auto& f : report.findings)
-    if (f.code == code) return &f;
+    if (f.id() == code) return &f;
   return nullptr;
 }
 

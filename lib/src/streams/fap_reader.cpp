@@ -18,25 +18,10 @@
 #include <string_view>
 #include <vector>
 
+#include "fapkit/streams/stream_codes.hpp"
+
 namespace fapkit {
 namespace {
-
-enum class Quirk {
-  crlf, trailing_space, tab, comment, blank_line, no_final_newline,
-  no_header, lone_integer, name_spaces, no_name, version_2_0,
-  mask69, mask69_set, viseme_single, expression_single, decimal, ms_frames, frame_count,
-  count_
-};
-
-constexpr std::string_view quirk_code(Quirk quirk) {
-  constexpr std::string_view codes[] = {
-      "W-CRLF", "W-TRAILING-SPACE", "W-TAB", "W-COMMENT", "W-BLANK-LINE", "W-NO-FINAL-NEWLINE",
-      "W-NO-HEADER", "W-LONE-INTEGER", "W-NAME-SPACES", "W-NO-NAME", "W-VERSION-2.0",
-      "W-MASK-69", "W-MASK-69-SET", "W-VISEME-SINGLE", "W-EXPRESSION-SINGLE", "W-DECIMAL",
-      "W-MS-FRAMES", "W-FRAME-COUNT"};
-  static_assert(std::size(codes) == static_cast<std::size_t>(Quirk::count_));
-  return codes[static_cast<std::size_t>(quirk)];
-}
 
 constexpr int greta_mask_length = fap_count + 1;
 constexpr long long int32_min = std::numeric_limits<std::int32_t>::min();
@@ -208,7 +193,7 @@ struct FapReader::Impl {
   UnmaskedResolver resolver;
   FapHeader header;
   FapDialect dialect;
-  std::bitset<static_cast<std::size_t>(Quirk::count_)> warned;
+  std::bitset<stream_code_count> warned;
 
   int line_number = 0;
   std::string_view line;
@@ -231,13 +216,16 @@ struct FapReader::Impl {
     throw ParseError({name, line_number, column}, message);
   }
 
-  void warn(Quirk quirk, int line, int column, const std::string& message) {
-    auto index = static_cast<std::size_t>(quirk);
+  // Sets the code's dialect flag and warns, once per code and stream.
+  void warn(StreamCode code, int line, int column, std::string_view detail = {}) {
+    const StreamCodeInfo& info = code_info(code);
+    if (info.flag) dialect.*info.flag = true;
+    auto index = static_cast<std::size_t>(code);
     if (warned.test(index)) return;
     warned.set(index);
-    if (options.warnings) options.warnings(Warning{std::string(quirk_code(quirk)), {name, line, column}, message});
+    if (options.warnings) options.warnings(make_warning(code, {name, line, column}, detail));
   }
-  void warn(Quirk quirk, int column, const std::string& message) { warn(quirk, line_number, column, message); }
+  void warn_here(StreamCode code, int column, std::string_view detail = {}) { warn(code, line_number, column, detail); }
 
   // The next line that is neither blank nor a comment; false at the end of the input.
   bool next_line() {
@@ -253,22 +241,18 @@ struct FapReader::Impl {
       std::size_t first = 0;
       while (first < line.size() && is_blank(line[first])) ++first;
       if (first == line.size()) {
-        dialect.blank_lines = true;
-        warn(Quirk::blank_line, 0, "blank line skipped");
+        warn_here(StreamCode::blank_line, 0);
         continue;
       }
       if (line[first] == '#') {
-        dialect.comments = true;
-        warn(Quirk::comment, static_cast<int>(first) + 1, "'#' comment line skipped");
+        warn_here(StreamCode::comment, static_cast<int>(first) + 1);
         continue;
       }
       if (is_blank(line.back())) {
-        dialect.trailing_whitespace = true;
-        warn(Quirk::trailing_space, static_cast<int>(line.size()), "trailing whitespace");
+        warn_here(StreamCode::trailing_space, static_cast<int>(line.size()));
       }
       if (std::memchr(line.data(), '\t', line.size())) {
-        dialect.tabs = true;
-        warn(Quirk::tab, static_cast<int>(line.find('\t')) + 1, "TAB between tokens");
+        warn_here(StreamCode::tab, static_cast<int>(line.find('\t')) + 1);
       }
       return true;
     }
@@ -277,14 +261,12 @@ struct FapReader::Impl {
   void note_line_ending(bool newline) {
     if (!line.empty() && line.back() == '\r') {
       line.remove_suffix(1);
-      dialect.crlf = true;
-      warn(Quirk::crlf, static_cast<int>(line.size()) + 1, "CRLF line ending");
+      warn_here(StreamCode::crlf, static_cast<int>(line.size()) + 1);
     } else if (newline) {
       dialect.lf = true;
     }
     if (!newline) {
-      dialect.no_final_newline = true;
-      warn(Quirk::no_final_newline, static_cast<int>(line.size()) + 1, "no newline at the end of the file");
+      warn_here(StreamCode::no_final_newline, static_cast<int>(line.size()) + 1);
     }
   }
 
@@ -304,14 +286,11 @@ struct FapReader::Impl {
     }
     long long lone = 0;
     if (words.size() == 1 && parse_integer(words[0], lone)) {
-      dialect.headerless = true;
-      dialect.lone_integer = lone;
-      warn(Quirk::lone_integer, 1, fmt::format("lone integer {} as first line, no header; taken as a note and skipped", lone));
+      warn_here(StreamCode::lone_integer, 1, std::to_string(lone));
       return;
     }
     if (all_mask_tokens && words.size() > 1) {
-      dialect.headerless = true;
-      warn(Quirk::no_header, 1, "no header line: the file starts with a mask line (25 fps assumed)");
+      warn_here(StreamCode::no_header, 1);
       parse_mask();
       mask_pending = true;
       return;
@@ -333,8 +312,7 @@ struct FapReader::Impl {
     header.version = std::string(words[0]);
     header_line = line_number;
     if (header.version == "2.0") {
-      dialect.version_2_0 = true;
-      warn(Quirk::version_2_0, 1, "version 2.0 (VREng divides its values by 20; fapkit takes them as written)");
+      warn_here(StreamCode::version_2_0, 1);
     }
 
     std::string_view fps_token = words[words.size() - 2];
@@ -358,10 +336,9 @@ struct FapReader::Impl {
     while (!name_text.empty() && is_blank(name_text.back())) name_text.remove_suffix(1);
     header.name = std::string(name_text);
     if (name_text.empty()) {
-      warn(Quirk::no_name, 1, "header has no name: `version fps nframes`");
+      warn_here(StreamCode::no_name, 1);
     } else if (words.size() > 4) {
-      dialect.name_with_spaces = true;
-      warn(Quirk::name_spaces, tokens.column(words[1]), fmt::format("header name {} contains spaces", shown(name_text)));
+      warn_here(StreamCode::name_spaces, tokens.column(words[1]), shown(name_text));
     }
   }
 
@@ -391,11 +368,9 @@ struct FapReader::Impl {
     if (entries == fap_count) {
       dialect.mask68 = true;
     } else {
-      dialect.mask69 = true;
-      warn(Quirk::mask69, tokens.end_column(), "69-entry mask line (Greta): the 69th entry has no FAP");
+      warn_here(StreamCode::mask69, tokens.end_column());
       if (mask.test(greta_mask_length)) {
-        dialect.slot69_set = true;
-        warn(Quirk::mask69_set, 0, "69th mask entry is 1: its value is read and dropped");
+        warn_here(StreamCode::mask69_set, 0);
       }
     }
   }
@@ -413,8 +388,7 @@ struct FapReader::Impl {
     if (!parse_decimal(token, value))
       fail(tokens.column(token), fmt::format("expected a number, found {}", shown(token)));
     if (!(value >= int32_min && value <= int32_max)) out_of_range(token, tokens);
-    dialect.decimals = true;
-    warn(Quirk::decimal, tokens.column(token), fmt::format("decimal value {}: FAP values are integers", shown(token)));
+    warn_here(StreamCode::decimal, tokens.column(token), shown(token));
     return value;
   }
 
@@ -492,12 +466,10 @@ struct FapReader::Impl {
       if (fap <= fap_count) frame.set(fap, value);
     }
     if (fap1 && !viseme_record) {
-      dialect.viseme_single = true;
-      warn(Quirk::viseme_single, 0, "FAP 1 (viseme) as one value, not the 4-field record");
+      warn_here(StreamCode::viseme_single, 0);
     }
     if (fap2 && !expression_record) {
-      dialect.expression_single = true;
-      warn(Quirk::expression_single, 0, "FAP 2 (expression) as one value, not the 6-field record");
+      warn_here(StreamCode::expression_single, 0);
     }
     dialect.viseme_records = dialect.viseme_records || viseme_record;
     dialect.expression_records = dialect.expression_records || expression_record;
@@ -562,16 +534,13 @@ struct FapReader::Impl {
         throw ParseError({name, header_line, header_count_column},
                          fmt::format("header declares {} frames, the file has {} (truncated?)", declared, frames));
       if (declared < frames) {
-        dialect.fewer_frames_declared = true;
-        warn(Quirk::frame_count, header_line, header_count_column,
+        warn(StreamCode::frame_count, header_line, header_count_column,
              fmt::format("header declares {} frames, the file has {}", declared, frames));
       }
     }
     const long long millisecond_step = std::llround(1000.0 / header.fps);
     if (frames >= 2 && steps_are_milliseconds && millisecond_step > 1) {
-      dialect.millisecond_frames = true;
-      warn(Quirk::ms_frames, 0, 0,
-           fmt::format("frame numbers step by {}: millisecond timestamps at {} fps", millisecond_step, header.fps));
+      warn(StreamCode::ms_frames, 0, 0, fmt::format("they step by {} at {} fps", millisecond_step, header.fps));
     }
     return false;
   }

@@ -19,7 +19,7 @@ bool in(int value, int low, int high) { return value >= low && value <= high; }
 
 long long ValidationReport::errors() const {
   long long n = 0;
-  for (const Finding& f : findings) n += f.severity == Severity::error;
+  for (const Finding& f : findings) n += f.severity() == Severity::error;
   return n;
 }
 
@@ -29,40 +29,36 @@ long long ValidationReport::warnings() const {
 
 bool ValidationReport::valid(bool strict) const { return errors() == 0 && (!strict || warnings() == 0); }
 
-void FrameChecker::report(Severity severity, const char* code, int fap, const SourceLocation& where,
-                          std::string message) {
-  auto key = std::make_pair(std::string(code), fap);
+void FrameChecker::report(StreamCode code, int fap, const SourceLocation& where, const std::string& detail) {
+  auto key = std::make_pair(code, fap);
   auto found = first_finding_.find(key);
   if (found != first_finding_.end()) {
     ++findings_[found->second].occurrences;
     return;
   }
   first_finding_.emplace(std::move(key), findings_.size());
-  findings_.push_back(Finding{severity, code, where, std::move(message), 1});
+  findings_.push_back(Finding{code, where, code_message(code, detail), 1});
 }
 
 void FrameChecker::check(const FapFrame& frame, const SourceLocation& where) {
   if (have_previous_ && frame.number <= previous_number_)
-    report(Severity::error, "E-FRAME-ORDER", 0, where,
-           fmt::format("frame number {} does not increase (previous frame {})", frame.number, previous_number_));
+    report(StreamCode::frame_order, 0, where, fmt::format("frame {} after frame {}", frame.number, previous_number_));
   have_previous_ = true;
   previous_number_ = frame.number;
 
   if (frame.has(1) && frame.viseme) {
     const Viseme& v = *frame.viseme;
     if (!in(v.select1, 0, 14) || !in(v.select2, 0, 14) || !in(v.blend, 0, 63) || !in(v.def, 0, 1))
-      report(Severity::error, "E-VISEME", 1, where,
-             fmt::format("frame {}: viseme {} {} {} {}: expected select 0..14, blend 0..63, def 0/1", frame.number,
-                         v.select1, v.select2, v.blend, v.def));
+      report(StreamCode::viseme, 1, where,
+             fmt::format("frame {}: viseme {} {} {} {}", frame.number, v.select1, v.select2, v.blend, v.def));
   }
   if (frame.has(2) && frame.expression) {
     const Expression& e = *frame.expression;
     if (!in(e.select1, 0, 6) || !in(e.select2, 0, 6) || !in(e.intensity1, 0, 63) || !in(e.intensity2, 0, 63) ||
         !in(e.init_face, 0, 1) || !in(e.def, 0, 1))
-      report(Severity::error, "E-EXPRESSION", 2, where,
-             fmt::format("frame {}: expression {} {} {} {} {} {}: expected select 0..6, intensity 0..63, "
-                         "init_face and def 0/1",
-                         frame.number, e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def));
+      report(StreamCode::expression, 2, where,
+             fmt::format("frame {}: expression {} {} {} {} {} {}", frame.number, e.select1, e.intensity1, e.select2,
+                         e.intensity2, e.init_face, e.def));
   }
 
   for (int fap = 3; fap <= fap_count; ++fap) {
@@ -70,30 +66,29 @@ void FrameChecker::check(const FapFrame& frame, const SourceLocation& where) {
     const FapInfo& info = fap_info(fap);
     const double value = frame.value(fap);
     if (info.motion == Motion::rotation && std::abs(value) > half_turn_au) {
-      report(Severity::error, "E-ROTATION", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {} AU is beyond +-pi (314159 AU)", frame.number, info.name, fap, value));
+      report(StreamCode::rotation, fap, where,
+             fmt::format("frame {}: {} (FAP {}) = {} AU", frame.number, info.name, fap, value));
       continue;
     }
     if (!info.bidirectional && value < 0)
-      report(Severity::warning, "W-UNIDIRECTIONAL", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {}: unidirectional FAPs are not negative", frame.number, info.name,
-                         fap, value));
+      report(StreamCode::unidirectional, fap, where,
+             fmt::format("frame {}: {} (FAP {}) = {}", frame.number, info.name, fap, value));
     const double plausible = static_cast<double>(info.range) * info.quant_step;
     if (plausible > 0 && std::abs(value) > plausible)
-      report(Severity::warning, "W-RANGE", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {} is beyond its coding range +-{}", frame.number, info.name, fap,
-                         value, plausible));
+      report(StreamCode::range, fap, where,
+             fmt::format("frame {}: {} (FAP {}) = {}, range +-{}", frame.number, info.name, fap, value, plausible));
   }
 }
 
 namespace {
 
+// The reader's warnings carry the ids of its codes.
 void add_warning(ValidationReport& report, const Warning& warning) {
-  report.findings.push_back(Finding{Severity::warning, warning.code, warning.where, warning.message, 1});
+  report.findings.push_back(Finding{find_stream_code(warning.code).value(), warning.where, warning.message, 1});
 }
 
-void add_error(ValidationReport& report, const char* code, const Error& error) {
-  report.findings.push_back(Finding{Severity::error, code, error.where(), error.message(), 1});
+void add_error(ValidationReport& report, StreamCode code, const Error& error) {
+  report.findings.push_back(Finding{code, error.where(), error.message(), 1});
 }
 
 }  // namespace
@@ -112,9 +107,9 @@ ValidationReport validate_fap_file(const std::string& path) {
     report.frames = reader.frames_read();
     report.dialect = reader.dialect();
   } catch (const ParseError& error) {
-    add_error(report, "E-PARSE", error);
+    add_error(report, StreamCode::parse, error);
   } catch (const Error& error) {
-    add_error(report, "E-IO", error);
+    add_error(report, StreamCode::io, error);
   }
   return report;
 }
@@ -129,12 +124,13 @@ ValidationReport validate_fap_stream(const FapStream& stream, const std::string&
   for (const FapFrame& frame : stream.frames) checker.check(frame, {name});
   // As the reader judges files: fewer frames than declared is a truncation.
   if (stream.header.declared_frames && *stream.header.declared_frames != report.frames) {
-    bool truncated = *stream.header.declared_frames > report.frames;
-    report.findings.push_back(Finding{truncated ? Severity::error : Severity::warning,
-                                      truncated ? "E-FRAME-COUNT" : "W-FRAME-COUNT", {name},
-                                      fmt::format("header declares {} frames, the stream has {}",
-                                                  *stream.header.declared_frames, report.frames),
-                                      1});
+    StreamCode code = *stream.header.declared_frames > report.frames ? StreamCode::frame_count_short
+                                                                      : StreamCode::frame_count;
+    report.findings.push_back(Finding{
+        code, {name},
+        code_message(code, fmt::format("header declares {} frames, the stream has {}", *stream.header.declared_frames,
+                                       report.frames)),
+        1});
   }
   return report;
 }
@@ -143,10 +139,10 @@ std::string summary_line(const ValidationReport& report, bool strict) {
   if (report.valid(strict))
     return fmt::format("{}: valid, {} frames, {} warnings", report.file, report.frames, report.warnings());
   auto first = std::find_if(report.findings.begin(), report.findings.end(), [&](const Finding& f) {
-    return strict || f.severity == Severity::error;
+    return strict || f.severity() == Severity::error;
   });
   return fmt::format("{}: invalid: {}: [{}] {} ({} errors, {} warnings)", report.file, to_string(first->where),
-                     first->code, first->message, report.errors(), report.warnings());
+                     first->id(), first->message, report.errors(), report.warnings());
 }
 
 }  // namespace fapkit

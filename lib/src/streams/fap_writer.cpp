@@ -1,6 +1,7 @@
 #include "fapkit/streams/fap_writer.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cerrno>
 #include <charconv>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "fapkit/core/io.hpp"
+#include "fapkit/streams/stream_codes.hpp"
 
 namespace fapkit {
 namespace {
@@ -36,8 +38,7 @@ class FapFormatter {
     const bool viseme_record = frame.has(1) && frame.viseme && !greta;
     const bool expression_record = frame.has(2) && frame.expression && !greta;
     if (greta && ((frame.has(1) && frame.viseme) || (frame.has(2) && frame.expression)))
-      warn_once(warned_record_, "W-GRETA-RECORD", frame.number,
-                "Greta reads one value for FAP 1 and FAP 2: their records are left out");
+      warn_once(warned_record_, StreamCode::greta_record, fmt::format("frame {}", frame.number));
     auto written = [&](int fap) {
       if (!frame.has(fap)) return false;
       if (greta && fap == 1) return !frame.viseme;
@@ -100,15 +101,15 @@ class FapFormatter {
       throw InvalidArgument({}, fmt::format("frame {}: FAP {} value {} is not a 32-bit integer", number, fap, value));
     double nearest = std::nearbyint(value);
     if (nearest != value)
-      warn_once(warned_rounding_, "W-ROUNDED", number,
-                fmt::format("FAP {} value {} rounded to {}: FAP values are integers", fap, value, nearest));
+      warn_once(warned_rounding_, StreamCode::rounded,
+                fmt::format("frame {}: FAP {} value {} rounded to {}", number, fap, value, nearest));
     return static_cast<long long>(nearest);
   }
 
-  void warn_once(bool& warned, const char* code, long long number, const std::string& message) {
+  void warn_once(bool& warned, StreamCode code, const std::string& detail) {
     if (warned) return;
     warned = true;
-    if (options_.warnings) options_.warnings(Warning{code, {}, fmt::format("frame {}: {}", number, message)});
+    if (options_.warnings) options_.warnings(make_warning(code, {}, detail));
   }
 
   const WriteOptions& options_;
@@ -118,10 +119,24 @@ class FapFormatter {
 
 }  // namespace
 
+namespace {
+struct NamedDialect {
+  FapOutputDialect dialect;
+  const char* name;
+};
+constexpr NamedDialect output_dialects[] = {{FapOutputDialect::mpeg4, "mpeg4"}, {FapOutputDialect::greta, "greta"}};
+}  // namespace
+
+std::vector<std::string> output_dialect_names() {
+  std::vector<std::string> names;
+  for (const NamedDialect& d : output_dialects) names.emplace_back(d.name);
+  return names;
+}
+
 FapOutputDialect parse_output_dialect(const std::string& name) {
-  if (name == "mpeg4") return FapOutputDialect::mpeg4;
-  if (name == "greta") return FapOutputDialect::greta;
-  throw InvalidArgument({}, fmt::format("unknown dialect '{}': expected mpeg4 or greta", name));
+  for (const NamedDialect& d : output_dialects)
+    if (name == d.name) return d.dialect;
+  throw InvalidArgument({}, fmt::format("unknown dialect '{}': expected {}", name, fmt::join(output_dialect_names(), " or ")));
 }
 
 std::string format_fap(const FapStream& stream, const WriteOptions& options) {

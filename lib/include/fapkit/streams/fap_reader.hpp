@@ -9,13 +9,9 @@
 // data line's token count tells which.
 //
 // Malformed input raises ParseError naming file, line, column and what was expected.
-// Tolerated quirks go to the warning sink, each code once per stream (at its first place).
-// Warning codes:
-//   W-CRLF W-TRAILING-SPACE W-TAB W-COMMENT W-BLANK-LINE W-NO-FINAL-NEWLINE
-//   W-NO-HEADER W-LONE-INTEGER W-NAME-SPACES W-NO-NAME W-VERSION-2.0
-//   W-MASK-69 W-MASK-69-SET W-VISEME-SINGLE W-EXPRESSION-SINGLE W-DECIMAL
-//   W-MS-FRAMES W-FRAME-COUNT (header declares fewer frames than present)
-// A header declaring more frames than present is an error (a truncated file).
+// Tolerated quirks go to the warning sink, each code once per stream (at its first place);
+// the codes are the reader's in stream_codes.hpp. A header declaring more frames than
+// present is an error (a truncated file).
 #include <iosfwd>
 #include <memory>
 #include <optional>

@@ -1,14 +1,10 @@
 #pragma once
-// Checking a .fap file against the format and the FAP table (specs/faps.xml).
-// Errors (the file is not valid):
-//   E-IO, E-PARSE (malformed: the reader stops there), E-FRAME-ORDER (frame numbers not
-//   increasing), E-ROTATION (a rotation FAP beyond +-pi: 314159 AU), E-VISEME,
-//   E-EXPRESSION (FAP 1 / FAP 2 record fields outside their ranges), E-FRAME-COUNT (a
-//   stream in memory with fewer frames than its header declares).
-// Warnings (valid, but peers may disagree):
-//   the reader's W-* codes (fap_reader.hpp), W-UNIDIRECTIONAL (a unidirectional FAP below
-//   0: real files do this, e.g. Xface's lift_cheek), W-RANGE (beyond the FAP's default
-//   coding range, range x quant step).
+// Checking a .fap file against the format and the FAP table (specs/faps.xml). The codes,
+// their severities and meanings are those of stream_codes.hpp: the reader's, the checks of
+// the values (E-FRAME-ORDER, E-ROTATION, E-VISEME, E-EXPRESSION, W-UNIDIRECTIONAL, W-RANGE;
+// real files have negative unidirectional FAPs, e.g. Xface's lift_cheek, so that is a
+// warning), E-PARSE where the reader stopped, E-IO, and E-FRAME-COUNT for a stream in memory
+// with fewer frames than its header declares.
 // Each code is reported once per FAP and file, with the number of times it occurred.
 #include <map>
 #include <string>
@@ -17,17 +13,18 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/streams/fap_stream.hpp"
+#include "fapkit/streams/stream_codes.hpp"
 
 namespace fapkit {
 
-enum class Severity { warning, error };
-
 struct Finding {
-  Severity severity = Severity::error;
-  std::string code;
+  StreamCode code = StreamCode::parse;
   SourceLocation where;  // the first occurrence
   std::string message;
   long long occurrences = 1;
+
+  Severity severity() const { return severity_of(code); }
+  std::string_view id() const { return code_id(code); }
 };
 
 struct ValidationReport {
@@ -51,10 +48,10 @@ class FrameChecker {
   void check(const FapFrame& frame, const SourceLocation& where);
 
  private:
-  void report(Severity severity, const char* code, int fap, const SourceLocation& where, std::string message);
+  void report(StreamCode code, int fap, const SourceLocation& where, const std::string& detail);
 
   std::vector<Finding>& findings_;
-  std::map<std::pair<std::string, int>, std::size_t> first_finding_;  // (code, FAP) -> findings_ index
+  std::map<std::pair<StreamCode, int>, std::size_t> first_finding_;  // (code, FAP) -> findings_ index
   bool have_previous_ = false;
   long long previous_number_ = 0;
 };

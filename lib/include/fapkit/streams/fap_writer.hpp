@@ -6,10 +6,12 @@
 //   greta: what Greta's reader takes: 69-entry masks (the 69th always 0), every token
 //     followed by a space, as Greta's own writer does. Greta reads one integer for FAP 1
 //     and FAP 2, so their records are left out (warning W-GRETA-RECORD).
-// Decimal values are rounded to the nearest integer (warning W-ROUNDED, once per file).
+// Decimal values are rounded to the nearest integer (warning W-ROUNDED, once per file; the
+// writer's codes are in stream_codes.hpp).
 // Files are written whole or not at all (fapkit/io.hpp); "-" is standard output.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/streams/fap_stream.hpp"
@@ -23,7 +25,9 @@ struct WriteOptions {
   WarningSink warnings;  // empty: warnings are dropped
 };
 
-// "mpeg4" / "greta"; throws InvalidArgument for anything else.
+// The names of the output dialects ("mpeg4", "greta"), as the command line offers them.
+std::vector<std::string> output_dialect_names();
+// One of those names; throws InvalidArgument for anything else.
 FapOutputDialect parse_output_dialect(const std::string& name);
 
 std::string format_fap(const FapStream& stream, const WriteOptions& options = {});
