@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <functional>
@@ -160,38 +161,70 @@ const std::vector<Malformed>& malformed_table() {
       {"decimal viseme field", [] { return header + test::mask_line({1}) + "\n0 1.5 2 3 1\n"; }, 3, 3,
        "integer viseme_select1"},
       {"lone integer and nothing else", [] { return std::string("960\n"); }, 2, 1, "no frames"},
+      // Well-formed, but what validate calls an error: every command refuses it at the frame.
+      {"frame numbers decrease", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n4 1 2 3\n"; },
+       5, 0, "frame numbers do not increase: frame 4 after frame 5"},
+      {"frame number repeats", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n5 1 2 3\n"; },
+       5, 0, "frame numbers do not increase"},
+      {"rotation beyond pi", [] { return header + test::mask_line({48}) + "\n0 400000\n"; }, 3, 0, "beyond +-pi"},
+      {"viseme field out of range", [] { return header + test::mask_line({1}) + "\n0 15 0 63 1\n"; }, 3, 0,
+       "viseme field out of range"},
+      {"expression field out of range", [] { return header + test::mask_line({2}) + "\n0 1 64 0 0 0 0\n"; }, 3, 0,
+       "expression field out of range"},
   };
   return table;
 }
 
 }  // namespace
 
-TEST_CASE("malformed input: exit 1, one message with line and column, no output file") {
-  REQUIRE(malformed_table().size() >= 20);
+// "file:line:column: ", or "file:line: " for a problem of a whole data line.
+std::string place(const std::string& path, const Malformed& m) {
+  return m.column > 0 ? fmt::format("{}:{}:{}: ", path, m.line, m.column) : fmt::format("{}:{}: ", path, m.line);
+}
+
+TEST_CASE("malformed input: validate says invalid with line and column") {
+  REQUIRE(malformed_table().size() >= 25);
+  for (const Malformed& m : malformed_table()) {
+    INFO(std::string(m.name));
+    TempDir in;
+    auto path = (in / "bad.fap").string();
+    write_text(path, m.text());
+    CommandResult v = run_fapkit({"validate", path});
+    INFO(v.out);
+    CHECK(v.exit_code == 1);
+    CHECK(count_lines(v.out) == 1);
+    CHECK(contains(v.out, ": invalid: " + place(path, m)));
+    CHECK(contains(v.out, m.says));
+  }
+}
+
+TEST_CASE("malformed input: every command that reads a stream exits 1 with one message and writes nothing") {
   for (const Malformed& m : malformed_table()) {
     INFO(std::string(m.name));
     TempDir in, out;
     auto path = (in / "bad.fap").string();
     write_text(path, m.text());
-    const std::string where = fmt::format("{}:{}:{}: ", path, m.line, m.column);
-
-    CommandResult v = run_fapkit({"validate", path});
-    INFO(v.out);
-    CHECK(v.exit_code == 1);
-    CHECK(count_lines(v.out) == 1);
-    CHECK(contains(v.out, where));
-    CHECK(contains(v.out, m.says));
-
-    auto target = (out / "out.fap").string();
-    CommandResult c = run_fapkit({"convert", path, "-o", target});
-    CHECK(c.exit_code == 1);
-    CHECK(contains(c.err, "fapkit: error: " + where));
-    CHECK(contains(c.err, m.says));
-    CHECK(count_occurrences(c.err, "fapkit: error: ") == 1);
-    CHECK(std::filesystem::is_empty(out.path()));
-
-    CommandResult i = run_fapkit({"info", path});
-    CHECK(i.exit_code == 1);
-    CHECK(contains(i.err, "fapkit: error: " + where));
+    const std::vector<std::vector<std::string>> commands = {
+        {"convert", path, "-o", (out / "out.fap").string()},
+        {"convert", path, "-o", (out / "out.fap").string(), "--fps", "50"},
+        {"info", path},
+        {"fap2fdt", path, "-o", (out / "out.fdt").string()},
+        {"fap2fdt", path, "--all", "-o", (out / "out.csv").string()},
+        {"roundtrip", path},
+        {"render", path, "-o", (out / "out.svg").string()},
+        {"player", path, "-o", (out / "out.html").string()},
+        {"compare", path, path},
+    };
+    for (const auto& command : commands) {
+      INFO(fmt::format("{}", fmt::join(command, " ")));
+      CommandResult r = run_fapkit(command);
+      INFO(r.err);
+      CHECK(r.exit_code == 1);
+      CHECK(contains(r.err, "fapkit: error: " + place(path, m)));
+      CHECK(contains(r.err, m.says));
+      CHECK(count_occurrences(r.err, "fapkit: error: ") == 1);
+      CHECK(std::filesystem::is_empty(out.path()));
+      CHECK(std::distance(std::filesystem::directory_iterator(in.path()), std::filesystem::directory_iterator()) == 1);
+    }
   }
 }

@@ -74,6 +74,7 @@ TEST_CASE("decimal values are rounded, with one warning") {
   f.set(3, 12.5);
   f.set(4, -7.4);
   s.frames = {f, f};
+  s.frames[1].number = 1;
   std::vector<Warning> warnings;
   WriteOptions options;
   options.warnings = [&](const Warning& w) { warnings.push_back(w); };

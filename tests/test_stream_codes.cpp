@@ -77,7 +77,8 @@ TEST_CASE("each reader warning sets its dialect flag and says the table's meanin
 }
 
 TEST_CASE("validate reports the table's codes and meanings") {
-  FapStream stream = read_fap_text(mask_line({48}) + "\n0 400000\n", "r.fap");
+  FapStream stream;
+  stream.frames.emplace_back().set(48, 400000);
   ValidationReport report = validate_fap_stream(stream, "r.fap");
   REQUIRE(report.findings.size() == 1);
   CHECK(report.findings[0].code == StreamCode::rotation);
@@ -97,4 +98,22 @@ TEST_CASE("docs/stream-codes.md lists exactly the table, in its order") {
     const std::string expected = doc_row(codes[i]);
     CHECK_MESSAGE((i < rows.size() && rows[i] == expected), "expected row: " << expected);
   }
+}
+
+TEST_CASE("the reader refuses what validate calls an error, with the code and the data line") {
+  try {
+    read_fap_text("2.1 x 25 2\n" + mask_line({3}) + "\n4 1\n" + mask_line({3}) + "\n3 1\n", "order.fap");
+    FAIL("no StreamError");
+  } catch (const StreamError& error) {
+    CHECK(error.code() == StreamCode::frame_order);
+    CHECK(error.where().line == 5);
+    CHECK(std::string(error.what()) == "order.fap:5: frame numbers do not increase: frame 3 after frame 4");
+  }
+  // validate reads the same stream through and reports it under the code.
+  fapkit::test::TempDir dir;
+  fapkit::test::write_text(dir / "order.fap", "2.1 x 25 2\n" + mask_line({3}) + "\n4 1\n" + mask_line({3}) + "\n3 1\n");
+  ValidationReport report = validate_fap_file((dir / "order.fap").string());
+  REQUIRE(report.findings.size() == 1);
+  CHECK(report.findings[0].code == StreamCode::frame_order);
+  CHECK(report.frames == 2);
 }

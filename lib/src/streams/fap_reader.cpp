@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fapkit/streams/stream_codes.hpp"
+#include "streams/frame_checks.hpp"
 
 namespace fapkit {
 namespace {
@@ -207,7 +208,7 @@ struct FapReader::Impl {
   std::bitset<fap_count + 1> previous_mask;
 
   long long frames = 0;
-  long long previous_number = 0;
+  std::optional<long long> previous_number;
   bool steps_are_milliseconds = true;
   int data_line = 0;
   bool finished = false;
@@ -505,6 +506,11 @@ struct FapReader::Impl {
                        fmt::format("file ends after the mask line at line {}: expected its data line", mask_line));
     parse_data(frame);
     data_line = line_number;
+    if (options.check_content) {
+      detail::check_errors(frame, previous_number, [&](StreamCode code, int, auto&& detail) {
+        throw StreamError(code, {name, data_line, 0}, detail());
+      });
+    }
     note_frame(frame);
     if (options.unmasked) resolver.resolve(frame);
     return true;
@@ -516,7 +522,7 @@ struct FapReader::Impl {
       dialect.first_frame = frame.number;
     } else {
       if (frame.mask != previous_mask) dialect.mask_changes = true;
-      if (frame.number - previous_number != millisecond_step) steps_are_milliseconds = false;
+      if (frame.number - *previous_number != millisecond_step) steps_are_milliseconds = false;
     }
     if (frame.mask.none()) dialect.empty_frames = true;
     previous_mask = frame.mask;
@@ -531,8 +537,8 @@ struct FapReader::Impl {
     if (header.declared_frames) {
       long long declared = *header.declared_frames;
       if (declared > frames)
-        throw ParseError({name, header_line, header_count_column},
-                         fmt::format("header declares {} frames, the file has {} (truncated?)", declared, frames));
+        throw StreamError(StreamCode::frame_count_short, {name, header_line, header_count_column},
+                          fmt::format("header declares {} frames, the file has {}", declared, frames));
       if (declared < frames) {
         warn(StreamCode::frame_count, header_line, header_count_column,
              fmt::format("header declares {} frames, the file has {}", declared, frames));

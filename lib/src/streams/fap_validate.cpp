@@ -3,19 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
+#include <array>
+#include <optional>
 
 #include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/faces/spec.hpp"
+#include "streams/frame_checks.hpp"
 
 namespace fapkit {
-namespace {
-
-constexpr double half_turn_au = 314159;  // pi rad in AU (1e-5 rad)
-
-bool in(int value, int low, int high) { return value >= low && value <= high; }
-
-}  // namespace
 
 long long ValidationReport::errors() const {
   long long n = 0;
@@ -29,58 +23,37 @@ long long ValidationReport::warnings() const {
 
 bool ValidationReport::valid(bool strict) const { return errors() == 0 && (!strict || warnings() == 0); }
 
-void FrameChecker::report(StreamCode code, int fap, const SourceLocation& where, const std::string& detail) {
-  auto key = std::make_pair(code, fap);
-  auto found = first_finding_.find(key);
-  if (found != first_finding_.end()) {
-    ++findings_[found->second].occurrences;
-    return;
-  }
-  first_finding_.emplace(std::move(key), findings_.size());
-  findings_.push_back(Finding{code, where, code_message(code, detail), 1});
-}
-
-void FrameChecker::check(const FapFrame& frame, const SourceLocation& where) {
-  if (have_previous_ && frame.number <= previous_number_)
-    report(StreamCode::frame_order, 0, where, fmt::format("frame {} after frame {}", frame.number, previous_number_));
-  have_previous_ = true;
-  previous_number_ = frame.number;
-
-  if (frame.has(1) && frame.viseme) {
-    const Viseme& v = *frame.viseme;
-    if (!in(v.select1, 0, 14) || !in(v.select2, 0, 14) || !in(v.blend, 0, 63) || !in(v.def, 0, 1))
-      report(StreamCode::viseme, 1, where,
-             fmt::format("frame {}: viseme {} {} {} {}", frame.number, v.select1, v.select2, v.blend, v.def));
-  }
-  if (frame.has(2) && frame.expression) {
-    const Expression& e = *frame.expression;
-    if (!in(e.select1, 0, 6) || !in(e.select2, 0, 6) || !in(e.intensity1, 0, 63) || !in(e.intensity2, 0, 63) ||
-        !in(e.init_face, 0, 1) || !in(e.def, 0, 1))
-      report(StreamCode::expression, 2, where,
-             fmt::format("frame {}: expression {} {} {} {} {} {}", frame.number, e.select1, e.intensity1, e.select2,
-                         e.intensity2, e.init_face, e.def));
-  }
-
-  for (int fap = 3; fap <= fap_count; ++fap) {
-    if (!frame.has(fap)) continue;
-    const FapInfo& info = fap_info(fap);
-    const double value = frame.value(fap);
-    if (info.motion == Motion::rotation && std::abs(value) > half_turn_au) {
-      report(StreamCode::rotation, fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {} AU", frame.number, info.name, fap, value));
-      continue;
-    }
-    if (!info.bidirectional && value < 0)
-      report(StreamCode::unidirectional, fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {}", frame.number, info.name, fap, value));
-    const double plausible = static_cast<double>(info.range) * info.quant_step;
-    if (plausible > 0 && std::abs(value) > plausible)
-      report(StreamCode::range, fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {}, range +-{}", frame.number, info.name, fap, value, plausible));
-  }
-}
-
 namespace {
+
+// Every check of every frame, merging repeats of one code for one FAP into one finding.
+class FrameChecker {
+ public:
+  explicit FrameChecker(std::vector<Finding>& findings) : findings_(findings) {
+    for (auto& per_fap : first_) per_fap.fill(none);
+  }
+
+  // where: the frame's data line (or the file alone for streams in memory).
+  void check(const FapFrame& frame, const SourceLocation& where) {
+    auto report = [&](StreamCode code, int fap, auto&& detail) {
+      std::size_t& first = first_[static_cast<std::size_t>(code)][static_cast<std::size_t>(fap)];
+      if (first != none) {
+        ++findings_[first].occurrences;
+        return;
+      }
+      first = findings_.size();
+      findings_.push_back(Finding{code, where, code_message(code, detail()), 1});
+    };
+    detail::check_errors(frame, previous_, report);
+    detail::check_value_warnings(frame, report);
+    previous_ = frame.number;
+  }
+
+ private:
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::vector<Finding>& findings_;
+  std::array<std::array<std::size_t, fap_count + 1>, stream_code_count> first_;  // (code, FAP) -> finding
+  std::optional<long long> previous_;
+};
 
 // The reader's warnings carry the ids of its codes.
 void add_warning(ValidationReport& report, const Warning& warning) {
@@ -99,6 +72,7 @@ ValidationReport validate_fap_file(const std::string& path) {
   try {
     ReadOptions options;
     options.warnings = [&](const Warning& w) { add_warning(report, w); };
+    options.check_content = false;  // checked here, so that every problem is reported
     FapReader reader(path, options);
     report.header = reader.header();
     FrameChecker checker(report.findings);
@@ -106,6 +80,8 @@ ValidationReport validate_fap_file(const std::string& path) {
     while (reader.next(frame)) checker.check(frame, {path, reader.line(), 0});
     report.frames = reader.frames_read();
     report.dialect = reader.dialect();
+  } catch (const StreamError& error) {
+    add_error(report, error.code(), error);
   } catch (const ParseError& error) {
     add_error(report, StreamCode::parse, error);
   } catch (const Error& error) {

@@ -48,13 +48,13 @@ constexpr StreamCodeInfo table[] = {
 
     {parse, "E-PARSE", E, reader, "malformed input: the reader stops there", FAPKIT_NO_FLAG},
     {io, "E-IO", E, reader, "the file cannot be opened or read", FAPKIT_NO_FLAG},
-    {frame_order, "E-FRAME-ORDER", E, checks, "frame numbers do not increase", FAPKIT_NO_FLAG},
-    {rotation, "E-ROTATION", E, checks, "a rotation FAP beyond +-pi (314159 AU)", FAPKIT_NO_FLAG},
-    {viseme, "E-VISEME", E, checks, "a FAP 1 viseme field out of range (select 0..14, blend 0..63, def 0/1)",
+    {frame_order, "E-FRAME-ORDER", E, reader, "frame numbers do not increase", FAPKIT_NO_FLAG},
+    {rotation, "E-ROTATION", E, reader, "a rotation FAP beyond +-pi (314159 AU)", FAPKIT_NO_FLAG},
+    {viseme, "E-VISEME", E, reader, "a FAP 1 viseme field out of range (select 0..14, blend 0..63, def 0/1)",
      FAPKIT_NO_FLAG},
-    {expression, "E-EXPRESSION", E, checks,
+    {expression, "E-EXPRESSION", E, reader,
      "a FAP 2 expression field out of range (select 0..6, intensity 0..63, init_face and def 0/1)", FAPKIT_NO_FLAG},
-    {frame_count_short, "E-FRAME-COUNT", E, checks, "truncated: fewer frames than the header declares",
+    {frame_count_short, "E-FRAME-COUNT", E, reader, "truncated: fewer frames than the header declares",
      FAPKIT_NO_FLAG},
 
     {rounded, "W-ROUNDED", W, writer, "decimal values rounded to integers", FAPKIT_NO_FLAG},

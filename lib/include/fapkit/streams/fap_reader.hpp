@@ -8,7 +8,11 @@
 // FAP 1 and FAP 2 may be the standard's records (4 and 6 fields) or single values; the
 // data line's token count tells which.
 //
-// Malformed input raises ParseError naming file, line, column and what was expected.
+// Malformed input raises ParseError naming file, line, column and what was expected. A
+// well-formed stream whose content validate calls an error (frame numbers that do not
+// increase, a rotation beyond +-pi, FAP 1 / FAP 2 record fields out of range, fewer frames
+// than the header declares) raises StreamError (stream_codes.hpp) at that frame's data
+// line, so that every command refuses what validate refuses, with the same message.
 // Tolerated quirks go to the warning sink, each code once per stream (at its first place);
 // the codes are the reader's in stream_codes.hpp. A header declaring more frames than
 // present is an error (a truncated file).
@@ -20,6 +24,7 @@
 #include "fapkit/core/error.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 #include "fapkit/streams/fap_unmasked.hpp"
+#include "fapkit/streams/stream_codes.hpp"
 
 namespace fapkit {
 
@@ -28,6 +33,9 @@ struct ReadOptions {
   // Set: every frame comes out with all low-level FAPs set, resolved by this policy.
   // Unset (default): frames as written, which is what writing back needs.
   std::optional<UnmaskedPolicy> unmasked;
+  // false: frames with content errors are read as written, for a caller that checks them
+  // itself (validate, which reports every problem rather than the first).
+  bool check_content = true;
 };
 
 // The longest line accepted; longer ones are an error rather than unbounded memory.

@@ -6,9 +6,7 @@
 // warning), E-PARSE where the reader stopped, E-IO, and E-FRAME-COUNT for a stream in memory
 // with fewer frames than its header declares.
 // Each code is reported once per FAP and file, with the number of times it occurred.
-#include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "fapkit/core/error.hpp"
@@ -38,22 +36,6 @@ struct ValidationReport {
   long long warnings() const;
   // strict: warnings count as errors.
   bool valid(bool strict = false) const;
-};
-
-// Collects the findings of frame-level checks, merging repeats of one code for one FAP.
-class FrameChecker {
- public:
-  explicit FrameChecker(std::vector<Finding>& findings) : findings_(findings) {}
-  // where: the frame's data line (or the file alone for streams in memory).
-  void check(const FapFrame& frame, const SourceLocation& where);
-
- private:
-  void report(StreamCode code, int fap, const SourceLocation& where, const std::string& detail);
-
-  std::vector<Finding>& findings_;
-  std::map<std::pair<StreamCode, int>, std::size_t> first_finding_;  // (code, FAP) -> findings_ index
-  bool have_previous_ = false;
-  long long previous_number_ = 0;
 };
 
 // Never throws for bad input: malformed files give an E-PARSE / E-IO finding.
