@@ -1,5 +1,6 @@
-// fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N]: re-emit a FAP stream
-// canonically. Without --fps it streams frame by frame in constant memory.
+// fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N] [--keep-frame-numbers]: re-emit a
+// FAP stream canonically, frames numbered 0..n-1. Without --fps it streams frame by frame in
+// constant memory.
 #include <memory>
 
 #include "command.hpp"
@@ -13,6 +14,7 @@ namespace {
 struct ConvertOptions {
   std::string input, output, dialect = "mpeg4";
   std::optional<double> fps;
+  bool keep_frame_numbers = false;
 };
 
 int convert(const ConvertOptions& o) {
@@ -21,6 +23,7 @@ int convert(const ConvertOptions& o) {
   WriteOptions write;
   write.dialect = parse_output_dialect(o.dialect);
   write.warnings = print_warning;
+  write.keep_frame_numbers = o.keep_frame_numbers;
   if (o.fps) {
     write_fap_file(o.output, resample(read_fap_file(o.input, read), *o.fps), write);
     return 0;
@@ -39,7 +42,9 @@ Action setup_convert(CLI::App& command) {
   command.add_option("-o,--output", o->output, "FAP file to write (- = standard output)")->required();
   command.add_option("--dialect", o->dialect, "Output dialect")->check(CLI::IsMember(output_dialect_names()));
   command.add_option("--fps", o->fps, "Resample to this frame rate (linear interpolation)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->excludes(command.add_flag("--keep-frame-numbers", o->keep_frame_numbers,
+                                  "Write the source's frame numbers, not 0..n-1"));
   return [o] { return convert(*o); };
 }
 

@@ -72,6 +72,7 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
   CHECK(all.exit_code == 0);
   CHECK(count_lines(all.out) == files.size());
 
+  std::size_t renumbered = 0;
   for (const auto& path : files) {
     INFO(path.string());
     auto out = (dir / "out.fap").string();
@@ -79,11 +80,62 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
     REQUIRE(r.exit_code == 0);
     FapStream before = read_fap_file(path.string());
     FapStream after = read_fap_file(out);
-    CHECK(after.frames == before.frames);
     CHECK(after.dialect.mask68);
     CHECK_FALSE(after.dialect.crlf);
     CHECK(read_text(out).rfind("2.1 ", 0) == 0);
+    // Frames numbered 0..n-1, with a warning exactly where that changed a number.
+    REQUIRE(after.frames.size() == before.frames.size());
+    bool changed = false;
+    for (std::size_t i = 0; i < after.frames.size(); ++i) {
+      changed = changed || before.frames[i].number != static_cast<long long>(i);
+      CHECK(after.frames[i].number == static_cast<long long>(i));
+      before.frames[i].number = after.frames[i].number;
+    }
+    CHECK(after.frames == before.frames);
+    CHECK(contains(r.err, "[W-RENUMBERED]") == changed);
+    renumbered += changed;
+
+    // Kept on request: the same frames, numbers and all.
+    CHECK(run_fapkit({"convert", path.string(), "-o", out, "--keep-frame-numbers"}).exit_code == 0);
+    CHECK(read_fap_file(out).frames == read_fap_file(path.string()).frames);
   }
+  // The SEMAINE streams with millisecond numbers and the ones numbered from 1 or 65120.
+  CHECK(renumbered > 0);
+  MESSAGE(renumbered << " of " << files.size() << " corpus streams renumbered");
+}
+
+TEST_CASE("convert renumbers millisecond frames 0..n-1 and keeps them on request") {
+  TempDir dir;
+  const std::string m = mask_line({3});
+  write_text(dir / "ms.fap", "2.1 ms 25 3\n" + m + "\n65120 1\n" + m + "\n65160 2\n" + m + "\n65200 3\n");
+  CommandResult r = run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "out.fap").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(read_text(dir / "out.fap") == "2.1 ms 25 3\n" + m + "\n0 1\n" + m + "\n1 2\n" + m + "\n2 3\n");
+  CHECK(count_occurrences(r.err, "[W-RENUMBERED]") == 1);
+  CHECK(contains(r.err, "frame 65120 written as 0"));
+  r = run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "kept.fap").string(), "--keep-frame-numbers"});
+  CHECK(r.exit_code == 0);
+  CHECK_FALSE(contains(r.err, "W-RENUMBERED"));
+  CHECK(contains(read_text(dir / "kept.fap"), "\n65200 3\n"));
+  CHECK(run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "x.fap"), "--keep-frame-numbers", "--fps", "50"})
+            .exit_code == 2);
+}
+
+// Greta's FAPFileReader reads every `--dialect greta` output of the corpus with every value
+// identical; this pins that format byte for byte: header, 69-entry masks (the 69th 0), each
+// token followed by one space, frames 0..n-1, FAP 1 / FAP 2 as single values only.
+TEST_CASE("convert --dialect greta writes exactly the format Greta's reader takes") {
+  TempDir dir;
+  write_text(dir / "in.fap", "2.1 C:\\a b\\joy 25 2 \r\n" + mask_line({1, 3, 48}) + " \r\n1 3 7 40 1 -12 3000 \r\n" +
+                                 mask_line({2, 4}) + " \r\n2 5 9 \r\n");
+  CommandResult r =
+      run_fapkit({"convert", (dir / "in.fap").string(), "-o", (dir / "g.fap").string(), "--dialect", "greta"});
+  CHECK(r.exit_code == 0);
+  const std::string expected = "2.1 C:\\a_b\\joy 25 2\n" + mask_line({3, 48}, 69) + " \n0 -12 3000 \n" +
+                               mask_line({2, 4}, 69) + " \n1 5 9 \n";
+  CHECK(read_text(dir / "g.fap") == expected);
+  CHECK(contains(r.err, "[W-GRETA-RECORD]"));
+  CHECK(contains(r.err, "[W-RENUMBERED]"));
 }
 
 TEST_CASE("convert --dialect greta and --fps") {

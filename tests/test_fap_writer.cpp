@@ -85,6 +85,45 @@ TEST_CASE("decimal values are rounded, with one warning") {
   CHECK(warnings[0].code == "W-ROUNDED");
 }
 
+TEST_CASE("frames are written 0..n-1, with one warning where that changes a number") {
+  FapStream s = small_stream();
+  s.frames[0].number = 1720;
+  s.frames[1].number = 1760;
+  std::vector<Warning> warnings;
+  WriteOptions options;
+  options.warnings = [&](const Warning& w) { warnings.push_back(w); };
+  FapStream back = read_fap_text(format_fap(s, options), "r");
+  CHECK(back.frames[0].number == 0);
+  CHECK(back.frames[1].number == 1);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].code == "W-RENUMBERED");
+  CHECK(warnings[0].message.ends_with(": frame 1720 written as 0"));
+
+  warnings.clear();
+  options.keep_frame_numbers = true;
+  back = read_fap_text(format_fap(s, options), "r");
+  CHECK(back.frames == s.frames);
+  CHECK(warnings.empty());
+  // Already 0..n-1: nothing to say.
+  format_fap(small_stream(), options);
+  options.keep_frame_numbers = false;
+  format_fap(small_stream(), options);
+  CHECK(warnings.empty());
+
+  // A stream numbered from 1 changes from its second frame on, the streaming writer too.
+  fapkit::test::TempDir dir;
+  FapWriter writer((dir / "w.fap").string(), s.header, options);
+  FapFrame frame = s.frames[0];
+  frame.number = 0;
+  writer.write(frame);
+  frame.number = 2;
+  writer.write(frame);
+  writer.finish();
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].message.ends_with(": frame 2 written as 1"));
+  CHECK(read_fap_file((dir / "w.fap").string()).frames.back().number == 1);
+}
+
 TEST_CASE("a value that is not a 32-bit integer is refused") {
   FapStream s;
   FapFrame f;
@@ -130,6 +169,7 @@ TEST_CASE("round trip read-write-read gives identical frames for every corpus fi
     for (FapOutputDialect dialect : {FapOutputDialect::mpeg4, FapOutputDialect::greta}) {
       WriteOptions options;
       options.dialect = dialect;
+      options.keep_frame_numbers = true;
       FapStream second = read_fap_text(format_fap(first, options), "again");
       CHECK(second.frames == first.frames);
       CHECK(second.header.fps == first.header.fps);

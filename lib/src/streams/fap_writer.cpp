@@ -53,7 +53,7 @@ class FapFormatter {
     }
     int remaining = 0;
     for (int fap = 1; fap <= fap_count; ++fap) remaining += written(fap);
-    integer(out, frame.number);
+    integer(out, number(frame));
     separate(out, remaining == 0);
     for (int fap = 1; fap <= fap_count; ++fap) {
       if (!written(fap)) continue;
@@ -72,6 +72,14 @@ class FapFormatter {
   }
 
  private:
+  // The number a frame is written with: its index, unless the source's are kept.
+  long long number(const FapFrame& frame) {
+    const long long index = frames_++;
+    if (options_.keep_frame_numbers || frame.number == index) return frame.number;
+    warn_once(warned_renumbered_, StreamCode::renumbered, fmt::format("frame {} written as {}", frame.number, index));
+    return index;
+  }
+
   // Between tokens one space; the standard ends a line with LF, Greta with a space first.
   void separate(std::string& out, bool end_of_line) const {
     if (end_of_line) {
@@ -115,6 +123,8 @@ class FapFormatter {
   const WriteOptions& options_;
   bool warned_rounding_ = false;
   bool warned_record_ = false;
+  bool warned_renumbered_ = false;
+  long long frames_ = 0;
 };
 
 }  // namespace

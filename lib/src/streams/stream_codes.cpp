@@ -60,6 +60,9 @@ constexpr StreamCodeInfo table[] = {
     {rounded, "W-ROUNDED", W, writer, "decimal values rounded to integers", FAPKIT_NO_FLAG},
     {greta_record, "W-GRETA-RECORD", W, writer, "FAP 1 / FAP 2 records left out: Greta reads one value for each",
      FAPKIT_NO_FLAG},
+    {renumbered, "W-RENUMBERED", W, writer,
+     "frames renumbered 0..n-1 (a frame's time is its number / fps); the source's numbers are not kept",
+     FAPKIT_NO_FLAG},
 };
 #undef FAPKIT_FLAG
 #undef FAPKIT_NO_FLAG

@@ -3,6 +3,10 @@
 //   mpeg4 (default): the canonical MPEG-4 2.1 file: header `2.1 <name> <fps> <nframes>`
 //     (spaces in the name become '_', nframes is what was written), 68-entry masks, LF,
 //     single spaces, integer values; FAP 1 / FAP 2 records are written as records.
+// Frames are numbered 0..n-1 in both dialects: a frame's time is its number / fps, and
+// players (Xface) index their frame array by the number. Where that changes a source's
+// numbers (SEMAINE's millisecond timestamps, streams numbered from 1) the writer warns
+// W-RENUMBERED once; keep_frame_numbers writes the numbers as they are.
 //   greta: what Greta's reader takes: 69-entry masks (the 69th always 0), every token
 //     followed by a space, as Greta's own writer does. Greta reads one integer for FAP 1
 //     and FAP 2, so their records are left out (warning W-GRETA-RECORD).
@@ -22,6 +26,7 @@ enum class FapOutputDialect { mpeg4, greta };
 
 struct WriteOptions {
   FapOutputDialect dialect = FapOutputDialect::mpeg4;
+  bool keep_frame_numbers = false;
   WarningSink warnings;  // empty: warnings are dropped
 };
 

@@ -23,10 +23,10 @@ enum class StreamCode {
   // Errors: a stream with any of them is refused by every command.
   parse, io, frame_order, rotation, viseme, expression, frame_count_short,
   // The writer's.
-  rounded, greta_record,
+  rounded, greta_record, renumbered,
 };
 
-inline constexpr std::size_t stream_code_count = static_cast<std::size_t>(StreamCode::greta_record) + 1;
+inline constexpr std::size_t stream_code_count = static_cast<std::size_t>(StreamCode::renumbered) + 1;
 
 enum class Severity { warning, error };
 
