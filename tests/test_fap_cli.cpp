@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <set>
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_validate.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -279,4 +282,89 @@ TEST_CASE("malformed input: every command that reads a stream exits 1 with one m
       CHECK(std::distance(std::filesystem::directory_iterator(in.path()), std::filesystem::directory_iterator()) == 1);
     }
   }
+}
+
+TEST_CASE("validate FOLDER: warnings summarised by code; --verbose lists them per file") {
+  TempDir dir;
+  write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
+  write_text(dir / "b_crlf.fap", "2.1 x 25 2\r\n" + mask_line({3}) + "\r\n0 -5\r\n" + mask_line({3}) + "\r\n1 -6\r\n");
+  write_text(dir / "c_rot.fap", "2.1 x 25 1\n" + mask_line({48}) + "\n0 400000\n");
+  CommandResult r = run_fapkit({"validate", dir.path().string()});
+  CHECK(r.exit_code == 1);
+  CHECK(count_lines(r.out) == 3);
+  const std::string a = (dir / "a_crlf.fap").string(), b = (dir / "b_crlf.fap").string();
+  const std::string c = (dir / "c_rot.fap").string();
+  CHECK(r.err == "W-CRLF: 2 files, 2 occurrences; first " + a + ":1:11: CRLF line endings\n"
+                 "W-UNIDIRECTIONAL: 1 file, 2 occurrences; first " + b +
+                     ":3: a unidirectional FAP below 0 (real files do this, e.g. Xface's lift_cheek): "
+                     "frame 0: open_jaw (FAP 3) = -5\n"
+                 "E-ROTATION: 1 file, 1 occurrence; first " + c +
+                     ":3: a rotation FAP beyond +-pi (314159 AU): frame 0: head_pitch (FAP 48) = 400000 AU\n"
+                 "3 files: 2 valid, 1 invalid\n");
+
+  CommandResult verbose = run_fapkit({"validate", "--verbose", dir.path().string()});
+  CHECK(verbose.out == r.out);
+  CHECK(count_occurrences(verbose.err, "warning [W-CRLF]") == 2);
+  CHECK(contains(verbose.err, b + ":3: warning [W-UNIDIRECTIONAL]: "));
+  CHECK(contains(verbose.err, "(2 times)\n"));
+  CHECK(contains(verbose.err, c + ":3: error [E-ROTATION]: "));
+  CHECK_FALSE(contains(verbose.err, "occurrences; first"));
+}
+
+TEST_CASE("validate --format json: one record per file with its errors and warnings") {
+  TempDir dir;
+  write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
+  write_text(dir / "b_bad.fap", "2.1 x 25 1\n" + mask_line({3}) + "\n0 \"quoted\"\n");
+  CommandResult r = run_fapkit({"validate", "--format", "json", dir.path().string()});
+  CHECK(r.exit_code == 1);
+  const std::string a = (dir / "a_crlf.fap").string(), b = (dir / "b_bad.fap").string();
+  CHECK(r.out == "[\n"
+                 "{\"path\": \"" + a + "\", \"valid\": true, \"frames\": 1, \"errors\": [], \"warnings\": "
+                 "[{\"code\": \"W-CRLF\", \"line\": 1, \"column\": 11, \"message\": \"CRLF line endings\", "
+                 "\"occurrences\": 1}]},\n"
+                 "{\"path\": \"" + b + "\", \"valid\": false, \"frames\": 0, \"errors\": [{\"code\": \"E-PARSE\", "
+                 "\"line\": 3, \"column\": 3, \"message\": \"expected a number, found '\\\"quoted\\\"'\", "
+                 "\"occurrences\": 1}], \"warnings\": []}\n"
+                 "]\n");
+  CHECK(r.err == "2 files: 1 valid, 1 invalid\n");
+  CommandResult strict = run_fapkit({"validate", "--format", "json", "--strict", (dir / "a_crlf.fap").string()});
+  CHECK(strict.exit_code == 1);
+  CHECK(contains(strict.out, "\"valid\": false"));
+  CHECK(strict.err.empty());
+}
+
+TEST_CASE("validate on the corpus: one line per code with its files, parseable JSON") {
+  FAPKIT_REQUIRE_CORPUS();
+  const auto files = corpus_files(".fap");
+  // The expected tally, from the library's reports of each file.
+  std::map<std::string, std::set<std::string>> files_with;
+  std::size_t findings = 0;
+  for (const auto& path : files)
+    for (const Finding& f : validate_fap_file(path.string()).findings) {
+      files_with[std::string(f.id())].insert(path.string());
+      ++findings;
+    }
+  CommandResult r = run_fapkit({"validate", corpus_dir().string()});
+  CHECK(r.exit_code == 0);
+  CHECK(count_lines(r.out) == files.size());
+  CHECK(count_lines(r.err) == files_with.size() + 1);
+  CHECK_FALSE(contains(r.err, "warning ["));
+  for (const auto& [code, with] : files_with) {
+    INFO(code);
+    CHECK(contains(r.err, fmt::format("{}: {} file{}, ", code, with.size(), with.size() == 1 ? "" : "s")));
+  }
+  CHECK(contains(r.err, fmt::format("{} files: {} valid, 0 invalid\n", files.size(), files.size())));
+
+  CommandResult verbose = run_fapkit({"validate", "-v", corpus_dir().string()});
+  CHECK(count_occurrences(verbose.err, ": warning [") == findings);
+
+  CommandResult json = run_fapkit({"validate", "--format", "json", corpus_dir().string()});
+  CHECK(json.exit_code == 0);
+  CHECK(count_occurrences(json.out, "{\"path\": ") == files.size());
+  TempDir dir;
+  write_text(dir / "out.json", json.out);
+  const std::string check = "python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); "
+                            "sys.exit(0 if len(d) == int(sys.argv[2]) and all(r[\"valid\"] for r in d) else 1)' " +
+                            (dir / "out.json").string() + " " + std::to_string(files.size());
+  if (std::system("python3 -c '' 2>/dev/null") == 0) CHECK(std::system(check.c_str()) == 0);
 }

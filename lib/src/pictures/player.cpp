@@ -9,26 +9,13 @@
 #include "fapkit/conversion/fap_geometry.hpp"
 #include "fapkit/streams/fap_unmasked.hpp"
 #include "fapkit/pictures/render.hpp"
+#include "core/json_text.hpp"
 #include "pictures/svg_text.hpp"
 
 namespace fapkit {
 namespace {
 
-// Strings go into a <script> element of a page that is also well-formed XML: <, > and & are
-// written as \u escapes so that no text can close the element or start markup.
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (byte < 0x20 || c == '<' || c == '>' || c == '&')
-      out += fmt::format("\\u{:04x}", byte);
-    else
-      out += c;
-  }
-  return out + "\"";
-}
+using detail::json_string;
 
 // Shortest text that reads back as the same double; JSON has no NaN or infinity.
 std::string json_number(double value) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "fapkit/streams/fap_reader.hpp"
+#include "core/json_text.hpp"
 #include "streams/frame_checks.hpp"
 
 namespace fapkit {
@@ -119,6 +120,59 @@ std::string summary_line(const ValidationReport& report, bool strict) {
   });
   return fmt::format("{}: invalid: {}: [{}] {} ({} errors, {} warnings)", report.file, to_string(first->where),
                      first->id(), first->message, report.errors(), report.warnings());
+}
+
+std::string finding_line(const Finding& finding) {
+  std::string repeats = finding.occurrences > 1 ? fmt::format(" ({} times)", finding.occurrences) : "";
+  return fmt::format("{}: {} [{}]: {}{}", to_string(finding.where),
+                     finding.severity() == Severity::error ? "error" : "warning", finding.id(), finding.message, repeats);
+}
+
+namespace {
+std::string json_findings(const ValidationReport& report, Severity severity) {
+  std::string out = "[";
+  for (const Finding& f : report.findings) {
+    if (f.severity() != severity) continue;
+    if (out.size() > 1) out += ", ";
+    out += fmt::format(R"({{"code": {}, "line": {}, "column": {}, "message": {}, "occurrences": {}}})",
+                       detail::json_string(f.id()), f.where.line, f.where.column, detail::json_string(f.message),
+                       f.occurrences);
+  }
+  return out + "]";
+}
+}  // namespace
+
+std::string to_json(const ValidationReport& report, bool strict) {
+  return fmt::format(R"({{"path": {}, "valid": {}, "frames": {}, "errors": {}, "warnings": {}}})",
+                     detail::json_string(report.file), report.valid(strict), report.frames,
+                     json_findings(report, Severity::error), json_findings(report, Severity::warning));
+}
+
+void FindingTally::add(const ValidationReport& report) {
+  std::array<bool, stream_code_count> in_file{};
+  for (const Finding& f : report.findings) {
+    const auto n = static_cast<std::size_t>(f.code);
+    CodeTally& tally = tallies_[n];
+    if (tally.occurrences == 0) {
+      tally.code = f.code;
+      tally.first = f;
+    }
+    tally.occurrences += f.occurrences;
+    if (!in_file[n]) ++tally.files, in_file[n] = true;
+  }
+}
+
+std::vector<CodeTally> FindingTally::by_code() const {
+  std::vector<CodeTally> found;
+  for (const CodeTally& tally : tallies_)
+    if (tally.occurrences > 0) found.push_back(tally);
+  return found;
+}
+
+std::string tally_line(const CodeTally& tally) {
+  return fmt::format("{}: {} file{}, {} occurrence{}; first {}: {}", code_id(tally.code), tally.files,
+                     tally.files == 1 ? "" : "s", tally.occurrences, tally.occurrences == 1 ? "" : "s",
+                     to_string(tally.first.where), tally.first.message);
 }
 
 }  // namespace fapkit

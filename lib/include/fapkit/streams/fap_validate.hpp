@@ -6,6 +6,7 @@
 // warning), E-PARSE where the reader stopped, E-IO, and E-FRAME-COUNT for a stream in memory
 // with fewer frames than its header declares.
 // Each code is reported once per FAP and file, with the number of times it occurred.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -44,5 +45,33 @@ ValidationReport validate_fap_stream(const FapStream& stream, const std::string&
 
 // One line: "<file>: valid, 108 frames, 3 warnings" / "<file>: invalid: <first error>".
 std::string summary_line(const ValidationReport& report, bool strict = false);
+// "<file:line:column>: warning [W-CRLF]: <message> (3 times)".
+std::string finding_line(const Finding& finding);
+
+// The report as one JSON object: {"path", "valid", "frames", "errors": [...], "warnings":
+// [...]}, each finding {"code", "line", "column", "message", "occurrences"} (line and column
+// 0 where unknown). strict: warnings count as errors for "valid".
+std::string to_json(const ValidationReport& report, bool strict = false);
+
+// One code over many files: how many files have it, how often it occurs in all, and where
+// it was found first (in the order the reports were added).
+struct CodeTally {
+  StreamCode code = StreamCode::parse;
+  long long files = 0, occurrences = 0;
+  Finding first;
+};
+
+class FindingTally {
+ public:
+  void add(const ValidationReport& report);
+  // The codes found, in the order of the table (stream_codes.hpp).
+  std::vector<CodeTally> by_code() const;
+
+ private:
+  std::array<CodeTally, stream_code_count> tallies_{};
+};
+
+// "W-CRLF: 8 files, 8 occurrences; first <file:line:column>: <message>".
+std::string tally_line(const CodeTally& tally);
 
 }  // namespace fapkit
