@@ -200,8 +200,8 @@ py::dict validate(const std::string& path) {
   py::list findings;
   for (const Finding& finding : report.findings) {
     py::dict item;
-    item["code"] = finding.code;
-    item["severity"] = finding.severity == Severity::error ? "error" : "warning";
+    item["code"] = std::string(finding.id());
+    item["severity"] = finding.severity() == Severity::error ? "error" : "warning";
     item["file"] = finding.where.file;
     item["line"] = finding.where.line;
     item["column"] = finding.where.column;
