@@ -40,6 +40,16 @@ std::string_view trim(std::string_view text) {
   return text.substr(first, text.find_last_not_of(blanks) - first + 1);
 }
 
+std::string shown(std::string_view token) {
+  std::string text;
+  for (unsigned char c : token.substr(0, 40)) {
+    if (c >= 0x20 && c < 0x7f) text += static_cast<char>(c);
+    else text += fmt::format("\\x{:02x}", c);
+  }
+  if (token.size() > 40) text += "...";
+  return "'" + text + "'";
+}
+
 std::optional<double> parse_double(std::string_view text) {
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
   double value = 0;

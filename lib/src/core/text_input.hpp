@@ -25,6 +25,8 @@ struct Token {
 std::vector<Token> tokenize(std::string_view line, std::string_view separators = " \t");
 
 std::string_view trim(std::string_view text);
+// A token for a message, quoted: printable and short even when the input is garbage.
+std::string shown(std::string_view token);
 // The whole text as a number, or nothing ("1.5x", "", "nan" are not numbers).
 std::optional<double> parse_double(std::string_view text);
 std::optional<int> parse_int(std::string_view text);

@@ -18,8 +18,13 @@
 #include <string_view>
 #include <vector>
 
+#include "core/line_source.hpp"
+#include "core/text_input.hpp"
+
 namespace fapkit {
 namespace {
+
+using detail::shown;
 
 enum class Quirk {
   crlf, trailing_space, tab, comment, blank_line, no_final_newline,
@@ -46,17 +51,6 @@ constexpr std::size_t max_data_tokens = 1 + greta_mask_length + 3 + 5;
 
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-// A token shown in a message: printable, and short even when the input is garbage.
-std::string shown(std::string_view token) {
-  std::string text;
-  for (unsigned char c : token.substr(0, 40)) {
-    if (c >= 0x20 && c < 0x7f) text += static_cast<char>(c);
-    else text += fmt::format("\\x{:02x}", c);
-  }
-  if (token.size() > 40) text += "...";
-  return "'" + text + "'";
-}
-
 class Tokens {
  public:
   explicit Tokens(std::string_view line) : begin_(line.data()), p_(line.data()), end_(line.data() + line.size()) {}
@@ -75,72 +69,6 @@ class Tokens {
   const char* begin_;
   const char* p_;
   const char* end_;
-};
-
-// Whole lines from a stream through a bounded buffer, so that memory stays constant.
-class LineSource {
- public:
-  enum class Status { line, end, too_long };
-
-  // name: the input's name for the message of a read failure.
-  // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
-  LineSource(std::istream& in, const std::string& name)
-      : in_(in), name_(name), buffer_(new char[chunk]), capacity_(chunk) {}
-
-  // The next line without its LF; newline tells whether an LF ended it.
-  Status next(std::string_view& line, bool& newline) {
-    for (;;) {
-      const char* base = buffer_.get();
-      if (const void* lf = std::memchr(base + scanned_, '\n', end_ - scanned_)) {
-        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - base);
-        line = {base + begin_, at - begin_};
-        begin_ = scanned_ = at + 1;
-        newline = true;
-        return line.size() > max_fap_line_length ? Status::too_long : Status::line;
-      }
-      scanned_ = end_;
-      if (end_ - begin_ > max_fap_line_length) return Status::too_long;
-      if (eof_) {
-        if (begin_ == end_) return Status::end;
-        line = {base + begin_, end_ - begin_};
-        begin_ = scanned_ = end_;
-        newline = false;
-        return Status::line;
-      }
-      refill();
-    }
-  }
-
- private:
-  static constexpr std::size_t chunk = 256 * 1024;
-
-  void refill() {
-    if (begin_ > 0) {
-      std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
-      end_ -= begin_;
-      scanned_ -= begin_;
-      begin_ = 0;
-    }
-    // Grows only while one line is longer than a chunk, and never past the line limit.
-    if (capacity_ - end_ < chunk / 2) {
-      std::unique_ptr<char[]> larger(new char[end_ + chunk]);
-      std::memcpy(larger.get(), buffer_.get(), end_);
-      buffer_ = std::move(larger);
-      capacity_ = end_ + chunk;
-    }
-    in_.read(buffer_.get() + end_, static_cast<std::streamsize>(capacity_ - end_));
-    std::streamsize got = in_.gcount();
-    if (in_.bad()) throw IoError({name_}, "read failed");
-    end_ += static_cast<std::size_t>(got);
-    eof_ = got == 0 || in_.eof();
-  }
-
-  std::istream& in_;
-  const std::string& name_;
-  std::unique_ptr<char[]> buffer_;
-  std::size_t capacity_;
-  std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
-  bool eof_ = false;
 };
 
 bool parse_integer(std::string_view token, long long& value) {
@@ -182,28 +110,19 @@ bool parse_decimal(std::string_view token, double& value) {
 
 bool is_mask_token(std::string_view token) { return token.size() == 1 && (token[0] == '0' || token[0] == '1'); }
 
-std::istream& open_input(const std::string& path, std::unique_ptr<std::ifstream>& file) {
-  if (path == "-") return std::cin;
-  std::error_code code;
-  if (std::filesystem::is_directory(path, code)) throw IoError({path}, "is a folder, not a file");
-  file = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!*file) throw IoError({path}, std::string("cannot open: ") + std::strerror(errno));
-  return *file;
-}
-
 }  // namespace
 
 struct FapReader::Impl {
   Impl(std::istream& in, std::string name_, ReadOptions options_)
-      : name(std::move(name_)), source(in, name), options(std::move(options_)),
+      : name(std::move(name_)), source(in, name, max_fap_line_length), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
   Impl(const std::string& path, ReadOptions options_)
-      : name(path), source(open_input(path, file), name), options(std::move(options_)),
+      : name(path), source(detail::open_input(path, file), name, max_fap_line_length), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
 
   std::unique_ptr<std::ifstream> file;  // when the reader opened the input itself
   std::string name;
-  LineSource source;
+  detail::LineSource source;
   ReadOptions options;
   UnmaskedResolver resolver;
   FapHeader header;
@@ -243,10 +162,10 @@ struct FapReader::Impl {
   bool next_line() {
     for (;;) {
       bool newline = false;
-      LineSource::Status status = source.next(line, newline);
-      if (status == LineSource::Status::end) return false;
+      detail::LineSource::Status status = source.next(line, newline);
+      if (status == detail::LineSource::Status::end) return false;
       ++line_number;
-      if (status == LineSource::Status::too_long)
+      if (status == detail::LineSource::Status::too_long)
         fail(static_cast<int>(max_fap_line_length) + 1,
              fmt::format("line longer than {} bytes: expected a header, mask or data line", max_fap_line_length));
       note_line_ending(newline);

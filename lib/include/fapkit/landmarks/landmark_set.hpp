@@ -1,0 +1,39 @@
+#pragma once
+// A landmark set read against its layout: the checks that make it usable, its pupils and
+// pupil frame (the paper's normalisation), and the feature points it gives.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "fapkit/faces/face.hpp"
+#include "fapkit/landmarks/landmark_frame.hpp"
+#include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/layout.hpp"
+#include "fapkit/model/normalize.hpp"
+
+namespace fapkit {
+
+// The layout of a file: `requested` ("ibug68", "mediapipe478", "fp" or a layout file) when
+// given; otherwise from the file: a feature-point CSV is "fp", other formats go by their point
+// count (layout_for_count). Throws ParseError at `where` naming the counts it knows.
+LandmarkLayout resolve_layout(const std::optional<std::string>& requested, LandmarkFormat format,
+                              const LandmarkFrame& first, const RegionSet& regions = default_regions());
+
+// Throws ParseError at frame.where when the set does not fit the layout or cannot be
+// normalised: a point count the layout does not have ("ibug68 expects 68 points, the set has
+// 67"), a dense layout's point missing, the landmarks a pupil needs missing, all points in one
+// place, pupils that coincide, or a face upside down after normalisation (mouth and chin above
+// the eyes: image coordinates read as y up, or the other way round).
+void check_landmarks(const LandmarkFrame& frame, const LandmarkLayout& layout);
+
+// The pupils the layout gives the set: [0] = 3.6 (the subject's right), [1] = 3.5. Throws
+// ParseError at frame.where when the landmarks of every rule are missing.
+std::array<Vec2, 2> landmark_pupils(const LandmarkFrame& frame, const LandmarkLayout& layout);
+// PupilFrame(3.6, 3.5) of the set. Throws ParseError at frame.where when the pupils coincide.
+PupilFrame landmark_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout& layout);
+
+// The feature points the set gives (its feature-point landmarks, derived points and pupils) as a
+// face with z = 0, named `name` and located at the set's file.
+Face landmark_face(const LandmarkFrame& frame, const LandmarkLayout& layout, const std::string& name = {});
+
+}  // namespace fapkit

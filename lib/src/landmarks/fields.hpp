@@ -1,0 +1,27 @@
+#pragma once
+// What the landmark readers share: comma-separated fields with their columns, numbers parsed
+// whole with a located complaint, and warnings.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/core/error.hpp"
+
+namespace fapkit::detail {
+
+struct Field {
+  std::string_view text;  // trimmed of spaces, tabs and CRs
+  int column = 0;         // 1-based column of its first character
+};
+
+// Splits on ',' (a line of n commas has n + 1 fields), reusing `fields`.
+void split_fields(std::string_view line, std::vector<Field>& fields);
+
+// The field as a finite number; otherwise ParseError at (file, line, the field's column) saying
+// that `what` (e.g. "x_3") should be a number.
+// Hands a warning to the sink, when there is one.
+void warn(const WarningSink& sink, const char* code, SourceLocation where, std::string message);
+
+double number_field(const Field& field, const std::string& file, int line, std::string_view what);
+
+}  // namespace fapkit::detail

@@ -1,0 +1,261 @@
+#include "fapkit/landmarks/landmark_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/line_source.hpp"
+#include "core/text_input.hpp"
+#include "landmarks/fields.hpp"
+#include "landmarks/openface_csv.hpp"
+#include "landmarks/single_sets.hpp"
+
+namespace fapkit {
+namespace {
+
+// A file that holds one set is read whole; beyond this it is no landmark set.
+constexpr std::size_t max_single_set_bytes = 64 << 20;
+
+constexpr std::string_view expected_formats =
+    "a .pts file (\"version: 1\", \"n_points: N\", '{'), lines of \"x y\", a CSV with the header \"fp,x,y\" or "
+    "\"frame,fp,x,y\", an OpenFace CSV (\"frame, ..., x_0, ...\"), or a MediaPipe landmark list (\"landmark {\" "
+    "blocks or JSON)";
+
+bool is_number(std::string_view text) { return detail::parse_double(text).has_value(); }
+
+// The format a first meaningful line (not blank, not a '#' comment) announces; nullopt when it
+// announces none.
+std::optional<LandmarkFormat> format_of_line(std::string_view line) {
+  const std::string_view content = detail::trim(line);
+  if (content.starts_with("landmark") &&
+      (content.size() == 8 || content[8] == ' ' || content[8] == '{' || content[8] == '\t'))
+    return LandmarkFormat::mediapipe_text;
+  if (content == "{") return LandmarkFormat::pts;
+  if (content.front() == '{' || content.front() == '[') return LandmarkFormat::mediapipe_json;
+  std::vector<detail::Field> fields;
+  detail::split_fields(content, fields);
+  if (fields.size() > 1) {
+    if (fields[0].text == "fp") return LandmarkFormat::fp_csv;
+    if (fields[0].text == "frame" && fields[1].text == "fp") return LandmarkFormat::fp_sequence;
+    if (detail::is_openface_header(fields)) return LandmarkFormat::openface;
+  }
+  if (const std::size_t colon = content.find(':'); colon != std::string_view::npos && colon > 0 &&
+                                                   content.find(',') == std::string_view::npos)
+    return LandmarkFormat::pts;
+  const auto tokens = detail::tokenize(content, " \t");
+  if (tokens.size() == 2 && is_number(tokens[0].text) && is_number(tokens[1].text)) return LandmarkFormat::xy;
+  return std::nullopt;
+}
+
+bool is_skipped_at_start(std::string_view line) {
+  const std::string_view content = detail::trim(line);
+  return content.empty() || content.front() == '#';
+}
+
+// A UTF-8 byte order mark, which some editors put before a CSV header.
+std::string_view without_bom(std::string_view line) {
+  return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
+}
+
+}  // namespace
+
+std::string_view to_string(LandmarkFormat format) {
+  switch (format) {
+    case LandmarkFormat::pts: return "pts";
+    case LandmarkFormat::xy: return "xy";
+    case LandmarkFormat::fp_csv: return "fp-csv";
+    case LandmarkFormat::fp_sequence: return "fp-sequence";
+    case LandmarkFormat::openface: return "openface";
+    case LandmarkFormat::mediapipe_text: return "mediapipe-text";
+    case LandmarkFormat::mediapipe_json: return "mediapipe-json";
+  }
+  return "?";
+}
+
+LandmarkFormat detect_landmark_format(std::string_view start, const std::string& name) {
+  bool comments = false;
+  for (const detail::TextLine& line : detail::split_lines(start)) {
+    const std::string_view text = line.number == 1 ? without_bom(line.text) : line.text;
+    if (is_skipped_at_start(text)) {
+      comments = comments || !detail::trim(text).empty();
+      continue;
+    }
+    if (auto format = format_of_line(text)) return *format;
+    throw ParseError({name, line.number, 1}, fmt::format("not a landmark file: expected {}", expected_formats));
+  }
+  throw ParseError({name, 1, 0}, fmt::format("{}: expected {}", comments ? "only comments" : "empty", expected_formats));
+}
+
+struct LandmarkReader::Impl {
+  Impl(std::istream& in, std::string name_, LandmarkReadOptions options_)
+      : name(std::move(name_)), options(std::move(options_)), source(in, name, max_landmark_line_length) {
+    start();
+  }
+  Impl(const std::string& path, LandmarkReadOptions options_)
+      : name(path), options(std::move(options_)), source(detail::open_input(path, file), name, max_landmark_line_length) {
+    start();
+  }
+
+  // Reads up to the first meaningful line, which tells the format.
+  void start() {
+    std::string head;
+    while (read_line()) {
+      head.append(line == 1 ? without_bom(line_text) : line_text).push_back('\n');
+      if (is_skipped_at_start(line_text)) continue;
+      format = detect_landmark_format(head, name);
+      break;
+    }
+    if (!format) format = detect_landmark_format(head, name);  // throws: empty or only comments
+    if (*format == LandmarkFormat::openface || *format == LandmarkFormat::fp_sequence) {
+      detail::split_fields(without_bom(line_text), fields);
+      if (*format == LandmarkFormat::openface)
+        openface.emplace(fields, name, line, options);
+      else
+        feature_points.emplace(fields, name, line, true);
+    } else {
+      single_text = std::move(head);
+    }
+  }
+
+  bool read_line() {
+    std::string_view text;
+    bool newline = false;
+    const auto status = source.next(text, newline);
+    if (status == detail::LineSource::Status::end) return false;
+    ++line;
+    if (status == detail::LineSource::Status::too_long)
+      throw ParseError({name, line, int(max_landmark_line_length) + 1},
+                       fmt::format("line longer than {} bytes", max_landmark_line_length));
+    line_text = text;
+    return true;
+  }
+
+  // A row of a sequence, or false at the end; checks its field count.
+  bool read_row(std::size_t expected) {
+    while (read_line()) {
+      if (detail::trim(line_text).empty()) continue;
+      detail::split_fields(line_text, fields);
+      if (fields.size() != expected)
+        throw ParseError({name, line, int(line_text.size()) + 1},
+                         fmt::format("expected {} comma-separated fields like the header, found {}", expected,
+                                     fields.size()));
+      return true;
+    }
+    return false;
+  }
+
+  bool next_single(LandmarkFrame& frame) {
+    if (single_done) return false;
+    single_done = true;
+    while (read_line()) {
+      single_text.append(line_text).push_back('\n');
+      if (single_text.size() > max_single_set_bytes)
+        throw ParseError({name, line, 0}, fmt::format("more than {} MiB: too large for one landmark set", max_single_set_bytes >> 20));
+    }
+    switch (*format) {
+      case LandmarkFormat::pts: frame = detail::parse_pts(single_text, name, options); break;
+      case LandmarkFormat::xy: frame = detail::parse_xy(single_text, name); break;
+      case LandmarkFormat::fp_csv: frame = detail::parse_fp_csv(single_text, name); break;
+      case LandmarkFormat::mediapipe_text: frame = detail::parse_mediapipe_text(single_text, name, options); break;
+      case LandmarkFormat::mediapipe_json: frame = detail::parse_mediapipe_json(single_text, name, options); break;
+      default: break;
+    }
+    single_text.clear();
+    return true;
+  }
+
+  bool next_openface(LandmarkFrame& frame) {
+    while (read_row(openface->fields()))
+      if (openface->decode(fields, line, frame)) return true;
+    openface->finish(frames);
+    return false;
+  }
+
+  // Rows of one frame are consecutive; the row after them (of the next frame) waits in `pending`.
+  bool next_feature_points(LandmarkFrame& frame) {
+    if (!pending && !read_row(feature_points->fields())) return false;
+    pending = false;
+    const int first_line = line;
+    frame.number = frame_number();
+    frame.time.reset();
+    feature_points->begin(frame);
+    feature_points->add(fields, line, frame);
+    while (read_row(feature_points->fields())) {
+      const long long number = frame_number();
+      if (number == frame.number) {
+        feature_points->add(fields, line, frame);
+        continue;
+      }
+      if (number < frame.number)
+        throw ParseError({name, line, fields[0].column},
+                         fmt::format("frame {} after frame {} (from line {}): a frame's rows are consecutive and frame "
+                                     "numbers increase",
+                                     number, frame.number, first_line));
+      pending = true;
+      break;
+    }
+    return true;
+  }
+
+  long long frame_number() const {
+    const auto number = detail::parse_int(fields[0].text);
+    if (!number || *number < 0)
+      throw ParseError({name, line, fields[0].column},
+                       fmt::format("expected a frame number (0, 1, ...), found {}", detail::shown(fields[0].text)));
+    return *number;
+  }
+
+  std::unique_ptr<std::ifstream> file;
+  std::string name;
+  LandmarkReadOptions options;
+  detail::LineSource source;
+  std::optional<LandmarkFormat> format;
+  int line = 0;
+  std::string_view line_text;
+  std::vector<detail::Field> fields;
+  std::string single_text;
+  bool single_done = false, pending = false;
+  std::optional<detail::OpenFaceRows> openface;
+  std::optional<detail::FeaturePointRows> feature_points;
+  long long frames = 0;
+};
+
+LandmarkReader::LandmarkReader(std::istream& in, std::string name, LandmarkReadOptions options)
+    : impl_(std::make_unique<Impl>(in, std::move(name), std::move(options))) {}
+LandmarkReader::LandmarkReader(const std::string& path, LandmarkReadOptions options)
+    : impl_(std::make_unique<Impl>(path, std::move(options))) {}
+LandmarkReader::~LandmarkReader() = default;
+
+LandmarkFormat LandmarkReader::format() const { return *impl_->format; }
+
+bool LandmarkReader::next(LandmarkFrame& frame) {
+  bool got = false;
+  switch (*impl_->format) {
+    case LandmarkFormat::openface: got = impl_->next_openface(frame); break;
+    case LandmarkFormat::fp_sequence: got = impl_->next_feature_points(frame); break;
+    default: got = impl_->next_single(frame); break;
+  }
+  if (got) ++impl_->frames;
+  return got;
+}
+
+long long LandmarkReader::frames_read() const { return impl_->frames; }
+long long LandmarkReader::skipped() const { return impl_->openface ? impl_->openface->skipped() : 0; }
+const std::string& LandmarkReader::name() const { return impl_->name; }
+
+std::vector<LandmarkFrame> parse_landmarks(std::string_view text, const std::string& name,
+                                           const LandmarkReadOptions& options) {
+  std::istringstream in{std::string(text)};
+  LandmarkReader reader(in, name, options);
+  std::vector<LandmarkFrame> frames;
+  LandmarkFrame frame;
+  while (reader.next(frame)) frames.push_back(frame);
+  return frames;
+}
+
+std::size_t LandmarkFrame::count() const {
+  return std::size_t(std::count_if(points.begin(), points.end(), [](const auto& p) { return p.has_value(); }));
+}
+
+}  // namespace fapkit

@@ -1,0 +1,117 @@
+#include "fapkit/landmarks/landmark_set.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fapkit {
+namespace {
+
+[[noreturn]] void fail(const LandmarkFrame& frame, const std::string& message) { throw ParseError(frame.where, message); }
+
+const PupilRule* usable_rule(const LandmarkFrame& frame, const LandmarkLayout& layout, int pupil) {
+  for (const PupilRule& rule : layout.pupils)
+    if (rule.feature_point == pupil && std::all_of(rule.from.begin(), rule.from.end(), [&](int index) {
+          return std::size_t(index) < frame.points.size() && frame.points[std::size_t(index)].has_value();
+        }))
+      return &rule;
+  return nullptr;
+}
+
+Vec2 mean_of(const LandmarkFrame& frame, const std::vector<int>& indices) {
+  Vec2 sum;
+  for (int index : indices) sum = sum + *frame.points[std::size_t(index)];
+  return (1.0 / double(indices.size())) * sum;
+}
+
+std::string describe(const PupilRule& rule) {
+  return rule.from.size() == 1 ? fmt::format("landmark {}", rule.from.front())
+                               : fmt::format("the midpoint of landmarks {}", fmt::join(rule.from, " and "));
+}
+
+// Mean normalised height of the feature points among `ids` that the set gives; nullopt for none.
+std::optional<double> mean_height(const Face& face, const PupilFrame& pupils, std::initializer_list<const char*> ids) {
+  double sum = 0;
+  int count = 0;
+  for (const char* id : ids)
+    if (const auto& p = face.at(id)) sum += pupils.forward(frontal(*p)).y, ++count;
+  return count ? std::optional<double>(sum / count) : std::nullopt;
+}
+
+}  // namespace
+
+LandmarkLayout resolve_layout(const std::optional<std::string>& requested, LandmarkFormat format,
+                              const LandmarkFrame& first, const RegionSet& regions) {
+  if (requested) return load_layout(*requested, regions);
+  if (format == LandmarkFormat::fp_csv || format == LandmarkFormat::fp_sequence) return feature_point_layout(regions);
+  if (const LandmarkLayout* layout = layout_for_count(first.points.size())) return *layout;
+  fail(first, fmt::format("{} landmarks: no layout has that many (known: {}); give --layout FILE for another layout",
+                          first.points.size(), known_layout_counts()));
+}
+
+std::array<Vec2, 2> landmark_pupils(const LandmarkFrame& frame, const LandmarkLayout& layout) {
+  std::array<Vec2, 2> pupils;
+  const std::array<int, 2> ids{feature_point_index("3.6"), feature_point_index("3.5")};
+  for (std::size_t eye = 0; eye < 2; ++eye) {
+    const PupilRule* rule = usable_rule(frame, layout, ids[eye]);
+    if (!rule)
+      fail(frame, fmt::format("the set has no landmarks for pupil {} (layout {})", eye == 0 ? "3.6" : "3.5", layout.name));
+    pupils[eye] = mean_of(frame, rule->from);
+  }
+  return pupils;
+}
+
+PupilFrame landmark_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout& layout) {
+  const auto pupils = landmark_pupils(frame, layout);
+  if (norm(pupils[1] - pupils[0]) > 0) return PupilFrame(pupils[0], pupils[1]);
+  const int right = feature_point_index("3.6"), left = feature_point_index("3.5");
+  fail(frame, fmt::format("the pupils coincide (3.6 at {} and 3.5 at {}, layout {}): the set cannot be normalised",
+                          describe(*usable_rule(frame, layout, right)), describe(*usable_rule(frame, layout, left)),
+                          layout.name));
+}
+
+void check_landmarks(const LandmarkFrame& frame, const LandmarkLayout& layout) {
+  const std::size_t count = layout.by_feature_point() ? frame.count() : frame.points.size();
+  if (!layout.accepts(count) || frame.points.size() > layout.landmarks.size())
+    fail(frame, fmt::format("layout {} expects {} points, the set has {}", layout.name, layout.count_text(), count));
+  if (!layout.by_feature_point())
+    for (std::size_t i = 0; i < frame.points.size(); ++i)
+      if (!frame.points[i]) fail(frame, fmt::format("landmark {} is missing (layout {})", i, layout.name));
+  double spread = 0;
+  std::optional<Vec2> first;
+  for (const auto& p : frame.points)
+    if (p) {
+      if (!first) first = *p;
+      spread = std::max(spread, norm(*p - *first));
+    }
+  if (!(spread > 0)) fail(frame, fmt::format("all {} points are at one place", frame.count()));
+  const PupilFrame pupils = landmark_pupil_frame(frame, layout);
+  const Face face = landmark_face(frame, layout);
+  const auto mouth = mean_height(face, pupils, {"2.1", "8.1", "8.2", "2.2", "2.3"});
+  const auto brows = mean_height(face, pupils, {"4.1", "4.2", "4.3", "4.4", "4.5", "4.6"});
+  if ((mouth && *mouth > 0) || (brows && *brows < 0))
+    fail(frame, "the face is upside down after pupil normalisation (mouth and chin above the eyes): image "
+                "coordinates (y down) read as y up, or the other way round?");
+}
+
+Face landmark_face(const LandmarkFrame& frame, const LandmarkLayout& layout, const std::string& name) {
+  Face face;
+  face.name = name;
+  face.source = frame.where.file;
+  auto place = [&](int point, Vec2 at) { face.points[std::size_t(point)] = Vec3{at.x, at.y, 0}; };
+  for (std::size_t i = 0; i < frame.points.size() && i < layout.landmarks.size(); ++i)
+    if (frame.points[i] && layout.landmarks[i].feature_point >= 0) place(layout.landmarks[i].feature_point, *frame.points[i]);
+  for (const DerivedPoint& derived : layout.derived)
+    if (std::all_of(derived.from.begin(), derived.from.end(), [&](int index) {
+          return std::size_t(index) < frame.points.size() && frame.points[std::size_t(index)];
+        }))
+      place(derived.feature_point, mean_of(frame, derived.from));
+  const int ids[] = {feature_point_index("3.6"), feature_point_index("3.5")};
+  for (int id : ids)
+    if (const PupilRule* rule = usable_rule(frame, layout, id)) place(id, mean_of(frame, rule->from));
+  return face;
+}
+
+}  // namespace fapkit
