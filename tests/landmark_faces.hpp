@@ -96,16 +96,29 @@ inline const std::vector<Placement>& ibug68_placements() {
   return table;
 }
 
-// The 68 landmarks of a face, frontal, in the face's own frame (y up).
+// The 68 landmarks of a face in 3D, in the face's own frame.
+inline std::vector<Vec3> ibug68_model(const Face& face) {
+  std::vector<Vec3> points;
+  for (const Placement& placement : ibug68_placements()) {
+    Vec3 at;
+    for (const auto& [id, weight] : placement) at = at + weight * *face.at(id);
+    points.push_back(at);
+  }
+  return points;
+}
+
+// The same, frontal (y up), as a landmark set.
 inline LandmarkFrame ibug68_on(const Face& face) {
   LandmarkFrame frame;
-  for (const Placement& placement : ibug68_placements()) {
-    Vec2 at;
-    for (const auto& [id, weight] : placement) at = at + weight * frontal(*face.at(id));
-    frame.points.emplace_back(at);
-  }
+  for (const Vec3& p : ibug68_model(face)) frame.points.emplace_back(frontal(p));
   frame.where = {face.name, 0, 0};
   return frame;
+}
+
+inline std::vector<Vec2> present(const LandmarkFrame& frame) {
+  std::vector<Vec2> points;
+  for (const auto& p : frame.points) points.push_back(*p);
+  return points;
 }
 
 // The landmarks after each region's map of `table` moved those in that region (in the pupil

@@ -7,7 +7,9 @@
 // failure), and so does a broken promise of the API that an accepted input reveals
 // (violated() throws std::logic_error).
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +23,8 @@
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/faces/regions.hpp"
+#include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
 
 namespace fapkit::fuzz {
 
@@ -169,6 +173,48 @@ inline void regions(std::string_view input) {
   exercise_conversions(default_face(), set);
 }
 
+// A landmark file read as one format, frame at a time: what the reader accepts has finite points,
+// increasing frame numbers in feature-point sequences and a count the reader kept; a set that
+// passes its layout's checks normalises its pupils onto (-1, 0) and (1, 0).
+inline void landmarks(std::string_view input, LandmarkFormat format) {
+  LandmarkReadOptions options;
+  options.format = format;
+  options.image_size = ImageSize{640, 480};
+  options.warnings = [](const Warning&) {};
+  std::istringstream in{std::string(input)};
+  accepted([&] {
+    LandmarkReader reader(in, "fuzz", options);
+    LandmarkFrame frame;
+    long long count = 0;
+    std::optional<long long> previous;
+    while (reader.next(frame)) {
+      ++count;
+      for (const auto& p : frame.points)
+        if (p && !(std::isfinite(p->x) && std::isfinite(p->y))) violated("a landmark is not finite");
+      if (format == LandmarkFormat::fp_sequence && previous && frame.number <= *previous)
+        violated("feature-point sequence frames do not increase");
+      previous = frame.number;
+      if (count > 4) continue;
+      accepted([&] {
+        const LandmarkLayout layout = resolve_layout(std::nullopt, format, frame);
+        check_landmarks(frame, layout);
+        const auto pupils = landmark_pupils(frame, layout);
+        const PupilFrame normalised = landmark_pupil_frame(frame, layout);
+        if (norm(normalised.forward(pupils[0]) - Vec2{-1, 0}) > 1e-6 || norm(normalised.forward(pupils[1]) - Vec2{1, 0}) > 1e-6)
+          violated("a checked set's pupils do not normalise onto (-1, 0) and (1, 0)");
+      });
+    }
+    if (reader.frames_read() != count) violated("frames_read() does not count the sets");
+  });
+}
+inline void landmarks_pts(std::string_view input) { landmarks(input, LandmarkFormat::pts); }
+inline void landmarks_xy(std::string_view input) { landmarks(input, LandmarkFormat::xy); }
+inline void landmarks_fp_csv(std::string_view input) { landmarks(input, LandmarkFormat::fp_csv); }
+inline void landmarks_fp_sequence(std::string_view input) { landmarks(input, LandmarkFormat::fp_sequence); }
+inline void landmarks_openface(std::string_view input) { landmarks(input, LandmarkFormat::openface); }
+inline void landmarks_mediapipe_text(std::string_view input) { landmarks(input, LandmarkFormat::mediapipe_text); }
+inline void landmarks_mediapipe_json(std::string_view input) { landmarks(input, LandmarkFormat::mediapipe_json); }
+
 struct Target {
   std::string_view name;  // also the folder of its reproducers under tests/data/fuzz/
   void (*run)(std::string_view input);
@@ -179,6 +225,10 @@ inline constexpr Target targets[] = {
     {"fdt_csv", fdt_csv},       {"fdt_table", fdt_table},           {"face_xml", face_xml},
     {"face_csv", face_csv},     {"greta_fdps", greta_fdps},         {"greta_vertices", greta_vertices},
     {"visage_fdp", visage_fdp}, {"regions", regions},
+    {"landmarks_pts", landmarks_pts}, {"landmarks_xy", landmarks_xy},
+    {"landmarks_fp_csv", landmarks_fp_csv}, {"landmarks_fp_sequence", landmarks_fp_sequence},
+    {"landmarks_openface", landmarks_openface}, {"landmarks_mediapipe_text", landmarks_mediapipe_text},
+    {"landmarks_mediapipe_json", landmarks_mediapipe_json},
 };
 
 inline const Target* find_target(std::string_view name) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/line_source.hpp"
@@ -103,7 +104,7 @@ struct LandmarkReader::Impl {
     while (read_line()) {
       head.append(line == 1 ? without_bom(line_text) : line_text).push_back('\n');
       if (is_skipped_at_start(line_text)) continue;
-      format = detect_landmark_format(head, name);
+      format = options.format ? *options.format : detect_landmark_format(head, name);
       break;
     }
     if (!format) format = detect_landmark_format(head, name);  // throws: empty or only comments
@@ -236,8 +237,13 @@ bool LandmarkReader::next(LandmarkFrame& frame) {
     case LandmarkFormat::fp_sequence: got = impl_->next_feature_points(frame); break;
     default: got = impl_->next_single(frame); break;
   }
-  if (got) ++impl_->frames;
-  return got;
+  if (!got) return false;
+  // Huge coordinates can overflow on the way (MediaPipe's scaling, OpenFace's frontalisation).
+  for (const auto& p : frame.points)
+    if (p && !(std::isfinite(p->x) && std::isfinite(p->y)))
+      throw ParseError(frame.where, "a coordinate is too large: the set's points must be finite");
+  ++impl_->frames;
+  return true;
 }
 
 long long LandmarkReader::frames_read() const { return impl_->frames; }

@@ -58,6 +58,8 @@ struct LandmarkReadOptions {
   bool frontalise = true;
   // MediaPipe: the image's size, which normalised coordinates are fractions of.
   std::optional<ImageSize> image_size;
+  // Set: the input is read as this format, not told from its content.
+  std::optional<LandmarkFormat> format;
 };
 
 // The longest line accepted (an OpenFace row with every block is about 10 KB).

@@ -1,0 +1,267 @@
+// Landmark readers: each format, told by its content, flipped to y up (so that a set normalised by
+// its pupils is the face it was made from), OpenFace's column sets, skipped rows, frontalisation,
+// head rotation and gaze, the streaming sequence reader, and the real files of the corpus.
+#include <cmath>
+#include <sstream>
+
+#include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
+#include "landmark_faces.hpp"
+#include "landmark_files.hpp"
+#include "landmark_malformed.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::vector<Warning> warnings_of(const std::string& text, LandmarkReadOptions options = {}) {
+  std::vector<Warning> seen;
+  options.warnings = [&](const Warning& w) { seen.push_back(w); };
+  parse_landmarks(text, "w", options);
+  return seen;
+}
+
+// The largest distance between the two sets' points once each is normalised by its own pupils.
+double normalised_gap(const LandmarkFrame& a, const LandmarkFrame& b, const LandmarkLayout& layout) {
+  REQUIRE(a.points.size() == b.points.size());
+  const PupilFrame pa = landmark_pupil_frame(a, layout), pb = landmark_pupil_frame(b, layout);
+  double gap = 0;
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    if (a.points[i]) gap = std::max(gap, norm(pa.forward(*a.points[i]) - pb.forward(*b.points[i])));
+  return gap;
+}
+
+const LandmarkLayout& ibug68() { return builtin_layout("ibug68"); }
+
+}  // namespace
+
+TEST_CASE("formats are told by content") {
+  CHECK(detect_landmark_format("version: 1\nn_points: 68\n{\n", "f") == LandmarkFormat::pts);
+  CHECK(detect_landmark_format("{\n1 2\n}\n", "f") == LandmarkFormat::pts);
+  CHECK(detect_landmark_format("   2.1779878e+02   2.1708728e+02\n", "f") == LandmarkFormat::xy);
+  CHECK(detect_landmark_format("fp,x,y\n", "f") == LandmarkFormat::fp_csv);
+  CHECK(detect_landmark_format("fp, x, y, z\n", "f") == LandmarkFormat::fp_csv);
+  CHECK(detect_landmark_format("frame,fp,x,y\n", "f") == LandmarkFormat::fp_sequence);
+  CHECK(detect_landmark_format("frame, timestamp, confidence, success, x_0\n", "f") == LandmarkFormat::openface);
+  CHECK(detect_landmark_format("face, confidence, x_0, y_0\n", "f") == LandmarkFormat::openface);
+  CHECK(detect_landmark_format("# proto-file: x\n# c\nlandmark {\n", "f") == LandmarkFormat::mediapipe_text);
+  CHECK(detect_landmark_format("  {\"landmark\": []}", "f") == LandmarkFormat::mediapipe_json);
+  CHECK(detect_landmark_format("\xEF\xBB\xBF" "fp,x,y\n", "f") == LandmarkFormat::fp_csv);
+  CHECK_THROWS_WITH_AS(detect_landmark_format("\n\nhello world\n", "f"), doctest::Contains("f:3:1: not a landmark file"),
+                       ParseError);
+  CHECK_THROWS_WITH_AS(detect_landmark_format("", "f"), doctest::Contains("empty"), ParseError);
+}
+
+TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up") {
+  const LandmarkFrame face = ibug68_on(default_face());
+  const std::vector<Vec2> points = present(face);
+  for (const std::string& text : {pts_text(points), ckplus_text(points)}) {
+    const auto sets = parse_landmarks(text, "face");
+    REQUIRE(sets.size() == 1);
+    REQUIRE(sets[0].points.size() == 68);
+    // Pixel u = 320 + 2.5 x, v = 240 - 2.5 y; read as (u, -v).
+    CHECK(sets[0].points[8]->x == doctest::Approx(320 + 2.5 * face.points[8]->x).epsilon(1e-6));
+    CHECK(sets[0].points[8]->y == doctest::Approx(-(240 - 2.5 * face.points[8]->y)).epsilon(1e-6));
+    check_landmarks(sets[0], ibug68());
+    CHECK(normalised_gap(sets[0], face, ibug68()) < 1e-6);
+  }
+  // MediaPipe: fractions of the width and height. A 468-point set is a mesh of our own making:
+  // the 68 landmarks repeated, which is enough for the reader.
+  std::vector<Vec2> mesh;
+  for (int i = 0; i < 7; ++i) mesh.insert(mesh.end(), points.begin(), points.end());
+  mesh.resize(468);
+  const ImageSize size{640, 480};
+  for (const std::string& text : {mediapipe_text(mesh, 640, 480), mediapipe_json(mesh, 640, 480)}) {
+    LandmarkReadOptions options;
+    options.image_size = size;
+    const auto sets = parse_landmarks(text, "mesh", options);
+    REQUIRE(sets.size() == 1);
+    REQUIRE(sets[0].points.size() == 468);
+    CHECK(sets[0].points[8]->x == doctest::Approx(320 + 2.5 * face.points[8]->x));
+    CHECK(sets[0].points[8]->y == doctest::Approx(-(240 - 2.5 * face.points[8]->y)));
+    const auto warned = warnings_of(text);
+    REQUIRE(warned.size() == 1);
+    CHECK(warned[0].code == "W-MEDIAPIPE-ASPECT");
+  }
+}
+
+TEST_CASE("feature-point CSVs: a face file is a landmark set; sequences a frame at a time") {
+  const auto sets = parse_landmarks(fp_csv_text(default_face()), "face.csv");
+  REQUIRE(sets.size() == 1);
+  REQUIRE(sets[0].points.size() == feature_point_count);
+  CHECK(sets[0].count() == 84);
+  CHECK(*sets[0].points[std::size_t(feature_point_index("8.3"))] == Vec2{25, -64});
+  check_landmarks(sets[0], load_layout("fp"));
+
+  std::istringstream in("frame,fp,x,y\n0,3.5,31.5,0\n0,3.6,-31.5,0\n0,8.3,25,-64\n\n2,3.5,31.5,0\n2,3.6,-31.5,0\n"
+                        "2,8.3,27,-62\n7,3.5,31.5,0\n7,3.6,-31.5,0\n");
+  LandmarkReader reader(in, "seq.csv");
+  CHECK(reader.format() == LandmarkFormat::fp_sequence);
+  LandmarkFrame frame;
+  std::vector<long long> numbers;
+  std::vector<std::size_t> counts;
+  while (reader.next(frame)) numbers.push_back(frame.number), counts.push_back(frame.count());
+  CHECK(numbers == std::vector<long long>{0, 2, 7});
+  CHECK(counts == std::vector<std::size_t>{3, 3, 2});
+  CHECK(reader.frames_read() == 3);
+
+  CHECK_THROWS_WITH_AS(parse_landmarks("frame,fp,x,y\n3,3.5,1,0\n2,3.6,-1,0\n", "seq.csv"),
+                       doctest::Contains("seq.csv:3:1: frame 2 after frame 3"), ParseError);
+  CHECK_THROWS_WITH_AS(parse_landmarks("frame,fp,x,y\n3,3.5,1,0\n3,3.5,-1,0\n", "seq.csv"),
+                       doctest::Contains("seq.csv:3:3: feature point 3.5 is given twice in one set (first at line 2)"),
+                       ParseError);
+}
+
+TEST_CASE("OpenFace 2.x, every block, 3D under a head pose: frontalised back to the face") {
+  OpenFaceRow row;
+  row.model = ibug68_model(default_face());
+  row.rotation = {0.2, -0.3, 0.1};
+  row.translation = {10, -20, 650};
+  const OpenFaceColumns columns;  // 2.x, 714 columns
+  const std::string header = openface_header(columns);
+  CHECK(std::count(header.begin(), header.end(), ',') + 1 == 714);
+  const auto sets = parse_landmarks(header + openface_line(row, columns), "of2.csv");
+  REQUIRE(sets.size() == 1);
+  const LandmarkFrame& frame = sets[0];
+  CHECK(frame.number == 1);
+  REQUIRE(frame.time);
+  REQUIRE(frame.points.size() == 68);
+  // The file has three decimals (0.0005 mm of rounding per coordinate).
+  for (std::size_t i = 0; i < 68; ++i) CHECK(norm(*frame.points[i] - frontal(row.model[i])) < 2e-3);
+  // OpenFace's pitch, yaw, roll as FAPs count them: pitch kept, yaw and roll flipped.
+  REQUIRE(frame.head);
+  CHECK(frame.head->pitch == doctest::Approx(0.2));
+  CHECK(frame.head->yaw == doctest::Approx(0.3));
+  CHECK(frame.head->roll == doctest::Approx(-0.1));
+  CHECK(!frame.left_eye);  // gaze 0 0 0: none
+
+  // The 2D landmarks instead, on request: pixels, flipped.
+  LandmarkReadOptions flat;
+  flat.frontalise = false;
+  const auto pixels = parse_landmarks(header + openface_line(row, columns), "of2.csv", flat);
+  const Vec2 expected = openface_pixel(openface_camera(row, row.model[30]));
+  CHECK(pixels[0].points[30]->x == doctest::Approx(expected.x).epsilon(1e-5));
+  CHECK(pixels[0].points[30]->y == doctest::Approx(-expected.y).epsilon(1e-5));
+}
+
+TEST_CASE("OpenFace gaze: eye rotations relative to the head") {
+  OpenFaceRow row;
+  row.model = ibug68_model(default_face());
+  row.rotation = {0.1, 0.25, -0.05};
+  // In the head's frame (x image right, y down, z away): looking 0.2 rad to the subject's left and
+  // 0.1 rad down with the left eye, 0.05 rad up with the right.
+  auto direction = [](double yaw, double pitch) {
+    return Vec3{std::sin(yaw) * std::cos(pitch), std::sin(pitch), -std::cos(yaw) * std::cos(pitch)};
+  };
+  row.gaze = {openface_rotate(row.rotation, direction(0.15, -0.05)), openface_rotate(row.rotation, direction(0.2, 0.1))};
+  OpenFaceColumns columns;
+  columns.version = 1;
+  columns.decimals = 8;
+  const auto frame = parse_landmarks(openface_header(columns) + openface_line(row, columns), "of1.csv").front();
+  REQUIRE(frame.left_eye);
+  REQUIRE(frame.right_eye);
+  CHECK(frame.left_eye->yaw == doctest::Approx(0.2));
+  CHECK(frame.left_eye->pitch == doctest::Approx(0.1));
+  CHECK(frame.right_eye->yaw == doctest::Approx(0.15));
+  CHECK(frame.right_eye->pitch == doctest::Approx(-0.05));
+}
+
+TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warning; separators as written") {
+  OpenFaceColumns columns;
+  columns.every_block = false;
+  OpenFaceRow row;
+  row.model = ibug68_model(default_face());
+  std::string text = openface_header(columns);
+  for (int frame = 1; frame <= 6; ++frame) {
+    row.frame = frame;
+    row.timestamp = (frame - 1) / 30.0;
+    row.success = frame == 2 ? 0 : 1;
+    row.confidence = frame == 4 ? 0.5 : 0.98;
+    std::string line = openface_line(row, columns);
+    if (frame == 5) line.replace(line.find(", 0,"), 4, ", 3,");  // another face_id
+    if (frame == 6) {  // bare commas and CRLF, as re-saved files have
+      for (auto at = line.find(", "); at != std::string::npos; at = line.find(", ")) line.erase(at + 1, 1);
+      line.insert(line.size() - 1, "\r");
+    }
+    text += line;
+  }
+  std::vector<Warning> seen;
+  LandmarkReadOptions options;
+  options.warnings = [&](const Warning& w) { seen.push_back(w); };
+  std::istringstream in(text);
+  LandmarkReader reader(in, "rows.csv", options);
+  std::vector<long long> numbers;
+  LandmarkFrame frame;
+  while (reader.next(frame)) numbers.push_back(frame.number);
+  CHECK(numbers == std::vector<long long>{1, 3, 6});
+  CHECK(reader.skipped() == 3);
+  REQUIRE(seen.size() == 1);
+  CHECK(seen[0].code == "W-LANDMARKS-SKIPPED");
+  CHECK(seen[0].where.line == 3);
+  CHECK(contains(seen[0].message, "3 of 6 rows skipped (1 with success 0, 1 with confidence below 0.7, 1 of another face_id)"));
+
+  // The misspelt gaze header of some writers.
+  std::string misspelt = openface_header(columns);
+  misspelt.replace(misspelt.find("gaze_1_z"), 8, "gaze_2_z");
+  const auto warned = warnings_of(misspelt + openface_line(row, columns));
+  REQUIRE(warned.size() == 1);
+  CHECK(warned[0].code == "W-OPENFACE-GAZE-2-Z");
+}
+
+TEST_CASE("malformed landmark files: ParseError at the line, before any use") {
+  REQUIRE(malformed_landmark_files().size() >= 15);
+  for (const MalformedLandmarks& bad : malformed_landmark_files()) {
+    INFO(bad.name);
+    try {
+      for (const LandmarkFrame& frame : parse_landmarks(bad.text, bad.name)) {
+        const LandmarkLayout layout = resolve_layout(std::nullopt, detect_landmark_format(bad.text, bad.name), frame);
+        check_landmarks(frame, layout);
+      }
+      FAIL("accepted");
+    } catch (const ParseError& error) {
+      CHECK(contains(error.what(), bad.expected));
+      CHECK(error.where().file == bad.name);
+      CHECK(error.where().line == bad.line);
+    }
+  }
+}
+
+TEST_CASE("the corpus: OpenFace 1.x sequence, einstein.pts, the MediaPipe portrait") {
+  FAPKIT_REQUIRE_CORPUS();
+  const fs::path dir = corpus_dir() / "landmarks";
+  LandmarkReader reader((dir / "py-feat/feat/tests/data/OpenFace_Test.csv").string());
+  CHECK(reader.format() == LandmarkFormat::openface);
+  LandmarkFrame frame, first;
+  while (reader.next(frame)) {
+    if (reader.frames_read() == 1) first = frame;
+    check_landmarks(frame, ibug68());
+  }
+  CHECK(reader.frames_read() == 100);
+  CHECK(reader.skipped() == 0);
+  CHECK(first.number == 1);
+  CHECK(*first.time == 0);
+  // Frontalised with R = Rx Ry Rz undone: the eye corners come out level and the face symmetric
+  // (the project's landmark notes derive the same on this frame).
+  const auto& p = first.points;
+  for (int corner : {39, 42, 45}) CHECK(std::abs(p[std::size_t(corner)]->y - p[36]->y) < 1.0);
+  for (auto [right, left] : {std::pair{36, 45}, {39, 42}, {48, 54}}) {
+    INFO(right << " " << left);
+    CHECK(std::abs(p[std::size_t(right)]->x + p[std::size_t(left)]->x - 2 * p[27]->x) < 1.5);
+  }
+  // Signs, against the 2D image: the nose tip lies right of the eyes in the picture, so the head
+  // is turned to the subject's left (yaw > 0); the image-left eye is lower, so the head is rolled
+  // with its top toward the subject's right (roll > 0); pose_Rx 0.30: looking down (pitch > 0).
+  REQUIRE(first.head);
+  CHECK(first.head->yaw > 0);
+  CHECK(first.head->roll > 0);
+  CHECK(first.head->pitch == doctest::Approx(0.29759));
+  REQUIRE(first.right_eye);
+  REQUIRE(first.left_eye);
+  // The eyes converge on the camera, which is close: the right eye turns more to the subject's
+  // left than the left eye does.
+  CHECK(first.right_eye->yaw > first.left_eye->yaw);
+}
