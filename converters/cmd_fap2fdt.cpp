@@ -30,19 +30,6 @@ struct Options {
   unsigned jobs = 0;
 };
 
-std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
-  std::string text;
-  auto out = std::back_inserter(text);
-  fmt::format_to(out, "{}: {}\n", input, which);
-  fmt::format_to(out, "  region points rank  condition  rms residual  model{}\n", "");
-  for (const RegionFitReport& region : fdt.report) {
-    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
-                   region.condition, region.rms_residual, to_string(region.model),
-                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
-  }
-  return text;
-}
-
 std::string default_expression(const Options& options) {
   if (!options.expression.empty()) return options.expression;
   std::filesystem::path first(options.inputs.front());

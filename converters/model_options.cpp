@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <iterator>
+
 #include "command.hpp"
 
 namespace fapkit::cli {
@@ -50,6 +52,19 @@ std::string FrameOptions::describe(const FapFrame& chosen) const {
   if (frame) return fmt::format("frame index {}", *frame);
   if (plateau) return fmt::format("plateau median around frame {}", chosen.number);
   return fmt::format("apex, frame {}", chosen.number);
+}
+
+std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
+  std::string text;
+  auto out = std::back_inserter(text);
+  fmt::format_to(out, "{}: {}\n", input, which);
+  fmt::format_to(out, "  region points rank  condition  rms residual  model{}\n", "");
+  for (const RegionFitReport& region : fdt.report) {
+    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
+                   region.condition, region.rms_residual, to_string(region.model),
+                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
+  }
+  return text;
 }
 
 }  // namespace fapkit::cli

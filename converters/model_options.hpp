@@ -41,4 +41,8 @@ struct FrameOptions {
   std::string describe(const FapFrame& chosen) const;
 };
 
+// The per-region fit report of one table (points, rank, condition, residual, model), as fap2fdt
+// and landmarks2fdt print it on stderr: a title line "input: which", then one row per region.
+std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt);
+
 }  // namespace fapkit::cli

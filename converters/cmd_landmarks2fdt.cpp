@@ -1,0 +1,68 @@
+// fapkit landmarks2fdt NEUTRAL EXPRESSIVE [NEUTRAL EXPRESSIVE ...] -o OUT.fdt: the paper's
+// procedure on landmark files. Each pair gives one table fitted on every landmark of each region;
+// several pairs give the mean +- std table. A fit report per region goes to stderr.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "command.hpp"
+#include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "landmark_options.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> inputs;
+  std::string output, expression, regions;
+  std::optional<std::size_t> frame;
+  LandmarkOptions landmarks;
+  bool quiet = false;
+};
+
+int run(const Options& options) {
+  if (options.inputs.size() % 2 != 0) {
+    fmt::print(stderr, "fapkit landmarks2fdt: the inputs are pairs NEUTRAL EXPRESSIVE; {} files given\n",
+               options.inputs.size());
+    return 2;
+  }
+  const RegionSet regions = options.regions.empty() ? default_regions() : load_regions(options.regions);
+  LandmarkPairOptions pair_options{options.landmarks.input(regions), options.landmarks.fit(), options.frame};
+  std::vector<Fdt> tables;
+  for (std::size_t i = 0; i < options.inputs.size(); i += 2) {
+    const LandmarkPair pair = fit_landmark_pair(options.inputs[i], options.inputs[i + 1], pair_options);
+    if (!options.quiet)
+      fmt::print(stderr, "{}", fit_report(pair.describe(),
+                                          fmt::format("against {} (set {}), layout {}", options.inputs[i],
+                                                      pair.neutral.index, pair.neutral.layout.name),
+                                          pair.fdt));
+    tables.push_back(pair.fdt.table);
+  }
+  const std::string name = options.expression.empty() ? std::filesystem::path(options.inputs[1]).stem().string()
+                                                      : options.expression;
+  for (Fdt& table : tables) table.expression = name;
+  write_fdt(tables.size() == 1 ? tables.front() : mean_fdt(tables), options.output);
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("inputs", options->inputs, "Pairs of landmark files: NEUTRAL EXPRESSIVE (several pairs: the mean +- std table)")
+      ->required();
+  command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
+  command.add_option("--expression", options->expression, "Expression name (default: the first expressive file's name)");
+  command.add_option("--frame", options->frame,
+                     "Which set of an expressive sequence file (0-based over its usable sets; default: its apex)");
+  command.add_option("--regions", options->regions, "Regions file (default: the built-in regions)");
+  command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
+  options->landmarks.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"landmarks2fdt", "Fit a Facial Deformation Table to neutral and expressive landmark files",
+                                setup};
+
+}  // namespace
+}  // namespace fapkit::cli

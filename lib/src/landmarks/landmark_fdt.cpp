@@ -1,0 +1,106 @@
+#include "fapkit/landmarks/landmark_fdt.hpp"
+
+#include <cmath>
+
+#include "fapkit/landmarks/landmark_set.hpp"
+
+namespace fapkit {
+namespace {
+
+std::vector<std::optional<Vec2>> normalise(const LandmarkFrame& frame, const PupilFrame& pupils) {
+  std::vector<std::optional<Vec2>> points(frame.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (frame.points[i]) points[i] = pupils.forward(*frame.points[i]);
+  return points;
+}
+
+PupilFrame checked_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout& layout) {
+  check_landmarks(frame, layout);
+  return landmark_pupil_frame(frame, layout);
+}
+
+}  // namespace
+
+LandmarkFdtFitter::LandmarkFdtFitter(const LandmarkFrame& neutral, LandmarkLayout layout, LandmarkFitOptions options)
+    : layout_(std::move(layout)), options_(options), pupils_(checked_pupil_frame(neutral, layout_)),
+      neutral_(normalise(neutral, pupils_)) {
+  for (std::size_t i = 0; i < neutral_.size(); ++i)
+    if (neutral_[i] && layout_.landmarks[i].region > 0) members_[std::size_t(layout_.landmarks[i].region - 1)].push_back(int(i));
+  for (const auto& members : members_) {
+    std::vector<Vec2> sources;
+    for (int i : members) sources.push_back(*neutral_[std::size_t(i)]);
+    fitters_.emplace_back(sources, options_.fit);
+  }
+}
+
+std::vector<std::optional<Vec2>> LandmarkFdtFitter::normalised(const LandmarkFrame& frame) const {
+  if (options_.pupils == PupilSource::neutral) {
+    check_landmarks(frame, layout_);
+    return normalise(frame, pupils_);
+  }
+  return normalise(frame, checked_pupil_frame(frame, layout_));
+}
+
+template <class Visit>
+void LandmarkFdtFitter::fit_regions(const LandmarkFrame& expressive, Visit&& visit) const {
+  const auto moved = normalised(expressive);
+  std::vector<Vec2> targets;
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    const auto& members = members_[k];
+    targets.clear();
+    bool complete = true;
+    for (int i : members) {
+      if (std::size_t(i) < moved.size() && moved[std::size_t(i)]) targets.push_back(*moved[std::size_t(i)]);
+      else complete = false;
+    }
+    if (complete) {
+      visit(int(k) + 1, fitters_[k], targets);
+      continue;
+    }
+    // A feature-point set may lack points the neutral has: fit the ones both have.
+    std::vector<Vec2> sources;
+    targets.clear();
+    for (int i : members)
+      if (std::size_t(i) < moved.size() && moved[std::size_t(i)])
+        sources.push_back(*neutral_[std::size_t(i)]), targets.push_back(*moved[std::size_t(i)]);
+    visit(int(k) + 1, QuadraticFitter(sources, options_.fit), targets);
+  }
+}
+
+FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
+  FrameFdt result;
+  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
+    const FitResult fit = fitter.fit(targets);
+    result.table.region(region) = fit.map;
+    result.report[std::size_t(region - 1)] = {region,   fit.points,       fit.rank, fit.condition,
+                                              fit.rms_residual, fit.model, fit.bounded};
+  });
+  return result;
+}
+
+Fdt LandmarkFdtFitter::fit_table(const LandmarkFrame& expressive) const {
+  Fdt table;
+  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
+    table.region(region) = fitter.solve(targets);
+  });
+  return table;
+}
+
+double LandmarkFdtFitter::displacement(const LandmarkFrame& frame) const {
+  const auto moved = normalised(frame);
+  double sum = 0;
+  for (const auto& members : members_)
+    for (int i : members)
+      if (std::size_t(i) < moved.size() && moved[std::size_t(i)]) {
+        const Vec2 d = *moved[std::size_t(i)] - *neutral_[std::size_t(i)];
+        sum += d.x * d.x + d.y * d.y;
+      }
+  return std::sqrt(sum);
+}
+
+FrameFdt fit_landmark_fdt(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout,
+                          const LandmarkFitOptions& options) {
+  return LandmarkFdtFitter(neutral, layout, options).fit(expressive);
+}
+
+}  // namespace fapkit
