@@ -1,7 +1,8 @@
 # The Python module: fapkit/_fapkit (pybind11 over the library) and the fapkit package's Python
 # files, assembled under <build>/python so that PYTHONPATH=<build>/python imports it.
 # NO_EXTRAS: no link-time optimisation (its serial-compilation notes would break the warning-free build).
-pybind11_add_module(_fapkit MODULE NO_EXTRAS src/module.cpp src/streams.cpp src/faces.cpp src/tables.cpp src/conversion.cpp)
+pybind11_add_module(_fapkit MODULE NO_EXTRAS src/module.cpp src/streams.cpp src/faces.cpp src/tables.cpp src/conversion.cpp
+  src/landmarks.cpp)
 target_link_libraries(_fapkit PRIVATE fapkit::fapkit)
 target_compile_options(_fapkit PRIVATE -Wall -Wextra -Wpedantic)
 set(package_dir ${PROJECT_BINARY_DIR}/python/fapkit)

@@ -384,3 +384,42 @@ def stream_to_fdt(path: PathLike, frame: Union[str, int] = "apex", face: Union[P
                   shared_points: bool = False) -> Tuple[Fdt, dict]:
     """The FDT of a stream's apex, plateau or indexed frame, as ``fapkit fap2fdt``."""
     return _rig_for(face).stream_to_fdt(path, frame, shared_points)
+
+
+# --- landmarks ---
+
+LAYOUTS: Tuple[str, ...] = tuple(_fapkit._layout_names())
+
+
+@dataclass
+class LandmarkSet:
+    """One set of landmarks: ``points`` (n, 2) in fapkit's frame (+x the image's right, +y up;
+    image files are flipped on reading), NaN where the set lacks a point."""
+
+    points: np.ndarray
+    layout: str
+    format: str
+    frame_number: int = 0
+    time: Optional[float] = None
+    sets: int = 1
+
+
+def read_landmarks(path: PathLike, layout: Optional[str] = None, index: int = 0) -> LandmarkSet:
+    """Reads set ``index`` of a landmark file (.pts, CK+ text, fp CSV, OpenFace CSV, MediaPipe);
+    the layout ("ibug68", "mediapipe478", "fp" or a layout file) follows from the file unless given."""
+    data = _fapkit._read_landmarks(_path(path), layout, index)
+    return LandmarkSet(**data)
+
+
+def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
+                     coordinates: str = "image") -> Tuple[Fdt, list]:
+    """The paper's procedure on one subject: neutral and expressive landmark arrays (n, 2) or
+    (n, 3) of one layout (by default the one their count gives: 68 -> ibug68, 468/478 ->
+    mediapipe478) -> the FDT of every region, fitted on every landmark the region holds, and
+    the fit report per region. coordinates: "image" (pixels, y down, as trackers write them)
+    or "fapkit" (y up). z is not used: frontalise 3D points first."""
+    if coordinates not in ("image", "fapkit"):
+        raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
+    data = _fapkit._landmarks_to_fdt(np.asarray(neutral, dtype=np.float64), np.asarray(expressive, dtype=np.float64),
+                                     layout, coordinates == "image")
+    return _fdt_of(data["table"]), data["report"]

@@ -43,5 +43,6 @@ void bind_streams(py::module_& module);
 void bind_faces(py::module_& module);
 void bind_tables(py::module_& module);
 void bind_conversion(py::module_& module);
+void bind_landmarks(py::module_& module);
 
 }  // namespace fapkit::python

@@ -44,4 +44,5 @@ PYBIND11_MODULE(_fapkit, module) {
   bind_faces(module);
   bind_tables(module);
   bind_conversion(module);
+  bind_landmarks(module);
 }

@@ -1,0 +1,99 @@
+// Landmark sets as (n, 2) arrays (NaN where a set lacks a point) and the paper's procedure on
+// them: a neutral and an expressive set of one layout -> an FDT with its fit report.
+#include <cmath>
+#include <limits>
+
+#include "bindings.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
+#include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
+#include "table_data.hpp"
+
+namespace fapkit::python {
+namespace {
+
+using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+py::array_t<double> points_of(const LandmarkFrame& frame) {
+  std::vector<double> points(frame.points.size() * 2, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < frame.points.size(); ++i)
+    if (const auto& p = frame.points[i]) {
+      points[2 * i] = p->x;
+      points[2 * i + 1] = p->y;
+    }
+  return owned_array(std::move(points), {py::ssize_t(frame.points.size()), 2});
+}
+
+// (n, 2) or (n, 3) in image coordinates (y down: flipped here) or fapkit's (y up); z unused.
+LandmarkFrame frame_of(const PointArray& points, bool y_down, const char* what) {
+  if (points.ndim() != 2 || (points.shape(1) != 2 && points.shape(1) != 3))
+    throw InvalidArgument({}, std::string(what) + " must be an array of n points x 2 (or x 3)");
+  LandmarkFrame frame;
+  frame.where = {what};
+  const double* data = points.data();
+  const auto width = points.shape(1);
+  for (py::ssize_t i = 0; i < points.shape(0); ++i) {
+    const double x = data[i * width], y = data[i * width + 1];
+    if (std::isnan(x) || std::isnan(y))
+      frame.points.emplace_back();
+    else
+      frame.points.push_back(Vec2{x, y_down ? -y : y});
+  }
+  return frame;
+}
+
+py::dict read_set(const std::string& path, const std::optional<std::string>& layout, std::size_t index) {
+  Warnings warnings;
+  LandmarkFileSet set;
+  {
+    py::gil_scoped_release released;
+    LandmarkInput input;
+    input.read.warnings = warnings.sink();
+    input.layout = layout;
+    set = read_landmark_set(path, input, index);
+  }
+  warnings.emit();
+  py::dict result;
+  result["points"] = points_of(set.frame);
+  result["layout"] = set.layout.name;
+  result["format"] = std::string(to_string(set.format));
+  result["frame_number"] = set.frame.number;
+  result["time"] = set.frame.time;
+  result["sets"] = set.frames;
+  return result;
+}
+
+py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, const std::optional<std::string>& layout,
+                     bool y_down) {
+  const LandmarkFrame from = frame_of(neutral, y_down, "neutral"), to = frame_of(expressive, y_down, "expressive");
+  FrameFdt fdt;
+  std::string layout_name;
+  {
+    py::gil_scoped_release released;
+    const LandmarkLayout chosen = resolve_layout(layout, LandmarkFormat::xy, from);
+    layout_name = chosen.name;
+    fdt = LandmarkFdtFitter(from, chosen).fit(to);
+  }
+  py::list report;
+  for (const RegionFitReport& region : fdt.report)
+    report.append(py::dict(py::arg("region") = region.region, py::arg("points") = region.points,
+                           py::arg("rank") = region.rank, py::arg("condition") = region.condition,
+                           py::arg("rms_residual") = region.rms_residual,
+                           py::arg("model") = std::string(to_string(region.model))));
+  py::dict result;
+  result["table"] = fdt_to_python(fdt.table);
+  result["report"] = report;
+  result["layout"] = layout_name;
+  return result;
+}
+
+}  // namespace
+
+void bind_landmarks(py::module_& module) {
+  module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
+  module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
+             py::arg("y_down"));
+  module.def("_layout_names", &layout_names);
+}
+
+}  // namespace fapkit::python
