@@ -1,4 +1,4 @@
-// fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex] [--labels]: a picture
+// fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex] [--labels] [--field]: a picture
 // of a face, of an FDT on a face, or of one frame of a FAP stream on a face, as SVG.
 #include <fmt/core.h>
 
@@ -24,12 +24,16 @@ struct RenderCommandOptions {
   std::string input, output;
   ModelOptions model;
   std::optional<std::size_t> frame;
-  bool apex = false, labels = false;
+  bool apex = false, labels = false, field = false;
 };
 
 int render(const RenderCommandOptions& o) {
   const FileKind kind = o.input == default_face_path ? FileKind::face_xml : detect_file_kind_of(o.input);
   const FileFamily family = file_kind_info(kind).family;
+  if (o.field && family != FileFamily::fdt) {
+    fmt::print(stderr, "fapkit render: --field draws an FDT; {} is {}\n", o.input, file_kind_info(kind).description);
+    return 2;
+  }
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
   Scene scene;
   if (family == FileFamily::stream || family == FileFamily::fdt) {
@@ -38,7 +42,7 @@ int render(const RenderCommandOptions& o) {
     if (family == FileFamily::fdt) {
       const Fdt table = read_fdt(o.input);
       legend.expression = table.expression;
-      scene = fdt_scene(rig, table);
+      scene = o.field ? fdt_field_scene(rig, table) : fdt_scene(rig, table);
     } else {
       FapReader reader(o.input, {print_warning, default_unmasked_policy});
       const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), o.apex ? FrameChoice::apex : FrameChoice::index,
@@ -70,6 +74,8 @@ Action setup_render(CLI::App& command) {
                     ->check(CLI::NonNegativeNumber);
   command.add_flag("--apex", options->apex, "The stream's frame of largest in-plane displacement")->excludes(frame);
   command.add_flag("--labels", options->labels, "Write each feature point's id beside it");
+  command.add_flag("--field", options->field,
+                   "An FDT drawn through its dense field: contours and a grid over the face bend smoothly with it");
   return [options] { return render(*options); };
 }
 

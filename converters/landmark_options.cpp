@@ -22,10 +22,14 @@ std::optional<ImageSize> parse_image_size(const std::string& text) {
 
 }  // namespace
 
-void LandmarkOptions::add_to(CLI::App& command) {
+void add_layout_option(CLI::App& command, std::optional<std::string>& layout) {
   command.add_option("--layout", layout,
                      fmt::format("Landmark layout: {}, or a layout file (default: from the file's point count)",
                                  fmt::join(layout_names(), ", ")));
+}
+
+void LandmarkOptions::add_to(CLI::App& command) {
+  add_layout_option(command, layout);
   command.add_option("--pupils", pupils,
                      "Whose pupils normalise an expressive set: own (the paper; the head may move) or neutral (sets "
                      "already in one frame)")

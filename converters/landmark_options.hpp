@@ -10,6 +10,9 @@
 
 namespace fapkit::cli {
 
+// --layout alone, for commands that take no other landmark option.
+void add_layout_option(CLI::App& command, std::optional<std::string>& layout);
+
 struct LandmarkOptions {
   std::optional<std::string> layout;
   std::string pupils = "own";

@@ -15,7 +15,11 @@ target_include_directories(fapkit
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(fapkit PUBLIC cxx_std_20)
 target_compile_options(fapkit PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt)
+# Images (PNG, JPEG in; PNG out): Debian's libstb-dev ships stb_image and stb_image_write compiled
+# as libstb, found through its pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt PkgConfig::STB)
 set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 

@@ -9,14 +9,15 @@
 #include "fapkit/core/error.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
+#include "pictures/field_lines.hpp"
+#include "pictures/outline.hpp"
 #include "pictures/svg_text.hpp"
 
 namespace fapkit {
 namespace {
 
+using detail::padded_outline;
 using detail::svg_escape;
-
-constexpr double pi = 3.14159265358979323846;
 
 // Page layout, in pixels.
 constexpr double face_width = 720, face_height_max = 900, margin = 28, panel_width = 300;
@@ -61,54 +62,7 @@ class Page {
   double scale_ = 1, left_ = 0, top_ = 0, width_ = 0, height_ = 0;
 };
 
-std::string colour_of_region(int number) {
-  // Hues stepped by 7/16 of the circle, so that neighbouring numbers differ clearly.
-  const double hue = std::fmod((number - 1) * 7.0 / 16.0, 1.0) * 6.0, s = 0.72, l = 0.40;
-  const double c = (1 - std::abs(2 * l - 1)) * s, x = c * (1 - std::abs(std::fmod(hue, 2.0) - 1)), m = l - c / 2;
-  double r = 0, g = 0, b = 0;
-  switch (int(hue)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
-  }
-  auto byte = [&](double v) { return int(std::lround((v + m) * 255)); };
-  return fmt::format("#{:02x}{:02x}{:02x}", byte(r), byte(g), byte(b));
-}
-
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
-// Monotone-chain convex hull, counter-clockwise.
-std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
-  std::sort(points.begin(), points.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  if (points.size() < 3) return points;
-  std::vector<Vec2> hull(2 * points.size());
-  std::size_t k = 0;
-  for (Vec2 p : points) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
-
-// The hull of discs around the points: an outline that also surrounds one or two points.
-std::vector<Vec2> padded_outline(const std::vector<Vec2>& pixels, double radius) {
-  constexpr int steps = 16;
-  std::vector<Vec2> discs;
-  for (Vec2 p : pixels)
-    for (int i = 0; i < steps; ++i) {
-      const double t = 2 * pi * i / steps;
-      discs.push_back({p.x + radius * std::cos(t), p.y + radius * std::sin(t)});
-    }
-  return convex_hull(std::move(discs));
-}
+std::string colour_of_region(int number) { return detail::hex(detail::region_colour(number)); }
 
 std::string path_data(const std::vector<Vec2>& pixels, bool closed) {
   std::string d;
@@ -212,25 +166,63 @@ void draw_grids(SvgWriter& svg, const Scene& scene, const RegionSet& regions, co
   svg.line("</g>");
 }
 
-void draw_contours(SvgWriter& svg, const Face& face, const Page& page, const char* id, const char* colour,
-                   const char* dash) {
-  svg.line("<g id=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.3\" stroke-linejoin=\"round\"{}>", id, colour,
-           dash);
+// Each contour's runs of present points, in model coordinates: a missing point breaks a contour,
+// the pieces on either side are still drawn.
+std::vector<std::vector<Vec2>> contour_pieces(const Face& face) {
+  std::vector<std::vector<Vec2>> pieces;
   for (const auto& contour : face_contours()) {
-    // A missing point breaks the polyline; the pieces on either side are still drawn.
     std::vector<Vec2> piece;
     auto flush = [&] {
-      if (piece.size() >= 2) svg.line("<path class=\"contour\" d=\"{}\"/>", path_data(piece, false));
+      if (piece.size() >= 2) pieces.push_back(piece);
       piece.clear();
     };
     for (const auto& id_of_point : contour) {
       if (const auto& p = face.at(id_of_point))
-        piece.push_back(page(frontal(*p)));
+        piece.push_back(frontal(*p));
       else
         flush();
     }
     flush();
   }
+  return pieces;
+}
+
+// The neutral contours carried by the scene's field, cut finely so that they bend with it.
+std::vector<std::vector<Vec2>> carried_contours(const Scene& scene) {
+  const PupilFrame& frame = *scene.pupils;
+  std::vector<std::vector<Vec2>> pieces = contour_pieces(scene.neutral);
+  for (auto& piece : pieces) {
+    for (Vec2& p : piece) p = frame.forward(p);
+    piece = detail::carried_path(*scene.field, piece, false, detail::line_piece);
+    for (Vec2& p : piece) p = frame.inverse(p);
+  }
+  return pieces;
+}
+
+void draw_contours(SvgWriter& svg, const std::vector<std::vector<Vec2>>& pieces, const Page& page, const char* id,
+                   const char* colour, const char* dash) {
+  svg.line("<g id=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.3\" stroke-linejoin=\"round\"{}>", id, colour,
+           dash);
+  for (const auto& piece : pieces) {
+    std::vector<Vec2> pixels;
+    for (Vec2 p : piece) pixels.push_back(page(p));
+    svg.line("<path class=\"contour\" d=\"{}\"/>", path_data(pixels, false));
+  }
+  svg.line("</g>");
+}
+
+// A scene with a field: one grid over the face, carried by the field.
+void draw_field_grid(SvgWriter& svg, const Scene& scene, const Page& page) {
+  std::string d;
+  for (const auto& line : detail::face_grid(*scene.field)) {
+    std::vector<Vec2> pixels;
+    for (Vec2 p : line) pixels.push_back(page(scene.pupils->inverse(p)));
+    d += path_data(pixels, false) + " ";
+  }
+  if (d.empty()) return;
+  d.pop_back();
+  svg.line("<g id=\"grids\" fill=\"none\" stroke-width=\"0.8\" stroke-opacity=\"0.7\">");
+  svg.line("<path class=\"grid\" id=\"field-grid\" stroke=\"#3f6fb0\" d=\"{}\"/>", d);
   svg.line("</g>");
 }
 
@@ -312,7 +304,8 @@ void draw_legend(SvgWriter& svg, const Scene& scene, const Legend& legend, const
              x, y + 17);
     svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\"><tspan fill=\"#1c4fa0\">&#8594;</tspan> displacement</text>", x,
              y + 34);
-    svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">grid: the region's map</text>", x, y + 51);
+    svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">grid: {}</text>", x, y + 51,
+             scene.field ? "the table's dense field" : "the region's map");
   }
   svg.line("</g>");
 }
@@ -335,16 +328,25 @@ const std::vector<std::vector<std::string>>& face_contours() {
   return contours;
 }
 
-Scene face_scene(const Face& face) { return {face, std::nullopt, std::nullopt, {}}; }
+Scene face_scene(const Face& face) { return {face, std::nullopt, std::nullopt, {}, std::nullopt}; }
 
 Scene fdt_scene(const FaceRig& rig, const Fdt& table) {
-  Scene scene{rig.face(), deformed_face(rig, table), rig.pupils(), {}};
+  Scene scene{rig.face(), deformed_face(rig, table), rig.pupils(), {}, std::nullopt};
   for (int k = 1; k <= region_count; ++k) scene.maps[std::size_t(k - 1)] = table.region(k);
   return scene;
 }
 
+Scene fdt_field_scene(const FaceRig& rig, const Fdt& table) {
+  Scene scene = fdt_scene(rig, table);
+  std::vector<FieldAnchor> anchors;
+  for (int region = 1; region <= region_count; ++region)
+    for (int point : rig.owned(region)) anchors.push_back({rig.neutral(point), region});
+  scene.field = DeformationField(std::move(anchors), table);
+  return scene;
+}
+
 Scene frame_scene(const FaceRig& rig, const FapFrame& frame) {
-  Scene scene{rig.face(), apply_faps(rig, frame).face, rig.pupils(), {}};
+  Scene scene{rig.face(), apply_faps(rig, frame).face, rig.pupils(), {}, std::nullopt};
   const FrameFdt fitted = FapToFdtConverter(rig).convert(frame);
   const double tolerance = moved_tolerance * rig.pupils().scale();
   for (int region = 1; region <= region_count; ++region) {
@@ -375,17 +377,21 @@ std::string render_svg(const Scene& scene, const Legend& legend, const RenderOpt
   svg.line("<title>{}</title>", svg_escape(legend.input.empty() ? std::string("fapkit render") : legend.input));
   svg.line("<rect id=\"background\" width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>");
   draw_regions(svg, scene.neutral, regions, page);
-  draw_grids(svg, scene, regions, page);
+  if (scene.field && scene.pupils)
+    draw_field_grid(svg, scene, page);
+  else
+    draw_grids(svg, scene, regions, page);
   if (scene.deformed) {
     // A scene built by hand without its pupil frame draws every move.
     const double tolerance = scene.pupils ? moved_tolerance * scene.pupils->scale() : 0;
-    draw_contours(svg, scene.neutral, page, "neutral-contours", "#9a9a9a", " stroke-dasharray=\"4 3\"");
-    draw_contours(svg, *scene.deformed, page, "deformed-contours", "#c0182a", "");
+    draw_contours(svg, contour_pieces(scene.neutral), page, "neutral-contours", "#9a9a9a", " stroke-dasharray=\"4 3\"");
+    draw_contours(svg, scene.field && scene.pupils ? carried_contours(scene) : contour_pieces(*scene.deformed), page,
+                  "deformed-contours", "#c0182a", "");
     draw_arrows(svg, scene.neutral, *scene.deformed, page, tolerance);
     draw_markers(svg, scene.neutral, page, "fp", "#ffffff", "#505050");
     draw_markers(svg, *scene.deformed, page, "fp-deformed", "#c0182a", "#ffffff");
   } else {
-    draw_contours(svg, scene.neutral, page, "neutral-contours", "#505050", "");
+    draw_contours(svg, contour_pieces(scene.neutral), page, "neutral-contours", "#505050", "");
     draw_markers(svg, scene.neutral, page, "fp", "#505050", "#ffffff");
   }
   if (options.labels) draw_labels(svg, scene.deformed ? *scene.deformed : scene.neutral, page);

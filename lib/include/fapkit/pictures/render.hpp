@@ -8,7 +8,8 @@
 // Element classes, for tests and style sheets: "fp" (a neutral feature-point marker, one per
 // point present, id "fp-<point>"), "fp-deformed" (one per point present, deformations only),
 // "region" (one outline per region that has points, id "region-<n>"), "region-number",
-// "grid" (one warped grid per region with a map, id "grid-<n>"), "arrow" (one per moved
+// "grid" (one warped grid per region with a map, id "grid-<n>"; for a scene with a field one
+// grid over the face, id "field-grid"), "arrow" (one per moved
 // point, id "arrow-<point>"), "label" (with labels on), "contour"; the legend is the group
 // with id "legend".
 #include <array>
@@ -19,6 +20,7 @@
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/faces/regions.hpp"
+#include "fapkit/model/deformation_field.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/normalize.hpp"
 #include "fapkit/model/quadratic_map.hpp"
@@ -35,6 +37,10 @@ struct Scene {
   // Per region ([k - 1] is region k), the map in the pupil frame that the picture shows as a
   // warped grid; empty: no grid for that region.
   std::array<std::optional<QuadraticMap>, region_count> maps;
+  // Set (fdt_field_scene): the table's dense field in the pupil frame. The picture then shows a
+  // grid over the whole face and the deformed contours carried by the field, instead of each
+  // region's grid and straight lines between moved points.
+  std::optional<DeformationField> field;
 };
 
 struct Legend {
@@ -52,6 +58,9 @@ struct RenderOptions {
 Scene face_scene(const Face& face);
 // An FDT on a face: each region's map moves the region's owned points (deformed_face).
 Scene fdt_scene(const FaceRig& rig, const Fdt& table);
+// The same drawn through the table's dense field (deformation_field.hpp), its anchors the rig's
+// owned points: smooth deformations of the contours and of a grid over the face.
+Scene fdt_field_scene(const FaceRig& rig, const Fdt& table);
 // A FAP frame on a face (apply_faps); each region's grid is the map FapToFdtConverter fits
 // (fap_to_fdt.hpp), for the regions where an owned point moved.
 Scene frame_scene(const FaceRig& rig, const FapFrame& frame);

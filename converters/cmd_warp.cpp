@@ -1,0 +1,106 @@
+// fapkit warp IMAGE --landmarks FILE FDT -o OUT.png [--layout L] [--intensity X] [--grid]
+// [--side-by-side] [--animate N]: a face image deformed by a table (the paper's Figure 8 on a
+// photograph). The fold check goes to stderr; a field that folds the image is refused.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "command.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/pictures/image.hpp"
+#include "fapkit/pictures/warp.hpp"
+#include "landmark_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string image, landmarks, table, output;
+  std::optional<std::string> layout;
+  WarpOptions warp;
+  int animate = 0;
+  bool allow_folds = false, quiet = false;
+};
+
+// OUT.png -> OUT-007.png.
+std::string frame_path(const std::string& output, int index) {
+  const fs::path path(output);
+  return (path.parent_path() / fmt::format("{}-{:03d}{}", path.stem().string(), index, path.extension().string())).string();
+}
+
+int run(const Options& o) {
+  const Fdt table = read_fdt(o.table);
+  Image image = read_image(o.image);
+  ImageFace face = read_image_face(o.landmarks, image.width, image.height, o.layout, print_warning);
+  const FaceWarp warp(std::move(image), std::move(face), table, o.warp);
+  const FieldCheck& check = warp.check();
+  const std::string expression = table.expression.empty() ? fs::path(o.table).stem().string() : table.expression;
+  const std::string fold_free = std::isinf(check.fold_free_scale)
+                                    ? std::string("at any intensity")
+                                    : fmt::format("up to intensity {:.3g}", check.fold_free_scale * o.warp.intensity);
+  if (!o.quiet)
+    fmt::print(stderr,
+               "{}: {} at intensity {:g}: largest displacement {:.2f} px; Jacobian determinant >= {:.3f} (at pixel "
+               "{:.0f}, {:.0f}); fold-free {}\n",
+               o.image, expression, o.warp.intensity, check.max_displacement, check.min_jacobian, check.worst.x,
+               check.worst.y, fold_free);
+  if (check.folds()) {
+    const std::string what = fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}); "
+                                         "this table on this face is fold-free {}",
+                                         check.min_jacobian, check.worst.x, check.worst.y, fold_free);
+    if (!o.allow_folds) throw InvalidArgument({o.table}, what + ": lower --intensity, or --allow-folds");
+    Warning fold;  // member by member: GCC 12 warns falsely on the aggregate temporary
+    fold.code = "W-WARP-FOLD", fold.where.file = o.table, fold.message = what;
+    print_warning(fold);
+  }
+  if (o.animate == 0) {
+    write_png(warp.picture(), o.output);
+    return 0;
+  }
+  for (int k = 0; k < o.animate; ++k) write_png(warp.picture(double(k) / (o.animate - 1)), frame_path(o.output, k));
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("IMAGE", options->image, "Face image (PNG or JPEG)")->required();
+  command.add_option("FDT", options->table, "The table (.fdt, .xml, .csv, .txt)")->required();
+  command.add_option("--landmarks", options->landmarks,
+                     "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe)")
+      ->required();
+  command.add_option("-o,--output", options->output,
+                     "PNG to write (- = stdout); with --animate, OUT-000.png, OUT-001.png, ... beside it")
+      ->required();
+  add_layout_option(command, options->layout);
+  command.add_option("--intensity", options->warp.intensity, "Blend of each region's map toward the identity (1: the table)")
+      ->check(CLI::Range(-10.0, 10.0))
+      ->capture_default_str();
+  command.add_option("--reach", options->warp.field.reach,
+                     "How far the field reaches from the landmarks, in half pupil distances")
+      ->check(CLI::Range(0.05, 5.0))
+      ->capture_default_str();
+  command.add_flag("--grid", options->warp.grid, "Draw the region outlines and a grid carried by the field (Figure 8)");
+  command.add_flag("--side-by-side", options->warp.side_by_side, "Write the neutral image and the warped one side by side");
+  command.add_option("--animate", options->animate,
+                     "Write N pictures from neutral to the full intensity, numbered OUT-000.png ...")
+      ->check(CLI::Range(2, 1000));
+  command.add_flag("--allow-folds", options->allow_folds, "Write the picture even where the field folds the image");
+  command.add_flag("-q,--quiet", options->quiet, "No report on stderr");
+  return [options] {
+    if (options->animate > 0 && options->output == "-") {
+      fmt::print(stderr, "fapkit warp: --animate writes numbered files: give -o a file name\n");
+      return 2;
+    }
+    return run(*options);
+  };
+}
+
+const Registration registration{"warp", "Deform a face image by a Facial Deformation Table (the paper's Figure 8)", setup};
+
+}  // namespace
+}  // namespace fapkit::cli

@@ -1,0 +1,76 @@
+#pragma once
+// A table as a deformation of the whole plane, not only of its regions' points: the dense field
+// that warps a photograph or a drawing of a face. In the pupil frame (normalize.hpp), from the 16
+// region maps and the points ("anchors") each region owns on one face:
+//
+//   q -> q + d(q),   d(q) = sum_k w_k(q) (M_k(q) - q),   w_0(q) + w_1(q) + ... + w_16(q) = 1
+//
+// a partition of unity between the identity (w_0) and the regions' maps, so there are no seams.
+// Region k's raw weight is the sum over its anchors of phi(r) = (s^2 / r^2) exp(-r^2 / (2 s^2)),
+// r the distance to the anchor and s the reach; the identity's raw weight is 1; all are divided
+// by their sum. Near an anchor its region's weight tends to 1 (the inverse square dominates), so
+// every anchor moves exactly as its region's map moves it and the field agrees with the point
+// path (point_motion); between anchors of two regions the maps blend smoothly; far from the
+// anchors (a few reaches) the Gaussian window leaves only the identity. Anchors that coincide
+// share their place equally. Terms beyond 6 reaches (phi < 1e-9) are left out.
+//
+// Intensity blends each map toward the identity (QuadraticMap::blend), which scales d exactly.
+#include <array>
+#include <vector>
+
+#include "fapkit/core/geometry.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/model/quadratic_map.hpp"
+
+namespace fapkit {
+
+struct FieldAnchor {
+  Vec2 position;   // in the pupil frame
+  int region = 0;  // 1..16
+};
+
+struct FieldOptions {
+  // The kernels' Gaussian window, in normalised units (half pupil distances). Larger: the field
+  // reaches further outside the face and the identity creeps less into its sparse parts.
+  double reach = 0.6;
+};
+
+class DeformationField {
+ public:
+  // Throws InvalidArgument for a region outside 1..16, a position or intensity that is not
+  // finite, or a reach that is not positive. With no anchors the field is the identity.
+  DeformationField(std::vector<FieldAnchor> anchors, const Fdt& table, double intensity = 1, FieldOptions options = {});
+
+  Vec2 displacement(Vec2 q) const;
+  Vec2 apply(Vec2 q) const { return q + displacement(q); }
+  // w_0 (identity), w_1 .. w_16 at q; they sum to 1.
+  std::array<double, fdt_region_count + 1> weights(Vec2 q) const;
+
+  // The field is the identity outside this box (anchors' bounds widened by the kernels' cut-off).
+  Vec2 low() const { return low_; }
+  Vec2 high() const { return high_; }
+
+  const std::vector<FieldAnchor>& anchors() const { return anchors_; }
+  const std::array<QuadraticMap, fdt_region_count>& maps() const { return maps_; }  // blended
+  double intensity() const { return intensity_; }
+  const FieldOptions& options() const { return options_; }
+
+ private:
+  struct Bone {
+    Vec2 a, b;
+    int region = 0;
+  };
+  void build_skeleton();
+  template <class Visit>
+  void visit_weights(Vec2 q, Visit&& visit) const;
+
+  std::vector<Bone> skeleton_;
+
+  std::vector<FieldAnchor> anchors_;
+  std::array<QuadraticMap, fdt_region_count> maps_;
+  double intensity_ = 1;
+  FieldOptions options_;
+  Vec2 low_, high_;
+};
+
+}  // namespace fapkit

@@ -1,0 +1,153 @@
+#include "fapkit/model/deformation_field.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fapkit/core/error.hpp"
+
+namespace fapkit {
+namespace {
+
+constexpr double cutoff_reaches = 6;     // phi(6 s) = exp(-18) / 36 < 1e-9
+constexpr double coincident = 1e-9;      // in reaches: closer than this is "at the anchor"
+constexpr double bone_clearance = 0.02;  // in reaches: bones of two regions closer than this meet
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+double squared_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a, ap = p - a;
+  const double length2 = dot(ab, ab);
+  const double t = length2 > 0 ? std::clamp(dot(ap, ab) / length2, 0.0, 1.0) : 0.0;
+  const Vec2 d = ap - t * ab;
+  return dot(d, d);
+}
+
+double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// Squared distance between segments ab and cd (either may have no length).
+double squared_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
+  return std::min({squared_distance(a, c, d), squared_distance(b, c, d), squared_distance(c, a, b), squared_distance(d, a, b)});
+}
+
+}  // namespace
+
+DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& table, double intensity,
+                                   FieldOptions options)
+    : anchors_(std::move(anchors)), intensity_(intensity), options_(options) {
+  if (!std::isfinite(intensity)) throw InvalidArgument({}, "the field's intensity is not finite");
+  if (!(options.reach > 0) || !std::isfinite(options.reach))
+    throw InvalidArgument({}, fmt::format("the field's reach must be positive, not {}", options.reach));
+  for (int k = 1; k <= fdt_region_count; ++k) maps_[std::size_t(k - 1)] = table.region(k).blend(intensity);
+  const double inf = std::numeric_limits<double>::infinity();
+  low_ = {inf, inf}, high_ = {-inf, -inf};
+  for (const FieldAnchor& anchor : anchors_) {
+    if (anchor.region < 1 || anchor.region > fdt_region_count)
+      throw InvalidArgument({}, fmt::format("a field anchor in region {}: regions are 1..16", anchor.region));
+    if (!finite(anchor.position)) throw InvalidArgument({}, "a field anchor is not finite");
+    low_ = {std::min(low_.x, anchor.position.x), std::min(low_.y, anchor.position.y)};
+    high_ = {std::max(high_.x, anchor.position.x), std::max(high_.y, anchor.position.y)};
+  }
+  if (anchors_.empty()) low_ = high_ = {0, 0};
+  build_skeleton();
+  const double margin = cutoff_reaches * options.reach;
+  low_ = low_ - Vec2{margin, margin}, high_ = high_ + Vec2{margin, margin};
+}
+
+void DeformationField::build_skeleton() {
+  // Per region, the minimum spanning tree of its anchors (Prim), as segments; a lone anchor is a
+  // segment of no length.
+  std::vector<Bone> bones;
+  for (int region = 1; region <= fdt_region_count; ++region) {
+    std::vector<Vec2> points;
+    for (const FieldAnchor& anchor : anchors_)
+      if (anchor.region == region) points.push_back(anchor.position);
+    if (points.size() == 1) bones.push_back({points[0], points[0], region});
+    if (points.size() < 2) continue;
+    std::vector<bool> in(points.size(), false);
+    std::vector<double> best(points.size(), std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> from(points.size(), 0);
+    best[0] = 0;
+    for (std::size_t added = 0; added < points.size(); ++added) {
+      std::size_t next = points.size();
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (!in[i] && (next == points.size() || best[i] < best[next])) next = i;
+      in[next] = true;
+      if (added > 0) bones.push_back({points[from[next]], points[next], region});
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const Vec2 d = points[i] - points[next];
+        if (!in[i] && dot(d, d) < best[i]) best[i] = dot(d, d), from[i] = next;
+      }
+    }
+  }
+  // Where a bone meets or crosses another region's (a closed mouth's lip lines, which share
+  // their points), the two regions' weights would both be infinite along one bone and not the
+  // other: the field would jump. Such bones are left out; their ends stay as points.
+  const double touch2 = bone_clearance * bone_clearance * options_.reach * options_.reach;
+  std::vector<bool> crossed(bones.size(), false);
+  for (std::size_t i = 0; i < bones.size(); ++i)
+    for (std::size_t j = i + 1; j < bones.size(); ++j)
+      if (bones[i].region != bones[j].region &&
+          squared_distance(bones[i].a, bones[i].b, bones[j].a, bones[j].b) < touch2) {
+        // A lone point is not broken further.
+        crossed[i] = crossed[i] || !(bones[i].a == bones[i].b);
+        crossed[j] = crossed[j] || !(bones[j].a == bones[j].b);
+      }
+  skeleton_.clear();
+  for (std::size_t i = 0; i < bones.size(); ++i) {
+    if (!crossed[i]) {
+      skeleton_.push_back(bones[i]);
+      continue;
+    }
+    skeleton_.push_back({bones[i].a, bones[i].a, bones[i].region});
+    skeleton_.push_back({bones[i].b, bones[i].b, bones[i].region});
+  }
+}
+
+// Calls visit(weights) with the 17 weights at q (identity first), normalised.
+template <class Visit>
+void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
+  std::array<double, fdt_region_count + 1> w{};
+  const double s2 = options_.reach * options_.reach, cut2 = cutoff_reaches * cutoff_reaches * s2;
+  const double at2 = coincident * coincident * s2;
+  int at_anchor = 0;
+  for (const Bone& bone : skeleton_) {
+    const double r2 = squared_distance(q, bone.a, bone.b);
+    if (r2 > cut2) continue;
+    if (r2 <= at2) {
+      // On the skeleton: its region alone (bones that coincide share equally). Earlier kernel
+      // sums are dropped.
+      if (at_anchor++ == 0) w.fill(0);
+      w[std::size_t(bone.region)] += 1;
+      continue;
+    }
+    if (at_anchor == 0) w[std::size_t(bone.region)] += s2 / r2 * std::exp(-0.5 * r2 / s2);
+  }
+  if (at_anchor == 0) w[0] = 1;
+  double sum = 0;
+  for (double v : w) sum += v;
+  for (double& v : w) v /= sum;
+  visit(w);
+}
+
+std::array<double, fdt_region_count + 1> DeformationField::weights(Vec2 q) const {
+  std::array<double, fdt_region_count + 1> out{};
+  visit_weights(q, [&](const auto& w) { out = w; });
+  return out;
+}
+
+Vec2 DeformationField::displacement(Vec2 q) const {
+  if (q.x < low_.x || q.y < low_.y || q.x > high_.x || q.y > high_.y) return {0, 0};
+  Vec2 d;
+  visit_weights(q, [&](const auto& w) {
+    for (int k = 1; k <= fdt_region_count; ++k)
+      if (w[std::size_t(k)] > 0) d = d + w[std::size_t(k)] * maps_[std::size_t(k - 1)].displacement(q);
+  });
+  return d;
+}
+
+}  // namespace fapkit
