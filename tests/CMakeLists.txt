@@ -35,6 +35,11 @@ foreach(source IN LISTS FAPKIT_TEST_SOURCES)
   endif()
 endforeach()
 
+# The image tests write JPEGs with stb_image_write (the library reads JPEG, writes only PNG).
+if(TARGET test_image)
+  target_link_libraries(test_image PRIVATE PkgConfig::STB)
+endif()
+
 # The installed tree works for another project: install into a scratch prefix, then
 # configure and build tests/consumer against it with find_package(fapkit).
 add_test(NAME install_consumer

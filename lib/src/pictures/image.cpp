@@ -6,6 +6,8 @@
 
 #include <climits>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
@@ -27,32 +29,75 @@ Container container_of(std::string_view bytes, const std::string& name) {
   throw ParseError({name}, "not a PNG or JPEG image (its first bytes are neither signature)");
 }
 
-// stb_image decodes a JPEG whose data stops early as if the rest were zeros; a complete one
-// reaches its end-of-image marker. Walks the marker segments and the entropy-coded data after
-// each start-of-scan. False only where the data ends first: damaged structure is left to the
-// decoder, which names it.
-bool jpeg_reaches_end(std::string_view bytes) {
+std::uint32_t big_endian(std::string_view bytes, std::size_t at, int count) {
+  std::uint32_t value = 0;
+  for (int i = 0; i < count; ++i) value = value << 8 | std::uint8_t(bytes[at + std::size_t(i)]);
+  return value;
+}
+
+// What the container says before decoding: the size, and whether the data reaches its end (stb_image
+// decodes a JPEG whose data stops early as if the rest were zeros, and a PNG without its IEND).
+struct Header {
+  std::optional<std::pair<std::uint32_t, std::uint32_t>> size;  // width, height
+  bool complete = true;
+};
+
+// The PNG's first chunk is IHDR: width and height at bytes 16..23. Complete when the chunks
+// (length, type, data, CRC) reach IEND within the data.
+Header png_header(std::string_view bytes) {
+  Header header;
+  if (bytes.size() >= 24 && bytes.substr(12, 4) == "IHDR") header.size = {{big_endian(bytes, 16, 4), big_endian(bytes, 20, 4)}};
+  header.complete = false;
+  for (std::size_t i = png_signature.size(); i + 12 <= bytes.size();) {
+    const std::size_t length = big_endian(bytes, i, 4);
+    if (bytes.substr(i + 4, 4) == "IEND") {
+      header.complete = true;
+      break;
+    }
+    if (length > bytes.size() - i - 12) break;
+    i += 12 + length;
+  }
+  return header;
+}
+
+// Walks a JPEG's marker segments and the entropy-coded data after each start-of-scan: the first
+// frame header (SOFn) gives the size; the walk is complete at the end-of-image marker. Where the
+// structure is damaged (no marker where one must be), the walk stops and the decoder names it.
+Header jpeg_header(std::string_view bytes) {
+  Header header;
   auto at = [&](std::size_t i) { return std::uint8_t(bytes[i]); };
   const std::size_t n = bytes.size();
   std::size_t i = 2;  // past the start-of-image marker
+  header.complete = false;
   for (;;) {
-    if (i >= n) return false;
-    if (at(i) != 0xFF) return true;  // not at a marker: the decoder will say what is wrong
+    if (i >= n) return header;
+    if (at(i) != 0xFF) {
+      header.complete = true;  // damaged: left to the decoder
+      return header;
+    }
     while (i < n && at(i) == 0xFF) ++i;  // fill bytes
-    if (i >= n) return false;
+    if (i >= n) return header;
     const std::uint8_t marker = at(i++);
-    if (marker == 0xD9) return true;                                   // end of image
+    if (marker == 0xD9) {
+      header.complete = true;
+      return header;
+    }
     if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) continue;  // no length: TEM, RSTn
-    if (i + 2 > n) return false;
-    const std::size_t length = std::size_t(at(i)) << 8 | at(i + 1);
-    if (length < 2) return true;
-    if (length > n - i) return false;
+    if (i + 2 > n) return header;
+    const std::size_t length = big_endian(bytes, i, 2);
+    if (length < 2) {
+      header.complete = true;
+      return header;
+    }
+    if (length > n - i) return header;
+    const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (frame && !header.size && length >= 7) header.size = {{big_endian(bytes, i + 5, 2), big_endian(bytes, i + 3, 2)}};
     i += length;
     if (marker != 0xDA) continue;
     // Entropy-coded data: a 0xFF is followed by 0x00 (a stuffed byte) or a restart marker, or
     // else begins the next marker.
     for (;; ++i) {
-      if (i + 1 >= n) return false;
+      if (i + 1 >= n) return header;
       if (at(i) == 0xFF && at(i + 1) != 0x00 && !(at(i + 1) >= 0xD0 && at(i + 1) <= 0xD7)) break;
     }
   }
@@ -89,18 +134,21 @@ Image decode_image(std::string_view bytes, const std::string& name, const ImageR
   const Container container = container_of(bytes, name);
   const char* format = container == Container::png ? "PNG" : "JPEG";
   if (bytes.size() > std::size_t(INT_MAX)) throw ParseError({name}, fmt::format("{} file over 2 GiB", format));
+  const Header header = container == Container::png ? png_header(bytes) : jpeg_header(bytes);
+  if (header.size) {
+    const auto [w, h] = *header.size;
+    if (w == 0 || h == 0) throw ParseError({name}, fmt::format("{} image of zero size ({}x{})", format, w, h));
+    if (std::uint64_t(w) * h > options.max_pixels)
+      throw ParseError({name}, fmt::format("{} image of {}x{} pixels: more than the {} pixels allowed", format, w, h,
+                                           options.max_pixels));
+  }
+  if (!header.complete)
+    throw ParseError({name}, container == Container::png ? "truncated PNG: the data ends before the IEND chunk"
+                                                         : "truncated JPEG: the data ends before the end-of-image marker");
+  if (!header.size) throw ParseError({name}, fmt::format("damaged {} header: no image size", format));
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-  const int length = int(bytes.size());
   int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(data, length, &width, &height, &channels))
-    throw ParseError({name}, fmt::format("unreadable {} header ({})", format, stbi_failure_reason()));
-  if (width <= 0 || height <= 0) throw ParseError({name}, fmt::format("{} image of zero size ({}x{})", format, width, height));
-  if (std::size_t(width) * std::size_t(height) > options.max_pixels)
-    throw ParseError({name}, fmt::format("{} image of {}x{} pixels: more than the {} pixels allowed", format, width, height,
-                                         options.max_pixels));
-  if (container == Container::jpeg && !jpeg_reaches_end(bytes))
-    throw ParseError({name}, "truncated JPEG: the data ends before the end-of-image marker");
-  std::unique_ptr<stbi_uc, StbFree> decoded(stbi_load_from_memory(data, length, &width, &height, &channels, 0));
+  std::unique_ptr<stbi_uc, StbFree> decoded(stbi_load_from_memory(data, int(bytes.size()), &width, &height, &channels, 0));
   if (!decoded)
     throw ParseError({name}, fmt::format("damaged or truncated {} data ({})", format, stbi_failure_reason()));
   if (channels < 1 || channels > 4) throw ParseError({name}, fmt::format("{} image with {} channels", format, channels));

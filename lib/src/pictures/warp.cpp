@@ -16,7 +16,8 @@
 namespace fapkit {
 namespace {
 
-constexpr int lattice_margin = 2;          // nodes beyond each edge of the image
+constexpr int lattice_margin = 2;           // nodes beyond each edge of the image
+constexpr double default_nodes_per_unit = 32;  // lattice nodes per half pupil distance
 constexpr int newton_iterations = 24;
 constexpr double newton_tolerance = 1e-4;  // pixels
 
@@ -103,7 +104,7 @@ PixelField::PixelField(const DeformationField& field, const ImageFace& face, dou
     : width_(face.width), height_(face.height) {
   if (width_ < 1 || height_ < 1) throw InvalidArgument({}, fmt::format("no field over a {}x{} image", width_, height_));
   if (!(step >= 0) || !std::isfinite(step)) throw InvalidArgument({}, fmt::format("a lattice step of {} pixels", step));
-  step_ = step > 0 ? step : std::clamp(std::floor(face.pupils.scale() / 24), 1.0, 6.0);
+  step_ = step > 0 ? step : std::clamp(face.pupils.scale() / default_nodes_per_unit, 0.5, 8.0);
   x0_ = y0_ = -lattice_margin * step_;
   nx_ = int(std::ceil((width_ - 1) / step_)) + 2 * lattice_margin + 1;
   ny_ = int(std::ceil((height_ - 1) / step_)) + 2 * lattice_margin + 1;

@@ -68,8 +68,8 @@ struct FieldCheck {
 // (with a margin), interpolated bilinearly between nodes.
 class PixelField {
  public:
-  // step: lattice spacing in pixels; 0 chooses it from the face's size (a 24th of half the pupil
-  // distance, 1 to 6 pixels).
+  // step: lattice spacing in pixels; 0 chooses it from the face's size: a 32nd of half the pupil
+  // distance (0.5 to 8 pixels), so that the check sees the same field at any image size.
   PixelField(const DeformationField& field, const ImageFace& face, double step = 0);
 
   // Where the content at `pixel` goes, minus pixel.
