@@ -26,6 +26,7 @@
 #include "fapkit/faces/regions.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/pictures/image.hpp"
 
 namespace fapkit::fuzz {
 
@@ -217,6 +218,17 @@ inline void landmarks_openface(std::string_view input) { landmarks(input, Landma
 inline void landmarks_mediapipe_text(std::string_view input) { landmarks(input, LandmarkFormat::mediapipe_text); }
 inline void landmarks_mediapipe_json(std::string_view input) { landmarks(input, LandmarkFormat::mediapipe_json); }
 
+// An image that decodes has the promised layout, and reads back the same once written as PNG. The
+// pixel cap is lower than the library's default so that each input stays fast.
+inline void image(std::string_view input) {
+  Image decoded;
+  if (!accepted([&] { decoded = decode_image(input, "fuzz.img", {.max_pixels = std::size_t(1) << 22}); })) return;
+  if (decoded.width < 1 || decoded.height < 1 || decoded.channels < 1 || decoded.channels > 4 ||
+      decoded.pixels.size() != std::size_t(decoded.width) * std::size_t(decoded.height) * std::size_t(decoded.channels))
+    violated("a decoded image's size, channels and bytes disagree");
+  if (!(decode_image(encode_png(decoded), "again.png") == decoded)) violated("a decoded image reads back different as PNG");
+}
+
 struct Target {
   std::string_view name;  // also the folder of its reproducers under tests/data/fuzz/
   void (*run)(std::string_view input);
@@ -230,7 +242,7 @@ inline constexpr Target targets[] = {
     {"landmarks_pts", landmarks_pts}, {"landmarks_xy", landmarks_xy},
     {"landmarks_fp_csv", landmarks_fp_csv}, {"landmarks_fp_sequence", landmarks_fp_sequence},
     {"landmarks_openface", landmarks_openface}, {"landmarks_mediapipe_text", landmarks_mediapipe_text},
-    {"landmarks_mediapipe_json", landmarks_mediapipe_json},
+    {"landmarks_mediapipe_json", landmarks_mediapipe_json}, {"image", image},
 };
 
 inline const Target* find_target(std::string_view name) {
