@@ -423,3 +423,37 @@ def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
     data = _fapkit._landmarks_to_fdt(np.asarray(neutral, dtype=np.float64), np.asarray(expressive, dtype=np.float64),
                                      layout, coordinates == "image")
     return _fdt_of(data["table"]), data["report"]
+
+
+@dataclass
+class LandmarkTrack:
+    """Every usable set of a landmark file: ``points`` (frames, n, 2) in fapkit's frame,
+    ``times`` in seconds (NaN where the file has none), ``head_rotation`` (frames, 3) as
+    pitch, yaw, roll in radians (FAPs 48-50; NaN where the file has none). ``fps`` is the rate
+    the timestamps give where they are regular and a video's (1..240), else 30 and ``fps_note``
+    says why."""
+
+    points: np.ndarray
+    frame_numbers: np.ndarray
+    times: np.ndarray
+    head_rotation: np.ndarray
+    fps: float
+    fps_note: str
+    format: str
+    skipped: int = 0
+
+
+def read_landmark_track(path: PathLike, frontalise: bool = True) -> LandmarkTrack:
+    """Reads a tracked sequence (OpenFace CSV, frame,fp CSV) or a single set as a one-frame
+    track. OpenFace rows that failed tracking are skipped (counted in ``skipped``); with
+    frontalise, OpenFace's 3D landmarks are turned frontal by undoing the head pose."""
+    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), frontalise))
+
+
+def track_to_fap(track, neutral_index: int = 0, layout: Optional[str] = None,
+                 face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
+    """A track (frames, n, 2) in fapkit's frame, or a LandmarkTrack, to FAP values on a face:
+    per frame the FDT of neutral -> frame on the tracked subject, applied to the target face
+    (the paper's expression transfer). Returns values (frames, 68), unrounded, and the mask (68,)."""
+    points = track.points if isinstance(track, LandmarkTrack) else track
+    return _rig_for(face)._rig.track_to_fap(np.asarray(points, dtype=np.float64), neutral_index, layout)

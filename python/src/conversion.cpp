@@ -11,6 +11,8 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -152,6 +154,43 @@ class Rig {
     return result;
   }
 
+  // A track (frames, n, 2) in fapkit's frame: per frame the FDT of neutral -> frame on the
+  // tracked subject, as FAP values on this rig's face (expression transfer). Returns
+  // (values (frames, 68), mask (68,)).
+  py::tuple track_to_fap(const ValueArray& track, std::size_t neutral_index, const std::optional<std::string>& layout) {
+    if (track.ndim() != 3 || track.shape(2) != 2)
+      throw InvalidArgument({}, "a track must be an array of frames x points x 2");
+    const py::ssize_t frames = track.shape(0), count = track.shape(1);
+    if (neutral_index >= std::size_t(frames)) throw InvalidArgument({}, "the neutral frame is past the track's end");
+    auto frame_at = [&](py::ssize_t i) {
+      LandmarkFrame frame;
+      frame.number = i;
+      frame.where = {"track frame " + std::to_string(i)};
+      const double* row = track.data() + i * count * 2;
+      for (py::ssize_t k = 0; k < count; ++k)
+        if (std::isnan(row[2 * k]) || std::isnan(row[2 * k + 1]))
+          frame.points.emplace_back();
+        else
+          frame.points.push_back(Vec2{row[2 * k], row[2 * k + 1]});
+      return frame;
+    };
+    std::vector<double> values(std::size_t(frames) * fap_count);
+    FapFrame mask_frame;
+    {
+      py::gil_scoped_release released;
+      const LandmarkFrame neutral = frame_at(py::ssize_t(neutral_index));
+      const LandmarkFdtFitter fitter(neutral, resolve_layout(layout, LandmarkFormat::xy, neutral));
+      const FdtToFapConverter to_fap(rig_);
+      for (py::ssize_t i = 0; i < frames; ++i) {
+        const FapFrame faps = to_fap.convert(fitter.fit_table(frame_at(i)));
+        for (int fap = 1; fap <= fap_count; ++fap) values[std::size_t(i * fap_count + fap - 1)] = faps.value(fap);
+        mask_frame = faps;
+      }
+    }
+    const py::tuple last = frame_arrays(mask_frame);  // the mask is the same in every frame
+    return py::make_tuple(owned_array(std::move(values), {frames, py::ssize_t(fap_count)}), last[1]);
+  }
+
   py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only) const {
     const FdtDifference difference = compare_fdt(fdt_from_python({}, std::nullopt, a, std::nullopt),
                                                  fdt_from_python({}, std::nullopt, b, std::nullopt), rig_,
@@ -225,6 +264,7 @@ void bind_conversion(py::module_& module) {
            py::arg("hold"), py::arg("offset"), py::arg("intensity"))
       .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
            py::arg("shared_points"))
+      .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("neutral_index"), py::arg("layout"))
       .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
       .def("info", &Rig::info);
 }

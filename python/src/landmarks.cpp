@@ -7,6 +7,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/landmarks/track_time.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -87,9 +88,61 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
   return result;
 }
 
+// Every usable set of a landmark file (a track), as (frames, n, 2) with the frame numbers, the
+// times where the file has them (NaN otherwise) and the head rotations (NaN where absent).
+py::dict read_track(const std::string& path, bool frontalise) {
+  Warnings warnings;
+  std::vector<LandmarkFrame> frames;
+  std::string format;
+  long long skipped = 0;
+  {
+    py::gil_scoped_release released;
+    LandmarkReadOptions options;
+    options.warnings = warnings.sink();
+    options.frontalise = frontalise;
+    LandmarkReader reader(path, options);
+    format = std::string(to_string(reader.format()));
+    LandmarkFrame frame;
+    while (reader.next(frame)) frames.push_back(frame);
+    skipped = reader.skipped();
+  }
+  warnings.emit();
+  if (frames.empty()) throw ParseError({path}, "the file holds no usable landmark set");
+  const std::size_t count = frames.front().points.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> points, times, head;
+  std::vector<std::int64_t> numbers;
+  for (const LandmarkFrame& frame : frames) {
+    if (frame.points.size() != count)
+      throw ParseError(frame.where, "the sets of a track must have one point count");
+    for (const auto& p : frame.points) {
+      points.push_back(p ? p->x : nan);
+      points.push_back(p ? p->y : nan);
+    }
+    numbers.push_back(frame.number);
+    times.push_back(frame.time.value_or(nan));
+    head.push_back(frame.head ? frame.head->pitch : nan);
+    head.push_back(frame.head ? frame.head->yaw : nan);
+    head.push_back(frame.head ? frame.head->roll : nan);
+  }
+  const auto n = static_cast<py::ssize_t>(frames.size());
+  py::dict result;
+  result["points"] = owned_array(std::move(points), {n, py::ssize_t(count), 2});
+  result["frame_numbers"] = owned_array(std::move(numbers), {n});
+  result["times"] = owned_array(std::move(times), {n});
+  result["head_rotation"] = owned_array(std::move(head), {n, 3});
+  const TrackRate rate = track_rate(frames);
+  result["fps"] = rate.fps;
+  result["fps_note"] = rate.note;
+  result["format"] = format;
+  result["skipped"] = skipped;
+  return result;
+}
+
 }  // namespace
 
 void bind_landmarks(py::module_& module) {
+  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"));
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
              py::arg("y_down"));
