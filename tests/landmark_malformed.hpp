@@ -49,6 +49,9 @@ inline const std::vector<MalformedLandmarks>& malformed_landmark_files() {
     text_field.replace(x3, text_field.find(',', x3) - x3, "left");
     std::string twice = header;
     twice.replace(twice.find("timestamp"), 9, "frame");
+    // pose_Rx and pose_Ry without pose_Rz (a fuzz finding: the reader read the missing column).
+    std::string half_pose = "frame, timestamp, confidence, success, pose_Tx, pose_Ty, pose_Tz, pose_Rx, pose_Ry, x_0, y_0\n";
+    half_pose += "1, 0, 0.9, 1, 0, 0, 500, 0.1, 0.2, 100, 200\n";
     std::string no_points;
     for (const char* name : {"frame", "timestamp", "confidence", "success"}) no_points += std::string(no_points.empty() ? "" : ", ") + name;
 
@@ -84,6 +87,7 @@ inline const std::vector<MalformedLandmarks>& malformed_landmark_files() {
         {"comma.json", "{\"landmark\": [{\"x\": 0.1, \"y\": 0.2},]}", "malformed JSON: expected a value", 1},
         {"string.json", "[{\"x\": 0.1, \"y\": \"0.2\"}]", "expected a number for \"y\", found a string", 1},
         {"mesh.pbtxt", mediapipe_text(mesh, 640, 480), "470 landmarks: no layout has that many", 2352},
+        {"half_pose.csv", half_pose, "the head pose's columns are incomplete", 1},
         {"order.csv", "frame,fp,x,y\n3,3.5,1,0\n2,3.6,-1,0\n", "frame 2 after frame 3", 3},
     };
   }();

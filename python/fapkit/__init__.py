@@ -454,6 +454,7 @@ def track_to_fap(track, neutral_index: int = 0, layout: Optional[str] = None,
                  face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
     """A track (frames, n, 2) in fapkit's frame, or a LandmarkTrack, to FAP values on a face:
     per frame the FDT of neutral -> frame on the tracked subject, applied to the target face
-    (the paper's expression transfer). Returns values (frames, 68), unrounded, and the mask (68,)."""
+    (the paper's expression transfer). Returns values (frames, 68), unrounded (negative values of
+    unidirectional FAPs at 0), and the mask (68,)."""
     points = track.points if isinstance(track, LandmarkTrack) else track
     return _rig_for(face)._rig.track_to_fap(np.asarray(points, dtype=np.float64), neutral_index, layout)

@@ -155,8 +155,8 @@ class Rig {
   }
 
   // A track (frames, n, 2) in fapkit's frame: per frame the FDT of neutral -> frame on the
-  // tracked subject, as FAP values on this rig's face (expression transfer). Returns
-  // (values (frames, 68), mask (68,)).
+  // tracked subject, as FAP values on this rig's face (expression transfer), negative values
+  // of unidirectional FAPs at 0. Returns (values (frames, 68), mask (68,)).
   py::tuple track_to_fap(const ValueArray& track, std::size_t neutral_index, const std::optional<std::string>& layout) {
     if (track.ndim() != 3 || track.shape(2) != 2)
       throw InvalidArgument({}, "a track must be an array of frames x points x 2");
@@ -183,7 +183,8 @@ class Rig {
       const FdtToFapConverter to_fap(rig_);
       for (py::ssize_t i = 0; i < frames; ++i) {
         const FapFrame faps = to_fap.convert(fitter.fit_table(frame_at(i)));
-        for (int fap = 1; fap <= fap_count; ++fap) values[std::size_t(i * fap_count + fap - 1)] = faps.value(fap);
+        for (int fap = 1; fap <= fap_count; ++fap)
+          values[std::size_t(i * fap_count + fap - 1)] = realisable_value(fap, faps.value(fap));
         mask_frame = faps;
       }
     }

@@ -51,3 +51,20 @@ def test_a_pure_translation_of_the_expressive_set_is_the_identity():
         fapkit.landmarks_to_fdt(points[:50], shifted[:50])
     assert "68" in str(raised.value)
     assert len(ids) == 84
+
+
+def test_the_example_turns_the_openface_track_into_a_valid_stream_and_a_plot(tmp_path, corpus):
+    import subprocess
+    import sys
+    from conftest import SOURCE_DIR
+    track = corpus / "landmarks" / "py-feat" / "feat" / "tests" / "data" / "OpenFace_Test.csv"
+    out, plot = tmp_path / "track.fap", tmp_path / "faps.png"
+    done = subprocess.run([sys.executable, SOURCE_DIR / "examples" / "openface_to_fap.py", track, out, plot],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    stream = fapkit.read_fap(out)
+    assert len(stream) == 100 and stream.fps == 30
+    assert fapkit.validate(out).valid(strict=True)
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    moved = np.abs(stream.values).max(axis=0)
+    assert moved[2] > 0  # the jaw moves in this track

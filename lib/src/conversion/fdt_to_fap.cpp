@@ -18,6 +18,10 @@ FapFrame FdtToFapConverter::convert(const Fdt& table) const {
   return frame;
 }
 
+double realisable_value(int fap, double value) {
+  return !fap_info(fap).bidirectional && value < 0 ? 0.0 : value;
+}
+
 double envelope(const AnimationOptions& options, double t) {
   auto rise = [](double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * s); };
   if (t < 0) return 0;
@@ -52,9 +56,7 @@ FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, cons
     frame.number = index;
     for (int fap = 3; fap <= fap_count; ++fap) {
       if (!apex.has(fap)) continue;
-      double value = std::round(weight * apex.value(fap));
-      if (!fap_info(fap).bidirectional && value < 0) value = 0;
-      frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
+      frame.set(fap, realisable_value(fap, std::round(weight * apex.value(fap))) + 0.0);  // + 0.0: -0 -> 0
     }
     stream.frames.push_back(frame);
   }

@@ -79,6 +79,10 @@ OpenFaceRows::OpenFaceRows(const std::vector<Field>& header, const std::string& 
   for (const auto& eye : gaze_)
     if (std::count(eye.begin(), eye.end(), none) % 3 != 0)
       throw ParseError({file, line, 0}, "a gaze vector's columns are incomplete (gaze_0_x..z and gaze_1_x..z)");
+  // A pose is read whole or not at all (a fuzz finding: pose_Rx and pose_Ry without pose_Rz).
+  for (const auto* pose : {&translation_, &rotation_})
+    if (std::count(pose->begin(), pose->end(), none) % 3 != 0)
+      throw ParseError({file, line, 0}, "the head pose's columns are incomplete (pose_Tx..z, pose_Rx..z)");
 
   // Landmark columns: the 3D set with the pose when asked for and present, the 2D set otherwise.
   auto landmark_columns = [&](std::string_view names) {

@@ -35,6 +35,10 @@ class FdtToFapConverter {
   std::vector<Target> targets_;
 };
 
+// A value a FAP can take: negative values of unidirectional FAPs (open_jaw, lift_cheek, ...)
+// become 0, the end of their only direction; others pass unchanged.
+double realisable_value(int fap, double value);
+
 struct AnimationOptions {
   double fps = 25;
   double onset = 0.5;   // seconds from neutral to apex
