@@ -26,6 +26,7 @@ find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
 
 include(GNUInstallDirs)
+include(cmake/warnings.cmake)
 
 add_subdirectory(lib)
 if(FAPKIT_BUILD_CLI)

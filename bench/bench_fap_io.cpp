@@ -3,6 +3,7 @@
 // streaming write, and the streaming reader's peak memory at two stream lengths.
 // FAPKIT_BENCH_DIR chooses where the generated files go (default: the temp folder).
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -108,7 +109,7 @@ void streaming_peak_memory(benchmark::State& state) {
   const std::string& path = stream_file(state.range(0));
   double peak_kib = 0;
   for (auto _ : state) {
-    std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --stream-rss '" + path + "'";
+    std::string command = fmt::format("'{}' --stream-rss '{}'", fs::read_symlink("/proc/self/exe").string(), path);
     std::FILE* child = popen(command.c_str(), "r");
     if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
     if (child) pclose(child);

@@ -14,7 +14,7 @@ target_include_directories(fapkit
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(fapkit PUBLIC cxx_std_20)
-target_compile_options(fapkit PRIVATE -Wall -Wextra -Wpedantic)
+fapkit_warnings(fapkit)
 target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt)
 set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)

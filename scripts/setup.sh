@@ -19,10 +19,13 @@ ensure_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# build_preset PRESET [-DVAR=VALUE...]: with cache settings, the preset is (re)configured with
+# them every time, so that a build folder made without them gets them too.
 build_preset() {
   local preset=$1
-  if [ ! -f "build/$preset/build.ninja" ]; then
-    cmake --preset "$preset" >&2
+  shift
+  if [ ! -f "build/$preset/build.ninja" ] || (($# > 0)); then
+    cmake --preset "$preset" "$@" >&2
   fi
   cmake --build --preset "$preset" >&2
 }

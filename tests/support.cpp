@@ -78,9 +78,10 @@ void write_text(const fs::path& path, const std::string& text) {
 CommandResult run_fapkit(const std::vector<std::string>& args) {
   TempDir scratch;
   std::string command = shell_quote(FAPKIT_BIN);
-  for (const auto& arg : args) command += " " + shell_quote(arg);
-  command += " >" + shell_quote((scratch / "out").string()) + " 2>" + shell_quote((scratch / "err").string()) +
-             " </dev/null";
+  // Appended piece by piece: `" " + std::string&&` makes GCC 12 report a false -Wrestrict.
+  for (const auto& arg : args) command.append(" ").append(shell_quote(arg));
+  command.append(" >").append(shell_quote((scratch / "out").string()));
+  command.append(" 2>").append(shell_quote((scratch / "err").string())).append(" </dev/null");
   int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

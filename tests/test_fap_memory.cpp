@@ -30,7 +30,7 @@ TEST_CASE("an honest header still reserves what it declares") {
   for (int frame = 0; frame < 3; ++frame) {
     text += "0 0 1";
     for (int fap = 4; fap <= 68; ++fap) text += " 0";
-    text += "\n" + std::to_string(frame) + " 100\n";
+    text.append("\n").append(std::to_string(frame)).append(" 100\n");
   }
   fapkit::FapStream stream = fapkit::read_fap_text(text, "honest.fap");
   CHECK(stream.frames.size() == 3);

@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <fapkit/core/error.hpp>
 #include <fapkit/faces/spec.hpp>
@@ -233,7 +235,7 @@ TEST_CASE("35 points of the visible face have an in-plane FAP") {
   std::set<std::string> expected;
   auto add = [&](int group, int first, int last) {
     for (int index = first; index <= last; ++index)
-      expected.insert(std::to_string(group) + "." + std::to_string(index));
+      expected.insert(fmt::format("{}.{}", group, index));
   };
   add(2, 1, 10);
   add(3, 1, 4);

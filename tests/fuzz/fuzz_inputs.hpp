@@ -82,7 +82,8 @@ inline const FapToFdtConverter& default_converter() {
 // The whole stream in memory, as written (no unmasked policy): unmasked FAPs read 0.
 inline void fap_text(std::string_view input) {
   std::set<std::string> codes;
-  ReadOptions options{.warnings = unique_warning_codes(codes)};
+  ReadOptions options;
+  options.warnings = unique_warning_codes(codes);
   FapStream stream;
   if (!accepted([&] { stream = read_fap_text(std::string(input), "fuzz.fap", options); })) return;
   for (const FapFrame& frame : stream.frames)
@@ -96,7 +97,9 @@ inline void fap_text(std::string_view input) {
 inline void fap_reader(std::string_view input) {
   std::istringstream in{std::string(input)};
   std::set<std::string> codes;
-  ReadOptions options{.warnings = unique_warning_codes(codes), .unmasked = UnmaskedPolicy::hold};
+  ReadOptions options;
+  options.warnings = unique_warning_codes(codes);
+  options.unmasked = UnmaskedPolicy::hold;
   accepted([&] {
     FapReader reader(in, "fuzz.fap", options);
     FapFrame frame;

@@ -19,7 +19,11 @@ namespace {
 std::string temporary_name_for(const std::string& path) {
   std::random_device device;
   fs::path target(path);
-  std::string name = "." + target.filename().string() + ".tmp" + std::to_string(device() % 1000000);
+  // Appended piece by piece: `"." + std::string&&` makes GCC 12 report a false -Wrestrict.
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".tmp";
+  name += std::to_string(device() % 1000000);
   return (target.parent_path() / name).string();
 }
 }  // namespace

@@ -5,10 +5,17 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fapkit {
 
 struct SourceLocation {
+  // A constructor rather than an aggregate: GCC 12 at -O2 and above takes the aggregate
+  // Warning{code, {file}, message} for one whose string may be destroyed uninitialised
+  // (-Wmaybe-uninitialized, a false positive).
+  SourceLocation(std::string file_ = {}, int line_ = 0, int column_ = 0)
+      : file(std::move(file_)), line(line_), column(column_) {}
+
   std::string file;  // empty when the input has no name (a string in memory)
   int line = 0;      // 1-based; 0 = the input as a whole
   int column = 0;    // 1-based; 0 = the whole line
