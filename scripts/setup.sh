@@ -21,14 +21,18 @@ ensure_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 }
 
+# configure_preset PRESET [-DVAR=VALUE...]: with cache settings, the preset is (re)configured
+# with them every time, so that a build folder made without them gets them too.
 configure_preset() {
   local preset=$1
-  if [ ! -f "build/$preset/build.ninja" ]; then
-    cmake --preset "$preset" >&2
+  shift
+  if [ ! -f "build/$preset/build.ninja" ] || (($# > 0)); then
+    cmake --preset "$preset" "$@" >&2
   fi
 }
 
+# build_preset PRESET [-DVAR=VALUE...]: configure_preset, then build everything.
 build_preset() {
-  configure_preset "$1"
+  configure_preset "$@"
   cmake --build --preset "$1" >&2
 }
