@@ -4,7 +4,7 @@
 pybind11_add_module(_fapkit MODULE NO_EXTRAS src/module.cpp src/streams.cpp src/faces.cpp src/tables.cpp src/conversion.cpp
   src/landmarks.cpp)
 target_link_libraries(_fapkit PRIVATE fapkit::fapkit)
-target_compile_options(_fapkit PRIVATE -Wall -Wextra -Wpedantic)
+fapkit_warnings(_fapkit)
 set(package_dir ${PROJECT_BINARY_DIR}/python/fapkit)
 set_target_properties(_fapkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

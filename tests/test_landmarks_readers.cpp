@@ -185,7 +185,8 @@ TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warnin
     if (frame == 5) line.replace(line.find(", 0,"), 4, ", 3,");  // another face_id
     if (frame == 6) {  // bare commas and CRLF, as re-saved files have
       for (auto at = line.find(", "); at != std::string::npos; at = line.find(", ")) line.erase(at + 1, 1);
-      line.insert(line.size() - 1, "\r");
+      line.pop_back();  // the LF; insert() before it trips GCC 12's -Wrestrict false positive
+      line += "\r\n";
     }
     text += line;
   }
