@@ -1,6 +1,6 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
 
@@ -16,8 +16,7 @@ struct Options {
 
 int run(const Options& options) {
   Fdt table = read_fdt(options.input);
-  Face face = options.model.load_face();
-  FapStream stream = animate_fdt(table, face, options.model.load_regions(), options.animation);
+  FapStream stream = animate_fdt(table, FdtToFapConverter(options.model.load_rig()), options.animation);
   WriteOptions write;
   write.dialect = parse_output_dialect(options.dialect);
   write.warnings = print_warning;
@@ -35,7 +34,7 @@ Action setup(CLI::App& command) {
   command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--intensity", animation.intensity, "Blend toward neutral: 0 none, 1 the table")->capture_default_str();
-  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember({"mpeg4", "greta"}));
+  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember(output_dialect_names()));
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/fdt.hpp"

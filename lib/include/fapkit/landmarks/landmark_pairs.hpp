@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/faces/regions.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
