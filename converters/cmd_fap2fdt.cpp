@@ -3,16 +3,14 @@
 // the others are still reported and no table is written.
 #include <fmt/core.h>
 
-#include <array>
-#include <charconv>
 #include <filesystem>
-#include <iterator>
 #include <optional>
 
 #include "batch_run.hpp"
 #include "command.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/model/fdt_frames.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -45,33 +43,9 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
   AtomicOutput out(options.output);
-  std::ostream& stream = out.stream();
-  stream << "frame,region";
-  for (auto name : quadratic_parameter_names) stream << ',' << name;
-  stream << '\n';
+  FdtFramesWriter writer(out.stream());
   FapFrame frame;
-  // to_chars writes the shortest text that reads back the same double; formatting is most
-  // of the cost of this path, so each line goes into one reused string.
-  std::string line;
-  auto append = [&line](auto value) {
-    std::array<char, 32> text;
-    line.append(text.data(), std::to_chars(text.data(), text.data() + text.size(), value).ptr);
-  };
-  while (reader.next(frame)) {
-    const Fdt table = converter.convert_table(frame);
-    for (int region = 1; region <= region_count; ++region) {
-      line.clear();
-      append(frame.number);
-      line += ',';
-      append(region);
-      for (double value : table.region(region).parameters()) {
-        line += ',';
-        append(value + 0.0);
-      }
-      line += '\n';
-      stream << line;
-    }
-  }
+  while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
   out.commit();
   return 0;
 }

@@ -58,4 +58,36 @@ LandmarkFitOptions LandmarkOptions::fit() const {
   return options;
 }
 
+void TrackOptions::add_to(CLI::App& command) {
+  auto* index = command.add_option("--neutral-frame", neutral_frame,
+                                   "The track's neutral: this frame (0-based over its usable frames)");
+  auto* file = command.add_option("--neutral", neutral_file, "The neutral: a landmark file of its own");
+  index->excludes(file);
+  command.add_option("--fps", fps, "Frame rate (default: from the track's timestamps, else 30)")
+      ->check(CLI::PositiveNumber);
+}
+
+TrackSourceOptions TrackOptions::source(LandmarkInput input) const {
+  TrackSourceOptions options;
+  options.input = std::move(input);
+  options.neutral_frame = neutral_frame;
+  if (!neutral_file.empty()) options.neutral_file = neutral_file;
+  options.fps = fps;
+  return options;
+}
+
+void print_track(const std::string& track, const TrackInfo& info, bool fps_given) {
+  const TrackNeutral& neutral = info.neutral;
+  std::string which = neutral.file == track ? fmt::format("frame {}", neutral.index) : neutral.file;
+  if (neutral.file != track && neutral.candidates > 1) which += fmt::format(", its frame {}", neutral.index);
+  which += fmt::format(" (number {}, line {})", neutral.frame.number, neutral.frame.where.line);
+  if (neutral.chosen)
+    which += fmt::format(": the least deformed of the first {} frames, {:.3g} normalised units from their median shape",
+                         neutral.candidates, neutral.deformation);
+  fmt::print(stderr, "{}: {} frames ({} rows skipped), layout {}, {:.6g} fps{}\nneutral: {}\n", track, info.frames,
+             info.skipped, info.layout, info.rate.fps, info.rate.from_timestamps ? " from the timestamps" : "", which);
+  if (!fps_given && !info.rate.from_timestamps)
+    print_warning({"W-TRACK-FPS", {track}, fmt::format("{}: {} fps assumed (give --fps)", info.rate.note, info.rate.fps)});
+}
+
 }  // namespace fapkit::cli

@@ -1,12 +1,14 @@
 #pragma once
-// The options every command that reads landmark files shares: --layout, --pupils,
-// --min-confidence, --2d, --image-size.
+// The options every command that reads landmark files shares (--layout, --pupils,
+// --min-confidence, --2d, --image-size), and those of the commands that read tracks
+// (--neutral-frame | --neutral, --fps).
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
 #include "fapkit/landmarks/landmark_fdt.hpp"
-#include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/landmarks/landmark_input.hpp"
+#include "fapkit/landmarks/track_source.hpp"
 
 namespace fapkit::cli {
 
@@ -22,5 +24,18 @@ struct LandmarkOptions {
   LandmarkInput input(const RegionSet& regions) const;
   LandmarkFitOptions fit() const;
 };
+
+struct TrackOptions {
+  std::optional<std::size_t> neutral_frame;
+  std::string neutral_file;
+  std::optional<double> fps;
+
+  void add_to(CLI::App& command);
+  TrackSourceOptions source(LandmarkInput input) const;
+};
+
+// On stderr: the track's frames, layout, neutral and rate, and a warning (W-TRACK-FPS) when the
+// rate is not from the timestamps nor given.
+void print_track(const std::string& track, const TrackInfo& info, bool fps_given);
 
 }  // namespace fapkit::cli

@@ -4,14 +4,12 @@
 
 #include <algorithm>
 
+#include "core/median.hpp"
+
 namespace fapkit {
 namespace {
 
-double median(std::vector<double>& values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
+using detail::median;
 
 // Feeds every frame to the finder that the choice needs and keeps the indexed frame.
 class Chooser {

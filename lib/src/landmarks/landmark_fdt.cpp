@@ -93,7 +93,7 @@ double LandmarkFdtFitter::displacement(const LandmarkFrame& frame) const {
     for (int i : members)
       if (std::size_t(i) < moved.size() && moved[std::size_t(i)]) {
         const Vec2 d = *moved[std::size_t(i)] - *neutral_[std::size_t(i)];
-        sum += d.x * d.x + d.y * d.y;
+        sum += dot(d, d);
       }
   return std::sqrt(sum);
 }

@@ -3,20 +3,13 @@
 #include <fmt/format.h>
 
 #include "fapkit/landmarks/landmark_set.hpp"
-#include "fapkit/landmarks/neutral_frame.hpp"
-#include "fapkit/landmarks/track_time.hpp"
+#include "fapkit/landmarks/track_source.hpp"
 
 namespace fapkit {
 namespace {
 
-[[noreturn]] void no_usable_set(const std::string& path, const LandmarkReader& reader) {
-  throw ParseError({path}, reader.skipped() > 0
-                               ? fmt::format("no usable landmark set: all {} rows were skipped", reader.skipped())
-                               : std::string("no landmark set"));
-}
-
 LandmarkFileSet checked(LandmarkFrame frame, const LandmarkReader& reader, const LandmarkInput& input, std::size_t index) {
-  LandmarkFileSet set{std::move(frame), {}, reader.format(), index, std::size_t(reader.frames_read())};
+  LandmarkFileSet set{std::move(frame), {}, index, std::size_t(reader.frames_read())};
   set.layout = resolve_layout(input.layout, reader.format(), set.frame, input.regions);
   check_landmarks(set.frame, set.layout);
   return set;
@@ -31,27 +24,6 @@ void check_same_layout(const LandmarkFileSet& neutral, const LandmarkFileSet& ex
 }
 
 }  // namespace
-
-LandmarkFileSet read_landmark_set(const std::string& path, const LandmarkInput& input, std::size_t index) {
-  LandmarkReader reader(path, input.read);
-  LandmarkFrame frame;
-  for (std::size_t n = 0; reader.next(frame); ++n)
-    if (n == index) return checked(std::move(frame), reader, input, index);
-  if (reader.frames_read() == 0) no_usable_set(path, reader);
-  throw InvalidArgument({path}, fmt::format("set {} is past the file's last usable set ({})", index, reader.frames_read() - 1));
-}
-
-LandmarkFileSet read_neutral_set(const std::string& path, const LandmarkInput& input) {
-  LandmarkReader reader(path, input.read);
-  std::vector<LandmarkFrame> first;
-  LandmarkFrame frame;
-  while (first.size() < timestamp_frames && reader.next(frame)) first.push_back(frame);
-  if (first.empty()) no_usable_set(path, reader);
-  const LandmarkLayout layout = resolve_layout(input.layout, reader.format(), first.front(), input.regions);
-  const std::size_t candidates = frames_in(neutral_search_seconds, track_rate(first).fps, first.size());
-  const NeutralChoice choice = choose_neutral(std::span(first).first(candidates), layout);
-  return {first[choice.index], layout, reader.format(), choice.index, first.size()};
-}
 
 std::string LandmarkPair::describe() const {
   const auto& where = expressive.frame.where;
@@ -82,7 +54,7 @@ LandmarkPair fit_landmark_pair(const std::string& neutral, const std::string& ex
         pair.expressive.index = n;
       }
     }
-    if (reader.frames_read() == 0) no_usable_set(expressive, reader);
+    if (reader.frames_read() == 0) throw_no_landmark_set(expressive, reader);
     pair.expressive.frames = std::size_t(reader.frames_read());
     pair.apex = pair.expressive.frames > 1;
   }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/median.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 
 namespace fapkit {
@@ -31,12 +32,7 @@ NeutralChoice choose_neutral(std::span<const LandmarkFrame> candidates, const La
     for (const auto& shape : shapes)
       if (shape[k]) xs.push_back(shape[k]->x), ys.push_back(shape[k]->y);
     if (xs.empty()) continue;
-    auto middle = [](std::vector<double>& v) {
-      std::sort(v.begin(), v.end());
-      const std::size_t m = v.size() / 2;
-      return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-    };
-    median[k] = Vec2{middle(xs), middle(ys)};
+    median[k] = Vec2{detail::median(xs), detail::median(ys)};
   }
   NeutralChoice best{0, INFINITY};
   for (std::size_t c = 0; c < shapes.size(); ++c) {
@@ -45,7 +41,7 @@ NeutralChoice choose_neutral(std::span<const LandmarkFrame> candidates, const La
     for (std::size_t k = 0; k < landmarks.size(); ++k)
       if (shapes[c][k] && median[k]) {
         const Vec2 d = *shapes[c][k] - *median[k];
-        sum += d.x * d.x + d.y * d.y, ++n;
+        sum += dot(d, d), ++n;
       }
     const double deformation = n ? std::sqrt(sum / n) : 0;
     if (deformation < best.deformation) best = {c, deformation};

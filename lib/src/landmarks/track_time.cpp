@@ -33,7 +33,7 @@ TrackRate track_rate(std::span<const LandmarkFrame> frames) {
   }
   const double fps = 1 / median;
   if (fps < 1 || fps > 240) {
-    rate.note = fmt::format("the timestamps advance {} s a frame ({:.4g} fps), not a video's rate", median, fps);
+    rate.note = fmt::format("the timestamps advance {:.4g} s a frame ({:.4g} fps), not a video's rate", median, fps);
     return rate;
   }
   rate.fps = fps;

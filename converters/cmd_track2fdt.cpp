@@ -1,0 +1,70 @@
+// fapkit track2fdt TRACK -o OUT [--all | --apex | --plateau]: Facial Deformation Tables of a
+// tracked landmark sequence, as fap2fdt makes them of FAP streams.
+#include <fmt/core.h>
+
+#include <filesystem>
+
+#include "command.hpp"
+#include "fapkit/core/io.hpp"
+#include "fapkit/landmarks/track_to_fdt.hpp"
+#include "landmark_options.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::string track, output, expression, regions;
+  LandmarkOptions landmarks;
+  TrackOptions tracking;
+  bool all = false, apex = false, plateau = false, quiet = false;
+};
+
+int run(const Options& o) {
+  const RegionSet regions = o.regions.empty() ? default_regions() : load_regions(o.regions);
+  TrackFdtOptions options;
+  options.source = o.tracking.source(o.landmarks.input(regions));
+  options.fit = o.landmarks.fit();
+  if (o.all) {
+    AtomicOutput out(o.output);
+    const TrackInfo info = track_to_fdt_frames(o.track, out.stream(), options);
+    out.commit();
+    if (!o.quiet) print_track(o.track, info, o.tracking.fps.has_value());
+    return 0;
+  }
+  TrackFdt result = track_to_fdt(o.track, o.plateau ? TrackFdtChoice::plateau : TrackFdtChoice::apex, options);
+  if (!o.quiet) {
+    print_track(o.track, result.track, o.tracking.fps.has_value());
+    const std::string which =
+        o.plateau ? fmt::format("plateau median of frames {}..{} around frame {}{}", result.first, result.last,
+                                result.apex, result.cut ? " (cut at the search window)" : "")
+                  : fmt::format("apex, frame {} (number {})", result.apex, result.apex_number);
+    fmt::print(stderr, "{}", fit_report(o.track, which, result.fdt));
+  }
+  result.fdt.table.expression = o.expression.empty() ? std::filesystem::path(o.track).stem().string() : o.expression;
+  write_fdt(result.fdt.table, o.output);
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("TRACK", options->track, "A landmark track (OpenFace CSV, frame,fp CSV)")->required();
+  command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt), or with --all a CSV; - for stdout")
+      ->required();
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
+  auto* apex = command.add_flag("--apex", options->apex, "The apex: the frame of largest in-plane motion (default)");
+  auto* plateau = command.add_flag("--plateau", options->plateau, "The median of the frames near the apex");
+  all->excludes(apex, plateau);
+  apex->excludes(plateau);
+  command.add_option("--expression", options->expression, "Expression name (default: the track's file name)");
+  command.add_option("--regions", options->regions, "Regions file (default: the built-in regions)");
+  command.add_flag("-q,--quiet", options->quiet, "No report on stderr");
+  options->landmarks.add_to(command);
+  options->tracking.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"track2fdt", "Fit Facial Deformation Tables to a tracked landmark sequence", setup};
+
+}  // namespace
+}  // namespace fapkit::cli

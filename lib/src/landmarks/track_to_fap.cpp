@@ -1,0 +1,117 @@
+#include "fapkit/landmarks/track_to_fap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/streams/fap_writer.hpp"
+
+namespace fapkit {
+namespace {
+
+constexpr double radians_per_au = 1e-5;
+
+// The set with its points replaced by the fitter's normalised ones.
+LandmarkFrame normalised_set(const LandmarkFrame& frame, const LandmarkFdtFitter& fitter) {
+  LandmarkFrame normalised = frame;
+  normalised.points = fitter.normalised(frame);
+  return normalised;
+}
+
+void set_rotations(const LandmarkFrame& frame, FapFrame& faps) {
+  if (frame.head) {
+    faps.set(48, frame.head->pitch / radians_per_au);
+    faps.set(49, frame.head->yaw / radians_per_au);
+    faps.set(50, frame.head->roll / radians_per_au);
+  }
+  if (frame.left_eye) faps.set(23, frame.left_eye->yaw / radians_per_au), faps.set(25, frame.left_eye->pitch / radians_per_au);
+  if (frame.right_eye) faps.set(24, frame.right_eye->yaw / radians_per_au), faps.set(26, frame.right_eye->pitch / radians_per_au);
+}
+
+}  // namespace
+
+TrackToFap::TrackToFap(const LandmarkFrame& neutral, const LandmarkLayout& layout, FaceRig target, TrackRoute route,
+                       LandmarkFitOptions fit)
+    : fitter_(neutral, layout, fit), target_(target), route_(route) {
+  if (route_ == TrackRoute::transfer) {
+    faps_ = target_.rig().representable_faps();
+    return;
+  }
+  Face subject = landmark_face(normalised_set(neutral, fitter_), layout, "tracked subject");
+  subject.source = neutral.where.file;
+  subject_.emplace(subject, target.regions());
+  faps_ = subject_->in_plane_faps();
+}
+
+FapFrame TrackToFap::convert(const LandmarkFrame& frame) const {
+  FapFrame faps;
+  if (route_ == TrackRoute::transfer) {
+    faps = target_.convert(fitter_.fit_table(frame));
+  } else {
+    const Face moved = landmark_face(normalised_set(frame, fitter_), fitter_.layout());
+    for (int fap : faps_) {
+      double sum = 0;
+      int steps = 0;
+      for (const FapStep& step : subject_->steps(fap)) {
+        const auto& point = moved.points[std::size_t(step.point)];
+        const double length = dot(step.normalised, step.normalised);
+        if (!point || !(length > 0)) continue;
+        const Vec2 displacement = subject_->pupils().forward(frontal(*point)) - subject_->neutral(step.point);
+        sum += dot(displacement, step.normalised) / length, ++steps;
+      }
+      if (steps) faps.set(fap, sum / steps);
+    }
+  }
+  set_rotations(frame, faps);
+  return faps;
+}
+
+void FapValueLimiter::apply(FapFrame& frame) {
+  for (int fap = 3; fap <= fap_count; ++fap) {
+    if (!frame.has(fap)) continue;
+    const FapInfo& info = fap_info(fap);
+    double value = std::round(frame.value(fap));
+    const double limit = double(info.range) * info.quant_step;
+    if (limit > 0 && std::abs(value) > limit) value = std::clamp(value, -limit, limit), ++beyond_;
+    if (!info.bidirectional && value < 0) value = 0, ++negative_;
+    frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
+  }
+}
+
+TrackFapSummary track_to_fap(const std::string& track, const std::string& output, const FaceRig& target,
+                             const TrackFapOptions& options) {
+  TrackSource source(track, options.source);
+  const TrackToFap converter(source.neutral().frame, source.layout(), target, options.route, options.fit);
+  TrackFapSummary summary;
+  summary.in_plane_faps = converter.in_plane_faps();
+
+  FapHeader header;
+  header.present = true;
+  header.name = options.name.empty() ? std::filesystem::path(track).stem().string() : options.name;
+  header.fps = source.rate().fps;
+  FapWriter writer(output, header);
+  FapValueLimiter limiter;
+  LandmarkFrame frame;
+  std::optional<FapFrame> last_eyes;
+  while (source.next(frame)) {
+    FapFrame faps = converter.convert(frame);
+    // A frame without gaze holds the eyes where they were: players differ on unmasked FAPs.
+    if (faps.has(23) || faps.has(24)) last_eyes = faps;
+    else if (last_eyes)
+      for (int fap : {23, 24, 25, 26})
+        if (last_eyes->has(fap)) faps.set(fap, last_eyes->value(fap));
+    summary.head = summary.head || faps.has(48);
+    summary.eyes = summary.eyes || faps.has(23) || faps.has(24);
+    limiter.apply(faps);
+    faps.number = static_cast<long long>(source.frames_read() - 1);
+    writer.write(faps);
+  }
+  writer.finish();
+  summary.track = source.info();
+  summary.negative = limiter.negative();
+  summary.beyond = limiter.beyond();
+  return summary;
+}
+
+}  // namespace fapkit
