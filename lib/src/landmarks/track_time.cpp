@@ -22,18 +22,17 @@ TrackRate track_rate(std::span<const LandmarkFrame> frames) {
     rate.note = frames.empty() || !frames.front().time ? "the track has no timestamps" : "one frame has no rate";
     return rate;
   }
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  const auto regular = std::count_if(steps.begin(), steps.end(),
-                                     [&](double step) { return std::abs(step - median) <= 0.01 * std::abs(median); });
-  if (!(median > 0) || double(regular) < 0.9 * double(steps.size())) {
+  // The mean step over the span: timestamps written to a millisecond (OpenFace) alternate 33
+  // and 34 ms at 30 fps, so no single step is the rate.
+  const double step = (*frames[steps.size()].time - *frames.front().time) / double(steps.size());
+  const auto regular = std::count_if(steps.begin(), steps.end(), [&](double s) { return std::abs(s - step) <= 0.25 * step; });
+  if (!(step > 0) || double(regular) < 0.9 * double(steps.size())) {
     rate.note = "the timestamps do not advance in regular steps";
     return rate;
   }
-  const double fps = 1 / median;
+  const double fps = 1 / step;
   if (fps < 1 || fps > 240) {
-    rate.note = fmt::format("the timestamps advance {:.4g} s a frame ({:.4g} fps), not a video's rate", median, fps);
+    rate.note = fmt::format("the timestamps advance {:.4g} s a frame ({:.4g} fps), not a video's rate", step, fps);
     return rate;
   }
   rate.fps = fps;

@@ -24,8 +24,9 @@ struct TrackRate {
   std::string note;  // why the timestamps were not used, when they were not
 };
 
-// The rate of the frames' timestamps: 1 / the median step between consecutive frames, used when
-// at least 90% of the steps lie within 1% of the median and the rate is a video's (1..240 fps);
+// The rate of the frames' timestamps: 1 / their mean step over the first timestamp_frames frames,
+// used when at least 90% of the steps lie within 25% of it (timestamps rounded to milliseconds
+// vary by 3% at 30 fps; a dropped frame doubles a step) and the rate is a video's (1..240 fps);
 // otherwise default_track_fps with a note (no timestamps, irregular steps, or an implausible
 // rate such as the 1000 fps of a track written with millisecond steps).
 TrackRate track_rate(std::span<const LandmarkFrame> frames);
