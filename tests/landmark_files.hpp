@@ -86,6 +86,8 @@ struct OpenFaceColumns {
   bool with_3d = true;     // X_i, Y_i, Z_i
   bool every_block = true; // eye landmarks (2.x), shape parameters and AUs as zeros
   int decimals = 3;
+  // OpenFace 2.x's own decimals instead: landmarks and pose_T 0.1, pose_R 0.001, gaze 1e-6.
+  bool openface_decimals = false;
   std::size_t points = 68;
 };
 
@@ -128,26 +130,31 @@ inline std::string openface_header(const OpenFaceColumns& c) {
 }
 
 inline std::string openface_line(const OpenFaceRow& row, const OpenFaceColumns& c) {
+  const int angles = c.openface_decimals ? 3 : c.decimals, lengths = c.openface_decimals ? 1 : c.decimals,
+            gaze = c.openface_decimals ? 6 : c.decimals;
   // frame, face_id and success are integers, as OpenFace writes them.
   std::string line = fmt::format("{}", row.frame);
   if (c.version == 2) line += ", 0";
-  line += fmt::format(", {:.{}f}, {:.{}f}, {}", row.timestamp, c.decimals, row.confidence, c.decimals, row.success);
-  std::vector<double> v;
-  for (const Vec3& g : row.gaze) v.insert(v.end(), {g.x, g.y, g.z});
+  line += fmt::format(", {:.{}f}, {:.{}f}, {}", row.timestamp, angles, row.confidence, angles, row.success);
+  auto add = [&](double value, int decimals) { line += fmt::format(", {:.{}f}", value, decimals); };
+  for (const Vec3& g : row.gaze)
+    for (double v : {g.x, g.y, g.z}) add(v, gaze);
   if (c.version == 2) {
-    v.insert(v.end(), {0.0, 0.0});
-    if (c.every_block) v.insert(v.end(), 280, 0.0);
+    add(0, angles), add(0, angles);
+    if (c.every_block)
+      for (int i = 0; i < 280; ++i) add(0, lengths);
   }
-  v.insert(v.end(), {row.translation.x, row.translation.y, row.translation.z, row.rotation.x, row.rotation.y, row.rotation.z});
+  for (double v : {row.translation.x, row.translation.y, row.translation.z}) add(v, lengths);
+  for (double v : {row.rotation.x, row.rotation.y, row.rotation.z}) add(v, angles);
   std::vector<Vec3> camera;
   for (const Vec3& p : row.model) camera.push_back(openface_camera(row, p));
-  for (const Vec3& p : camera) v.push_back(openface_pixel(p).x);
-  for (const Vec3& p : camera) v.push_back(openface_pixel(p).y);
+  for (const Vec3& p : camera) add(openface_pixel(p).x, lengths);
+  for (const Vec3& p : camera) add(openface_pixel(p).y, lengths);
   if (c.with_3d)
     for (int axis = 0; axis < 3; ++axis)
-      for (const Vec3& p : camera) v.push_back(axis == 0 ? p.x : axis == 1 ? p.y : p.z);
-  if (c.every_block) v.insert(v.end(), 6 + 34 + 17 + 18, 0.0);
-  for (double value : v) line += fmt::format(", {:.{}f}", value, c.decimals);
+      for (const Vec3& p : camera) add(axis == 0 ? p.x : axis == 1 ? p.y : p.z, lengths);
+  if (c.every_block)
+    for (int i = 0; i < 6 + 34 + 17 + 18; ++i) add(0, angles);
   return line + "\n";
 }
 

@@ -5,6 +5,7 @@
 // track (samples/smile-track.csv) and its provenance note use this one generator.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -76,10 +77,13 @@ inline std::vector<OpenFaceRow> synthetic_rows(const SyntheticTrack& track) {
 }
 
 // The track as an OpenFace 2.x CSV with the -2Dfp -3Dfp -pose -gaze columns (no eye-region
-// landmarks, shape parameters or AUs).
-inline std::string synthetic_track_csv(const SyntheticTrack& track) {
+// landmarks, shape parameters or AUs), each number with the decimals OpenFace writes, or with
+// `decimals` for all.
+inline std::string synthetic_track_csv(const SyntheticTrack& track, std::optional<int> decimals = {}) {
   OpenFaceColumns columns;
   columns.every_block = false;
+  columns.openface_decimals = !decimals;
+  columns.decimals = decimals.value_or(3);
   std::string text = openface_header(columns);
   for (const OpenFaceRow& row : synthetic_rows(track)) text += openface_line(row, columns);
   return text;

@@ -76,7 +76,7 @@ TEST_CASE("a synthetic track onto faces of other proportions: each its own FAPs,
   SyntheticTrack track;
   track.table = &smile();
   track.jitter = 0;
-  const auto frames = frames_of(synthetic_track_csv(track));
+  const auto frames = frames_of(synthetic_track_csv(track, 3));
   REQUIRE(frames.size() == 121);
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const std::size_t apex = 75;  // 1.5 s lead + 0.5 s onset + half the hold
@@ -147,7 +147,7 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
   track.table = &smile();
   track.jitter = 0;
   TempDir dir;
-  write_text(dir / "smile.csv", synthetic_track_csv(track));
+  write_text(dir / "smile.csv", synthetic_track_csv(track, 3));
   TrackFdtOptions options;
   const TrackFdt apex = track_to_fdt((dir / "smile.csv").string(), TrackFdtChoice::apex, options);
   const TrackFdt plateau = track_to_fdt((dir / "smile.csv").string(), TrackFdtChoice::plateau, options);
@@ -159,7 +159,7 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
   CHECK(plateau.last > plateau.apex);
   CHECK(!plateau.cut);
   // Estimated (corner) pupils: within a few hundredths of Table I on the dense regions.
-  const LandmarkFdtFitter fitter(frames_of(synthetic_track_csv(track))[0], builtin_layout("ibug68"));
+  const LandmarkFdtFitter fitter(frames_of(synthetic_track_csv(track, 3))[0], builtin_layout("ibug68"));
   for (const TrackFdt* result : {&apex, &plateau})
     for (int region : {10, 11, 12, 13}) {
       double worst = 0;

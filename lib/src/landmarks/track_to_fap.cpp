@@ -35,7 +35,10 @@ TrackToFap::TrackToFap(const LandmarkFrame& neutral, const LandmarkLayout& layou
                        LandmarkFitOptions fit)
     : fitter_(neutral, layout, fit), target_(target), route_(route) {
   if (route_ == TrackRoute::transfer) {
-    faps_ = target_.rig().representable_faps();
+    const Face observed = landmark_face(neutral, layout);
+    for (int fap : target_.rig().representable_faps())
+      for (const std::string& id : fap_info(fap).feature_points)
+        if (observed.at(id) && (faps_.empty() || faps_.back() != fap)) faps_.push_back(fap);
     return;
   }
   Face subject = landmark_face(normalised_set(neutral, fitter_), layout, "tracked subject");
@@ -47,7 +50,8 @@ TrackToFap::TrackToFap(const LandmarkFrame& neutral, const LandmarkLayout& layou
 FapFrame TrackToFap::convert(const LandmarkFrame& frame) const {
   FapFrame faps;
   if (route_ == TrackRoute::transfer) {
-    faps = target_.convert(fitter_.fit_table(frame));
+    const FapFrame all = target_.convert(fitter_.fit_table(frame));
+    for (int fap : faps_) faps.set(fap, all.value(fap));
   } else {
     const Face moved = landmark_face(normalised_set(frame, fitter_), fitter_.layout());
     for (int fap : faps_) {

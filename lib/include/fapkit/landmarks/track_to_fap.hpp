@@ -3,8 +3,11 @@
 //
 // transfer (default): per frame, the FDT of neutral -> frame on the tracked subject (each
 //   region fitted on its landmarks, landmark_fdt.hpp), applied to the target face
-//   (FdtToFapConverter): expression transfer, the paper's claim. Every FAP the target's regions
-//   can give is set.
+//   (FdtToFapConverter): expression transfer, the paper's claim. The FAPs set are those the
+//   target's regions can give whose feature point the layout observes (a landmark or derived
+//   point): elsewhere a region's map would be extrapolated beyond its landmarks (the 68 layout's
+//   cheek regions hold only outline points, so on a tracked face with 0.2 mm of jitter the map
+//   at the cheek centres 5.1 / 5.2 is off by a whole pupil distance and more).
 // direct: FAP values straight from the displacements of the subject's own feature points (the
 //   layout's feature-point landmarks and derived points), in the subject's own FAPU, measured
 //   on its neutral set: what MPEG-4 encoders do. Only the FAPs of points the layout gives.
