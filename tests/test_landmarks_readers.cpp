@@ -6,6 +6,7 @@
 
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/landmarks/track_source.hpp"
 #include "landmark_faces.hpp"
 #include "landmark_files.hpp"
 #include "landmark_malformed.hpp"
@@ -264,4 +265,22 @@ TEST_CASE("the corpus: OpenFace 1.x sequence, einstein.pts, the MediaPipe portra
   // The eyes converge on the camera, which is close: the right eye turns more to the subject's
   // left than the left eye does.
   CHECK(first.right_eye->yaw > first.left_eye->yaw);
+}
+
+TEST_CASE("a file's set by index and its neutral, with the layout its first set tells") {
+  const std::string fixture = (test_data() / "landmarks/smile-fp-sequence.csv").string();
+  const LandmarkFileSet second = read_landmark_set(fixture, {}, 1);  // a regression: the set was moved before use
+  CHECK(second.index == 1);
+  CHECK(second.frame.number == 1);
+  CHECK(second.frame.count() == 84);
+  CHECK(second.layout.name == "fp");
+  CHECK(second.format == LandmarkFormat::fp_sequence);
+  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, {}, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
+                       InvalidArgument);
+  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), {});
+  CHECK(pts.frame.points.size() == 68);
+  CHECK(pts.layout.name == "ibug68");
+  const LandmarkFileSet neutral = read_neutral_set(fixture, {});
+  CHECK(neutral.layout.name == "fp");
+  CHECK(neutral.frames == 3);
 }

@@ -48,19 +48,21 @@ Face larger_face() {
 }
 
 // How far the frame's rounded FAPs, applied to the target face, leave each FAP's point from where
-// the table puts it, along the FAP's own axis (normalised units; the worst over the FAPs).
+// the table puts it, along the FAP's own axis (normalised units; the worst over the FAPs set).
 double worst_axis_gap(const FaceRig& rig, const FapFrame& faps, const Fdt& table) {
   FapFrame rounded = faps;
   FapValueLimiter().apply(rounded);
   const Face moved = apply_faps(rig, rounded).face;
   double worst = 0;
-  for (int fap : rig.representable_faps())
+  for (int fap : rig.representable_faps()) {
+    if (!faps.has(fap)) continue;
     for (const FapStep& step : rig.steps(fap)) {
       const Vec2 reached = rig.pupils().forward(frontal(*moved.points[std::size_t(step.point)])) - rig.neutral(step.point);
       const Vec2 wanted = point_motion(rig, table, step.point);
       // Points moved by two FAPs of one axis (none on the built-in face) would mix: one FAP per point and axis here.
       worst = std::max(worst, std::abs(dot(reached - wanted, step.normalised)) / norm(step.normalised));
     }
+  }
   return worst;
 }
 
@@ -92,6 +94,10 @@ TEST_CASE("a synthetic track onto faces of other proportions: each its own FAPs,
   // ... that move each of its points where the table puts it, to the rounding of FAP values.
   CHECK(worst_axis_gap(plain, a, table) < 2e-3);
   CHECK(worst_axis_gap(wide, c, table) < 2e-3);
+  // FAPs of points the 68 layout does not observe (the cheeks 5.1-5.4) are left out.
+  CHECK(onto_plain.in_plane_faps().size() < plain.representable_faps().size());
+  CHECK(!a.has(41));
+  CHECK(a.has(53));
   // A smile: outer lip corners out and up.
   CHECK(a.value(53) > 50);
   CHECK(a.value(54) > 50);

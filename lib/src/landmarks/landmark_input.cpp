@@ -17,8 +17,8 @@ LandmarkFileSet read_landmark_set(const std::string& path, const LandmarkInput& 
   LandmarkFrame frame;
   for (std::size_t n = 0; reader.next(frame); ++n)
     if (n == index) {
-      LandmarkFileSet set{std::move(frame), resolve_layout(input.layout, reader.format(), frame, input.regions), index,
-                          std::size_t(reader.frames_read())};
+      LandmarkLayout layout = resolve_layout(input.layout, reader.format(), frame, input.regions);
+      LandmarkFileSet set{std::move(frame), std::move(layout), reader.format(), index, std::size_t(reader.frames_read())};
       check_landmarks(set.frame, set.layout);
       return set;
     }

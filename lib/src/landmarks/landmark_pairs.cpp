@@ -9,7 +9,7 @@ namespace fapkit {
 namespace {
 
 LandmarkFileSet checked(LandmarkFrame frame, const LandmarkReader& reader, const LandmarkInput& input, std::size_t index) {
-  LandmarkFileSet set{std::move(frame), {}, index, std::size_t(reader.frames_read())};
+  LandmarkFileSet set{std::move(frame), {}, reader.format(), index, std::size_t(reader.frames_read())};
   set.layout = resolve_layout(input.layout, reader.format(), set.frame, input.regions);
   check_landmarks(set.frame, set.layout);
   return set;

@@ -54,6 +54,7 @@ TrackSource::TrackSource(const std::string& path, const TrackSourceOptions& opti
 TrackSource::~TrackSource() = default;
 
 const LandmarkLayout& TrackSource::layout() const { return impl_->layout; }
+LandmarkFormat TrackSource::format() const { return impl_->reader.format(); }
 const TrackNeutral& TrackSource::neutral() const { return impl_->neutral; }
 const TrackRate& TrackSource::rate() const { return impl_->rate; }
 const std::string& TrackSource::name() const { return impl_->reader.name(); }
@@ -77,7 +78,7 @@ LandmarkFileSet read_neutral_set(const std::string& path, const LandmarkInput& i
   TrackSourceOptions options;
   options.input = input;
   const TrackSource source(path, options);
-  return {source.neutral().frame, source.layout(), source.neutral().index, source.neutral().candidates};
+  return {source.neutral().frame, source.layout(), source.format(), source.neutral().index, source.neutral().candidates};
 }
 
 }  // namespace fapkit

@@ -21,6 +21,7 @@ struct LandmarkInput {
 struct LandmarkFileSet {
   LandmarkFrame frame;
   LandmarkLayout layout;
+  LandmarkFormat format = LandmarkFormat::pts;
   std::size_t index = 0;   // of the file's usable sets, 0-based
   std::size_t frames = 0;  // usable sets of the file that were read to find it
 };

@@ -48,6 +48,7 @@ class TrackSource {
   TrackSource& operator=(const TrackSource&) = delete;
 
   const LandmarkLayout& layout() const;
+  LandmarkFormat format() const;
   const TrackNeutral& neutral() const;
   const TrackRate& rate() const;  // fps given, from timestamps, or the default with a note
   const std::string& name() const;
