@@ -22,9 +22,10 @@ struct ImageView {
   Vec2 pixel(Vec2 p) const { return {centre.x + scale * p.x, centre.y - scale * p.y}; }
 };
 
-inline std::string pts_text(const std::vector<Vec2>& points, const ImageView& view = {}) {
+// Six decimals, as einstein.pts has them, unless told otherwise.
+inline std::string pts_text(const std::vector<Vec2>& points, const ImageView& view = {}, int decimals = 6) {
   std::string text = fmt::format("version: 1\nn_points:  {}\n{{\n", points.size());
-  for (Vec2 p : points) text += fmt::format("{:.6f} {:.6f}\n", view.pixel(p).x, view.pixel(p).y);
+  for (Vec2 p : points) text += fmt::format("{:.{}f} {:.{}f}\n", view.pixel(p).x, decimals, view.pixel(p).y, decimals);
   return text + "}";
 }
 

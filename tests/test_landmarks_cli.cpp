@@ -1,0 +1,194 @@
+// The landmark commands: landmarks2fdt, track2fap, track2fdt on the fixtures and the sample
+// track, a user's layout file, and every malformed landmark file through every command (exit 1,
+// file:line, no output).
+#include <algorithm>
+
+#include "fapkit/model/fdt.hpp"
+#include "landmark_malformed.hpp"
+#include "landmark_track.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string fixture(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
+std::string sample_track() { return (source_dir() / "samples/smile-track.csv").string(); }
+
+const Fdt& smile() {
+  static const Fdt table = read_fdt((source_dir() / "samples/smile.fdt").string());
+  return table;
+}
+
+double parameter_error(const Fdt& a, const Fdt& b, int region) {
+  double worst = 0;
+  const auto pa = a.region(region).parameters(), pb = b.region(region).parameters();
+  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, std::abs(pa[i] - pb[i]));
+  return worst;
+}
+
+// ibug68 with two more landmarks, 68 and 69, that are the pupils: a user's layout file, made from
+// the built-in one.
+std::string layout_with_pupils() {
+  std::string text = read_text(source_dir() / "specs/layouts/ibug68.xml");
+  text.replace(text.find("name=\"ibug68\" points=\"68\""), 25, "name=\"pupils70\" points=\"70\"");
+  text.replace(text.find("from=\"36 39\""), 12, "from=\"68\"");
+  text.replace(text.find("from=\"42 45\""), 12, "from=\"69\"");
+  return text;
+}
+
+std::vector<Vec2> with_pupils(std::vector<Vec2> points, const Face& face) {
+  points.push_back(frontal(*face.at("3.6")));
+  points.push_back(frontal(*face.at("3.5")));
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("landmarks2fdt: a pair of files in two formats, a fit report, a table") {
+  TempDir dir;
+  const CommandResult r = run_fapkit({"landmarks2fdt", fixture("default68.pts"), fixture("smile68.txt"), "-o",
+                                      (dir / "smile.fdt").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "region points rank  condition  rms residual  model"));
+  CHECK(contains(r.err, "layout ibug68"));
+  const Fdt table = read_fdt((dir / "smile.fdt").string());
+  CHECK(table.expression == "smile68");
+  // The 68-point pupils are the eye corners' midpoints: close to Table I, not equal.
+  for (int region : {12, 13}) CHECK(parameter_error(table, smile(), region) < 0.2);
+
+  CHECK(run_fapkit({"landmarks2fdt", fixture("default68.pts"), "-o", (dir / "x.fdt").string()}).exit_code == 2);
+  CHECK(!fs::exists(dir / "x.fdt"));
+}
+
+TEST_CASE("landmarks2fdt --layout FILE: a user's layout with true pupils recovers Table I") {
+  TempDir dir;
+  write_text(dir / "pupils70.xml", layout_with_pupils());
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  const LandmarkFrame smiling = deformed(neutral, layout, smile(), pupil_frame(default_face()));
+  write_text(dir / "n.pts", pts_text(with_pupils(present(neutral), default_face()), {}, 12));
+  write_text(dir / "s.pts", pts_text(with_pupils(present(smiling), default_face()), {}, 12));
+  const CommandResult r = run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "--layout",
+                                      (dir / "pupils70.xml").string(), "-o", (dir / "t.fdt").string(), "-q"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Fdt table = read_fdt((dir / "t.fdt").string());
+  for (int region : {10, 11, 12, 13}) CHECK(parameter_error(table, smile(), region) < 1e-6);
+  // Without the layout the 70 points are no known layout.
+  const CommandResult unknown =
+      run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "-o", (dir / "u.fdt").string()});
+  CHECK(unknown.exit_code == 1);
+  CHECK(contains(unknown.err, "n.pts:74: 70 landmarks: no layout has that many"));
+  CHECK(!fs::exists(dir / "u.fdt"));
+}
+
+TEST_CASE("landmarks2fdt: feature-point files, a sequence's frame, two subjects' mean +- std") {
+  TempDir dir;
+  CommandResult r = run_fapkit({"landmarks2fdt", fixture("default-fp.csv"), fixture("smile-fp-sequence.csv"), "--frame", "2",
+                                "-o", (dir / "fp.fdt").string(), "--expression", "smile"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "set 2 (frame 2"));
+  const Fdt fp = read_fdt((dir / "fp.fdt").string());
+  CHECK(fp.expression == "smile");
+  for (int region : {12, 13}) CHECK(parameter_error(fp, smile(), region) < 1e-6);
+  // Without --frame: the apex of the sequence, its last frame.
+  r = run_fapkit({"landmarks2fdt", fixture("default-fp.csv"), fixture("smile-fp-sequence.csv"), "-o", (dir / "apex.fdt").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.err, "apex, set 2"));
+  // Two subjects (here: two layouts of one face): the mean and the std over their tables.
+  r = run_fapkit({"landmarks2fdt", fixture("default-fp.csv"), fixture("smile-fp.csv"), fixture("default68.pts"),
+                  fixture("smile68.pts"), "-o", (dir / "mean.fdt").string(), "-q"});
+  REQUIRE(r.exit_code == 0);
+  const Fdt mean = read_fdt((dir / "mean.fdt").string());
+  CHECK(mean.subjects == 2);
+  REQUIRE(mean.std_dev);
+  CHECK((*mean.std_dev)[11][3] > 0);
+}
+
+TEST_CASE("track2fap: the sample track to a strictly valid stream, both routes; the player plays it") {
+  TempDir dir;
+  CommandResult r = run_fapkit({"track2fap", sample_track(), "-o", (dir / "smile.fap").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "121 frames (0 rows skipped), layout ibug68, 30 fps from the timestamps"));
+  CHECK(contains(r.err, "the least deformed of the first 60 frames"));
+  CHECK(contains(r.err, "head rotation (FAPs 48-50), eye rotations (FAPs 23-26)"));
+  CHECK(run_fapkit({"validate", "--strict", (dir / "smile.fap").string()}).exit_code == 0);
+  r = run_fapkit({"player", (dir / "smile.fap").string(), "-o", (dir / "smile.html").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(fs::exists(dir / "smile.html"));
+
+  r = run_fapkit({"track2fap", sample_track(), "-o", (dir / "direct.fap").string(), "--direct", "--neutral-frame", "0",
+                  "--fps", "25"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "25 fps"));
+  CHECK(contains(r.err, "neutral: frame 0 (number 1, line 2)"));
+  CHECK(contains(r.err, "in its own FAPU"));
+  CHECK(run_fapkit({"validate", "--strict", (dir / "direct.fap").string()}).exit_code == 0);
+
+  // A neutral file of another layout is refused.
+  r = run_fapkit({"track2fap", sample_track(), "-o", (dir / "other.fap").string(), "--neutral", fixture("default-fp.csv")});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.err, "the neutral has layout fp"));
+  CHECK(!fs::exists(dir / "other.fap"));
+}
+
+TEST_CASE("track2fdt: every frame, the apex, the plateau") {
+  TempDir dir;
+  CommandResult r = run_fapkit({"track2fdt", sample_track(), "--all", "-o", (dir / "all.csv").string()});
+  REQUIRE(r.exit_code == 0);
+  const std::string all = read_text(dir / "all.csv");
+  CHECK(std::count(all.begin(), all.end(), '\n') == 1 + 16 * 121);
+  CHECK(all.starts_with("frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n1,1,"));
+  for (const char* choice : {"--apex", "--plateau"}) {
+    r = run_fapkit({"track2fdt", sample_track(), choice, "-o", (dir / "t.fdt").string()});
+    INFO(choice << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(contains(r.err, choice == std::string("--apex") ? "apex, frame" : "plateau median of frames"));
+    CHECK(read_fdt((dir / "t.fdt").string()).expression == "smile-track");
+  }
+}
+
+TEST_CASE("malformed landmark files through every command: exit 1, file:line, no output file") {
+  TempDir dir;
+  for (const MalformedLandmarks& bad : malformed_landmark_files()) {
+    const fs::path path = dir / bad.name;
+    write_text(path, bad.text);
+    const std::vector<std::vector<std::string>> commands = {
+        {"landmarks2fdt", path.string(), path.string(), "-o"},
+        {"landmarks2fdt", fixture("default68.pts"), path.string(), "-o"},
+        {"track2fap", path.string(), "-o"},
+        {"track2fdt", path.string(), "-o"},
+        {"track2fdt", path.string(), "--all", "-o"},
+    };
+    for (std::vector<std::string> args : commands) {
+      const fs::path out = dir / "out";
+      args.push_back(out.string());
+      const CommandResult r = run_fapkit(args);
+      INFO(bad.name << ": " << args[0] << " " << args[1] << "\n" << r.err);
+      // A pair whose good neutral is a 68-point set: files of other layouts fail on the layout.
+      CHECK(r.exit_code == 1);
+      if (args[1] == path.string()) CHECK(contains(r.err, bad.name + ":" + std::to_string(bad.line)));
+      else CHECK(contains(r.err, bad.name + ":"));
+      CHECK(!fs::exists(out));
+    }
+  }
+  // An OpenFace file whose every row failed.
+  OpenFaceColumns columns;
+  columns.every_block = false;
+  OpenFaceRow row;
+  row.model = ibug68_model(default_face());
+  row.success = 0;
+  write_text(dir / "failed.csv", openface_header(columns) + openface_line(row, columns) + openface_line(row, columns));
+  const CommandResult r = run_fapkit({"track2fap", (dir / "failed.csv").string(), "-o", (dir / "out").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.err, "failed.csv: no usable landmark set: all 2 rows were skipped"));
+  CHECK(!fs::exists(dir / "out"));
+}
