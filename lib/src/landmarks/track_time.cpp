@@ -30,7 +30,8 @@ TrackRate track_rate(std::span<const LandmarkFrame> frames) {
     rate.note = "the timestamps do not advance in regular steps";
     return rate;
   }
-  const double fps = 1 / step;
+  // Millisecond timestamps leave the mean a little off a whole rate: 29.999 is 30.
+  const double fps = std::abs(1 / step - std::round(1 / step)) < 0.01 ? std::round(1 / step) : 1 / step;
   if (fps < 1 || fps > 240) {
     rate.note = fmt::format("the timestamps advance {:.4g} s a frame ({:.4g} fps), not a video's rate", step, fps);
     return rate;

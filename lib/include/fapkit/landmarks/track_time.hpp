@@ -26,7 +26,8 @@ struct TrackRate {
 
 // The rate of the frames' timestamps: 1 / their mean step over the first timestamp_frames frames,
 // used when at least 90% of the steps lie within 25% of it (timestamps rounded to milliseconds
-// vary by 3% at 30 fps; a dropped frame doubles a step) and the rate is a video's (1..240 fps);
+// vary by 3% at 30 fps; a dropped frame doubles a step) and the rate is a video's (1..240 fps),
+// a rate within 0.01 of a whole number taken as that number;
 // otherwise default_track_fps with a note (no timestamps, irregular steps, or an implausible
 // rate such as the 1000 fps of a track written with millisecond steps).
 TrackRate track_rate(std::span<const LandmarkFrame> frames);

@@ -1,0 +1,151 @@
+// Landmark tracks: a generated one-hour OpenFace 2.x CSV at 30 fps (108,000 rows, every column
+// block: 714 fields a row; the synthetic smile track of the tests repeated), read alone, and
+// through track2fap (transfer onto the default face) and track2fdt --all; rows/s and how many
+// times faster than real time; track2fap's peak resident memory in a fresh process.
+// FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/track_to_fap.hpp"
+#include "fapkit/landmarks/track_to_fdt.hpp"
+#include "landmark_track.hpp"
+
+namespace fs = std::filesystem;
+using namespace fapkit;
+
+namespace {
+
+constexpr long long one_hour = 108'000;  // rows at 30 fps
+constexpr double track_fps = 30;
+
+fs::path bench_dir() {
+  static const fs::path dir = [] {
+    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
+    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
+    fs::create_directories(path);
+    return path;
+  }();
+  return dir;
+}
+
+// The rows of the synthetic smile track (121 rows), without their frame number and timestamp,
+// repeated with numbers and times of their own.
+void write_track(const std::string& path, long long rows) {
+  const Fdt smile = read_fdt(std::string(FAPKIT_SOURCE_DIR) + "/samples/smile.fdt");
+  test::SyntheticTrack track;
+  track.table = &smile;
+  test::OpenFaceColumns columns;
+  columns.openface_decimals = true;
+  std::vector<std::string> bodies;
+  for (const test::OpenFaceRow& row : test::synthetic_rows(track)) {
+    const std::string line = test::openface_line(row, columns);
+    std::size_t at = 0;
+    for (int field = 0; field < 3; ++field) at = line.find(", ", at) + 2;  // frame, face_id, timestamp
+    bodies.push_back(line.substr(at));
+  }
+  std::ofstream out(path + ".tmp", std::ios::binary);
+  out << test::openface_header(columns);
+  for (long long i = 0; i < rows; ++i)
+    out << (i + 1) << ", 0, " << fmt::format("{:.3f}", double(i) / track_fps) << ", " << bodies[std::size_t(i) % bodies.size()];
+  out.close();
+  fs::rename(path + ".tmp", path);
+}
+
+const std::string& track_file() {
+  static const std::string path = [] {
+    std::string file = (bench_dir() / "openface-108000.csv").string();
+    if (!fs::exists(file)) write_track(file, one_hour);
+    return file;
+  }();
+  return path;
+}
+
+void report(benchmark::State& state, long long rows) {
+  state.counters["rows/s"] = benchmark::Counter(double(state.iterations() * rows), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(double(state.iterations() * rows) / track_fps, benchmark::Counter::kIsRate);
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(track_file())));
+}
+
+void read_csv_alone(benchmark::State& state) {
+  const std::string& path = track_file();
+  long long rows = 0;
+  for (auto _ : state) {
+    LandmarkReader reader(path);
+    LandmarkFrame frame;
+    rows = 0;
+    while (reader.next(frame)) ++rows;
+    benchmark::DoNotOptimize(rows);
+  }
+  report(state, rows);
+}
+
+std::size_t run_track2fap(const std::string& path, TrackRoute route) {
+  TrackFapOptions options;
+  options.route = route;
+  return track_to_fap(path, (bench_dir() / "track.fap").string(), default_rig(), options).track.frames;
+}
+
+void track2fap(benchmark::State& state) {
+  const auto route = state.range(0) ? TrackRoute::direct : TrackRoute::transfer;
+  std::size_t rows = 0;
+  for (auto _ : state) rows = run_track2fap(track_file(), route);
+  report(state, static_cast<long long>(rows));
+  state.SetLabel(route == TrackRoute::direct ? "direct" : "transfer");
+}
+
+void track2fdt_all(benchmark::State& state) {
+  std::size_t rows = 0;
+  for (auto _ : state) {
+    std::ofstream out(bench_dir() / "track.csv");
+    rows = track_to_fdt_frames(track_file(), out, {}).frames;
+  }
+  report(state, static_cast<long long>(rows));
+}
+
+// track2fap's peak resident memory, in a fresh process (this executable with --track-rss FILE).
+void track2fap_peak_memory(benchmark::State& state) {
+  double peak_kib = 0;
+  for (auto _ : state) {
+    const std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --track-rss '" + track_file() + "'";
+    std::FILE* child = popen(command.c_str(), "r");
+    if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
+    if (child) pclose(child);
+  }
+  state.counters["peak_rss_KiB"] = peak_kib;
+  state.counters["file_MiB"] = double(fs::file_size(track_file())) / (1 << 20);
+}
+
+int measure_track_rss(const char* path) {
+  const std::size_t rows = run_track2fap(path, TrackRoute::transfer);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("%ld %zu\n", usage.ru_maxrss, rows);
+  return 0;
+}
+
+}  // namespace
+
+BENCHMARK(read_csv_alone)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(track2fap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(track2fdt_all)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(track2fap_peak_memory)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--track-rss") == 0) return measure_track_rss(argv[2]);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  return 0;
+}
