@@ -78,7 +78,7 @@ void FapValueLimiter::apply(FapFrame& frame) {
     double value = std::round(frame.value(fap));
     const double limit = double(info.range) * info.quant_step;
     if (limit > 0 && std::abs(value) > limit) value = std::clamp(value, -limit, limit), ++beyond_;
-    if (!info.bidirectional && value < 0) value = 0, ++negative_;
+    if (const double kept = realisable_value(fap, value); kept != value) value = kept, ++negative_;
     frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
   }
 }
