@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_source.hpp"
@@ -55,6 +56,14 @@ TEST_CASE("formats are told by content") {
   CHECK_THROWS_WITH_AS(detect_landmark_format("\n\nhello world\n", "f"), doctest::Contains("f:3:1: not a landmark file"),
                        ParseError);
   CHECK_THROWS_WITH_AS(detect_landmark_format("", "f"), doctest::Contains("empty"), ParseError);
+  // The one file detector names files of other kinds, both ways.
+  CHECK_THROWS_WITH_AS(detect_landmark_format("2.1 joy 25 1\n", "joy.fap"),
+                       doctest::Contains("joy.fap: this is a FAP stream, not a landmark file"), ParseError);
+  CHECK(detect_file_kind("frame, timestamp, confidence, success, x_0\n") == FileKind::landmarks_openface);
+  CHECK(file_kind_info(FileKind::landmarks_openface).family == FileFamily::landmarks);
+  const CommandResult r = run_fapkit({"fdt", "show", (source_dir() / "samples/smile-track.csv").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.err, "this is an OpenFace landmark track (CSV), not an FDT: fapkit landmarks2fdt, track2fap, track2fdt, render"));
 }
 
 TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up") {

@@ -16,8 +16,9 @@ namespace {
 constexpr std::string_view stream_commands = "fapkit info, validate, convert, compare, fap2fdt, roundtrip, render, player";
 constexpr std::string_view fdt_commands = "fapkit fdt show, fdt compare, fdt mean, fdt2fap, render";
 constexpr std::string_view face_commands = "fapkit face info, render, and --face of every command";
+constexpr std::string_view landmark_commands = "fapkit landmarks2fdt, track2fap, track2fdt, render";
 
-constexpr std::array<FileKindInfo, 11> kinds = {{
+constexpr std::array<FileKindInfo, 17> kinds = {{
     {FileKind::unknown, FileFamily::none, "of no kind fapkit knows", "no fapkit command"},
     {FileKind::fap_stream, FileFamily::stream, "a FAP stream", stream_commands},
     {FileKind::fdt_xml, FileFamily::fdt, "an FDT (XML)", fdt_commands},
@@ -30,18 +31,26 @@ constexpr std::array<FileKindInfo, 11> kinds = {{
     {FileKind::face_greta, FileFamily::face, "a Greta face (*_FDPs.txt)", face_commands},
     {FileKind::face_visage, FileFamily::face, "a visage face (text .fdp)", face_commands},
     {FileKind::face_xface, FileFamily::face, "an Xface face (XML .fdp, no coordinates)", "no fapkit command"},
+    {FileKind::landmarks_pts, FileFamily::landmarks, "a landmark set (.pts)", landmark_commands},
+    {FileKind::landmarks_xy, FileFamily::landmarks, "a landmark set (x y lines)", landmark_commands},
+    {FileKind::landmarks_sequence, FileFamily::landmarks, "a feature-point landmark sequence (frame,fp,x,y)",
+     landmark_commands},
+    {FileKind::landmarks_openface, FileFamily::landmarks, "an OpenFace landmark track (CSV)", landmark_commands},
+    {FileKind::landmarks_mediapipe_text, FileFamily::landmarks, "MediaPipe landmarks (text)", landmark_commands},
+    {FileKind::landmarks_mediapipe_json, FileFamily::landmarks, "MediaPipe landmarks (JSON)", landmark_commands},
 }};
 
 struct FamilyName {
   FileFamily family;
   std::string_view name;
 };
-constexpr std::array<FamilyName, 5> family_names = {{
+constexpr std::array<FamilyName, 6> family_names = {{
     {FileFamily::none, "a file fapkit knows"},
     {FileFamily::stream, "a FAP stream"},
     {FileFamily::fdt, "an FDT"},
     {FileFamily::fdt_frames, "a per-frame FDT CSV"},
     {FileFamily::face, "a face"},
+    {FileFamily::landmarks, "a landmark file"},
 }};
 
 // A text that names a kind: an extension, an XML root element, the start of a first line.
@@ -62,13 +71,21 @@ constexpr std::array<KindRule, 3> xml_roots = {{
     {"xfdp", FileKind::face_xface},
 }};
 
-// The first content line, in lower case without spaces, starts with the text.
-constexpr std::array<KindRule, 5> header_rules = {{
+// The first content line, in lower case without spaces, starts with the text (the first rule
+// that matches decides).
+constexpr std::array<KindRule, 12> header_rules = {{
     {"frame,region,", FileKind::fdt_frames_csv},
     {"region,", FileKind::fdt_csv},
     {"fp,", FileKind::face_csv},
     {"expression:", FileKind::fdt_table},
     {"subjects:", FileKind::fdt_table},
+    {"frame,fp,", FileKind::landmarks_sequence},
+    {"frame,", FileKind::landmarks_openface},  // FeatureExtraction
+    {"face,", FileKind::landmarks_openface},   // FaceLandmarkImg
+    {"version:", FileKind::landmarks_pts},
+    {"n_points:", FileKind::landmarks_pts},
+    {"npoints:", FileKind::landmarks_pts},     // OpenFace's .pts
+    {"landmark{", FileKind::landmarks_mediapipe_text},
 }};
 
 std::string squeezed_lower(std::string_view text) {
@@ -134,7 +151,12 @@ FileKind by_content(std::string_view text) {
     const std::string header = squeezed_lower(content);
     for (const KindRule& rule : header_rules)
       if (header.starts_with(rule.text)) return rule.kind;
-    return looks_like_fap_start(content) ? FileKind::fap_stream : FileKind::unknown;
+    if (header == "{") return FileKind::landmarks_pts;  // a .pts file without header lines
+    if (header.starts_with('{') || header.starts_with('[')) return FileKind::landmarks_mediapipe_json;
+    if (looks_like_fap_start(content)) return FileKind::fap_stream;
+    const auto tokens = detail::tokenize(content);
+    return tokens.size() == 2 && is_number(tokens[0].text) && is_number(tokens[1].text) ? FileKind::landmarks_xy
+                                                                                         : FileKind::unknown;
   }
   return FileKind::unknown;
 }

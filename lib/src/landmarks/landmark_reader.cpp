@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/line_source.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "core/text_input.hpp"
 #include "landmarks/fields.hpp"
 #include "landmarks/openface_csv.hpp"
@@ -23,38 +24,13 @@ constexpr std::string_view expected_formats =
     "\"frame,fp,x,y\", an OpenFace CSV (\"frame, ..., x_0, ...\"), or a MediaPipe landmark list (\"landmark {\" "
     "blocks or JSON)";
 
-bool is_number(std::string_view text) { return detail::parse_double(text).has_value(); }
-
-// The format a first meaningful line (not blank, not a '#' comment) announces; nullopt when it
-// announces none.
-std::optional<LandmarkFormat> format_of_line(std::string_view line) {
-  const std::string_view content = detail::trim(line);
-  if (content.starts_with("landmark") &&
-      (content.size() == 8 || content[8] == ' ' || content[8] == '{' || content[8] == '\t'))
-    return LandmarkFormat::mediapipe_text;
-  if (content == "{") return LandmarkFormat::pts;
-  if (content.front() == '{' || content.front() == '[') return LandmarkFormat::mediapipe_json;
-  std::vector<detail::Field> fields;
-  detail::split_fields(content, fields);
-  if (fields.size() > 1) {
-    if (fields[0].text == "fp") return LandmarkFormat::fp_csv;
-    if (fields[0].text == "frame" && fields[1].text == "fp") return LandmarkFormat::fp_sequence;
-    if (detail::is_openface_header(fields)) return LandmarkFormat::openface;
-  }
-  if (const std::size_t colon = content.find(':'); colon != std::string_view::npos && colon > 0 &&
-                                                   content.find(',') == std::string_view::npos)
-    return LandmarkFormat::pts;
-  const auto tokens = detail::tokenize(content, " \t");
-  if (tokens.size() == 2 && is_number(tokens[0].text) && is_number(tokens[1].text)) return LandmarkFormat::xy;
-  return std::nullopt;
-}
-
 bool is_skipped_at_start(std::string_view line) {
   const std::string_view content = detail::trim(line);
   return content.empty() || content.front() == '#';
 }
 
-// A UTF-8 byte order mark, which some editors put before a CSV header.
+// A UTF-8 byte order mark, which some editors put before a CSV header (detect_file_kind skips it
+// too).
 std::string_view without_bom(std::string_view line) {
   return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
 }
@@ -75,14 +51,22 @@ std::string_view to_string(LandmarkFormat format) {
 }
 
 LandmarkFormat detect_landmark_format(std::string_view start, const std::string& name) {
+  switch (const FileKind kind = detect_file_kind(start)) {
+    case FileKind::landmarks_pts: return LandmarkFormat::pts;
+    case FileKind::landmarks_xy: return LandmarkFormat::xy;
+    case FileKind::face_csv: return LandmarkFormat::fp_csv;  // a face CSV is a feature-point set
+    case FileKind::landmarks_sequence: return LandmarkFormat::fp_sequence;
+    case FileKind::landmarks_openface: return LandmarkFormat::openface;
+    case FileKind::landmarks_mediapipe_text: return LandmarkFormat::mediapipe_text;
+    case FileKind::landmarks_mediapipe_json: return LandmarkFormat::mediapipe_json;
+    default: require_family(kind, FileFamily::landmarks, name);  // a file of another kind says what it is
+  }
   bool comments = false;
   for (const detail::TextLine& line : detail::split_lines(start)) {
-    const std::string_view text = line.number == 1 ? without_bom(line.text) : line.text;
-    if (is_skipped_at_start(text)) {
-      comments = comments || !detail::trim(text).empty();
+    if (is_skipped_at_start(line.text)) {
+      comments = comments || !detail::trim(line.text).empty();
       continue;
     }
-    if (auto format = format_of_line(text)) return *format;
     throw ParseError({name, line.number, 1}, fmt::format("not a landmark file: expected {}", expected_formats));
   }
   throw ParseError({name, 1, 0}, fmt::format("{}: expected {}", comments ? "only comments" : "empty", expected_formats));

@@ -43,12 +43,6 @@ std::optional<EyeAngles> eye_angles(Vec3 gaze) {
 
 }  // namespace
 
-bool is_openface_header(const std::vector<Field>& header) {
-  if (header.empty()) return false;
-  if (header.front().text == "frame" || header.front().text == "face") return true;
-  return std::any_of(header.begin(), header.end(), [](const Field& f) { return f.text == "x_0" || f.text == "X_0"; });
-}
-
 OpenFaceRows::OpenFaceRows(const std::vector<Field>& header, const std::string& file, int line,
                            const LandmarkReadOptions& options)
     : file_(file), options_(options), fields_(header.size()) {

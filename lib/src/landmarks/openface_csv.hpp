@@ -11,9 +11,6 @@
 
 namespace fapkit::detail {
 
-// True when a CSV header names OpenFace columns (frame or face first, or landmark columns).
-bool is_openface_header(const std::vector<Field>& header);
-
 class OpenFaceRows {
  public:
   // Throws ParseError at the header line when the landmark columns are missing or incomplete.

@@ -5,7 +5,8 @@
 // render, fdt show, fdt2fap take it") instead of failing a parser it was never meant for.
 //
 // The content decides where it can (an XML root element, a CSV header, a FAP header or mask
-// line, Greta's #START); the extension decides only where the content says nothing, so that
+// line, Greta's #START, a .pts header, two numbers, a MediaPipe block or JSON); the extension
+// decides only where the content says nothing, so that
 // a damaged file still reaches the parser of its kind and gets that parser's line and column.
 #include <span>
 #include <string>
@@ -25,10 +26,17 @@ enum class FileKind {
   face_greta,   // Greta *_FDPs.txt
   face_visage,  // visage text .fdp
   face_xface,   // Xface XML .fdp: vertex indices only, refused by the face reader
+  // Landmark files (fapkit/landmarks/landmark_reader.hpp); a face CSV is a feature-point set too.
+  landmarks_pts,             // 300-W / menpo .pts
+  landmarks_xy,              // "x y" lines (CK+)
+  landmarks_sequence,        // frame,fp,x,y
+  landmarks_openface,        // OpenFace FeatureExtraction CSV
+  landmarks_mediapipe_text,  // NormalizedLandmarkList, protobuf text
+  landmarks_mediapipe_json,  // NormalizedLandmarkList, JSON
 };
 
 // What a kind holds, as a family of readers.
-enum class FileFamily { none, stream, fdt, fdt_frames, face };
+enum class FileFamily { none, stream, fdt, fdt_frames, face, landmarks };
 
 struct FileKindInfo {
   FileKind kind;
