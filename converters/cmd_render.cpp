@@ -1,5 +1,6 @@
 // fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex] [--labels]: a picture
-// of a face, of an FDT on a face, or of one frame of a FAP stream on a face, as SVG.
+// of a face, of an FDT on a face, of one frame of a FAP stream on a face, or of a landmark set
+// (one set of a track: --frame N), as SVG.
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -12,7 +13,10 @@
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/pictures/render.hpp"
+#include "fapkit/pictures/render_landmarks.hpp"
+#include "landmark_options.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -23,14 +27,37 @@ namespace fs = std::filesystem;
 struct RenderCommandOptions {
   std::string input, output;
   ModelOptions model;
+  LandmarkOptions landmarks;
   std::optional<std::size_t> frame;
   bool apex = false, labels = false;
 };
+
+// A landmark set: the layout's points, regions and pupils.
+std::string render_landmarks(const RenderCommandOptions& o, Legend legend) {
+  const RegionSet regions = o.model.load_regions();
+  const LandmarkFileSet set = read_landmark_set(o.input, o.landmarks.input(regions), o.frame.value_or(0));
+  if (set.frames > 1 || o.frame)
+    legend.frame = fmt::format("set {} (frame {}, line {})", set.index, set.frame.number, set.frame.where.line);
+  legend.face = fmt::format("layout {} ({} points)", set.layout.name, set.frame.count());
+  return render_landmarks_svg(set.frame, set.layout, legend, {o.labels}, regions);
+}
+
+std::string output_path(const RenderCommandOptions& o) {
+  return o.output.empty() ? fs::path(o.input).replace_extension(".svg").string() : o.output;
+}
 
 int render(const RenderCommandOptions& o) {
   const FileKind kind = o.input == default_face_path ? FileKind::face_xml : detect_file_kind_of(o.input);
   const FileFamily family = file_kind_info(kind).family;
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
+  if (family == FileFamily::landmarks) {
+    if (o.apex) {
+      fmt::print(stderr, "fapkit render: --apex is for FAP streams; a landmark track's set is chosen with --frame N\n");
+      return 2;
+    }
+    write_file_atomic(output_path(o), render_landmarks(o, legend));
+    return 0;
+  }
   Scene scene;
   if (family == FileFamily::stream || family == FileFamily::fdt) {
     const FaceRig rig = o.model.load_rig();
@@ -55,25 +82,27 @@ int render(const RenderCommandOptions& o) {
     legend.face = ModelOptions{o.input, {}}.describe_face(face);
     scene = face_scene(face);
   }
-  const std::string output = o.output.empty() ? fs::path(o.input).replace_extension(".svg").string() : o.output;
-  write_file_atomic(output, render_svg(scene, legend, {o.labels}, o.model.load_regions()));
+  write_file_atomic(output_path(o), render_svg(scene, legend, {o.labels}, o.model.load_regions()));
   return 0;
 }
 
 Action setup_render(CLI::App& command) {
   auto options = std::make_shared<RenderCommandOptions>();
-  command.add_option("INPUT", options->input, "A face file, an FDT (.fdt, .xml, .csv, .txt) or a FAP stream (.fap)")
+  command.add_option("INPUT", options->input,
+                     "A face file, an FDT (.fdt, .xml, .csv, .txt), a FAP stream (.fap) or a landmark file")
       ->required();
   command.add_option("-o,--output", options->output, "SVG file to write (- = stdout); default: INPUT with .svg");
   options->model.add_to(command);
-  auto* frame = command.add_option("--frame", options->frame, "Frame of a FAP stream, counted from 0 (default 0)")
+  auto* frame = command.add_option("--frame", options->frame,
+                                   "Frame of a FAP stream or set of a landmark track, counted from 0 (default 0)")
                     ->check(CLI::NonNegativeNumber);
   command.add_flag("--apex", options->apex, "The stream's frame of largest in-plane displacement")->excludes(frame);
-  command.add_flag("--labels", options->labels, "Write each feature point's id beside it");
+  command.add_flag("--labels", options->labels, "Write each feature point's id (each landmark's index) beside it");
+  options->landmarks.add_to(command);
   return [options] { return render(*options); };
 }
 
-const Registration registration{"render", "Draw a face, an FDT or a FAP frame as SVG", setup_render};
+const Registration registration{"render", "Draw a face, an FDT, a FAP frame or a landmark set as SVG", setup_render};
 
 }  // namespace
 }  // namespace fapkit::cli

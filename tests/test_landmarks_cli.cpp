@@ -1,6 +1,8 @@
 // The landmark commands: landmarks2fdt, track2fap, track2fdt on the fixtures and the sample
 // track, a user's layout file, and every malformed landmark file through every command (exit 1,
 // file:line, no output).
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "fapkit/model/fdt.hpp"
@@ -191,4 +193,33 @@ TEST_CASE("malformed landmark files through every command: exit 1, file:line, no
   CHECK(r.exit_code == 1);
   CHECK(contains(r.err, "failed.csv: no usable landmark set: all 2 rows were skipped"));
   CHECK(!fs::exists(dir / "out"));
+}
+
+TEST_CASE("render draws landmark files: every point in its region's colour, the regions, the pupils") {
+  TempDir dir;
+  CommandResult r = run_fapkit({"render", fixture("smile68.pts"), "--labels", "-o", (dir / "set.svg").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto svg = parse_xml(read_text(dir / "set.svg"), "svg");
+  auto count = [&](const char* cls) {
+    std::size_t n = 0;
+    for (const auto& node : svg.select_nodes(fmt::format("//*[@class='{}']", cls).c_str())) (void)node, ++n;
+    return n;
+  };
+  CHECK(count("landmark") == 68);
+  CHECK(count("pupil") == 2);
+  CHECK(count("region") == 16);
+  std::size_t feature_points = 0;
+  for (const LayoutLandmark& landmark : builtin_layout("ibug68").landmarks) feature_points += landmark.feature_point >= 0;
+  CHECK(count("fp-landmark") == feature_points);
+  CHECK(count("label") == 68);
+  CHECK(svg.select_node("//*[@id='landmark-48']"));
+  CHECK(contains(read_text(dir / "set.svg"), "layout ibug68 (68 points)"));
+
+  // One set of a track; --apex is for FAP streams.
+  r = run_fapkit({"render", sample_track(), "--frame", "75", "-o", (dir / "track.svg").string()});
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(read_text(dir / "track.svg"), "set 75 (frame 76, line 77)"));
+  CHECK(run_fapkit({"render", sample_track(), "--apex", "-o", (dir / "apex.svg").string()}).exit_code == 2);
+  CHECK(!fs::exists(dir / "apex.svg"));
 }
