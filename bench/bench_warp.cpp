@@ -35,8 +35,10 @@ const Fdt& smile() {
 
 void warp_whole(benchmark::State& state) {
   const Sample sample = portrait(int(state.range(0)));
+  WarpOptions options;
+  options.intensity = 0.9;
   for (auto _ : state) {
-    const FaceWarp warp(sample.image, sample.face, smile(), {.intensity = 0.9});
+    const FaceWarp warp(sample.image, sample.face, smile(), options);
     benchmark::DoNotOptimize(warp.picture());
   }
   state.counters["px/s"] = benchmark::Counter(double(state.range(0) * state.range(0)), benchmark::Counter::kIsIterationInvariantRate);

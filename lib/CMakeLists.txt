@@ -14,7 +14,7 @@ target_include_directories(fapkit
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(fapkit PUBLIC cxx_std_20)
-target_compile_options(fapkit PRIVATE -Wall -Wextra -Wpedantic)
+fapkit_warnings(fapkit)
 # Images (PNG, JPEG in; PNG out): Debian's libstb-dev ships stb_image and stb_image_write compiled
 # as libstb, found through its pkg-config file.
 find_package(PkgConfig REQUIRED)

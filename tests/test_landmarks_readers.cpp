@@ -4,8 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/landmarks/track_source.hpp"
 #include "landmark_faces.hpp"
 #include "landmark_files.hpp"
 #include "landmark_malformed.hpp"
@@ -54,6 +56,14 @@ TEST_CASE("formats are told by content") {
   CHECK_THROWS_WITH_AS(detect_landmark_format("\n\nhello world\n", "f"), doctest::Contains("f:3:1: not a landmark file"),
                        ParseError);
   CHECK_THROWS_WITH_AS(detect_landmark_format("", "f"), doctest::Contains("empty"), ParseError);
+  // The one file detector names files of other kinds, both ways.
+  CHECK_THROWS_WITH_AS(detect_landmark_format("2.1 joy 25 1\n", "joy.fap"),
+                       doctest::Contains("joy.fap: this is a FAP stream, not a landmark file"), ParseError);
+  CHECK(detect_file_kind("frame, timestamp, confidence, success, x_0\n") == FileKind::landmarks_openface);
+  CHECK(file_kind_info(FileKind::landmarks_openface).family == FileFamily::landmarks);
+  const CommandResult r = run_fapkit({"fdt", "show", (source_dir() / "samples/smile-track.csv").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.err, "this is an OpenFace landmark track (CSV), not an FDT: fapkit landmarks2fdt, track2fap, track2fdt, render"));
 }
 
 TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up") {
@@ -185,7 +195,8 @@ TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warnin
     if (frame == 5) line.replace(line.find(", 0,"), 4, ", 3,");  // another face_id
     if (frame == 6) {  // bare commas and CRLF, as re-saved files have
       for (auto at = line.find(", "); at != std::string::npos; at = line.find(", ")) line.erase(at + 1, 1);
-      line.insert(line.size() - 1, "\r");
+      line.pop_back();  // the LF; insert() before it trips GCC 12's -Wrestrict false positive
+      line += "\r\n";
     }
     text += line;
   }
@@ -264,4 +275,22 @@ TEST_CASE("the corpus: OpenFace 1.x sequence, einstein.pts, the MediaPipe portra
   // The eyes converge on the camera, which is close: the right eye turns more to the subject's
   // left than the left eye does.
   CHECK(first.right_eye->yaw > first.left_eye->yaw);
+}
+
+TEST_CASE("a file's set by index and its neutral, with the layout its first set tells") {
+  const std::string fixture = (test_data() / "landmarks/smile-fp-sequence.csv").string();
+  const LandmarkFileSet second = read_landmark_set(fixture, {}, 1);  // a regression: the set was moved before use
+  CHECK(second.index == 1);
+  CHECK(second.frame.number == 1);
+  CHECK(second.frame.count() == 84);
+  CHECK(second.layout.name == "fp");
+  CHECK(second.format == LandmarkFormat::fp_sequence);
+  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, {}, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
+                       InvalidArgument);
+  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), {});
+  CHECK(pts.frame.points.size() == 68);
+  CHECK(pts.layout.name == "ibug68");
+  const LandmarkFileSet neutral = read_neutral_set(fixture, {});
+  CHECK(neutral.layout.name == "fp");
+  CHECK(neutral.frames == 3);
 }

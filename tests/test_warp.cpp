@@ -29,6 +29,12 @@ constexpr int size = 384;
 
 Fdt smile() { return read_fdt((source_dir() / "samples/smile.fdt").string()); }
 
+WarpOptions at_intensity(double intensity) {
+  WarpOptions options;
+  options.intensity = intensity;
+  return options;
+}
+
 Fdt translation(Vec2 by) {
   Fdt table;
   for (auto& map : table.regions) map.a[5] = by.x, map.b[5] = by.y;
@@ -187,7 +193,7 @@ TEST_CASE("warp: a table and then its fitted inverse give the image back") {
   const ImageFace& face = portrait_face();
   const double intensity = 0.5;
   const Image image = wave_image(size, size, 3);
-  const FaceWarp forward(image, face, smile(), {.intensity = intensity});
+  const FaceWarp forward(image, face, smile(), at_intensity(intensity));
   REQUIRE_FALSE(forward.check().folds());
   const Image warped = forward.picture();
   // The inverse: per region, the map fitted from where the field carried the landmarks back to
@@ -289,7 +295,7 @@ TEST_CASE("the corpus photograph: identity exact; Table I's point path folds on 
   const Vec2 m33 = face.to_normalised(*moved[33]), m34 = face.to_normalised(*moved[34]);
   CHECK(n33.x < n34.x);
   CHECK(m33.x > m34.x);
-  const FaceWarp gentle(image, face, smile(), {.intensity = 0.3});
+  const FaceWarp gentle(image, face, smile(), at_intensity(0.3));
   CHECK_FALSE(gentle.check().folds());
   CHECK(gentle.picture() != image);
 }

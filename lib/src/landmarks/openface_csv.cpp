@@ -43,12 +43,6 @@ std::optional<EyeAngles> eye_angles(Vec3 gaze) {
 
 }  // namespace
 
-bool is_openface_header(const std::vector<Field>& header) {
-  if (header.empty()) return false;
-  if (header.front().text == "frame" || header.front().text == "face") return true;
-  return std::any_of(header.begin(), header.end(), [](const Field& f) { return f.text == "x_0" || f.text == "X_0"; });
-}
-
 OpenFaceRows::OpenFaceRows(const std::vector<Field>& header, const std::string& file, int line,
                            const LandmarkReadOptions& options)
     : file_(file), options_(options), fields_(header.size()) {
@@ -79,6 +73,10 @@ OpenFaceRows::OpenFaceRows(const std::vector<Field>& header, const std::string& 
   for (const auto& eye : gaze_)
     if (std::count(eye.begin(), eye.end(), none) % 3 != 0)
       throw ParseError({file, line, 0}, "a gaze vector's columns are incomplete (gaze_0_x..z and gaze_1_x..z)");
+  // A pose is read whole or not at all (a fuzz finding: pose_Rx and pose_Ry without pose_Rz).
+  for (const auto* pose : {&translation_, &rotation_})
+    if (std::count(pose->begin(), pose->end(), none) % 3 != 0)
+      throw ParseError({file, line, 0}, "the head pose's columns are incomplete (pose_Tx..z, pose_Rx..z)");
 
   // Landmark columns: the 3D set with the pose when asked for and present, the 2D set otherwise.
   auto landmark_columns = [&](std::string_view names) {

@@ -7,8 +7,6 @@
 
 namespace fapkit::detail {
 
-// Monotone-chain convex hull, counter-clockwise (in a y-up frame).
-std::vector<Vec2> convex_hull(std::vector<Vec2> points);
 // The hull of discs of `radius` around the points: an outline that also surrounds one or two points.
 std::vector<Vec2> padded_outline(const std::vector<Vec2>& points, double radius);
 

@@ -246,8 +246,9 @@ Portrait draw_portrait(const Face& face, int size) {
   // Brows.
   for (const auto* brow : {&r_brow, &l_brow}) canvas.stroke(smooth(*brow, false), 3.2 * stroke, hair, 1, stroke);
   // Eyes: the white, the iris around the pupil, the pupil, a highlight, the lids' lines.
-  for (const auto& [eye, pupil] : {std::pair{&r_eye, r_pupil}, std::pair{&l_eye, l_pupil}}) {
-    const std::vector<Vec2> almond = smooth(*eye, true);
+  for (const auto& eye_and_pupil : {std::pair{&r_eye, r_pupil}, std::pair{&l_eye, l_pupil}}) {
+    const Vec2 pupil = eye_and_pupil.second;  // a plain variable: lambdas capture it (clang 14)
+    const std::vector<Vec2> almond = smooth(*eye_and_pupil.first, true);
     canvas.fill(almond, white);
     const auto in_eye = [&](Vec2 q) { return canvas.cover(polygon_distance(q, almond)); };
     canvas.paint(bounds(almond, 1), [&](Vec2 q) { return std::min(in_eye(q), canvas.cover(norm(q - pupil) - iris)); },
