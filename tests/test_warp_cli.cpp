@@ -2,6 +2,7 @@
 // input refused with exit 1, one clear message and no output file.
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,27 @@ TEST_CASE("portrait: a PNG and its 84 landmarks") {
     CHECK(-p->y > 0);
     CHECK(-p->y < 200);
   }
+}
+
+TEST_CASE("samples/face.png and face.pts are the default face's portrait, as fapkit portrait draws it") {
+  // FAPKIT_UPDATE_SAMPLES=1 rewrites them. Pixels may differ by a grey level where another libm
+  // rounds a shading term the other way; the landmarks are exact.
+  const fs::path image = source_dir() / "samples/face.png", landmarks = source_dir() / "samples/face.pts";
+  const char* update = std::getenv("FAPKIT_UPDATE_SAMPLES");
+  if (update && std::string(update) == "1") {
+    REQUIRE(run_fapkit({"portrait", "-o", image.string(), "--landmarks", landmarks.string()}).exit_code == 0);
+    return;
+  }
+  Sample drawn(512);
+  CHECK(read_text(landmarks) == read_text(drawn.landmarks));
+  const Image shipped = read_image(image.string()), made = read_image(drawn.image);
+  REQUIRE(shipped.pixels.size() == made.pixels.size());
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < made.pixels.size(); ++i) {
+    CHECK(std::abs(int(shipped.pixels[i]) - int(made.pixels[i])) <= 1);
+    different += shipped.pixels[i] != made.pixels[i];
+  }
+  CHECK(different * 1000 < made.pixels.size());
 }
 
 TEST_CASE("warp: the picture, side by side, an animation; the check on stderr") {

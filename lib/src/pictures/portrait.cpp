@@ -194,15 +194,17 @@ Portrait draw_portrait(const Face& face, int size) {
     const double t = std::clamp((q.y - chin.y) / span + 0.3, 0.0, 1.0);
     return mix(Colour{150, 166, 188}, Colour{206, 218, 230}, t);
   });
-  // Shoulders and neck.
+  // Neck and shoulders.
   const double width = l_temple.x - r_temple.x;
-  canvas.ellipse({head_centre.x, chin.y - 0.95 * head_height * 0.5 - 0.35 * width}, {1.25 * width, 0.55 * width},
-                 Colour{58, 86, 132});
   const std::vector<Vec2> neck = {{r_temple.x + 0.2 * width, chin.y + 0.15 * head_height}, {l_temple.x - 0.2 * width, chin.y + 0.15 * head_height},
-                                  {l_temple.x - 0.16 * width, chin.y - 0.32 * head_height}, {r_temple.x + 0.16 * width, chin.y - 0.32 * head_height}};
+                                  {l_temple.x - 0.16 * width, chin.y - 0.5 * head_height}, {r_temple.x + 0.16 * width, chin.y - 0.5 * head_height}};
   canvas.fill(neck, skin_dark);
-  // Hair behind the head.
-  canvas.ellipse({head_centre.x, head_centre.y + 0.12 * head_height}, {1.14 * head_radii.x, 0.98 * head_radii.y}, hair);
+  canvas.ellipse({head_centre.x, chin.y - 0.32 * head_height}, {1.3 * width, 0.36 * width}, Colour{58, 86, 132});
+  // Hair behind the head; the hair over the forehead (below) is shaded the same way.
+  const auto hair_colour = [&](Vec2 q) { return (0.5 + 0.4 * shading(q, head_centre, head_radii)) * hair; };
+  const Vec2 hair_centre{head_centre.x, head_centre.y + 0.12 * head_height}, hair_radii{1.14 * head_radii.x, 0.98 * head_radii.y};
+  canvas.paint({hair_centre - hair_radii - Vec2{2, 2}, hair_centre + hair_radii + Vec2{2, 2}},
+               [&](Vec2 q) { return canvas.cover(ellipse_distance(q, hair_centre, hair_radii)); }, hair_colour);
   // Ears.
   for (const auto* ear : {&r_ear, &l_ear}) {
     const Box box = bounds(*ear, 0);
@@ -231,8 +233,11 @@ Portrait draw_portrait(const Face& face, int size) {
   hair_shape.push_back({l_temple.x + 0.1 * width, top.y + 0.2 * head_height});
   hair_shape.push_back({r_temple.x - 0.1 * width, top.y + 0.2 * head_height});
   canvas.paint(bounds(hair_shape, 2),
-               [&](Vec2 q) { return std::min(canvas.cover(polygon_distance(q, hair_shape)), canvas.cover(polygon_distance(q, head))); },
-               [&](Vec2 q) { return (0.8 + 0.4 * shading(q, head_centre, head_radii) - 0.3) * hair; });
+               [&](Vec2 q) {
+                 return std::min(canvas.cover(polygon_distance(q, hair_shape)),
+                                 canvas.cover(ellipse_distance(q, hair_centre, hair_radii)));
+               },
+               hair_colour);
   // Cheeks, a soft blush; the nose's sides and tip, shading and light.
   for (Vec2 cheek : {r_cheek, l_cheek})
     canvas.ellipse(cheek - Vec2{0, 0.04 * head_height}, {0.11 * width, 0.08 * head_height}, Colour{226, 150, 140}, 0.35, 0.08 * width);

@@ -143,10 +143,10 @@ Vec2 PixelField::displacement(Vec2 pixel) const {
   return d;
 }
 
-Vec2 PixelField::source(Vec2 pixel) const {
+Vec2 PixelField::source(Vec2 pixel, std::optional<Vec2> guess) const {
   if (pixel.x < moving_low_.x || pixel.y < moving_low_.y || pixel.x > moving_high_.x || pixel.y > moving_high_.y)
     return pixel;
-  Vec2 p = pixel - displacement(pixel);
+  Vec2 p = guess ? *guess : pixel - displacement(pixel);
   for (int iteration = 0; iteration < newton_iterations; ++iteration) {
     Vec2 d, ddx, ddy;
     sample(p, d, ddx, ddy);
@@ -208,11 +208,15 @@ Image warp_image(const Image& image, const PixelField& field) {
                                           field.height(), image.width, image.height));
   Image out = image;
   const int channels = image.channels;
-  for (int y = 0; y < image.height; ++y)
+  for (int y = 0; y < image.height; ++y) {
+    // Newton starts from the neighbour's answer, one pixel on: a few steps fewer than from q - d(q).
+    std::optional<Vec2> guess;
     for (int x = 0; x < image.width; ++x) {
       const Vec2 q{double(x), double(y)};
-      const Vec2 p = field.source(q);
+      const Vec2 p = field.source(q, guess);
+      guess.reset();
       if (p == q) continue;
+      guess = p + Vec2{1, 0};
       const double fx = std::clamp(p.x, 0.0, double(image.width - 1)), fy = std::clamp(p.y, 0.0, double(image.height - 1));
       const int x0 = std::min(int(fx), image.width - 2 < 0 ? 0 : image.width - 2);
       const int y0 = std::min(int(fy), image.height - 2 < 0 ? 0 : image.height - 2);
@@ -225,6 +229,7 @@ Image warp_image(const Image& image, const PixelField& field) {
         target[c] = std::uint8_t(std::clamp(std::lround(value), 0L, 255L));
       }
     }
+  }
   return out;
 }
 

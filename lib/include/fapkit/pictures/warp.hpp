@@ -74,8 +74,9 @@ class PixelField {
 
   // Where the content at `pixel` goes, minus pixel.
   Vec2 displacement(Vec2 pixel) const;
-  // The point the field carries onto `pixel` (the backward map), by Newton's method.
-  Vec2 source(Vec2 pixel) const;
+  // The point the field carries onto `pixel` (the backward map), by Newton's method from `guess`
+  // (default: pixel - displacement(pixel)).
+  Vec2 source(Vec2 pixel, std::optional<Vec2> guess = {}) const;
   FieldCheck check() const;
   // The same field with every displacement times t (intensity t, exactly: see blend).
   PixelField scaled(double t) const;
