@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "fapkit/core/error.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "image_samples.hpp"
 #include "support.hpp"
@@ -61,6 +65,16 @@ TEST_CASE("portrait: a PNG and its 84 landmarks") {
     CHECK(-p->y > 0);
     CHECK(-p->y < 200);
   }
+}
+
+TEST_CASE("format_pts: what the .pts reader reads back; absent or infinite points refused") {
+  const std::vector<std::optional<Vec2>> points{Vec2{12.5, 7.25}, Vec2{0.1, 1e-3}, Vec2{300, 200.125}};
+  const auto sets = parse_landmarks(format_pts(points), "written.pts");
+  REQUIRE(sets.size() == 1);
+  REQUIRE(sets[0].points.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(*sets[0].points[i] == Vec2{points[i]->x, -points[i]->y});  // y flipped up
+  CHECK_THROWS_AS(format_pts({Vec2{1, 2}, std::nullopt}), InvalidArgument);
+  CHECK_THROWS_AS(format_pts({Vec2{1, std::numeric_limits<double>::infinity()}}), InvalidArgument);
 }
 
 TEST_CASE("samples/face.png and face.pts are the default face's portrait, as fapkit portrait draws it") {

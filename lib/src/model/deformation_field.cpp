@@ -17,21 +17,12 @@ constexpr double bone_clearance = 0.02;  // in reaches: bones of two regions clo
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-double squared_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a, ap = p - a;
-  const double length2 = dot(ab, ab);
-  const double t = length2 > 0 ? std::clamp(dot(ap, ab) / length2, 0.0, 1.0) : 0.0;
-  const Vec2 d = ap - t * ab;
-  return dot(d, d);
-}
-
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
 // Squared distance between segments ab and cd (either may have no length).
-double squared_distance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+double squared_gap(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
-  return std::min({squared_distance(a, c, d), squared_distance(b, c, d), squared_distance(c, a, b), squared_distance(d, a, b)});
+  return std::min({squared_distance_to_segment(a, c, d), squared_distance_to_segment(b, c, d),
+                   squared_distance_to_segment(c, a, b), squared_distance_to_segment(d, a, b)});
 }
 
 }  // namespace
@@ -92,7 +83,7 @@ void DeformationField::build_skeleton() {
   for (std::size_t i = 0; i < bones.size(); ++i)
     for (std::size_t j = i + 1; j < bones.size(); ++j)
       if (bones[i].region != bones[j].region &&
-          squared_distance(bones[i].a, bones[i].b, bones[j].a, bones[j].b) < touch2) {
+          squared_gap(bones[i].a, bones[i].b, bones[j].a, bones[j].b) < touch2) {
         // A lone point is not broken further.
         crossed[i] = crossed[i] || !(bones[i].a == bones[i].b);
         crossed[j] = crossed[j] || !(bones[j].a == bones[j].b);
@@ -116,7 +107,7 @@ void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
   const double at2 = coincident * coincident * s2;
   int at_anchor = 0;
   for (const Bone& bone : skeleton_) {
-    const double r2 = squared_distance(q, bone.a, bone.b);
+    const double r2 = squared_distance_to_segment(q, bone.a, bone.b);
     if (r2 > cut2) continue;
     if (r2 <= at2) {
       // On the skeleton: its region alone (bones that coincide share equally). Earlier kernel

@@ -10,8 +10,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-
 // Monotone-chain convex hull, counter-clockwise (in a y-up frame).
 std::vector<Vec2> convex_hull(std::vector<Vec2> points) {
   std::sort(points.begin(), points.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });

@@ -60,20 +60,13 @@ std::vector<Vec2> smooth(const std::vector<Vec2>& points, bool closed, int steps
   return out;
 }
 
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a, ap = p - a;
-  const double length2 = dot(ab, ab);
-  const double t = length2 > 0 ? std::clamp(dot(ap, ab) / length2, 0.0, 1.0) : 0.0;
-  return norm(ap - t * ab);
-}
-
 // Signed distance to a closed polygon: negative inside.
 double polygon_distance(Vec2 p, const std::vector<Vec2>& polygon) {
   double best = std::numeric_limits<double>::infinity();
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const Vec2 a = polygon[i], b = polygon[j];
-    best = std::min(best, segment_distance(p, a, b));
+    best = std::min(best, distance_to_segment(p, a, b));
     if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
   }
   return inside ? -best : best;
@@ -81,7 +74,7 @@ double polygon_distance(Vec2 p, const std::vector<Vec2>& polygon) {
 
 double polyline_distance(Vec2 p, const std::vector<Vec2>& line) {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, segment_distance(p, line[i], line[i + 1]));
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, distance_to_segment(p, line[i], line[i + 1]));
   return best;
 }
 

@@ -6,17 +6,6 @@
 #include "fapkit/core/error.hpp"
 
 namespace fapkit::detail {
-namespace {
-
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a, ap = p - a;
-  const double length2 = dot(ab, ab);
-  const double t = length2 > 0 ? std::clamp(dot(ap, ab) / length2, 0.0, 1.0) : 0.0;
-  return norm(ap - t * ab);
-}
-
-}  // namespace
-
 void draw_polyline(Image& image, const std::vector<Vec2>& points, bool closed, const Stroke& stroke) {
   if (image.channels < 3) throw InvalidArgument({}, "draw_polyline needs a colour image");
   if (points.size() < 2) return;
