@@ -178,6 +178,33 @@ TEST_CASE("xml, csv and table round trips keep every value") {
   }
 }
 
+TEST_CASE("provenance (version 2) round-trips through XML; tables without it stay version 1") {
+  Fdt table = random_table(2, true);
+  CHECK(format_fdt(table, FdtFormat::xml).find(R"(<fdt version="1")") != std::string::npos);
+  CHECK_FALSE(has_provenance(table));
+  table.points = FittedPoints::fap;
+  table.sources = {{.id = "xface/Faps/joy.fap", .kind = "fap-stream", .label = "joy", .subjects = 1,
+                    .origin = "bestdpf/xface-new", .licence = "MPL-1.1", .detail = "plateau <median> & more"},
+                   {.id = "table-i", .kind = "table", .label = "smile", .subjects = 12}};
+  table.licence = "derived numbers";
+  table.note = "built by a test";
+  CHECK(has_provenance(table));
+  const std::string xml = format_fdt(table, FdtFormat::xml);
+  CHECK(xml.find(R"(<fdt version="2" expression="fear &amp; &lt;surprise>" subjects="7" points="fap">)") != std::string::npos);
+  CHECK(parse_fdt(xml, "t.fdt") == table);
+  // The text table shows provenance as comments and reads back without it.
+  const std::string text = format_fdt(table, FdtFormat::table);
+  CHECK(text.find("# source: xface/Faps/joy.fap (fap-stream, MPL-1.1) as \"joy\"") != std::string::npos);
+  Fdt from_text = parse_fdt(text, "t.txt");
+  CHECK_FALSE(has_provenance(from_text));
+  from_text.points = table.points, from_text.sources = table.sources, from_text.licence = table.licence,
+  from_text.note = table.note;
+  CHECK(from_text == table);
+  CHECK(to_string(FittedPoints::dense) == "dense");
+  CHECK(parse_fitted_points("dense") == FittedPoints::dense);
+  CHECK_FALSE(parse_fitted_points("sparse").has_value());
+}
+
 TEST_CASE("write_fdt and read_fdt go by the extension") {
   const TempDir dir;
   const Fdt table = random_table(3, true);
@@ -291,7 +318,13 @@ TEST_CASE("bad tables: exit 1, the file and the line or element named, no output
       {"missing-b6.fdt", replace_once(xml, R"( b6="0.004")", ""), ":13:3:", R"(<region number="8">: parameter b6 is missing)"},
       {"not-a-number.fdt", replace_once(xml, R"(a4="1.070")", R"(a4="1.07x")"), ":8:3:", R"(a4="1.07x" is not a number)"},
       {"empty-value.fdt", replace_once(xml, R"(a4="1.070")", R"(a4="")"), ":8:3:", R"(a4="" is not a number)"},
-      {"version-2.fdt", replace_once(xml, R"(version="1")", R"(version="2")"), ":5:1:", R"(version "2" is not supported)"},
+      {"version-3.fdt", replace_once(xml, R"(version="1")", R"(version="3")"), ":5:1:", R"(version "3" is not supported (this build reads versions 1 to 2))"},
+      {"v1-points.fdt", replace_once(xml, R"(subjects="12")", R"(subjects="12" points="fap")"), ":5:1:", "the attribute points needs version 2"},
+      {"v1-source.fdt", replace_once(xml, "</fdt>", R"(<source id="a"/></fdt>)"), ":22:", "<source> needs version 2"},
+      {"bad-points.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), R"(subjects="12")", R"(subjects="12" points="some")"), ":5:1:", R"(points "some" is neither "fap" nor "dense")"},
+      {"source-twice.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), "</fdt>", R"(<source id="a"/><source id="a"/></fdt>)"), ":22:", R"(source "a" is listed twice)"},
+      {"source-no-id.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), "</fdt>", R"(<source kind="x"/></fdt>)"), ":22:", "a <source> needs a non-empty id"},
+      {"note-element.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), "</fdt>", R"(<note>a <b/></note></fdt>)"), ":22:", "<note> holds text only"},
       {"no-version.fdt", replace_once(xml, R"( version="1")", ""), ":5:1:", "attribute version is missing"},
       {"malformed.fdt", replace_once(xml, "</fdt>", ""), ":22:", "malformed XML"},
       {"unknown-attribute.fdt", replace_once(xml, R"(a6="0.000" b1="0.005")", R"(a6="0.000" c1="1" b1="0.005")"), ":7:3:", R"(unknown attribute "c1")"},

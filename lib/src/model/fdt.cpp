@@ -121,6 +121,18 @@ QuadraticMap& Fdt::region(int number) {
   return regions[number - 1];
 }
 
+std::string_view to_string(FittedPoints points) { return points == FittedPoints::fap ? "fap" : "dense"; }
+
+std::optional<FittedPoints> parse_fitted_points(std::string_view name) {
+  for (FittedPoints points : {FittedPoints::fap, FittedPoints::dense})
+    if (name == to_string(points)) return points;
+  return std::nullopt;
+}
+
+bool has_provenance(const Fdt& table) {
+  return table.points || !table.sources.empty() || !table.licence.empty() || !table.note.empty();
+}
+
 std::string_view to_string(FdtFormat format) {
   switch (format) {
     case FdtFormat::xml: return "xml";

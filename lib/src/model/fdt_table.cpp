@@ -114,6 +114,11 @@ std::string format_fdt_table(const Fdt& table) {
 
   std::string out = fmt::format("expression: {}\n", table.expression);
   if (table.subjects) out += fmt::format("subjects: {}\n", *table.subjects);
+  // Provenance as comments: for people to read; the table format does not carry it.
+  if (table.points) out += fmt::format("# fitted on: {} points\n", to_string(*table.points));
+  for (const FdtSource& source : table.sources)
+    out += fmt::format("# source: {} ({}{}{}){}\n", source.id, source.kind, source.licence.empty() ? "" : ", ",
+                       source.licence, source.label.empty() ? "" : fmt::format(" as \"{}\"", source.label));
   out += fmt::format("\n{:<{}}", "region", region_width);
   for (auto name : quadratic_parameter_names) out += fmt::format("{:>{}}", name, width);
   out += '\n';

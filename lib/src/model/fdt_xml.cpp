@@ -54,6 +54,39 @@ FdtParameters read_parameters(const XmlInput& xml, pugi::xml_node node, std::opt
   return parameters;
 }
 
+// The text of an element that holds text only (<licence>, <note>, <source>), trimmed.
+std::string element_text(const XmlInput& xml, pugi::xml_node node) {
+  std::string text;
+  for (pugi::xml_node child : node.children()) {
+    if (child.type() == pugi::node_element) xml.fail(child, fmt::format("<{}> holds text only", node.name()));
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) text += child.value();
+  }
+  return std::string(trim(text));
+}
+
+FdtSource read_source(const XmlInput& xml, pugi::xml_node node, const std::vector<FdtSource>& earlier) {
+  FdtSource source;
+  for (pugi::xml_attribute attribute : node.attributes()) {
+    const std::string_view name = attribute.name();
+    if (name == "id") source.id = attribute.value();
+    else if (name == "kind") source.kind = attribute.value();
+    else if (name == "label") source.label = attribute.value();
+    else if (name == "origin") source.origin = attribute.value();
+    else if (name == "licence") source.licence = attribute.value();
+    else if (name == "subjects") {
+      source.subjects = xml.integer(node, "subjects");
+      if (*source.subjects < 1) xml.fail(node, fmt::format("subject count {} is below 1", *source.subjects));
+    } else {
+      xml.fail(node, fmt::format("unknown attribute \"{}\" (expected id, kind, label, subjects, origin, licence)", name));
+    }
+  }
+  if (source.id.empty()) xml.fail(node, "a <source> needs a non-empty id");
+  for (const FdtSource& other : earlier)
+    if (other.id == source.id) xml.fail(node, fmt::format("source \"{}\" is listed twice", source.id));
+  source.detail = element_text(xml, node);
+  return source;
+}
+
 void set_parameters(pugi::xml_node node, const FdtParameters& values, NumberStyle style) {
   for (int j = 0; j < quadratic_parameter_count; ++j)
     node.append_attribute(quadratic_parameter_names[j].data()).set_value(format_number(values[j], style).c_str());
@@ -65,30 +98,61 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
   const XmlInput xml(text, file);
   const pugi::xml_node root = xml.root();
   if (std::string_view(root.name()) != "fdt") xml.fail(root, "the root element must be <fdt>");
+  const std::string_view version = xml.text(root, "version");
+  const std::optional<int> version_number = parse_int(version);
+  if (!version_number || *version_number < 1 || *version_number > fdt_format_version)
+    xml.fail(root, fmt::format("version \"{}\" is not supported (this build reads versions 1 to {})", version,
+                               fdt_format_version));
+  // What version 2 added: refused in a version 1 file, whose readers would not know it.
+  const auto require_provenance = [&](pugi::xml_node at, std::string_view what) {
+    if (*version_number < 2) xml.fail(at, fmt::format("{} needs version 2 (this file says version 1)", what));
+  };
   for (pugi::xml_attribute attribute : root.attributes()) {
     const std::string_view name = attribute.name();
-    if (name != "version" && name != "expression" && name != "subjects")
+    if (name == "points") require_provenance(root, "the attribute points");
+    else if (name != "version" && name != "expression" && name != "subjects")
       xml.fail(root, fmt::format("unknown attribute \"{}\"", name));
   }
-  const std::string_view version = xml.text(root, "version");
-  if (version != std::to_string(fdt_format_version))
-    xml.fail(root, fmt::format("version \"{}\" is not supported (this build reads version {})", version,
-                               fdt_format_version));
   std::string expression(xml.text(root, "expression"));
   std::optional<int> subjects;
   if (root.attribute("subjects")) subjects = xml.integer(root, "subjects");
+  std::optional<FittedPoints> points;
+  if (root.attribute("points")) {
+    points = parse_fitted_points(root.attribute("points").value());
+    if (!points) xml.fail(root, fmt::format("points \"{}\" is neither \"fap\" nor \"dense\"", root.attribute("points").value()));
+  }
 
   FdtBuilder builder(file);
+  std::vector<FdtSource> sources;
+  std::string licence, note;
   for (pugi::xml_node child : root.children()) {
     if (!is_blank_text(child)) xml.fail(root, fmt::format("unexpected text \"{}\"", trim(child.value())));
     if (child.type() != pugi::node_element) continue;
-    if (std::string_view(child.name()) != "region") xml.fail(child, "unknown element (expected <region>)");
-    const int number = xml.integer(child, "number");
-    std::optional<FdtParameters> std_dev;
-    const FdtParameters parameters = read_parameters(xml, child, &std_dev);
-    builder.add(number, parameters, std_dev, xml.where(child));
+    const std::string_view name = child.name();
+    if (name == "source") {
+      require_provenance(child, "<source>");
+      sources.push_back(read_source(xml, child, sources));
+    } else if (name == "licence" || name == "note") {
+      require_provenance(child, fmt::format("<{}>", name));
+      std::string& target = name == "licence" ? licence : note;
+      if (!target.empty()) xml.fail(child, fmt::format("a second <{}>", name));
+      target = element_text(xml, child);
+    } else if (name == "region") {
+      const int number = xml.integer(child, "number");
+      std::optional<FdtParameters> std_dev;
+      const FdtParameters parameters = read_parameters(xml, child, &std_dev);
+      builder.add(number, parameters, std_dev, xml.where(child));
+    } else {
+      xml.fail(child, *version_number < 2 ? "unknown element (expected <region>)"
+                                          : "unknown element (expected <region>, <source>, <licence> or <note>)");
+    }
   }
-  return builder.finish(std::move(expression), subjects, xml.where(root));
+  Fdt table = builder.finish(std::move(expression), subjects, xml.where(root));
+  table.points = points;
+  table.sources = std::move(sources);
+  table.licence = std::move(licence);
+  table.note = std::move(note);
+  return table;
 }
 
 std::string format_fdt_xml(const Fdt& table) {
@@ -97,9 +161,25 @@ std::string format_fdt_xml(const Fdt& table) {
   declaration.append_attribute("version").set_value("1.0");
   declaration.append_attribute("encoding").set_value("UTF-8");
   pugi::xml_node root = document.append_child("fdt");
-  root.append_attribute("version").set_value(fdt_format_version);
+  root.append_attribute("version").set_value(has_provenance(table) ? 2 : 1);
   root.append_attribute("expression").set_value(table.expression.c_str());
   if (table.subjects) root.append_attribute("subjects").set_value(*table.subjects);
+  if (table.points) root.append_attribute("points").set_value(std::string(to_string(*table.points)).c_str());
+  for (const FdtSource& source : table.sources) {
+    pugi::xml_node node = root.append_child("source");
+    node.append_attribute("id").set_value(source.id.c_str());
+    const auto optional_attribute = [&](const char* name, const std::string& value) {
+      if (!value.empty()) node.append_attribute(name).set_value(value.c_str());
+    };
+    optional_attribute("kind", source.kind);
+    optional_attribute("label", source.label);
+    if (source.subjects) node.append_attribute("subjects").set_value(*source.subjects);
+    optional_attribute("origin", source.origin);
+    optional_attribute("licence", source.licence);
+    if (!source.detail.empty()) node.text().set(source.detail.c_str());
+  }
+  if (!table.licence.empty()) root.append_child("licence").text().set(table.licence.c_str());
+  if (!table.note.empty()) root.append_child("note").text().set(table.note.c_str());
 
   const NumberStyle style = lossless_style(all_parameters(table));
   const NumberStyle std_style = lossless_style(all_std(table));

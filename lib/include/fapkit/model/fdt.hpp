@@ -14,13 +14,41 @@
 namespace fapkit {
 
 inline constexpr int fdt_region_count = 16;
-inline constexpr int fdt_format_version = 1;
+// The newest XML version this build writes and reads. Version 1 (expression, subjects,
+// regions) is still read, and is what a table without provenance is written as.
+inline constexpr int fdt_format_version = 2;
 
 using FdtParameters = std::array<double, quadratic_parameter_count>;  // a1..a6, b1..b6
+
+// Which points a table was fitted on, so that a comparison uses the points both sides know.
+//   fap:   the feature points that in-plane FAPs move, the only ones a FAP stream carries;
+//          elsewhere the maps extrapolate.
+//   dense: every point of every region (markers, landmarks).
+enum class FittedPoints { fap, dense };
+std::string_view to_string(FittedPoints points);
+// "fap", "dense"; nullopt otherwise.
+std::optional<FittedPoints> parse_fitted_points(std::string_view name);
+
+// One source a table was built from (format version 2).
+struct FdtSource {
+  std::string id;               // unique within the table: a path below its corpus, a citation key
+  std::string kind;             // what it is: "fap-stream", "lexicon", "table", "landmarks", ...
+  std::string label;            // what the source calls the expression ("smile", "happy-for")
+  std::optional<int> subjects;  // subjects behind the source itself (Table I: 12)
+  std::string origin;           // the project, repository or publication it comes from
+  std::string licence;          // the source's licence
+  std::string detail;           // how it was used (which frame, which action units)
+  friend bool operator==(const FdtSource&, const FdtSource&) = default;
+};
 
 struct Fdt {
   std::string expression;
   std::optional<int> subjects;  // how many per-subject tables were averaged
+  // Provenance (format version 2; all empty in version 1 files).
+  std::optional<FittedPoints> points;
+  std::vector<FdtSource> sources;
+  std::string licence;  // the table's own licence situation
+  std::string note;     // how it was built
   std::array<QuadraticMap, fdt_region_count> regions;  // regions[k - 1] is region k
   // Per-parameter standard deviation over the subjects, when known; [k - 1] is region k.
   std::optional<std::array<FdtParameters, fdt_region_count>> std_dev;
@@ -59,9 +87,12 @@ std::string format_fdt(const Fdt& table, FdtFormat format, int decimals);
 // or an unknown extension.
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format = {});
 
+// True when the table carries provenance, which needs format version 2.
+bool has_provenance(const Fdt& table);
+
 // The mean table over subjects: parameter means, their sample standard deviation (divided
 // by n - 1; absent for a single table) and subjects = the number of tables. The tables'
-// own std and subject counts are not used. Throws InvalidArgument on an empty list or
+// own std, subject counts and provenance are not used. Throws InvalidArgument on an empty list or
 // tables of different expressions.
 Fdt mean_fdt(const std::vector<Fdt>& tables);
 
