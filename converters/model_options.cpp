@@ -63,4 +63,8 @@ std::string FrameOptions::describe(const ChosenFrame& chosen) const {
   return fmt::format("apex, frame {}", chosen.frame.number);
 }
 
+void add_library_option(CLI::App& command, std::string& folder) {
+  command.add_option("--library", folder, "A folder of .fdt expression tables (default: the built-in library)");
+}
+
 }  // namespace fapkit::cli

@@ -47,4 +47,7 @@ struct FrameOptions {
   std::string describe(const ChosenFrame& chosen) const;
 };
 
+// --library DIR: a folder of .fdt files to use instead of the built-in expression library.
+void add_library_option(CLI::App& command, std::string& folder);
+
 }  // namespace fapkit::cli

@@ -1,9 +1,9 @@
 file(GLOB_RECURSE FAPKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB FAPKIT_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.xml)
+file(GLOB_RECURSE FAPKIT_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.xml ${PROJECT_SOURCE_DIR}/specs/*.fdt)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_specs.cpp)
 add_custom_command(
   OUTPUT ${embedded}
-  COMMAND ${CMAKE_COMMAND} "-DSPECS=${FAPKIT_SPECS}" -DOUTPUT=${embedded} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMAND ${CMAKE_COMMAND} "-DSPECS=${FAPKIT_SPECS}" -DSPECS_DIR=${PROJECT_SOURCE_DIR}/specs -DOUTPUT=${embedded} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${FAPKIT_SPECS} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding specs/ into the library"
   VERBATIM)

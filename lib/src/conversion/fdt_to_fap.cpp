@@ -29,15 +29,36 @@ double envelope(const AnimationOptions& options, double t) {
   return 0;
 }
 
-FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options) {
+void check_animation_options(const AnimationOptions& options) {
   if (!(options.fps > 0) || !std::isfinite(options.fps))
     throw InvalidArgument({}, "fps must be a positive number");
-  if (!(options.onset >= 0 && options.hold >= 0 && options.offset >= 0))
+  if (!(options.onset >= 0 && options.hold >= 0 && options.offset >= 0) ||
+      !std::isfinite(options.onset + options.hold + options.offset))
     throw InvalidArgument({}, "onset, hold and offset must be non-negative seconds");
   if (!std::isfinite(options.intensity)) throw InvalidArgument({}, "intensity must be a finite number");
+}
+
+FapFrame weighted_faps(std::span<const WeightedFaps> parts) {
+  FapFrame sum;
+  for (const WeightedFaps& part : parts)
+    for (int fap = 3; fap <= fap_count; ++fap)
+      if (part.faps->has(fap)) sum.set(fap, sum.value(fap) + part.weight * part.faps->value(fap));
+  return sum;
+}
+
+void round_for_stream(FapFrame& frame) {
+  for (int fap = 3; fap <= fap_count; ++fap) {
+    if (!frame.has(fap)) continue;
+    double value = std::round(frame.value(fap));
+    if (!fap_info(fap).bidirectional && value < 0) value = 0;
+    frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
+  }
+}
+
+FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options) {
+  check_animation_options(options);
   const double duration = options.onset + options.hold + options.offset;
-  if (!std::isfinite(duration) || duration * options.fps > 1e8)
-    throw InvalidArgument({}, "the animation would be longer than 10^8 frames");
+  if (duration * options.fps > 1e8) throw InvalidArgument({}, "the animation would be longer than 10^8 frames");
 
   const FapFrame apex = converter.convert(table);
   FapStream stream;
@@ -47,15 +68,10 @@ FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, cons
   const auto last = static_cast<long long>(std::llround(duration * options.fps));
   stream.frames.reserve(static_cast<std::size_t>(last + 1));
   for (long long index = 0; index <= last; ++index) {
-    const double weight = envelope(options, static_cast<double>(index) / options.fps) * options.intensity;
-    FapFrame frame;
+    const WeightedFaps part{envelope(options, static_cast<double>(index) / options.fps) * options.intensity, &apex};
+    FapFrame frame = weighted_faps({&part, 1});
+    round_for_stream(frame);
     frame.number = index;
-    for (int fap = 3; fap <= fap_count; ++fap) {
-      if (!apex.has(fap)) continue;
-      double value = std::round(weight * apex.value(fap));
-      if (!fap_info(fap).bidirectional && value < 0) value = 0;
-      frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
-    }
     stream.frames.push_back(frame);
   }
   stream.header.declared_frames = last + 1;

@@ -4,6 +4,7 @@
 // Each region's map moves the region's owned points of the normalised neutral face
 // (point_motion); each representable FAP reads its point's displacement along its step.
 // FAPs a 2D model cannot give (depth, rotations) stay unmasked.
+#include <span>
 #include <vector>
 
 #include "fapkit/conversion/face_rig.hpp"
@@ -46,6 +47,23 @@ struct AnimationOptions {
 // The envelope weight (0..1) at time t seconds: a raised-cosine onset, a hold, a
 // raised-cosine offset.
 double envelope(const AnimationOptions& options, double t);
+
+// Throws InvalidArgument for fps <= 0 or not finite, negative durations or a non-finite
+// intensity, naming the option.
+void check_animation_options(const AnimationOptions& options);
+
+// A table's FAP values (FdtToFapConverter::convert) with the weight it takes in a frame.
+struct WeightedFaps {
+  double weight = 0;
+  const FapFrame* faps = nullptr;
+};
+// The weighted sum of the parts' values: every FAP 3..68 that a part sets, unrounded. Since
+// a table's FAP values are linear in its displacements, this is the FAP frame of the blend
+// P_identity + sum of weight x (P - P_identity): exactly linear in each weight.
+FapFrame weighted_faps(std::span<const WeightedFaps> parts);
+// Rounds every low-level value as a .fap file carries it; negative values of unidirectional
+// FAPs (open_jaw, lift cheek) become 0.
+void round_for_stream(FapFrame& frame);
 
 // An animation of the table: round((onset + hold + offset) * fps) + 1 frames numbered from 0,
 // each FAP value = round(envelope x intensity x apex value), which is exactly the FDT blended

@@ -1,0 +1,140 @@
+#pragma once
+// Which expression of a library an input shows (docs/recognition.md).
+//
+// Everything is compared where FDTs carry signal: the positions they give a face's points
+// (the parameters themselves are nearly uncorrelated between subjects of one expression). An
+// input (a FAP frame, an FDT) and each library table become point motions on one prepared
+// face: the displacement of every point a region owns, in the pupil frame, and which of those
+// points each side knows. Intensity is factored out: the table's motion is scaled by the s >= 0
+// that brings it closest to the input's (least squares over the points both know), so an
+// expression at half intensity is still that expression, with s = 0.5. The distance is what
+// is left, relative to the input's own motion: |u - s v| / |u|, 0 for a perfect match, 1 when
+// the table explains none of it (norms weighted per region, see PointWeights).
+#include <bitset>
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/frame_choice.hpp"
+#include "fapkit/expressions/library.hpp"
+#include "fapkit/streams/fap_stream.hpp"
+
+namespace fapkit {
+
+// Where an input or a table moves the points that regions own, and which of them it knows.
+struct PointMotion {
+  RigPoints displacement{};  // normalised units; zero where unknown
+  std::bitset<feature_point_count> known;
+
+  // The largest displacement of a known point (0 when none is known).
+  double largest() const;
+  // The root mean square displacement over the known points that are also in `on`.
+  double rms(const std::bitset<feature_point_count>& on) const;
+};
+
+// The owned points of the rig that an in-plane FAP moves: the points a FAP stream can carry.
+std::bitset<feature_point_count> fap_carried_points(const FaceRig& rig);
+
+// A table's motion. It knows the owned points of the rig that its fit saw: with points="fap",
+// those an in-plane FAP moves (elsewhere its maps extrapolate); otherwise all of them.
+PointMotion table_motion(const FaceRig& rig, const Fdt& table);
+// A frame's motion, exactly as its in-plane FAPs move the rig's points (no fit): it knows the
+// owned points that a FAP present in the frame moves (observable_points).
+PointMotion frame_motion(const FaceRig& rig, const FapFrame& frame);
+
+struct IntensityFit {
+  double distance = 1;   // |u - s v| / |u| over the common points
+  double intensity = 0;  // s >= 0: the table's motion times s is nearest the input's
+  std::size_t points = 0;  // points both know
+};
+// How the points count in a distance. per_region: each point weighs 1 / (the number of points
+// of its region that both sides know), so that every region the paper fits counts once and the
+// lips' sixteen points do not outvote the brows' six. per_point: every point counts once.
+enum class PointWeights { per_region, per_point };
+
+IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table,
+                           PointWeights weights = PointWeights::per_region);
+
+struct ClassifyOptions {
+  PointWeights weights = PointWeights::per_region;
+  // An input whose known points all move less than this (normalised units: 1 = half the
+  // pupil distance, so 0.02 is 0.63 mm on the built-in face) is neutral.
+  double neutral_threshold = 0.02;
+};
+
+struct ExpressionMatch {
+  std::string expression;
+  double distance = 1;
+  double intensity = 0;
+  std::size_t points = 0;
+};
+
+struct Classification {
+  bool neutral = false;
+  double motion = 0;  // PointMotion::largest of the input
+  std::vector<ExpressionMatch> ranking;  // nearest first; equal distances in name order
+  // The second-nearest distance less the nearest (0 with fewer than two tables).
+  double margin() const;
+};
+
+// Prepares every table's motion once; classify() is then a few dot products per table.
+class ExpressionClassifier {
+ public:
+  ExpressionClassifier(const ExpressionLibrary& library, FaceRig rig, ClassifyOptions options = {});
+
+  Classification classify(const PointMotion& input) const;
+  Classification classify(const FapFrame& frame) const { return classify(frame_motion(rig_, frame)); }
+  Classification classify(const Fdt& table) const { return classify(table_motion(rig_, table)); }
+
+  const FaceRig& rig() const { return rig_; }
+  const ClassifyOptions& options() const { return options_; }
+
+ private:
+  FaceRig rig_;
+  ClassifyOptions options_;
+  std::vector<std::pair<std::string, PointMotion>> tables_;
+};
+
+// The plateau that recognition and the library take from a stream: the frames around the
+// apex with at least half its motion (the peak's full width at half maximum). An expression
+// is held while speech moves the mouth over it; at 80% of the apex the run shrinks to the few
+// frames where the jaw opens widest, at half it spans the held expression and its per-FAP
+// median keeps the expression rather than one syllable.
+inline constexpr PlateauOptions expression_plateau{.fraction = 0.5};
+
+struct SegmentOptions {
+  double threshold = ClassifyOptions{}.neutral_threshold;  // motion that starts a segment
+  std::size_t min_frames = 5;  // shorter runs are blinks and twitches, not expressions
+  PlateauOptions plateau = expression_plateau;
+};
+
+// A run of consecutive frames whose motion (PointMotion::largest) is at least the threshold,
+// and its plateau. Indices count frames from 0.
+struct Segment {
+  std::size_t first = 0, last = 0;
+  Plateau plateau;
+};
+
+// Finds segments in one pass over a stream read a frame at a time: the frames of a segment go
+// into a PlateauFinder (bounded memory), and each segment is handed to `visit` when it ends.
+class SegmentFinder {
+ public:
+  using Visit = std::function<void(const Segment&)>;
+  SegmentFinder(const FapToFdtConverter& converter, SegmentOptions options, Visit visit);
+  void add(const FapFrame& frame);
+  // Ends the segment still open at the end of the stream.
+  void finish();
+
+ private:
+  void close();
+  const FapToFdtConverter* converter_;
+  SegmentOptions options_;
+  Visit visit_;
+  std::size_t frames_ = 0, first_ = 0;
+  std::optional<PlateauFinder> open_;
+};
+
+}  // namespace fapkit

@@ -1,0 +1,138 @@
+#include "fapkit/expressions/recognition.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fapkit/conversion/fap_geometry.hpp"
+
+namespace fapkit {
+
+namespace {
+
+using PointSet = std::bitset<feature_point_count>;
+
+PointSet owned_points(const FaceRig& rig) {
+  PointSet owned;
+  for (int region = 1; region <= region_count; ++region)
+    for (int point : rig.owned(region)) owned.set(std::size_t(point));
+  return owned;
+}
+
+}  // namespace
+
+PointSet fap_carried_points(const FaceRig& rig) {
+  PointSet carried;
+  for (int fap : rig.in_plane_faps())
+    for (const FapStep& step : rig.steps(fap)) carried.set(std::size_t(step.point));
+  return carried & owned_points(rig);
+}
+
+double PointMotion::largest() const {
+  double largest = 0;
+  for (std::size_t p = 0; p < known.size(); ++p)
+    if (known[p]) largest = std::max(largest, norm(displacement[p]));
+  return largest;
+}
+
+double PointMotion::rms(const std::bitset<feature_point_count>& on) const {
+  double sum = 0;
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < known.size(); ++p)
+    if (known[p] && on[p]) sum += dot(displacement[p], displacement[p]), ++count;
+  return count > 0 ? std::sqrt(sum / double(count)) : 0.0;
+}
+
+PointMotion table_motion(const FaceRig& rig, const Fdt& table) {
+  PointMotion motion;
+  motion.known = table.points == FittedPoints::fap ? fap_carried_points(rig) : owned_points(rig);
+  for (std::size_t p = 0; p < motion.known.size(); ++p)
+    if (motion.known[p]) motion.displacement[p] = point_motion(rig, table, int(p));
+  return motion;
+}
+
+PointMotion frame_motion(const FaceRig& rig, const FapFrame& frame) {
+  PointMotion motion;
+  motion.known = observable_points(frame) & owned_points(rig);
+  for (int fap : rig.in_plane_faps()) {
+    if (!frame.has(fap)) continue;
+    for (const FapStep& step : rig.steps(fap))
+      if (motion.known[std::size_t(step.point)])
+        motion.displacement[std::size_t(step.point)] = motion.displacement[std::size_t(step.point)] +
+                                                        frame.value(fap) * step.normalised;
+  }
+  return motion;
+}
+
+IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table, PointWeights weights) {
+  const PointSet common = input.known & table.known;
+  std::array<int, region_count + 1> per_region{};
+  for (std::size_t p = 0; p < common.size(); ++p)
+    if (common[p]) ++per_region[std::size_t(rig.regions().owner(int(p)))];
+  double uu = 0, uv = 0, vv = 0;
+  IntensityFit fit;
+  for (std::size_t p = 0; p < common.size(); ++p) {
+    if (!common[p]) continue;
+    const double w = weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0;
+    const Vec2 u = input.displacement[p], v = table.displacement[p];
+    uu += w * dot(u, u), uv += w * dot(u, v), vv += w * dot(v, v);
+    ++fit.points;
+  }
+  if (uu == 0) return fit;
+  fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
+  // |u - s v|^2 = uu - 2 s uv + s^2 vv, never below 0 but for rounding.
+  const double left = uu - 2 * fit.intensity * uv + fit.intensity * fit.intensity * vv;
+  fit.distance = std::sqrt(std::max(0.0, left) / uu);
+  return fit;
+}
+
+double Classification::margin() const { return ranking.size() < 2 ? 0.0 : ranking[1].distance - ranking[0].distance; }
+
+ExpressionClassifier::ExpressionClassifier(const ExpressionLibrary& library, FaceRig rig, ClassifyOptions options)
+    : rig_(std::move(rig)), options_(options) {
+  for (const Fdt& table : library.tables()) tables_.emplace_back(table.expression, table_motion(rig_, table));
+}
+
+Classification ExpressionClassifier::classify(const PointMotion& input) const {
+  Classification result;
+  result.motion = input.largest();
+  result.neutral = result.motion < options_.neutral_threshold;
+  for (const auto& [name, motion] : tables_) {
+    const IntensityFit fit = fit_intensity(rig_, input, motion, options_.weights);
+    result.ranking.push_back({name, fit.distance, fit.intensity, fit.points});
+  }
+  // Tables come in name order; a stable sort keeps it among equal distances.
+  std::stable_sort(result.ranking.begin(), result.ranking.end(),
+                   [](const ExpressionMatch& a, const ExpressionMatch& b) { return a.distance < b.distance; });
+  return result;
+}
+
+SegmentFinder::SegmentFinder(const FapToFdtConverter& converter, SegmentOptions options, Visit visit)
+    : converter_(&converter), options_(options), visit_(std::move(visit)) {}
+
+void SegmentFinder::add(const FapFrame& frame) {
+  const bool moving = frame_motion(converter_->rig(), frame).largest() >= options_.threshold;
+  if (moving && !open_) {
+    open_.emplace(*converter_, options_.plateau);
+    first_ = frames_;
+  }
+  if (!moving && open_) close();
+  if (open_) open_->add(frame);
+  ++frames_;
+}
+
+void SegmentFinder::finish() {
+  if (open_) close();
+}
+
+void SegmentFinder::close() {
+  const std::size_t length = frames_ - first_;
+  if (length >= options_.min_frames) {
+    Segment segment{first_, frames_ - 1, open_->result()};
+    // The finder counts the segment's frames from 0; the stream counts from its start.
+    segment.plateau.apex += first_, segment.plateau.first += first_, segment.plateau.last += first_;
+    visit_(segment);
+  }
+  open_.reset();
+}
+
+}  // namespace fapkit
