@@ -38,8 +38,8 @@ void check_animation_options(const AnimationOptions& options) {
   if (!std::isfinite(options.intensity)) throw InvalidArgument({}, "intensity must be a finite number");
 }
 
-FapFrame weighted_faps(std::span<const WeightedFaps> parts) {
-  FapFrame sum;
+FapFrame weighted_faps(std::span<const WeightedFaps> parts, FapFrame base) {
+  FapFrame sum = std::move(base);
   for (const WeightedFaps& part : parts)
     for (int fap = 3; fap <= fap_count; ++fap)
       if (part.faps->has(fap)) sum.set(fap, sum.value(fap) + part.weight * part.faps->value(fap));

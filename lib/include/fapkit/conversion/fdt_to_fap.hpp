@@ -57,10 +57,12 @@ struct WeightedFaps {
   double weight = 0;
   const FapFrame* faps = nullptr;
 };
-// The weighted sum of the parts' values: every FAP 3..68 that a part sets, unrounded. Since
-// a table's FAP values are linear in its displacements, this is the FAP frame of the blend
-// P_identity + sum of weight x (P - P_identity): exactly linear in each weight.
-FapFrame weighted_faps(std::span<const WeightedFaps> parts);
+// base plus the weighted sum of the parts' values: every FAP 3..68 that base or a part sets,
+// unrounded. Since a table's FAP values are linear in its displacements, this is the FAP frame
+// of the blend P_identity + sum of weight x (P - P_identity): exactly linear in each weight.
+// (A base of FdtToFapConverter::convert(Fdt{}), every FAP the converter gives at 0, keeps them
+// all set where no part is.)
+FapFrame weighted_faps(std::span<const WeightedFaps> parts, FapFrame base = {});
 // Rounds every low-level value as a .fap file carries it; negative values of unidirectional
 // FAPs (open_jaw, lift cheek) become 0.
 void round_for_stream(FapFrame& frame);

@@ -1,0 +1,138 @@
+// fapkit classify INPUT... [--library DIR] [--format table|csv] [--face FACE] [--all]: which
+// expression of the library a FAP stream (its plateau, or each segment with --all) or an FDT shows.
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "fapkit/core/file_kind.hpp"
+#include "fapkit/expressions/recognition.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "model_options.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::vector<std::string> inputs;
+  std::string library, format = "table", unmasked;
+  bool all = false;
+  double threshold = ClassifyOptions{}.neutral_threshold;
+  ModelOptions model;
+};
+
+struct Row {
+  std::string input, what;  // what: which frames or table
+  Classification result;
+};
+
+void print_table(const Row& row, double threshold) {
+  const Classification& r = row.result;
+  if (r.neutral)
+    fmt::print("{}: neutral (no known point moves {} or more; the largest moves {:.4f}); {}\n", row.input, threshold,
+               r.motion, row.what);
+  else
+    fmt::print("{}: {}; {}\n", row.input, r.ranking.front().expression, row.what);
+  fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", "expression", "distance", "intensity", "points");
+  for (const ExpressionMatch& match : r.ranking)
+    fmt::print("  {:<12} {:>8.4f} {:>9.3f} {:>6}\n", match.expression, match.distance, match.intensity, match.points);
+  if (!r.neutral && r.ranking.size() > 1) fmt::print("  margin to the second: {:.4f}\n", r.margin());
+}
+
+void print_csv(const Row& row) {
+  const Classification& r = row.result;
+  const ExpressionMatch& best = r.ranking.front();
+  // A neutral input has distance 0 and intensity 0; its second is the nearest table.
+  const ExpressionMatch* second = r.neutral ? &best : r.ranking.size() > 1 ? &r.ranking[1] : nullptr;
+  const std::string input = row.input.find_first_of(",\"") == std::string::npos ? row.input : fmt::format("\"{}\"", row.input);
+  fmt::print("{},{},{:.4f},{:.3f},{},{}\n", input, r.neutral ? "neutral" : best.expression, r.neutral ? 0.0 : best.distance,
+             r.neutral ? 0.0 : best.intensity, second ? second->expression : "",
+             second ? fmt::format("{:.4f}", second->distance) : "");
+}
+
+void classify_stream(const Options& options, const std::string& input, const ExpressionClassifier& classifier,
+                     std::vector<Row>& rows) {
+  ReadOptions read;
+  read.warnings = print_warning;
+  if (options.unmasked == "hold") read.unmasked = UnmaskedPolicy::hold;
+  if (options.unmasked == "zero") read.unmasked = UnmaskedPolicy::zero;
+  FapReader reader(input, read);
+  const FapToFdtConverter converter(classifier.rig());
+  if (!options.all) {
+    const ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
+    rows.push_back({input,
+                    fmt::format("plateau median of frames {}..{} around the apex, frame {}", chosen.plateau->first,
+                                chosen.plateau->last, chosen.frame.number),
+                    classifier.classify(chosen.frame)});
+    return;
+  }
+  const SegmentOptions segments{.threshold = options.threshold};
+  std::size_t found = 0;
+  SegmentFinder finder(converter, segments, [&](const Segment& segment) {
+    ++found;
+    rows.push_back({fmt::format("{}[{}..{}]", input, segment.first, segment.last),
+                    fmt::format("segment of frames {}..{}, plateau {}..{}", segment.first, segment.last,
+                                segment.plateau.first, segment.plateau.last),
+                    classifier.classify(segment.plateau.median)});
+  });
+  // The apex too, for a stream without a segment: its largest motion says how far from neutral it gets.
+  ApexFinder apex(converter);
+  FapFrame frame;
+  while (reader.next(frame)) finder.add(frame), apex.add(frame);
+  finder.finish();
+  if (found == 0 && !apex.empty()) {
+    Classification neutral = classifier.classify(apex.frame());
+    neutral.neutral = true;
+    rows.push_back({input,
+                    fmt::format("no segment: no run of {} or more frames moves {} or more", segments.min_frames,
+                                options.threshold),
+                    neutral});
+  }
+}
+
+int run(const Options& options) {
+  const FaceRig rig = options.model.load_rig();
+  const ExpressionLibrary library = expression_library(options.library);
+  const ExpressionClassifier classifier(library, rig, {.neutral_threshold = options.threshold});
+  if (options.format == "csv") fmt::print("input,expression,distance,intensity,second,second_distance\n");
+  for (const std::string& input : options.inputs) {
+    std::vector<Row> rows;
+    const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);
+    if (file_kind_info(kind).family == FileFamily::fdt) {
+      const Fdt table = read_fdt(input);
+      rows.push_back({input, fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),
+                      classifier.classify(table)});
+    } else {
+      require_family(kind, FileFamily::stream, input);
+      classify_stream(options, input, classifier, rows);
+    }
+    for (const Row& row : rows) options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
+  }
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("inputs", options->inputs, "FAP streams (their plateau) or FDTs")->required();
+  add_library_option(command, options->library);
+  command.add_option("--format", options->format, "table or csv")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"table", "csv"}));
+  command.add_flag("--all", options->all, "Each segment of a stream (a run of frames that move), not only its plateau");
+  command.add_option("--unmasked", options->unmasked,
+                     "How to read FAPs a frame does not set: hold or zero (default: unknown, left out)")
+      ->check(CLI::IsMember({"hold", "zero"}));
+  command.add_option("--threshold", options->threshold,
+                     "Neutral below this motion (normalised units; also what starts a segment)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  options->model.add_to(command);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"classify", "Which expression of the library a stream or a table shows", setup};
+
+}  // namespace
+}  // namespace fapkit::cli
