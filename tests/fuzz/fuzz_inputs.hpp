@@ -7,6 +7,7 @@
 // failure), and so does a broken promise of the API that an accepted input reveals
 // (violated() throws std::logic_error).
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
 #include <sstream>
@@ -18,6 +19,8 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/core/error.hpp"
+#include "fapkit/expressions/animation_script.hpp"
+#include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/model/fdt.hpp"
@@ -171,6 +174,42 @@ inline void regions(std::string_view input) {
   exercise_conversions(default_face(), set);
 }
 
+// A script that parses has events with finite, non-negative times; its named events (paths are
+// not followed: a fuzzer must not read files) animate with the built-in library, every frame
+// setting the same FAPs with finite values.
+inline void animation_script(std::string_view input) {
+  AnimationScript script;
+  if (!accepted([&] { script = parse_animation_script(input, "fuzz.txt"); })) return;
+  if (script.events.empty()) violated("a script without events was accepted");
+  for (const ScriptEvent& event : script.events)
+    if (!(event.start >= 0) || !std::isfinite(event.end())) violated("an event starts before 0 or never ends");
+  std::erase_if(script.events, [](const ScriptEvent& event) { return event.is_path; });
+  if (script.events.empty()) return;
+  static const FdtToFapConverter converter(default_rig());
+  accepted([&] {
+    ScriptAnimator animator(script, builtin_expression_library(), converter, 25);
+    FapFrame frame;
+    for (int i = 0; i < 4 && animator.next(frame); ++i)
+      for (int fap : default_rig().representable_faps())
+        if (!frame.has(fap) || !std::isfinite(frame.value(fap))) violated("an animated frame lacks a FAP or is not finite");
+  });
+}
+
+// The same text as both lexicons of Greta; what parses chains into a frame of every FAP 3..68.
+inline void greta_lexicon(std::string_view input) {
+  const WarningSink ignore = [](const Warning&) {};
+  AuLexicon units;
+  accepted([&] { units = parse_au_lexicon(input, "aulibrary.xml", ignore); });
+  FaceLexicon lexicon;
+  if (!accepted([&] { lexicon = parse_face_lexicon(input, "facelibrary.xml", ignore); })) return;
+  for (const LexiconExpression& expression : lexicon.expressions) {
+    const ChainedExpression chained = chain_expression(expression, units);
+    for (int fap = 3; fap <= fap_count; ++fap)
+      if (!chained.frame.has(fap)) violated("a chained expression leaves a low-level FAP unset");
+    if (chained.frame.has(1) || chained.frame.has(2)) violated("a chained expression sets FAP 1 or 2");
+  }
+}
+
 struct Target {
   std::string_view name;  // also the folder of its reproducers under tests/data/fuzz/
   void (*run)(std::string_view input);
@@ -180,7 +219,8 @@ inline constexpr Target targets[] = {
     {"fap_text", fap_text},     {"fap_reader", fap_reader},         {"fdt_xml", fdt_xml},
     {"fdt_csv", fdt_csv},       {"fdt_table", fdt_table},           {"face_xml", face_xml},
     {"face_csv", face_csv},     {"greta_fdps", greta_fdps},         {"greta_vertices", greta_vertices},
-    {"visage_fdp", visage_fdp}, {"regions", regions},
+    {"visage_fdp", visage_fdp}, {"regions", regions},           {"animation_script", animation_script},
+    {"greta_lexicon", greta_lexicon},
 };
 
 inline const Target* find_target(std::string_view name) {
