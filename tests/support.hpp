@@ -60,6 +60,8 @@ CommandResult run_fapkit(const std::vector<std::string>& args);
 pugi::xml_document parse_xml(const std::string& text, const std::string& root);
 
 std::string read_text(const fs::path& path);
+// The lines of a text, without their line ends.
+std::vector<std::string> lines_of(const std::string& text);
 void write_text(const fs::path& path, const std::string& text);
 
 }  // namespace fapkit::test

@@ -45,13 +45,6 @@ std::vector<std::string> words(const std::string& text) {
   return out;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 std::string smile_path() { return (source_dir() / "samples" / "smile.fdt").string(); }
 std::string smile_text() { return read_text(smile_path()); }
 

@@ -119,7 +119,7 @@ ScriptAnimator::ScriptAnimator(const AnimationScript& script, const ExpressionLi
       try {
         table = event.is_path ? read_fdt((folder / event.target).string()) : library.get(event.target);
       } catch (const Error& error) {
-        throw ParseError(event.where, error.what());
+        throw ParseError(event.where, event.is_path ? fmt::format("cannot read the table: {}", error.what()) : error.message());
       }
       tables_.push_back(std::make_unique<FapFrame>(converter.convert(table)));
       faps = tables_.back().get();

@@ -68,20 +68,28 @@ IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const P
   std::array<int, region_count + 1> per_region{};
   for (std::size_t p = 0; p < common.size(); ++p)
     if (common[p]) ++per_region[std::size_t(rig.regions().owner(int(p)))];
+  const auto weight = [&](std::size_t p) {
+    return weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0;
+  };
   double uu = 0, uv = 0, vv = 0;
   IntensityFit fit;
+  fit.points = common.count();
   for (std::size_t p = 0; p < common.size(); ++p) {
     if (!common[p]) continue;
-    const double w = weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0;
     const Vec2 u = input.displacement[p], v = table.displacement[p];
-    uu += w * dot(u, u), uv += w * dot(u, v), vv += w * dot(v, v);
-    ++fit.points;
+    uu += weight(p) * dot(u, u), uv += weight(p) * dot(u, v), vv += weight(p) * dot(v, v);
   }
   if (uu == 0) return fit;
   fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
-  // |u - s v|^2 = uu - 2 s uv + s^2 vv, never below 0 but for rounding.
-  const double left = uu - 2 * fit.intensity * uv + fit.intensity * fit.intensity * vv;
-  fit.distance = std::sqrt(std::max(0.0, left) / uu);
+  // The residual summed point by point: uu - 2 s uv + s^2 vv would lose half the digits to
+  // cancellation for a near-perfect match.
+  double left = 0;
+  for (std::size_t p = 0; p < common.size(); ++p) {
+    if (!common[p]) continue;
+    const Vec2 r = input.displacement[p] - fit.intensity * table.displacement[p];
+    left += weight(p) * dot(r, r);
+  }
+  fit.distance = std::sqrt(left / uu);
   return fit;
 }
 

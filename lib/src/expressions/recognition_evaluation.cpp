@@ -115,4 +115,12 @@ std::string format_recognition_evaluation(const RecognitionEvaluation& evaluatio
   return out;
 }
 
+std::string with_generated_section(std::string_view text, std::string_view section, const std::string& file) {
+  const std::size_t begin = text.find(generated_begin), end = text.find(generated_end);
+  if (begin == std::string_view::npos || end == std::string_view::npos || end < begin)
+    throw InvalidArgument({file}, fmt::format("no section between \"{}\" and \"{}\"", generated_begin, generated_end));
+  const std::size_t after_begin = begin + generated_begin.size();
+  return fmt::format("{}\n\n{}\n{}", text.substr(0, after_begin), section, text.substr(end));
+}
+
 }  // namespace fapkit

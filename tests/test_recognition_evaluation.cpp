@@ -1,0 +1,65 @@
+// Leave-one-source-out recognition over the library's own sources, and the numbers that
+// docs/recognition.md shows.
+#include <algorithm>
+#include <string>
+
+#include "fapkit/expressions/library_build.hpp"
+#include "fapkit/expressions/recognition_evaluation.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+const std::vector<LibrarySample>& samples() {
+  static const std::vector<LibrarySample> loaded = load_library_samples(
+      {corpus_dir().string(), (source_dir() / "samples" / "smile.fdt").string()}, default_rig());
+  return loaded;
+}
+
+}  // namespace
+
+TEST_CASE("a held-out source is in no table it is classified by") {
+  FAPKIT_REQUIRE_CORPUS();
+  for (const LibrarySample& sample : samples()) {
+    if (sample.expression.empty()) continue;
+    CAPTURE(sample.source.id);
+    const std::vector<Fdt> tables = build_library_tables(samples(), default_rig(), sample.source.id);
+    for (const Fdt& table : tables)
+      for (const FdtSource& source : table.sources) CHECK(source.id != sample.source.id);
+    // The other expressions' tables are the whole library's.
+    const std::vector<Fdt> whole = build_library_tables(samples(), default_rig());
+    for (const Fdt& table : tables)
+      if (table.expression != sample.expression)
+        CHECK(table == *std::find_if(whole.begin(), whole.end(), [&](const Fdt& t) { return t.expression == table.expression; }));
+  }
+}
+
+TEST_CASE("leave-one-source-out: the confusion matrix and accuracy that docs/recognition.md shows") {
+  FAPKIT_REQUIRE_CORPUS();
+  const RecognitionEvaluation evaluation = evaluate_recognition(samples(), default_rig());
+  const RecognitionEvaluation per_point = evaluate_recognition(samples(), default_rig(), {.weights = PointWeights::per_point});
+  CHECK(evaluation.total() == 11);
+  CHECK(evaluation.outside.size() == 7);
+  int counted = 0;
+  for (int e = 1; e <= 6; ++e) counted += evaluation.count(e);
+  CHECK(counted == 11);
+  // The expressions with one source cannot be recognised once it is held out.
+  for (const HeldOutResult& row : evaluation.held_out)
+    if (!row.truth_has_table) CHECK(row.predicted != row.truth);
+  MESSAGE("recognised: " << evaluation.total_correct() << " of " << evaluation.total() << " (per point: "
+                         << per_point.total_correct() << ")");
+  // The figures as measured (see the test's doc); a change to the library or the distance
+  // that moves them must update docs/recognition.md (scripts/build-expressions).
+  CHECK(evaluation.correct(1) == 3);  // joy: all three sources
+  CHECK(evaluation.total_correct() == 4);
+  CHECK(per_point.total_correct() == 3);
+
+  const fs::path doc = source_dir() / "docs" / "recognition.md";
+  const std::string text = read_text(doc);
+  const std::string section = format_recognition_evaluation(evaluation, &per_point);
+  CHECK(with_generated_section(text, section, doc.string()) == text);
+  CHECK(text.find("Leave-one-source-out: 4 of 11 sources recognised (36%)") != std::string::npos);
+  CHECK_THROWS_AS(with_generated_section("no markers", section, "x.md"), InvalidArgument);
+}
