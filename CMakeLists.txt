@@ -14,6 +14,10 @@ option(FAPKIT_BUILD_TESTS "Build the tests" ON)
 option(FAPKIT_BUILD_BENCH "Build the benchmarks" ON)
 option(FAPKIT_BUILD_CLI "Build the fapkit command" ON)
 option(FAPKIT_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(FAPKIT_BUILD_PYTHON "Build the Python module where Python, numpy and pybind11 are found" ON)
+# Debian's layout for modules installed outside the package manager (/usr/local/lib/python3/dist-packages).
+set(FAPKIT_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE PATH
+  "Where `cmake --install` puts the fapkit Python package, relative to the prefix")
 set(FAPKIT_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
 
 if(FAPKIT_SANITIZE)
@@ -45,4 +49,17 @@ if(FAPKIT_BUILD_BENCH)
 endif()
 if(FAPKIT_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
+endif()
+if(FAPKIT_BUILD_PYTHON)
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  # pybind11's own Python search fails hard where FindPython found none: ask only after it did.
+  if(Python_FOUND AND Python_NumPy_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND Python_NumPy_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "Python with numpy and pybind11 not found: the Python module is not built "
+                   "(Debian: python3-dev python3-numpy pybind11-dev)")
+  endif()
 endif()

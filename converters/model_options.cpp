@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <iterator>
 
 #include "command.hpp"
 
@@ -61,6 +62,19 @@ std::string FrameOptions::describe(const ChosenFrame& chosen) const {
     return fmt::format("plateau median of frames {}..{} around frame {}{}", chosen.plateau->first, chosen.plateau->last,
                        chosen.frame.number, chosen.plateau->cut ? " (cut at the search window)" : "");
   return fmt::format("apex, frame {}", chosen.frame.number);
+}
+
+std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt) {
+  std::string text;
+  auto out = std::back_inserter(text);
+  fmt::format_to(out, "{}: {}\n", input, which);
+  fmt::format_to(out, "  region points rank  condition  rms residual  model{}\n", "");
+  for (const RegionFitReport& region : fdt.report) {
+    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
+                   region.condition, region.rms_residual, to_string(region.model),
+                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
+  }
+  return text;
 }
 
 void add_library_option(CLI::App& command, std::string& folder) {

@@ -1,10 +1,14 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <set>
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_validate.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -71,6 +75,7 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
   CHECK(all.exit_code == 0);
   CHECK(count_lines(all.out) == files.size());
 
+  std::size_t renumbered = 0;
   for (const auto& path : files) {
     INFO(path.string());
     auto out = (dir / "out.fap").string();
@@ -78,11 +83,62 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
     REQUIRE(r.exit_code == 0);
     FapStream before = read_fap_file(path.string());
     FapStream after = read_fap_file(out);
-    CHECK(after.frames == before.frames);
     CHECK(after.dialect.mask68);
     CHECK_FALSE(after.dialect.crlf);
     CHECK(read_text(out).rfind("2.1 ", 0) == 0);
+    // Frames numbered 0..n-1, with a warning exactly where that changed a number.
+    REQUIRE(after.frames.size() == before.frames.size());
+    bool changed = false;
+    for (std::size_t i = 0; i < after.frames.size(); ++i) {
+      changed = changed || before.frames[i].number != static_cast<long long>(i);
+      CHECK(after.frames[i].number == static_cast<long long>(i));
+      before.frames[i].number = after.frames[i].number;
+    }
+    CHECK(after.frames == before.frames);
+    CHECK(contains(r.err, "[W-RENUMBERED]") == changed);
+    renumbered += changed;
+
+    // Kept on request: the same frames, numbers and all.
+    CHECK(run_fapkit({"convert", path.string(), "-o", out, "--keep-frame-numbers"}).exit_code == 0);
+    CHECK(read_fap_file(out).frames == read_fap_file(path.string()).frames);
   }
+  // The SEMAINE streams with millisecond numbers and the ones numbered from 1 or 65120.
+  CHECK(renumbered > 0);
+  MESSAGE(renumbered << " of " << files.size() << " corpus streams renumbered");
+}
+
+TEST_CASE("convert renumbers millisecond frames 0..n-1 and keeps them on request") {
+  TempDir dir;
+  const std::string m = mask_line({3});
+  write_text(dir / "ms.fap", "2.1 ms 25 3\n" + m + "\n65120 1\n" + m + "\n65160 2\n" + m + "\n65200 3\n");
+  CommandResult r = run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "out.fap").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(read_text(dir / "out.fap") == "2.1 ms 25 3\n" + m + "\n0 1\n" + m + "\n1 2\n" + m + "\n2 3\n");
+  CHECK(count_occurrences(r.err, "[W-RENUMBERED]") == 1);
+  CHECK(contains(r.err, "frame 65120 written as 0"));
+  r = run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "kept.fap").string(), "--keep-frame-numbers"});
+  CHECK(r.exit_code == 0);
+  CHECK_FALSE(contains(r.err, "W-RENUMBERED"));
+  CHECK(contains(read_text(dir / "kept.fap"), "\n65200 3\n"));
+  CHECK(run_fapkit({"convert", (dir / "ms.fap").string(), "-o", (dir / "x.fap"), "--keep-frame-numbers", "--fps", "50"})
+            .exit_code == 2);
+}
+
+// Greta's FAPFileReader reads every `--dialect greta` output of the corpus with every value
+// identical; this pins that format byte for byte: header, 69-entry masks (the 69th 0), each
+// token followed by one space, frames 0..n-1, FAP 1 / FAP 2 as single values only.
+TEST_CASE("convert --dialect greta writes exactly the format Greta's reader takes") {
+  TempDir dir;
+  write_text(dir / "in.fap", "2.1 C:\\a b\\joy 25 2 \r\n" + mask_line({1, 3, 48}) + " \r\n1 3 7 40 1 -12 3000 \r\n" +
+                                 mask_line({2, 4}) + " \r\n2 5 9 \r\n");
+  CommandResult r =
+      run_fapkit({"convert", (dir / "in.fap").string(), "-o", (dir / "g.fap").string(), "--dialect", "greta"});
+  CHECK(r.exit_code == 0);
+  const std::string expected = "2.1 C:\\a_b\\joy 25 2\n" + mask_line({3, 48}, 69) + " \n0 -12 3000 \n" +
+                               mask_line({2, 4}, 69) + " \n1 5 9 \n";
+  CHECK(read_text(dir / "g.fap") == expected);
+  CHECK(contains(r.err, "[W-GRETA-RECORD]"));
+  CHECK(contains(r.err, "[W-RENUMBERED]"));
 }
 
 TEST_CASE("convert --dialect greta and --fps") {
@@ -160,38 +216,155 @@ const std::vector<Malformed>& malformed_table() {
       {"decimal viseme field", [] { return header + test::mask_line({1}) + "\n0 1.5 2 3 1\n"; }, 3, 3,
        "integer viseme_select1"},
       {"lone integer and nothing else", [] { return std::string("960\n"); }, 2, 1, "no frames"},
+      // Well-formed, but what validate calls an error: every command refuses it at the frame.
+      {"frame numbers decrease", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n4 1 2 3\n"; },
+       5, 0, "frame numbers do not increase: frame 4 after frame 5"},
+      {"frame number repeats", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n5 1 2 3\n"; },
+       5, 0, "frame numbers do not increase"},
+      {"rotation beyond pi", [] { return header + test::mask_line({48}) + "\n0 400000\n"; }, 3, 0, "beyond +-pi"},
+      {"viseme field out of range", [] { return header + test::mask_line({1}) + "\n0 15 0 63 1\n"; }, 3, 0,
+       "viseme field out of range"},
+      {"expression field out of range", [] { return header + test::mask_line({2}) + "\n0 1 64 0 0 0 0\n"; }, 3, 0,
+       "expression field out of range"},
   };
   return table;
 }
 
 }  // namespace
 
-TEST_CASE("malformed input: exit 1, one message with line and column, no output file") {
-  REQUIRE(malformed_table().size() >= 20);
+// "file:line:column: ", or "file:line: " for a problem of a whole data line.
+std::string place(const std::string& path, const Malformed& m) {
+  return m.column > 0 ? fmt::format("{}:{}:{}: ", path, m.line, m.column) : fmt::format("{}:{}: ", path, m.line);
+}
+
+TEST_CASE("malformed input: validate says invalid with line and column") {
+  REQUIRE(malformed_table().size() >= 25);
+  for (const Malformed& m : malformed_table()) {
+    INFO(std::string(m.name));
+    TempDir in;
+    auto path = (in / "bad.fap").string();
+    write_text(path, m.text());
+    CommandResult v = run_fapkit({"validate", path});
+    INFO(v.out);
+    CHECK(v.exit_code == 1);
+    CHECK(count_lines(v.out) == 1);
+    CHECK(contains(v.out, ": invalid: " + place(path, m)));
+    CHECK(contains(v.out, m.says));
+  }
+}
+
+TEST_CASE("malformed input: every command that reads a stream exits 1 with one message and writes nothing") {
   for (const Malformed& m : malformed_table()) {
     INFO(std::string(m.name));
     TempDir in, out;
     auto path = (in / "bad.fap").string();
     write_text(path, m.text());
-    const std::string where = fmt::format("{}:{}:{}: ", path, m.line, m.column);
-
-    CommandResult v = run_fapkit({"validate", path});
-    INFO(v.out);
-    CHECK(v.exit_code == 1);
-    CHECK(count_lines(v.out) == 1);
-    CHECK(contains(v.out, where));
-    CHECK(contains(v.out, m.says));
-
-    auto target = (out / "out.fap").string();
-    CommandResult c = run_fapkit({"convert", path, "-o", target});
-    CHECK(c.exit_code == 1);
-    CHECK(contains(c.err, "fapkit: error: " + where));
-    CHECK(contains(c.err, m.says));
-    CHECK(count_occurrences(c.err, "fapkit: error: ") == 1);
-    CHECK(std::filesystem::is_empty(out.path()));
-
-    CommandResult i = run_fapkit({"info", path});
-    CHECK(i.exit_code == 1);
-    CHECK(contains(i.err, "fapkit: error: " + where));
+    const std::vector<std::vector<std::string>> commands = {
+        {"convert", path, "-o", (out / "out.fap").string()},
+        {"convert", path, "-o", (out / "out.fap").string(), "--fps", "50"},
+        {"info", path},
+        {"fap2fdt", path, "-o", (out / "out.fdt").string()},
+        {"fap2fdt", path, "--all", "-o", (out / "out.csv").string()},
+        {"roundtrip", path},
+        {"render", path, "-o", (out / "out.svg").string()},
+        {"player", path, "-o", (out / "out.html").string()},
+        {"compare", path, path},
+    };
+    for (const auto& command : commands) {
+      INFO(fmt::format("{}", fmt::join(command, " ")));
+      CommandResult r = run_fapkit(command);
+      INFO(r.err);
+      CHECK(r.exit_code == 1);
+      CHECK(contains(r.err, "fapkit: error: " + place(path, m)));
+      CHECK(contains(r.err, m.says));
+      CHECK(count_occurrences(r.err, "fapkit: error: ") == 1);
+      CHECK(std::filesystem::is_empty(out.path()));
+      CHECK(std::distance(std::filesystem::directory_iterator(in.path()), std::filesystem::directory_iterator()) == 1);
+    }
   }
+}
+
+TEST_CASE("validate FOLDER: warnings summarised by code; --verbose lists them per file") {
+  TempDir dir;
+  write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
+  write_text(dir / "b_crlf.fap", "2.1 x 25 2\r\n" + mask_line({3}) + "\r\n0 -5\r\n" + mask_line({3}) + "\r\n1 -6\r\n");
+  write_text(dir / "c_rot.fap", "2.1 x 25 1\n" + mask_line({48}) + "\n0 400000\n");
+  CommandResult r = run_fapkit({"validate", dir.path().string()});
+  CHECK(r.exit_code == 1);
+  CHECK(count_lines(r.out) == 3);
+  const std::string a = (dir / "a_crlf.fap").string(), b = (dir / "b_crlf.fap").string();
+  const std::string c = (dir / "c_rot.fap").string();
+  CHECK(r.err == "W-CRLF: 2 files, 2 occurrences; first " + a + ":1:11: CRLF line endings\n"
+                 "W-UNIDIRECTIONAL: 1 file, 2 occurrences; first " + b +
+                     ":3: a unidirectional FAP below 0 (real files do this, e.g. Xface's lift_cheek): "
+                     "frame 0: open_jaw (FAP 3) = -5\n"
+                 "E-ROTATION: 1 file, 1 occurrence; first " + c +
+                     ":3: a rotation FAP beyond +-pi (314159 AU): frame 0: head_pitch (FAP 48) = 400000 AU\n"
+                 "3 files: 2 valid, 1 invalid\n");
+
+  CommandResult verbose = run_fapkit({"validate", "--verbose", dir.path().string()});
+  CHECK(verbose.out == r.out);
+  CHECK(count_occurrences(verbose.err, "warning [W-CRLF]") == 2);
+  CHECK(contains(verbose.err, b + ":3: warning [W-UNIDIRECTIONAL]: "));
+  CHECK(contains(verbose.err, "(2 times)\n"));
+  CHECK(contains(verbose.err, c + ":3: error [E-ROTATION]: "));
+  CHECK_FALSE(contains(verbose.err, "occurrences; first"));
+}
+
+TEST_CASE("validate --format json: one record per file with its errors and warnings") {
+  TempDir dir;
+  write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
+  write_text(dir / "b_bad.fap", "2.1 x 25 1\n" + mask_line({3}) + "\n0 \"quoted\"\n");
+  CommandResult r = run_fapkit({"validate", "--format", "json", dir.path().string()});
+  CHECK(r.exit_code == 1);
+  const std::string a = (dir / "a_crlf.fap").string(), b = (dir / "b_bad.fap").string();
+  CHECK(r.out == "[\n"
+                 "{\"path\": \"" + a + "\", \"valid\": true, \"frames\": 1, \"errors\": [], \"warnings\": "
+                 "[{\"code\": \"W-CRLF\", \"line\": 1, \"column\": 11, \"message\": \"CRLF line endings\", "
+                 "\"occurrences\": 1}]},\n"
+                 "{\"path\": \"" + b + "\", \"valid\": false, \"frames\": 0, \"errors\": [{\"code\": \"E-PARSE\", "
+                 "\"line\": 3, \"column\": 3, \"message\": \"expected a number, found '\\\"quoted\\\"'\", "
+                 "\"occurrences\": 1}], \"warnings\": []}\n"
+                 "]\n");
+  CHECK(r.err == "2 files: 1 valid, 1 invalid\n");
+  CommandResult strict = run_fapkit({"validate", "--format", "json", "--strict", (dir / "a_crlf.fap").string()});
+  CHECK(strict.exit_code == 1);
+  CHECK(contains(strict.out, "\"valid\": false"));
+  CHECK(strict.err.empty());
+}
+
+TEST_CASE("validate on the corpus: one line per code with its files, parseable JSON") {
+  FAPKIT_REQUIRE_CORPUS();
+  const auto files = corpus_files(".fap");
+  // The expected tally, from the library's reports of each file.
+  std::map<std::string, std::set<std::string>> files_with;
+  std::size_t findings = 0;
+  for (const auto& path : files)
+    for (const Finding& f : validate_fap_file(path.string()).findings) {
+      files_with[std::string(f.id())].insert(path.string());
+      ++findings;
+    }
+  CommandResult r = run_fapkit({"validate", corpus_dir().string()});
+  CHECK(r.exit_code == 0);
+  CHECK(count_lines(r.out) == files.size());
+  CHECK(count_lines(r.err) == files_with.size() + 1);
+  CHECK_FALSE(contains(r.err, "warning ["));
+  for (const auto& [code, with] : files_with) {
+    INFO(code);
+    CHECK(contains(r.err, fmt::format("{}: {} file{}, ", code, with.size(), with.size() == 1 ? "" : "s")));
+  }
+  CHECK(contains(r.err, fmt::format("{} files: {} valid, 0 invalid\n", files.size(), files.size())));
+
+  CommandResult verbose = run_fapkit({"validate", "-v", corpus_dir().string()});
+  CHECK(count_occurrences(verbose.err, ": warning [") == findings);
+
+  CommandResult json = run_fapkit({"validate", "--format", "json", corpus_dir().string()});
+  CHECK(json.exit_code == 0);
+  CHECK(count_occurrences(json.out, "{\"path\": ") == files.size());
+  TempDir dir;
+  write_text(dir / "out.json", json.out);
+  const std::string check = "python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); "
+                            "sys.exit(0 if len(d) == int(sys.argv[2]) and all(r[\"valid\"] for r in d) else 1)' " +
+                            (dir / "out.json").string() + " " + std::to_string(files.size());
+  if (std::system("python3 -c '' 2>/dev/null") == 0) CHECK(std::system(check.c_str()) == 0);
 }

@@ -3,23 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
+#include <array>
+#include <optional>
 
 #include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/faces/spec.hpp"
+#include "core/json_text.hpp"
+#include "streams/frame_checks.hpp"
 
 namespace fapkit {
-namespace {
-
-constexpr double half_turn_au = 314159;  // pi rad in AU (1e-5 rad)
-
-bool in(int value, int low, int high) { return value >= low && value <= high; }
-
-}  // namespace
 
 long long ValidationReport::errors() const {
   long long n = 0;
-  for (const Finding& f : findings) n += f.severity == Severity::error;
+  for (const Finding& f : findings) n += f.severity() == Severity::error;
   return n;
 }
 
@@ -29,71 +24,45 @@ long long ValidationReport::warnings() const {
 
 bool ValidationReport::valid(bool strict) const { return errors() == 0 && (!strict || warnings() == 0); }
 
-void FrameChecker::report(Severity severity, const char* code, int fap, const SourceLocation& where,
-                          std::string message) {
-  auto key = std::make_pair(std::string(code), fap);
-  auto found = first_finding_.find(key);
-  if (found != first_finding_.end()) {
-    ++findings_[found->second].occurrences;
-    return;
-  }
-  first_finding_.emplace(std::move(key), findings_.size());
-  findings_.push_back(Finding{severity, code, where, std::move(message), 1});
-}
-
-void FrameChecker::check(const FapFrame& frame, const SourceLocation& where) {
-  if (have_previous_ && frame.number <= previous_number_)
-    report(Severity::error, "E-FRAME-ORDER", 0, where,
-           fmt::format("frame number {} does not increase (previous frame {})", frame.number, previous_number_));
-  have_previous_ = true;
-  previous_number_ = frame.number;
-
-  if (frame.has(1) && frame.viseme) {
-    const Viseme& v = *frame.viseme;
-    if (!in(v.select1, 0, 14) || !in(v.select2, 0, 14) || !in(v.blend, 0, 63) || !in(v.def, 0, 1))
-      report(Severity::error, "E-VISEME", 1, where,
-             fmt::format("frame {}: viseme {} {} {} {}: expected select 0..14, blend 0..63, def 0/1", frame.number,
-                         v.select1, v.select2, v.blend, v.def));
-  }
-  if (frame.has(2) && frame.expression) {
-    const Expression& e = *frame.expression;
-    if (!in(e.select1, 0, 6) || !in(e.select2, 0, 6) || !in(e.intensity1, 0, 63) || !in(e.intensity2, 0, 63) ||
-        !in(e.init_face, 0, 1) || !in(e.def, 0, 1))
-      report(Severity::error, "E-EXPRESSION", 2, where,
-             fmt::format("frame {}: expression {} {} {} {} {} {}: expected select 0..6, intensity 0..63, "
-                         "init_face and def 0/1",
-                         frame.number, e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def));
-  }
-
-  for (int fap = 3; fap <= fap_count; ++fap) {
-    if (!frame.has(fap)) continue;
-    const FapInfo& info = fap_info(fap);
-    const double value = frame.value(fap);
-    if (info.motion == Motion::rotation && std::abs(value) > half_turn_au) {
-      report(Severity::error, "E-ROTATION", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {} AU is beyond +-pi (314159 AU)", frame.number, info.name, fap, value));
-      continue;
-    }
-    if (!info.bidirectional && value < 0)
-      report(Severity::warning, "W-UNIDIRECTIONAL", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {}: unidirectional FAPs are not negative", frame.number, info.name,
-                         fap, value));
-    const double plausible = static_cast<double>(info.range) * info.quant_step;
-    if (plausible > 0 && std::abs(value) > plausible)
-      report(Severity::warning, "W-RANGE", fap, where,
-             fmt::format("frame {}: {} (FAP {}) = {} is beyond its coding range +-{}", frame.number, info.name, fap,
-                         value, plausible));
-  }
-}
-
 namespace {
 
+// Every check of every frame, merging repeats of one code for one FAP into one finding.
+class FrameChecker {
+ public:
+  explicit FrameChecker(std::vector<Finding>& findings) : findings_(findings) {
+    for (auto& per_fap : first_) per_fap.fill(none);
+  }
+
+  // where: the frame's data line (or the file alone for streams in memory).
+  void check(const FapFrame& frame, const SourceLocation& where) {
+    auto report = [&](StreamCode code, int fap, auto&& detail) {
+      std::size_t& first = first_[static_cast<std::size_t>(code)][static_cast<std::size_t>(fap)];
+      if (first != none) {
+        ++findings_[first].occurrences;
+        return;
+      }
+      first = findings_.size();
+      findings_.push_back(Finding{code, where, code_message(code, detail()), 1});
+    };
+    detail::check_errors(frame, previous_, report);
+    detail::check_value_warnings(frame, report);
+    previous_ = frame.number;
+  }
+
+ private:
+  static constexpr std::size_t none = static_cast<std::size_t>(-1);
+  std::vector<Finding>& findings_;
+  std::array<std::array<std::size_t, fap_count + 1>, stream_code_count> first_;  // (code, FAP) -> finding
+  std::optional<long long> previous_;
+};
+
+// The reader's warnings carry the ids of its codes.
 void add_warning(ValidationReport& report, const Warning& warning) {
-  report.findings.push_back(Finding{Severity::warning, warning.code, warning.where, warning.message, 1});
+  report.findings.push_back(Finding{find_stream_code(warning.code).value(), warning.where, warning.message, 1});
 }
 
-void add_error(ValidationReport& report, const char* code, const Error& error) {
-  report.findings.push_back(Finding{Severity::error, code, error.where(), error.message(), 1});
+void add_error(ValidationReport& report, StreamCode code, const Error& error) {
+  report.findings.push_back(Finding{code, error.where(), error.message(), 1});
 }
 
 }  // namespace
@@ -104,6 +73,7 @@ ValidationReport validate_fap_file(const std::string& path) {
   try {
     ReadOptions options;
     options.warnings = [&](const Warning& w) { add_warning(report, w); };
+    options.check_content = false;  // checked here, so that every problem is reported
     FapReader reader(path, options);
     report.header = reader.header();
     FrameChecker checker(report.findings);
@@ -111,10 +81,12 @@ ValidationReport validate_fap_file(const std::string& path) {
     while (reader.next(frame)) checker.check(frame, {path, reader.line(), 0});
     report.frames = reader.frames_read();
     report.dialect = reader.dialect();
+  } catch (const StreamError& error) {
+    add_error(report, error.code(), error);
   } catch (const ParseError& error) {
-    add_error(report, "E-PARSE", error);
+    add_error(report, StreamCode::parse, error);
   } catch (const Error& error) {
-    add_error(report, "E-IO", error);
+    add_error(report, StreamCode::io, error);
   }
   return report;
 }
@@ -129,12 +101,13 @@ ValidationReport validate_fap_stream(const FapStream& stream, const std::string&
   for (const FapFrame& frame : stream.frames) checker.check(frame, {name});
   // As the reader judges files: fewer frames than declared is a truncation.
   if (stream.header.declared_frames && *stream.header.declared_frames != report.frames) {
-    bool truncated = *stream.header.declared_frames > report.frames;
-    report.findings.push_back(Finding{truncated ? Severity::error : Severity::warning,
-                                      truncated ? "E-FRAME-COUNT" : "W-FRAME-COUNT", {name},
-                                      fmt::format("header declares {} frames, the stream has {}",
-                                                  *stream.header.declared_frames, report.frames),
-                                      1});
+    StreamCode code = *stream.header.declared_frames > report.frames ? StreamCode::frame_count_short
+                                                                      : StreamCode::frame_count;
+    report.findings.push_back(Finding{
+        code, {name},
+        code_message(code, fmt::format("header declares {} frames, the stream has {}", *stream.header.declared_frames,
+                                       report.frames)),
+        1});
   }
   return report;
 }
@@ -143,10 +116,63 @@ std::string summary_line(const ValidationReport& report, bool strict) {
   if (report.valid(strict))
     return fmt::format("{}: valid, {} frames, {} warnings", report.file, report.frames, report.warnings());
   auto first = std::find_if(report.findings.begin(), report.findings.end(), [&](const Finding& f) {
-    return strict || f.severity == Severity::error;
+    return strict || f.severity() == Severity::error;
   });
   return fmt::format("{}: invalid: {}: [{}] {} ({} errors, {} warnings)", report.file, to_string(first->where),
-                     first->code, first->message, report.errors(), report.warnings());
+                     first->id(), first->message, report.errors(), report.warnings());
+}
+
+std::string finding_line(const Finding& finding) {
+  std::string repeats = finding.occurrences > 1 ? fmt::format(" ({} times)", finding.occurrences) : "";
+  return fmt::format("{}: {} [{}]: {}{}", to_string(finding.where),
+                     finding.severity() == Severity::error ? "error" : "warning", finding.id(), finding.message, repeats);
+}
+
+namespace {
+std::string json_findings(const ValidationReport& report, Severity severity) {
+  std::string out = "[";
+  for (const Finding& f : report.findings) {
+    if (f.severity() != severity) continue;
+    if (out.size() > 1) out += ", ";
+    out += fmt::format(R"({{"code": {}, "line": {}, "column": {}, "message": {}, "occurrences": {}}})",
+                       detail::json_string(f.id()), f.where.line, f.where.column, detail::json_string(f.message),
+                       f.occurrences);
+  }
+  return out + "]";
+}
+}  // namespace
+
+std::string to_json(const ValidationReport& report, bool strict) {
+  return fmt::format(R"({{"path": {}, "valid": {}, "frames": {}, "errors": {}, "warnings": {}}})",
+                     detail::json_string(report.file), report.valid(strict), report.frames,
+                     json_findings(report, Severity::error), json_findings(report, Severity::warning));
+}
+
+void FindingTally::add(const ValidationReport& report) {
+  std::array<bool, stream_code_count> in_file{};
+  for (const Finding& f : report.findings) {
+    const auto n = static_cast<std::size_t>(f.code);
+    CodeTally& tally = tallies_[n];
+    if (tally.occurrences == 0) {
+      tally.code = f.code;
+      tally.first = f;
+    }
+    tally.occurrences += f.occurrences;
+    if (!in_file[n]) ++tally.files, in_file[n] = true;
+  }
+}
+
+std::vector<CodeTally> FindingTally::by_code() const {
+  std::vector<CodeTally> found;
+  for (const CodeTally& tally : tallies_)
+    if (tally.occurrences > 0) found.push_back(tally);
+  return found;
+}
+
+std::string tally_line(const CodeTally& tally) {
+  return fmt::format("{}: {} file{}, {} occurrence{}; first {}: {}", code_id(tally.code), tally.files,
+                     tally.files == 1 ? "" : "s", tally.occurrences, tally.occurrences == 1 ? "" : "s",
+                     to_string(tally.first.where), tally.first.message);
 }
 
 }  // namespace fapkit
