@@ -1,7 +1,9 @@
-// fapkit classify INPUT... [--library DIR] [--format table|csv] [--face FACE] [--all]: which
-// expression of the library a FAP stream (its plateau, or each segment with --all) or an FDT shows.
+// fapkit classify INPUT... [--pair NEUTRAL EXPRESSIVE]... [--library DIR] [--format table|csv]
+// [--face FACE] [--all]: which expression of the library a FAP stream (its plateau, or each
+// segment with --all), an FDT or a landmark pair shows.
 #include <fmt/core.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,7 +11,9 @@
 #include "command.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/streams/fap_reader.hpp"
+#include "landmark_options.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -17,6 +21,8 @@ namespace {
 
 struct Options {
   std::vector<std::string> inputs;
+  std::vector<std::array<std::string, 2>> pairs;
+  LandmarkOptions landmarks;
   std::string library, format = "table", unmasked;
   bool all = false;
   double threshold = ClassifyOptions{}.neutral_threshold;
@@ -97,6 +103,15 @@ int run(const Options& options) {
   const ExpressionLibrary library = expression_library(options.library);
   const ExpressionClassifier classifier(library, rig, {.neutral_threshold = options.threshold});
   if (options.format == "csv") fmt::print("input,expression,distance,intensity,second,second_distance\n");
+  for (const auto& [neutral, expressive] : options.pairs) {
+    // The paper's procedure on the pair (landmarks2fdt): a table fitted on every landmark.
+    const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {options.landmarks.input(rig.regions()), options.landmarks.fit(), {}});
+    Fdt table = pair.fdt.table;
+    table.points = FittedPoints::dense;
+    const Row row{expressive, fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
+                  classifier.classify(table)};
+    options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
+  }
   for (const std::string& input : options.inputs) {
     std::vector<Row> rows;
     const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);
@@ -115,7 +130,14 @@ int run(const Options& options) {
 
 Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
-  command.add_option("inputs", options->inputs, "FAP streams (their plateau) or FDTs")->required();
+  auto* inputs = command.add_option("inputs", options->inputs, "FAP streams (their plateau) or FDTs");
+  auto* pairs = command.add_option("--pair", options->pairs,
+                                   "A landmark pair: NEUTRAL EXPRESSIVE files (a sequence given twice: its least deformed "
+                                   "early frame and its apex); repeatable");
+  command.callback([inputs, pairs] {
+    if (inputs->count() == 0 && pairs->count() == 0) throw CLI::RequiredError("INPUT or --pair");
+  });
+  options->landmarks.add_to(command);
   add_library_option(command, options->library);
   command.add_option("--format", options->format, "table or csv")
       ->capture_default_str()

@@ -8,6 +8,7 @@
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/faces/spec.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "support.hpp"
 
@@ -169,6 +170,26 @@ TEST_CASE("fapkit classify: tables and streams, csv header, --all segments") {
   const auto bad = run_fapkit({"classify", (dir / "bad.fap").string()});
   CHECK(bad.exit_code == 1);
   CHECK(bad.err.find("bad.fap:2") != std::string::npos);
+}
+
+TEST_CASE("fapkit classify --pair: a landmark pair, fitted on every landmark (dense), is recognised") {
+  const TempDir dir;
+  const auto write_points = [&](const Face& face, const std::string& name) {
+    std::string text = "fp,x,y\n";
+    for (int p = 0; p < feature_point_count; ++p)
+      if (const auto& point = face.points[std::size_t(p)])
+        text += feature_point_table()[std::size_t(p)].id + "," + std::to_string(point->x) + "," + std::to_string(point->y) + "\n";
+    write_text(dir / name, text);
+    return (dir / name).string();
+  };
+  const std::string neutral = write_points(default_face(), "neutral.csv");
+  const std::string sad = write_points(deformed_face(default_rig(), blended(builtin_expression_library().get("sadness"), 0.8)), "sad.csv");
+  const auto result = run_fapkit({"classify", "--format", "csv", "--pair", neutral, sad});
+  REQUIRE(result.exit_code == 0);
+  INFO(result.out);
+  // The pair's table moves the 35 FAP-carried points as the library's sadness at 0.8 does.
+  CHECK(lines_of(result.out).at(1).starts_with(sad + ",sadness,0.0000,0.800,"));
+  CHECK(run_fapkit({"classify"}).exit_code == 2);  // no input at all
 }
 
 TEST_CASE("segments: runs of moving frames, short runs dropped, the plateau counted in the stream") {
