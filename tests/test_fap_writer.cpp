@@ -161,6 +161,25 @@ TEST_CASE("streaming writer: the header counts what was written; no finish, no f
   CHECK(left == 0);
 }
 
+TEST_CASE("streaming writer with the header's count: right or wrong, the file counts what was written") {
+  fapkit::test::TempDir dir;
+  for (long long declared : {2LL, 1LL, 10LL}) {
+    INFO(declared);
+    auto path = (dir / "counted.fap").string();
+    FapHeader header = small_stream().header;
+    header.declared_frames = declared;
+    {
+      FapWriter writer(path, header);
+      for (const FapFrame& f : small_stream().frames) writer.write(f);
+      writer.finish();
+    }
+    CHECK(fapkit::test::read_text(path) == format_fap(small_stream()));
+    std::size_t files = 0;
+    for (auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
+    CHECK(files == 1);
+  }
+}
+
 TEST_CASE("round trip read-write-read gives identical frames for every corpus file") {
   FAPKIT_REQUIRE_CORPUS();
   for (const auto& path : fapkit::test::corpus_files(".fap")) {

@@ -54,6 +54,16 @@ AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), state_(st
     state_->to_stdout = true;
     return;
   }
+  // A device or a pipe (/dev/null, a FIFO) is written as it is: a temporary file renamed
+  // onto it would replace the device with a plain file.
+  std::error_code code;
+  const fs::file_status status = fs::status(path_, code);
+  if (!code && fs::exists(status) && !fs::is_regular_file(status) && !fs::is_directory(status)) {
+    state_->file.open(path_, std::ios::binary);
+    if (!state_->file) throw IoError({path_}, std::string("cannot open: ") + std::strerror(errno));
+    state_->committed = true;  // nothing to rename, nothing to remove
+    return;
+  }
   state_->temporary = temporary_name_for(path_);
   state_->file.open(state_->temporary, std::ios::binary | std::ios::trunc);
   if (!state_->file) throw IoError({path_}, std::string("cannot create: ") + std::strerror(errno));
@@ -67,6 +77,8 @@ AtomicOutput::~AtomicOutput() {
   }
 }
 
+const std::string& AtomicOutput::temporary_path() const { return state_->temporary; }
+
 std::ostream& AtomicOutput::stream() { return state_->to_stdout ? std::cout : state_->file; }
 
 void AtomicOutput::commit() {
@@ -78,6 +90,7 @@ void AtomicOutput::commit() {
   state_->file.flush();
   state_->file.close();
   if (!state_->file) throw IoError({path_}, "write failed");
+  if (state_->temporary.empty()) return;  // written in place (a device or a pipe)
   std::error_code code;
   fs::rename(state_->temporary, path_, code);
   if (code) throw IoError({path_}, "cannot replace: " + code.message());

@@ -1,6 +1,8 @@
 #include "fapkit/streams/fap_reader.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -10,11 +12,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
+#include <functional>
 #include <istream>
 #include <limits>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -63,23 +63,26 @@ class Tokens {
   const char* end_;
 };
 
-// Whole lines from a stream through a bounded buffer, so that memory stays constant.
+// Whole lines through a bounded buffer, so that memory stays constant: from a file
+// descriptor or a stream a chunk at a time, or straight from text in memory (no copy).
 class LineSource {
  public:
   enum class Status { line, end, too_long };
+  // Fills into with up to most bytes; 0 at the end of the input. Throws IoError.
+  using Read = std::function<std::size_t(char* into, std::size_t most)>;
 
-  // name: the input's name for the message of a read failure.
   // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
-  LineSource(std::istream& in, const std::string& name)
-      : in_(in), name_(name), buffer_(new char[chunk]), capacity_(chunk) {}
+  explicit LineSource(Read read) : read_(std::move(read)), buffer_(new char[chunk]), capacity_(chunk) {
+    data_ = buffer_.get();
+  }
+  explicit LineSource(std::string_view text) : data_(text.data()), end_(text.size()), eof_(true) {}
 
   // The next line without its LF; newline tells whether an LF ended it.
   Status next(std::string_view& line, bool& newline) {
     for (;;) {
-      const char* base = buffer_.get();
-      if (const void* lf = std::memchr(base + scanned_, '\n', end_ - scanned_)) {
-        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - base);
-        line = {base + begin_, at - begin_};
+      if (const void* lf = std::memchr(data_ + scanned_, '\n', end_ - scanned_)) {
+        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - data_);
+        line = {data_ + begin_, at - begin_};
         begin_ = scanned_ = at + 1;
         newline = true;
         return line.size() > max_fap_line_length ? Status::too_long : Status::line;
@@ -88,7 +91,7 @@ class LineSource {
       if (end_ - begin_ > max_fap_line_length) return Status::too_long;
       if (eof_) {
         if (begin_ == end_) return Status::end;
-        line = {base + begin_, end_ - begin_};
+        line = {data_ + begin_, end_ - begin_};
         begin_ = scanned_ = end_;
         newline = false;
         return Status::line;
@@ -98,7 +101,8 @@ class LineSource {
   }
 
  private:
-  static constexpr std::size_t chunk = 256 * 1024;
+  // Large reads: a syscall per MiB costs nothing beside parsing it.
+  static constexpr std::size_t chunk = 1 << 20;
 
   void refill() {
     if (begin_ > 0) {
@@ -113,21 +117,60 @@ class LineSource {
       std::memcpy(larger.get(), buffer_.get(), end_);
       buffer_ = std::move(larger);
       capacity_ = end_ + chunk;
+      data_ = buffer_.get();
     }
-    in_.read(buffer_.get() + end_, static_cast<std::streamsize>(capacity_ - end_));
-    std::streamsize got = in_.gcount();
-    if (in_.bad()) throw IoError({name_}, "read failed");
-    end_ += static_cast<std::size_t>(got);
-    eof_ = got == 0 || in_.eof();
+    std::size_t got = read_(buffer_.get() + end_, capacity_ - end_);
+    end_ += got;
+    eof_ = got == 0;
   }
 
-  std::istream& in_;
-  const std::string& name_;
+  Read read_;
   std::unique_ptr<char[]> buffer_;
-  std::size_t capacity_;
+  std::size_t capacity_ = 0;
+  const char* data_ = nullptr;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   bool eof_ = false;
 };
+
+// A file the reader opened itself (or standard input, which it leaves open).
+class InputFile {
+ public:
+  explicit InputFile(const std::string& path) : path_(path) {
+    if (path == "-") return;
+    std::error_code code;
+    if (std::filesystem::is_directory(path, code)) throw IoError({path}, "is a folder, not a file");
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) throw IoError({path}, std::string("cannot open: ") + std::strerror(errno));
+    ::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
+  }
+  ~InputFile() {
+    if (fd_ > 0) ::close(fd_);
+  }
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  LineSource::Read reader() const {
+    return [fd = fd_, &path = path_](char* into, std::size_t most) -> std::size_t {
+      for (;;) {
+        ssize_t got = ::read(fd, into, most);
+        if (got >= 0) return static_cast<std::size_t>(got);
+        if (errno != EINTR) throw IoError({path}, "read failed");
+      }
+    };
+  }
+
+ private:
+  const std::string& path_;
+  int fd_ = 0;  // 0: standard input
+};
+
+LineSource::Read stream_reader(std::istream& in, const std::string& name) {
+  return [&in, &name](char* into, std::size_t most) -> std::size_t {
+    in.read(into, static_cast<std::streamsize>(most));
+    if (in.bad()) throw IoError({name}, "read failed");
+    return static_cast<std::size_t>(in.gcount());
+  };
+}
 
 bool parse_integer(std::string_view token, long long& value) {
   const char* first = token.data();
@@ -168,27 +211,21 @@ bool parse_decimal(std::string_view token, double& value) {
 
 bool is_mask_token(std::string_view token) { return token.size() == 1 && (token[0] == '0' || token[0] == '1'); }
 
-std::istream& open_input(const std::string& path, std::unique_ptr<std::ifstream>& file) {
-  if (path == "-") return std::cin;
-  std::error_code code;
-  if (std::filesystem::is_directory(path, code)) throw IoError({path}, "is a folder, not a file");
-  file = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!*file) throw IoError({path}, std::string("cannot open: ") + std::strerror(errno));
-  return *file;
-}
-
 }  // namespace
 
 struct FapReader::Impl {
   Impl(std::istream& in, std::string name_, ReadOptions options_)
-      : name(std::move(name_)), source(in, name), options(std::move(options_)),
+      : name(std::move(name_)), source(stream_reader(in, name)), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
   Impl(const std::string& path, ReadOptions options_)
-      : name(path), source(open_input(path, file), name), options(std::move(options_)),
+      : name(path), file(std::make_unique<InputFile>(name)), source(file->reader()), options(std::move(options_)),
+        resolver(options.unmasked.value_or(default_unmasked_policy)) {}
+  Impl(std::string_view text, std::string name_, ReadOptions options_)
+      : name(std::move(name_)), source(text), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
 
-  std::unique_ptr<std::ifstream> file;  // when the reader opened the input itself
   std::string name;
+  std::unique_ptr<InputFile> file;  // when the reader opened the input itself
   LineSource source;
   ReadOptions options;
   UnmaskedResolver resolver;
@@ -204,6 +241,10 @@ struct FapReader::Impl {
   std::bitset<greta_mask_length + 1> mask;
   int mask_set = 0;
   int mask_line = 0;
+  std::string mask_text;  // the line it was read from
+  std::array<std::uint8_t, fap_count> masked{};  // the low-level FAPs it sets, in order
+  int masked_faps = 0;
+  std::bitset<fap_count + 1> frame_mask;  // as a frame holds it (no 69th slot)
   bool mask_pending = false;  // read while looking for the header
   std::bitset<fap_count + 1> previous_mask;
 
@@ -252,11 +293,14 @@ struct FapReader::Impl {
       if (is_blank(line.back())) {
         warn_here(StreamCode::trailing_space, static_cast<int>(line.size()));
       }
-      if (std::memchr(line.data(), '\t', line.size())) {
-        warn_here(StreamCode::tab, static_cast<int>(line.find('\t')) + 1);
-      }
       return true;
     }
+  }
+
+  // TABs are looked for where a line is tokenised the general way: the fast paths take only
+  // lines without them, and a cached mask line has the text of one that was looked at.
+  void note_tabs() {
+    if (std::memchr(line.data(), '\t', line.size())) warn_here(StreamCode::tab, static_cast<int>(line.find('\t')) + 1);
   }
 
   void note_line_ending(bool newline) {
@@ -276,6 +320,7 @@ struct FapReader::Impl {
     if (!next_line())
       throw ParseError({name, line_number + 1, 1},
                        "empty file: expected a header `version name fps nframes` or a mask line");
+    note_tabs();
     Tokens tokens(line);
     std::vector<std::string_view> words;
     std::string_view token;
@@ -344,9 +389,12 @@ struct FapReader::Impl {
   }
 
   void parse_mask() {
+    mask_line = line_number;
+    // Masks rarely change: a line with the text of the last mask line is that mask.
+    if (line == mask_text) return;
+    note_tabs();
     mask.reset();
     mask_set = 0;
-    mask_line = line_number;
     Tokens tokens(line);
     std::string_view token;
     int entries = 0;
@@ -374,6 +422,53 @@ struct FapReader::Impl {
         warn_here(StreamCode::mask69_set, 0);
       }
     }
+    masked_faps = 0;
+    for (int fap = 3; fap <= fap_count; ++fap)
+      if (mask.test(static_cast<std::size_t>(fap))) masked[masked_faps++] = static_cast<std::uint8_t>(fap);
+    frame_mask.reset();
+    for (int fap = 1; fap <= fap_count; ++fap) frame_mask[static_cast<std::size_t>(fap)] = mask.test(static_cast<std::size_t>(fap));
+    mask_text.assign(line);
+  }
+
+  // The common data line, read without tokenising it first: FAP 1 and 2 unmasked, the frame
+  // number and every value plain integers, single spaces or runs of them between. false
+  // for anything else, which the general path then reads (and reports, when it is wrong).
+  bool parse_plain_data(FapFrame& frame) const {
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    auto digit = [](char c) { return static_cast<unsigned char>(c - '0') <= 9; };
+    if (p == end || !digit(*p)) return false;
+    long long number = 0;
+    for (int digits = 0; p != end && digit(*p); ++p) {
+      if (++digits > 18) return false;
+      number = number * 10 + (*p - '0');
+    }
+    frame.values.fill(0);
+    // The 69th slot's value, when set, is read and dropped.
+    const int values = masked_faps + (mask.test(greta_mask_length) ? 1 : 0);
+    for (int i = 0; i < values; ++i) {
+      if (p == end || *p != ' ') return false;
+      do ++p;
+      while (p != end && *p == ' ');
+      const bool negative = p != end && *p == '-';
+      p += negative;
+      if (p == end || !digit(*p)) return false;
+      long long value = 0;
+      for (int digits = 0; p != end && digit(*p); ++p) {
+        if (++digits > 10) return false;
+        value = value * 10 + (*p - '0');
+      }
+      value = negative ? -value : value;
+      if (value < int32_min || value > int32_max) return false;
+      if (i < masked_faps) frame.values[masked[static_cast<std::size_t>(i)]] = static_cast<double>(value);
+    }
+    while (p != end && *p == ' ') ++p;
+    if (p != end) return false;
+    frame.number = number;
+    frame.mask = frame_mask;
+    frame.viseme.reset();
+    frame.expression.reset();
+    return true;
   }
 
   double value_at(std::string_view token, const Tokens& tokens) {
@@ -406,6 +501,8 @@ struct FapReader::Impl {
   }
 
   void parse_data(FapFrame& frame) {
+    if (!mask.test(1) && !mask.test(2) && parse_plain_data(frame)) return;
+    note_tabs();
     Tokens tokens(line);
     std::array<std::string_view, max_data_tokens> words;
     std::size_t count = 0;
@@ -517,18 +614,20 @@ struct FapReader::Impl {
   }
 
   void note_frame(const FapFrame& frame) {
-    const long long millisecond_step = std::llround(1000.0 / header.fps);
     if (frames == 0) {
       dialect.first_frame = frame.number;
     } else {
       if (frame.mask != previous_mask) dialect.mask_changes = true;
-      if (frame.number - *previous_number != millisecond_step) steps_are_milliseconds = false;
+      if (steps_are_milliseconds && frame.number - *previous_number != millisecond_step())
+        steps_are_milliseconds = false;
     }
     if (frame.mask.none()) dialect.empty_frames = true;
     previous_mask = frame.mask;
     previous_number = frame.number;
     ++frames;
   }
+
+  long long millisecond_step() const { return std::llround(1000.0 / header.fps); }
 
   bool finish() {
     finished = true;
@@ -544,9 +643,8 @@ struct FapReader::Impl {
              fmt::format("header declares {} frames, the file has {}", declared, frames));
       }
     }
-    const long long millisecond_step = std::llround(1000.0 / header.fps);
-    if (frames >= 2 && steps_are_milliseconds && millisecond_step > 1) {
-      warn(StreamCode::ms_frames, 0, 0, fmt::format("they step by {} at {} fps", millisecond_step, header.fps));
+    if (frames >= 2 && steps_are_milliseconds && millisecond_step() > 1) {
+      warn(StreamCode::ms_frames, 0, 0, fmt::format("they step by {} at {} fps", millisecond_step(), header.fps));
     }
     return false;
   }
@@ -560,6 +658,15 @@ FapReader::FapReader(std::istream& in, std::string name, ReadOptions options)
 FapReader::FapReader(const std::string& path, ReadOptions options)
     : impl_(std::make_unique<Impl>(path, std::move(options))) {
   impl_->read_start();
+}
+
+FapReader::FapReader(TextTag, std::string_view text, std::string name, ReadOptions options)
+    : impl_(std::make_unique<Impl>(text, std::move(name), std::move(options))) {
+  impl_->read_start();
+}
+
+FapReader FapReader::from_text(std::string_view text, std::string name, ReadOptions options) {
+  return FapReader(TextTag{}, text, std::move(name), std::move(options));
 }
 
 FapReader::~FapReader() = default;
@@ -603,8 +710,7 @@ FapStream read_fap_file(const std::string& path, const ReadOptions& options) {
 }
 
 FapStream read_fap_text(const std::string& text, const std::string& name, const ReadOptions& options) {
-  std::istringstream in(text);
-  FapReader reader(in, name, options);
+  FapReader reader = FapReader::from_text(text, name, options);
   return read_all(reader, text.size());
 }
 

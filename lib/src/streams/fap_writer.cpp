@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <ostream>
+#include <bitset>
 #include <vector>
 
 #include "fapkit/core/io.hpp"
@@ -33,42 +34,56 @@ class FapFormatter {
     out += fmt::format("2.1 {} {} {}\n", name, header.fps, frames);
   }
 
+  // The most text one frame takes: 69 mask entries, the number, 68 values and the FAP 1 /
+  // FAP 2 records, each at most a 32-bit integer and a separator.
+  static constexpr std::size_t max_frame_text = 2 * 70 + 24 + (fap_count + 10) * 13;
+
   void frame(std::string& out, const FapFrame& frame) {
+    char text[max_frame_text];
+    out.append(text, this->frame(text, frame));
+  }
+
+  // Writes the frame's two lines at p (room for max_frame_text); returns their end.
+  char* frame(char* p, const FapFrame& frame) {
     const bool greta = options_.dialect == FapOutputDialect::greta;
     const bool viseme_record = frame.has(1) && frame.viseme && !greta;
     const bool expression_record = frame.has(2) && frame.expression && !greta;
     if (greta && ((frame.has(1) && frame.viseme) || (frame.has(2) && frame.expression)))
       warn_once(warned_record_, StreamCode::greta_record, fmt::format("frame {}", frame.number));
-    auto written = [&](int fap) {
-      if (!frame.has(fap)) return false;
-      if (greta && fap == 1) return !frame.viseme;
-      if (greta && fap == 2) return !frame.expression;
-      return true;
-    };
+    // The FAPs written: Greta's reader takes FAP 1 / FAP 2 as single values only.
+    std::bitset<fap_count + 1> written = frame.mask;
+    if (greta && frame.viseme) written.reset(1);
+    if (greta && frame.expression) written.reset(2);
 
-    const int mask_length = greta ? fap_count + 1 : fap_count;
-    for (int fap = 1; fap <= mask_length; ++fap) {
-      out += fap <= fap_count && written(fap) ? '1' : '0';
-      separate(out, fap == mask_length);
+    // Masks rarely change: the last mask line is reused while the FAPs written stay the same.
+    if (!have_mask_ || written != mask_) {
+      mask_ = written;
+      have_mask_ = true;
+      char* q = mask_text_;
+      const int mask_length = greta ? fap_count + 1 : fap_count;
+      for (int fap = 1; fap <= mask_length; ++fap) {
+        *q++ = fap <= fap_count && written.test(static_cast<std::size_t>(fap)) ? '1' : '0';
+        q = separate(q, fap == mask_length);
+      }
+      mask_size_ = static_cast<std::size_t>(q - mask_text_);
     }
-    int remaining = 0;
-    for (int fap = 1; fap <= fap_count; ++fap) remaining += written(fap);
-    integer(out, number(frame));
-    separate(out, remaining == 0);
+    p = static_cast<char*>(std::memcpy(p, mask_text_, mask_size_)) + mask_size_;
+    int remaining = static_cast<int>(written.count());
+    p = separate(integer(p, number(frame)), remaining == 0);
     for (int fap = 1; fap <= fap_count; ++fap) {
-      if (!written(fap)) continue;
+      if (!written.test(static_cast<std::size_t>(fap))) continue;
       const bool final_token = --remaining == 0;
       if (fap == 1 && viseme_record) {
         const Viseme& v = *frame.viseme;
-        fields(out, {v.select1, v.select2, v.blend, v.def}, final_token);
+        p = fields(p, {v.select1, v.select2, v.blend, v.def}, final_token);
       } else if (fap == 2 && expression_record) {
         const Expression& e = *frame.expression;
-        fields(out, {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def}, final_token);
+        p = fields(p, {e.select1, e.intensity1, e.select2, e.intensity2, e.init_face, e.def}, final_token);
       } else {
-        integer(out, rounded(frame.value(fap), fap, frame.number));
-        separate(out, final_token);
+        p = separate(integer(p, rounded(frame.value(fap), fap, frame.number)), final_token);
       }
     }
+    return p;
   }
 
  private:
@@ -81,32 +96,39 @@ class FapFormatter {
   }
 
   // Between tokens one space; the standard ends a line with LF, Greta with a space first.
-  void separate(std::string& out, bool end_of_line) const {
-    if (end_of_line) {
-      if (options_.dialect == FapOutputDialect::greta) out += ' ';
-      out += '\n';
-    } else {
-      out += ' ';
+  char* separate(char* p, bool end_of_line) const {
+    if (!end_of_line) {
+      *p++ = ' ';
+      return p;
     }
+    if (options_.dialect == FapOutputDialect::greta) *p++ = ' ';
+    *p++ = '\n';
+    return p;
   }
 
-  void fields(std::string& out, std::initializer_list<int> values, bool final_token) const {
+  char* fields(char* p, std::initializer_list<int> values, bool final_token) const {
     std::size_t i = 0;
-    for (int value : values) {
-      integer(out, value);
-      separate(out, final_token && ++i == values.size());
-    }
+    for (int value : values) p = separate(integer(p, value), final_token && ++i == values.size());
+    return p;
   }
 
-  static void integer(std::string& out, long long value) {
-    char digits[24];
-    auto [end, error] = std::to_chars(digits, digits + sizeof digits, value);
-    out.append(digits, end);
+  // FAP values are mostly a few digits: those are written without to_chars' general loop.
+  static char* integer(char* p, long long value) {
+    if (value <= -10000 || value >= 10000) return std::to_chars(p, p + 24, value).ptr;
+    if (value < 0) *p++ = '-', value = -value;
+    const auto v = static_cast<unsigned>(value);
+    if (v >= 1000) *p++ = static_cast<char>('0' + v / 1000);
+    if (v >= 100) *p++ = static_cast<char>('0' + v / 100 % 10);
+    if (v >= 10) *p++ = static_cast<char>('0' + v / 10 % 10);
+    *p++ = static_cast<char>('0' + v % 10);
+    return p;
   }
 
   long long rounded(double value, int fap, long long number) {
     if (!std::isfinite(value) || value < int32_min - 0.5 || value > int32_max + 0.5)
       throw InvalidArgument({}, fmt::format("frame {}: FAP {} value {} is not a 32-bit integer", number, fap, value));
+    const auto whole = static_cast<long long>(value);
+    if (static_cast<double>(whole) == value) return whole;  // the usual case, without nearbyint
     double nearest = std::nearbyint(value);
     if (nearest != value)
       warn_once(warned_rounding_, StreamCode::rounded,
@@ -125,6 +147,10 @@ class FapFormatter {
   bool warned_record_ = false;
   bool warned_renumbered_ = false;
   long long frames_ = 0;
+  std::bitset<fap_count + 1> mask_;
+  bool have_mask_ = false;
+  char mask_text_[2 * (fap_count + 1) + 1];  // the mask line of mask_
+  std::size_t mask_size_ = 0;
 };
 
 }  // namespace
@@ -165,6 +191,18 @@ void write_fap_file(const std::string& path, const FapStream& stream, const Writ
 struct FapWriter::Impl {
   Impl(std::string path_, FapHeader header_, WriteOptions options_)
       : path(std::move(path_)), header(std::move(header_)), options(std::move(options_)), formatter(options) {
+    block.reserve(block_size + 16384);
+    if (path != "-" && header.declared_frames) {
+      // The header's count is usually right: the file is written in one go with it, and
+      // rewritten at the end only where the count turns out different.
+      direct = std::make_unique<AtomicOutput>(path);
+      if (!direct->temporary_path().empty()) {
+        formatter.header(block, header, *header.declared_frames);
+        direct_header_size = block.size();
+        return;
+      }
+      direct.reset();  // a device or a pipe, which cannot be rewritten
+    }
     body = std::tmpfile();
     if (!body) throw IoError({path}, std::string("cannot create a temporary file: ") + std::strerror(errno));
   }
@@ -173,34 +211,58 @@ struct FapWriter::Impl {
   }
 
   void write(const FapFrame& frame) {
-    line.clear();
-    formatter.frame(line, frame);
-    if (std::fwrite(line.data(), 1, line.size(), body) != line.size())
-      throw IoError({path}, std::string("cannot write the temporary file: ") + std::strerror(errno));
+    formatter.frame(block, frame);
     ++frames;
+    if (block.size() >= block_size) flush();
+  }
+
+
+  void flush() {
+    if (direct) {
+      direct->stream().write(block.data(), static_cast<std::streamsize>(block.size()));
+    } else if (std::fwrite(block.data(), 1, block.size(), body) != block.size()) {
+      throw IoError({path}, std::string("cannot write the temporary file: ") + std::strerror(errno));
+    }
+    block.clear();
   }
 
   void finish() {
+    flush();
+    if (direct && frames == *header.declared_frames) {
+      direct->commit();
+      return;
+    }
     AtomicOutput out(path);
     std::string head;
     formatter.header(head, header, frames);
     std::ostream& stream = out.stream();
     stream.write(head.data(), static_cast<std::streamsize>(head.size()));
-    if (std::fflush(body) != 0 || std::fseek(body, 0, SEEK_SET) != 0)
+    std::FILE* written = body;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> reopened(nullptr, std::fclose);
+    if (direct) {  // the frames follow the first header in the file written so far
+      direct->stream().flush();
+      reopened.reset(std::fopen(direct->temporary_path().c_str(), "rb"));
+      written = reopened.get();
+    }
+    if (!written || std::fflush(written) != 0 ||
+        std::fseek(written, static_cast<long>(direct_header_size), SEEK_SET) != 0)
       throw IoError({path}, "cannot read back the temporary file");
-    std::vector<char> block(1 << 20);
-    while (std::size_t got = std::fread(block.data(), 1, block.size(), body))
-      stream.write(block.data(), static_cast<std::streamsize>(got));
-    if (std::ferror(body)) throw IoError({path}, "cannot read back the temporary file");
+    std::vector<char> copy(block_size);
+    while (std::size_t got = std::fread(copy.data(), 1, copy.size(), written))
+      stream.write(copy.data(), static_cast<std::streamsize>(got));
+    if (std::ferror(written)) throw IoError({path}, "cannot read back the temporary file");
     out.commit();
   }
 
+  static constexpr std::size_t block_size = 1 << 20;
   std::string path;
   FapHeader header;
   WriteOptions options;
   FapFormatter formatter;
-  std::FILE* body = nullptr;
-  std::string line;
+  std::unique_ptr<AtomicOutput> direct;  // the output itself, when the header's count is known
+  std::size_t direct_header_size = 0;
+  std::FILE* body = nullptr;  // otherwise the frames, until the count is
+  std::string block;          // frames not yet written
   long long frames = 0;
   bool finished = false;
 };

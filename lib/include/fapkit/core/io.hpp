@@ -16,6 +16,7 @@ void write_file_atomic(const std::string& path, std::string_view content);
 
 // A stream onto a temporary file that becomes `path` on commit(); destroyed without
 // commit() (an exception on the way), it removes the temporary and leaves path untouched.
+// A path that is a device or a pipe (/dev/null, a FIFO) is written directly instead.
 class AtomicOutput {
  public:
   explicit AtomicOutput(std::string path);
@@ -26,6 +27,9 @@ class AtomicOutput {
   std::ostream& stream();
   void commit();
   const std::string& path() const { return path_; }
+  // The file being written (empty for standard output, a device or a pipe), to read back
+  // what went in so far.
+  const std::string& temporary_path() const;
 
  private:
   struct State;

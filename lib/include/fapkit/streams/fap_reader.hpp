@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/streams/fap_stream.hpp"
@@ -49,6 +50,8 @@ class FapReader {
   FapReader(std::istream& in, std::string name, ReadOptions options = {});
   // Opens path ("-" = standard input); throws IoError.
   explicit FapReader(const std::string& path, ReadOptions options = {});
+  // Reads text in memory without copying it: text must outlive the reader.
+  static FapReader from_text(std::string_view text, std::string name, ReadOptions options = {});
   ~FapReader();
   FapReader(const FapReader&) = delete;
   FapReader& operator=(const FapReader&) = delete;
@@ -65,6 +68,9 @@ class FapReader {
   const std::string& name() const;
 
  private:
+  struct TextTag {};
+  FapReader(TextTag, std::string_view text, std::string name, ReadOptions options);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,51 @@
+// Whole-or-nothing output (fapkit/core/io.hpp).
+#include <sys/stat.h>
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "fapkit/core/io.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+}  // namespace
+
+TEST_CASE("a file is written whole through a temporary; abandoned, nothing is left") {
+  TempDir dir;
+  write_file_atomic((dir / "a.txt").string(), "hello\n");
+  CHECK(read_text(dir / "a.txt") == "hello\n");
+  CHECK(entries(dir.path()) == 1);
+  {
+    AtomicOutput out((dir / "a.txt").string());
+    out.stream() << "half";
+  }
+  CHECK(read_text(dir / "a.txt") == "hello\n");
+  CHECK(entries(dir.path()) == 1);
+}
+
+// Found measuring `convert -o /dev/null` as root: the temporary was renamed onto /dev/null,
+// which became a plain file. A device or a pipe is written in place.
+TEST_CASE("a pipe (like /dev/null) is written in place, not replaced by a file") {
+  TempDir dir;
+  const fs::path fifo = dir / "pipe";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo);
+    std::ostringstream text;
+    text << in.rdbuf();
+    received = text.str();
+  });
+  write_file_atomic(fifo.string(), "through the pipe\n");
+  reader.join();
+  CHECK(received == "through the pipe\n");
+  CHECK(fs::is_fifo(fifo));
+  CHECK(entries(dir.path()) == 1);
+}
