@@ -3,8 +3,6 @@
 // the others are still reported and no table is written.
 #include <fmt/core.h>
 
-#include <array>
-#include <charconv>
 #include <filesystem>
 #include <iterator>
 #include <optional>
@@ -12,8 +10,8 @@
 #include "batch_run.hpp"
 #include "command.hpp"
 #include "fapkit/conversion/convert.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/core/io.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -25,6 +23,8 @@ struct Options {
   FrameOptions which;
   FitCommandOptions fit;
   bool all = false, quiet = false;
+  std::optional<std::string> sequence_format;  // --all: csv or npy
+  std::optional<int> decimals;
   std::string expression;
   ModelOptions model;
   unsigned jobs = 0;
@@ -50,7 +50,7 @@ std::string default_expression(const Options& options) {
   return first.stem().string();
 }
 
-// Every frame of one stream, one CSV row per frame and region: the stream is read and
+// Every frame of one stream as an FDT sequence (fdt_sequence.hpp): read, converted and
 // written a frame at a time.
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const Face& face,
                 const RegionSet& regions) {
@@ -59,35 +59,14 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   ReadOptions read;
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
-  AtomicOutput out(options.output);
-  std::ostream& stream = out.stream();
-  stream << "frame,region";
-  for (auto name : quadratic_parameter_names) stream << ',' << name;
-  stream << '\n';
+  FdtSequenceOptions sequence;
+  sequence.format = options.sequence_format ? parse_fdt_sequence_format(*options.sequence_format)
+                                            : fdt_sequence_format_for_path(options.output);
+  sequence.decimals = options.decimals;
+  FdtSequenceWriter writer(options.output, sequence);
   FapFrame frame;
-  // to_chars writes the shortest text that reads back the same double; formatting is most
-  // of the cost of this path, so each line goes into one reused string.
-  std::string line;
-  auto append = [&line](auto value) {
-    std::array<char, 32> text;
-    line.append(text.data(), std::to_chars(text.data(), text.data() + text.size(), value).ptr);
-  };
-  while (reader.next(frame)) {
-    const Fdt table = converter.convert_table(frame);
-    for (int region = 1; region <= region_count; ++region) {
-      line.clear();
-      append(frame.number);
-      line += ',';
-      append(region);
-      for (double value : table.region(region).parameters()) {
-        line += ',';
-        append(value + 0.0);
-      }
-      line += '\n';
-      stream << line;
-    }
-  }
-  out.commit();
+  while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
+  writer.finish();
   return 0;
 }
 
@@ -128,8 +107,14 @@ Action setup(CLI::App& command) {
   command.add_option("inputs", options->inputs, "FAP streams or folders of them (several: the mean and std table)")
       ->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
-  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
+  command.add_option("--format", options->sequence_format, "--all: csv or npy (default: npy for -o *.npy)")
+      ->check(CLI::IsMember(fdt_sequence_format_names()))
+      ->needs(all);
+  command.add_option("--decimals", options->decimals, "--all, csv: fixed decimals, not the shortest exact form")
+      ->check(CLI::Range(0, 17))
+      ->needs(all);
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->model.add_to(command);

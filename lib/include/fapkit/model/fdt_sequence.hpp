@@ -1,0 +1,67 @@
+#pragma once
+// A Facial Deformation Table per frame of a stream (what `fapkit fap2fdt --all` writes),
+// written a frame at a time in constant memory.
+//   csv: the header `frame,region,a1,...,a6,b1,...,b6`, then 16 rows per frame (regions
+//     1..16 in order). Numbers are the shortest decimal that reads back as the same double,
+//     or rounded to a fixed number of decimals when one is chosen (not lossless then).
+//   npy: NumPy's .npy format 1.0: one float64 array, little-endian, C order, of shape
+//     (frames, 16, 12): [f][k - 1][j] is parameter j (a1..a6, b1..b6) of region k in frame
+//     f. The frame numbers are not in it (frames are 0..n-1 in stream order). Needs a file,
+//     not standard output: the header, which holds the frame count, is written last.
+// Files are written whole or not at all (fapkit/core/io.hpp).
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/model/fdt.hpp"
+
+namespace fapkit {
+
+enum class FdtSequenceFormat { csv, npy };
+
+// "csv", "npy", as the command line offers them.
+std::vector<std::string> fdt_sequence_format_names();
+// One of those names; throws InvalidArgument for anything else.
+FdtSequenceFormat parse_fdt_sequence_format(std::string_view name);
+// npy for a path ending in .npy, csv otherwise.
+FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path);
+
+struct FdtSequenceOptions {
+  FdtSequenceFormat format = FdtSequenceFormat::csv;
+  std::optional<int> decimals;  // csv: fixed decimals (0..17) instead of the shortest exact form
+};
+
+class FdtSequenceWriter {
+ public:
+  // path: "-" is standard output (csv only). Throws IoError, InvalidArgument.
+  FdtSequenceWriter(std::string path, FdtSequenceOptions options = {});
+  ~FdtSequenceWriter();
+  FdtSequenceWriter(const FdtSequenceWriter&) = delete;
+  FdtSequenceWriter& operator=(const FdtSequenceWriter&) = delete;
+
+  // frame: the frame's number (csv's first column).
+  void write(long long frame, const Fdt& table);
+  // Completes the file; without it, path is left untouched.
+  void finish();
+  long long frames_written() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct FdtSequenceFrame {
+  long long frame = 0;
+  Fdt table;
+  friend bool operator==(const FdtSequenceFrame&, const FdtSequenceFrame&) = default;
+};
+
+// Reads the csv form back (every frame in memory). Throws ParseError with file, line and
+// column: a bad header, a row of the wrong length, a value that is not a number, regions
+// out of order or missing.
+std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, const std::string& file = {});
+std::vector<FdtSequenceFrame> read_fdt_sequence_csv(const std::string& path);
+
+}  // namespace fapkit

@@ -1,0 +1,217 @@
+#include "fapkit/model/fdt_sequence.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cstring>
+#include <ostream>
+
+#include "core/text_input.hpp"
+#include "fapkit/core/error.hpp"
+#include "fapkit/core/io.hpp"
+
+namespace fapkit {
+namespace {
+
+struct NamedFormat {
+  FdtSequenceFormat format;
+  const char* name;
+};
+constexpr NamedFormat sequence_formats[] = {{FdtSequenceFormat::csv, "csv"}, {FdtSequenceFormat::npy, "npy"}};
+
+constexpr std::size_t values_per_frame = fdt_region_count * quadratic_parameter_count;
+constexpr int max_decimals = 17;
+// Output is gathered into blocks this large before it goes to the file.
+constexpr std::size_t block_size = 1 << 20;
+
+std::string csv_header() { return fmt::format("frame,region,{}\n", fmt::join(quadratic_parameter_names, ",")); }
+
+// NPY 1.0 (numpy.lib.format): magic, version 1.0, a little-endian uint16 header length, then
+// the header dict padded with spaces and ended by '\n' so that the data starts 64-aligned.
+// The header is always 128 bytes, so the one written last (with the frame count) fits the
+// room the first one took.
+constexpr std::size_t npy_header_size = 128;
+std::string npy_header(long long frames) {
+  std::string dict = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, {}), }}", frames,
+                                 fdt_region_count, quadratic_parameter_count);
+  const std::size_t prefix = 10;
+  std::string header = "\x93NUMPY";
+  header += '\x01';
+  header += '\x00';
+  const auto length = static_cast<std::uint16_t>(npy_header_size - prefix);
+  header += static_cast<char>(length & 0xff);
+  header += static_cast<char>(length >> 8);
+  header += dict;
+  header.resize(npy_header_size - 1, ' ');
+  header += '\n';
+  return header;
+}
+
+void append_double_le(std::string& out, double value) {
+  std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
+  if constexpr (std::endian::native == std::endian::big) bits = __builtin_bswap64(bits);
+  char bytes[8];
+  std::memcpy(bytes, &bits, 8);
+  out.append(bytes, 8);
+}
+
+}  // namespace
+
+std::vector<std::string> fdt_sequence_format_names() {
+  std::vector<std::string> names;
+  for (const NamedFormat& f : sequence_formats) names.emplace_back(f.name);
+  return names;
+}
+
+FdtSequenceFormat parse_fdt_sequence_format(std::string_view name) {
+  for (const NamedFormat& f : sequence_formats)
+    if (name == f.name) return f.format;
+  throw InvalidArgument({}, fmt::format("unknown format '{}': expected {}", name, fmt::join(fdt_sequence_format_names(), " or ")));
+}
+
+FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
+  return path.ends_with(".npy") ? FdtSequenceFormat::npy : FdtSequenceFormat::csv;
+}
+
+struct FdtSequenceWriter::Impl {
+  Impl(std::string path, FdtSequenceOptions options_) : options(options_) {
+    if (options.decimals && (*options.decimals < 0 || *options.decimals > max_decimals))
+      throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_decimals, *options.decimals));
+    if (options.format == FdtSequenceFormat::npy && path == "-")
+      throw InvalidArgument({}, "npy output needs a file: its header, written last, holds the frame count");
+    out = std::make_unique<AtomicOutput>(std::move(path));
+    block.reserve(block_size + 8192);
+    block = options.format == FdtSequenceFormat::csv ? csv_header() : npy_header(0);
+  }
+
+  void number(double value) {
+    char text[64];
+    // + 0.0 writes -0 as 0.
+    // Formatting the doubles is most of this path's cost (measured: ~55% of fap2fdt --all).
+    auto result = options.decimals ? std::to_chars(text, text + sizeof text, value + 0.0, std::chars_format::fixed,
+                                                   *options.decimals)
+                                   : std::to_chars(text, text + sizeof text, value + 0.0);
+    block.append(text, result.ptr);
+  }
+
+  void write(long long frame, const Fdt& table) {
+    if (options.format == FdtSequenceFormat::npy) {
+      for (const QuadraticMap& map : table.regions)
+        for (double value : map.parameters()) append_double_le(block, value);
+    } else {
+      char prefix[32];
+      char* end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
+      *end++ = ',';
+      for (int region = 1; region <= fdt_region_count; ++region) {
+        block.append(prefix, end);
+        char digits[4];
+        block.append(digits, std::to_chars(digits, digits + sizeof digits, region).ptr);
+        for (double value : table.region(region).parameters()) {
+          block += ',';
+          number(value);
+        }
+        block += '\n';
+      }
+    }
+    ++frames;
+    if (block.size() >= block_size) flush();
+  }
+
+  void flush() {
+    out->stream().write(block.data(), static_cast<std::streamsize>(block.size()));
+    block.clear();
+  }
+
+  void finish() {
+    flush();
+    if (options.format == FdtSequenceFormat::npy) {
+      const std::string header = npy_header(frames);
+      out->stream().seekp(0);
+      out->stream().write(header.data(), static_cast<std::streamsize>(header.size()));
+    }
+    out->commit();
+  }
+
+  FdtSequenceOptions options;
+  std::unique_ptr<AtomicOutput> out;
+  std::string block;
+  long long frames = 0;
+  bool finished = false;
+};
+
+FdtSequenceWriter::FdtSequenceWriter(std::string path, FdtSequenceOptions options)
+    : impl_(std::make_unique<Impl>(std::move(path), options)) {}
+
+FdtSequenceWriter::~FdtSequenceWriter() = default;
+
+void FdtSequenceWriter::write(long long frame, const Fdt& table) {
+  if (impl_->finished) throw InvalidArgument({}, "write after finish");
+  impl_->write(frame, table);
+}
+
+void FdtSequenceWriter::finish() {
+  if (impl_->finished) return;
+  impl_->finish();
+  impl_->finished = true;
+}
+
+long long FdtSequenceWriter::frames_written() const { return impl_->frames; }
+
+std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, const std::string& file) {
+  using detail::TextLine;
+  const std::vector<TextLine> lines = detail::split_lines(text);
+  const std::string header = csv_header().substr(0, csv_header().size() - 1);
+  if (lines.empty() || lines.front().text != header)
+    throw ParseError({file, 1, 1}, fmt::format("expected the header \"{}\"", header));
+  std::vector<FdtSequenceFrame> frames;
+  int expected_region = 1;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const TextLine& line = lines[i];
+    if (detail::trim(line.text).empty()) continue;
+    const std::vector<detail::Token> fields = detail::tokenize(line.text, ",");
+    if (fields.size() != 2 + quadratic_parameter_count)
+      throw ParseError({file, line.number}, fmt::format("the row has {} fields, expected {} (frame, region, a1..b6)",
+                                                        fields.size(), 2 + quadratic_parameter_count));
+    long long frame = 0;
+    auto [end, error] = std::from_chars(fields[0].text.data(), fields[0].text.data() + fields[0].text.size(), frame);
+    if (error != std::errc{} || end != fields[0].text.data() + fields[0].text.size())
+      throw ParseError({file, line.number, fields[0].column}, fmt::format("frame \"{}\" is not a whole number", fields[0].text));
+    const auto region = detail::parse_int(fields[1].text);
+    if (!region || *region != expected_region)
+      throw ParseError({file, line.number, fields[1].column},
+                       fmt::format("region \"{}\": expected {} (16 rows per frame, regions 1..16 in order)",
+                                   fields[1].text, expected_region));
+    if (expected_region == 1) {
+      frames.push_back({frame, {}});
+    } else if (frames.back().frame != frame) {
+      throw ParseError({file, line.number, fields[0].column},
+                       fmt::format("frame {} inside the rows of frame {}", frame, frames.back().frame));
+    }
+    std::array<double, quadratic_parameter_count> parameters{};
+    for (int j = 0; j < quadratic_parameter_count; ++j) {
+      const detail::Token& field = fields[static_cast<std::size_t>(2 + j)];
+      const auto value = detail::parse_double(field.text);
+      if (!value)
+        throw ParseError({file, line.number, field.column},
+                         fmt::format("{}: \"{}\" is not a number", quadratic_parameter_names[static_cast<std::size_t>(j)],
+                                     field.text));
+      parameters[static_cast<std::size_t>(j)] = *value;
+    }
+    frames.back().table.region(*region) = QuadraticMap::from_parameters(parameters);
+    expected_region = expected_region == fdt_region_count ? 1 : expected_region + 1;
+  }
+  if (expected_region != 1)
+    throw ParseError({file, lines.back().number + 1, 1},
+                     fmt::format("the rows of frame {} end at region {}: expected 16", frames.back().frame,
+                                 expected_region - 1));
+  return frames;
+}
+
+std::vector<FdtSequenceFrame> read_fdt_sequence_csv(const std::string& path) {
+  return parse_fdt_sequence_csv(read_file(path), path);
+}
+
+}  // namespace fapkit

@@ -1,0 +1,160 @@
+// An FDT per frame (fap2fdt --all): the csv form reads back exactly, --decimals rounds, and
+// the .npy form follows NPY 1.0 (header, shape, little-endian float64 in C order).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <random>
+
+#include "fapkit/core/error.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+// Tables whose parameters need all 17 significant digits, with exact zeros and a -0.
+std::vector<FdtSequenceFrame> random_frames(int count) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> value(-2, 2);
+  std::vector<FdtSequenceFrame> frames;
+  for (int f = 0; f < count; ++f) {
+    FdtSequenceFrame frame{40LL * f + 65120, {}};
+    for (QuadraticMap& map : frame.table.regions) {
+      std::array<double, quadratic_parameter_count> p{};
+      for (double& x : p) x = value(random) / 3;
+      p[0] = 0;
+      map = QuadraticMap::from_parameters(p);
+    }
+    frames.push_back(std::move(frame));
+  }
+  frames[0].table.regions[0].a[1] = -0.0;
+  return frames;
+}
+
+std::string write_all(const std::vector<FdtSequenceFrame>& frames, const fs::path& path, FdtSequenceOptions options = {}) {
+  FdtSequenceWriter writer(path.string(), options);
+  for (const auto& f : frames) writer.write(f.frame, f.table);
+  CHECK(writer.frames_written() == static_cast<long long>(frames.size()));
+  writer.finish();
+  return read_text(path);
+}
+
+}  // namespace
+
+TEST_CASE("csv: header, 16 rows per frame, the shortest decimals that read back exactly") {
+  TempDir dir;
+  const auto frames = random_frames(5);
+  const std::string text = write_all(frames, dir / "s.csv");
+  CHECK(text.starts_with("frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n65120,1,0,0,"));
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 5 * 16);
+  CHECK(text.find("-0,") == std::string::npos);
+  auto back = parse_fdt_sequence_csv(text, "s.csv");
+  CHECK(back == frames);
+  CHECK(read_fdt_sequence_csv((dir / "s.csv").string()) == frames);
+}
+
+TEST_CASE("csv --decimals: every number with that many decimals") {
+  TempDir dir;
+  FdtSequenceFrame frame{0, {}};
+  frame.table.region(3).a[0] = 0.123456;
+  FdtSequenceOptions options;
+  options.decimals = 3;
+  const std::string text = write_all({frame}, dir / "d.csv", options);
+  CHECK(text.find("\n0,1,0.000,0.000,0.000,1.000,0.000,0.000,0.000,0.000,0.000,0.000,1.000,0.000\n") !=
+        std::string::npos);
+  CHECK(text.find("\n0,3,0.123,") != std::string::npos);
+  options.decimals = 18;
+  CHECK_THROWS_AS(FdtSequenceWriter((dir / "x.csv").string(), options), InvalidArgument);
+}
+
+TEST_CASE("npy: NPY 1.0 header with the shape, float64 little-endian in C order") {
+  TempDir dir;
+  const auto frames = random_frames(3);
+  FdtSequenceOptions options;
+  options.format = fdt_sequence_format_for_path("t.npy");
+  REQUIRE(options.format == FdtSequenceFormat::npy);
+  const std::string bytes = write_all(frames, dir / "t.npy", options);
+  REQUIRE(bytes.size() == 128 + 3 * 16 * 12 * 8);
+  CHECK(bytes.substr(0, 8) == std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t header_length = static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+  CHECK(header_length == 118);
+  const std::string header = bytes.substr(10, header_length);
+  CHECK(header.starts_with("{'descr': '<f8', 'fortran_order': False, 'shape': (3, 16, 12), }"));
+  CHECK(header.back() == '\n');
+  for (std::size_t f = 0; f < 3; ++f)
+    for (int k = 1; k <= 16; ++k)
+      for (std::size_t j = 0; j < 12; ++j) {
+        const std::size_t at = 128 + 8 * ((f * 16 + static_cast<std::size_t>(k - 1)) * 12 + j);
+        std::uint64_t bits = 0;
+        for (int b = 7; b >= 0; --b) bits = bits << 8 | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(b)]);
+        CHECK(std::bit_cast<double>(bits) == frames[f].table.region(k).parameters()[j]);
+      }
+  CHECK_THROWS_AS(FdtSequenceWriter("-", options), InvalidArgument);
+}
+
+TEST_CASE("a writer that is not finished leaves nothing; formats by name") {
+  TempDir dir;
+  {
+    FdtSequenceWriter writer((dir / "gone.csv").string());
+    writer.write(0, Fdt{});
+  }
+  CHECK(fs::is_empty(dir.path()));
+  CHECK(parse_fdt_sequence_format("npy") == FdtSequenceFormat::npy);
+  CHECK(fdt_sequence_format_names() == std::vector<std::string>{"csv", "npy"});
+  CHECK_THROWS_AS(parse_fdt_sequence_format("xls"), InvalidArgument);
+}
+
+TEST_CASE("csv errors name line and column") {
+  const std::string header = "frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n";
+  std::string one_row = "0,1,0,0,0,1,0,0,0,0,0,0,1,0\n";
+  auto error_at = [](const std::string& text) -> SourceLocation {
+    try {
+      parse_fdt_sequence_csv(text, "e.csv");
+    } catch (const ParseError& e) {
+      return e.where();
+    }
+    FAIL("no ParseError");
+    return {};
+  };
+  CHECK(error_at("frame,region\n").line == 1);
+  SourceLocation where = error_at(header + one_row);  // 15 regions missing
+  CHECK(where.line == 3);
+  where = error_at(header + "0,2,0,0,0,1,0,0,0,0,0,0,1,0\n");
+  CHECK(where.line == 2);
+  CHECK(where.column == 3);
+  where = error_at(header + "0,1,0,0,x,1,0,0,0,0,0,0,1,0\n");
+  CHECK(where.column == 9);
+  CHECK(error_at(header + "0,1,0\n").line == 2);
+}
+
+TEST_CASE("fapkit fap2fdt --all: csv that reads back, npy, --decimals") {
+  TempDir dir;
+  const std::string stream = (test_data() / "wave.fap").string();
+  CommandResult r = run_fapkit({"fap2fdt", stream, "--all", "-o", (dir / "all.csv").string()});
+  REQUIRE(r.exit_code == 0);
+  const auto frames = read_fdt_sequence_csv((dir / "all.csv").string());
+  CHECK(frames.size() == 100);
+  CHECK(frames[0].frame == 0);
+  CHECK(frames.back().frame == 99);
+
+  r = run_fapkit({"fap2fdt", stream, "--all", "-o", (dir / "all.npy").string()});
+  REQUIRE(r.exit_code == 0);
+  const std::string npy = read_text(dir / "all.npy");
+  REQUIRE(npy.size() == 128 + frames.size() * 16 * 12 * 8);
+  CHECK(npy.find("'shape': (100, 16, 12)") != std::string::npos);
+  double last = 0;
+  std::memcpy(&last, npy.data() + npy.size() - 8, 8);
+  CHECK(last == frames.back().table.region(16).b[5]);
+
+  r = run_fapkit({"fap2fdt", stream, "--all", "--format", "npy", "-o", (dir / "x.bin").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(read_text(dir / "x.bin") == npy);
+  r = run_fapkit({"fap2fdt", stream, "--all", "--decimals", "2", "-o", (dir / "d.csv").string()});
+  CHECK(r.exit_code == 0);
+  CHECK(read_text(dir / "d.csv").find("\n0,1,") != std::string::npos);
+  CHECK(run_fapkit({"fap2fdt", stream, "--decimals", "2", "-o", (dir / "e.fdt").string()}).exit_code == 2);
+}
