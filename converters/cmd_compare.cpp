@@ -1,5 +1,5 @@
 // fapkit compare A B [--tolerance T]: per-FAP RMS and max difference over the frames both
-// streams have; exit 1 when they differ by more than T.
+// streams have, reading them in step in constant memory; exit 1 when they differ by more than T.
 #include <fmt/core.h>
 
 #include <memory>
@@ -20,7 +20,7 @@ struct CompareOptions {
 int compare(const CompareOptions& o) {
   ReadOptions read;
   read.warnings = print_warning;
-  const FapComparison c = compare_fap_streams(read_fap_file(o.a, read), read_fap_file(o.b, read));
+  const FapComparison c = compare_fap_files(o.a, o.b, read);
   fmt::print("frames: {} in A, {} in B, {} in common\n", c.frames_a, c.frames_b, c.common_frames);
   if (c.common_frames == 0) {
     fmt::print("no frame numbers in common: nothing to compare\n");

@@ -1,63 +1,122 @@
 #include "fapkit/streams/fap_compare.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
+#include <bitset>
 #include <cmath>
-#include <unordered_map>
+
+#include "fapkit/core/error.hpp"
 
 namespace fapkit {
+namespace {
 
-FapComparison compare_fap_streams(const FapStream& a, const FapStream& b, UnmaskedPolicy policy) {
-  FapComparison result;
-  result.frames_a = static_cast<long long>(a.frames.size());
-  result.frames_b = static_cast<long long>(b.frames.size());
-
-  std::unordered_map<long long, std::size_t> index_b;
-  for (std::size_t i = 0; i < b.frames.size(); ++i) index_b.emplace(b.frames[i].number, i);
-
-  // Resolve both in their own order, so that `hold` sees every earlier frame.
-  FapStream held_a = a, held_b = b;
-  resolve_unmasked(held_a, policy);
-  resolve_unmasked(held_b, policy);
-
-  std::array<double, fap_count + 1> squares{};
-  std::array<FapDifference, fap_count + 1> per_fap{};
-  std::bitset<fap_count + 1> set_in_either;
-  std::vector<FrameDifference> frames;
-  for (std::size_t i = 0; i < a.frames.size(); ++i) {
-    auto match = index_b.find(a.frames[i].number);
-    if (match == index_b.end()) continue;
-    const FapFrame& fa = held_a.frames[i];
-    const FapFrame& fb = held_b.frames[match->second];
-    ++result.common_frames;
-    set_in_either |= a.frames[i].mask | b.frames[match->second].mask;
-    if (fa.viseme != fb.viseme || fa.expression != fb.expression) ++result.record_mismatches;
-    FrameDifference worst{fa.number, 0, 0};
+// The sums of one comparison, fed the frames both streams have, in order.
+class Differences {
+ public:
+  // a, b: the two streams' frames of one number, unmasked FAPs resolved; masks: what the
+  // two set as written.
+  void add(const FapFrame& a, const FapFrame& b, const std::bitset<fap_count + 1>& masks) {
+    ++common_;
+    set_in_either_ |= masks;
+    if (a.viseme != b.viseme || a.expression != b.expression) ++record_mismatches_;
+    FrameDifference worst{a.number, 0, 0};
     for (int fap = 1; fap <= fap_count; ++fap) {
-      auto n = static_cast<std::size_t>(fap);
-      double d = std::abs(fa.values[n] - fb.values[n]);
-      squares[n] += d * d;
-      if (d > per_fap[n].max) per_fap[n].max = d, per_fap[n].worst_frame = fa.number;
+      const auto n = static_cast<std::size_t>(fap);
+      const double d = std::abs(a.values[n] - b.values[n]);
+      squares_[n] += d * d;
+      if (d > per_fap_[n].max) per_fap_[n].max = d, per_fap_[n].worst_frame = a.number;
       if (d > worst.difference) worst.difference = d, worst.fap = fap;
     }
-    if (worst.difference > 0) frames.push_back(worst);
+    if (worst.difference > 0) keep_if_worst(worst);
   }
 
-  for (int fap = 1; fap <= fap_count; ++fap) {
-    auto n = static_cast<std::size_t>(fap);
-    if (!set_in_either.test(n)) continue;
-    FapDifference d = per_fap[n];
-    d.fap = fap;
-    d.rms = result.common_frames ? std::sqrt(squares[n] / static_cast<double>(result.common_frames)) : 0;
-    result.max_difference = std::max(result.max_difference, d.max);
-    result.faps.push_back(d);
+  FapComparison finish(long long frames_a, long long frames_b) const {
+    FapComparison result;
+    result.frames_a = frames_a;
+    result.frames_b = frames_b;
+    result.common_frames = common_;
+    result.record_mismatches = record_mismatches_;
+    for (int fap = 1; fap <= fap_count; ++fap) {
+      const auto n = static_cast<std::size_t>(fap);
+      if (!set_in_either_.test(n)) continue;
+      FapDifference d = per_fap_[n];
+      d.fap = fap;
+      d.rms = common_ ? std::sqrt(squares_[n] / static_cast<double>(common_)) : 0;
+      result.max_difference = std::max(result.max_difference, d.max);
+      result.faps.push_back(d);
+    }
+    result.worst_frames = worst_;
+    return result;
   }
-  std::size_t keep = std::min(worst_frame_count, frames.size());
-  std::partial_sort(frames.begin(), frames.begin() + static_cast<long>(keep), frames.end(),
-                    [](const FrameDifference& x, const FrameDifference& y) { return x.difference > y.difference; });
-  frames.resize(keep);
-  result.worst_frames = std::move(frames);
-  return result;
+
+ private:
+  // The worst_frame_count largest, largest first; of equal ones the earlier frame first.
+  void keep_if_worst(const FrameDifference& frame) {
+    if (worst_.size() == worst_frame_count && frame.difference <= worst_.back().difference) return;
+    auto at = std::upper_bound(worst_.begin(), worst_.end(), frame,
+                               [](const FrameDifference& x, const FrameDifference& y) { return x.difference > y.difference; });
+    worst_.insert(at, frame);
+    if (worst_.size() > worst_frame_count) worst_.pop_back();
+  }
+
+  long long common_ = 0, record_mismatches_ = 0;
+  std::array<double, fap_count + 1> squares_{};
+  std::array<FapDifference, fap_count + 1> per_fap_{};
+  std::bitset<fap_count + 1> set_in_either_;
+  std::vector<FrameDifference> worst_;
+};
+
+// Both streams a frame at a time, matched by frame number (numbers increase in each, as the
+// reader ensures): constant memory whatever their length. Each stream's frames are resolved
+// in its own order, so that `hold` sees every earlier frame of it.
+template <class NextA, class NextB>
+FapComparison compare_in_step(NextA&& next_a, NextB&& next_b, UnmaskedPolicy policy) {
+  UnmaskedResolver resolve_a(policy), resolve_b(policy);
+  Differences differences;
+  FapFrame a, b;
+  long long frames_a = 0, frames_b = 0;
+  bool more_a = next_a(a), more_b = next_b(b);
+  while (more_a || more_b) {
+    const bool take_a = more_a && (!more_b || a.number <= b.number);
+    const bool take_b = more_b && (!more_a || b.number <= a.number);
+    const std::bitset<fap_count + 1> masks = a.mask | b.mask;
+    if (take_a) resolve_a.resolve(a);
+    if (take_b) resolve_b.resolve(b);
+    if (take_a && take_b) differences.add(a, b, masks);
+    if (take_a) ++frames_a, more_a = next_a(a);
+    if (take_b) ++frames_b, more_b = next_b(b);
+  }
+  return differences.finish(frames_a, frames_b);
+}
+
+// A stream in memory, frame by frame; its numbers must increase.
+auto frames_of(const FapStream& stream, const char* which) {
+  return [&stream, which, i = std::size_t{0}](FapFrame& frame) mutable {
+    if (i == stream.frames.size()) return false;
+    if (i > 0 && stream.frames[i].number <= stream.frames[i - 1].number)
+      throw InvalidArgument({}, fmt::format("stream {}: frame number {} does not increase (previous {})", which,
+                                            stream.frames[i].number, stream.frames[i - 1].number));
+    frame = stream.frames[i++];
+    return true;
+  };
+}
+
+}  // namespace
+
+FapComparison compare_fap_streams(const FapStream& a, const FapStream& b, UnmaskedPolicy policy) {
+  return compare_in_step(frames_of(a, "A"), frames_of(b, "B"), policy);
+}
+
+FapComparison compare_fap_files(const std::string& a, const std::string& b, const ReadOptions& options,
+                                UnmaskedPolicy policy) {
+  ReadOptions as_written = options;
+  as_written.unmasked.reset();  // resolved here, after the masks are compared
+  FapReader reader_a(a, as_written);
+  FapReader reader_b(b, as_written);
+  return compare_in_step([&](FapFrame& frame) { return reader_a.next(frame); },
+                         [&](FapFrame& frame) { return reader_b.next(frame); }, policy);
 }
 
 }  // namespace fapkit
