@@ -1,6 +1,6 @@
 // fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N] [--keep-frame-numbers]: re-emit a
 // FAP stream canonically, frames numbered 0..n-1. Without --fps it streams frame by frame in
-// constant memory.
+// constant memory; with it, the input is held compactly (fap_frame_store.hpp).
 #include <memory>
 
 #include "command.hpp"
@@ -24,8 +24,11 @@ int convert(const ConvertOptions& o) {
   write.dialect = parse_output_dialect(o.dialect);
   write.warnings = print_warning;
   write.keep_frame_numbers = o.keep_frame_numbers;
-  if (o.fps) {
-    write_fap_file(o.output, resample(read_fap_file(o.input, read), *o.fps), write);
+  if (o.fps) {  // the whole stream in compact memory (~300 bytes a frame), the output streamed
+    const StoredFapStream stream = read_fap_store(o.input, read);
+    FapWriter writer(o.output, resampled_header(stream.header, *o.fps), write);
+    resample(stream, *o.fps, [&](const FapFrame& frame) { writer.write(frame); });
+    writer.finish();
     return 0;
   }
   FapReader reader(o.input, read);

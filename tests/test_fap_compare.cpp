@@ -6,6 +6,7 @@
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_compare.hpp"
+#include "fapkit/streams/fap_frame_store.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_resample.hpp"
 #include "fapkit/streams/fap_summary.hpp"
@@ -197,4 +198,34 @@ TEST_CASE("compare in step: frames only one stream has, millisecond numbers, dif
   CHECK(c.worst_frames[0].number == 2);
   CHECK(c.worst_frames[0].difference == 2);
   CHECK(c.faps.at(0).rms == doctest::Approx(std::sqrt(4.0 / 2)));
+}
+
+TEST_CASE("the compact store gives back every corpus frame exactly; resampling from it is the same") {
+  FAPKIT_REQUIRE_CORPUS();
+  for (const auto& path : fapkit::test::corpus_files(".fap")) {
+    INFO(path.string());
+    const FapStream stream = read_fap_file(path.string());
+    const StoredFapStream stored = read_fap_store(path.string());
+    REQUIRE(stored.frames.size() == stream.frames.size());
+    for (std::size_t i = 0; i < stream.frames.size(); ++i) CHECK(stored.frames[i] == stream.frames[i]);
+    CHECK(stored.dialect.millisecond_frames == stream.dialect.millisecond_frames);
+    for (double fps : {10.0, 50.0}) {
+      std::vector<FapFrame> streamed;
+      resample(stored, fps, [&](const FapFrame& frame) { streamed.push_back(frame); });
+      CHECK(streamed == resample(stream, fps).frames);
+    }
+  }
+}
+
+TEST_CASE("the compact store keeps decimals, records and empty frames") {
+  FapStream s = read_fap_text(mask_line({1, 2, 3}) + "\n0 3 7 40 1 1 63 4 20 0 1 250\n" + mask_line({3, 4}) +
+                                  "\n1 12.5 -3\n" + mask_line({}) + "\n2\n",
+                              "r");
+  FapFrameStore store;
+  for (const FapFrame& frame : s.frames) store.push_back(frame);
+  REQUIRE(store.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(store[i] == s.frames[i]);
+  CHECK(store[1].value(3) == 12.5);
+  CHECK(store[0].viseme == Viseme{3, 7, 40, 1});
+  CHECK_FALSE(store[1].viseme);
 }

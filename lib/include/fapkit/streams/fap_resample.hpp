@@ -1,5 +1,8 @@
 #pragma once
 // Changing a stream's frame rate.
+#include <functional>
+
+#include "fapkit/streams/fap_frame_store.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -12,5 +15,10 @@ namespace fapkit {
 // value. FAP 1 and FAP 2 are events: each output frame takes them from the latest input
 // frame at or before t. Throws InvalidArgument unless fps is a positive number.
 FapStream resample(const FapStream& stream, double fps);
+// The same from a compact stream, each output frame handed to emit as it is made: only the
+// two input frames around the output time are held beside the input.
+void resample(const StoredFapStream& stream, double fps, const std::function<void(const FapFrame&)>& emit);
+// The header of the resampled stream: the name, the new rate.
+FapHeader resampled_header(const FapHeader& header, double fps);
 
 }  // namespace fapkit
