@@ -25,15 +25,7 @@ namespace {
 
 constexpr long long million = 1'000'000;
 
-fs::path bench_dir() {
-  static const fs::path dir = [] {
-    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
-    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
-    fs::create_directories(path);
-    return path;
-  }();
-  return dir;
-}
+using bench::bench_dir;
 
 void write_stream(const std::string& path, long long frames) {
   FapHeader header;
@@ -140,6 +132,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  bench::remove_own_bench_dir();
   return 0;
 }
