@@ -144,39 +144,38 @@ std::map<long long, double>& wc_seconds() {
   return seconds;
 }
 
-void wc_words(benchmark::State& state) {
-  const std::string path = stream_file(state.range(0));
-  const std::string command = fmt::format("wc -w '{}' >/dev/null", path);
-  double total = 0, ignored = 0;
-  for (auto _ : state) {
-    const double seconds = timed_child(command, ignored);
-    if (seconds < 0) state.SkipWithError("wc -w failed");
-    state.SetIterationTime(seconds);
-    total += seconds;
-  }
-  wc_seconds()[state.range(0)] = total / static_cast<double>(state.iterations());
-  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fs::file_size(path)));
-  state.counters["file_MB"] = static_cast<double>(fs::file_size(path)) / 1e6;
-}
-
-void run_core(benchmark::State& state, const NamedCore* core) {
-  const long long frames = state.range(0);
-  const std::vector<std::string> inputs = inputs_for(core->inputs, frames);
-  std::string command = fmt::format("'{}' --run '{}' {}", fs::read_symlink("/proc/self/exe").string(), core->name, frames);
-  double total = 0, peak_kib = 0;
+// Times command once per iteration; sets the bytes processed (of inputs) and file_MB;
+// returns the mean seconds. peak_kib: what the last run reported.
+double time_runs(benchmark::State& state, const std::string& command, const std::vector<std::string>& inputs,
+                 double& peak_kib) {
+  double total = 0;
   for (auto _ : state) {
     const double seconds = timed_child(command, peak_kib);
-    if (seconds < 0) state.SkipWithError("the core failed");
+    if (seconds < 0) state.SkipWithError(("failed: " + command).c_str());
     state.SetIterationTime(seconds);
     total += seconds;
   }
   std::uintmax_t bytes = 0;
   for (const std::string& input : inputs) bytes += fs::file_size(input);
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
-  const double mean = total / static_cast<double>(state.iterations());
+  state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
+  return total / static_cast<double>(state.iterations());
+}
+
+void wc_words(benchmark::State& state) {
+  const std::string path = stream_file(state.range(0));
+  double ignored = 0;
+  wc_seconds()[state.range(0)] = time_runs(state, fmt::format("wc -w '{}' >/dev/null", path), {path}, ignored);
+}
+
+void run_core(benchmark::State& state, const NamedCore* core) {
+  const long long frames = state.range(0);
+  const std::string command =
+      fmt::format("'{}' --run '{}' {}", fs::read_symlink("/proc/self/exe").string(), core->name, frames);
+  double peak_kib = 0;
+  const double mean = time_runs(state, command, inputs_for(core->inputs, frames), peak_kib);
   if (wc_seconds().count(frames)) state.counters["x_wc"] = mean / wc_seconds()[frames];
   state.counters["peak_RSS_MiB"] = peak_kib / 1024;
-  state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
 }
 
 // In the child: one core on the generated inputs, then its peak RSS (KiB) on stdout.
