@@ -22,7 +22,6 @@ struct NamedFormat {
 };
 constexpr NamedFormat sequence_formats[] = {{FdtSequenceFormat::csv, "csv"}, {FdtSequenceFormat::npy, "npy"}};
 
-constexpr std::size_t values_per_frame = fdt_region_count * quadratic_parameter_count;
 constexpr int max_decimals = 17;
 // Output is gathered into blocks this large before it goes to the file.
 constexpr std::size_t block_size = 1 << 20;
