@@ -349,7 +349,9 @@ TEST_CASE("validate on the corpus: one line per code with its files, parseable J
   CHECK(count_lines(r.out) == files.size());
   CHECK(count_lines(r.err) == files_with.size() + 1);
   CHECK_FALSE(contains(r.err, "warning ["));
-  for (const auto& [code, with] : files_with) {
+  for (const auto& entry : files_with) {  // not a structured binding: INFO captures it, which clang 14 refuses
+    const std::string& code = entry.first;
+    const std::set<std::string>& with = entry.second;
     INFO(code);
     CHECK(contains(r.err, fmt::format("{}: {} file{}, ", code, with.size(), with.size() == 1 ? "" : "s")));
   }

@@ -169,7 +169,8 @@ TEST_CASE("compare reads two files in step: the same results as the whole-stream
   }
   REQUIRE(pairs.size() > files.size() + 50);
   std::size_t compared_frames = 0, reordered = 0;
-  for (const auto& [a, b] : pairs) {
+  for (const auto& pair : pairs) {  // not a structured binding: INFO captures it, which clang 14 refuses
+    const std::string &a = pair.first, &b = pair.second;
     INFO(a << " vs " << b);
     const FapComparison old = reference_comparison(read_fap_file(a), read_fap_file(b));
     const FapComparison streamed = compare_fap_files(a, b);
