@@ -106,8 +106,9 @@ void track2fap(benchmark::State& state) {
 void track2fdt_all(benchmark::State& state) {
   std::size_t rows = 0;
   for (auto _ : state) {
-    std::ofstream out(bench_dir() / "track.csv");
+    FdtSequenceWriter out((bench_dir() / "track.csv").string());
     rows = track_to_fdt_frames(track_file(), out, {}).frames;
+    out.finish();
   }
   report(state, static_cast<long long>(rows));
 }

@@ -26,9 +26,9 @@ int run(const Options& o) {
   options.source = o.tracking.source(o.landmarks.input(regions));
   options.fit = o.landmarks.fit();
   if (o.all) {
-    AtomicOutput out(o.output);
-    const TrackInfo info = track_to_fdt_frames(o.track, out.stream(), options);
-    out.commit();
+    FdtSequenceWriter writer(o.output, {fdt_sequence_format_for_path(o.output), std::nullopt});
+    const TrackInfo info = track_to_fdt_frames(o.track, writer, options);
+    writer.finish();
     if (!o.quiet) print_track(o.track, info, o.tracking.fps.has_value());
     return 0;
   }

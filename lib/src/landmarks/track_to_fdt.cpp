@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/median.hpp"
-#include "fapkit/model/fdt_frames.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
 
 namespace fapkit {
 namespace {
@@ -63,10 +63,9 @@ TrackFdt track_to_fdt(const std::string& track, TrackFdtChoice choice, const Tra
   return result;
 }
 
-TrackInfo track_to_fdt_frames(const std::string& track, std::ostream& out, const TrackFdtOptions& options) {
+TrackInfo track_to_fdt_frames(const std::string& track, FdtSequenceWriter& writer, const TrackFdtOptions& options) {
   TrackSource source(track, options.source);
   const LandmarkFdtFitter fitter(source.neutral().frame, source.layout(), options.fit);
-  FdtFramesWriter writer(out);
   LandmarkFrame frame;
   while (source.next(frame)) writer.write(frame.number, fitter.fit_table(frame));
   return source.info();
