@@ -105,9 +105,10 @@ void track2fap(benchmark::State& state) {
 
 void track2fdt_all(benchmark::State& state) {
   std::size_t rows = 0;
+  const TrackFdtOptions options;
   for (auto _ : state) {
     FdtSequenceWriter out((bench_dir() / "track.csv").string());
-    rows = track_to_fdt_frames(track_file(), out, {}).frames;
+    rows = track_to_fdt_frames(track_file(), out, options).frames;
     out.finish();
   }
   report(state, static_cast<long long>(rows));
@@ -117,7 +118,12 @@ void track2fdt_all(benchmark::State& state) {
 void track2fap_peak_memory(benchmark::State& state) {
   double peak_kib = 0;
   for (auto _ : state) {
-    const std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --track-rss '" + track_file() + "'";
+    // Appended piece by piece: "literal" + std::string trips GCC 12's -Wrestrict false positive.
+    std::string command = "'";
+    command += fs::read_symlink("/proc/self/exe").string();
+    command += "' --track-rss '";
+    command += track_file();
+    command += "'";
     std::FILE* child = popen(command.c_str(), "r");
     if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
     if (child) pclose(child);

@@ -21,7 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "fapkit/conversion/convert.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_frame_store.hpp"
@@ -97,9 +98,21 @@ const std::vector<NamedCore>& cores() {
          writer.finish();
        }},
       {"compare A B", 2, [](auto& in) { benchmark::DoNotOptimize(compare_fap_files(in[0], in[1]).max_difference); }},
+      {"fap2fdt --apex (choice)", 1,
+       [](auto& in) {
+         const FapToFdtConverter converter(default_rig());
+         FapReader reader(in[0]);
+         benchmark::DoNotOptimize(choose_frame(reader, converter, FrameChoice::apex).index);
+       }},
+      {"fap2fdt --plateau (choice)", 1,
+       [](auto& in) {
+         const FapToFdtConverter converter(default_rig());
+         FapReader reader(in[0]);
+         benchmark::DoNotOptimize(choose_frame(reader, converter, FrameChoice::plateau).index);
+       }},
       {"fap2fdt --all (csv)", 1,
        [](auto& in) {
-         const FapToFdtConverter converter(default_face());
+         const FapToFdtConverter converter(default_rig());
          FapReader reader(in[0]);
          FdtSequenceWriter writer(output_file("csv"));
          FapFrame frame;
@@ -108,7 +121,7 @@ const std::vector<NamedCore>& cores() {
        }},
       {"fap2fdt --all (npy)", 1,
        [](auto& in) {
-         const FapToFdtConverter converter(default_face());
+         const FapToFdtConverter converter(default_rig());
          FapReader reader(in[0]);
          FdtSequenceOptions npy;
          npy.format = FdtSequenceFormat::npy;

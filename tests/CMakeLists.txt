@@ -8,7 +8,7 @@ set(FAPKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
 add_library(fapkit_test_support STATIC main.cpp support.cpp)
 target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
 target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-fapkit_warnings(fapkit_test_support)
+fapkit_warnings(fapkit_test_support TEST_CODE)
 target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
 # main.cpp defines DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before including doctest: the
 # precompiled header would include it first and leave the test runner out.
@@ -24,7 +24,7 @@ foreach(source IN LISTS FAPKIT_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE fapkit_test_support)
-  fapkit_warnings(${name})
+  fapkit_warnings(${name} TEST_CODE)
   target_precompile_headers(${name} REUSE_FROM fapkit_test_support)
   if(TARGET fapkit_cli)
     add_dependencies(${name} fapkit_cli)

@@ -178,7 +178,7 @@ TEST_CASE("provenance (version 2) round-trips through XML; tables without it sta
   table.points = FittedPoints::fap;
   table.sources = {{.id = "xface/Faps/joy.fap", .kind = "fap-stream", .label = "joy", .subjects = 1,
                     .origin = "bestdpf/xface-new", .licence = "MPL-1.1", .detail = "plateau <median> & more"},
-                   {.id = "table-i", .kind = "table", .label = "smile", .subjects = 12}};
+                   {.id = "table-i", .kind = "table", .label = "smile", .subjects = 12, .origin = {}, .licence = {}, .detail = {}}};
   table.licence = "derived numbers";
   table.note = "built by a test";
   CHECK(has_provenance(table));

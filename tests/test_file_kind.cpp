@@ -58,3 +58,8 @@ TEST_CASE("a file of the wrong kind is named for what it is, with the commands t
   CHECK(animated.exit_code == 1);
   CHECK(animated.err.find("smile.fdt: this is an FDT (XML), not a face: fapkit fdt show") != std::string::npos);
 }
+
+TEST_CASE("a FAP header cut to two numbers is a damaged stream, not an x y landmark file") {
+  CHECK(detect_file_kind("2.1 25\n" + test::mask_line({3}) + "\n0 1\n", "bad.fap") == FileKind::fap_stream);
+  CHECK(detect_file_kind("2.1 25\n3.5 7\n", "points.txt") == FileKind::landmarks_xy);
+}

@@ -172,11 +172,15 @@ const FileKindInfo& file_kind_info(FileKind kind) {
 std::span<const FileKindInfo> file_kinds() { return kinds; }
 
 FileKind detect_file_kind(std::string_view text, std::string_view path) {
-  if (const FileKind kind = by_content(text); kind != FileKind::unknown) return kind;
   const std::string extension = squeezed_lower(std::filesystem::path(path).extension().string());
+  FileKind by_extension = FileKind::unknown;
   for (const KindRule& rule : extension_rules)
-    if (extension == rule.text) return rule.kind;
-  return FileKind::unknown;
+    if (extension == rule.text) by_extension = rule.kind;
+  const FileKind content = by_content(text);
+  // "x y" lines are the weakest signature (a FAP header cut to "2.1 25" has it too): an
+  // extension that names another kind wins over it.
+  if (content == FileKind::landmarks_xy && by_extension != FileKind::unknown) return by_extension;
+  return content != FileKind::unknown ? content : by_extension;
 }
 
 FileKind detect_file_kind_of(const std::string& path) {

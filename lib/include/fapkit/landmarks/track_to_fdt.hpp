@@ -10,6 +10,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
 
 namespace fapkit {
 
