@@ -8,9 +8,8 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/core/io.hpp"
-#include "fapkit/model/fdt_frames.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -22,6 +21,8 @@ struct Options {
   FrameOptions which;
   FitCommandOptions fit;
   bool all = false, quiet = false;
+  std::optional<std::string> sequence_format;  // --all: csv or npy
+  std::optional<int> decimals;
   std::string expression;
   ModelOptions model;
   unsigned jobs = 0;
@@ -34,7 +35,7 @@ std::string default_expression(const Options& options) {
   return first.stem().string();
 }
 
-// Every frame of one stream, one CSV row per frame and region: the stream is read and
+// Every frame of one stream as an FDT sequence (fdt_sequence.hpp): read, converted and
 // written a frame at a time.
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const FaceRig& rig) {
   if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
@@ -42,11 +43,14 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
   ReadOptions read;
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
-  AtomicOutput out(options.output);
-  FdtFramesWriter writer(out.stream());
+  FdtSequenceOptions sequence;
+  sequence.format = options.sequence_format ? parse_fdt_sequence_format(*options.sequence_format)
+                                            : fdt_sequence_format_for_path(options.output);
+  sequence.decimals = options.decimals;
+  FdtSequenceWriter writer(options.output, sequence);
   FapFrame frame;
   while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
-  out.commit();
+  writer.finish();
   return 0;
 }
 
@@ -86,8 +90,14 @@ Action setup(CLI::App& command) {
   command.add_option("inputs", options->inputs, "FAP streams or folders of them (several: the mean and std table)")
       ->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
-  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
+  command.add_option("--format", options->sequence_format, "--all: csv or npy (default: npy for -o *.npy)")
+      ->check(CLI::IsMember(fdt_sequence_format_names()))
+      ->needs(all);
+  command.add_option("--decimals", options->decimals, "--all, csv: fixed decimals, not the shortest exact form")
+      ->check(CLI::Range(0, 17))
+      ->needs(all);
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->model.add_to(command);

@@ -77,4 +77,8 @@ std::string fit_report(const std::string& input, const std::string& which, const
   return text;
 }
 
+void add_library_option(CLI::App& command, std::string& folder) {
+  command.add_option("--library", folder, "A folder of .fdt expression tables (default: the built-in library)");
+}
+
 }  // namespace fapkit::cli

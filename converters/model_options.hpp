@@ -51,4 +51,7 @@ struct FrameOptions {
 // and landmarks2fdt print it on stderr: a title line "input: which", then one row per region.
 std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt);
 
+// --library DIR: a folder of .fdt files to use instead of the built-in expression library.
+void add_library_option(CLI::App& command, std::string& folder);
+
 }  // namespace fapkit::cli
