@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/expressions/library.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/layout.hpp"
@@ -54,6 +55,13 @@ const ImageFace& portrait_face() {
   static const ImageFace face =
       locate_face(frame_of(draw_portrait(default_face(), size).landmarks), feature_point_layout(), size, size);
   return face;
+}
+
+std::vector<FieldAnchor> field_anchors_of(const ImageFace& face, int region) {
+  std::vector<FieldAnchor> out;
+  for (const FieldAnchor& a : face.anchors())
+    if (a.region == region) out.push_back(a);
+  return out;
 }
 
 Vec2 pixel_of(const ImageFace& face, const char* id) { return *face.pixels[std::size_t(feature_point_index(id))]; }
@@ -261,6 +269,44 @@ TEST_CASE("fold check: Table I on the default face folds just above intensity 0.
   Fdt crossing;
   crossing.region(8).a[5] = 0.6, crossing.region(9).a[5] = -0.6;
   CHECK(PixelField(DeformationField(face.anchors(), crossing), face).check().fold_free_scale < 1);
+}
+
+TEST_CASE("fold check on the expression library: each table's largest fold-free intensity on the default face") {
+  // Reported, not pinned: the library is rebuilt from its sources. What holds for any table: at
+  // the bound the smallest determinant is zero, below it the field does not fold.
+  const ImageFace& face = portrait_face();
+  std::string report;
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const PixelField field(DeformationField(face.anchors(), table), face);
+    const FieldCheck check = field.check();
+    // Regions whose own map folds within its landmarks' bounding box (sampled 21 x 21): a fold of
+    // the table itself, which any field that follows the table must show.
+    std::string folding;
+    for (int region = 1; region <= fdt_region_count; ++region) {
+      Vec2 low{1e9, 1e9}, high{-1e9, -1e9};
+      for (const FieldAnchor& a : field_anchors_of(face, region))
+        low = {std::min(low.x, a.position.x), std::min(low.y, a.position.y)},
+        high = {std::max(high.x, a.position.x), std::max(high.y, a.position.y)};
+      const QuadraticMap& map = table.region(region);
+      bool folds = false;
+      for (int i = 0; i <= 20 && low.x <= high.x; ++i)
+        for (int j = 0; j <= 20; ++j) {
+          const double x = low.x + (high.x - low.x) * i / 20, y = low.y + (high.y - low.y) * j / 20;
+          const double det = (2 * map.a[0] * x + map.a[1] * y + map.a[3]) * (map.b[1] * x + 2 * map.b[2] * y + map.b[4]) -
+                             (map.a[1] * x + 2 * map.a[2] * y + map.a[4]) * (2 * map.b[0] * x + map.b[1] * y + map.b[3]);
+          folds = folds || det <= 0;
+        }
+      if (folds) folding += fmt::format("{}{}", folding.empty() ? "" : ",", region);
+    }
+    report += fmt::format(" {} {:.3f} (largest displacement {:.1f} px; regions whose own map folds: {});",
+                          table.expression, check.fold_free_scale, check.max_displacement,
+                          folding.empty() ? "none" : folding);
+    REQUIRE(std::isfinite(check.fold_free_scale));
+    CHECK(std::abs(field.scaled(check.fold_free_scale).check().min_jacobian) < 1e-9);
+    CHECK_FALSE(field.scaled(0.95 * check.fold_free_scale).check().folds());
+  }
+  MESSAGE("fold-free up to intensity, on the default portrait (" << size << " px):" << report);
 }
 
 TEST_CASE("locating a face: landmarks outside the image are refused") {
