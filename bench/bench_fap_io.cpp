@@ -3,7 +3,6 @@
 // streaming write, and the streaming reader's peak memory at two stream lengths.
 // FAPKIT_BENCH_DIR chooses where the generated files go (default: the temp folder).
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,24 +14,16 @@
 
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_writer.hpp"
+#include "bench_files.hpp"
 #include "generated_frames.hpp"
 
 namespace fs = std::filesystem;
 using namespace fapkit;
+using bench::bench_dir;
 
 namespace {
 
 constexpr long long million = 1'000'000;
-
-fs::path bench_dir() {
-  static const fs::path dir = [] {
-    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
-    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
-    fs::create_directories(path);
-    return path;
-  }();
-  return dir;
-}
 
 void write_stream(const std::string& path, long long frames) {
   FapHeader header;
@@ -107,23 +98,13 @@ void write_streaming(benchmark::State& state) {
 void streaming_peak_memory(benchmark::State& state) {
   const std::string& path = stream_file(state.range(0));
   double peak_kib = 0;
-  for (auto _ : state) {
-    std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --stream-rss '" + path + "'";
-    std::FILE* child = popen(command.c_str(), "r");
-    if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
-    if (child) pclose(child);
-  }
+  for (auto _ : state)
+    if ((peak_kib = bench::child_peak_kib("--stream-rss", path)) < 0) state.SkipWithError("measuring child failed");
   state.counters["peak_rss_KiB"] = peak_kib;
   state.counters["file_MiB"] = static_cast<double>(fs::file_size(path)) / (1 << 20);
 }
 
-int measure_stream_rss(const char* path) {
-  long long frames = read_streaming(path);
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::printf("%ld %lld\n", usage.ru_maxrss, frames);
-  return 0;
-}
+int measure_stream_rss(const char* path) { return bench::print_peak(read_streaming(path)); }
 
 }  // namespace
 

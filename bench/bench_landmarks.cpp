@@ -4,11 +4,6 @@
 // times faster than real time; track2fap's peak resident memory in a fresh process.
 // FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,32 +12,23 @@
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
+#include "bench_files.hpp"
 #include "landmark_track.hpp"
 
 namespace fs = std::filesystem;
 using namespace fapkit;
+using bench::bench_dir;
 
 namespace {
 
 constexpr long long one_hour = 108'000;  // rows at 30 fps
 constexpr double track_fps = 30;
 
-fs::path bench_dir() {
-  static const fs::path dir = [] {
-    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
-    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
-    fs::create_directories(path);
-    return path;
-  }();
-  return dir;
-}
-
 // The rows of the synthetic smile track (121 rows), without their frame number and timestamp,
 // repeated with numbers and times of their own.
 void write_track(const std::string& path, long long rows) {
-  const Fdt smile = read_fdt(std::string(FAPKIT_SOURCE_DIR) + "/samples/smile.fdt");
   test::SyntheticTrack track;
-  track.table = &smile;
+  track.table = &test::table_one();
   test::OpenFaceColumns columns;
   columns.openface_decimals = true;
   std::vector<std::string> bodies;
@@ -115,23 +101,13 @@ void track2fdt_all(benchmark::State& state) {
 // track2fap's peak resident memory, in a fresh process (this executable with --track-rss FILE).
 void track2fap_peak_memory(benchmark::State& state) {
   double peak_kib = 0;
-  for (auto _ : state) {
-    const std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --track-rss '" + track_file() + "'";
-    std::FILE* child = popen(command.c_str(), "r");
-    if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
-    if (child) pclose(child);
-  }
+  for (auto _ : state)
+    if ((peak_kib = bench::child_peak_kib("--track-rss", track_file())) < 0) state.SkipWithError("measuring child failed");
   state.counters["peak_rss_KiB"] = peak_kib;
   state.counters["file_MiB"] = double(fs::file_size(track_file())) / (1 << 20);
 }
 
-int measure_track_rss(const char* path) {
-  const std::size_t rows = run_track2fap(path, TrackRoute::transfer);
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  std::printf("%ld %zu\n", usage.ru_maxrss, rows);
-  return 0;
-}
+int measure_track_rss(const char* path) { return bench::print_peak(static_cast<long long>(run_track2fap(path, TrackRoute::transfer))); }
 
 }  // namespace
 

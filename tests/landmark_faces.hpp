@@ -7,6 +7,8 @@
 // position (not on one conic), so that a region with six or more points determines its quadratic
 // map. An affine change of the face moves the landmarks with it.
 #include <initializer_list>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -113,6 +115,34 @@ inline LandmarkFrame ibug68_on(const Face& face) {
   for (const Vec3& p : ibug68_model(face)) frame.points.emplace_back(frontal(p));
   frame.where = {face.name, 0, 0};
   return frame;
+}
+
+// Table I of the paper (samples/smile.fdt), read once.
+inline const Fdt& table_one() {
+  static const Fdt table = read_fdt(std::string(FAPKIT_SOURCE_DIR) + "/samples/smile.fdt");
+  return table;
+}
+
+// A face of other proportions than the default one: 20% wider, 10% shorter, the mouth (groups 2
+// and 8) 10% wider again.
+inline Face wide_face() {
+  Face face = default_face();
+  face.name = "wide";
+  for (std::size_t i = 0; i < face.points.size(); ++i)
+    if (auto& p = face.points[i]) {
+      const int group = feature_point_table()[i].group;
+      p->x *= (group == 2 || group == 8) ? 1.32 : 1.2;
+      p->y *= 0.9;
+    }
+  return face;
+}
+
+// The largest difference between two maps' parameters.
+inline double parameter_error(const QuadraticMap& a, const QuadraticMap& b) {
+  double worst = 0;
+  const auto pa = a.parameters(), pb = b.parameters();
+  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, std::abs(pa[i] - pb[i]));
+  return worst;
 }
 
 inline std::vector<Vec2> present(const LandmarkFrame& frame) {

@@ -20,18 +20,6 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 std::string fixture(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
 std::string sample_track() { return (source_dir() / "samples/smile-track.csv").string(); }
 
-const Fdt& smile() {
-  static const Fdt table = read_fdt((source_dir() / "samples/smile.fdt").string());
-  return table;
-}
-
-double parameter_error(const Fdt& a, const Fdt& b, int region) {
-  double worst = 0;
-  const auto pa = a.region(region).parameters(), pb = b.region(region).parameters();
-  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, std::abs(pa[i] - pb[i]));
-  return worst;
-}
-
 // ibug68 with two more landmarks, 68 and 69, that are the pupils: a user's layout file, made from
 // the built-in one.
 std::string layout_with_pupils() {
@@ -61,7 +49,7 @@ TEST_CASE("landmarks2fdt: a pair of files in two formats, a fit report, a table"
   const Fdt table = read_fdt((dir / "smile.fdt").string());
   CHECK(table.expression == "smile68");
   // The 68-point pupils are the eye corners' midpoints: close to Table I, not equal.
-  for (int region : {12, 13}) CHECK(parameter_error(table, smile(), region) < 0.2);
+  for (int region : {12, 13}) CHECK(parameter_error(table.region(region), table_one().region(region)) < 0.2);
 
   CHECK(run_fapkit({"landmarks2fdt", fixture("default68.pts"), "-o", (dir / "x.fdt").string()}).exit_code == 2);
   CHECK(!fs::exists(dir / "x.fdt"));
@@ -72,7 +60,7 @@ TEST_CASE("landmarks2fdt --layout FILE: a user's layout with true pupils recover
   write_text(dir / "pupils70.xml", layout_with_pupils());
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const LandmarkFrame neutral = ibug68_on(default_face());
-  const LandmarkFrame smiling = deformed(neutral, layout, smile(), pupil_frame(default_face()));
+  const LandmarkFrame smiling = deformed(neutral, layout, table_one(), pupil_frame(default_face()));
   write_text(dir / "n.pts", pts_text(with_pupils(present(neutral), default_face()), {}, 12));
   write_text(dir / "s.pts", pts_text(with_pupils(present(smiling), default_face()), {}, 12));
   const CommandResult r = run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "--layout",
@@ -80,7 +68,7 @@ TEST_CASE("landmarks2fdt --layout FILE: a user's layout with true pupils recover
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Fdt table = read_fdt((dir / "t.fdt").string());
-  for (int region : {10, 11, 12, 13}) CHECK(parameter_error(table, smile(), region) < 1e-6);
+  for (int region : {10, 11, 12, 13}) CHECK(parameter_error(table.region(region), table_one().region(region)) < 1e-6);
   // Without the layout the 70 points are no known layout.
   const CommandResult unknown =
       run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "-o", (dir / "u.fdt").string()});
@@ -98,7 +86,7 @@ TEST_CASE("landmarks2fdt: feature-point files, a sequence's frame, two subjects'
   CHECK(contains(r.err, "set 2 (frame 2"));
   const Fdt fp = read_fdt((dir / "fp.fdt").string());
   CHECK(fp.expression == "smile");
-  for (int region : {12, 13}) CHECK(parameter_error(fp, smile(), region) < 1e-6);
+  for (int region : {12, 13}) CHECK(parameter_error(fp.region(region), table_one().region(region)) < 1e-6);
   // Without --frame: the apex of the sequence, its last frame.
   r = run_fapkit({"landmarks2fdt", fixture("default-fp.csv"), fixture("smile-fp-sequence.csv"), "-o", (dir / "apex.fdt").string()});
   CHECK(r.exit_code == 0);

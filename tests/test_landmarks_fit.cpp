@@ -14,11 +14,6 @@ using namespace fapkit::test;
 
 namespace {
 
-const Fdt& smile() {
-  static const Fdt table = read_fdt((source_dir() / "samples/smile.fdt").string());
-  return table;
-}
-
 // ibug68 with the true pupils as landmarks 68 (3.6) and 69 (3.5): a user's layout, as a file
 // could give it.
 LandmarkLayout ibug68_with_pupils() {
@@ -36,32 +31,11 @@ LandmarkFrame with_pupils(LandmarkFrame frame, const Face& face) {
   return frame;
 }
 
-// A face of other proportions: 20% wider, 10% shorter, the mouth 10% wider again.
-Face other_face() {
-  Face face = default_face();
-  face.name = "wide";
-  for (std::size_t i = 0; i < face.points.size(); ++i) {
-    auto& p = face.points[i];
-    if (!p) continue;
-    const int group = feature_point_table()[i].group;
-    p->x *= (group == 2 || group == 8) ? 1.32 : 1.2;
-    p->y *= 0.9;
-  }
-  return face;
-}
-
 std::vector<int> members(const LandmarkLayout& layout, int region) {
   std::vector<int> found;
   for (std::size_t i = 0; i < layout.landmarks.size(); ++i)
     if (layout.landmarks[i].region == region) found.push_back(int(i));
   return found;
-}
-
-double parameter_error(const QuadraticMap& a, const QuadraticMap& b) {
-  double worst = 0;
-  const auto pa = a.parameters(), pb = b.parameters();
-  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, std::abs(pa[i] - pb[i]));
-  return worst;
 }
 
 // RMS over a region's neutral landmarks of the distance between where two maps put them.
@@ -81,7 +55,7 @@ struct Pair {
 };
 Pair smile_pair(const Face& face, const LandmarkLayout& layout) {
   const LandmarkFrame neutral = with_pupils(ibug68_on(face), face);
-  return {neutral, deformed(neutral, layout, smile(), pupil_frame(face))};
+  return {neutral, deformed(neutral, layout, table_one(), pupil_frame(face))};
 }
 
 constexpr int dense_regions[] = {10, 11, 12, 13};  // six or more 68-point landmarks each
@@ -95,7 +69,7 @@ TEST_CASE("synthetic truth: Table I comes back to 1e-6 on every region with six 
   for (int region = 1; region <= 16; ++region) {
     const RegionFitReport& report = fitted.report[std::size_t(region - 1)];
     CHECK(report.points == members(layout, region).size());
-    const double error = parameter_error(fitted.table.region(region), smile().region(region));
+    const double error = parameter_error(fitted.table.region(region), table_one().region(region));
     MESSAGE("region " << region << ": " << report.points << " points, rank " << report.rank << ", condition "
                       << report.condition << ", " << to_string(report.model) << ", parameter error " << error);
     if (report.points >= 6) {
@@ -114,13 +88,13 @@ TEST_CASE("the same with the 68-point pupil estimate, and with the neutral's pup
   // smile moves the corners: the tables are those of a slightly shifted frame.
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const LandmarkFrame neutral = ibug68_on(default_face());
-  const LandmarkFrame smiling = deformed(neutral, layout, smile(), pupil_frame(default_face()));
+  const LandmarkFrame smiling = deformed(neutral, layout, table_one(), pupil_frame(default_face()));
   for (PupilSource source : {PupilSource::own, PupilSource::neutral}) {
     const LandmarkFdtFitter fitter(neutral, layout, {.pupils = source});
     const FrameFdt fitted = fitter.fit(smiling);
     double worst = 0;
     for (int region : dense_regions)
-      worst = std::max(worst, region_gap(fitter, region, fitted.table.region(region), smile().region(region)));
+      worst = std::max(worst, region_gap(fitter, region, fitted.table.region(region), table_one().region(region)));
     MESSAGE(std::string(source == PupilSource::own ? "own" : "neutral's")
             << " estimated pupils: regions 10-13 move their landmarks within " << worst
             << " normalised units of Table I (RMS per region, worst)");
@@ -156,7 +130,7 @@ TEST_CASE("noise of 1% of the pupil distance: the error grows smoothly with it")
       const LandmarkFdtFitter fitter(neutral, layout);
       const Fdt fitted = fitter.fit_table(noisy(pair.smile, level * pupil_distance));
       for (int region : dense_regions) {
-        const double gap = region_gap(fitter, region, fitted.region(region), smile().region(region));
+        const double gap = region_gap(fitter, region, fitted.region(region), table_one().region(region));
         sum += gap * gap, ++n;
       }
     }
@@ -174,7 +148,7 @@ TEST_CASE("noise of 1% of the pupil distance: the error grows smoothly with it")
 
 TEST_CASE("transfer: the same expression on a face of other proportions gives the same table") {
   const LandmarkLayout layout = ibug68_with_pupils();
-  const Pair a = smile_pair(default_face(), layout), b = smile_pair(other_face(), layout);
+  const Pair a = smile_pair(default_face(), layout), b = smile_pair(wide_face(), layout);
   FrameFdt fa = fit_landmark_fdt(a.neutral, a.smile, layout), fb = fit_landmark_fdt(b.neutral, b.smile, layout);
   for (int region : dense_regions) CHECK(parameter_error(fa.table.region(region), fb.table.region(region)) < 1e-6);
   // Two subjects: the mean table, with the std of its parameters.
@@ -183,7 +157,7 @@ TEST_CASE("transfer: the same expression on a face of other proportions gives th
   CHECK(mean.subjects == 2);
   REQUIRE(mean.std_dev);
   for (int region : dense_regions) {
-    CHECK(parameter_error(mean.region(region), smile().region(region)) < 1e-6);
+    CHECK(parameter_error(mean.region(region), table_one().region(region)) < 1e-6);
     for (double s : (*mean.std_dev)[std::size_t(region - 1)]) CHECK(s < 1e-6);
   }
 }

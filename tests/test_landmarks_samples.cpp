@@ -12,11 +12,6 @@ using namespace fapkit::test;
 
 namespace {
 
-const Fdt& smile() {
-  static const Fdt table = read_fdt((source_dir() / "samples/smile.fdt").string());
-  return table;
-}
-
 struct Generated {
   fs::path path;  // below the source folder
   std::string text;
@@ -25,16 +20,16 @@ struct Generated {
 std::vector<Generated> generated() {
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const LandmarkFrame neutral = ibug68_on(default_face());
-  const LandmarkFrame smiling = deformed(neutral, layout, smile(), pupil_frame(default_face()));
+  const LandmarkFrame smiling = deformed(neutral, layout, table_one(), pupil_frame(default_face()));
   std::string sequence = "frame,fp,x,y\n";
   for (int frame = 0; frame <= 2; ++frame) {
-    const Face face = deformed_face(default_rig(), blended(smile(), frame / 2.0));
+    const Face face = deformed_face(default_rig(), blended(table_one(), frame / 2.0));
     for (std::size_t i = 0; i < face.points.size(); ++i)
       if (const auto& p = face.points[i]) sequence += fmt::format("{},{},{:.9g},{:.9g}\n", frame, feature_point_table()[i].id, p->x, p->y);
   }
   // A short OpenFace 1.x file: ten frames a second, one failed row.
   SyntheticTrack brief;
-  brief.table = &smile();
+  brief.table = &table_one();
   brief.fps = 10;
   brief.lead = brief.tail = 0.2;
   brief.envelope = {.fps = 10, .onset = 0.2, .hold = 0.2, .offset = 0.2, .intensity = 1};
@@ -46,7 +41,7 @@ std::vector<Generated> generated() {
   for (const OpenFaceRow& row : rows) openface += openface_line(row, v1);
   const std::vector<Vec2> three = {{-30, 0}, {30, 0}, {0, -60}};
   SyntheticTrack sample;
-  sample.table = &smile();
+  sample.table = &table_one();
   const fs::path data = "tests/data/landmarks";
   return {
       {data / "default68.pts", pts_text(present(neutral))},
@@ -54,7 +49,7 @@ std::vector<Generated> generated() {
       {data / "default68.txt", ckplus_text(present(neutral))},
       {data / "smile68.txt", ckplus_text(present(smiling))},
       {data / "default-fp.csv", fp_csv_text(default_face())},
-      {data / "smile-fp.csv", fp_csv_text(deformed_face(default_rig(), smile()))},
+      {data / "smile-fp.csv", fp_csv_text(deformed_face(default_rig(), table_one()))},
       {data / "smile-fp-sequence.csv", sequence},
       {data / "smile68-openface1.csv", openface},
       {data / "three.pbtxt", mediapipe_text(three, 640, 480)},

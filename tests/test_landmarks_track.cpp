@@ -18,25 +18,7 @@ using namespace fapkit::test;
 
 namespace {
 
-const Fdt& smile() {
-  static const Fdt table = read_fdt((source_dir() / "samples/smile.fdt").string());
-  return table;
-}
-
 std::vector<LandmarkFrame> frames_of(const std::string& text) { return parse_landmarks(text, "track.csv"); }
-
-// A face of other proportions: 20% wider, 10% shorter, the mouth wider again.
-Face wide_face() {
-  Face face = default_face();
-  face.name = "wide";
-  for (std::size_t i = 0; i < face.points.size(); ++i)
-    if (auto& p = face.points[i]) {
-      const int group = feature_point_table()[i].group;
-      p->x *= (group == 2 || group == 8) ? 1.32 : 1.2;
-      p->y *= 0.9;
-    }
-  return face;
-}
 
 // The default face 1.3 times larger and elsewhere: the same face in the pupil frame.
 Face larger_face() {
@@ -76,7 +58,7 @@ double rms(const std::vector<double>& values) {
 
 TEST_CASE("a synthetic track onto faces of other proportions: each its own FAPs, the same deformation") {
   SyntheticTrack track;
-  track.table = &smile();
+  track.table = &table_one();
   track.jitter = 0;
   const auto frames = frames_of(synthetic_track_csv(track, 3));
   REQUIRE(frames.size() == 121);
@@ -107,7 +89,7 @@ TEST_CASE("a synthetic track onto faces of other proportions: each its own FAPs,
 
 TEST_CASE("head and eye rotations come through as FAPs 48-50 and 23-26") {
   SyntheticTrack track;
-  track.table = &smile();
+  track.table = &table_one();
   const auto rows = synthetic_rows(track);
   const auto frames = frames_of(synthetic_track_csv(track));
   const TrackToFap converter(frames[0], builtin_layout("ibug68"), default_rig(), TrackRoute::transfer);
@@ -125,7 +107,7 @@ TEST_CASE("head and eye rotations come through as FAPs 48-50 and 23-26") {
 
 TEST_CASE("the neutral is the least deformed frame of the first seconds; the rate comes from timestamps") {
   SyntheticTrack track;
-  track.table = &smile();
+  track.table = &table_one();
   track.lead = 0.2;
   const auto frames = frames_of(synthetic_track_csv(track));
   const TrackRate rate = track_rate(frames);
@@ -150,7 +132,7 @@ TEST_CASE("the neutral is the least deformed frame of the first seconds; the rat
 
 TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's deformation") {
   SyntheticTrack track;
-  track.table = &smile();
+  track.table = &table_one();
   track.jitter = 0;
   TempDir dir;
   write_text(dir / "smile.csv", synthetic_track_csv(track, 3));
@@ -172,7 +154,7 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
       for (std::size_t i = 0; i < 68; ++i)
         if (builtin_layout("ibug68").landmarks[i].region == region) {
           const Vec2 p = *fitter.neutral()[i];
-          worst = std::max(worst, norm(result->fdt.table.region(region).apply(p) - smile().region(region).apply(p)));
+          worst = std::max(worst, norm(result->fdt.table.region(region).apply(p) - table_one().region(region).apply(p)));
         }
       CHECK(worst < 0.06);
     }

@@ -145,8 +145,8 @@ FileKind by_content(std::string_view text) {
   const auto lines = detail::split_lines(body);
   if (std::any_of(lines.begin(), lines.end(), [](const auto& l) { return detail::trim(l.text) == "#START"; }))
     return FileKind::face_greta;
-  for (const auto& line : lines) {
-    const std::string_view content = detail::trim(line.text);
+  for (auto line = lines.begin(); line != lines.end(); ++line) {
+    const std::string_view content = detail::trim(line->text);
     if (content.empty() || content.starts_with('#')) continue;
     const std::string header = squeezed_lower(content);
     for (const KindRule& rule : header_rules)
@@ -154,9 +154,13 @@ FileKind by_content(std::string_view text) {
     if (header == "{") return FileKind::landmarks_pts;  // a .pts file without header lines
     if (header.starts_with('{') || header.starts_with('[')) return FileKind::landmarks_mediapipe_json;
     if (looks_like_fap_start(content)) return FileKind::fap_stream;
-    const auto tokens = detail::tokenize(content);
-    return tokens.size() == 2 && is_number(tokens[0].text) && is_number(tokens[1].text) ? FileKind::landmarks_xy
-                                                                                         : FileKind::unknown;
+    // "x y" lines: the first two say so (a damaged FAP header of two numbers has a mask line next).
+    auto is_point = [](std::string_view text) {
+      const auto tokens = detail::tokenize(text);
+      return tokens.size() == 2 && is_number(tokens[0].text) && is_number(tokens[1].text);
+    };
+    const auto next = std::find_if(line + 1, lines.end(), [](const auto& l) { return !detail::trim(l.text).empty(); });
+    return is_point(content) && (next == lines.end() || is_point(next->text)) ? FileKind::landmarks_xy : FileKind::unknown;
   }
   return FileKind::unknown;
 }

@@ -1,0 +1,47 @@
+#pragma once
+// What the benchmarks share: the folder their generated inputs go to, and the peak resident
+// memory of a job measured in a fresh process of the benchmark's own executable.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace fapkit::bench {
+
+// FAPKIT_BENCH_DIR, or a folder of this process under the temp folder (removed at the end by
+// the benchmark's main when FAPKIT_BENCH_DIR is not set).
+inline std::filesystem::path bench_dir() {
+  static const std::filesystem::path dir = [] {
+    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
+    std::filesystem::path path =
+        chosen ? std::filesystem::path(chosen) : std::filesystem::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
+    std::filesystem::create_directories(path);
+    return path;
+  }();
+  return dir;
+}
+
+// Runs this executable with `option file` (its main answers by printing "<peak KiB> <count>");
+// the peak in KiB, or a negative number when the child failed.
+inline double child_peak_kib(const std::string& option, const std::string& file) {
+  const std::string command =
+      "'" + std::filesystem::read_symlink("/proc/self/exe").string() + "' " + option + " '" + file + "'";
+  double peak_kib = -1;
+  std::FILE* child = popen(command.c_str(), "r");
+  if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) peak_kib = -1;
+  if (child) pclose(child);
+  return peak_kib;
+}
+
+// The answer of such a child: this process's peak resident memory and a count.
+inline int print_peak(long long count) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("%ld %lld\n", usage.ru_maxrss, count);
+  return 0;
+}
+
+}  // namespace fapkit::bench
