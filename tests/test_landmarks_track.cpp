@@ -105,6 +105,27 @@ TEST_CASE("head and eye rotations come through as FAPs 48-50 and 23-26") {
   }
 }
 
+TEST_CASE("a frame without gaze holds the eyes where the last frame with gaze had them") {
+  SyntheticTrack track;
+  track.table = &table_one();
+  auto rows = synthetic_rows(track);
+  rows[3].gaze = {};  // OpenFace writes 0 0 0 where it has no gaze
+  OpenFaceColumns columns;
+  columns.every_block = false;
+  std::string text = openface_header(columns);
+  for (const OpenFaceRow& row : rows) text += openface_line(row, columns);
+  TempDir dir;
+  write_text(dir / "gaze.csv", text);
+  const TrackFapSummary summary = track_to_fap((dir / "gaze.csv").string(), (dir / "gaze.fap").string(), default_rig(), {});
+  CHECK(summary.eyes);
+  const FapStream stream = read_fap_file((dir / "gaze.fap").string());
+  for (int fap : {23, 24, 25, 26}) {
+    REQUIRE(stream.frames[3].has(fap));
+    CHECK(stream.frames[3].value(fap) == stream.frames[2].value(fap));
+    CHECK(stream.frames[4].value(fap) != stream.frames[3].value(fap));
+  }
+}
+
 TEST_CASE("the neutral is the least deformed frame of the first seconds; the rate comes from timestamps") {
   SyntheticTrack track;
   track.table = &table_one();
