@@ -120,6 +120,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  bench::remove_own_bench_dir();
   return 0;
 }

@@ -1,28 +1,14 @@
 #pragma once
-// What the benchmarks share: the folder their generated inputs go to, and the peak resident
-// memory of a job measured in a fresh process of the benchmark's own executable.
+// The peak resident memory of a benchmark's job, measured in a fresh process of the benchmark's
+// own executable, so that nothing else the benchmark did inflates the high-water mark.
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace fapkit::bench {
-
-// FAPKIT_BENCH_DIR, or a folder of this process under the temp folder (removed at the end by
-// the benchmark's main when FAPKIT_BENCH_DIR is not set).
-inline std::filesystem::path bench_dir() {
-  static const std::filesystem::path dir = [] {
-    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
-    std::filesystem::path path =
-        chosen ? std::filesystem::path(chosen) : std::filesystem::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
-    std::filesystem::create_directories(path);
-    return path;
-  }();
-  return dir;
-}
 
 // Runs this executable with `option file` (its main answers by printing "<peak KiB> <count>");
 // the peak in KiB, or a negative number when the child failed.

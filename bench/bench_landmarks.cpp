@@ -13,6 +13,7 @@
 #include "fapkit/landmarks/track_to_fap.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
 #include "bench_files.hpp"
+#include "generated_frames.hpp"
 #include "landmark_track.hpp"
 
 namespace fs = std::filesystem;
@@ -92,8 +93,9 @@ void track2fap(benchmark::State& state) {
 void track2fdt_all(benchmark::State& state) {
   std::size_t rows = 0;
   for (auto _ : state) {
-    std::ofstream out(bench_dir() / "track.csv");
+    FdtSequenceWriter out((bench_dir() / "track.csv").string());
     rows = track_to_fdt_frames(track_file(), out, {}).frames;
+    out.finish();
   }
   report(state, static_cast<long long>(rows));
 }
@@ -122,6 +124,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  bench::remove_own_bench_dir();
   return 0;
 }

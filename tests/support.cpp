@@ -78,15 +78,23 @@ void write_text(const fs::path& path, const std::string& text) {
 CommandResult run_fapkit(const std::vector<std::string>& args) {
   TempDir scratch;
   std::string command = shell_quote(FAPKIT_BIN);
-  for (const auto& arg : args) command += " " + shell_quote(arg);
-  command += " >" + shell_quote((scratch / "out").string()) + " 2>" + shell_quote((scratch / "err").string()) +
-             " </dev/null";
+  // Appended piece by piece: `" " + std::string&&` makes GCC 12 report a false -Wrestrict.
+  for (const auto& arg : args) command.append(" ").append(shell_quote(arg));
+  command.append(" >").append(shell_quote((scratch / "out").string()));
+  command.append(" 2>").append(shell_quote((scratch / "err").string())).append(" </dev/null");
   int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.out = read_text(scratch / "out");
   result.err = read_text(scratch / "err");
   return result;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
 }
 
 }  // namespace fapkit::test

@@ -200,7 +200,8 @@ TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warnin
     if (frame == 5) line.replace(line.find(", 0,"), 4, ", 3,");  // another face_id
     if (frame == 6) {  // bare commas and CRLF, as re-saved files have
       for (auto at = line.find(", "); at != std::string::npos; at = line.find(", ")) line.erase(at + 1, 1);
-      line.insert(line.size() - 1, "\r");
+      line.pop_back();  // the LF; insert() before it trips GCC 12's -Wrestrict false positive
+      line += "\r\n";
     }
     text += line;
   }
@@ -283,18 +284,19 @@ TEST_CASE("the corpus: OpenFace 1.x sequence, einstein.pts, the MediaPipe portra
 
 TEST_CASE("a file's set by index and its neutral, with the layout its first set tells") {
   const std::string fixture = (test_data() / "landmarks/smile-fp-sequence.csv").string();
-  const LandmarkFileSet second = read_landmark_set(fixture, {}, 1);  // a regression: the set was moved before use
+  const LandmarkInput input;
+  const LandmarkFileSet second = read_landmark_set(fixture, input, 1);  // a regression: the set was moved before use
   CHECK(second.index == 1);
   CHECK(second.frame.number == 1);
   CHECK(second.frame.count() == 84);
   CHECK(second.layout.name == "fp");
   CHECK(second.format == LandmarkFormat::fp_sequence);
-  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, {}, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
+  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, input, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
                        InvalidArgument);
-  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), {});
+  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), input);
   CHECK(pts.frame.points.size() == 68);
   CHECK(pts.layout.name == "ibug68");
-  const LandmarkFileSet neutral = read_neutral_set(fixture, {});
+  const LandmarkFileSet neutral = read_neutral_set(fixture, input);
   CHECK(neutral.layout.name == "fp");
   CHECK(neutral.frames == 3);
 }

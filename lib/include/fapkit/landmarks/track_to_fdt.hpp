@@ -10,6 +10,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
 
 namespace fapkit {
 
@@ -35,7 +36,8 @@ struct TrackFdt {
 // Throws as TrackSource does; InvalidArgument for a plateau of standard input.
 TrackFdt track_to_fdt(const std::string& track, TrackFdtChoice choice, const TrackFdtOptions& options);
 
-// Every frame's table as fdt_frames.hpp writes them, a frame at a time.
-TrackInfo track_to_fdt_frames(const std::string& track, std::ostream& out, const TrackFdtOptions& options);
+// Every frame's table into an FDT sequence (fdt_sequence.hpp), a frame at a time; the caller
+// finishes the writer.
+TrackInfo track_to_fdt_frames(const std::string& track, FdtSequenceWriter& writer, const TrackFdtOptions& options);
 
 }  // namespace fapkit
