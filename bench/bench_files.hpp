@@ -13,8 +13,14 @@ namespace fapkit::bench {
 // Runs this executable with `option file` (its main answers by printing "<peak KiB> <count>");
 // the peak in KiB, or a negative number when the child failed.
 inline double child_peak_kib(const std::string& option, const std::string& file) {
-  const std::string command =
-      "'" + std::filesystem::read_symlink("/proc/self/exe").string() + "' " + option + " '" + file + "'";
+  // Appended piece by piece: "literal" + std::string trips GCC 12's -Wrestrict false positive.
+  std::string command = "'";
+  command += std::filesystem::read_symlink("/proc/self/exe").string();
+  command += "' ";
+  command += option;
+  command += " '";
+  command += file;
+  command += "'";
   double peak_kib = -1;
   std::FILE* child = popen(command.c_str(), "r");
   if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) peak_kib = -1;

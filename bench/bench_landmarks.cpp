@@ -92,9 +92,10 @@ void track2fap(benchmark::State& state) {
 
 void track2fdt_all(benchmark::State& state) {
   std::size_t rows = 0;
+  const TrackFdtOptions options;
   for (auto _ : state) {
     FdtSequenceWriter out((bench_dir() / "track.csv").string());
-    rows = track_to_fdt_frames(track_file(), out, {}).frames;
+    rows = track_to_fdt_frames(track_file(), out, options).frames;
     out.finish();
   }
   report(state, static_cast<long long>(rows));
