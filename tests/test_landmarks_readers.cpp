@@ -60,6 +60,11 @@ TEST_CASE("formats are told by content") {
   CHECK_THROWS_WITH_AS(detect_landmark_format("2.1 joy 25 1\n", "joy.fap"),
                        doctest::Contains("joy.fap: this is a FAP stream, not a landmark file"), ParseError);
   CHECK(detect_file_kind("frame, timestamp, confidence, success, x_0\n") == FileKind::landmarks_openface);
+  std::string zeros = "0";
+  for (int fap = 2; fap <= 68; ++fap) zeros += " 0";
+  // A regression: a damaged FAP header of two numbers is not an "x y" line when a mask line follows.
+  CHECK(detect_file_kind("2.1 25\n" + zeros + "\n", "bad.fap") == FileKind::fap_stream);
+  CHECK(detect_file_kind("1 2\n3 4\n", "points.txt") == FileKind::landmarks_xy);
   CHECK(file_kind_info(FileKind::landmarks_openface).family == FileFamily::landmarks);
   const CommandResult r = run_fapkit({"fdt", "show", (source_dir() / "samples/smile-track.csv").string()});
   CHECK(r.exit_code == 1);
@@ -279,18 +284,19 @@ TEST_CASE("the corpus: OpenFace 1.x sequence, einstein.pts, the MediaPipe portra
 
 TEST_CASE("a file's set by index and its neutral, with the layout its first set tells") {
   const std::string fixture = (test_data() / "landmarks/smile-fp-sequence.csv").string();
-  const LandmarkFileSet second = read_landmark_set(fixture, {}, 1);  // a regression: the set was moved before use
+  const LandmarkInput input;
+  const LandmarkFileSet second = read_landmark_set(fixture, input, 1);  // a regression: the set was moved before use
   CHECK(second.index == 1);
   CHECK(second.frame.number == 1);
   CHECK(second.frame.count() == 84);
   CHECK(second.layout.name == "fp");
   CHECK(second.format == LandmarkFormat::fp_sequence);
-  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, {}, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
+  CHECK_THROWS_WITH_AS(read_landmark_set(fixture, input, 3), doctest::Contains("set 3 is past the file's last usable set (2)"),
                        InvalidArgument);
-  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), {});
+  const LandmarkFileSet pts = read_landmark_set((test_data() / "landmarks/default68.pts").string(), input);
   CHECK(pts.frame.points.size() == 68);
   CHECK(pts.layout.name == "ibug68");
-  const LandmarkFileSet neutral = read_neutral_set(fixture, {});
+  const LandmarkFileSet neutral = read_neutral_set(fixture, input);
   CHECK(neutral.layout.name == "fp");
   CHECK(neutral.frames == 3);
 }
