@@ -13,9 +13,10 @@ namespace fapkit::cli {
 namespace {
 
 struct Options {
-  std::string script, output, library, dialect = "mpeg4";
+  std::string script, output, library;
   double fps = AnimationOptions{}.fps;
   ModelOptions model;
+  StreamOutputOptions output_format;
 };
 
 int run(const Options& options) {
@@ -27,10 +28,7 @@ int run(const Options& options) {
   header.present = true;
   header.name = options.script == "-" ? "animate" : std::filesystem::path(options.script).stem().string();
   header.fps = options.fps;
-  WriteOptions write;
-  write.dialect = parse_output_dialect(options.dialect);
-  write.warnings = print_warning;
-  FapWriter writer(options.output, header, write);
+  FapWriter writer(options.output, header, options.output_format.write_options());
   FapFrame frame;
   while (animator.next(frame)) writer.write(frame);
   writer.finish();
@@ -43,7 +41,7 @@ Action setup(CLI::App& command) {
   command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
   command.add_option("--fps", options->fps, "Frames per second")->capture_default_str()->check(CLI::PositiveNumber);
   add_library_option(command, options->library);
-  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember({"mpeg4", "greta"}));
+  options->output_format.add_to(command);
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

@@ -18,8 +18,9 @@ namespace fapkit::cli {
 namespace {
 
 struct Options {
-  std::string input, output, library, combine = "add", dialect = "mpeg4";
+  std::string input, output, library, combine = "add";
   ModelOptions model;
+  StreamOutputOptions output_format;
 };
 
 ExpressionCombine parse_combine(const std::string& name) {
@@ -41,10 +42,7 @@ int run(const Options& options) {
   const FdtToFapConverter converter(options.model.load_rig());
   const Fap2Expander expander(library, converter, parse_combine(options.combine));
   FapReader reader(options.input, {.warnings = print_warning, .unmasked = std::nullopt});
-  WriteOptions write;
-  write.dialect = parse_output_dialect(options.dialect);
-  write.warnings = print_warning;
-  FapWriter writer(options.output, reader.header(), write);
+  FapWriter writer(options.output, reader.header(), options.output_format.write_options());
   long long expanded = 0, visemes = 0;
   FapFrame frame;
   while (reader.next(frame)) {
@@ -74,7 +72,7 @@ Action setup(CLI::App& command) {
                      "Where the frame sets a FAP the expression sets: add them, or let the frame or the expression win")
       ->capture_default_str()
       ->check(CLI::IsMember({"add", "frame", "expression"}));
-  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember({"mpeg4", "greta"}));
+  options->output_format.add_to(command);
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

@@ -10,17 +10,14 @@ namespace {
 struct Options {
   std::string input, output;
   AnimationOptions animation;
-  std::string dialect = "mpeg4";
   ModelOptions model;
+  StreamOutputOptions output_format;
 };
 
 int run(const Options& options) {
   Fdt table = read_fdt(options.input);
   FapStream stream = animate_fdt(table, FdtToFapConverter(options.model.load_rig()), options.animation);
-  WriteOptions write;
-  write.dialect = parse_output_dialect(options.dialect);
-  write.warnings = print_warning;
-  write_fap_file(options.output, stream, write);
+  write_fap_file(options.output, stream, options.output_format.write_options());
   return 0;
 }
 
@@ -34,7 +31,7 @@ Action setup(CLI::App& command) {
   command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(CLI::NonNegativeNumber);
   command.add_option("--intensity", animation.intensity, "Blend toward neutral: 0 none, 1 the table")->capture_default_str();
-  command.add_option("--dialect", options->dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember(output_dialect_names()));
+  options->output_format.add_to(command);
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

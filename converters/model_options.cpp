@@ -77,6 +77,17 @@ std::string fit_report(const std::string& input, const std::string& which, const
   return text;
 }
 
+void StreamOutputOptions::add_to(CLI::App& command) {
+  command.add_option("--dialect", dialect, "mpeg4 or greta")->capture_default_str()->check(CLI::IsMember(output_dialect_names()));
+}
+
+WriteOptions StreamOutputOptions::write_options() const {
+  WriteOptions write;
+  write.dialect = parse_output_dialect(dialect);
+  write.warnings = print_warning;
+  return write;
+}
+
 void add_library_option(CLI::App& command, std::string& folder) {
   command.add_option("--library", folder, "A folder of .fdt expression tables (default: the built-in library)");
 }

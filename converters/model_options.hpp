@@ -8,6 +8,7 @@
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/faces/regions.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 
 namespace fapkit::cli {
 
@@ -50,6 +51,15 @@ struct FrameOptions {
 // The per-region fit report of one table (points, rank, condition, residual, model), as fap2fdt
 // and landmarks2fdt print it on stderr: a title line "input: which", then one row per region.
 std::string fit_report(const std::string& input, const std::string& which, const FrameFdt& fdt);
+
+// --dialect mpeg4|greta: how a command that makes a FAP stream writes it.
+struct StreamOutputOptions {
+  std::string dialect = "mpeg4";
+
+  void add_to(CLI::App& command);
+  // The writer's options; its warnings go to stderr.
+  WriteOptions write_options() const;
+};
 
 // --library DIR: a folder of .fdt files to use instead of the built-in expression library.
 void add_library_option(CLI::App& command, std::string& folder);

@@ -89,6 +89,11 @@ CommandResult run_fapkit(const std::vector<std::string>& args) {
   return result;
 }
 
+const FdtToFapConverter& default_to_fap() {
+  static const FdtToFapConverter converter(default_rig());
+  return converter;
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

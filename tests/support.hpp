@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/conversion/fdt_to_fap.hpp"
+
 namespace fapkit::test {
 
 namespace fs = std::filesystem;
@@ -33,6 +35,9 @@ inline constexpr int skip_exit_code = 77;
     if (::fapkit::test::corpus_dir().empty())                                                      \
       ::fapkit::test::skip_test("../shared/corpus is not beside this checkout");                   \
   } while (false)
+
+// FDT -> FAP on the built-in face, prepared once.
+const FdtToFapConverter& default_to_fap();
 
 class TempDir {
  public:

@@ -14,13 +14,8 @@ using namespace fapkit::test;
 
 namespace {
 
-const FdtToFapConverter& converter() {
-  static const FdtToFapConverter instance(default_rig());
-  return instance;
-}
-
 std::vector<FapFrame> frames_of(const std::string& text, double fps = 25, const std::string& file = "s.anim") {
-  ScriptAnimator animator(parse_animation_script(text, file), builtin_expression_library(), converter(), fps);
+  ScriptAnimator animator(parse_animation_script(text, file), builtin_expression_library(), default_to_fap(), fps);
   std::vector<FapFrame> frames;
   FapFrame frame;
   while (animator.next(frame)) frames.push_back(frame);
@@ -58,14 +53,14 @@ TEST_CASE("the grammar: start, expression or path, keyword values in any order, 
 TEST_CASE("one event is exactly fdt2fap's animation: linear in the envelope") {
   const Fdt& fear = builtin_expression_library().get("fear");
   const AnimationOptions options{.fps = 30, .onset = 0.3, .hold = 0.4, .offset = 0.5, .intensity = 0.7};
-  const FapStream expected = animate_fdt(fear, converter(), options);
+  const FapStream expected = animate_fdt(fear, default_to_fap(), options);
   const std::vector<FapFrame> frames = frames_of("0 fear intensity 0.7 onset 0.3 hold 0.4 offset 0.5\n", 30);
   REQUIRE(frames.size() == expected.frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) CHECK(frames[i] == expected.frames[i]);
   // Each value is round(weight x apex value), the weight the envelope x intensity.
-  const FapFrame apex = converter().convert(fear);
+  const FapFrame apex = default_to_fap().convert(fear);
   ScriptAnimator animator(parse_animation_script("0 fear intensity 0.7 onset 0.3 hold 0.4 offset 0.5\n", "s"),
-                          builtin_expression_library(), converter(), 30);
+                          builtin_expression_library(), default_to_fap(), 30);
   for (std::size_t i = 0; i < frames.size(); i += 3) {
     const double w = animator.weights(double(i) / 30).at(0);
     CHECK(w == doctest::Approx(envelope(options, double(i) / 30) * 0.7));
@@ -76,10 +71,10 @@ TEST_CASE("one event is exactly fdt2fap's animation: linear in the envelope") {
 TEST_CASE("overlapping events blend smoothly: no step larger than the envelopes allow") {
   const std::string text = "0 joy onset 0.5 hold 0.5 offset 0.8\n0.9 surprise onset 0.3 hold 0.4 offset 0.6\n1.0 anger intensity 0.5\n";
   const std::vector<FapFrame> frames = frames_of(text);
-  ScriptAnimator animator(parse_animation_script(text, "s"), builtin_expression_library(), converter(), 25);
-  const std::vector<FapFrame> apexes{converter().convert(builtin_expression_library().get("joy")),
-                                     converter().convert(builtin_expression_library().get("surprise")),
-                                     converter().convert(builtin_expression_library().get("anger"))};
+  ScriptAnimator animator(parse_animation_script(text, "s"), builtin_expression_library(), default_to_fap(), 25);
+  const std::vector<FapFrame> apexes{default_to_fap().convert(builtin_expression_library().get("joy")),
+                                     default_to_fap().convert(builtin_expression_library().get("surprise")),
+                                     default_to_fap().convert(builtin_expression_library().get("anger"))};
   double largest_step = 0;
   for (std::size_t i = 1; i < frames.size(); ++i) {
     const auto before = animator.weights(double(i - 1) / 25), after = animator.weights(double(i) / 25);

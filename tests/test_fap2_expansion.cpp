@@ -15,12 +15,7 @@ using namespace fapkit::test;
 
 namespace {
 
-const FdtToFapConverter& converter() {
-  static const FdtToFapConverter instance(default_rig());
-  return instance;
-}
-
-FapFrame apex(std::string_view name) { return converter().convert(builtin_expression_library().get(name)); }
+FapFrame apex(std::string_view name) { return default_to_fap().convert(builtin_expression_library().get(name)); }
 
 FapFrame with_expression(Expression record) {
   FapFrame frame;
@@ -37,7 +32,7 @@ std::string stream_text(const std::string& fap2) {
 }  // namespace
 
 TEST_CASE("FAP 2 gives the library table at intensity / 63 on the built-in face, and FAP 2 is dropped") {
-  const Fap2Expander expander(builtin_expression_library(), converter());
+  const Fap2Expander expander(builtin_expression_library(), default_to_fap());
   const FapFrame out = expander.expand(with_expression({.select1 = 1, .intensity1 = 40}), {"x.fap", 3});
   CHECK_FALSE(out.has(2));
   CHECK_FALSE(out.expression.has_value());
@@ -90,7 +85,7 @@ TEST_CASE("where the frame sets a FAP the expression sets: add (default), the fr
   frame.set(3, -400);  // open_jaw below 0 (unidirectional): as written where the frame wins
   const double joy = std::round(apex("joy").value(59));
   const auto expand = [&](ExpressionCombine combine) {
-    return Fap2Expander(builtin_expression_library(), converter(), combine).expand(frame, {});
+    return Fap2Expander(builtin_expression_library(), default_to_fap(), combine).expand(frame, {});
   };
   CHECK(expand(ExpressionCombine::add).value(59) == std::round(apex("joy").value(59) + 100));
   CHECK(expand(ExpressionCombine::add).value(3) == 0);  // 114 - 400, clamped: open_jaw is unidirectional
@@ -102,7 +97,7 @@ TEST_CASE("where the frame sets a FAP the expression sets: add (default), the fr
 }
 
 TEST_CASE("records out of range, and expressions the library lacks, are errors at the frame's line") {
-  const Fap2Expander expander(builtin_expression_library(), converter());
+  const Fap2Expander expander(builtin_expression_library(), default_to_fap());
   for (Expression bad : {Expression{.select1 = 7, .intensity1 = 10}, Expression{.select1 = 1, .intensity1 = 64},
                          Expression{.select2 = -1}, Expression{.select1 = 1, .intensity1 = 1, .def = 2}}) {
     CHECK_THROWS_WITH_AS(expander.expand(with_expression(bad), {"x.fap", 9}), doctest::Contains("x.fap:9: frame 0: FAP 2 record"),
@@ -115,7 +110,7 @@ TEST_CASE("records out of range, and expressions the library lacks, are errors a
   const TempDir dir;
   write_fdt(builtin_expression_library().get("joy"), (dir / "joy.fdt").string());
   const ExpressionLibrary only_joy = load_expression_library(dir.path().string());
-  const Fap2Expander partial(only_joy, converter());
+  const Fap2Expander partial(only_joy, default_to_fap());
   CHECK_NOTHROW(partial.expand(with_expression({.select1 = 1, .intensity1 = 63}), {}));
   CHECK_THROWS_WITH_AS(partial.expand(with_expression({.select1 = 4, .intensity1 = 63}), {"x.fap", 2}),
                        doctest::Contains("FAP 2 selects expression 4 (fear), which"), InvalidArgument);
@@ -147,16 +142,18 @@ TEST_CASE("fapkit expand: a strictly valid stream; no FAP 2: copied byte for byt
   struct Case {
     std::string name, fap2, message;
   };
-  for (const Case& c : {Case{"select.fap", "7 63 0 0 0 0", "FAP 2 record 7 63 0 0 0 0 is out of range"},
-                        Case{"intensity.fap", "1 64 0 0 0 0", "FAP 2 record 1 64 0 0 0 0 is out of range"},
+  // The reader refuses records out of range itself (E-EXPRESSION, docs/stream-codes.md); a
+  // single value is the expander's to check.
+  for (const Case& c : {Case{"select.fap", "7 63 0 0 0 0", "FAP 2 expression field out of range"},
+                        Case{"intensity.fap", "1 64 0 0 0 0", "FAP 2 expression field out of range"},
                         Case{"second.fap", "1 63 9 10 0 0", "out of range"},
-                        Case{"single.fap", "9", "FAP 2 as one value 9 is no expression 0..6"}}) {
+                        Case{"single.fap", "9", "frame 0: FAP 2 as one value 9 is no expression 0..6"}}) {
     CAPTURE(c.name);
     write_text(dir / c.name, stream_text(c.fap2));
     const fs::path output = dir / ("out-" + c.name);
     const auto failed = run_fapkit({"expand", (dir / c.name).string(), "-o", output.string()});
     CHECK(failed.exit_code == 1);
-    CHECK(failed.err.find(c.name + ":3: frame 0: ") != std::string::npos);
+    CHECK(failed.err.find(c.name + ":3: ") != std::string::npos);
     CHECK(failed.err.find(c.message) != std::string::npos);
     CHECK_FALSE(fs::exists(output));
   }

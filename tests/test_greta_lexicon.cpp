@@ -97,16 +97,20 @@ TEST_CASE("lexicon errors name the file, line and element; elements Greta skips 
       {"<library/>", "aulibrary.xml:1:1", "the root element must be <facelibrary>"},
       {"<facelibrary><actiondeclaration/></facelibrary>", "aulibrary.xml:1:14", "attribute name is missing"},
   };
-  for (const Case& c : unit_cases) {
-    CAPTURE(c.text);
-    try {
-      parse_au_lexicon(c.text, "aulibrary.xml");
-      FAIL("accepted");
-    } catch (const ParseError& error) {
-      CHECK(std::string(error.what()).starts_with(c.where));
-      CHECK(std::string(error.what()).find(c.message) != std::string::npos);
+  // Each case is refused with one ParseError located where the case says.
+  const auto check_refused = [](const std::vector<Case>& cases, auto parse) {
+    for (const Case& c : cases) {
+      CAPTURE(c.text);
+      try {
+        parse(c.text);
+        FAIL("accepted");
+      } catch (const ParseError& error) {
+        CHECK(std::string(error.what()).starts_with(c.where));
+        CHECK(std::string(error.what()).find(c.message) != std::string::npos);
+      }
     }
-  }
+  };
+  check_refused(unit_cases, [](const std::string& text) { parse_au_lexicon(text, "aulibrary.xml"); });
   const std::vector<Case> expression_cases{
       {"<facelibrary>\n<expression instance=\"x\"><action name=\"AU1\" intensity=\"1.5\"/></expression></facelibrary>",
        "facelibrary.xml:2:26", "intensity=1.5 is outside 0..1"},
@@ -118,16 +122,7 @@ TEST_CASE("lexicon errors name the file, line and element; elements Greta skips 
        "facelibrary.xml:1:39", "attribute name is missing"},
       {"<facelibrary><expression", "facelibrary.xml:1:", "malformed XML"},
   };
-  for (const Case& c : expression_cases) {
-    CAPTURE(c.text);
-    try {
-      parse_face_lexicon(c.text, "facelibrary.xml");
-      FAIL("accepted");
-    } catch (const ParseError& error) {
-      CHECK(std::string(error.what()).starts_with(c.where));
-      CHECK(std::string(error.what()).find(c.message) != std::string::npos);
-    }
-  }
+  check_refused(expression_cases, [](const std::string& text) { parse_face_lexicon(text, "facelibrary.xml"); });
   std::vector<Warning> warnings;
   const FaceLexicon lexicon = parse_face_lexicon(
       "<facelibrary><comment/><expression instance=\"x\"><gaze/><action name=\"AU1\" side=\"right\"/></expression></facelibrary>",

@@ -34,19 +34,20 @@ Expression read_record(const FapFrame& frame, const SourceLocation& where) {
 
 Fap2Expander::Fap2Expander(const ExpressionLibrary& library, const FdtToFapConverter& converter,
                            ExpressionCombine combine)
-    : library_(&library), converter_(&converter), combine_(combine), zero_(converter.convert(Fdt{})) {}
+    : library_origin_(library.origin()),
+      library_names_(library.names()),
+      combine_(combine),
+      zero_(converter.convert(Fdt{})) {
+  for (std::size_t select = 1; select < mpeg4_expressions.size(); ++select)
+    if (const Fdt* table = library.find(mpeg4_expressions[select])) apex_[select] = converter.convert(*table);
+}
 
 const FapFrame& Fap2Expander::apex(int select, const SourceLocation& where) const {
-  auto& cached = apex_[std::size_t(select)];
-  if (!cached) {
-    const std::string_view name = mpeg4_expressions[std::size_t(select)];
-    const Fdt* table = library_->find(name);
-    if (!table)
-      throw InvalidArgument(where, fmt::format("FAP 2 selects expression {} ({}), which {} has no table for (it has {})",
-                                               select, name, library_->origin(), library_->names()));
-    cached = converter_->convert(*table);
-  }
-  return *cached;
+  const auto& faps = apex_[std::size_t(select)];
+  if (!faps)
+    throw InvalidArgument(where, fmt::format("FAP 2 selects expression {} ({}), which {} has no table for (it has {})", select,
+                                             mpeg4_expressions[std::size_t(select)], library_origin_, library_names_));
+  return *faps;
 }
 
 FapFrame Fap2Expander::expand(const FapFrame& frame, const SourceLocation& where) const {

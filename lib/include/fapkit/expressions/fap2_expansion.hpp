@@ -34,8 +34,8 @@ enum class ExpressionCombine { add, frame, expression };
 
 class Fap2Expander {
  public:
-  // Tables are looked up when a frame selects them, so a library needs only the expressions
-  // the stream uses.
+  // The FAP values of each of the six the library has are computed here; a library needs only
+  // the expressions a stream selects. Thread-safe (nothing changes after construction).
   Fap2Expander(const ExpressionLibrary& library, const FdtToFapConverter& converter,
                ExpressionCombine combine = ExpressionCombine::add);
 
@@ -51,11 +51,10 @@ class Fap2Expander {
  private:
   const FapFrame& apex(int select, const SourceLocation& where) const;
 
-  const ExpressionLibrary* library_;
-  const FdtToFapConverter* converter_;
+  std::string library_origin_, library_names_;  // for messages
   ExpressionCombine combine_;
   FapFrame zero_;  // every FAP the converter gives, at 0
-  mutable std::array<std::optional<FapFrame>, 7> apex_;
+  std::array<std::optional<FapFrame>, 7> apex_;  // by expression_select; empty: not in the library
 };
 
 }  // namespace fapkit
