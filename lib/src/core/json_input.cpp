@@ -60,7 +60,7 @@ class Parser {
         skip_space();
         if (!take(':')) fail("':' after the member name");
         skip_space();
-        value.members.emplace_back(std::move(name), parse_value(depth + 1));
+        value.members.push_back({std::move(name), parse_value(depth + 1)});
         skip_space();
       } while (take(','));
       if (!take('}')) fail("',' or '}'");

@@ -14,17 +14,26 @@ namespace fapkit::detail {
 
 inline constexpr int max_json_depth = 64;
 
+struct JsonMember;
+
 struct JsonValue {
   enum class Kind { null, boolean, number, string, array, object };
   Kind kind = Kind::null;
   double number = 0;   // number, boolean (0/1)
   std::string text;    // string
   std::vector<JsonValue> items;                         // array
-  std::vector<std::pair<std::string, JsonValue>> members;  // object, in file order
+  // object, in file order. (A pair<string, JsonValue> here would be a pair of an incomplete
+  // type, which libstdc++ with clang refuses.)
+  std::vector<JsonMember> members;
   std::size_t offset = 0;  // where the value starts in the text
 
   // The member by name (the first one), nullptr when absent or not an object.
   const JsonValue* member(std::string_view name) const;
+};
+
+struct JsonMember {
+  std::string name;
+  JsonValue value;
 };
 
 std::string_view to_string(JsonValue::Kind kind);  // "null", "a number", "an object", ...
