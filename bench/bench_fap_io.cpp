@@ -3,6 +3,7 @@
 // streaming write, and the streaming reader's peak memory at two stream lengths.
 // FAPKIT_BENCH_DIR chooses where the generated files go (default: the temp folder).
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -24,15 +25,7 @@ namespace {
 
 constexpr long long million = 1'000'000;
 
-fs::path bench_dir() {
-  static const fs::path dir = [] {
-    const char* chosen = std::getenv("FAPKIT_BENCH_DIR");
-    fs::path path = chosen ? fs::path(chosen) : fs::temp_directory_path() / ("fapkit-bench-" + std::to_string(getpid()));
-    fs::create_directories(path);
-    return path;
-  }();
-  return dir;
-}
+using bench::bench_dir;
 
 void write_stream(const std::string& path, long long frames) {
   FapHeader header;
@@ -108,7 +101,7 @@ void streaming_peak_memory(benchmark::State& state) {
   const std::string& path = stream_file(state.range(0));
   double peak_kib = 0;
   for (auto _ : state) {
-    std::string command = "'" + fs::read_symlink("/proc/self/exe").string() + "' --stream-rss '" + path + "'";
+    std::string command = fmt::format("'{}' --stream-rss '{}'", fs::read_symlink("/proc/self/exe").string(), path);
     std::FILE* child = popen(command.c_str(), "r");
     if (!child || std::fscanf(child, "%lf", &peak_kib) != 1) state.SkipWithError("measuring child failed");
     if (child) pclose(child);
@@ -139,6 +132,6 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  if (!std::getenv("FAPKIT_BENCH_DIR")) fs::remove_all(bench_dir());
+  bench::remove_own_bench_dir();
   return 0;
 }

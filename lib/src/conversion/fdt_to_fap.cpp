@@ -18,6 +18,10 @@ FapFrame FdtToFapConverter::convert(const Fdt& table) const {
   return frame;
 }
 
+double realisable_value(int fap, double value) {
+  return !fap_info(fap).bidirectional && value < 0 ? 0.0 : value;
+}
+
 double envelope(const AnimationOptions& options, double t) {
   auto rise = [](double s) { return 0.5 - 0.5 * std::cos(std::numbers::pi * s); };
   if (t < 0) return 0;
@@ -49,9 +53,7 @@ FapFrame weighted_faps(std::span<const WeightedFaps> parts, FapFrame base) {
 void round_for_stream(FapFrame& frame) {
   for (int fap = 3; fap <= fap_count; ++fap) {
     if (!frame.has(fap)) continue;
-    double value = std::round(frame.value(fap));
-    if (!fap_info(fap).bidirectional && value < 0) value = 0;
-    frame.set(fap, value + 0.0);  // + 0.0 turns -0 into 0
+    frame.set(fap, realisable_value(fap, std::round(frame.value(fap))) + 0.0);  // + 0.0 turns -0 into 0
   }
 }
 

@@ -22,15 +22,15 @@ struct JsonValue {
   double number = 0;   // number, boolean (0/1)
   std::string text;    // string
   std::vector<JsonValue> items;                         // array
-  // object, in file order. (A pair<string, JsonValue> here would be a pair of an incomplete
-  // type, which libstdc++ with clang refuses.)
-  std::vector<JsonMember> members;
+  std::vector<JsonMember> members;  // object, in file order
   std::size_t offset = 0;  // where the value starts in the text
 
   // The member by name (the first one), nullptr when absent or not an object.
   const JsonValue* member(std::string_view name) const;
 };
 
+// A named member of an object. Not a std::pair: a pair of an incomplete JsonValue inside
+// JsonValue itself is ill-formed (clang refuses it).
 struct JsonMember {
   std::string name;
   JsonValue value;
