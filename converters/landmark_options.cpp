@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -43,6 +44,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
       ->check(CLI::Validator(
           [](std::string& text) { return parse_image_size(text) ? std::string() : "expected WIDTHxHEIGHT, e.g. 1280x720"; },
           "WxH"));
+  add_fold_option(command, min_jacobian);
 }
 
 LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
@@ -59,6 +61,7 @@ LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
 LandmarkFitOptions LandmarkOptions::fit() const {
   LandmarkFitOptions options;
   options.pupils = pupils == "neutral" ? PupilSource::neutral : PupilSource::own;
+  options.fit.min_jacobian = min_jacobian;
   return options;
 }
 

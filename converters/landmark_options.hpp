@@ -1,6 +1,6 @@
 #pragma once
 // The options every command that reads landmark files shares (--layout, --pupils,
-// --min-confidence, --2d, --image-size), and those of the commands that read tracks
+// --min-confidence, --2d, --image-size, --min-jacobian), and those of the commands that read tracks
 // (--neutral-frame | --neutral, --fps).
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -21,6 +21,7 @@ struct LandmarkOptions {
   double min_confidence = LandmarkReadOptions{}.min_confidence;
   bool flat = false;
   std::string image_size;
+  std::optional<double> min_jacobian;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.

@@ -35,12 +35,22 @@ std::string ModelOptions::describe_face(const Face& loaded) const {
 void FitCommandOptions::add_to(CLI::App& command) {
   command.add_flag("--shared-points", shared_points,
                    "Also fit each region's observed shared points (neighbours owned by other regions)");
+  add_fold_option(command, min_jacobian);
 }
 
 ConvertOptions FitCommandOptions::convert_options() const {
   ConvertOptions options;
   options.use_shared_points = shared_points;
+  options.fit.min_jacobian = min_jacobian;
   return options;
+}
+
+void add_fold_option(CLI::App& command, std::optional<double>& min_jacobian) {
+  command
+      .add_option("--min-jacobian", min_jacobian,
+                  "Keep each region's map from folding between its points: where its Jacobian determinant drops "
+                  "below this (e.g. 0.2), damp its second-order terms (default: plain least squares)")
+      ->check(CLI::Range(0.0, 0.999));
 }
 
 std::vector<CLI::Option*> FrameOptions::add_to(CLI::App& command) {
@@ -68,11 +78,12 @@ std::string fit_report(const std::string& input, const std::string& which, const
   std::string text;
   auto out = std::back_inserter(text);
   fmt::format_to(out, "{}: {}\n", input, which);
-  fmt::format_to(out, "  region points rank  condition  rms residual  model{}\n", "");
+  fmt::format_to(out, "  region points rank  condition  rms residual  min det J  model{}\n", "");
   for (const RegionFitReport& region : fdt.report) {
-    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g}  {}{}\n", region.region, region.points, region.rank,
-                   region.condition, region.rms_residual, to_string(region.model),
-                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "");
+    fmt::format_to(out, "  {:>6} {:>6} {:>4} {:>10.3g} {:>13.3g} {:>10.3g}  {}{}{}\n", region.region, region.points,
+                   region.rank, region.condition, region.rms_residual, region.min_jacobian, to_string(region.model),
+                   region.bounded ? " (bounded: badly conditioned, small singular values dropped)" : "",
+                   region.damping > 0 ? " (damped: it folded between its points)" : "");
   }
   return text;
 }

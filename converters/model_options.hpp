@@ -26,9 +26,13 @@ struct ModelOptions {
   std::string describe_face(const Face& loaded) const;
 };
 
-// --shared-points: how FAP -> FDT fits (fap2fdt, roundtrip).
+// --min-jacobian X: FitOptions::min_jacobian, for the commands that fit tables.
+void add_fold_option(CLI::App& command, std::optional<double>& min_jacobian);
+
+// --shared-points, --min-jacobian: how FAP -> FDT fits (fap2fdt, roundtrip).
 struct FitCommandOptions {
   bool shared_points = false;
+  std::optional<double> min_jacobian;
 
   void add_to(CLI::App& command);
   ConvertOptions convert_options() const;

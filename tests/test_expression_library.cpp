@@ -8,6 +8,7 @@
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/library_build.hpp"
+#include "fapkit/model/fold.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -105,6 +106,19 @@ TEST_CASE("each library table gives the built-in face its expression's FACS sign
     CHECK(v[3] >= moves);                                     // open jaw
     for (int fap : {19, 20}) CHECK(v[fap] <= -moves);        // close upper lids by a negative value: open
   }
+}
+
+TEST_CASE("no library table folds a region of the built-in face") {
+  const FaceRig& rig = default_rig();
+  for (const Fdt& table : builtin_expression_library().tables())
+    for (int region = 1; region <= region_count; ++region) {
+      CAPTURE(table.expression);
+      CAPTURE(region);
+      std::vector<Vec2> points;
+      for (int point : rig.owned(region)) points.push_back(rig.neutral(point));
+      // The shipped parameters are rounded to 6 decimals: the bound holds to that.
+      CHECK(min_jacobian(table.region(region), convex_hull(points)).value >= library_min_jacobian - 1e-4);
+    }
 }
 
 TEST_CASE("the shipped specs/expressions/*.fdt are what the build gives") {

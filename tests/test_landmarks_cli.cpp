@@ -44,7 +44,7 @@ TEST_CASE("landmarks2fdt: a pair of files in two formats, a fit report, a table"
                                       (dir / "smile.fdt").string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(contains(r.err, "region points rank  condition  rms residual  model"));
+  CHECK(contains(r.err, "region points rank  condition  rms residual  min det J  model"));
   CHECK(contains(r.err, "layout ibug68"));
   const Fdt table = read_fdt((dir / "smile.fdt").string());
   CHECK(table.expression == "smile68");

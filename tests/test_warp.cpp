@@ -14,6 +14,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/deformation_field.hpp"
+#include "fapkit/model/fold.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/portrait.hpp"
@@ -280,28 +281,19 @@ TEST_CASE("fold check on the expression library: each table's largest fold-free 
     CAPTURE(table.expression);
     const PixelField field(DeformationField(face.anchors(), table), face);
     const FieldCheck check = field.check();
-    // Regions whose own map folds within its landmarks' bounding box (sampled 21 x 21): a fold of
-    // the table itself, which any field that follows the table must show.
+    // Regions whose own map folds over its landmarks' hull: a fold of the table itself, which
+    // any field that follows the table must show. The library keeps its maps from that.
     std::string folding;
     for (int region = 1; region <= fdt_region_count; ++region) {
-      Vec2 low{1e9, 1e9}, high{-1e9, -1e9};
-      for (const FieldAnchor& a : field_anchors_of(face, region))
-        low = {std::min(low.x, a.position.x), std::min(low.y, a.position.y)},
-        high = {std::max(high.x, a.position.x), std::max(high.y, a.position.y)};
-      const QuadraticMap& map = table.region(region);
-      bool folds = false;
-      for (int i = 0; i <= 20 && low.x <= high.x; ++i)
-        for (int j = 0; j <= 20; ++j) {
-          const double x = low.x + (high.x - low.x) * i / 20, y = low.y + (high.y - low.y) * j / 20;
-          const double det = (2 * map.a[0] * x + map.a[1] * y + map.a[3]) * (map.b[1] * x + 2 * map.b[2] * y + map.b[4]) -
-                             (map.a[1] * x + 2 * map.a[2] * y + map.a[4]) * (2 * map.b[0] * x + map.b[1] * y + map.b[3]);
-          folds = folds || det <= 0;
-        }
+      std::vector<Vec2> anchors;
+      for (const FieldAnchor& a : field_anchors_of(face, region)) anchors.push_back(a.position);
+      const bool folds = min_jacobian(table.region(region), convex_hull(anchors)).value <= 0;
       if (folds) folding += fmt::format("{}{}", folding.empty() ? "" : ",", region);
     }
     report += fmt::format(" {} {:.3f} (largest displacement {:.1f} px; regions whose own map folds: {});",
                           table.expression, check.fold_free_scale, check.max_displacement,
                           folding.empty() ? "none" : folding);
+    CHECK(folding.empty());
     REQUIRE(std::isfinite(check.fold_free_scale));
     CHECK(std::abs(field.scaled(check.fold_free_scale).check().min_jacobian) < 1e-9);
     CHECK_FALSE(field.scaled(0.95 * check.fold_free_scale).check().folds());

@@ -8,6 +8,11 @@ namespace {
 std::size_t at(int index) { return static_cast<std::size_t>(index); }
 }  // namespace
 
+RegionFitReport region_report(int region, const FitResult& fit) {
+  return {region,    fit.points,  fit.rank,         fit.condition, fit.rms_residual,
+          fit.model, fit.bounded, fit.min_jacobian, fit.damping};
+}
+
 FapToFdtConverter::FapToFdtConverter(FaceRig rig, ConvertOptions options)
     : rig_(std::move(rig)),
       options_(options),
@@ -86,8 +91,7 @@ FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
   fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
     FitResult fit = fitter.fit(goal);
     result.table.region(region) = fit.map;
-    result.report[at(region - 1)] = {region, fit.points, fit.rank, fit.condition, fit.rms_residual, fit.model,
-                                     fit.bounded};
+    result.report[at(region - 1)] = region_report(region, fit);
   });
   return result;
 }

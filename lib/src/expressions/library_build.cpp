@@ -9,6 +9,7 @@
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/expressions/library.hpp"
+#include "fapkit/model/fold.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 
 namespace fapkit {
@@ -106,6 +107,33 @@ Fdt blended(const Fdt& table, double t) {
   return result;
 }
 
+using RegionHulls = std::array<std::vector<Vec2>, region_count>;
+
+// Per region, the hull of its owned points on the rig: where its map acts.
+RegionHulls region_hulls(const FaceRig& rig) {
+  RegionHulls hulls;
+  for (int region = 1; region <= region_count; ++region) {
+    std::vector<Vec2> points;
+    for (int point : rig.owned(region)) points.push_back(rig.neutral(point));
+    hulls[std::size_t(region - 1)] = convex_hull(points);
+  }
+  return hulls;
+}
+
+// Blends each region that folds toward identity until it keeps library_min_jacobian; says
+// which regions kept how much ("" when none had to).
+std::string unfold(Fdt& table, const RegionHulls& hulls) {
+  std::string said;
+  for (int region = 1; region <= region_count; ++region) {
+    QuadraticMap& map = table.region(region);
+    const double kept = fold_free_intensity(map, hulls[std::size_t(region - 1)], library_min_jacobian);
+    if (kept == 1) continue;
+    map = map.blend(kept);
+    said += fmt::format("; region {} blended to {:.3f} of its motion, the most that does not fold", region, kept);
+  }
+  return said;
+}
+
 constexpr std::string_view derived_licence =
     "A derived numeric table: means and standard deviations of quadratic maps that fapkit fitted to "
     "the sources listed, on its built-in face. It holds no text, code or media of the sources, only "
@@ -122,7 +150,10 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
   const std::string face_path = (corpus / greta_lexicons / "facelibrary.xml").string();
   std::optional<AuLexicon> units;
   std::optional<FaceLexicon> lexicon;
-  const FapToFdtConverter converter(rig);
+  ConvertOptions fold_free;
+  fold_free.fit.min_jacobian = library_min_jacobian;
+  const FapToFdtConverter converter(rig, fold_free);
+  const RegionHulls hulls = region_hulls(rig);
 
   std::vector<LibrarySample> samples;
   for (const SourceEntry& entry : source_list()) {
@@ -173,6 +204,7 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
         break;
       }
     }
+    sample.source.detail += unfold(sample.table, hulls);
     sample.table.expression = sample.expression;
     if (entry.kind != SourceKind::table_i) sample.table.points = FittedPoints::fap;
     samples.push_back(std::move(sample));
@@ -183,6 +215,7 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out) {
   const auto carried = fap_carried_points(rig);
+  const RegionHulls hulls = region_hulls(rig);
   std::vector<Fdt> tables;
   for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) {
     std::vector<const LibrarySample*> members;
@@ -207,15 +240,17 @@ std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, co
       table.sources.push_back(std::move(source));
       if (members[i]->table.points == FittedPoints::fap) table.points = FittedPoints::fap;
     }
-    Fdt mean = rounded(mean_fdt(scaled));
+    Fdt mean = mean_fdt(scaled);
+    const std::string unfolded = unfold(mean, hulls);
+    mean = rounded(mean);
     mean.points = table.points;
     mean.sources = std::move(table.sources);
     mean.licence = derived_licence;
     mean.note = fmt::format(
         "The mean of {} source{} on fapkit's built-in face, each first blended toward identity to the "
         "sources' mean RMS motion on the FAP-carried points ({:.4f} normalised units); parameters rounded to "
-        "6 decimals. Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.",
-        members.size(), members.size() == 1 ? "" : "s", mean_magnitude);
+        "6 decimals{}. Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.",
+        members.size(), members.size() == 1 ? "" : "s", mean_magnitude, unfolded);
     tables.push_back(std::move(mean));
   }
   return tables;

@@ -72,8 +72,7 @@ FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
   fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
     const FitResult fit = fitter.fit(targets);
     result.table.region(region) = fit.map;
-    result.report[std::size_t(region - 1)] = {region,   fit.points,       fit.rank, fit.condition,
-                                              fit.rms_residual, fit.model, fit.bounded};
+    result.report[std::size_t(region - 1)] = region_report(region, fit);
   });
   return result;
 }

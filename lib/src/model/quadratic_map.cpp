@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/model/fold.hpp"
 
 namespace fapkit {
 
@@ -211,6 +212,10 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
     throw InvalidArgument({}, fmt::format("rank tolerance {} is not in (0, 1)", options.rank_tolerance));
   if (options.max_condition && !(*options.max_condition >= 1))
     throw InvalidArgument({}, fmt::format("max condition {} is below 1", *options.max_condition));
+  if (options.min_jacobian && !(*options.min_jacobian >= 0 && *options.min_jacobian < 1))
+    throw InvalidArgument({}, fmt::format("minimum Jacobian determinant {} is not in [0, 1)", *options.min_jacobian));
+  min_jacobian_ = options.min_jacobian;
+  hull_ = convex_hull(sources);
 
   const std::size_t n = sources.size();
   if (n == 0) return;
@@ -254,9 +259,71 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
   }
   const FitModel model = rank_ == 6 ? FitModel::quadratic : FitModel::minimum_norm;
   adopt(model, solve_by_svd(design, 0, frame, cut_ratio), 6);
+  if (!min_jacobian_) return;
+  centre_ = frame.centre, scale_ = frame.scale;
+  scaled_monomials_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 6; ++k) scaled_monomials_[i][k] = design(static_cast<Eigen::Index>(i), k);
+}
+
+QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double damping) const {
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 2> right = Eigen::Matrix<double, 6, 2>::Zero();
+  for (std::size_t i = 0; i < scaled_monomials_.size(); ++i) {
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> m(scaled_monomials_[i].data());
+    const Vec2 d = targets[i] - sources_[i];
+    normal += m * m.transpose();
+    right.col(0) += d.x * m;
+    right.col(1) += d.y * m;
+  }
+  // The tiny ridge on every term keeps the system solvable where the points leave directions
+  // undetermined; the rest of the damping falls on x², xy, y² alone, so that strong damping
+  // tends to the affine least-squares fit, not to the identity.
+  const double mean = normal.trace() / 6;
+  normal.diagonal().array() += 1e-12 * mean;
+  normal.diagonal().head<3>().array() += damping * mean;
+  const Eigen::Matrix<double, 6, 2> coefficients = expansion({centre_, scale_}) * normal.ldlt().solve(right);
+  QuadraticMap map;
+  for (int k = 0; k < 6; ++k) {
+    map.a[k] = identity_a[k] + coefficients(k, 0);
+    map.b[k] = identity_b[k] + coefficients(k, 1);
+  }
+  return map;
+}
+
+QuadraticMap QuadraticFitter::solve_without_folds(std::span<const Vec2> targets, double& damping) const {
+  damping = 0;
+  const QuadraticMap plain = least_squares(targets);
+  const double bound = *min_jacobian_;
+  if (scaled_monomials_.empty() || min_jacobian(plain, hull_).value >= bound) return plain;
+  // The smallest damping (to 0.1%) that lifts the determinant to the bound: widen by decades,
+  // then bisect on a log scale. Where even the affine limit stays below it, the points
+  // themselves turn over, and damping would only lose the fit: keep it.
+  constexpr double least = 1e-6, most = 1e8;
+  double low = 0, high = least;
+  QuadraticMap lifted = damped(targets, high);
+  while (min_jacobian(lifted, hull_).value < bound) {
+    if (high >= most) return plain;
+    low = high, high *= 10;
+    lifted = damped(targets, high);
+  }
+  while (low > 0 && high > 1.001 * low) {
+    const double middle = std::sqrt(low * high);
+    const QuadraticMap candidate = damped(targets, middle);
+    if (min_jacobian(candidate, hull_).value >= bound) high = middle, lifted = candidate;
+    else low = middle;
+  }
+  damping = high;
+  return lifted;
 }
 
 QuadraticMap QuadraticFitter::solve(std::span<const Vec2> targets) const {
+  if (!min_jacobian_) return least_squares(targets);
+  double damping = 0;
+  return solve_without_folds(targets, damping);
+}
+
+QuadraticMap QuadraticFitter::least_squares(std::span<const Vec2> targets) const {
   assert(targets.size() == sources_.size());
   QuadraticMap map;
   if (model_ == FitModel::similarity) {
@@ -285,7 +352,8 @@ FitResult QuadraticFitter::fit(std::span<const Vec2> targets) const {
     throw InvalidArgument({}, fmt::format("fit: {} source points but {} targets", sources_.size(), targets.size()));
   require_finite(targets, "target");
   FitResult result;
-  result.map = solve(targets);
+  result.map = min_jacobian_ ? solve_without_folds(targets, result.damping) : least_squares(targets);
+  result.min_jacobian = min_jacobian(result.map, hull_).value;
   result.model = model_;
   result.points = sources_.size();
   result.rank = rank_;

@@ -23,7 +23,7 @@ namespace fapkit {
 struct ConvertOptions {
   // Lip and eyelid points lie in thin bands far from the origin; dropping singular values
   // below largest / max_condition keeps their parameters bounded (reported per region).
-  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8};
+  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8, .min_jacobian = {}};
   // Also fit each region's observed shared points (neighbours owned elsewhere). Off by
   // default: they pull a region's map toward its neighbour's motion, and the owned points
   // are what the map moves.
@@ -38,7 +38,11 @@ struct RegionFitReport {
   double rms_residual = 0;  // normalised units
   FitModel model = FitModel::identity;
   bool bounded = false;
+  double min_jacobian = 1;  // over the hull of the fitted points (FitResult::min_jacobian)
+  double damping = 0;       // FitOptions::min_jacobian's damping (0: none)
 };
+// The report row of one region's fit.
+RegionFitReport region_report(int region, const FitResult& fit);
 
 struct FrameFdt {
   Fdt table;

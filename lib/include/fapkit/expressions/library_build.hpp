@@ -17,6 +17,12 @@
 
 namespace fapkit {
 
+// The library's tables do not fold: each region's map keeps its Jacobian determinant at or
+// above this over the hull of the region's points on the built-in face (an area may shrink to
+// a quarter, not turn over). Fits are damped to it (FitOptions::min_jacobian); a region whose
+// source points themselves turn over is blended toward identity until it holds.
+inline constexpr double library_min_jacobian = 0.25;
+
 struct LibraryInputs {
   std::string corpus;   // the folder holding xface/ and greta/ (../shared/corpus)
   std::string table_i;  // Table I of the paper (samples/smile.fdt)
@@ -33,8 +39,9 @@ struct LibrarySample {
 
 // Every source of the list. Xface streams are read as Xface reads them (an unmasked FAP is 0)
 // and give their expression_plateau median frame; Greta entries are chained by Greta's rule
-// (greta_lexicon.hpp); FAP frames are fitted with FapToFdtConverter's defaults. Throws what the
-// readers throw for a missing or bad file.
+// (greta_lexicon.hpp); FAP frames are fitted with FapToFdtConverter's defaults and
+// library_min_jacobian, which every table then keeps (the source's detail says where that
+// cost motion). Throws what the readers throw for a missing or bad file.
 std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, const FaceRig& rig,
                                                 const WarningSink& warnings = {});
 
@@ -43,8 +50,9 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 // an expression with no sample left has no table. Per expression, each sample's table is first
 // blended toward identity so that its RMS motion over the FAP-carried points is the mean of
 // the samples' (every source gets one vote on the shape, the table keeps their typical
-// intensity); then mean_fdt gives the mean and the std (none from a single sample), rounded to
-// 6 decimals so that rebuilding gives the same bytes, and the provenance is filled in.
+// intensity); then mean_fdt gives the mean and the std (none from a single sample), kept from
+// folding as the samples are, rounded to 6 decimals so that rebuilding gives the same bytes,
+// and the provenance is filled in.
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out = {});
 

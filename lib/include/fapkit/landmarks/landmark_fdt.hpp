@@ -28,7 +28,7 @@ enum class PupilSource {
 struct LandmarkFitOptions {
   // As for FAP streams (ConvertOptions): lip and lid contours lie in thin bands, so singular
   // values below largest / max_condition are dropped (reported per region).
-  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8};
+  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8, .min_jacobian = {}};
   PupilSource pupils = PupilSource::own;
 };
 

@@ -58,6 +58,12 @@ struct FitOptions {
   // When set, singular values below largest / max_condition are dropped as well, which
   // bounds |P - P_identity| on badly conditioned point sets at the cost of some residual.
   std::optional<double> max_condition;
+  // When set, a quadratic fit whose Jacobian determinant falls below this bound somewhere in
+  // the convex hull of its source points (it folds, or nearly, between them) has its
+  // second-order terms damped, by the least damping that lifts it to the bound: the points
+  // then move a little less exactly, and the region is not turned inside out. Affine and
+  // lower models have a constant determinant and are left as they are.
+  std::optional<double> min_jacobian;
 };
 
 struct FitResult {
@@ -73,6 +79,11 @@ struct FitResult {
   double rms_residual = 0;    // sqrt((G_x + G_y) / points)
   double sum_of_squares = 0;  // G_x + G_y of the paper, for the returned map
   bool bounded = false;       // max_condition dropped singular values above the rank tolerance
+  // Smallest Jacobian determinant of the map over the convex hull of the source points.
+  double min_jacobian = 1;
+  // The damping min_jacobian called for, relative to the design's mean squared monomial
+  // (0: none).
+  double damping = 0;
 };
 
 // Fits many target point sets against one fixed source (neutral) point set. The
@@ -86,8 +97,9 @@ class QuadraticFitter {
   // non-finite points.
   FitResult fit(std::span<const Vec2> targets) const;
 
-  // The fitted map alone: no residual, no checks of the targets beyond their count (debug
-  // builds assert it). For bulk work whose targets are known to be finite.
+  // The fitted map alone (min_jacobian enforced when set): no residual, no checks of the
+  // targets beyond their count (debug builds assert it). For bulk work whose targets are
+  // known to be finite.
   QuadraticMap solve(std::span<const Vec2> targets) const;
 
   std::size_t size() const { return sources_.size(); }
@@ -97,7 +109,21 @@ class QuadraticFitter {
   bool bounded() const { return bounded_; }
 
  private:
+  // The map of the factorisation, min_jacobian aside.
+  QuadraticMap least_squares(std::span<const Vec2> targets) const;
+  // The least-squares map with the second-order terms damped by `damping`.
+  QuadraticMap damped(std::span<const Vec2> targets, double damping) const;
+  // solve() with min_jacobian enforced; the damping used goes to `damping`.
+  QuadraticMap solve_without_folds(std::span<const Vec2> targets, double& damping) const;
+
   std::vector<Vec2> sources_;
+  std::vector<Vec2> hull_;  // convex hull of the sources, where folds are looked for
+  std::optional<double> min_jacobian_;
+  // The sources' monomials in the centred, scaled frame (quadratic and minimum-norm models),
+  // and that frame, for the damped solve.
+  std::vector<std::array<double, 6>> scaled_monomials_;
+  Vec2 centre_;
+  double scale_ = 1;
   // weights_[i][k]: the share of point i's displacement in coefficient k of P - P_identity
   // (the same for x and y). Unused by the similarity model, which mixes x and y.
   std::vector<std::array<double, 6>> weights_;

@@ -1,0 +1,113 @@
+#include "fapkit/model/fold.hpp"
+
+#include <algorithm>
+
+namespace fapkit {
+namespace {
+
+// c_xx x² + c_xy xy + c_yy y² + c_x x + c_y y + c_1.
+struct Quadratic {
+  double xx = 0, xy = 0, yy = 0, x = 0, y = 0, one = 0;
+  double operator()(Vec2 p) const { return xx * p.x * p.x + xy * p.x * p.y + yy * p.y * p.y + x * p.x + y * p.y + one; }
+  Vec2 gradient(Vec2 p) const { return {2 * xx * p.x + xy * p.y + x, xy * p.x + 2 * yy * p.y + y}; }
+};
+
+// alpha x + beta y + gamma.
+struct Affine {
+  double alpha = 0, beta = 0, gamma = 0;
+};
+
+Quadratic product(Affine u, Affine v) {
+  return {u.alpha * v.alpha,
+          u.alpha * v.beta + u.beta * v.alpha,
+          u.beta * v.beta,
+          u.alpha * v.gamma + u.gamma * v.alpha,
+          u.beta * v.gamma + u.gamma * v.beta,
+          u.gamma * v.gamma};
+}
+
+Quadratic minus(Quadratic p, Quadratic q) {
+  return {p.xx - q.xx, p.xy - q.xy, p.yy - q.yy, p.x - q.x, p.y - q.y, p.one - q.one};
+}
+
+// det [dx'/dx dx'/dy; dy'/dx dy'/dy], each entry affine in the point.
+Quadratic determinant_polynomial(const QuadraticMap& m) {
+  const Affine xx{2 * m.a[0], m.a[1], m.a[3]}, xy{m.a[1], 2 * m.a[2], m.a[4]};
+  const Affine yx{2 * m.b[0], m.b[1], m.b[3]}, yy{m.b[1], 2 * m.b[2], m.b[4]};
+  return minus(product(xx, yy), product(xy, yx));
+}
+
+bool inside(std::span<const Vec2> hull, Vec2 p) {
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    if (cross(hull[i], hull[(i + 1) % hull.size()], p) < 0) return false;
+  return true;
+}
+
+}  // namespace
+
+double jacobian_determinant(const QuadraticMap& map, Vec2 point) { return determinant_polynomial(map)(point); }
+
+std::vector<Vec2> convex_hull(std::span<const Vec2> points) {
+  std::vector<Vec2> sorted(points.begin(), points.end());
+  std::sort(sorted.begin(), sorted.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  if (sorted.size() < 3) return sorted;
+  // Andrew's monotone chain: lower then upper chain, dropping turns that are not to the left.
+  std::vector<Vec2> hull(2 * sorted.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], sorted[i]) <= 0) --k;
+    hull[k++] = sorted[i];
+  }
+  for (std::size_t i = sorted.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], sorted[i]) <= 0) --k;
+    hull[k++] = sorted[i];
+  }
+  hull.resize(k - 1);  // the last point repeats the first
+  return hull;
+}
+
+JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull) {
+  JacobianMinimum best;
+  if (hull.empty()) return best;
+  const Quadratic det = determinant_polynomial(map);
+  best = {det(hull[0]), hull[0]};
+  const auto consider = [&](Vec2 p) {
+    const double value = det(p);
+    if (value < best.value) best = {value, p};
+  };
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 start = hull[i], edge = hull[(i + 1) % hull.size()] - start;
+    consider(start);
+    // det(start + t edge) = curvature t² + slope t + det(start)
+    const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
+    const double slope = dot(det.gradient(start), edge);
+    if (curvature > 0) {
+      const double t = -slope / (2 * curvature);
+      if (t > 0 && t < 1) consider(start + t * edge);
+    }
+  }
+  // Interior minimum: the stationary point of a positive definite quadratic.
+  const double hessian_det = 4 * det.xx * det.yy - det.xy * det.xy;
+  if (hull.size() >= 3 && det.xx > 0 && hessian_det > 0) {
+    const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
+                          (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
+    if (inside(hull, stationary)) consider(stationary);
+  }
+  return best;
+}
+
+
+double fold_free_intensity(const QuadraticMap& map, std::span<const Vec2> hull, double bound) {
+  const auto holds = [&](double t) { return min_jacobian(map.blend(t), hull).value >= bound; };
+  if (holds(1)) return 1;
+  // The identity's determinant is 1: bisect for where the blend first drops to the bound.
+  double low = 0, high = 1;
+  while (high - low > 1e-6) {
+    const double middle = 0.5 * (low + high);
+    (holds(middle) ? low : high) = middle;
+  }
+  return low;
+}
+
+}  // namespace fapkit
