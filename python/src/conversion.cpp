@@ -136,13 +136,7 @@ class Rig {
       fdt = converter.convert(chosen.frame);
     }
     warnings.emit();
-    py::list report;
-    for (const RegionFitReport& region : fdt.report)
-      report.append(py::dict(py::arg("region") = region.region, py::arg("points") = region.points,
-                             py::arg("rank") = region.rank, py::arg("condition") = region.condition,
-                             py::arg("rms_residual") = region.rms_residual,
-                             py::arg("model") = std::string(to_string(region.model)),
-                             py::arg("bounded") = region.bounded));
+    const py::list report = fit_report_to_python(fdt.report);
     py::dict result;
     result["table"] = fdt_to_python(fdt.table);
     result["frame_index"] = chosen.index;

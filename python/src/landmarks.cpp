@@ -75,12 +75,7 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
     layout_name = chosen.name;
     fdt = LandmarkFdtFitter(from, chosen).fit(to);
   }
-  py::list report;
-  for (const RegionFitReport& region : fdt.report)
-    report.append(py::dict(py::arg("region") = region.region, py::arg("points") = region.points,
-                           py::arg("rank") = region.rank, py::arg("condition") = region.condition,
-                           py::arg("rms_residual") = region.rms_residual,
-                           py::arg("model") = std::string(to_string(region.model))));
+  const py::list report = fit_report_to_python(fdt.report);
   py::dict result;
   result["table"] = fdt_to_python(fdt.table);
   result["report"] = report;

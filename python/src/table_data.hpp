@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/model/fdt.hpp"
 
 namespace fapkit::python {
@@ -11,6 +12,9 @@ using ParameterArray = py::array_t<double, py::array::c_style | py::array::force
 
 // (expression, subjects, parameters (16, 12), std (16, 12) or None).
 py::tuple fdt_to_python(const Fdt& table);
+// One dict per region: region, points, rank, condition, rms_residual, model, bounded,
+// min_jacobian, damping.
+py::list fit_report_to_python(const std::array<RegionFitReport, region_count>& report);
 Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
                     const std::optional<ParameterArray>& std_dev);
 

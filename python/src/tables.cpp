@@ -5,6 +5,17 @@
 
 namespace fapkit::python {
 
+py::list fit_report_to_python(const std::array<RegionFitReport, region_count>& report) {
+  py::list rows;
+  for (const RegionFitReport& region : report)
+    rows.append(py::dict(py::arg("region") = region.region, py::arg("points") = region.points,
+                         py::arg("rank") = region.rank, py::arg("condition") = region.condition,
+                         py::arg("rms_residual") = region.rms_residual,
+                         py::arg("model") = std::string(to_string(region.model)), py::arg("bounded") = region.bounded,
+                         py::arg("min_jacobian") = region.min_jacobian, py::arg("damping") = region.damping));
+  return rows;
+}
+
 py::tuple fdt_to_python(const Fdt& table) {
   std::vector<double> parameters, spread;
   for (const QuadraticMap& map : table.regions)

@@ -77,6 +77,8 @@ def test_stream_to_fdt_is_what_fap2fdt_gives(tmp_path):
         table, info = fapkit.stream_to_fdt(wave, frame)
         assert np.array_equal(table.parameters, fapkit.load_fdt(out).parameters), frame
         assert len(info["report"]) == 16
+        # The default fit is plain least squares: no region damped, each with its fold check.
+        assert all(row["damping"] == 0 and np.isfinite(row["min_jacobian"]) for row in info["report"])
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.stream_to_fdt(wave, 10_000)
 
