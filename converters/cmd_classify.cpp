@@ -65,36 +65,27 @@ void classify_stream(const Options& options, const std::string& input, const Exp
   if (options.unmasked == "hold") read.unmasked = UnmaskedPolicy::hold;
   if (options.unmasked == "zero") read.unmasked = UnmaskedPolicy::zero;
   FapReader reader(input, read);
-  const FapToFdtConverter converter(classifier.rig());
   if (!options.all) {
-    const ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
+    StreamMatch match = classify_plateau(reader, classifier);
     rows.push_back({input,
-                    fmt::format("plateau median of frames {}..{} around the apex, frame {}", chosen.plateau->first,
-                                chosen.plateau->last, chosen.frame.number),
-                    classifier.classify(chosen.frame)});
+                    fmt::format("plateau median of frames {}..{} around the apex, frame {}", match.first, match.last,
+                                match.apex_number),
+                    std::move(match.result)});
     return;
   }
   const SegmentOptions segments{.threshold = options.threshold};
-  std::size_t found = 0;
-  SegmentFinder finder(converter, segments, [&](const Segment& segment) {
-    ++found;
-    rows.push_back({fmt::format("{}[{}..{}]", input, segment.first, segment.last),
-                    fmt::format("segment of frames {}..{}, plateau {}..{}", segment.first, segment.last,
-                                segment.plateau.first, segment.plateau.last),
-                    classifier.classify(segment.plateau.median)});
-  });
-  // The apex too, for a stream without a segment: its largest motion says how far from neutral it gets.
-  ApexFinder apex(converter);
-  FapFrame frame;
-  while (reader.next(frame)) finder.add(frame), apex.add(frame);
-  finder.finish();
-  if (found == 0 && !apex.empty()) {
-    Classification neutral = classifier.classify(apex.frame());
-    neutral.neutral = true;
-    rows.push_back({input,
-                    fmt::format("no segment: no run of {} or more frames moves {} or more", segments.min_frames,
-                                options.threshold),
-                    neutral});
+  for (StreamMatch& match : classify_segments(reader, classifier, segments)) {
+    if (match.part == StreamMatch::Part::no_segment) {
+      rows.push_back({input,
+                      fmt::format("no segment: no run of {} or more frames moves {} or more", segments.min_frames,
+                                  options.threshold),
+                      std::move(match.result)});
+      continue;
+    }
+    rows.push_back({fmt::format("{}[{}..{}]", input, match.first, match.last),
+                    fmt::format("segment of frames {}..{}, plateau {}..{}", match.first, match.last,
+                                match.plateau.first, match.plateau.last),
+                    std::move(match.result)});
   }
 }
 

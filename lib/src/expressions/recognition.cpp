@@ -143,4 +143,42 @@ void SegmentFinder::close() {
   open_.reset();
 }
 
+StreamMatch classify_plateau(FapReader& reader, const ExpressionClassifier& classifier) {
+  const FapToFdtConverter converter(classifier.rig());
+  ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
+  StreamMatch match;
+  match.first = chosen.plateau->first, match.last = chosen.plateau->last;
+  match.apex_number = chosen.frame.number;
+  match.result = classifier.classify(chosen.frame);
+  match.plateau = std::move(*chosen.plateau);
+  return match;
+}
+
+std::vector<StreamMatch> classify_segments(FapReader& reader, const ExpressionClassifier& classifier,
+                                           const SegmentOptions& options) {
+  const FapToFdtConverter converter(classifier.rig());
+  std::vector<StreamMatch> matches;
+  SegmentFinder finder(converter, options, [&](const Segment& segment) {
+    StreamMatch& match = matches.emplace_back();
+    match.part = StreamMatch::Part::segment;
+    match.first = segment.first, match.last = segment.last;
+    match.plateau = segment.plateau;
+    match.result = classifier.classify(segment.plateau.median);
+  });
+  // The apex too: for a stream without a segment, how far from neutral it gets.
+  ApexFinder apex(converter);
+  FapFrame frame;
+  while (reader.next(frame)) finder.add(frame), apex.add(frame);
+  finder.finish();
+  if (matches.empty() && !apex.empty()) {
+    StreamMatch& match = matches.emplace_back();
+    match.part = StreamMatch::Part::no_segment;
+    match.first = match.last = apex.index();
+    match.apex_number = apex.frame().number;
+    match.result = classifier.classify(apex.frame());
+    match.result.neutral = true;
+  }
+  return matches;
+}
+
 }  // namespace fapkit

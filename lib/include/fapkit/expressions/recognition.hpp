@@ -20,6 +20,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/expressions/library.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -136,5 +137,27 @@ class SegmentFinder {
   std::size_t frames_ = 0, first_ = 0;
   std::optional<PlateauFinder> open_;
 };
+
+// What a stream shows, read in one pass: its plateau, or each of its segments.
+struct StreamMatch {
+  enum class Part {
+    plateau,     // the stream's expression_plateau around its apex
+    segment,     // a segment's plateau
+    no_segment,  // a stream with no segment: its apex, classified but called neutral
+  };
+  Part part = Part::plateau;
+  std::size_t first = 0, last = 0;  // the frames (from 0) of the plateau or the segment; the apex twice
+  Plateau plateau;                  // the frames the classification took (not for no_segment)
+  long long apex_number = 0;        // the frame number of the apex (plateau, no_segment)
+  Classification result;
+};
+
+// The stream's expression_plateau, classified (`fapkit classify STREAM`). Throws what
+// choose_frame throws.
+StreamMatch classify_plateau(FapReader& reader, const ExpressionClassifier& classifier);
+// Each segment's plateau in stream order (`fapkit classify --all`); a stream without a segment
+// gives one no_segment match, none for an empty stream.
+std::vector<StreamMatch> classify_segments(FapReader& reader, const ExpressionClassifier& classifier,
+                                           const SegmentOptions& options = {});
 
 }  // namespace fapkit
