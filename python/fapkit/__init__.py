@@ -137,6 +137,12 @@ def read_fap(path: PathLike, unmasked: Optional[str] = None) -> FapStream:
         has_header=header["has_header"], declared_frames=header["declared_frames"])
 
 
+def _stream_of(data: dict) -> FapStream:
+    return FapStream(values=data["values"], mask=data["mask"], frame_numbers=data["frame_numbers"], fps=data["fps"],
+                     name=data["name"], visemes=_records(data["visemes"], 5),
+                     expressions=_records(data["expressions"], 7))
+
+
 def iter_fap(path: PathLike, chunk_frames: int = 65536, unmasked: Optional[str] = None) -> Iterator[FapChunk]:
     """Reads a stream in chunks of at most ``chunk_frames`` frames, in constant memory."""
     reader = _fapkit._ChunkReader(_path(path), chunk_frames, unmasked)
@@ -258,6 +264,7 @@ class Fdt:
     std: Optional[np.ndarray] = None
     expression: str = ""
     subjects: Optional[int] = None
+    points: Optional[str] = None  # what it was fitted on: "fap" (FAP-carried points), "dense", or unknown
 
     @staticmethod
     def identity(expression: str = "neutral") -> "Fdt":
@@ -271,12 +278,12 @@ class Fdt:
 
     def text(self, format: str = "table") -> str:
         """The table as the file of that format would hold it (xml, csv or table)."""
-        return _fapkit._format_fdt(self.expression, self.subjects, self.parameters, self.std, format)
+        return _fapkit._format_fdt(self.expression, self.subjects, self.parameters, self.std, self.points, format)
 
 
 def _fdt_of(data) -> Fdt:
-    expression, subjects, parameters, std = data
-    return Fdt(parameters=parameters, std=std, expression=expression, subjects=subjects)
+    expression, subjects, parameters, std, points = data
+    return Fdt(parameters=parameters, std=std, expression=expression, subjects=subjects, points=points)
 
 
 def _parameters(table) -> np.ndarray:
@@ -290,7 +297,7 @@ def load_fdt(path: PathLike) -> Fdt:
 
 def save_fdt(table: Fdt, path: PathLike, format: Optional[str] = None) -> None:
     """Writes an FDT whole or not at all; the format follows the extension unless given."""
-    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, format)
+    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, table.points, format)
 
 
 # --- conversion ---
@@ -326,9 +333,7 @@ class Rig:
                 intensity: float = 1.0) -> FapStream:
         """The table as an animation: raised-cosine onset, hold, offset; integer FAP values."""
         expression = table.expression if isinstance(table, Fdt) else ""
-        data = self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity)
-        return FapStream(values=data["values"], mask=data["mask"], frame_numbers=data["frame_numbers"],
-                         fps=data["fps"], name=data["name"])
+        return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity))
 
     def stream_to_fdt(self, path: PathLike, frame: Union[str, int] = "apex",
                       shared_points: bool = False) -> Tuple[Fdt, dict]:
@@ -458,3 +463,102 @@ def track_to_fap(track, neutral_index: int = 0, layout: Optional[str] = None,
     unidirectional FAPs at 0), and the mask (68,)."""
     points = track.points if isinstance(track, LandmarkTrack) else track
     return _rig_for(face)._rig.track_to_fap(np.asarray(points, dtype=np.float64), neutral_index, layout)
+
+
+# --- expressions ---
+
+EXPRESSIONS: Tuple[str, ...] = ("joy", "sadness", "anger", "fear", "disgust", "surprise")
+
+
+def expression_library(folder: Optional[PathLike] = None) -> dict:
+    """The expression tables by name: the built-in library (the six basic expressions), or every
+    ``*.fdt`` directly in ``folder``."""
+    tables, _origin = _fapkit._expression_library(None if folder is None else _path(folder))
+    return {table.expression: table for table in map(_fdt_of, tables)}
+
+
+@dataclass
+class ExpressionMatch:
+    """How near one library table comes to an input: ``distance`` |u - s v| / |u| (0 a perfect
+    match, 1 nothing explained) at the best ``intensity`` s >= 0, over ``points`` points."""
+
+    expression: str
+    distance: float
+    intensity: float
+    points: int
+
+
+@dataclass
+class Classification:
+    """Which expression an input shows. ``ranking`` is nearest first; ``neutral`` when no known
+    point moves ``threshold`` or more (``motion`` is the largest move, normalised units)."""
+
+    neutral: bool
+    motion: float
+    margin: float
+    ranking: Tuple[ExpressionMatch, ...]
+    part: str = "table"  # "table", "frame", "plateau", "segment" or "no_segment"
+    frames: Optional[Tuple[int, int]] = None  # the stream frames (from 0) of a plateau or segment
+    plateau: Optional[Tuple[int, int]] = None  # the frames whose per-FAP median was classified
+
+    @property
+    def expression(self) -> str:
+        """The nearest table's expression, or "neutral"."""
+        return "neutral" if self.neutral or not self.ranking else self.ranking[0].expression
+
+
+def _classification_of(data: dict, **where) -> Classification:
+    ranking = tuple(ExpressionMatch(**match) for match in data["ranking"])
+    return Classification(neutral=data["neutral"], motion=data["motion"], margin=data["margin"], ranking=ranking,
+                          **where)
+
+
+def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
+             threshold: float = 0.02, weights: str = "per_region"):
+    """Which expression of the library ``what`` shows, as ``fapkit classify`` finds it:
+
+    - an :class:`Fdt` (its ``points`` say where it was fitted) or a (16, 12) array;
+    - FAP values of one frame (68,), with ``mask`` (default: every FAP 3..68 set);
+    - the path of a .fap stream: its plateau around the apex.
+
+    Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`.
+    weights: "per_region" (every region counts once) or "per_point"."""
+    rig = _rig_for(face)._rig
+    folder = None if library is None else _path(library)
+    if isinstance(what, (str, os.PathLike)):
+        (part,) = rig.classify_stream(_path(what), False, folder, threshold, weights, 0)
+        return _classification_of(part["classification"], part="plateau", frames=(part["first"], part["last"]),
+                                  plateau=part["plateau"])
+    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+        points = what.points if isinstance(what, Fdt) else None
+        return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights))
+    values = np.asarray(what, dtype=np.float64)
+    data = rig.classify_frame(values, None if mask is None else np.asarray(mask, dtype=bool), folder, threshold, weights)
+    return _classification_of(data, part="frame")
+
+
+def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
+                      threshold: float = 0.02, min_frames: int = 5, weights: str = "per_region") -> list:
+    """Each segment of a stream (a run of at least ``min_frames`` frames moving ``threshold`` or
+    more), classified by its plateau, as ``fapkit classify --all``. A stream without a segment
+    gives one neutral classification of its apex (part "no_segment")."""
+    folder = None if library is None else _path(library)
+    parts = _rig_for(face)._rig.classify_stream(_path(path), True, folder, threshold, weights, min_frames)
+    return [_classification_of(part["classification"], part=part["part"], frames=(part["first"], part["last"]),
+                               plateau=part["plateau"]) for part in parts]
+
+
+def expand_fap2(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
+                combine: str = "add") -> FapStream:
+    """A stream with its FAP 2 (expression) records replaced by the library's low-level FAPs, as
+    ``fapkit expand``; combine: "add", "frame" or "expression" (where both set a FAP)."""
+    folder = None if library is None else _path(library)
+    return _stream_of(_rig_for(face)._rig.expand_fap2(_path(path), folder, combine))
+
+
+def animate_script(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
+                   fps: float = 25) -> FapStream:
+    """The FAP stream of an animation script (docs/animation-scripts.md), as ``fapkit animate``."""
+    folder = None if library is None else _path(library)
+    return _stream_of(_rig_for(face)._rig.animate_script(_path(path), folder, fps))
+

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit::python {
 
@@ -39,10 +40,15 @@ py::array_t<T> owned_array(std::vector<T>&& data, std::vector<py::ssize_t> shape
   return py::array_t<T>(shape, owner->data(), release);
 }
 
+// A stream as the dict the Python FapStream is made from: values, mask, frame_numbers,
+// visemes, expressions, fps, name.
+py::dict stream_to_python(const FapStream& stream);
+
 void bind_streams(py::module_& module);
 void bind_faces(py::module_& module);
 void bind_tables(py::module_& module);
 void bind_conversion(py::module_& module);
 void bind_landmarks(py::module_& module);
+void bind_expressions(py::module_& module);
 
 }  // namespace fapkit::python

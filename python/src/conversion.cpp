@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "bindings.hpp"
+#include "expression_data.hpp"
 #include "face_data.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/face_rig.hpp"
@@ -101,25 +102,7 @@ class Rig {
       py::gil_scoped_release released;
       stream = animate_fdt(table, FdtToFapConverter(rig_), {fps, onset, hold, offset, intensity});
     }
-    const auto frames = static_cast<py::ssize_t>(stream.frames.size());
-    std::vector<double> values;
-    std::vector<std::int64_t> numbers;
-    py::array_t<bool> mask({frames, py::ssize_t(fap_count)});
-    bool* bits = mask.mutable_data();
-    for (const FapFrame& frame : stream.frames) {
-      numbers.push_back(frame.number);
-      for (int fap = 1; fap <= fap_count; ++fap) {
-        values.push_back(frame.value(fap));
-        *bits++ = frame.has(fap);
-      }
-    }
-    py::dict result;
-    result["values"] = owned_array(std::move(values), {frames, py::ssize_t(fap_count)});
-    result["mask"] = mask;
-    result["frame_numbers"] = owned_array(std::move(numbers), {frames});
-    result["fps"] = stream.header.fps;
-    result["name"] = stream.header.name;
-    return result;
+    return stream_to_python(stream);
   }
 
   py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points) {
@@ -197,6 +180,18 @@ class Rig {
     return result;
   }
 
+  const FaceRig& face_rig() const { return rig_; }
+
+  // One frame of FAP values (68,) and its mask (None: every FAP 3..68 set), as fap_to_fdt reads them.
+  static FapFrame frame_of(const ValueArray& values, const std::optional<MaskArray>& mask) {
+    if (values.ndim() != 1 || values.shape(0) != fap_count) throw InvalidArgument({}, "values must be an array of 68 FAP values");
+    if (mask && (mask->ndim() != 1 || mask->shape(0) != fap_count)) throw InvalidArgument({}, "mask must have the shape of values");
+    FapFrame frame;
+    for (int fap = 1; fap <= fap_count; ++fap)
+      if (mask ? mask->data()[fap - 1] : fap > 2) frame.set(fap, values.data()[fap - 1]);
+    return frame;
+  }
+
   py::dict info() const {
     std::vector<double> neutral(std::size_t(feature_point_count) * 2, std::numeric_limits<double>::quiet_NaN());
     for (int point = 0; point < feature_point_count; ++point)
@@ -261,7 +256,44 @@ void bind_conversion(py::module_& module) {
            py::arg("shared_points"))
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("neutral_index"), py::arg("layout"))
       .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
-      .def("info", &Rig::info);
+      .def("info", &Rig::info)
+      .def(
+          "classify_table",
+          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
+             const std::optional<std::string>& library, double threshold, const std::string& weights) {
+            const ExpressionRequest request(library, threshold, weights);
+            return classify_table(rig.face_rig(), fdt_from_python({}, std::nullopt, parameters, std::nullopt, points),
+                                  request);
+          },
+          py::arg("parameters"), py::arg("points"), py::arg("library"), py::arg("threshold"), py::arg("weights"))
+      .def(
+          "classify_frame",
+          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask,
+             const std::optional<std::string>& library, double threshold, const std::string& weights) {
+            const ExpressionRequest request(library, threshold, weights);
+            return classify_frame(rig.face_rig(), Rig::frame_of(values, mask), request);
+          },
+          py::arg("values"), py::arg("mask"), py::arg("library"), py::arg("threshold"), py::arg("weights"))
+      .def(
+          "classify_stream",
+          [](const Rig& rig, const std::string& path, bool segments, const std::optional<std::string>& library,
+             double threshold, const std::string& weights, std::size_t min_frames) {
+            const ExpressionRequest request(library, threshold, weights);
+            return classify_stream(rig.face_rig(), path, segments, request, min_frames);
+          },
+          py::arg("path"), py::arg("segments"), py::arg("library"), py::arg("threshold"), py::arg("weights"),
+          py::arg("min_frames"))
+      .def(
+          "expand_fap2",
+          [](const Rig& rig, const std::string& path, const std::optional<std::string>& library,
+             const std::string& combine) { return expand_fap2(rig.face_rig(), path, library, combine); },
+          py::arg("path"), py::arg("library"), py::arg("combine"))
+      .def(
+          "animate_script",
+          [](const Rig& rig, const std::string& path, const std::optional<std::string>& library, double fps) {
+            return animate_script(rig.face_rig(), path, library, fps);
+          },
+          py::arg("path"), py::arg("library"), py::arg("fps"));
 }
 
 }  // namespace fapkit::python

@@ -45,4 +45,5 @@ PYBIND11_MODULE(_fapkit, module) {
   bind_tables(module);
   bind_conversion(module);
   bind_landmarks(module);
+  bind_expressions(module);
 }

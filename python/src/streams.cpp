@@ -61,6 +61,20 @@ struct FrameColumns {
   }
 };
 
+}  // namespace
+
+py::dict stream_to_python(const FapStream& stream) {
+  FrameColumns columns;
+  columns.reserve(stream.frames.size());
+  for (const FapFrame& frame : stream.frames) columns.add(frame);
+  py::dict result = columns.to_python();
+  result["fps"] = stream.header.fps;
+  result["name"] = stream.header.name;
+  return result;
+}
+
+namespace {
+
 // What a header's frame count lets a reader reserve: no more than the file can hold (a
 // frame takes at least a 136-byte mask line and a frame number), so a false claim costs nothing.
 std::size_t frames_to_reserve(const FapHeader& header, const std::string& path) {

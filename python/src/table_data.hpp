@@ -10,12 +10,13 @@ namespace fapkit::python {
 
 using ParameterArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// (expression, subjects, parameters (16, 12), std (16, 12) or None).
+// (expression, subjects, parameters (16, 12), std (16, 12) or None, points "fap"/"dense" or None).
 py::tuple fdt_to_python(const Fdt& table);
 // One dict per region: region, points, rank, condition, rms_residual, model, bounded,
 // min_jacobian, damping.
 py::list fit_report_to_python(const std::array<RegionFitReport, region_count>& report);
+// Throws InvalidArgument for arrays of another shape or points other than "fap", "dense", None.
 Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
-                    const std::optional<ParameterArray>& std_dev);
+                    const std::optional<ParameterArray>& std_dev, const std::optional<std::string>& points = std::nullopt);
 
 }  // namespace fapkit::python

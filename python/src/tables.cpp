@@ -1,5 +1,5 @@
 // Facial Deformation Tables as plain data: (expression, subjects, parameters (16, 12),
-// std (16, 12) or None), read and written in every FDT format.
+// std (16, 12) or None, points or None), read and written in every FDT format.
 #include "bindings.hpp"
 #include "table_data.hpp"
 
@@ -25,8 +25,10 @@ py::tuple fdt_to_python(const Fdt& table) {
     for (const auto& row : *table.std_dev) spread.insert(spread.end(), row.begin(), row.end());
     std_dev = owned_array(std::move(spread), {fdt_region_count, quadratic_parameter_count});
   }
+  const py::object points = table.points ? py::object(py::str(std::string(to_string(*table.points)))) : py::none();
   return py::make_tuple(table.expression, table.subjects,
-                        owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev);
+                        owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev,
+                        points);
 }
 
 namespace {
@@ -41,10 +43,14 @@ void copy_rows(const ParameterArray& array, const char* what, std::array<FdtPara
 }  // namespace
 
 Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
-                    const std::optional<ParameterArray>& std_dev) {
+                    const std::optional<ParameterArray>& std_dev, const std::optional<std::string>& points) {
   Fdt table;
   table.expression = expression;
   table.subjects = subjects;
+  if (points) {
+    table.points = parse_fitted_points(*points);
+    if (!table.points) throw InvalidArgument({}, "points must be \"fap\", \"dense\" or None, not \"" + *points + "\"");
+  }
   std::array<FdtParameters, fdt_region_count> rows{};
   copy_rows(parameters, "parameters", rows);
   for (std::size_t k = 0; k < rows.size(); ++k) table.regions[k] = QuadraticMap::from_parameters(rows[k]);
@@ -82,15 +88,15 @@ void bind_tables(py::module_& module) {
   });
   module.def("_save_fdt", [](const std::string& path, const std::string& expression, std::optional<int> subjects,
                              const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
-                             const std::optional<std::string>& format) {
-    const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev);
+                             const std::optional<std::string>& points, const std::optional<std::string>& format) {
+    const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev, points);
     py::gil_scoped_release released;
     write_fdt(table, path, format_named(format));
   });
   module.def("_format_fdt", [](const std::string& expression, std::optional<int> subjects,
                                const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
-                               const std::string& format) {
-    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev), *format_named(format));
+                               const std::optional<std::string>& points, const std::string& format) {
+    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points), *format_named(format));
   });
   module.def("_fdt_formats", &format_names);
 }

@@ -88,6 +88,7 @@ void FapToFdtConverter::fit_regions(const FapFrame& frame, Visit&& visit) const 
 
 FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
   FrameFdt result;
+  result.table.points = FittedPoints::fap;
   fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
     FitResult fit = fitter.fit(goal);
     result.table.region(region) = fit.map;
@@ -98,6 +99,7 @@ FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
 
 Fdt FapToFdtConverter::convert_table(const FapFrame& frame) const {
   Fdt table;
+  table.points = FittedPoints::fap;
   fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
     table.region(region) = fitter.solve(goal);
   });

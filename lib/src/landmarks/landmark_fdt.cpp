@@ -69,6 +69,7 @@ void LandmarkFdtFitter::fit_regions(const LandmarkFrame& expressive, Visit&& vis
 
 FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
   FrameFdt result;
+  result.table.points = FittedPoints::dense;
   fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
     const FitResult fit = fitter.fit(targets);
     result.table.region(region) = fit.map;
@@ -79,6 +80,7 @@ FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
 
 Fdt LandmarkFdtFitter::fit_table(const LandmarkFrame& expressive) const {
   Fdt table;
+  table.points = FittedPoints::dense;
   fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
     table.region(region) = fitter.solve(targets);
   });

@@ -56,7 +56,7 @@ class FapToFdtConverter {
  public:
   explicit FapToFdtConverter(FaceRig rig, ConvertOptions options = {});
 
-  // table.expression stays empty: the caller names the expression.
+  // table.expression stays empty: the caller names the expression; table.points is fap.
   FrameFdt convert(const FapFrame& frame) const;
   // The maps alone, without the fit report: the bulk path (fap2fdt --all).
   Fdt convert_table(const FapFrame& frame) const;

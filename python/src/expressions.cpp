@@ -1,0 +1,152 @@
+// The expression library from Python: its tables, recognition of tables, frames and streams,
+// FAP 2 expansion and animation scripts, on a prepared face.
+#include "expression_data.hpp"
+
+#include <filesystem>
+
+#include "fapkit/expressions/animation_script.hpp"
+#include "fapkit/expressions/fap2_expansion.hpp"
+#include "fapkit/expressions/recognition.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "table_data.hpp"
+
+namespace fapkit::python {
+namespace {
+
+PointWeights weights_named(const std::string& name) {
+  if (name == "per_region") return PointWeights::per_region;
+  if (name == "per_point") return PointWeights::per_point;
+  throw InvalidArgument({}, "weights must be \"per_region\" or \"per_point\", not \"" + name + "\"");
+}
+
+ExpressionCombine combine_named(const std::string& name) {
+  constexpr std::pair<std::string_view, ExpressionCombine> names[] = {
+      {"add", ExpressionCombine::add}, {"frame", ExpressionCombine::frame}, {"expression", ExpressionCombine::expression}};
+  for (const auto& [known, combine] : names)
+    if (name == known) return combine;
+  throw InvalidArgument({}, "combine must be \"add\", \"frame\" or \"expression\", not \"" + name + "\"");
+}
+
+std::string_view part_name(StreamMatch::Part part) {
+  switch (part) {
+    case StreamMatch::Part::plateau: return "plateau";
+    case StreamMatch::Part::segment: return "segment";
+    case StreamMatch::Part::no_segment: return "no_segment";
+  }
+  return "";
+}
+
+py::dict classification_to_python(const Classification& result) {
+  py::list ranking;
+  for (const ExpressionMatch& match : result.ranking)
+    ranking.append(py::dict(py::arg("expression") = match.expression, py::arg("distance") = match.distance,
+                            py::arg("intensity") = match.intensity, py::arg("points") = match.points));
+  return py::dict(py::arg("neutral") = result.neutral, py::arg("motion") = result.motion,
+                  py::arg("margin") = result.margin(), py::arg("ranking") = ranking);
+}
+
+}  // namespace
+
+ExpressionRequest::ExpressionRequest(const std::optional<std::string>& folder, double neutral_threshold,
+                                     const std::string& weights)
+    : library(folder ? load_expression_library(*folder) : builtin_expression_library()),
+      options{.weights = weights_named(weights), .neutral_threshold = neutral_threshold} {
+  if (!(neutral_threshold > 0)) throw InvalidArgument({}, "neutral_threshold must be above 0");
+}
+
+py::dict classify_table(const FaceRig& rig, const Fdt& table, const ExpressionRequest& request) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = ExpressionClassifier(request.library, rig, request.options).classify(table);
+  }
+  return classification_to_python(result);
+}
+
+py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ExpressionRequest& request) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = ExpressionClassifier(request.library, rig, request.options).classify(frame);
+  }
+  return classification_to_python(result);
+}
+
+py::list classify_stream(const FaceRig& rig, const std::string& path, bool segments, const ExpressionRequest& request,
+                         std::size_t min_frames) {
+  if (segments && min_frames == 0) throw InvalidArgument({}, "min_frames must be at least 1");
+  Warnings warnings;
+  std::vector<StreamMatch> matches;
+  {
+    py::gil_scoped_release released;
+    const ExpressionClassifier classifier(request.library, rig, request.options);
+    FapReader reader(path, {warnings.sink(), std::nullopt});
+    if (segments)
+      matches = classify_segments(reader, classifier,
+                                  {.threshold = request.options.neutral_threshold, .min_frames = min_frames,
+                                   .plateau = expression_plateau});
+    else
+      matches.push_back(classify_plateau(reader, classifier));
+  }
+  warnings.emit();
+  py::list parts;
+  for (const StreamMatch& match : matches) {
+    const bool has_plateau = match.part != StreamMatch::Part::no_segment;
+    parts.append(py::dict(py::arg("part") = std::string(part_name(match.part)), py::arg("first") = match.first,
+                          py::arg("last") = match.last,
+                          py::arg("plateau") = has_plateau ? py::object(py::make_tuple(match.plateau.first, match.plateau.last))
+                                                           : py::object(py::none()),
+                          py::arg("apex_number") = match.apex_number,
+                          py::arg("classification") = classification_to_python(match.result)));
+  }
+  return parts;
+}
+
+py::dict expand_fap2(const FaceRig& rig, const std::string& path, const std::optional<std::string>& folder,
+                     const std::string& combine) {
+  Warnings warnings;
+  FapStream stream;
+  {
+    const ExpressionCombine how = combine_named(combine);
+    py::gil_scoped_release released;
+    const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
+    const FdtToFapConverter converter(rig);
+    const Fap2Expander expander(library, converter, how);
+    FapReader reader(path, {warnings.sink(), std::nullopt});
+    stream.header = reader.header();
+    FapFrame frame;
+    while (reader.next(frame)) stream.frames.push_back(expander.expand(frame, {reader.name(), reader.line()}));
+  }
+  warnings.emit();
+  return stream_to_python(stream);
+}
+
+py::dict animate_script(const FaceRig& rig, const std::string& path, const std::optional<std::string>& folder,
+                        double fps) {
+  if (!(fps > 0)) throw InvalidArgument({}, "fps must be above 0");
+  FapStream stream;
+  {
+    py::gil_scoped_release released;
+    const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
+    const AnimationScript script = read_animation_script(path);
+    const FdtToFapConverter converter(rig);
+    ScriptAnimator animator(script, library, converter, fps);
+    stream.header.present = true;
+    stream.header.fps = fps;
+    stream.header.name = std::filesystem::path(path).stem().string();
+    FapFrame frame;
+    while (animator.next(frame)) stream.frames.push_back(frame);
+  }
+  return stream_to_python(stream);
+}
+
+void bind_expressions(py::module_& module) {
+  module.def("_expression_library", [](const std::optional<std::string>& folder) {
+    const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
+    py::list tables;
+    for (const Fdt& table : library.tables()) tables.append(fdt_to_python(table));
+    return py::make_tuple(tables, library.origin());
+  });
+}
+
+}  // namespace fapkit::python
