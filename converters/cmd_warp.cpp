@@ -1,15 +1,21 @@
 // fapkit warp IMAGE --landmarks FILE FDT -o OUT.png [--layout L] [--intensity X] [--grid]
-// [--side-by-side] [--animate N]: a face image deformed by a table (the paper's Figure 8 on a
-// photograph). The fold check goes to stderr; a field that folds the image is refused.
+// [--side-by-side] [--animate N [--fps F]]: a face image deformed by a table (the paper's Figure 8
+// on a photograph); with --animate a looping GIF (-o OUT.gif) or numbered PNGs. The fold check
+// goes to stderr; a field that folds the image is refused.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
+#include "fapkit/core/io.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/pictures/gif.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/warp.hpp"
 #include "landmark_options.hpp"
@@ -24,6 +30,7 @@ struct Options {
   std::optional<std::string> layout;
   WarpOptions warp;
   int animate = 0;
+  std::optional<double> fps;
   bool allow_folds = false, quiet = false;
 };
 
@@ -31,6 +38,22 @@ struct Options {
 std::string frame_path(const std::string& output, int index) {
   const fs::path path(output);
   return (path.parent_path() / fmt::format("{}-{:03d}{}", path.stem().string(), index, path.extension().string())).string();
+}
+
+bool is_gif(const std::string& output) {
+  std::string extension = fs::path(output).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return extension == ".gif";
+}
+
+constexpr double default_fps = 12.5;
+
+// Neutral to the full intensity and back (2N - 2 frames), so that the loop has no jump.
+void write_clip(const FaceWarp& warp, const Options& o) {
+  GifEncoder gif({.delay = int(std::lround(100 / o.fps.value_or(default_fps)))});
+  const int last = o.animate - 1;
+  for (int k = 0; k < 2 * last; ++k) gif.add(warp.picture(double(k <= last ? k : 2 * last - k) / last));
+  write_file_atomic(o.output, gif.finish());
 }
 
 int run(const Options& o) {
@@ -62,7 +85,10 @@ int run(const Options& o) {
     write_png(warp.picture(), o.output);
     return 0;
   }
-  for (int k = 0; k < o.animate; ++k) write_png(warp.picture(double(k) / (o.animate - 1)), frame_path(o.output, k));
+  if (is_gif(o.output))
+    write_clip(warp, o);
+  else
+    for (int k = 0; k < o.animate; ++k) write_png(warp.picture(double(k) / (o.animate - 1)), frame_path(o.output, k));
   return 0;
 }
 
@@ -74,7 +100,8 @@ Action setup(CLI::App& command) {
                      "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe)")
       ->required();
   command.add_option("-o,--output", options->output,
-                     "PNG to write (- = stdout); with --animate, OUT-000.png, OUT-001.png, ... beside it")
+                     "PNG to write (- = stdout); with --animate, a GIF (OUT.gif) or OUT-000.png, OUT-001.png, ... "
+                     "beside it")
       ->required();
   add_layout_option(command, options->layout);
   command.add_option("--intensity", options->warp.intensity, "Blend of each region's map toward the identity (1: the table)")
@@ -87,13 +114,20 @@ Action setup(CLI::App& command) {
   command.add_flag("--grid", options->warp.grid, "Draw the region outlines and a grid carried by the field (Figure 8)");
   command.add_flag("--side-by-side", options->warp.side_by_side, "Write the neutral image and the warped one side by side");
   command.add_option("--animate", options->animate,
-                     "Write N pictures from neutral to the full intensity, numbered OUT-000.png ...")
+                     "N pictures from neutral to the full intensity: -o OUT.gif loops them forth and back "
+                     "(2N - 2 frames), -o OUT.png numbers them OUT-000.png ...")
       ->check(CLI::Range(2, 1000));
+  command.add_option("--fps", options->fps, fmt::format("Frames a second of the GIF (default {:g}; GIF delays are in 1/100 s)", default_fps))
+      ->check(CLI::Range(1.0, 50.0));
   command.add_flag("--allow-folds", options->allow_folds, "Write the picture even where the field folds the image");
   command.add_flag("-q,--quiet", options->quiet, "No report on stderr");
   return [options] {
     if (options->animate > 0 && options->output == "-") {
-      fmt::print(stderr, "fapkit warp: --animate writes numbered files: give -o a file name\n");
+      fmt::print(stderr, "fapkit warp: --animate writes a GIF or numbered files: give -o a file name\n");
+      return 2;
+    }
+    if (options->fps && !(options->animate > 0 && is_gif(options->output))) {
+      fmt::print(stderr, "fapkit warp: --fps sets the rate of an animated GIF: give --animate N and -o OUT.gif\n");
       return 2;
     }
     return run(*options);

@@ -19,7 +19,9 @@ fapkit_warnings(fapkit)
 # as libstb, found through its pkg-config file.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
-target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt PkgConfig::STB)
+# Animated GIF out: Debian's libgif-dev (giflib), found by CMake's FindGIF.
+find_package(GIF REQUIRED)
+target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt PkgConfig::STB GIF::GIF)
 set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 

@@ -37,10 +37,13 @@ foreach(source IN LISTS FAPKIT_TEST_SOURCES)
   endif()
 endforeach()
 
-# The image tests write JPEGs with stb_image_write (the library reads JPEG, writes only PNG).
-if(TARGET test_image)
-  target_link_libraries(test_image PRIVATE PkgConfig::STB)
-endif()
+# The image tests write JPEGs with stb_image_write (the library reads JPEG, writes only PNG);
+# the GIF tests read GIFs back with stb_image (gif_frames.hpp).
+foreach(name IN ITEMS test_image test_gif test_warp_cli)
+  if(TARGET ${name})
+    target_link_libraries(${name} PRIVATE PkgConfig::STB)
+  endif()
+endforeach()
 
 # The installed tree works for another project: install into a scratch prefix, then
 # configure and build tests/consumer against it with find_package(fapkit).

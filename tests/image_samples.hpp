@@ -1,7 +1,9 @@
 #pragma once
 // Images made by the tests themselves (gradients, checkerboards, dots) and the pieces of PNG
 // files that damaged-input tests patch.
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -83,6 +85,21 @@ inline std::string with_png_size(std::string png, std::uint32_t width, std::uint
     png[std::size_t(20 + i)] = char((height >> (24 - 8 * i)) & 0xFF);
   }
   return png;
+}
+
+// The largest difference of a byte between two images of the same layout (256 when their
+// layouts differ) and the mean one.
+inline int largest_difference(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.pixels.size() != b.pixels.size()) return 256;
+  int largest = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) largest = std::max(largest, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+  return largest;
+}
+inline double mean_difference(const Image& a, const Image& b) {
+  if (a.pixels.empty() || a.pixels.size() != b.pixels.size()) return 256;
+  double sum = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+  return sum / double(a.pixels.size());
 }
 
 }  // namespace fapkit::test

@@ -53,9 +53,7 @@ TEST_CASE("JPEG in: size and channels kept, values close") {
   REQUIRE(back.width == 64);
   REQUIRE(back.height == 48);
   REQUIRE(back.channels == 3);
-  int worst = 0;
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) worst = std::max(worst, std::abs(int(image.pixels[i]) - back.pixels[i]));
-  CHECK(worst <= 12);  // a smooth ramp at quality 95
+  CHECK(largest_difference(back, image) <= 12);  // a smooth ramp at quality 95
   // Bytes after the end-of-image marker (some cameras append data) do not matter.
   CHECK(decode_image(encode_jpeg(image) + "trailing bytes", "ramp.jpg") == back);
 }

@@ -12,6 +12,7 @@
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
+#include "gif_frames.hpp"
 #include "image_samples.hpp"
 #include "support.hpp"
 
@@ -125,6 +126,56 @@ TEST_CASE("warp: the picture, side by side, an animation; the check on stderr") 
   CHECK(read_image((sample.dir / "clip-002.png").string()) == read_image(full));
   CHECK_FALSE(fs::exists(sample.dir / "clip-003.png"));
   CHECK(run_fapkit(sample.warp({"-o", "-", "--animate", "3"})).exit_code == 2);
+}
+
+TEST_CASE("warp: --animate N -o OUT.gif loops neutral, full and back in one GIF") {
+  Sample sample;
+  const fs::path gif_path = sample.dir / "clip.gif";
+  const auto clip = run_fapkit(sample.warp({"-o", gif_path.string(), "--intensity", "0.8", "--animate", "4", "-q"}));
+  REQUIRE_MESSAGE(clip.exit_code == 0, clip.err);
+  const DecodedGif gif = decode_gif(read_text(gif_path));
+  REQUIRE(gif.frames.size() == 6);  // 2N - 2
+  CHECK(gif.delays_ms == std::vector<int>(6, 80));  // 12.5 frames a second
+  CHECK(read_text(gif_path).find("NETSCAPE2.0") != std::string::npos);
+  // The way back repeats the way out, frame for frame.
+  CHECK(gif.frames[1] == gif.frames[5]);
+  CHECK(gif.frames[2] == gif.frames[4]);
+  // Frame 0 is the neutral image, frame N - 1 the full warp, through a 256-colour palette.
+  const std::string full = (sample.dir / "full.png").string();
+  REQUIRE(run_fapkit(sample.warp({"-o", full, "--intensity", "0.8", "-q"})).exit_code == 0);
+  CHECK(largest_difference(gif.frames[0], to_colour(read_image(sample.image))) <= 16);
+  CHECK(largest_difference(gif.frames[3], to_colour(read_image(full))) <= 16);
+  CHECK(gif.frames[0] != gif.frames[3]);
+
+  // The rate, a name in capitals; no GIF to standard output, no --fps without a GIF.
+  const fs::path fast = sample.dir / "FAST.GIF";
+  REQUIRE(run_fapkit(sample.warp({"-o", fast.string(), "--animate", "2", "--intensity", "0.5", "--fps", "25", "-q"})).exit_code == 0);
+  CHECK(decode_gif(read_text(fast)).delays_ms == std::vector<int>{40, 40});
+  CHECK(run_fapkit(sample.warp({"-o", "-", "--animate", "3", "--fps", "25"})).exit_code == 2);
+  CHECK(run_fapkit(sample.warp({"-o", (sample.dir / "x.png").string(), "--animate", "3", "--fps", "25"})).exit_code == 2);
+  CHECK(run_fapkit(sample.warp({"-o", (sample.dir / "x.gif").string(), "--fps", "25"})).exit_code == 2);
+
+  // A folder that does not exist: exit 1, nothing written.
+  const fs::path missing = sample.dir / "missing" / "clip.gif";
+  const auto failed = run_fapkit(sample.warp({"-o", missing.string(), "--intensity", "0.5", "--animate", "3", "-q"}));
+  CAPTURE(failed.err);
+  CHECK(failed.exit_code == 1);
+  CHECK(failed.err.find(missing.string()) != std::string::npos);
+  CHECK_FALSE(fs::exists(missing.parent_path()));
+}
+
+TEST_CASE("warp: the sample face as a GIF clip") {
+  const fs::path samples = source_dir() / "samples";
+  TempDir dir;
+  const fs::path out = dir / "smile.gif";
+  const auto result = run_fapkit({"warp", (samples / "face.png").string(), "--landmarks", (samples / "face.pts").string(),
+                                  "--layout", "fp", (samples / "smile.fdt").string(), "--intensity", "0.5", "--animate",
+                                  "5", "-o", out.string(), "-q"});
+  REQUIRE_MESSAGE(result.exit_code == 0, result.err);
+  const DecodedGif gif = decode_gif(read_text(out));
+  REQUIRE(gif.frames.size() == 8);
+  CHECK(gif.frames[0].width == 512);
+  CHECK(gif.frames[0].height == 512);
 }
 
 TEST_CASE("warp: a field that folds is refused unless allowed") {

@@ -113,6 +113,11 @@ void append_bytes(void* context, void* data, int size) {
 
 }  // namespace
 
+bool well_formed(const Image& image) {
+  return image.width >= 1 && image.height >= 1 && image.channels >= 1 && image.channels <= 4 &&
+         image.pixels.size() == std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels);
+}
+
 Image blank_image(int width, int height, int channels, std::uint8_t value) {
   if (width < 1 || height < 1 || channels < 1 || channels > 4)
     throw InvalidArgument({}, fmt::format("no image of {}x{} pixels with {} channels", width, height, channels));
@@ -162,8 +167,7 @@ Image read_image(const std::string& path, const ImageReadOptions& options) {
 }
 
 std::string encode_png(const Image& image) {
-  if (image.width < 1 || image.height < 1 || image.channels < 1 || image.channels > 4 ||
-      image.pixels.size() != std::size_t(image.width) * std::size_t(image.height) * std::size_t(image.channels))
+  if (!well_formed(image))
     throw InvalidArgument({}, fmt::format("cannot write an image of {}x{} pixels, {} channels and {} bytes as PNG",
                                           image.width, image.height, image.channels, image.pixels.size()));
   std::string bytes;

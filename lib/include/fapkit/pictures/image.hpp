@@ -24,6 +24,9 @@ struct Image {
   friend bool operator==(const Image&, const Image&) = default;
 };
 
+// Whether size, channels (1..4) and the number of bytes agree, as the writers require.
+bool well_formed(const Image& image);
+
 // An image of one colour (every channel `value`). Throws InvalidArgument for a size below 1 or
 // channels outside 1..4.
 Image blank_image(int width, int height, int channels, std::uint8_t value = 0);
