@@ -137,8 +137,8 @@ TEST_CASE("validate on a folder: one bad file among good ones") {
     // Sorted path order: bad.fap, good0..4.fap, more/good9.fap.
     CHECK(r.out.rfind((dir / "bad.fap").string() + ": invalid: ", 0) == 0);
     for (int i = 0; i < 5; ++i)
-      CHECK(contains(r.out, (dir / ("good" + std::to_string(i) + ".fap")).string() + ": valid, 1 frames"));
-    CHECK(contains(r.out, (dir / "more/good9.fap").string() + ": valid, 1 frames"));
+      CHECK(contains(r.out, (dir / ("good" + std::to_string(i) + ".fap")).string() + ": valid, 1 frame,"));
+    CHECK(contains(r.out, (dir / "more/good9.fap").string() + ": valid, 1 frame,"));
     CHECK(r.out.find("good4.fap") < r.out.find("good9.fap"));
     CHECK(contains(r.err, "7 files: 6 valid, 1 invalid\n"));
     CHECK_FALSE(contains(r.out, "readme"));

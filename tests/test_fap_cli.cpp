@@ -284,6 +284,26 @@ TEST_CASE("malformed input: every command that reads a stream exits 1 with one m
   }
 }
 
+TEST_CASE("a file of another kind given as a stream is named for what it is") {
+  const TempDir out;
+  const std::string smile = (source_dir() / "samples" / "smile.fdt").string();
+  const std::string face = (source_dir() / "samples" / "face.pts").string();
+  for (const auto& [path, what] : {std::pair{smile, "this is an FDT (XML), not a FAP stream"},
+                                   std::pair{face, "this is a landmark set (.pts), not a FAP stream"}}) {
+    for (const std::vector<std::string>& command :
+         {std::vector<std::string>{"info", path}, {"validate", path}, {"convert", path, "-o", (out / "x.fap").string()},
+          {"fap2fdt", path, "-o", (out / "x.fdt").string()}, {"compare", path, path},
+          {"expand", path, "-o", (out / "x.fap").string()}}) {
+      INFO(fmt::format("{}", fmt::join(command, " ")));
+      const CommandResult r = run_fapkit(command);
+      CHECK(r.exit_code == 1);
+      CHECK(contains(r.out + r.err, path + ": " + (command[0] == "validate" ? "[E-PARSE] " : "") + what));
+      CHECK(std::filesystem::is_empty(out.path()));
+    }
+  }
+  CHECK(contains(run_fapkit({"validate", smile}).out, "(1 error, 0 warnings)"));
+}
+
 TEST_CASE("validate FOLDER: warnings summarised by code; --verbose lists them per file") {
   TempDir dir;
   write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");

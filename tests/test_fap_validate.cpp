@@ -29,6 +29,8 @@ TEST_CASE("a clean file is valid, also strictly") {
   CHECK(r.valid(true));
   CHECK(r.frames == 2);
   CHECK(summary_line(r).find(": valid, 2 frames, 0 warnings") != std::string::npos);
+  const ValidationReport single = validate_text("2.1 x 25 1\n" + mask_line({3}) + "\n0 10\n");
+  CHECK(summary_line(single).ends_with(": valid, 1 frame, 0 warnings"));
 }
 
 TEST_CASE("rotations beyond +-pi are errors, with the data line") {

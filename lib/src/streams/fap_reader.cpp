@@ -18,6 +18,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/streams/stream_codes.hpp"
 #include "streams/frame_checks.hpp"
 
@@ -344,11 +345,21 @@ struct FapReader::Impl {
     parse_header(tokens, words);
   }
 
+  // A file of another kind (an FDT, a face, landmarks) is named for what it is, with the commands
+  // that take it, rather than failing as a stream. Only files are asked: standard input and
+  // text in memory have no second reading.
+  void refuse_other_kind() const {
+    std::error_code failed;
+    if (name != "-" && std::filesystem::is_regular_file(name, failed))
+      require_family(detect_file_kind_of(name), FileFamily::stream, name);
+  }
+
   void parse_header(Tokens& tokens, std::vector<std::string_view>& words) {
     std::string_view token;
     while (tokens.next(token)) words.push_back(token);
     auto version_ok = [](std::string_view v) { return v == "2.0" || v == "2.1"; };
     if (!looks_decimal(words[0]) || words.size() < 3) {
+      refuse_other_kind();
       fail(1, fmt::format("expected a header `version name fps nframes` or a mask line of 68 0/1 entries, found {}",
                           shown(line.substr(0, 40))));
     }

@@ -112,14 +112,22 @@ ValidationReport validate_fap_stream(const FapStream& stream, const std::string&
   return report;
 }
 
+namespace {
+// "1 error", "2 errors".
+std::string counted(std::size_t count, std::string_view thing) {
+  return fmt::format("{} {}{}", count, thing, count == 1 ? "" : "s");
+}
+}  // namespace
+
 std::string summary_line(const ValidationReport& report, bool strict) {
   if (report.valid(strict))
-    return fmt::format("{}: valid, {} frames, {} warnings", report.file, report.frames, report.warnings());
+    return fmt::format("{}: valid, {}, {}", report.file, counted(report.frames, "frame"),
+                       counted(report.warnings(), "warning"));
   auto first = std::find_if(report.findings.begin(), report.findings.end(), [&](const Finding& f) {
     return strict || f.severity() == Severity::error;
   });
-  return fmt::format("{}: invalid: {}: [{}] {} ({} errors, {} warnings)", report.file, to_string(first->where),
-                     first->id(), first->message, report.errors(), report.warnings());
+  return fmt::format("{}: invalid: {}: [{}] {} ({}, {})", report.file, to_string(first->where), first->id(),
+                     first->message, counted(report.errors(), "error"), counted(report.warnings(), "warning"));
 }
 
 std::string finding_line(const Finding& finding) {
