@@ -2,9 +2,11 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <functional>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -174,59 +176,33 @@ TEST_CASE("compare: identical within 0, a changed value exceeds") {
 namespace {
 
 struct Malformed {
-  const char* name;
-  std::function<std::string()> text;
+  std::string name;
+  std::string text;
   int line, column;
-  const char* says;
+  std::string says;
 };
 
-const std::string header = "2.1 x 25 1\n";
-std::string mask3() { return mask_line({3, 4, 5}); }
-
+// The cases of tests/data/malformed/index.tsv (shared with the Python tests), and one made here
+// that is too big to keep as a file.
 const std::vector<Malformed>& malformed_table() {
-  static const std::vector<Malformed> table = {
-      {"empty file", [] { return std::string(); }, 1, 1, "empty file"},
-      {"only comments", [] { return std::string("# nothing\n"); }, 2, 1, "empty file"},
-      {"truncated data line", [] { return header + mask3() + "\n0 1 2\n"; }, 3, 6, "data line ends early"},
-      {"mask of 67 tokens", [] { return header + mask3().substr(2) + "\n0 1 2\n"; }, 2, 134, "67 entries"},
-      {"mask of 70 tokens", [] { return header + mask3() + " 0 0\n0 1 2 3\n"; }, 2, 139, "more than 69"},
-      {"letters in a value", [] { return header + mask3() + "\n0 1 abc 3\n"; }, 3, 5, "expected a number, found 'abc'"},
-      {"value past int32", [] { return header + mask3() + "\n0 1 2147483648 3\n"; }, 3, 5, "32-bit"},
-      {"value past int64", [] { return header + mask3() + "\n0 1 2 99999999999999999999\n"; }, 3, 7, "32-bit"},
-      {"nan value", [] { return header + mask3() + "\n0 nan 2 3\n"; }, 3, 3, "expected a number"},
-      {"negative fps", [] { return std::string("2.1 x -25 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 7, "must be positive"},
-      {"fps not a number", [] { return std::string("2.1 x fast 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 7, "frame rate"},
-      {"negative frame count", [] { return std::string("2.1 x 25 -1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 10, "frame count"},
-      {"header claims more frames", [] { return std::string("2.1 x 25 3\n") + mask3() + "\n0 1 2 3\n"; }, 1, 10,
-       "declares 3 frames, the file has 1"},
-      {"binary garbage", [] { return std::string("\x7f" "ELF\x02\x01\x01\x00\x00\xff\xfe junk\n", 16); }, 1, 1,
-       "expected a header"},
-      {"100 MB line", [] { return std::string(100u << 20, '1'); }, 1, 1048577, "longer than"},
-      {"mask line where a data line belongs", [] { return header + mask3() + "\n" + mask3() + "\n0 1 2 3\n"; }, 3, 9,
-       "looks like a mask line"},
-      {"data line where a mask line belongs", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n0 1 2 3\n1 1 2 3\n"; },
-       4, 5, "expected a mask line"},
-      {"file ends after a mask", [] { return header + mask3() + "\n"; }, 3, 1, "expected its data line"},
-      {"2 in a mask", [] { return header + "2" + mask3().substr(1) + "\n0 1 2 3\n"; }, 2, 1, "found '2'"},
-      {"negative frame number", [] { return header + mask3() + "\n-1 1 2 3\n"; }, 3, 1, "negative"},
-      {"decimal frame number", [] { return header + mask3() + "\n0.5 1 2 3\n"; }, 3, 1, "frame number"},
-      {"too many values", [] { return header + mask3() + "\n0 1 2 3 4\n"; }, 3, 9, "too many values"},
-      {"BAP file", [] { return std::string("3.1 body 25 1\n") + mask3() + "\n0 1 2 3\n"; }, 1, 1, "unsupported version"},
-      {"header too short", [] { return std::string("2.1 25\n") + mask3() + "\n0 1 2 3\n"; }, 1, 1, "expected a header"},
-      {"decimal viseme field", [] { return header + test::mask_line({1}) + "\n0 1.5 2 3 1\n"; }, 3, 3,
-       "integer viseme_select1"},
-      {"lone integer and nothing else", [] { return std::string("960\n"); }, 2, 1, "no frames"},
-      // Well-formed, but what validate calls an error: every command refuses it at the frame.
-      {"frame numbers decrease", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n4 1 2 3\n"; },
-       5, 0, "frame numbers do not increase: frame 4 after frame 5"},
-      {"frame number repeats", [] { return std::string("2.1 x 25 2\n") + mask3() + "\n5 1 2 3\n" + mask3() + "\n5 1 2 3\n"; },
-       5, 0, "frame numbers do not increase"},
-      {"rotation beyond pi", [] { return header + test::mask_line({48}) + "\n0 400000\n"; }, 3, 0, "beyond +-pi"},
-      {"viseme field out of range", [] { return header + test::mask_line({1}) + "\n0 15 0 63 1\n"; }, 3, 0,
-       "viseme field out of range"},
-      {"expression field out of range", [] { return header + test::mask_line({2}) + "\n0 1 64 0 0 0 0\n"; }, 3, 0,
-       "expression field out of range"},
-  };
+  static const std::vector<Malformed> table = [] {
+    const fs::path folder = source_dir() / "tests" / "data" / "malformed";
+    std::vector<Malformed> cases;
+    std::ifstream index(folder / "index.tsv");
+    for (std::string row; std::getline(index, row);) {
+      if (row.empty() || row.front() == '#') continue;
+      std::vector<std::string> field;
+      std::istringstream fields(row);
+      for (std::string part; std::getline(fields, part, '\t');) field.push_back(part);
+      REQUIRE(field.size() == 5);
+      std::ifstream file(folder / field[0], std::ios::binary);
+      REQUIRE(file);
+      const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      cases.push_back({field[4], text, std::stoi(field[1]), std::stoi(field[2]), field[3]});
+    }
+    cases.push_back({"100 MB line", std::string(100u << 20, '1'), 1, 1048577, "longer than"});
+    return cases;
+  }();
   return table;
 }
 
@@ -240,10 +216,10 @@ std::string place(const std::string& path, const Malformed& m) {
 TEST_CASE("malformed input: validate says invalid with line and column") {
   REQUIRE(malformed_table().size() >= 25);
   for (const Malformed& m : malformed_table()) {
-    INFO(std::string(m.name));
+    INFO(m.name);
     TempDir in;
     auto path = (in / "bad.fap").string();
-    write_text(path, m.text());
+    write_text(path, m.text);
     CommandResult v = run_fapkit({"validate", path});
     INFO(v.out);
     CHECK(v.exit_code == 1);
@@ -255,10 +231,10 @@ TEST_CASE("malformed input: validate says invalid with line and column") {
 
 TEST_CASE("malformed input: every command that reads a stream exits 1 with one message and writes nothing") {
   for (const Malformed& m : malformed_table()) {
-    INFO(std::string(m.name));
+    INFO(m.name);
     TempDir in, out;
     auto path = (in / "bad.fap").string();
-    write_text(path, m.text());
+    write_text(path, m.text);
     const std::vector<std::vector<std::string>> commands = {
         {"convert", path, "-o", (out / "out.fap").string()},
         {"convert", path, "-o", (out / "out.fap").string(), "--fps", "50"},

@@ -8,26 +8,17 @@ import numpy as np
 import pytest
 
 import fapkit
-from conftest import mask_line, run_fapkit
+from conftest import SOURCE_DIR, mask_line, run_fapkit
 
-HEADER = "2.1 x 25 1\n"
-MASK3 = mask_line({3, 4, 5})
+MALFORMED = SOURCE_DIR / "tests" / "data" / "malformed"
 
-# The bad-input cases of tests/test_fap_cli.cpp that fit in a few bytes: (text, line, column).
-BAD_STREAMS = [
-    ("", 1, 1),
-    (HEADER + MASK3 + "\n0 1 2\n", 3, 6),
-    (HEADER + MASK3[2:] + "\n0 1 2\n", 2, 134),
-    (HEADER + MASK3 + "\n0 1 abc 3\n", 3, 5),
-    (HEADER + MASK3 + "\n0 nan 2 3\n", 3, 3),
-    ("2.1 x -25 1\n" + MASK3 + "\n0 1 2 3\n", 1, 7),
-    ("2.1 x 25 3\n" + MASK3 + "\n0 1 2 3\n", 1, 10),
-    (HEADER + MASK3 + "\n" + MASK3 + "\n0 1 2 3\n", 3, 9),
-    (HEADER + MASK3 + "\n", 3, 1),
-    (HEADER + MASK3 + "\n-1 1 2 3\n", 3, 1),
-    (HEADER + MASK3 + "\n0 1 2 3 4\n", 3, 9),
-    ("3.1 body 25 1\n" + MASK3 + "\n0 1 2 3\n", 1, 1),
-]
+
+def malformed_cases():
+    """The malformed streams the C++ tests use too: (file, line, column, what the message says)."""
+    for row in (MALFORMED / "index.tsv").read_text().splitlines():
+        if row and not row.startswith("#"):
+            name, line, column, says, _case = row.split("\t")
+            yield pytest.param(MALFORMED / name, int(line), int(column), says, id=name)
 
 
 def write(tmp_path, text, name="s.fap"):
@@ -61,17 +52,17 @@ def test_records_of_fap_1_and_2(tmp_path):
     assert stream.values[0, 2] == 250
 
 
-@pytest.mark.parametrize("text,line,column", BAD_STREAMS)
-def test_bad_streams_raise_parse_error_at_their_place(tmp_path, text, line, column):
-    path = write(tmp_path, text, "bad.fap")
+@pytest.mark.parametrize("path,line,column,says", malformed_cases())
+def test_bad_streams_raise_parse_error_at_their_place(path, line, column, says):
     with pytest.raises(fapkit.ParseError) as raised:
         fapkit.read_fap(path)
     error = raised.value
     assert isinstance(error, ValueError)
     assert (error.file, error.line, error.column) == (str(path), line, column)
-    assert str(error).startswith(f"{path}:{line}")
+    place = f"{path}:{line}:{column}: " if column else f"{path}:{line}: "
+    assert str(error).startswith(place) and says in str(error)
     cli = run_fapkit("validate", path)
-    assert cli.returncode == 1 and f"{path}:{line}:{column}" in cli.stdout + cli.stderr
+    assert cli.returncode == 1 and place in cli.stdout + cli.stderr
 
 
 def test_missing_file_is_an_os_error(tmp_path):
