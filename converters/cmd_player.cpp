@@ -22,11 +22,12 @@ struct PlayerCommandOptions {
 
 int player(const PlayerCommandOptions& o) {
   const FaceRig rig = o.model.load_rig();
-  const FapStream stream = read_fap_file(o.input, {print_warning, {}});
+  FapReader reader(o.input, {print_warning, {}});
+  const PlayerTrack track = read_player_track(reader);
   PlayerOptions options;
-  options.title = stream.header.name.empty() ? fs::path(o.input).filename().string() : stream.header.name;
+  options.title = track.header().name.empty() ? fs::path(o.input).filename().string() : track.header().name;
   const std::string output = o.output.empty() ? fs::path(o.input).replace_extension(".html").string() : o.output;
-  write_file_atomic(output, player_html(rig, stream, options));
+  write_file_atomic(output, player_html(rig, track, options));
   return 0;
 }
 

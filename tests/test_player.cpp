@@ -2,6 +2,7 @@
 #include <pugixml.hpp>
 
 #include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 #include "fapkit/pictures/player.hpp"
 #include "support.hpp"
 
@@ -89,6 +90,30 @@ TEST_CASE("names cannot break out of the page") {
   const std::string data = embedded_data(document);
   CHECK(data.find("\\u003c/script\\u003e\\u003cb\\u003e\\u0026\\\"x\\\"") != std::string::npos);
   CHECK(document.select_nodes("//*[local-name()='b']").empty());
+}
+
+TEST_CASE("the track keeps a value per frame for each FAP the stream sets, resolved") {
+  FapStream stream = two_frames();
+  FapFrame third;
+  third.number = 2;
+  third.set(5, 7);  // first set here: 0 before it, as both unmasked policies resolve it
+  stream.frames.push_back(third);
+  PlayerTrack track(stream.header);
+  for (const FapFrame& frame : stream.frames) track.add(frame);
+  CHECK(track.size() == 3);
+  CHECK(track.numbers() == std::vector<long long>{0, 1, 2});
+  CHECK(track.values(3) == std::vector<double>{100, 100, 100});
+  CHECK(track.values(53) == std::vector<double>{200, -50, -50});
+  CHECK(track.values(5) == std::vector<double>{0, 0, 7});
+  CHECK(track.sets(5));
+  CHECK_FALSE(track.sets(4));
+  CHECK(track.values(4).empty());
+  // Read from a file in one pass, the page is the one the stream in memory gives.
+  const TempDir dir;
+  write_fap_file((dir / "three.fap").string(), stream);
+  FapReader reader((dir / "three.fap").string());
+  const FapStream written = read_fap_file((dir / "three.fap").string());
+  CHECK(player_html(default_rig(), read_player_track(reader)) == player_html(default_rig(), written));
 }
 
 TEST_CASE("a stream without frames has nothing to play") {

@@ -44,7 +44,7 @@ std::string fap_moves(const FaceRig& rig, int fap, const std::vector<int>& shown
   return json_array(moves, [](const std::string& s) { return s; });
 }
 
-std::string player_data(const FaceRig& rig, const FapStream& stream, const std::string& title) {
+std::string player_data(const FaceRig& rig, const PlayerTrack& track, const std::string& title) {
   const Face& face = rig.face();
   std::vector<int> shown_index(feature_point_count, -1);
   std::vector<std::string> points;
@@ -63,32 +63,21 @@ std::string player_data(const FaceRig& rig, const FapStream& stream, const std::
     if (indices.size() >= 2) contours.push_back(json_array(indices, [](int i) { return std::to_string(i); }));
   }
 
-  // The FAPs the stream sets anywhere, with their values resolved in every frame.
-  std::vector<int> faps;
-  for (int n = 3; n <= fap_count; ++n)
-    for (const auto& frame : stream.frames)
-      if (frame.has(n)) {
-        faps.push_back(n);
-        break;
-      }
-  std::vector<FapFrame> frames = stream.frames;
-  UnmaskedResolver resolver;
-  for (auto& frame : frames) resolver.resolve(frame);
-
   std::vector<std::string> fap_entries, value_columns;
-  for (int n : faps) {
+  for (int n = 3; n <= fap_count; ++n) {
+    if (!track.sets(n)) continue;
     const FapInfo& fap = fap_info(n);
     fap_entries.push_back(fmt::format("{{\"n\":{},\"name\":{},\"unit\":{},\"moves\":{}}}", n, json_string(fap.name),
                                       json_string(to_string(fap.unit)), fap_moves(rig, n, shown_index)));
-    value_columns.push_back(json_array(frames, [n](const FapFrame& f) { return json_number(f.value(n)); }));
+    value_columns.push_back(json_array(track.values(n), [](double value) { return json_number(value); }));
   }
 
   auto verbatim = [](const std::string& s) { return s; };
   return fmt::format(
       "{{\"title\":{},\"face\":{},\"fps\":{},\"points\":{},\"contours\":{},\"faps\":{},\"numbers\":{},\"values\":{}}}",
-      json_string(title), json_string(face.name), json_number(stream.header.fps), json_array(points, verbatim),
+      json_string(title), json_string(face.name), json_number(track.header().fps), json_array(points, verbatim),
       json_array(contours, verbatim), json_array(fap_entries, verbatim),
-      json_array(stream.frames, [](const FapFrame& f) { return std::to_string(f.number); }),
+      json_array(track.numbers(), [](long long number) { return std::to_string(number); }),
       json_array(value_columns, verbatim));
 }
 
@@ -290,9 +279,37 @@ if (document.body.dataset.autoplay === "1") play();
 
 }  // namespace
 
+void PlayerTrack::add(const FapFrame& frame) {
+  FapFrame resolved = frame;
+  resolver_.resolve(resolved);
+  for (int n = 3; n <= fap_count; ++n) {
+    auto& column = columns_[std::size_t(n)];
+    if (frame.has(n) && !set_.test(std::size_t(n))) {
+      // Before a FAP is first set, both policies resolve it to 0.
+      set_.set(std::size_t(n));
+      column.assign(numbers_.size(), 0.0);
+    }
+    if (set_.test(std::size_t(n))) column.push_back(resolved.value(n));
+  }
+  numbers_.push_back(frame.number);
+}
+
+PlayerTrack read_player_track(FapReader& reader) {
+  PlayerTrack track(reader.header());
+  FapFrame frame;
+  while (reader.next(frame)) track.add(frame);
+  return track;
+}
+
 std::string player_html(const FaceRig& rig, const FapStream& stream, const PlayerOptions& options) {
-  if (stream.frames.empty()) throw InvalidArgument({}, "the stream has no frames: nothing to play");
-  const std::string title = options.title.empty() ? stream.header.name : options.title;
+  PlayerTrack track(stream.header);
+  for (const FapFrame& frame : stream.frames) track.add(frame);
+  return player_html(rig, track, options);
+}
+
+std::string player_html(const FaceRig& rig, const PlayerTrack& track, const PlayerOptions& options) {
+  if (track.size() == 0) throw InvalidArgument({}, "the stream has no frames: nothing to play");
+  const std::string title = options.title.empty() ? track.header().name : options.title;
   const std::string shown_title = detail::svg_escape(title.empty() ? std::string("FAP stream") : title);
   return fmt::format(
       R"html(<!DOCTYPE html>
@@ -334,8 +351,8 @@ std::string player_html(const FaceRig& rig, const FapStream& stream, const Playe
 </html>
 )html",
       fmt::arg("title", shown_title), fmt::arg("style", page_style), fmt::arg("autoplay", options.autoplay ? 1 : 0),
-      fmt::arg("face", detail::svg_escape(rig.face().name)), fmt::arg("fps", stream.header.fps),
-      fmt::arg("frames", stream.frames.size()), fmt::arg("data", player_data(rig, stream, title)),
+      fmt::arg("face", detail::svg_escape(rig.face().name)), fmt::arg("fps", track.header().fps),
+      fmt::arg("frames", track.size()), fmt::arg("data", player_data(rig, track, title)),
       fmt::arg("script", page_script));
 }
 
