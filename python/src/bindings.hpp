@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,21 @@ class Warnings {
 void register_errors();
 
 // A C-contiguous array that owns the vector it views (no copy).
-template <class T>
-py::array_t<T> owned_array(std::vector<T>&& data, std::vector<py::ssize_t> shape) {
-  auto* owner = new std::vector<T>(std::move(data));
-  py::capsule release(owner, [](void* pointer) { delete static_cast<std::vector<T>*>(pointer); });
+template <class T, class Allocator>
+py::array_t<T> owned_array(std::vector<T, Allocator>&& data, std::vector<py::ssize_t> shape) {
+  using Vector = std::vector<T, Allocator>;
+  auto* owner = new Vector(std::move(data));
+  py::capsule release(owner, [](void* pointer) { delete static_cast<Vector*>(pointer); });
   return py::array_t<T>(shape, owner->data(), release);
+}
+
+// The same for 0/1 bytes viewed as numpy's bool.
+template <class Allocator>
+py::array owned_bool_array(std::vector<std::uint8_t, Allocator>&& data, std::vector<py::ssize_t> shape) {
+  using Vector = std::vector<std::uint8_t, Allocator>;
+  auto* owner = new Vector(std::move(data));
+  py::capsule release(owner, [](void* pointer) { delete static_cast<Vector*>(pointer); });
+  return py::array(py::dtype("bool"), shape, {}, owner->data(), release);
 }
 
 // A stream as the dict the Python FapStream is made from: values, mask, frame_numbers,

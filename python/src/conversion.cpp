@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 #include "expression_data.hpp"
+#include "large_buffer.hpp"
 #include "face_data.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/face_rig.hpp"
@@ -54,7 +55,10 @@ class Rig {
       throw InvalidArgument({}, "mask must have the shape of values");
     std::vector<py::ssize_t> shape{frames, region_count, quadratic_parameter_count};
     if (one) shape.erase(shape.begin());
-    py::array_t<double> out = out_array ? *out_array : py::array_t<double>(shape);  // every parameter is written below
+    // A fresh result in huge pages: its page faults cost more than the fits (every parameter is written below).
+    py::array_t<double> out =
+        out_array ? *out_array
+                  : owned_array(LargeVector<double>(std::size_t(frames) * region_count * quadratic_parameter_count), shape);
     const bool fits = out.ndim() == py::ssize_t(shape.size()) &&
                       std::equal(shape.begin(), shape.end(), out.shape()) &&
                       (out.flags() & py::array::c_style) && out.writeable();

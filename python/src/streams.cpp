@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "large_buffer.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_validate.hpp"
 #include "fapkit/streams/fap_writer.hpp"
@@ -24,9 +25,9 @@ std::optional<UnmaskedPolicy> policy_named(const std::optional<std::string>& nam
 
 // Frames gathered in flat arrays while the GIL is released.
 struct FrameColumns {
-  std::vector<double> values;
-  std::vector<std::uint8_t> mask;  // 0/1 bytes: numpy's bool layout
-  std::vector<std::int64_t> numbers;
+  LargeVector<double> values;
+  LargeVector<std::uint8_t> mask;  // 0/1 bytes: numpy's bool layout
+  LargeVector<std::int64_t> numbers;
   std::vector<std::array<long long, 5>> visemes;      // frame index, select1, select2, blend, def
   std::vector<std::array<long long, 7>> expressions;  // frame index, select1, intensity1, select2, intensity2, init_face, def
 
@@ -40,7 +41,9 @@ struct FrameColumns {
     const auto index = static_cast<long long>(numbers.size());
     numbers.push_back(frame.number);
     values.insert(values.end(), frame.values.begin() + 1, frame.values.end());
-    for (int fap = 1; fap <= fap_count; ++fap) mask.push_back(frame.has(fap));
+    const std::size_t at = mask.size();
+    mask.resize(at + fap_count);
+    for (int fap = 1; fap <= fap_count; ++fap) mask[at + std::size_t(fap - 1)] = frame.has(fap);
     if (const auto& v = frame.viseme) visemes.push_back({index, v->select1, v->select2, v->blend, v->def});
     if (const auto& e = frame.expression)
       expressions.push_back({index, e->select1, e->intensity1, e->select2, e->intensity2, e->init_face, e->def});
@@ -49,11 +52,9 @@ struct FrameColumns {
 
   py::dict to_python() {
     const auto frames = static_cast<py::ssize_t>(numbers.size());
-    auto* bytes = new std::vector<std::uint8_t>(std::move(mask));
-    py::capsule release(bytes, [](void* pointer) { delete static_cast<std::vector<std::uint8_t>*>(pointer); });
     py::dict result;
     result["values"] = owned_array(std::move(values), {frames, columns});
-    result["mask"] = py::array(py::dtype("bool"), {frames, columns}, {}, bytes->data(), release);
+    result["mask"] = owned_bool_array(std::move(mask), {frames, columns});
     result["frame_numbers"] = owned_array(std::move(numbers), {frames});
     result["visemes"] = visemes;
     result["expressions"] = expressions;
