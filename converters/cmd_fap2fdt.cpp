@@ -8,6 +8,7 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "model_options.hpp"
@@ -35,11 +36,10 @@ std::string default_expression(const Options& options) {
   return first.stem().string();
 }
 
-// Every frame of one stream as an FDT sequence (fdt_sequence.hpp): read, converted and
-// written a frame at a time.
+// Every frame of one stream as an FDT sequence (fdt_sequence.hpp), in constant memory, fitted
+// and formatted on --jobs threads.
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const FaceRig& rig) {
   if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
-  FapToFdtConverter converter(rig, options.fit.convert_options());
   ReadOptions read;
   read.warnings = print_warning;
   FapReader reader(inputs.front(), read);
@@ -48,8 +48,7 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
                                             : fdt_sequence_format_for_path(options.output);
   sequence.decimals = options.decimals;
   FdtSequenceWriter writer(options.output, sequence);
-  FapFrame frame;
-  while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
+  convert_stream_to_sequence(reader, rig, writer, {.convert = options.fit.convert_options(), .threads = options.jobs});
   writer.finish();
   return 0;
 }
@@ -90,7 +89,7 @@ Action setup(CLI::App& command) {
   command.add_option("inputs", options->inputs, "FAP streams or folders of them (several: the mean and std table)")
       ->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
-  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy (fitted on --jobs threads)");
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--format", options->sequence_format, "--all: csv or npy (default: npy for -o *.npy)")
       ->check(CLI::IsMember(fdt_sequence_format_names()))

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <random>
 
+#include "fap_text.hpp"
+#include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "support.hpp"
@@ -157,4 +159,48 @@ TEST_CASE("fapkit fap2fdt --all: csv that reads back, npy, --decimals") {
   CHECK(r.exit_code == 0);
   CHECK(read_text(dir / "d.csv").find("\n0,1,") != std::string::npos);
   CHECK(run_fapkit({"fap2fdt", stream, "--decimals", "2", "-o", (dir / "e.fdt").string()}).exit_code == 2);
+}
+
+TEST_CASE("every frame of a stream on several threads: the file of the one-thread loop, errors stop it") {
+  const TempDir dir;
+  const std::string stream = (test_data() / "wave.fap").string();
+  const FaceRig& rig = default_rig();
+  // What a frame-at-a-time loop writes.
+  std::string expected;
+  {
+    const FapToFdtConverter converter(rig);
+    FapReader reader(stream);
+    FdtSequenceWriter writer((dir / "loop.csv").string());
+    FapFrame frame;
+    while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
+    writer.finish();
+    expected = read_text(dir / "loop.csv");
+  }
+  for (unsigned threads : {1u, 2u, 3u})
+    for (std::size_t chunk : {std::size_t{1}, std::size_t{7}, std::size_t{2048}}) {
+      CAPTURE(threads);
+      CAPTURE(chunk);
+      FapReader reader(stream);
+      const std::string path = (dir / fmt::format("t{}-{}.csv", threads, chunk)).string();
+      FdtSequenceWriter writer(path);
+      CHECK(convert_stream_to_sequence(reader, rig, writer, {.convert = {}, .threads = threads, .chunk_frames = chunk}) ==
+            100);
+      writer.finish();
+      CHECK(read_text(path) == expected);
+    }
+
+  // A stream that breaks at its third frame: the reader's error, and nothing written.
+  write_text(dir / "broken.fap", "2.1 x 25 3\n" + mask_line({3}) + "\n0 10\n" + mask_line({3}) + "\n1 11\n" +
+                                     mask_line({3}) + "\n2 x\n");
+  FapReader reader((dir / "broken.fap").string());
+  {
+    FdtSequenceWriter writer((dir / "broken.csv").string());
+    CHECK_THROWS_AS(convert_stream_to_sequence(reader, rig, writer, {.convert = {}, .threads = 2, .chunk_frames = 1}),
+                    ParseError);
+  }
+  CHECK_FALSE(fs::exists(dir / "broken.csv"));
+  FapReader again(stream);
+  FdtSequenceWriter writer((dir / "bad.csv").string());
+  CHECK_THROWS_AS(convert_stream_to_sequence(again, rig, writer, {.convert = {}, .threads = 1, .chunk_frames = 0}),
+                  InvalidArgument);
 }

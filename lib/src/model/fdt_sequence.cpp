@@ -75,10 +75,39 @@ FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
   return path.ends_with(".npy") ? FdtSequenceFormat::npy : FdtSequenceFormat::csv;
 }
 
+FdtSequenceFormatter::FdtSequenceFormatter(FdtSequenceOptions options) : options_(options) {
+  if (options_.decimals && (*options_.decimals < 0 || *options_.decimals > max_decimals))
+    throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_decimals, *options_.decimals));
+}
+
+void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& table) const {
+  if (options_.format == FdtSequenceFormat::npy) {
+    for (const QuadraticMap& map : table.regions)
+      for (double value : map.parameters()) append_double_le(out, value);
+    return;
+  }
+  char prefix[32];
+  char* end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
+  *end++ = ',';
+  for (int region = 1; region <= fdt_region_count; ++region) {
+    out.append(prefix, end);
+    char digits[4];
+    out.append(digits, std::to_chars(digits, digits + sizeof digits, region).ptr);
+    for (double value : table.region(region).parameters()) {
+      char text[64];
+      text[0] = ',';
+      // + 0.0 writes -0 as 0. Formatting the doubles is most of fap2fdt --all's cost.
+      const auto written = options_.decimals ? std::to_chars(text + 1, text + sizeof text, value + 0.0,
+                                                             std::chars_format::fixed, *options_.decimals)
+                                             : std::to_chars(text + 1, text + sizeof text, value + 0.0);
+      out.append(text, written.ptr);
+    }
+    out += '\n';
+  }
+}
+
 struct FdtSequenceWriter::Impl {
-  Impl(std::string path, FdtSequenceOptions options_) : options(options_) {
-    if (options.decimals && (*options.decimals < 0 || *options.decimals > max_decimals))
-      throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_decimals, *options.decimals));
+  Impl(std::string path, FdtSequenceOptions options_) : options(options_), formatter(options_) {
     if (options.format == FdtSequenceFormat::npy && path == "-")
       throw InvalidArgument({}, "npy output needs a file: its header, written last, holds the frame count");
     out = std::make_unique<AtomicOutput>(std::move(path));
@@ -86,37 +115,20 @@ struct FdtSequenceWriter::Impl {
     block = options.format == FdtSequenceFormat::csv ? csv_header() : npy_header(0);
   }
 
-  void number(double value) {
-    char text[64];
-    // + 0.0 writes -0 as 0.
-    // Formatting the doubles is most of this path's cost (measured: ~55% of fap2fdt --all).
-    auto result = options.decimals ? std::to_chars(text, text + sizeof text, value + 0.0, std::chars_format::fixed,
-                                                   *options.decimals)
-                                   : std::to_chars(text, text + sizeof text, value + 0.0);
-    block.append(text, result.ptr);
-  }
-
   void write(long long frame, const Fdt& table) {
-    if (options.format == FdtSequenceFormat::npy) {
-      for (const QuadraticMap& map : table.regions)
-        for (double value : map.parameters()) append_double_le(block, value);
-    } else {
-      char prefix[32];
-      char* end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
-      *end++ = ',';
-      for (int region = 1; region <= fdt_region_count; ++region) {
-        block.append(prefix, end);
-        char digits[4];
-        block.append(digits, std::to_chars(digits, digits + sizeof digits, region).ptr);
-        for (double value : table.region(region).parameters()) {
-          block += ',';
-          number(value);
-        }
-        block += '\n';
-      }
-    }
+    formatter.append(block, frame, table);
     ++frames;
     if (block.size() >= block_size) flush();
+  }
+
+  void write_formatted(std::string_view text, long long count) {
+    frames += count;
+    if (block.size() + text.size() < block_size) {
+      block.append(text);
+      return;
+    }
+    flush();  // a large text goes to the file as it is, without a copy into the block
+    out->stream().write(text.data(), static_cast<std::streamsize>(text.size()));
   }
 
   void flush() {
@@ -135,6 +147,7 @@ struct FdtSequenceWriter::Impl {
   }
 
   FdtSequenceOptions options;
+  FdtSequenceFormatter formatter;
   std::unique_ptr<AtomicOutput> out;
   std::string block;
   long long frames = 0;
@@ -150,6 +163,13 @@ void FdtSequenceWriter::write(long long frame, const Fdt& table) {
   if (impl_->finished) throw InvalidArgument({}, "write after finish");
   impl_->write(frame, table);
 }
+
+void FdtSequenceWriter::write_formatted(std::string_view text, long long frames) {
+  if (impl_->finished) throw InvalidArgument({}, "write after finish");
+  impl_->write_formatted(text, frames);
+}
+
+const FdtSequenceFormatter& FdtSequenceWriter::formatter() const { return impl_->formatter; }
 
 void FdtSequenceWriter::finish() {
   if (impl_->finished) return;

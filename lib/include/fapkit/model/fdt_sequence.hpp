@@ -33,6 +33,19 @@ struct FdtSequenceOptions {
   std::optional<int> decimals;  // csv: fixed decimals (0..17) instead of the shortest exact form
 };
 
+// How frames look in the file, apart from the writing, so that several threads can format
+// frames at once (FdtSequenceWriter::write_formatted then takes their text in order).
+class FdtSequenceFormatter {
+ public:
+  // Throws InvalidArgument for decimals outside 0..17.
+  explicit FdtSequenceFormatter(FdtSequenceOptions options = {});
+  // Appends the frame's rows (csv) or its 192 doubles (npy).
+  void append(std::string& out, long long frame, const Fdt& table) const;
+
+ private:
+  FdtSequenceOptions options_;
+};
+
 class FdtSequenceWriter {
  public:
   // path: "-" is standard output (csv only). Throws IoError, InvalidArgument.
@@ -43,6 +56,9 @@ class FdtSequenceWriter {
 
   // frame: the frame's number (csv's first column).
   void write(long long frame, const Fdt& table);
+  // `frames` frames as formatter() made them.
+  void write_formatted(std::string_view text, long long frames);
+  const FdtSequenceFormatter& formatter() const;
   // Completes the file; without it, path is left untouched.
   void finish();
   long long frames_written() const;
