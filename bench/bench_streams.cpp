@@ -23,6 +23,7 @@
 
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
+#include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_frame_store.hpp"
@@ -112,22 +113,18 @@ const std::vector<NamedCore>& cores() {
        }},
       {"fap2fdt --all (csv)", 1,
        [](auto& in) {
-         const FapToFdtConverter converter(default_rig());
          FapReader reader(in[0]);
          FdtSequenceWriter writer(output_file("csv"));
-         FapFrame frame;
-         while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
+         convert_stream_to_sequence(reader, default_rig(), writer);  // one thread per core, as the command
          writer.finish();
        }},
       {"fap2fdt --all (npy)", 1,
        [](auto& in) {
-         const FapToFdtConverter converter(default_rig());
          FapReader reader(in[0]);
          FdtSequenceOptions npy;
          npy.format = FdtSequenceFormat::npy;
          FdtSequenceWriter writer(output_file("npy"), npy);
-         FapFrame frame;
-         while (reader.next(frame)) writer.write(frame.number, converter.convert_table(frame));
+         convert_stream_to_sequence(reader, default_rig(), writer);
          writer.finish();
        }},
   };
@@ -163,6 +160,9 @@ double time_runs(benchmark::State& state, const std::string& command, const std:
                  double& peak_kib) {
   double total = 0;
   for (auto _ : state) {
+    // Every run writes a new file, as a first run would: replacing the last run's output would
+    // add the freeing of its pages to the time.
+    for (const char* extension : {"fap", "csv", "npy"}) fs::remove(output_file(extension));
     const double seconds = timed_child(command, peak_kib);
     if (seconds < 0) state.SkipWithError(("failed: " + command).c_str());
     state.SetIterationTime(seconds);
