@@ -318,12 +318,15 @@ class Rig:
         self.neutral: np.ndarray = info["neutral"]  # (84, 2) pupil-normalised frontal points, NaN where absent
         self.representable_faps: Tuple[int, ...] = tuple(info["representable_faps"])
 
-    def fap_to_fdt(self, values, mask=None, shared_points: bool = False, out: Optional[np.ndarray] = None) -> np.ndarray:
+    def fap_to_fdt(self, values, mask=None, shared_points: bool = False, out: Optional[np.ndarray] = None,
+                   min_jacobian: Optional[float] = None) -> np.ndarray:
         """FAP values of one frame (68,) -> (16, 12), or of frames (n, 68) -> (n, 16, 12).
         mask: which FAPs each frame sets (default: all of 3..68); only set in-plane FAPs enter the fit.
-        out: an array of the result's shape (float64, C-contiguous) to write into and return."""
+        out: an array of the result's shape (float64, C-contiguous) to write into and return.
+        min_jacobian: keep each map from folding between its points (``fap2fdt --min-jacobian``)."""
         values = np.asarray(values, dtype=np.float64)
-        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points, out)
+        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points, out,
+                                    min_jacobian)
 
     def fdt_to_fap(self, table) -> Tuple[np.ndarray, np.ndarray]:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
@@ -336,11 +339,11 @@ class Rig:
         return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity))
 
     def stream_to_fdt(self, path: PathLike, frame: Union[str, int] = "apex",
-                      shared_points: bool = False) -> Tuple[Fdt, dict]:
+                      shared_points: bool = False, min_jacobian: Optional[float] = None) -> Tuple[Fdt, dict]:
         """The FDT of one frame of a .fap file, read in one streaming pass: frame is "apex",
         "plateau" or a frame index. Returns the table and how it was chosen and fitted."""
         choice, index = ("index", int(frame)) if isinstance(frame, int) else (frame, 0)
-        data = self._rig.stream_to_fdt(_path(path), choice, index, shared_points)
+        data = self._rig.stream_to_fdt(_path(path), choice, index, shared_points, min_jacobian)
         table = _fdt_of(data.pop("table"))
         table.expression = os.path.splitext(os.path.basename(_path(path)))[0]
         return table, data
@@ -370,9 +373,9 @@ def _rig_for(face) -> Rig:
 
 
 def fap_to_fdt(values, mask=None, face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False,
-               out: Optional[np.ndarray] = None) -> np.ndarray:
+               out: Optional[np.ndarray] = None, min_jacobian: Optional[float] = None) -> np.ndarray:
     """FAP values to FDT parameters on a face: (68,) -> (16, 12), (n, 68) -> (n, 16, 12); see Rig.fap_to_fdt."""
-    return _rig_for(face).fap_to_fdt(values, mask, shared_points, out)
+    return _rig_for(face).fap_to_fdt(values, mask, shared_points, out, min_jacobian)
 
 
 def fdt_to_fap(table, face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
@@ -386,9 +389,9 @@ def animate(table: Fdt, face: Union[PathLike, Face, Rig] = "default", **timing) 
 
 
 def stream_to_fdt(path: PathLike, frame: Union[str, int] = "apex", face: Union[PathLike, Face, Rig] = "default",
-                  shared_points: bool = False) -> Tuple[Fdt, dict]:
+                  shared_points: bool = False, min_jacobian: Optional[float] = None) -> Tuple[Fdt, dict]:
     """The FDT of a stream's apex, plateau or indexed frame, as ``fapkit fap2fdt``."""
-    return _rig_for(face).stream_to_fdt(path, frame, shared_points)
+    return _rig_for(face).stream_to_fdt(path, frame, shared_points, min_jacobian)
 
 
 # --- landmarks ---
@@ -417,7 +420,7 @@ def read_landmarks(path: PathLike, layout: Optional[str] = None, index: int = 0)
 
 
 def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
-                     coordinates: str = "image") -> Tuple[Fdt, list]:
+                     coordinates: str = "image", min_jacobian: Optional[float] = None) -> Tuple[Fdt, list]:
     """The paper's procedure on one subject: neutral and expressive landmark arrays (n, 2) or
     (n, 3) of one layout (by default the one their count gives: 68 -> ibug68, 468/478 ->
     mediapipe478) -> the FDT of every region, fitted on every landmark the region holds, and
@@ -426,7 +429,7 @@ def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
     data = _fapkit._landmarks_to_fdt(np.asarray(neutral, dtype=np.float64), np.asarray(expressive, dtype=np.float64),
-                                     layout, coordinates == "image")
+                                     layout, coordinates == "image", min_jacobian)
     return _fdt_of(data["table"]), data["report"]
 
 

@@ -2,6 +2,7 @@
 // many, FDTs to FAP values, animations, frame choice in a stream file, table comparison.
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 
 #include "bindings.hpp"
@@ -27,6 +28,11 @@ RegionSet regions_at(const std::optional<std::string>& path) {
   return path ? load_regions(*path) : default_regions();
 }
 
+void check_min_jacobian(std::optional<double> min_jacobian) {
+  if (min_jacobian && !(*min_jacobian >= 0 && *min_jacobian < 1))
+    throw InvalidArgument({}, "min_jacobian must be in [0, 1) or None");
+}
+
 FrameChoice choice_named(const std::string& name) {
   constexpr std::pair<std::string_view, FrameChoice> names[] = {
       {"apex", FrameChoice::apex}, {"plateau", FrameChoice::plateau}, {"index", FrameChoice::index}};
@@ -46,7 +52,8 @@ class Rig {
   // out: where to write, (frames, 16, 12) float64 C-contiguous (a fresh array when None):
   // reusing one spares the page faults of fresh memory, which cost more than the fits.
   py::array fap_to_fdt(const ValueArray& values, const std::optional<MaskArray>& mask, bool shared_points,
-                       std::optional<py::array_t<double>> out_array) {
+                       std::optional<py::array_t<double>> out_array, std::optional<double> min_jacobian) {
+    check_min_jacobian(min_jacobian);
     const bool one = values.ndim() == 1;
     if (!(one ? values.shape(0) == fap_count : values.ndim() == 2 && values.shape(1) == fap_count))
       throw InvalidArgument({}, "values must be an array of 68 FAP values, or of frames x 68");
@@ -69,7 +76,7 @@ class Rig {
       double* into = out.mutable_data();
       py::gil_scoped_release released;
       const std::lock_guard<std::mutex> lock(mutex_);
-      const FapToFdtConverter& converter = converter_for(shared_points);
+      const FapToFdtConverter& converter = converter_for(shared_points, min_jacobian);
       FapFrame frame;
       for (py::ssize_t i = 0; i < frames; ++i) {
         frame.mask.reset();
@@ -109,15 +116,17 @@ class Rig {
     return stream_to_python(stream);
   }
 
-  py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points) {
+  py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points,
+                         std::optional<double> min_jacobian) {
     const FrameChoice chosen_by = choice_named(choice);
+    check_min_jacobian(min_jacobian);
     Warnings warnings;
     FrameFdt fdt;
     ChosenFrame chosen;
     {
       py::gil_scoped_release released;
       const std::lock_guard<std::mutex> lock(mutex_);
-      const FapToFdtConverter& converter = converter_for(shared_points);
+      const FapToFdtConverter& converter = converter_for(shared_points, min_jacobian);
       FapReader reader(path, {warnings.sink(), std::nullopt});
       chosen = choose_frame(reader, converter, chosen_by, index);
       fdt = converter.convert(chosen.frame);
@@ -213,19 +222,26 @@ class Rig {
 
  private:
   Rig(Face face, const std::optional<std::string>& regions_path)
-      : rig_(face, regions_at(regions_path)), owned_only_(rig_), with_shared_(rig_, shared_options()) {}
+      : rig_(face, regions_at(regions_path)) {}
 
   static Face load_checked(const std::string& path) {
     Face face = load_face(path);
     check_face(face);
     return face;
   }
-  static ConvertOptions shared_options() {
-    ConvertOptions options;
-    options.use_shared_points = true;
-    return options;
+  // The converter of one set of fit options, made on first use (callers hold mutex_).
+  const FapToFdtConverter& converter_for(bool shared_points, std::optional<double> min_jacobian) {
+    const std::pair<bool, double> key{shared_points, min_jacobian.value_or(-1)};
+    auto found = converters_.find(key);
+    if (found == converters_.end()) {
+      ConvertOptions options;
+      options.use_shared_points = shared_points;
+      options.fit.min_jacobian = min_jacobian;
+      found = converters_.emplace(key, FapToFdtConverter(rig_, options)).first;
+    }
+    return found->second;
   }
-  const FapToFdtConverter& converter_for(bool shared_points) const { return shared_points ? with_shared_ : owned_only_; }
+
 
   static py::tuple frame_arrays(const FapFrame& frame) {
     std::vector<double> values(static_cast<std::size_t>(fap_count));
@@ -239,8 +255,9 @@ class Rig {
   }
 
   FaceRig rig_;
-  // The converters cache factorisations and are not thread-safe: one caller at a time.
-  FapToFdtConverter owned_only_, with_shared_;
+  // By (shared points, min_jacobian or -1). The converters cache factorisations and are not
+  // thread-safe: one caller at a time.
+  std::map<std::pair<bool, double>, FapToFdtConverter> converters_;
   std::mutex mutex_;
 };
 
@@ -252,12 +269,12 @@ void bind_conversion(py::module_& module) {
       .def(py::init<const std::string&, const ValueArray&, const std::optional<std::string>&>(), py::arg("name"),
            py::arg("points"), py::arg("regions"))
       .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"),
-           py::arg("out") = py::none())
+           py::arg("out") = py::none(), py::arg("min_jacobian") = py::none())
       .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"))
       .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
            py::arg("hold"), py::arg("offset"), py::arg("intensity"))
       .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
-           py::arg("shared_points"))
+           py::arg("shared_points"), py::arg("min_jacobian") = py::none())
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("neutral_index"), py::arg("layout"))
       .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
       .def("info", &Rig::info)

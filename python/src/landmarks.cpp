@@ -65,7 +65,9 @@ py::dict read_set(const std::string& path, const std::optional<std::string>& lay
 }
 
 py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, const std::optional<std::string>& layout,
-                     bool y_down) {
+                     bool y_down, std::optional<double> min_jacobian) {
+  LandmarkFitOptions options;
+  options.fit.min_jacobian = min_jacobian;
   const LandmarkFrame from = frame_of(neutral, y_down, "neutral"), to = frame_of(expressive, y_down, "expressive");
   FrameFdt fdt;
   std::string layout_name;
@@ -73,7 +75,7 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
     py::gil_scoped_release released;
     const LandmarkLayout chosen = resolve_layout(layout, LandmarkFormat::xy, from);
     layout_name = chosen.name;
-    fdt = LandmarkFdtFitter(from, chosen).fit(to);
+    fdt = LandmarkFdtFitter(from, chosen, options).fit(to);
   }
   const py::list report = fit_report_to_python(fdt.report);
   py::dict result;
@@ -140,7 +142,7 @@ void bind_landmarks(py::module_& module) {
   module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"));
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
-             py::arg("y_down"));
+             py::arg("y_down"), py::arg("min_jacobian") = py::none());
   module.def("_layout_names", &layout_names);
 }
 

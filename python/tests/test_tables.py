@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import fapkit
-from conftest import SOURCE_DIR, run_fapkit
+from conftest import SOURCE_DIR, mask_line, run_fapkit
 
 SMILE = SOURCE_DIR / "samples" / "smile.fdt"
 
@@ -107,3 +107,30 @@ def test_help_explains_and_stubs_ship():
     assert "unmasked" in text and "ParseError" in text
     package = pathlib.Path(fapkit.__file__).parent
     assert (package / "py.typed").exists() and (package / "_fapkit.pyi").exists()
+
+
+def test_min_jacobian_damps_a_lip_that_folds_as_fap2fdt_does(tmp_path):
+    # The inner upper lip's sides up, the outer's down: the exact quadratic through the lip's
+    # six points turns the skin between its rows inside out.
+    values = np.zeros(68)
+    mask = np.zeros(68, dtype=bool)
+    for fap, value in {4: 0, 8: -60, 9: -60, 51: 0, 55: 40, 56: 40, 5: 0, 10: 0, 11: 0, 52: 0, 57: 0, 58: 0}.items():
+        values[fap - 1], mask[fap - 1] = value, True
+    plain = fapkit.fap_to_fdt(values, mask)
+    damped = fapkit.fap_to_fdt(values, mask, min_jacobian=0.25)
+    assert not np.array_equal(plain[11], damped[11])  # region 12, the upper lip
+    assert np.array_equal(plain[0], damped[0])  # the brows do not fold: unchanged
+
+    faps = sorted(fap for fap in range(1, 69) if mask[fap - 1])
+    stream = tmp_path / "lip.fap"
+    stream.write_text("2.1 lip 25 1\n" + mask_line(set(faps)) + "\n0 " + " ".join(str(int(values[f - 1])) for f in faps) + "\n")
+    out = tmp_path / "lip.fdt"
+    assert run_fapkit("fap2fdt", stream, "--min-jacobian", "0.25", "-q", "-o", out).returncode == 0
+    assert np.array_equal(fapkit.load_fdt(out).parameters, damped)
+    table, info = fapkit.stream_to_fdt(stream, min_jacobian=0.25)
+    assert np.array_equal(table.parameters, damped)
+    lip = info["report"][11]
+    assert lip["damping"] > 0 and lip["min_jacobian"] >= 0.25
+    assert fapkit.stream_to_fdt(stream)[1]["report"][11]["min_jacobian"] < 0.25
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.fap_to_fdt(values, mask, min_jacobian=1.5)
