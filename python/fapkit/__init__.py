@@ -565,3 +565,43 @@ def animate_script(path: PathLike, library: Optional[PathLike] = None, face: Uni
     folder = None if library is None else _path(library)
     return _stream_of(_rig_for(face)._rig.animate_script(_path(path), folder, fps))
 
+
+
+# --- pictures ---
+
+
+def read_image(path: PathLike) -> np.ndarray:
+    """A PNG or JPEG as a (height, width, channels) uint8 array (channels 1-4)."""
+    return _fapkit._read_image(_path(path))
+
+
+def write_png(path: PathLike, image) -> None:
+    """Writes a (height, width) or (height, width, 1-4) uint8 array as a PNG, whole or not at all."""
+    _fapkit._write_png(np.asarray(image, dtype=np.uint8), _path(path))
+
+
+def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6,
+         grid: bool = False, side_by_side: bool = False, allow_folds: bool = False) -> Tuple[np.ndarray, dict]:
+    """A face image deformed by a table through its dense field, as ``fapkit warp``.
+
+    image: a (height, width[, channels]) uint8 array or a PNG/JPEG path; landmarks: (n, 2) pixel
+    positions (x right, y down; any layout of the landmark path, by default from n) or a landmark
+    file (.pts, CK+, OpenFace, MediaPipe); table: an :class:`Fdt`, a (16, 12) array or a path.
+    Returns the picture (the input's size; twice as wide with ``side_by_side``) and the fold
+    check: min_jacobian, worst (x, y), fold_free_intensity, max_displacement (pixels), folds.
+    A field that folds the image raises InvalidArgument unless ``allow_folds``."""
+    pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
+    parameters = _parameters(load_fdt(table) if isinstance(table, (str, os.PathLike)) else table)
+    if isinstance(landmarks, (str, os.PathLike)):
+        points, landmark_file = None, _path(landmarks)
+    else:
+        points, landmark_file = np.asarray(landmarks, dtype=np.float64), None
+    picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side)
+    if check["folds"] and not allow_folds:
+        raise InvalidArgument(
+            f"the field folds the image (Jacobian determinant {check['min_jacobian']:.3f} at pixel "
+            f"{check['worst'][0]:.0f}, {check['worst'][1]:.0f}); fold-free up to intensity "
+            f"{check['fold_free_intensity']:.3g}: lower intensity, or allow_folds=True")
+    if pixels.ndim == 2 and picture.shape[2] == 1:
+        picture = picture[:, :, 0]
+    return picture, check

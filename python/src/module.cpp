@@ -46,4 +46,5 @@ PYBIND11_MODULE(_fapkit, module) {
   bind_conversion(module);
   bind_landmarks(module);
   bind_expressions(module);
+  bind_pictures(module);
 }

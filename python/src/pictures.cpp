@@ -1,0 +1,107 @@
+// Pictures from Python: face images as numpy arrays (height x width x channels, uint8), read and
+// written as PNG/JPEG, and warped by a table as `fapkit warp` does.
+#include <cmath>
+#include <limits>
+
+#include "bindings.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/pictures/image.hpp"
+#include "fapkit/pictures/warp.hpp"
+#include "table_data.hpp"
+
+namespace fapkit::python {
+namespace {
+
+using ByteArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Image image_from_python(const ByteArray& array) {
+  const bool grey = array.ndim() == 2;
+  if (!(grey || (array.ndim() == 3 && array.shape(2) >= 1 && array.shape(2) <= 4)) || array.shape(0) == 0 ||
+      array.shape(1) == 0)
+    throw InvalidArgument({}, "an image must be a height x width (grey) or height x width x 1-4 array of uint8");
+  Image image;
+  image.height = int(array.shape(0));
+  image.width = int(array.shape(1));
+  image.channels = grey ? 1 : int(array.shape(2));
+  image.pixels.assign(array.data(), array.data() + array.size());
+  return image;
+}
+
+py::array_t<std::uint8_t> image_to_python(Image&& image) {
+  std::vector<py::ssize_t> shape{image.height, image.width, image.channels};
+  return owned_array(std::move(image.pixels), shape);
+}
+
+// (n, 2) pixels, x right and y down as image tools give them (NaN: a point the set lacks), as
+// a set in fapkit's frame (y up), which is how the landmark readers give sets.
+LandmarkFrame pixel_frame(const PointArray& points) {
+  if (points.ndim() != 2 || points.shape(1) != 2) throw InvalidArgument({}, "landmarks must be an array of n points x 2");
+  LandmarkFrame frame;
+  frame.where = {"landmarks"};
+  for (py::ssize_t i = 0; i < points.shape(0); ++i) {
+    const double x = points.data()[2 * i], y = points.data()[2 * i + 1];
+    if (std::isnan(x) || std::isnan(y)) frame.points.emplace_back();
+    else frame.points.push_back(Vec2{x, -y});
+  }
+  return frame;
+}
+
+py::tuple warp(const ByteArray& pixels, const std::optional<PointArray>& landmarks,
+               const std::optional<std::string>& landmark_file, const std::optional<std::string>& layout,
+               const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side) {
+  Image image = image_from_python(pixels);
+  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt);
+  Warnings warnings;
+  Image picture;
+  FieldCheck check;
+  {
+    py::gil_scoped_release released;
+    const auto located = [&] {
+      if (landmark_file) return read_image_face(*landmark_file, image.width, image.height, layout, warnings.sink());
+      const LandmarkFrame frame = pixel_frame(*landmarks);
+      const LandmarkLayout chosen = resolve_layout(layout, LandmarkFormat::xy, frame);
+      check_landmarks(frame, chosen);
+      return locate_face(frame, chosen, image.width, image.height);
+    };
+    ImageFace face = located();
+    WarpOptions options;
+    options.intensity = intensity;
+    options.field.reach = reach;
+    options.grid = grid;
+    options.side_by_side = side_by_side;
+    const FaceWarp prepared(std::move(image), std::move(face), table, options);
+    check = prepared.check();
+    picture = prepared.picture();
+  }
+  warnings.emit();
+  const double infinity = std::numeric_limits<double>::infinity();
+  py::dict report(py::arg("min_jacobian") = check.min_jacobian,
+                  py::arg("worst") = py::make_tuple(check.worst.x, check.worst.y),
+                  py::arg("fold_free_intensity") =
+                      std::isinf(check.fold_free_scale) ? infinity : check.fold_free_scale * intensity,
+                  py::arg("max_displacement") = check.max_displacement, py::arg("folds") = check.folds());
+  return py::make_tuple(image_to_python(std::move(picture)), report);
+}
+
+}  // namespace
+
+void bind_pictures(py::module_& module) {
+  module.def("_read_image", [](const std::string& path) {
+    Image image;
+    {
+      py::gil_scoped_release released;
+      image = read_image(path);
+    }
+    return image_to_python(std::move(image));
+  });
+  module.def("_write_png", [](const ByteArray& pixels, const std::string& path) {
+    const Image image = image_from_python(pixels);
+    py::gil_scoped_release released;
+    write_png(image, path);
+  });
+  module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
+             py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"));
+}
+
+}  // namespace fapkit::python

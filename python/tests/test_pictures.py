@@ -1,0 +1,69 @@
+"""Face images as numpy arrays and warping them by a table, against the command line."""
+import numpy as np
+import pytest
+
+import fapkit
+from conftest import SOURCE_DIR, run_fapkit
+
+FACE = SOURCE_DIR / "samples" / "face.png"
+POINTS = SOURCE_DIR / "samples" / "face.pts"
+SMILE = SOURCE_DIR / "samples" / "smile.fdt"
+
+
+def pts_points(path):
+    lines = path.read_text().splitlines()
+    return np.array([[float(v) for v in line.split()] for line in lines[lines.index("{") + 1:lines.index("}")]])
+
+
+def test_images_read_and_write_as_arrays(tmp_path):
+    image = fapkit.read_image(FACE)
+    assert image.shape == (512, 512, 3) and image.dtype == np.uint8
+    fapkit.write_png(tmp_path / "copy.png", image)
+    assert np.array_equal(fapkit.read_image(tmp_path / "copy.png"), image)
+    grey = image[:, :, 0]
+    fapkit.write_png(tmp_path / "grey.png", grey)
+    assert fapkit.read_image(tmp_path / "grey.png").shape == (512, 512, 1)
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.write_png(tmp_path / "bad.png", np.zeros((4, 4, 5), dtype=np.uint8))
+    assert not (tmp_path / "bad.png").exists()
+    with pytest.raises(fapkit.ParseError):
+        fapkit.read_image(SMILE)
+
+
+def test_warp_of_arrays_is_what_fapkit_warp_writes(tmp_path):
+    out = tmp_path / "smile.png"
+    assert run_fapkit("warp", FACE, "--landmarks", POINTS, "--layout", "fp", SMILE, "--intensity", "0.5", "-q",
+                      "-o", out).returncode == 0
+    picture, check = fapkit.warp(fapkit.read_image(FACE), pts_points(POINTS), fapkit.load_fdt(SMILE), layout="fp",
+                                 intensity=0.5)
+    assert np.array_equal(picture, fapkit.read_image(out))
+    from_files, _ = fapkit.warp(FACE, POINTS, SMILE, layout="fp", intensity=0.5)
+    assert np.array_equal(from_files, picture)
+    assert not check["folds"] and check["min_jacobian"] > 0
+    assert check["fold_free_intensity"] == pytest.approx(0.917, abs=0.001)
+    wide, _ = fapkit.warp(FACE, POINTS, SMILE, layout="fp", intensity=0.5, side_by_side=True, grid=True)
+    assert wide.shape == (512, 2 * 512 + 8, 3)
+
+
+def test_the_identity_leaves_the_image_as_it_was():
+    image = fapkit.read_image(FACE)
+    same, check = fapkit.warp(image, pts_points(POINTS), fapkit.Fdt.identity(), layout="fp")
+    assert np.array_equal(same, image)
+    assert check["max_displacement"] == 0 and check["fold_free_intensity"] == float("inf")
+    grey, _ = fapkit.warp(image[:, :, 1], pts_points(POINTS), fapkit.Fdt.identity(), layout="fp")
+    assert grey.shape == (512, 512) and np.array_equal(grey, image[:, :, 1])
+
+
+def test_folds_and_bad_input_are_refused():
+    with pytest.raises(fapkit.InvalidArgument) as raised:
+        fapkit.warp(FACE, POINTS, SMILE, layout="fp")  # Table I folds this face beyond 0.917
+    assert "fold-free up to intensity 0.917" in str(raised.value)
+    _, check = fapkit.warp(FACE, POINTS, SMILE, layout="fp", allow_folds=True)
+    assert check["folds"] and check["min_jacobian"] < 0
+    with pytest.raises(fapkit.ParseError) as outside:
+        fapkit.warp(fapkit.read_image(FACE)[:200, :200], pts_points(POINTS), SMILE, layout="fp")
+    assert "outside the 200x200 image" in str(outside.value)
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.warp(np.zeros((8, 8, 7), dtype=np.uint8), pts_points(POINTS), SMILE, layout="fp")
+    with pytest.raises(fapkit.ParseError):
+        fapkit.warp(FACE, pts_points(POINTS)[:50], SMILE)  # 50 points: no layout has them
