@@ -605,3 +605,38 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     if pixels.ndim == 2 and picture.shape[2] == 1:
         picture = picture[:, :, 0]
     return picture, check
+
+
+def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default", field: bool = False,
+               labels: bool = False, title: str = "") -> str:
+    """An SVG picture, as ``fapkit render`` draws it: a table (an :class:`Fdt`, a (16, 12) array
+    or a path) on the face, through its dense field with ``field``; one frame's FAP values (68,)
+    with ``mask``; or, with nothing, the face alone. ``labels`` writes each point's id."""
+    prepared = _rig_for(face)
+    rig = prepared._rig
+    # The face as fapkit render names it: "(built in)", or the file it came from.
+    if isinstance(face, (str, os.PathLike)):
+        label = prepared.face.name + (" (built in)" if face == "default" else f" ({os.path.basename(_path(face))})")
+    else:
+        label = ""
+    if isinstance(what, (str, os.PathLike)):
+        what = load_fdt(what)
+    if what is None:
+        return rig.render(None, "", None, None, field, labels, title, label)
+    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+        expression = what.expression if isinstance(what, Fdt) else ""
+        return rig.render(_parameters(what), expression, None, None, field, labels, title, label)
+    values = np.asarray(what, dtype=np.float64)
+    return rig.render(None, "", values, None if mask is None else np.asarray(mask, dtype=bool), field, labels, title,
+                      label)
+
+
+def player_html(stream, face: Union[PathLike, Face, Rig] = "default", title: Optional[str] = None) -> str:
+    """The player page of a stream (a :class:`FapStream` or the path of a .fap file, read in one
+    pass), as ``fapkit player`` writes it: one self-contained HTML file."""
+    rig = _rig_for(face)._rig
+    if isinstance(stream, (str, os.PathLike)):
+        return rig.player_of_file(_path(stream), title or "")
+    return rig.player_of_arrays(np.asarray(stream.values, dtype=np.float64), np.asarray(stream.mask, dtype=bool),
+                                np.asarray(stream.frame_numbers, dtype=np.int64), stream.fps,
+                                stream.name if title is None else title)

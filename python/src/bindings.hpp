@@ -51,6 +51,16 @@ py::array owned_bool_array(std::vector<std::uint8_t, Allocator>&& data, std::vec
   return py::array(py::dtype("bool"), shape, {}, owner->data(), release);
 }
 
+// One frame from a row of 68 values and its mask row (null: FAPs 3..68 set; FAP 1 and 2 need a
+// mask).
+inline FapFrame frame_of_row(const double* values, const bool* mask, long long number) {
+  FapFrame frame;
+  frame.number = number;
+  for (int fap = 1; fap <= fap_count; ++fap)
+    if (mask ? mask[fap - 1] : fap > 2) frame.set(fap, values[fap - 1]);
+  return frame;
+}
+
 // A stream as the dict the Python FapStream is made from: values, mask, frame_numbers,
 // visemes, expressions, fps, name.
 py::dict stream_to_python(const FapStream& stream);

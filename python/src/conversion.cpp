@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "expression_data.hpp"
 #include "large_buffer.hpp"
+#include "picture_data.hpp"
 #include "face_data.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/face_rig.hpp"
@@ -21,8 +22,6 @@
 namespace fapkit::python {
 namespace {
 
-using ValueArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-using MaskArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
 
 RegionSet regions_at(const std::optional<std::string>& path) {
   return path ? load_regions(*path) : default_regions();
@@ -199,10 +198,7 @@ class Rig {
   static FapFrame frame_of(const ValueArray& values, const std::optional<MaskArray>& mask) {
     if (values.ndim() != 1 || values.shape(0) != fap_count) throw InvalidArgument({}, "values must be an array of 68 FAP values");
     if (mask && (mask->ndim() != 1 || mask->shape(0) != fap_count)) throw InvalidArgument({}, "mask must have the shape of values");
-    FapFrame frame;
-    for (int fap = 1; fap <= fap_count; ++fap)
-      if (mask ? mask->data()[fap - 1] : fap > 2) frame.set(fap, values.data()[fap - 1]);
-    return frame;
+    return frame_of_row(values.data(), mask ? mask->data() : nullptr, 0);
   }
 
   py::dict info() const {
@@ -314,7 +310,33 @@ void bind_conversion(py::module_& module) {
           [](const Rig& rig, const std::string& path, const std::optional<std::string>& library, double fps) {
             return animate_script(rig.face_rig(), path, library, fps);
           },
-          py::arg("path"), py::arg("library"), py::arg("fps"));
+          py::arg("path"), py::arg("library"), py::arg("fps"))
+      .def(
+          "render",
+          [](const Rig& rig, const std::optional<ParameterArray>& parameters, const std::string& expression,
+             const std::optional<ValueArray>& values, const std::optional<MaskArray>& mask, bool field, bool labels,
+             const std::string& title, const std::string& face_label) {
+            std::optional<Fdt> table;
+            if (parameters) table = fdt_from_python(expression, std::nullopt, *parameters, std::nullopt);
+            std::optional<FapFrame> frame;
+            if (values) frame = Rig::frame_of(*values, mask);
+            return render_picture(rig.face_rig(), table, frame, field, labels, title, face_label);
+          },
+          py::arg("parameters"), py::arg("expression"), py::arg("values"), py::arg("mask"), py::arg("field"),
+          py::arg("labels"), py::arg("title"), py::arg("face_label"))
+      .def(
+          "player_of_file",
+          [](const Rig& rig, const std::string& path, const std::string& title) {
+            return player_of_file(rig.face_rig(), path, title);
+          },
+          py::arg("path"), py::arg("title"))
+      .def(
+          "player_of_arrays",
+          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, const NumberArray& numbers,
+             double fps, const std::string& title) {
+            return player_of_arrays(rig.face_rig(), values, mask, numbers, fps, title);
+          },
+          py::arg("values"), py::arg("mask"), py::arg("frame_numbers"), py::arg("fps"), py::arg("title"));
 }
 
 }  // namespace fapkit::python

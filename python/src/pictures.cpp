@@ -1,20 +1,22 @@
 // Pictures from Python: face images as numpy arrays (height x width x channels, uint8), read and
-// written as PNG/JPEG, and warped by a table as `fapkit warp` does.
+// written as PNG/JPEG, warped by a table as `fapkit warp` does; SVG renders and the player.
 #include <cmath>
 #include <limits>
 
-#include "bindings.hpp"
+#include "picture_data.hpp"
+
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/pictures/image.hpp"
+#include "fapkit/pictures/player.hpp"
+#include "fapkit/pictures/render.hpp"
 #include "fapkit/pictures/warp.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
 namespace {
 
 using ByteArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
-using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 Image image_from_python(const ByteArray& array) {
   const bool grey = array.ndim() == 2;
   if (!(grey || (array.ndim() == 3 && array.shape(2) >= 1 && array.shape(2) <= 4)) || array.shape(0) == 0 ||
@@ -35,7 +37,7 @@ py::array_t<std::uint8_t> image_to_python(Image&& image) {
 
 // (n, 2) pixels, x right and y down as image tools give them (NaN: a point the set lacks), as
 // a set in fapkit's frame (y up), which is how the landmark readers give sets.
-LandmarkFrame pixel_frame(const PointArray& points) {
+LandmarkFrame pixel_frame(const ValueArray& points) {
   if (points.ndim() != 2 || points.shape(1) != 2) throw InvalidArgument({}, "landmarks must be an array of n points x 2");
   LandmarkFrame frame;
   frame.where = {"landmarks"};
@@ -47,7 +49,7 @@ LandmarkFrame pixel_frame(const PointArray& points) {
   return frame;
 }
 
-py::tuple warp(const ByteArray& pixels, const std::optional<PointArray>& landmarks,
+py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmarks,
                const std::optional<std::string>& landmark_file, const std::optional<std::string>& layout,
                const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side) {
   Image image = image_from_python(pixels);
@@ -102,6 +104,64 @@ void bind_pictures(py::module_& module) {
   });
   module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
              py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"));
+}
+
+}  // namespace fapkit::python
+
+namespace fapkit::python {
+
+std::string render_picture(const FaceRig& rig, const std::optional<Fdt>& table, const std::optional<FapFrame>& frame,
+                           bool field, bool labels, const std::string& title, const std::string& face_label) {
+  if (field && !table) throw InvalidArgument({}, "field=True draws a table: give one");
+  Legend legend{title, {}, {}, face_label.empty() ? rig.face().name : face_label};
+  py::gil_scoped_release released;
+  Scene scene;
+  if (table) {
+    legend.expression = table->expression;
+    scene = field ? fdt_field_scene(rig, *table) : fdt_scene(rig, *table);
+  } else if (frame) {
+    legend.frame = "given";
+    scene = frame_scene(rig, *frame);
+  } else {
+    scene = face_scene(rig.face());
+  }
+  return render_svg(scene, legend, {labels}, rig.regions());
+}
+
+std::string player_of_file(const FaceRig& rig, const std::string& path, const std::string& title) {
+  Warnings warnings;
+  std::string page;
+  {
+    py::gil_scoped_release released;
+    FapReader reader(path, {warnings.sink(), {}});
+    const PlayerTrack track = read_player_track(reader);
+    page = player_html(rig, track, {title.empty() ? track.header().name : title, true});
+  }
+  warnings.emit();
+  return page;
+}
+
+std::string player_of_arrays(const FaceRig& rig, const ValueArray& values, const std::optional<MaskArray>& mask,
+                             const NumberArray& numbers, double fps, const std::string& title) {
+  if (values.ndim() != 2 || values.shape(1) != fap_count)
+    throw InvalidArgument({}, "values must be an array of frames x 68 (FAP n in column n - 1)");
+  const auto frames = values.shape(0);
+  if (mask && (mask->ndim() != 2 || mask->shape(0) != frames || mask->shape(1) != fap_count))
+    throw InvalidArgument({}, "mask must have the shape of values");
+  if (numbers.ndim() != 1 || numbers.shape(0) != frames)
+    throw InvalidArgument({}, "frame_numbers must hold one number per frame");
+  if (!(fps > 0)) throw InvalidArgument({}, "fps must be above 0");
+  FapHeader header;
+  header.fps = fps;
+  header.name = title;
+  PlayerTrack track(header);
+  const double* value = values.data();
+  const bool* masked = mask ? mask->data() : nullptr;
+  const std::int64_t* number = numbers.data();
+  py::gil_scoped_release released;
+  for (py::ssize_t i = 0; i < frames; ++i)
+    track.add(frame_of_row(value + i * fap_count, masked ? masked + i * fap_count : nullptr, number[i]));
+  return player_html(rig, track, {title, true});
 }
 
 }  // namespace fapkit::python

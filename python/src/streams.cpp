@@ -189,18 +189,8 @@ void write_stream(const std::string& path, py::array_t<double, py::array::c_styl
     const std::int64_t* number = frame_numbers ? frame_numbers->data() : nullptr;
     py::gil_scoped_release released;
     FapWriter writer(path, header, options);
-    FapFrame frame;
-    for (py::ssize_t i = 0; i < frames; ++i) {
-      frame = {};
-      frame.number = number ? number[i] : i;
-      for (int fap = 1; fap <= fap_count; ++fap) {
-        const py::ssize_t at = i * columns + fap - 1;
-        // Without a mask, the low-level FAPs 3..68 are set; FAP 1 and 2 need one.
-        const bool set = masked ? masked[at] : fap > 2;
-        if (set) frame.set(fap, value[at]);
-      }
-      writer.write(frame);
-    }
+    for (py::ssize_t i = 0; i < frames; ++i)
+      writer.write(frame_of_row(value + i * columns, masked ? masked + i * columns : nullptr, number ? number[i] : i));
     writer.finish();
   }
   warnings.emit();

@@ -67,3 +67,32 @@ def test_folds_and_bad_input_are_refused():
         fapkit.warp(np.zeros((8, 8, 7), dtype=np.uint8), pts_points(POINTS), SMILE, layout="fp")
     with pytest.raises(fapkit.ParseError):
         fapkit.warp(FACE, pts_points(POINTS)[:50], SMILE)  # 50 points: no layout has them
+
+
+def test_render_svg_is_what_fapkit_render_draws(tmp_path):
+    out = tmp_path / "smile.svg"
+    for field in (False, True):
+        args = ["render", SMILE, "-o", out] + (["--field"] if field else [])
+        assert run_fapkit(*args).returncode == 0
+        drawn = fapkit.render_svg(SMILE, field=field, title="smile.fdt")
+        assert drawn == out.read_text()
+    face = fapkit.render_svg(labels=True)
+    assert face.startswith("<?xml") and ">3.5<" in face
+    values, mask = fapkit.fdt_to_fap(fapkit.load_fdt(SMILE))
+    frame = fapkit.render_svg(values, mask)
+    assert "<svg" in frame and frame != face
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.render_svg(values, mask, field=True)
+
+
+def test_player_html_is_what_fapkit_player_writes(tmp_path):
+    stream = SOURCE_DIR / "tests" / "data" / "wave.fap"
+    out = tmp_path / "wave.html"
+    assert run_fapkit("player", stream, "-o", out).returncode == 0
+    page = fapkit.player_html(stream)
+    assert page == out.read_text()
+    in_memory = fapkit.player_html(fapkit.read_fap(stream))
+    assert in_memory == page
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.player_html(fapkit.FapStream(values=np.zeros((0, 68)), mask=np.zeros((0, 68), dtype=bool),
+                                            frame_numbers=np.zeros(0, dtype=np.int64)))
