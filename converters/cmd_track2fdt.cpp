@@ -18,6 +18,7 @@ struct Options {
   LandmarkOptions landmarks;
   TrackOptions tracking;
   bool all = false, apex = false, plateau = false, quiet = false;
+  unsigned jobs = 0;
 };
 
 int run(const Options& o) {
@@ -25,6 +26,7 @@ int run(const Options& o) {
   TrackFdtOptions options;
   options.source = o.tracking.source(o.landmarks.input(regions));
   options.fit = o.landmarks.fit();
+  options.threads = o.jobs;
   if (o.all) {
     FdtSequenceWriter writer(o.output, {fdt_sequence_format_for_path(o.output), std::nullopt});
     const TrackInfo info = track_to_fdt_frames(o.track, writer, options);
@@ -51,7 +53,10 @@ Action setup(CLI::App& command) {
   command.add_option("TRACK", options->track, "A landmark track (OpenFace CSV, frame,fp CSV)")->required();
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt), or with --all a CSV; - for stdout")
       ->required();
-  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows");
+  auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
+  command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
+      ->capture_default_str()
+      ->needs(all);
   auto* apex = command.add_flag("--apex", options->apex, "The apex: the frame of largest in-plane motion (default)");
   auto* plateau = command.add_flag("--plateau", options->plateau, "The median of the frames near the apex");
   all->excludes(apex, plateau);

@@ -137,6 +137,12 @@ TEST_CASE("track2fdt: every frame, the apex, the plateau") {
   const std::string all = read_text(dir / "all.csv");
   CHECK(std::count(all.begin(), all.end(), '\n') == 1 + 16 * 121);
   CHECK(all.starts_with("frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n1,1,"));
+  // Fitted on one thread or three, in chunks: the same file, and the frames the apex gives.
+  for (const char* jobs : {"1", "3"}) {
+    REQUIRE(run_fapkit({"track2fdt", sample_track(), "--all", "-j", jobs, "-o", (dir / "j.csv").string()}).exit_code == 0);
+    CHECK(read_text(dir / "j.csv") == all);
+  }
+  CHECK(run_fapkit({"track2fdt", sample_track(), "-j", "2", "-o", (dir / "j.fdt").string()}).exit_code == 2);  // --all only
   for (const char* choice : {"--apex", "--plateau"}) {
     r = run_fapkit({"track2fdt", sample_track(), choice, "-o", (dir / "t.fdt").string()});
     INFO(choice << r.err);

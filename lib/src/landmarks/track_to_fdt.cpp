@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/median.hpp"
+#include "core/ordered_chunks.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 
 namespace fapkit {
@@ -65,9 +66,15 @@ TrackFdt track_to_fdt(const std::string& track, TrackFdtChoice choice, const Tra
 
 TrackInfo track_to_fdt_frames(const std::string& track, FdtSequenceWriter& writer, const TrackFdtOptions& options) {
   TrackSource source(track, options.source);
-  const LandmarkFdtFitter fitter(source.neutral().frame, source.layout(), options.fit);
-  LandmarkFrame frame;
-  while (source.next(frame)) writer.write(frame.number, fitter.fit_table(frame));
+  const LandmarkFdtFitter fitter(source.neutral().frame, source.layout(), options.fit);  // thread-safe
+  const FdtSequenceFormatter& formatter = writer.formatter();
+  constexpr std::size_t chunk_frames = 512;
+  detail::run_ordered_chunks<LandmarkFrame>(
+      chunk_frames, options.threads, [&](LandmarkFrame& frame) { return source.next(frame); },
+      [&](unsigned, const LandmarkFrame& frame, std::string& text) {
+        formatter.append(text, frame.number, fitter.fit_table(frame));
+      },
+      [&](const std::string& text, long long frames) { writer.write_formatted(text, frames); });
   return source.info();
 }
 

@@ -22,6 +22,8 @@ struct TrackFdtOptions {
   double plateau_fraction = 0.8;
   // The plateau is looked for within this many frames on each side of the apex.
   std::size_t plateau_half_window = 1500;
+  // track_to_fdt_frames: threads fitting and formatting frames (0: one per core).
+  unsigned threads = 0;
 };
 
 struct TrackFdt {
@@ -36,8 +38,9 @@ struct TrackFdt {
 // Throws as TrackSource does; InvalidArgument for a plateau of standard input.
 TrackFdt track_to_fdt(const std::string& track, TrackFdtChoice choice, const TrackFdtOptions& options);
 
-// Every frame's table into an FDT sequence (fdt_sequence.hpp), a frame at a time; the caller
-// finishes the writer.
+// Every frame's table into an FDT sequence (fdt_sequence.hpp), in constant memory: frames are
+// read ahead in chunks and fitted and formatted on `threads` threads, written in order (the
+// same bytes for any thread count); the caller finishes the writer.
 TrackInfo track_to_fdt_frames(const std::string& track, FdtSequenceWriter& writer, const TrackFdtOptions& options);
 
 }  // namespace fapkit
