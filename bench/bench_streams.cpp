@@ -25,6 +25,7 @@
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
+#include "fapkit/pictures/player.hpp"
 #include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_frame_store.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -117,6 +118,18 @@ const std::vector<NamedCore>& cores() {
          FdtSequenceWriter writer(output_file("csv"));
          convert_stream_to_sequence(reader, default_rig(), writer);  // one thread per core, as the command
          writer.finish();
+       }},
+      {"fap2fdt --all (csv, 1 thread)", 1,
+       [](auto& in) {
+         FapReader reader(in[0]);
+         FdtSequenceWriter writer(output_file("csv"));
+         convert_stream_to_sequence(reader, default_rig(), writer, {.convert = {}, .threads = 1});
+         writer.finish();
+       }},
+      {"player", 1,
+       [](auto& in) {
+         FapReader reader(in[0]);
+         benchmark::DoNotOptimize(player_html(default_rig(), read_player_track(reader)).size());
        }},
       {"fap2fdt --all (npy)", 1,
        [](auto& in) {

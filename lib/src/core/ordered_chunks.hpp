@@ -34,7 +34,12 @@ long long run_ordered_chunks(std::size_t chunk_items, unsigned threads, Read&& r
   };
   // Worker k formats items [k n / workers, (k + 1) n / workers) of a chunk of n.
   const auto first = [&](std::size_t n, std::size_t k) { return n * k / workers; };
-  std::vector<std::string> texts(workers);
+  // Each worker's text on its own cache lines: neighbours in one vector would share one and
+  // stall each other on every append.
+  struct alignas(64) Text {
+    std::string text;
+  };
+  std::vector<Text> texts(workers);
   std::vector<std::exception_ptr> failures(workers);
   std::vector<Item> formatting(chunk_items), reading(chunk_items);
   std::size_t count = fill(formatting);
@@ -45,8 +50,9 @@ long long run_ordered_chunks(std::size_t chunk_items, unsigned threads, Read&& r
       for (std::size_t k = 0; k < workers; ++k)
         running.emplace_back([&, k] {
           try {
-            texts[k].clear();
-            for (std::size_t i = first(count, k); i < first(count, k + 1); ++i) format(unsigned(k), formatting[i], texts[k]);
+            std::string& text = texts[k].text;
+            text.clear();
+            for (std::size_t i = first(count, k); i < first(count, k + 1); ++i) format(unsigned(k), formatting[i], text);
           } catch (...) {
             failures[k] = std::current_exception();
           }
@@ -62,7 +68,7 @@ long long run_ordered_chunks(std::size_t chunk_items, unsigned threads, Read&& r
       for (const std::exception_ptr& failure : failures)
         if (failure) std::rethrow_exception(failure);
       for (std::size_t k = 0; k < workers; ++k)
-        write(texts[k], static_cast<long long>(first(count, k + 1) - first(count, k)));
+        write(texts[k].text, static_cast<long long>(first(count, k + 1) - first(count, k)));
       written += static_cast<long long>(count);
       if (read_failure) std::rethrow_exception(read_failure);
       count = next;
