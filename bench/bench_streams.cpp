@@ -93,10 +93,14 @@ const std::vector<NamedCore>& cores() {
          writer.finish();
        }},
       {"convert --fps 50", 1,
-       [](auto& in) {
-         const StoredFapStream stream = read_fap_store(in[0]);
-         FapWriter writer(output_file("fap"), resampled_header(stream.header, 50));
-         resample(stream, 50, [&](const FapFrame& frame) { writer.write(frame); });
+       [](auto& in) {  // as the command does it with a file: a pass for the time base, then streaming
+         const bool milliseconds = millisecond_frames_of(in[0]);
+         FapReader reader(in[0]);
+         FapWriter writer(output_file("fap"), resampled_header(reader.header(), 50));
+         Resampler resampler(reader.header().fps, milliseconds, 50, [&](const FapFrame& frame) { writer.write(frame); });
+         FapFrame frame;
+         while (reader.next(frame)) resampler.add(frame);
+         resampler.finish();
          writer.finish();
        }},
       {"compare A B", 2, [](auto& in) { benchmark::DoNotOptimize(compare_fap_files(in[0], in[1]).max_difference); }},

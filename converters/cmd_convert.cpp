@@ -1,6 +1,7 @@
 // fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N] [--keep-frame-numbers]: re-emit a
-// FAP stream canonically, frames numbered 0..n-1. Without --fps it streams frame by frame in
-// constant memory; with it, the input is held compactly (fap_frame_store.hpp).
+// FAP stream canonically, frames numbered 0..n-1, frame by frame in constant memory. With --fps
+// a file is read twice (the first pass finds whether its frame numbers are milliseconds);
+// standard input, which cannot be read twice, is held compactly (fap_frame_store.hpp).
 #include <memory>
 
 #include "command.hpp"
@@ -24,10 +25,21 @@ int convert(const ConvertOptions& o) {
   write.dialect = parse_output_dialect(o.dialect);
   write.warnings = print_warning;
   write.keep_frame_numbers = o.keep_frame_numbers;
-  if (o.fps) {  // the whole stream in compact memory (~300 bytes a frame), the output streamed
+  if (o.fps && o.input == "-") {
     const StoredFapStream stream = read_fap_store(o.input, read);
     FapWriter writer(o.output, resampled_header(stream.header, *o.fps), write);
     resample(stream, *o.fps, [&](const FapFrame& frame) { writer.write(frame); });
+    writer.finish();
+    return 0;
+  }
+  if (o.fps) {
+    const bool milliseconds = millisecond_frames_of(o.input);
+    FapReader reader(o.input, read);
+    FapWriter writer(o.output, resampled_header(reader.header(), *o.fps), write);
+    Resampler resampler(reader.header().fps, milliseconds, *o.fps, [&](const FapFrame& frame) { writer.write(frame); });
+    FapFrame frame;
+    while (reader.next(frame)) resampler.add(frame);
+    resampler.finish();
     writer.finish();
     return 0;
   }

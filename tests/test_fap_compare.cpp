@@ -201,7 +201,7 @@ TEST_CASE("compare in step: frames only one stream has, millisecond numbers, dif
   CHECK(c.faps.at(0).rms == doctest::Approx(std::sqrt(4.0 / 2)));
 }
 
-TEST_CASE("the compact store gives back every corpus frame exactly; resampling from it is the same") {
+TEST_CASE("the compact store gives back every corpus frame exactly; resampling from it, or from the reader, is the same") {
   FAPKIT_REQUIRE_CORPUS();
   for (const auto& path : fapkit::test::corpus_files(".fap")) {
     INFO(path.string());
@@ -210,10 +210,21 @@ TEST_CASE("the compact store gives back every corpus frame exactly; resampling f
     REQUIRE(stored.frames.size() == stream.frames.size());
     for (std::size_t i = 0; i < stream.frames.size(); ++i) CHECK(stored.frames[i] == stream.frames[i]);
     CHECK(stored.dialect.millisecond_frames == stream.dialect.millisecond_frames);
+    CHECK(millisecond_frames_of(path.string()) == stream.dialect.millisecond_frames);
     for (double fps : {10.0, 50.0}) {
+      const std::vector<FapFrame> whole = resample(stream, fps).frames;
       std::vector<FapFrame> streamed;
       resample(stored, fps, [&](const FapFrame& frame) { streamed.push_back(frame); });
-      CHECK(streamed == resample(stream, fps).frames);
+      CHECK(streamed == whole);
+      // A frame at a time from the reader, as fapkit convert --fps reads a file.
+      std::vector<FapFrame> read;
+      FapReader reader(path.string());
+      Resampler resampler(reader.header().fps, millisecond_frames_of(path.string()), fps,
+                          [&](const FapFrame& frame) { read.push_back(frame); });
+      FapFrame frame;
+      while (reader.next(frame)) resampler.add(frame);
+      resampler.finish();
+      CHECK(read == whole);
     }
   }
 }
@@ -229,4 +240,22 @@ TEST_CASE("the compact store keeps decimals, records and empty frames") {
   CHECK(store[1].value(3) == 12.5);
   CHECK(store[0].viseme == Viseme{3, 7, 40, 1});
   CHECK_FALSE(store[1].viseme);
+}
+
+TEST_CASE("the resampler: frames in, frames out as their time passes, nothing after finish") {
+  std::vector<FapFrame> out;
+  Resampler resampler(10, false, 20, [&](const FapFrame& frame) { out.push_back(frame); });
+  FapFrame a, b;
+  a.number = 0, a.set(3, 0);
+  b.number = 1, b.set(3, 100);
+  resampler.add(a);
+  CHECK(out.empty());  // its time is known only when the next frame comes, or at the end
+  resampler.add(b);
+  REQUIRE(out.size() == 2);  // 0 s and 0.05 s lie before the second frame (0.1 s)
+  CHECK(out[1].value(3) == 50);
+  resampler.finish();
+  REQUIRE(out.size() == 3);
+  CHECK(out[2].value(3) == 100);
+  CHECK_THROWS_AS(resampler.add(a), InvalidArgument);
+  CHECK_THROWS_AS(Resampler(10, false, 0, [](const FapFrame&) {}), InvalidArgument);
 }

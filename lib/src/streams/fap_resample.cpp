@@ -3,79 +3,82 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
 
 #include "fapkit/core/error.hpp"
-#include "fapkit/streams/fap_timing.hpp"
-#include "fapkit/streams/fap_unmasked.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 
 namespace fapkit {
 namespace {
+
+constexpr double time_slack = 1e-9;  // seconds: an output this close to an input frame takes it
 
 void check_rate(double fps) {
   if (!(fps > 0) || !std::isfinite(fps))
     throw InvalidArgument({}, fmt::format("frame rate must be a positive number, not {}", fps));
 }
 
-// An input frame as written, as a whole pose (the FAPs set so far resolved by `hold`), and
-// which FAPs were set at or before it.
-struct Held {
-  FapFrame written, pose;
-  std::bitset<fap_count + 1> known;
-};
+}  // namespace
 
-// The output frames in order from count input frames got by get(i, frame). Only the two
-// input frames around the output time are held: memory beyond the input stays constant.
-template <class Get, class Emit>
-void resample_frames(std::size_t count, Get&& get, const FapTimeBase& time, double fps, Emit&& emit) {
-  if (count == 0) return;
-  UnmaskedResolver resolver(UnmaskedPolicy::hold);
-  std::bitset<fap_count + 1> set_so_far;
-  std::size_t loaded = 0;
-  auto load = [&](Held& held) {
-    get(loaded++, held.written);
-    set_so_far |= held.written.mask;
-    held.known = set_so_far;
-    held.pose = held.written;
-    resolver.resolve(held.pose);
-  };
-  Held at, after;  // input frames `index` and `index + 1` (the latter while there is one)
-  std::size_t index = 0;
-  load(at);
-  if (count > 1) load(after);
+Resampler::Resampler(double stream_fps, bool millisecond_frames, double fps, Emit emit)
+    : time_{0, stream_fps, millisecond_frames}, fps_(fps), emit_(std::move(emit)) {
+  check_rate(fps);
+}
 
-  FapFrame last;
-  get(count - 1, last);
-  const double end = time.seconds(last.number);
-  for (long long k = 0;; ++k) {
-    const double t = static_cast<double>(k) / fps;
-    if (t > end + 1e-9) break;
-    while (index + 1 < count && time.seconds(after.written.number) <= t + 1e-9) {
-      std::swap(at, after);
-      ++index;
-      if (index + 1 < count) load(after);
-    }
-    const FapFrame& before = at.written;
+void Resampler::load(const FapFrame& frame, Held& held) {
+  held.written = frame;
+  set_so_far_ |= frame.mask;
+  held.known = set_so_far_;
+  held.pose = frame;
+  resolver_.resolve(held.pose);
+}
+
+void Resampler::emit_before(double limit, bool between) {
+  const double t0 = time_.seconds(at_.written.number);
+  const double t1 = between ? time_.seconds(after_.written.number) : t0;
+  for (;; ++next_) {
+    const double t = static_cast<double>(next_) / fps_;
+    if (between ? !(t + time_slack < limit) : t > limit + time_slack) return;
     FapFrame frame;
-    frame.number = k;
+    frame.number = next_;
+    const FapFrame& before = at_.written;
     if (before.has(1)) frame.set(1, before.value(1)), frame.viseme = before.viseme;
     if (before.has(2)) frame.set(2, before.value(2)), frame.expression = before.expression;
-    const bool between = index + 1 < count;
-    double weight = 0;
-    if (between) {
-      double t0 = time.seconds(at.written.number), t1 = time.seconds(after.written.number);
-      weight = t1 > t0 ? (t - t0) / (t1 - t0) : 0;
-    }
+    const double weight = between && t1 > t0 ? (t - t0) / (t1 - t0) : 0;
     for (int fap = 3; fap <= fap_count; ++fap) {
-      if (!at.known.test(static_cast<std::size_t>(fap))) continue;
-      double v0 = at.pose.value(fap);
-      double v1 = between ? after.pose.value(fap) : v0;
+      if (!at_.known.test(static_cast<std::size_t>(fap))) continue;
+      const double v0 = at_.pose.value(fap);
+      const double v1 = between ? after_.pose.value(fap) : v0;
       frame.set(fap, std::nearbyint(v0 + weight * (v1 - v0)));
     }
-    emit(frame);
+    emit_(frame);
   }
 }
 
-}  // namespace
+void Resampler::add(const FapFrame& frame) {
+  if (finished_) throw InvalidArgument({}, "resampler: a frame after finish");
+  if (held_ == 0) {
+    time_.first_number = frame.number;
+    load(frame, at_);
+    held_ = 1;
+    return;
+  }
+  if (held_ == 2) std::swap(at_, after_);
+  load(frame, after_);
+  held_ = 2;
+  // Every output before this frame's time lies between the two frames held.
+  emit_before(time_.seconds(after_.written.number), true);
+}
+
+void Resampler::finish() {
+  if (finished_ || held_ == 0) {
+    finished_ = true;
+    return;
+  }
+  if (held_ == 2) std::swap(at_, after_);
+  emit_before(time_.seconds(at_.written.number), false);  // up to the last frame, from it alone
+  finished_ = true;
+}
 
 FapHeader resampled_header(const FapHeader& header, double fps) {
   FapHeader out;
@@ -86,21 +89,31 @@ FapHeader resampled_header(const FapHeader& header, double fps) {
 }
 
 FapStream resample(const FapStream& stream, double fps) {
-  check_rate(fps);
   FapStream out;
   out.header = resampled_header(stream.header, fps);
-  resample_frames(
-      stream.frames.size(), [&](std::size_t i, FapFrame& frame) { frame = stream.frames[i]; }, time_base(stream), fps,
-      [&](const FapFrame& frame) { out.frames.push_back(frame); });
+  Resampler resampler(stream.header.fps, stream.dialect.millisecond_frames, fps,
+                      [&](const FapFrame& frame) { out.frames.push_back(frame); });
+  for (const FapFrame& frame : stream.frames) resampler.add(frame);
+  resampler.finish();
   return out;
 }
 
 void resample(const StoredFapStream& stream, double fps, const std::function<void(const FapFrame&)>& emit) {
-  check_rate(fps);
-  const FapTimeBase time{stream.frames.empty() ? 0 : stream.frames.number(0), stream.header.fps,
-                         stream.dialect.millisecond_frames};
-  resample_frames(
-      stream.frames.size(), [&](std::size_t i, FapFrame& frame) { stream.frames.get(i, frame); }, time, fps, emit);
+  Resampler resampler(stream.header.fps, stream.dialect.millisecond_frames, fps, emit);
+  FapFrame frame;
+  for (std::size_t i = 0; i < stream.frames.size(); ++i) {
+    stream.frames.get(i, frame);
+    resampler.add(frame);
+  }
+  resampler.finish();
+}
+
+bool millisecond_frames_of(const std::string& path) {
+  FapReader reader(path, {.warnings = {}, .unmasked = std::nullopt});
+  FapFrame frame;
+  while (reader.next(frame)) {
+  }
+  return reader.dialect().millisecond_frames;
 }
 
 }  // namespace fapkit
