@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <istream>
 #include <memory>
@@ -15,24 +16,32 @@
 
 namespace fapkit::detail {
 
-// Whole lines from a stream through a bounded buffer, so that memory stays constant. A line
+// Whole lines through a bounded buffer, so that memory stays constant: from any input a chunk
+// at a time (a file descriptor, a stream), or straight from text in memory (no copy). A line
 // longer than max_length is reported as too long rather than held.
 class LineSource {
  public:
   enum class Status { line, end, too_long };
+  // Fills into with up to most bytes; 0 at the end of the input. Throws IoError.
+  using Read = std::function<std::size_t(char* into, std::size_t most)>;
 
-  // name: the input's name for the message of a read failure.
   // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
+  LineSource(Read read, std::size_t max_length)
+      : read_(std::move(read)), max_length_(max_length), buffer_(new char[chunk]), capacity_(chunk) {
+    data_ = buffer_.get();
+  }
+  // name: the stream's name for the message of a read failure (kept by reference).
   LineSource(std::istream& in, const std::string& name, std::size_t max_length)
-      : in_(in), name_(name), max_length_(max_length), buffer_(new char[chunk]), capacity_(chunk) {}
+      : LineSource(stream_read(in, name), max_length) {}
+  LineSource(std::string_view text, std::size_t max_length)
+      : max_length_(max_length), data_(text.data()), end_(text.size()), eof_(true) {}
 
   // The next line without its LF; newline tells whether an LF ended it.
   Status next(std::string_view& line, bool& newline) {
     for (;;) {
-      const char* base = buffer_.get();
-      if (const void* lf = std::memchr(base + scanned_, '\n', end_ - scanned_)) {
-        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - base);
-        line = {base + begin_, at - begin_};
+      if (const void* lf = std::memchr(data_ + scanned_, '\n', end_ - scanned_)) {
+        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - data_);
+        line = {data_ + begin_, at - begin_};
         begin_ = scanned_ = at + 1;
         newline = true;
         return line.size() > max_length_ ? Status::too_long : Status::line;
@@ -41,7 +50,7 @@ class LineSource {
       if (end_ - begin_ > max_length_) return Status::too_long;
       if (eof_) {
         if (begin_ == end_) return Status::end;
-        line = {base + begin_, end_ - begin_};
+        line = {data_ + begin_, end_ - begin_};
         begin_ = scanned_ = end_;
         newline = false;
         return Status::line;
@@ -51,7 +60,16 @@ class LineSource {
   }
 
  private:
-  static constexpr std::size_t chunk = 256 * 1024;
+  // Large reads: a syscall per MiB costs nothing beside parsing it.
+  static constexpr std::size_t chunk = 1 << 20;
+
+  static Read stream_read(std::istream& in, const std::string& name) {
+    return [&in, &name](char* into, std::size_t most) -> std::size_t {
+      in.read(into, static_cast<std::streamsize>(most));
+      if (in.bad()) throw IoError({name}, "read failed");
+      return static_cast<std::size_t>(in.gcount());
+    };
+  }
 
   void refill() {
     if (begin_ > 0) {
@@ -66,19 +84,18 @@ class LineSource {
       std::memcpy(larger.get(), buffer_.get(), end_);
       buffer_ = std::move(larger);
       capacity_ = end_ + chunk;
+      data_ = buffer_.get();
     }
-    in_.read(buffer_.get() + end_, static_cast<std::streamsize>(capacity_ - end_));
-    std::streamsize got = in_.gcount();
-    if (in_.bad()) throw IoError({name_}, "read failed");
-    end_ += static_cast<std::size_t>(got);
-    eof_ = got == 0 || in_.eof();
+    const std::size_t got = read_(buffer_.get() + end_, capacity_ - end_);
+    end_ += got;
+    eof_ = got == 0;
   }
 
-  std::istream& in_;
-  const std::string& name_;
+  Read read_;
   std::size_t max_length_;
   std::unique_ptr<char[]> buffer_;
-  std::size_t capacity_;
+  std::size_t capacity_ = 0;
+  const char* data_ = nullptr;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   bool eof_ = false;
 };

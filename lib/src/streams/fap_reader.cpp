@@ -18,6 +18,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/line_source.hpp"
+#include "core/text_input.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/streams/stream_codes.hpp"
 #include "streams/frame_checks.hpp"
@@ -33,16 +35,7 @@ constexpr std::size_t max_data_tokens = 1 + greta_mask_length + 3 + 5;
 
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
-// A token shown in a message: printable, and short even when the input is garbage.
-std::string shown(std::string_view token) {
-  std::string text;
-  for (unsigned char c : token.substr(0, 40)) {
-    if (c >= 0x20 && c < 0x7f) text += static_cast<char>(c);
-    else text += fmt::format("\\x{:02x}", c);
-  }
-  if (token.size() > 40) text += "...";
-  return "'" + text + "'";
-}
+using detail::shown;
 
 class Tokens {
  public:
@@ -64,74 +57,7 @@ class Tokens {
   const char* end_;
 };
 
-// Whole lines through a bounded buffer, so that memory stays constant: from a file
-// descriptor or a stream a chunk at a time, or straight from text in memory (no copy).
-class LineSource {
- public:
-  enum class Status { line, end, too_long };
-  // Fills into with up to most bytes; 0 at the end of the input. Throws IoError.
-  using Read = std::function<std::size_t(char* into, std::size_t most)>;
-
-  // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
-  explicit LineSource(Read read) : read_(std::move(read)), buffer_(new char[chunk]), capacity_(chunk) {
-    data_ = buffer_.get();
-  }
-  explicit LineSource(std::string_view text) : data_(text.data()), end_(text.size()), eof_(true) {}
-
-  // The next line without its LF; newline tells whether an LF ended it.
-  Status next(std::string_view& line, bool& newline) {
-    for (;;) {
-      if (const void* lf = std::memchr(data_ + scanned_, '\n', end_ - scanned_)) {
-        std::size_t at = static_cast<std::size_t>(static_cast<const char*>(lf) - data_);
-        line = {data_ + begin_, at - begin_};
-        begin_ = scanned_ = at + 1;
-        newline = true;
-        return line.size() > max_fap_line_length ? Status::too_long : Status::line;
-      }
-      scanned_ = end_;
-      if (end_ - begin_ > max_fap_line_length) return Status::too_long;
-      if (eof_) {
-        if (begin_ == end_) return Status::end;
-        line = {data_ + begin_, end_ - begin_};
-        begin_ = scanned_ = end_;
-        newline = false;
-        return Status::line;
-      }
-      refill();
-    }
-  }
-
- private:
-  // Large reads: a syscall per MiB costs nothing beside parsing it.
-  static constexpr std::size_t chunk = 1 << 20;
-
-  void refill() {
-    if (begin_ > 0) {
-      std::memmove(buffer_.get(), buffer_.get() + begin_, end_ - begin_);
-      end_ -= begin_;
-      scanned_ -= begin_;
-      begin_ = 0;
-    }
-    // Grows only while one line is longer than a chunk, and never past the line limit.
-    if (capacity_ - end_ < chunk / 2) {
-      std::unique_ptr<char[]> larger(new char[end_ + chunk]);
-      std::memcpy(larger.get(), buffer_.get(), end_);
-      buffer_ = std::move(larger);
-      capacity_ = end_ + chunk;
-      data_ = buffer_.get();
-    }
-    std::size_t got = read_(buffer_.get() + end_, capacity_ - end_);
-    end_ += got;
-    eof_ = got == 0;
-  }
-
-  Read read_;
-  std::unique_ptr<char[]> buffer_;
-  std::size_t capacity_ = 0;
-  const char* data_ = nullptr;
-  std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
-  bool eof_ = false;
-};
+using detail::LineSource;
 
 // A file the reader opened itself (or standard input, which it leaves open).
 class InputFile {
@@ -164,14 +90,6 @@ class InputFile {
   const std::string& path_;
   int fd_ = 0;  // 0: standard input
 };
-
-LineSource::Read stream_reader(std::istream& in, const std::string& name) {
-  return [&in, &name](char* into, std::size_t most) -> std::size_t {
-    in.read(into, static_cast<std::streamsize>(most));
-    if (in.bad()) throw IoError({name}, "read failed");
-    return static_cast<std::size_t>(in.gcount());
-  };
-}
 
 bool parse_integer(std::string_view token, long long& value) {
   const char* first = token.data();
@@ -216,13 +134,14 @@ bool is_mask_token(std::string_view token) { return token.size() == 1 && (token[
 
 struct FapReader::Impl {
   Impl(std::istream& in, std::string name_, ReadOptions options_)
-      : name(std::move(name_)), source(stream_reader(in, name)), options(std::move(options_)),
+      : name(std::move(name_)), source(in, name, max_fap_line_length), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
   Impl(const std::string& path, ReadOptions options_)
-      : name(path), file(std::make_unique<InputFile>(name)), source(file->reader()), options(std::move(options_)),
+      : name(path), file(std::make_unique<InputFile>(name)), source(file->reader(), max_fap_line_length),
+        options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
   Impl(std::string_view text, std::string name_, ReadOptions options_)
-      : name(std::move(name_)), source(text), options(std::move(options_)),
+      : name(std::move(name_)), source(text, max_fap_line_length), options(std::move(options_)),
         resolver(options.unmasked.value_or(default_unmasked_policy)) {}
 
   std::string name;
