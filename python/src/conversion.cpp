@@ -27,11 +27,6 @@ RegionSet regions_at(const std::optional<std::string>& path) {
   return path ? load_regions(*path) : default_regions();
 }
 
-void check_min_jacobian(std::optional<double> min_jacobian) {
-  if (min_jacobian && !(*min_jacobian >= 0 && *min_jacobian < 1))
-    throw InvalidArgument({}, "min_jacobian must be in [0, 1) or None");
-}
-
 FrameChoice choice_named(const std::string& name) {
   constexpr std::pair<std::string_view, FrameChoice> names[] = {
       {"apex", FrameChoice::apex}, {"plateau", FrameChoice::plateau}, {"index", FrameChoice::index}};
@@ -52,7 +47,6 @@ class Rig {
   // reusing one spares the page faults of fresh memory, which cost more than the fits.
   py::array fap_to_fdt(const ValueArray& values, const std::optional<MaskArray>& mask, bool shared_points,
                        std::optional<py::array_t<double>> out_array, std::optional<double> min_jacobian) {
-    check_min_jacobian(min_jacobian);
     const bool one = values.ndim() == 1;
     if (!(one ? values.shape(0) == fap_count : values.ndim() == 2 && values.shape(1) == fap_count))
       throw InvalidArgument({}, "values must be an array of 68 FAP values, or of frames x 68");
@@ -118,7 +112,6 @@ class Rig {
   py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points,
                          std::optional<double> min_jacobian) {
     const FrameChoice chosen_by = choice_named(choice);
-    check_min_jacobian(min_jacobian);
     Warnings warnings;
     FrameFdt fdt;
     ChosenFrame chosen;

@@ -17,6 +17,7 @@ FapToFdtConverter::FapToFdtConverter(FaceRig rig, ConvertOptions options)
     : rig_(std::move(rig)),
       options_(options),
       pupil_points_{feature_point_index(left_pupil_id), feature_point_index(right_pupil_id)} {
+  check_fit_options(options_.fit);  // the fitters are made later, per set of observed points
   for (int region = 1; region <= region_count; ++region) {
     auto& candidates = candidates_[at(region - 1)];
     candidates = rig_.owned(region);

@@ -205,15 +205,19 @@ std::string_view to_string(FitModel model) {
   return "unknown";
 }
 
-QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions& options)
-    : sources_(sources.begin(), sources.end()) {
-  require_finite(sources, "source");
+void check_fit_options(const FitOptions& options) {
   if (!(options.rank_tolerance > 0 && options.rank_tolerance < 1))
     throw InvalidArgument({}, fmt::format("rank tolerance {} is not in (0, 1)", options.rank_tolerance));
   if (options.max_condition && !(*options.max_condition >= 1))
     throw InvalidArgument({}, fmt::format("max condition {} is below 1", *options.max_condition));
   if (options.min_jacobian && !(*options.min_jacobian >= 0 && *options.min_jacobian < 1))
     throw InvalidArgument({}, fmt::format("minimum Jacobian determinant {} is not in [0, 1)", *options.min_jacobian));
+}
+
+QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions& options)
+    : sources_(sources.begin(), sources.end()) {
+  require_finite(sources, "source");
+  check_fit_options(options);
   min_jacobian_ = options.min_jacobian;
   hull_ = convex_hull(sources);
 

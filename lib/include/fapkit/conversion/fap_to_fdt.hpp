@@ -54,6 +54,7 @@ struct FrameFdt {
 // costs a few small matrix-vector products. Not thread-safe: use one converter per thread.
 class FapToFdtConverter {
  public:
+  // Throws InvalidArgument for fit options out of range (check_fit_options).
   explicit FapToFdtConverter(FaceRig rig, ConvertOptions options = {});
 
   // table.expression stays empty: the caller names the expression; table.points is fap.

@@ -66,6 +66,10 @@ struct FitOptions {
   std::optional<double> min_jacobian;
 };
 
+// Throws InvalidArgument for options out of range (what QuadraticFitter refuses), so that a
+// user of many fitters can refuse them before making any.
+void check_fit_options(const FitOptions& options);
+
 struct FitResult {
   QuadraticMap map;
   FitModel model = FitModel::identity;
