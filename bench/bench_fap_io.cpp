@@ -116,10 +116,5 @@ BENCHMARK(streaming_peak_memory)->Arg(100'000)->Arg(million)->Iterations(1)->Uni
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--stream-rss") == 0) return measure_stream_rss(argv[2]);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  bench::remove_own_bench_dir();
-  return 0;
+  return bench::run_benchmarks(argc, argv);
 }

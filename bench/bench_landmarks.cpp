@@ -121,10 +121,5 @@ BENCHMARK(track2fap_peak_memory)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--track-rss") == 0) return measure_track_rss(argv[2]);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  bench::remove_own_bench_dir();
-  return 0;
+  return bench::run_benchmarks(argc, argv);
 }

@@ -7,7 +7,6 @@
 // FAPKIT_BENCH_DIR chooses where the generated files go (default: the temp folder).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -33,6 +32,7 @@
 #include "fapkit/streams/fap_summary.hpp"
 #include "fapkit/streams/fap_validate.hpp"
 #include "fapkit/streams/fap_writer.hpp"
+#include "bench_files.hpp"
 #include "generated_frames.hpp"
 
 namespace fs = std::filesystem;
@@ -208,15 +208,12 @@ void run_core(benchmark::State& state, const NamedCore* core) {
   state.counters["peak_RSS_MiB"] = peak_kib / 1024;
 }
 
-// In the child: one core on the generated inputs, then its peak RSS (KiB) on stdout.
+// In the child: one core on the generated inputs, then its peak RSS (KiB) and frames on stdout.
 int run_in_child(const std::string& name, long long frames) {
   for (const NamedCore& core : cores()) {
     if (name != core.name) continue;
     core.run(inputs_for(core.inputs, frames));
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    std::printf("%ld\n", usage.ru_maxrss);
-    return 0;
+    return bench::print_peak(frames);  // the parent reads the peak
   }
   std::fprintf(stderr, "no core named %s\n", name.c_str());
   return 2;
@@ -234,10 +231,5 @@ int main(int argc, char** argv) {
   };
   rows(benchmark::RegisterBenchmark("wc -w", wc_words));
   for (const NamedCore& core : cores()) rows(benchmark::RegisterBenchmark(core.name, run_core, &core));
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  bench::remove_own_bench_dir();
-  return 0;
+  return bench::run_benchmarks(argc, argv);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // What the benchmarks share: the folder their generated files go to, and the frames they
 // feed on (every low-level FAP set, random values).
+#include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -28,6 +29,17 @@ inline std::filesystem::path bench_dir() {
 
 inline void remove_own_bench_dir() {
   if (!std::getenv("FAPKIT_BENCH_DIR")) std::filesystem::remove_all(bench_dir());
+}
+
+// What a benchmark's main does after its own options: run what is registered, then remove this
+// run's generated files.
+inline int run_benchmarks(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  remove_own_bench_dir();
+  return 0;
 }
 
 inline FapFrame random_frame(long long number, std::mt19937& random, int largest_value) {
