@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,14 +95,11 @@ const std::vector<NamedCore>& cores() {
        }},
       {"convert --fps 50", 1,
        [](auto& in) {  // as the command does it with a file: a pass for the time base, then streaming
-         const bool milliseconds = millisecond_frames_of(in[0]);
-         FapReader reader(in[0]);
-         FapWriter writer(output_file("fap"), resampled_header(reader.header(), 50));
-         Resampler resampler(reader.header().fps, milliseconds, 50, [&](const FapFrame& frame) { writer.write(frame); });
-         FapFrame frame;
-         while (reader.next(frame)) resampler.add(frame);
-         resampler.finish();
-         writer.finish();
+         std::optional<FapWriter> writer;
+         resample_file(
+             in[0], 50, {}, [&](const FapHeader& header) { writer.emplace(output_file("fap"), header); },
+             [&](const FapFrame& frame) { writer->write(frame); });
+         writer->finish();
        }},
       {"compare A B", 2, [](auto& in) { benchmark::DoNotOptimize(compare_fap_files(in[0], in[1]).max_difference); }},
       {"fap2fdt --apex (choice)", 1,

@@ -3,6 +3,7 @@
 // a file is read twice (the first pass finds whether its frame numbers are milliseconds);
 // standard input, which cannot be read twice, is held compactly (fap_frame_store.hpp).
 #include <memory>
+#include <optional>
 
 #include "command.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -33,14 +34,11 @@ int convert(const ConvertOptions& o) {
     return 0;
   }
   if (o.fps) {
-    const bool milliseconds = millisecond_frames_of(o.input);
-    FapReader reader(o.input, read);
-    FapWriter writer(o.output, resampled_header(reader.header(), *o.fps), write);
-    Resampler resampler(reader.header().fps, milliseconds, *o.fps, [&](const FapFrame& frame) { writer.write(frame); });
-    FapFrame frame;
-    while (reader.next(frame)) resampler.add(frame);
-    resampler.finish();
-    writer.finish();
+    std::optional<FapWriter> writer;
+    resample_file(
+        o.input, *o.fps, read, [&](const FapHeader& header) { writer.emplace(o.output, header, write); },
+        [&](const FapFrame& frame) { writer->write(frame); });
+    writer->finish();
     return 0;
   }
   FapReader reader(o.input, read);

@@ -218,13 +218,12 @@ TEST_CASE("the compact store gives back every corpus frame exactly; resampling f
       CHECK(streamed == whole);
       // A frame at a time from the reader, as fapkit convert --fps reads a file.
       std::vector<FapFrame> read;
-      FapReader reader(path.string());
-      Resampler resampler(reader.header().fps, millisecond_frames_of(path.string()), fps,
-                          [&](const FapFrame& frame) { read.push_back(frame); });
-      FapFrame frame;
-      while (reader.next(frame)) resampler.add(frame);
-      resampler.finish();
+      FapHeader header;
+      resample_file(
+          path.string(), fps, {}, [&](const FapHeader& h) { header = h; },
+          [&](const FapFrame& frame) { read.push_back(frame); });
       CHECK(read == whole);
+      CHECK(header.fps == fps);
     }
   }
 }

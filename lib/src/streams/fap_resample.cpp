@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "fapkit/core/error.hpp"
-#include "fapkit/streams/fap_reader.hpp"
 
 namespace fapkit {
 namespace {
@@ -114,6 +113,18 @@ bool millisecond_frames_of(const std::string& path) {
   while (reader.next(frame)) {
   }
   return reader.dialect().millisecond_frames;
+}
+
+void resample_file(const std::string& path, double fps, const ReadOptions& read,
+                   const std::function<void(const FapHeader&)>& start, const Resampler::Emit& emit) {
+  if (path == "-") throw InvalidArgument({path}, "standard input cannot be read twice: resample a stored stream of it");
+  const bool milliseconds = millisecond_frames_of(path);
+  FapReader reader(path, read);
+  Resampler resampler(reader.header().fps, milliseconds, fps, emit);
+  start(resampled_header(reader.header(), fps));
+  FapFrame frame;
+  while (reader.next(frame)) resampler.add(frame);
+  resampler.finish();
 }
 
 }  // namespace fapkit

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fapkit/streams/fap_frame_store.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 #include "fapkit/streams/fap_timing.hpp"
 #include "fapkit/streams/fap_unmasked.hpp"
@@ -62,5 +63,12 @@ class Resampler {
 // Whether a stream file's frame numbers are millisecond timestamps: one pass of the reader,
 // without its warnings (FapDialect::millisecond_frames). Throws what the reader throws.
 bool millisecond_frames_of(const std::string& path);
+
+// A stream file resampled in constant memory: millisecond_frames_of, then the file read again a
+// frame at a time (its warnings to read.warnings) through a Resampler. `start` gets the
+// resampled header before the first frame reaches emit. Not for standard input, which cannot
+// be read twice (InvalidArgument): resample a StoredFapStream of it.
+void resample_file(const std::string& path, double fps, const ReadOptions& read,
+                   const std::function<void(const FapHeader&)>& start, const Resampler::Emit& emit);
 
 }  // namespace fapkit
