@@ -52,6 +52,9 @@ inline const std::vector<MalformedLandmarks>& malformed_landmark_files() {
     // pose_Rx and pose_Ry without pose_Rz (a fuzz finding: the reader read the missing column).
     std::string half_pose = "frame, timestamp, confidence, success, pose_Tx, pose_Ty, pose_Tz, pose_Rx, pose_Ry, x_0, y_0\n";
     half_pose += "1, 0, 0.9, 1, 0, 0, 500, 0.1, 0.2, 100, 200\n";
+    // A frame number no integer holds (a fuzz finding: it was cast to long long).
+    std::string huge_frame = line;
+    huge_frame.replace(0, huge_frame.find(','), "1e58");
     std::string no_points;
     for (const char* name : {"frame", "timestamp", "confidence", "success"}) no_points += std::string(no_points.empty() ? "" : ", ") + name;
 
@@ -88,6 +91,7 @@ inline const std::vector<MalformedLandmarks>& malformed_landmark_files() {
         {"string.json", "[{\"x\": 0.1, \"y\": \"0.2\"}]", "expected a number for \"y\", found a string", 1},
         {"mesh.pbtxt", mediapipe_text(mesh, 640, 480), "470 landmarks: no layout has that many", 2352},
         {"half_pose.csv", half_pose, "the head pose's columns are incomplete", 1},
+        {"huge_frame.csv", header + huge_frame, "frame '1e58' is out of range", 2},
         {"order.csv", "frame,fp,x,y\n3,3.5,1,0\n2,3.6,-1,0\n", "frame 2 after frame 3", 3},
     };
   }();

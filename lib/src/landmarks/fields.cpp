@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "core/text_input.hpp"
 
 namespace fapkit::detail {
@@ -34,6 +36,14 @@ double number_field(const Field& field, const std::string& file, int line, std::
   if (auto value = parse_double(field.text)) return *value;
   throw ParseError({file, line, field.column},
                    fmt::format("expected a number for {}, found {}", what, field.text.empty() ? "nothing" : shown(field.text)));
+}
+
+long long count_field(const Field& field, const std::string& file, int line, std::string_view what) {
+  constexpr double largest = 9007199254740992.0;  // 2^53
+  const double value = number_field(field, file, line, what);
+  if (!(std::abs(value) <= largest))
+    throw ParseError({file, line, field.column}, fmt::format("{} {} is out of range", what, shown(field.text)));
+  return static_cast<long long>(value);
 }
 
 }  // namespace fapkit::detail

@@ -23,5 +23,8 @@ void split_fields(std::string_view line, std::vector<Field>& fields);
 void warn(const WarningSink& sink, const char* code, SourceLocation where, std::string message);
 
 double number_field(const Field& field, const std::string& file, int line, std::string_view what);
+// A number that counts (a frame number, a face id): its integer part. Values beyond +-2^53, where
+// doubles stop holding every integer, are refused like a number that is not one.
+long long count_field(const Field& field, const std::string& file, int line, std::string_view what);
 
 }  // namespace fapkit::detail

@@ -125,12 +125,12 @@ bool OpenFaceRows::decode(const std::vector<Field>& row, int line, LandmarkFrame
   if (confidence_ != none && number(row, confidence_, line) < options_.min_confidence)
     return skip(line, skipped_confidence_), false;
   if (face_id_ != none) {
-    const auto face = static_cast<long long>(number(row, face_id_, line));
+    const long long face = count_field(row[std::size_t(face_id_)], file_, line, names_[std::size_t(face_id_)]);
     if (face_ && *face_ != face) return skip(line, skipped_faces_), false;
     face_ = face;
   }
   frame.where = {file_, line, 0};
-  frame.number = frame_ != none ? static_cast<long long>(number(row, frame_, line)) : 0;
+  frame.number = frame_ != none ? count_field(row[std::size_t(frame_)], file_, line, names_[std::size_t(frame_)]) : 0;
   frame.time = timestamp_ != none ? std::optional<double>(number(row, timestamp_, line)) : std::nullopt;
   auto vector = [&](const std::array<int, 3>& columns) {
     return Vec3{number(row, columns[0], line), number(row, columns[1], line), number(row, columns[2], line)};
