@@ -1,6 +1,8 @@
 // fapkit fdt show FILE [--format table|csv|xml]
 // fapkit fdt mean A.fdt B.fdt ... -o OUT [--format ...]
 // fapkit fdt compare A B [--face FACE] [--regions FILE] [--tolerance T]
+// fapkit fdt apply TABLE LANDMARKS -o OUT [--intensity X] [--layout L]: a landmark set deformed
+//   by a table, written in the format it was read in
 #include <fmt/core.h>
 
 #include <memory>
@@ -10,7 +12,12 @@
 
 #include "command.hpp"
 #include "fapkit/conversion/evaluation.hpp"
+#include "fapkit/core/io.hpp"
+#include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/landmark_input.hpp"
+#include "fapkit/landmarks/landmark_writer.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "landmark_options.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -28,6 +35,10 @@ struct FdtOptions {
   std::optional<double> tolerance;
   bool fap_points = false;
   ModelOptions model;
+  std::string landmarks;
+  double intensity = 1;
+  std::optional<std::string> layout;
+  std::string image_size;
 };
 
 const std::vector<std::string> format_names{"table", "csv", "xml"};
@@ -67,6 +78,19 @@ int compare(const FdtOptions& options) {
   return 0;
 }
 
+int apply(const FdtOptions& options) {
+  const Fdt table = read_fdt(options.file);
+  LandmarkInput input;
+  input.read.warnings = print_warning;
+  input.read.frontalise = false;  // the set is written back as the file holds it
+  input.layout = options.layout;
+  if (!options.image_size.empty()) input.read.image_size = parse_image_size(options.image_size);
+  const LandmarkFileSet set = read_landmark_set(options.landmarks, input);
+  const LandmarkFrame moved = apply_fdt(table, set.frame, set.layout, options.intensity);
+  write_file_atomic(options.output, format_landmarks(moved, set.format, {input.read.image_size}));
+  return 0;
+}
+
 Action setup_fdt(CLI::App& command) {
   command.require_subcommand(1);
   auto options = std::make_shared<FdtOptions>();
@@ -93,14 +117,29 @@ Action setup_fdt(CLI::App& command) {
   compare_command->add_flag("--fap-points", options->fap_points, "Only points that an in-plane FAP moves");
   options->model.add_to(*compare_command);
 
+  CLI::App* apply_command = command.add_subcommand(
+      "apply", "A landmark set deformed by a table (expression synthesis on a person's own landmarks), written in "
+               "the format it was read in");
+  apply_command->add_option("TABLE", options->file, "The table (.fdt, .csv, .txt)")->required();
+  apply_command->add_option("LANDMARKS", options->landmarks, "A landmark file (.pts, CK+ text, OpenFace CSV, MediaPipe, "
+                                                             "feature-point CSV); a sequence gives its first set")
+      ->required();
+  apply_command->add_option("-o,--output", options->output, "Where to write the deformed set; - is standard output")
+      ->required();
+  apply_command->add_option("--intensity", options->intensity, "How much of the table: 0 neutral, 1 the table as it is")
+      ->capture_default_str();
+  add_layout_option(*apply_command, options->layout);
+  add_image_size_option(*apply_command, options->image_size);
+
   return [=]() -> int {
+    if (apply_command->parsed()) return apply(*options);
     if (show_command->parsed()) return show(*options);
     if (compare_command->parsed()) return compare(*options);
     return mean(*options);
   };
 }
 
-const Registration registration{"fdt", "Facial Deformation Tables: show, mean, compare", setup_fdt};
+const Registration registration{"fdt", "Facial Deformation Tables: show, mean, compare, apply", setup_fdt};
 
 }  // namespace
 

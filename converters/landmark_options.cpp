@@ -9,9 +9,7 @@
 #include "model_options.hpp"
 
 namespace fapkit::cli {
-namespace {
 
-// "1280x720" as a size; nullopt when it is not one.
 std::optional<ImageSize> parse_image_size(const std::string& text) {
   double width = 0, height = 0;
   char x = 0, rest = 0;
@@ -21,7 +19,12 @@ std::optional<ImageSize> parse_image_size(const std::string& text) {
   return ImageSize{width, height};
 }
 
-}  // namespace
+void add_image_size_option(CLI::App& command, std::string& image_size) {
+  command.add_option("--image-size", image_size, "MediaPipe: the image's WIDTHxHEIGHT in pixels (e.g. 1280x720)")
+      ->check(CLI::Validator(
+          [](std::string& text) { return parse_image_size(text) ? std::string() : "expected WIDTHxHEIGHT, e.g. 1280x720"; },
+          "WxH"));
+}
 
 void add_layout_option(CLI::App& command, std::optional<std::string>& layout) {
   command.add_option("--layout", layout,
@@ -40,11 +43,8 @@ void LandmarkOptions::add_to(CLI::App& command) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   command.add_flag("--2d", flat, "OpenFace: the 2D image landmarks, not the frontalised 3D ones");
-  command.add_option("--image-size", image_size, "MediaPipe: the image's WIDTHxHEIGHT in pixels (e.g. 1280x720)")
-      ->check(CLI::Validator(
-          [](std::string& text) { return parse_image_size(text) ? std::string() : "expected WIDTHxHEIGHT, e.g. 1280x720"; },
-          "WxH"));
-  add_fold_option(command, min_jacobian);
+  add_image_size_option(command, image_size);
+  regularisation.add_to(command);
 }
 
 LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
@@ -61,7 +61,7 @@ LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
 LandmarkFitOptions LandmarkOptions::fit() const {
   LandmarkFitOptions options;
   options.pupils = pupils == "neutral" ? PupilSource::neutral : PupilSource::own;
-  options.fit.min_jacobian = min_jacobian;
+  options.fit = regularisation.apply(options.fit);
   return options;
 }
 

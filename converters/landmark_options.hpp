@@ -9,11 +9,15 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "model_options.hpp"
 
 namespace fapkit::cli {
 
 // --layout alone, for commands that take no other landmark option.
 void add_layout_option(CLI::App& command, std::optional<std::string>& layout);
+// --image-size WxH (MediaPipe's fractions), and its parse: nullopt when the text is no size.
+void add_image_size_option(CLI::App& command, std::string& image_size);
+std::optional<ImageSize> parse_image_size(const std::string& text);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
@@ -21,7 +25,7 @@ struct LandmarkOptions {
   double min_confidence = LandmarkReadOptions{}.min_confidence;
   bool flat = false;
   std::string image_size;
-  std::optional<double> min_jacobian;
+  FitRegularisationOptions regularisation;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.

@@ -26,13 +26,21 @@ struct ModelOptions {
   std::string describe_face(const Face& loaded) const;
 };
 
-// --min-jacobian X: FitOptions::min_jacobian, for the commands that fit tables.
-void add_fold_option(CLI::App& command, std::optional<double>& min_jacobian);
+// --min-jacobian X | --exact: the fold bound, or the paper's plain least squares, for the
+// commands that fit tables.
+struct FitRegularisationOptions {
+  std::optional<double> min_jacobian;
+  bool exact = false;
 
-// --shared-points, --min-jacobian: how FAP -> FDT fits (fap2fdt, roundtrip).
+  void add_to(CLI::App& command);
+  // The options with these applied.
+  FitOptions apply(FitOptions options) const;
+};
+
+// --shared-points, --min-jacobian, --exact: how FAP -> FDT fits (fap2fdt, roundtrip).
 struct FitCommandOptions {
   bool shared_points = false;
-  std::optional<double> min_jacobian;
+  FitRegularisationOptions fit;
 
   void add_to(CLI::App& command);
   ConvertOptions convert_options() const;

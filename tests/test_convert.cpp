@@ -24,6 +24,13 @@ RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& to_fdt) {
 }
 
 // A frame with every representable FAP of the default face set to a spread of values.
+// The paper's plain least squares: the algebra of the round trip, without the fold bound.
+ConvertOptions exact_fits() {
+  ConvertOptions options;
+  options.fit = options.fit.exact();
+  return options;
+}
+
 FapFrame busy_frame() {
   FapFrame frame;
   int k = 0;
@@ -106,17 +113,28 @@ TEST_CASE("intensity is exactly linear: blending the table scales every FAP valu
 }
 
 TEST_CASE("FAP -> FDT -> FAP is exact on a frame that sets every representable FAP") {
-  FapToFdtConverter converter(default_rig());
+  FapToFdtConverter converter(default_rig(), exact_fits());
   FapFrame frame = busy_frame();
   RoundTrip trip = round_trip(frame, converter);
   REQUIRE(trip.rows.size() == default_rig().representable_faps().size());
   CHECK(trip.relative_error() < 1e-9);
+  // The frame's jumble of lip values turns the upper lip inside out between its points: by
+  // default that fit is held to the fold bound, and says so.
+  const FrameFdt bounded = FapToFdtConverter(default_rig()).convert(frame);
+  CHECK(bounded.report[11].fold_limited());
+  CHECK(bounded.report[11].min_jacobian >= default_min_jacobian - 1e-9);
+  const auto warning = fold_warning(bounded, {"busy"});
+  REQUIRE(warning);
+  CHECK(warning->code == "W-FIT-FOLD");
+  CHECK(warning->message.find("region 12") != std::string::npos);
+  CHECK_FALSE(fold_warning(FapToFdtConverter(default_rig()).convert(FapFrame{}), {"still"}));
+  CHECK(round_trip(frame, FapToFdtConverter(default_rig())).relative_error() < 0.1);
 }
 
 TEST_CASE("shared points pull a region toward its neighbour: off by default, and why") {
   FapFrame frame = busy_frame();
-  FapToFdtConverter owned(default_rig());
-  ConvertOptions with_shared;
+  FapToFdtConverter owned(default_rig(), exact_fits());
+  ConvertOptions with_shared = exact_fits();
   with_shared.use_shared_points = true;
   FapToFdtConverter shared(default_rig(), with_shared);
   CHECK(round_trip(frame, owned).relative_error() < 1e-9);
@@ -134,12 +152,18 @@ TEST_CASE("the bulk path gives the same maps as the reported one, whatever the m
   FapFrame sparse;
   sparse.set(3, 120);
   sparse.set(59, -40);
-  for (const FapFrame* frame : {&busy, &sparse, &busy}) CHECK(converter.convert_table(*frame) == converter.convert(*frame).table);
+  // The same maps; the bulk path leaves the reference out.
+  for (const FapFrame* frame : {&busy, &sparse, &busy}) {
+    Fdt reported = converter.convert(*frame).table;
+    CHECK(has_reference(reported));
+    reported.reference = {};
+    CHECK(converter.convert_table(*frame) == reported);
+  }
 }
 
 TEST_CASE("the fast path agrees with applying the FAPs to the face and normalising") {
   const Face& face = default_face();
-  FapToFdtConverter converter(default_rig());
+  FapToFdtConverter converter(default_rig(), exact_fits());
   FapFrame frame = busy_frame();
   DisplacedFace moved = apply_faps(default_rig(), frame);
   PupilFrame pupils = pupil_frame(face);

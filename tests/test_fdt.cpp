@@ -198,6 +198,29 @@ TEST_CASE("provenance (version 2) round-trips through XML; tables without it sta
   CHECK_FALSE(parse_fitted_points("sparse").has_value());
 }
 
+TEST_CASE("the reference neutral (version 3) round-trips through XML; versions 1 and 2 read without one") {
+  Fdt table = random_table(2, true);
+  table.reference[11] = {{"8.1", {0.0, -1.9}}, {"8.5", {-0.31, -1.97}}, {"ibug68:50", {-0.1, -1.93}}};
+  table.reference[0] = {{"4.2", {-0.25, 0.61}}};
+  CHECK(has_reference(table));
+  const std::string xml = format_fdt(table, FdtFormat::xml);
+  CHECK(xml.find(R"(<fdt version="3")") != std::string::npos);
+  CHECK(xml.find(R"(<point name="ibug68:50" x="-0.1" y="-1.93" />)") != std::string::npos);
+  CHECK(parse_fdt(xml, "t.fdt") == table);
+  // CSV and the text table hold maps only.
+  CHECK_FALSE(has_reference(parse_fdt(format_fdt(table, FdtFormat::csv), "t.csv")));
+  // A version 1 file (Table I) has none: its maps apply as they are.
+  CHECK_FALSE(has_reference(read_fdt(smile_path())));
+  // The mean keeps a reference where every table names the same points, and averages them.
+  Fdt other = table;
+  other.reference[11][0].position = {0.2, -2.1};
+  other.reference[0].clear();
+  const Fdt mean = mean_fdt({table, other});
+  CHECK(mean.reference[11][0].position.x == doctest::Approx(0.1));
+  CHECK(mean.reference[11][0].position.y == doctest::Approx(-2.0));
+  CHECK(mean.reference[0].empty());
+}
+
 TEST_CASE("write_fdt and read_fdt go by the extension") {
   const TempDir dir;
   const Fdt table = random_table(3, true);
@@ -311,7 +334,10 @@ TEST_CASE("bad tables: exit 1, the file and the line or element named, no output
       {"missing-b6.fdt", replace_once(xml, R"( b6="0.004")", ""), ":13:3:", R"(<region number="8">: parameter b6 is missing)"},
       {"not-a-number.fdt", replace_once(xml, R"(a4="1.070")", R"(a4="1.07x")"), ":8:3:", R"(a4="1.07x" is not a number)"},
       {"empty-value.fdt", replace_once(xml, R"(a4="1.070")", R"(a4="")"), ":8:3:", R"(a4="" is not a number)"},
-      {"version-3.fdt", replace_once(xml, R"(version="1")", R"(version="3")"), ":5:1:", R"(version "3" is not supported (this build reads versions 1 to 2))"},
+      {"version-4.fdt", replace_once(xml, R"(version="1")", R"(version="4")"), ":5:1:", R"(version "4" is not supported (this build reads versions 1 to 3))"},
+      {"v2-point.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), R"(b6="0.004"/>)", R"(b6="0.004"><point name="8.4" x="0" y="0"/></region>)"), ":13:", "<point> needs version 3 (this file says version 2)"},
+      {"point-twice.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="3")"), R"(b6="0.004"/>)", R"(b6="0.004"><point name="8.4" x="0" y="0"/><point name="8.4" x="1" y="0"/></region>)"), ":13:", R"(point "8.4" is given twice in one region)"},
+      {"point-no-y.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="3")"), R"(b6="0.004"/>)", R"(b6="0.004"><point name="8.4" x="0"/></region>)"), ":13:", "y"},
       {"v1-points.fdt", replace_once(xml, R"(subjects="12")", R"(subjects="12" points="fap")"), ":5:1:", "the attribute points needs version 2"},
       {"v1-source.fdt", replace_once(xml, "</fdt>", R"(<source id="a"/></fdt>)"), ":22:", "<source> needs version 2"},
       {"bad-points.fdt", replace_once(replace_once(xml, R"(version="1")", R"(version="2")"), R"(subjects="12")", R"(subjects="12" points="some")"), ":5:1:", R"(points "some" is neither "fap" nor "dense")"},

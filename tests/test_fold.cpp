@@ -130,14 +130,17 @@ TEST_CASE("min_jacobian in a fit: a lip that folds between its rows is damped to
   for (std::size_t i = 3; i < 6; ++i) moved[i] = moved[i] + Vec2{0, 0.06 * std::abs(lip[i].x)};
   const std::vector<Vec2> hull = convex_hull(lip);
 
-  const FitResult plain = fit_quadratic_map(lip, moved);
+  // The paper's least squares, with the fold bound alone (the lip's two rows are a thin band,
+  // which by default is a line).
+  FitOptions paper = FitOptions{}.exact();
+  const FitResult plain = fit_quadratic_map(lip, moved, paper);
   REQUIRE(plain.model == FitModel::quadratic);
   CHECK(plain.rms_residual < 1e-12);
   CHECK(plain.min_jacobian < 0);
   CHECK(plain.damping == 0);
   CHECK(plain.min_jacobian == doctest::Approx(min_jacobian(plain.map, hull).value));
 
-  FitOptions options;
+  FitOptions options = paper;
   options.min_jacobian = 0.25;
   const QuadraticFitter fitter(lip, options);
   const FitResult damped = fitter.fit(moved);
@@ -150,8 +153,8 @@ TEST_CASE("min_jacobian in a fit: a lip that folds between its rows is damped to
   CHECK(fitter.solve(moved) == damped.map);
 }
 
-TEST_CASE("min_jacobian in a fit: no change where the fit does not fold, nor where the points turn over") {
-  FitOptions options;
+TEST_CASE("min_jacobian in a fit: no change where the fit does not fold; points that turn over are unfolded") {
+  FitOptions options = FitOptions{}.exact();
   options.min_jacobian = 0.25;
   // Points moved by a gentle quadratic map: recovered exactly, undamped.
   QuadraticMap gentle;
@@ -160,23 +163,26 @@ TEST_CASE("min_jacobian in a fit: no change where the fit does not fold, nor whe
   const std::vector<Vec2> spread{{-1, 0}, {1, 0}, {0, 1}, {0, -1}, {0.7, 0.6}, {-0.5, -0.8}, {0.3, -0.4}};
   const FitResult kept = QuadraticFitter(spread, options).fit(gentle.apply(spread));
   CHECK(kept.damping == 0);
-  CHECK(kept.map == QuadraticFitter(spread).fit(gentle.apply(spread)).map);
+  CHECK(kept.map == QuadraticFitter(spread, FitOptions{}.exact()).fit(gentle.apply(spread)).map);
 
-  // The inner row jumps above the outer one: the points themselves turn over, so no map near
-  // them keeps the bound; the fit stays the plain one.
+  // The inner row jumps above the outer one: the points themselves turn over, so no damping keeps
+  // the bound; the affine limit's linear part is eased toward the points' similarity until it holds.
   std::vector<Vec2> over = lip;
   for (std::size_t i = 3; i < 6; ++i) over[i] = over[i] + Vec2{0, 0.3};
   const FitResult turned = QuadraticFitter(lip, options).fit(over);
   CHECK(turned.damping == 0);
-  CHECK(turned.min_jacobian < 0.25);
-  CHECK(turned.map == QuadraticFitter(lip).fit(over).map);
+  CHECK(turned.unfolding > 0);
+  CHECK(turned.min_jacobian >= 0.25);
+  CHECK(turned.min_jacobian < 0.25 + 1e-6);
+  CHECK(QuadraticFitter(lip, FitOptions{}.exact()).fit(over).min_jacobian < 0);
 
-  // Affine models (3-5 points) have a constant determinant: left alone.
+  // Affine models (3-5 points) have a constant determinant: a mirror is unfolded the same way.
   const std::vector<Vec2> three{{0, 0}, {1, 0}, {0, 1}};
   const std::vector<Vec2> flipped{{0, 0}, {-1, 0}, {0, 1}};
   const FitResult affine = QuadraticFitter(three, options).fit(flipped);
   CHECK(affine.model == FitModel::affine);
-  CHECK(affine.min_jacobian == doctest::Approx(-1));
+  CHECK(affine.min_jacobian >= 0.25);
+  CHECK(affine.unfolding > 0);
   CHECK(affine.damping == 0);
 }
 

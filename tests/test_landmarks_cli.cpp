@@ -5,7 +5,11 @@
 
 #include <algorithm>
 
+#include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/landmark_input.hpp"
+#include "fapkit/landmarks/landmark_writer.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "landmark_faces.hpp"
 #include "landmark_malformed.hpp"
 #include "landmark_track.hpp"
 #include "support.hpp"
@@ -44,7 +48,7 @@ TEST_CASE("landmarks2fdt: a pair of files in two formats, a fit report, a table"
                                       (dir / "smile.fdt").string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(contains(r.err, "region points rank  condition  rms residual  min det J  model"));
+  CHECK(contains(r.err, "region points rank  condition  rms residual  min det J      ridge  model"));
   CHECK(contains(r.err, "layout ibug68"));
   const Fdt table = read_fdt((dir / "smile.fdt").string());
   CHECK(table.expression == "smile68");
@@ -55,7 +59,7 @@ TEST_CASE("landmarks2fdt: a pair of files in two formats, a fit report, a table"
   CHECK(!fs::exists(dir / "x.fdt"));
 }
 
-TEST_CASE("landmarks2fdt --layout FILE: a user's layout with true pupils recovers Table I") {
+TEST_CASE("landmarks2fdt --layout FILE --exact: a user's layout with true pupils recovers Table I") {
   TempDir dir;
   write_text(dir / "pupils70.xml", layout_with_pupils());
   const LandmarkLayout& layout = builtin_layout("ibug68");
@@ -64,7 +68,7 @@ TEST_CASE("landmarks2fdt --layout FILE: a user's layout with true pupils recover
   write_text(dir / "n.pts", pts_text(with_pupils(present(neutral), default_face()), {}, 12));
   write_text(dir / "s.pts", pts_text(with_pupils(present(smiling), default_face()), {}, 12));
   const CommandResult r = run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "--layout",
-                                      (dir / "pupils70.xml").string(), "-o", (dir / "t.fdt").string(), "-q"});
+                                      (dir / "pupils70.xml").string(), "-o", (dir / "t.fdt").string(), "-q", "--exact"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Fdt table = read_fdt((dir / "t.fdt").string());
@@ -216,4 +220,57 @@ TEST_CASE("render draws landmark files: every point in its region's colour, the 
   CHECK(contains(read_text(dir / "track.svg"), "set 75 (frame 76, line 77)"));
   CHECK(run_fapkit({"render", sample_track(), "--apex", "-o", (dir / "apex.svg").string()}).exit_code == 2);
   CHECK(!fs::exists(dir / "apex.svg"));
+}
+
+TEST_CASE("fdt apply: every landmark format is written back in its own format, deformed by the table") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  // The default face's 68 landmarks in pixels of a 400x400 image.
+  LandmarkFrame neutral = ibug68_on(default_face());
+  for (auto& p : neutral.points) p = Vec2{200 + 2.5 * p->x, -(260 - 2.5 * p->y)};
+  const LandmarkFrame expected = apply_fdt(table_one(), neutral, layout, 0.5);
+  const TempDir dir;
+  write_text(dir / "smile.fdt", read_text(source_dir() / "samples/smile.fdt"));
+  const LandmarkWriteOptions image{ImageSize{400, 400}};
+  for (const auto& [format, name] : std::vector<std::pair<LandmarkFormat, std::string>>{
+           {LandmarkFormat::pts, "in.pts"},
+           {LandmarkFormat::xy, "in_landmarks.txt"},
+           {LandmarkFormat::openface, "in.csv"},
+           {LandmarkFormat::mediapipe_json, "in.json"},
+           {LandmarkFormat::mediapipe_text, "in.pbtxt"}}) {
+    INFO(to_string(format));
+    write_text(dir / name, format_landmarks(neutral, format, image));
+    const std::string out = (dir / ("out-" + name)).string();
+    std::vector<std::string> args{"fdt", "apply", (dir / "smile.fdt").string(), (dir / name).string(), "-o", out,
+                                  "--intensity", "0.5"};
+    if (format == LandmarkFormat::mediapipe_json || format == LandmarkFormat::mediapipe_text)
+      args.insert(args.end(), {"--image-size", "400x400"});
+    const CommandResult result = run_fapkit(args);
+    REQUIRE_MESSAGE(result.exit_code == 0, result.err);
+    LandmarkInput input;
+    input.read.frontalise = false;
+    input.read.image_size = ImageSize{400, 400};
+    const LandmarkFileSet back = read_landmark_set(out, input);
+    CHECK(back.format == format);
+    double worst = 0;
+    for (std::size_t i = 0; i < expected.points.size(); ++i) worst = std::max(worst, norm(*back.frame.points[i] - *expected.points[i]));
+    CHECK(worst < 1e-6);
+  }
+  // Feature-point CSVs: in fapkit's frame, present points only.
+  const LandmarkFrame fp = [] {
+    LandmarkFrame frame;
+    frame.points.assign(feature_point_count, std::nullopt);
+    for (int i = 0; i < feature_point_count; ++i)
+      if (const auto& p = default_face().points[std::size_t(i)]) frame.points[std::size_t(i)] = frontal(*p);
+    return frame;
+  }();
+  write_text(dir / "fp.csv", format_landmarks(fp, LandmarkFormat::fp_csv));
+  const CommandResult result = run_fapkit({"fdt", "apply", (dir / "smile.fdt").string(), (dir / "fp.csv").string(), "-o",
+                                           (dir / "fp-out.csv").string()});
+  REQUIRE_MESSAGE(result.exit_code == 0, result.err);
+  CHECK(read_text(dir / "fp-out.csv").rfind("fp,x,y\n", 0) == 0);
+  // Bad input: no output file.
+  const CommandResult bad = run_fapkit({"fdt", "apply", (dir / "smile.fdt").string(), (dir / "smile.fdt").string(), "-o",
+                                        (dir / "never.pts").string()});
+  CHECK(bad.exit_code == 1);
+  CHECK_FALSE(fs::exists(dir / "never.pts"));
 }

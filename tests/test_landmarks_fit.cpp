@@ -62,10 +62,13 @@ constexpr int dense_regions[] = {10, 11, 12, 13};  // six or more 68-point landm
 
 }  // namespace
 
+// The paper's plain least squares (--exact).
+const LandmarkFitOptions exact_fit{.fit = LandmarkFitOptions{}.fit.exact()};
+
 TEST_CASE("synthetic truth: Table I comes back to 1e-6 on every region with six or more landmarks") {
   const LandmarkLayout layout = ibug68_with_pupils();
   const Pair pair = smile_pair(default_face(), layout);
-  const FrameFdt fitted = fit_landmark_fdt(pair.neutral, pair.smile, layout);
+  const FrameFdt fitted = fit_landmark_fdt(pair.neutral, pair.smile, layout, exact_fit);
   for (int region = 1; region <= 16; ++region) {
     const RegionFitReport& report = fitted.report[std::size_t(region - 1)];
     CHECK(report.points == members(layout, region).size());
@@ -81,6 +84,16 @@ TEST_CASE("synthetic truth: Table I comes back to 1e-6 on every region with six 
     }
   }
   for (int region : dense_regions) CHECK(fitted.report[std::size_t(region - 1)].points >= 6);
+  // With the default fits the lips, exact quadratic motion, keep a zero ridge and come back as
+  // well; the jaw-line cheeks are lines, of which only the motion along them is kept.
+  const FrameFdt stable = fit_landmark_fdt(pair.neutral, pair.smile, layout);
+  for (int region : {12, 13}) {
+    const RegionFitReport& report = stable.report[std::size_t(region - 1)];
+    CHECK(report.model == FitModel::quadratic);
+    CHECK(report.ridge == 0);
+    CHECK(parameter_error(stable.table.region(region), table_one().region(region)) < 1e-6);
+  }
+  for (int region : {10, 11}) CHECK(stable.report[std::size_t(region - 1)].model == FitModel::line);
 }
 
 TEST_CASE("the same with the 68-point pupil estimate, and with the neutral's pupils") {
@@ -149,7 +162,7 @@ TEST_CASE("noise of 1% of the pupil distance: the error grows smoothly with it")
 TEST_CASE("transfer: the same expression on a face of other proportions gives the same table") {
   const LandmarkLayout layout = ibug68_with_pupils();
   const Pair a = smile_pair(default_face(), layout), b = smile_pair(wide_face(), layout);
-  FrameFdt fa = fit_landmark_fdt(a.neutral, a.smile, layout), fb = fit_landmark_fdt(b.neutral, b.smile, layout);
+  FrameFdt fa = fit_landmark_fdt(a.neutral, a.smile, layout, exact_fit), fb = fit_landmark_fdt(b.neutral, b.smile, layout, exact_fit);
   for (int region : dense_regions) CHECK(parameter_error(fa.table.region(region), fb.table.region(region)) < 1e-6);
   // Two subjects: the mean table, with the std of its parameters.
   fa.table.expression = fb.table.expression = "smile";

@@ -71,9 +71,14 @@ TEST_CASE("a synthetic track onto faces of other proportions: each its own FAPs,
   const FapFrame a = onto_plain.convert(frames[apex]), b = onto_larger.convert(frames[apex]), c = onto_wide.convert(frames[apex]);
   // The larger face is the same face in its pupil frame: the same FAP values.
   for (int fap : plain.representable_faps()) CHECK(b.value(fap) == doctest::Approx(a.value(fap)).epsilon(1e-9));
-  // The wide face gets FAPs of its own...
-  CHECK(std::abs(c.value(53) - a.value(53)) > 5);
-  // ... that move each of its points where the table puts it, to the rounding of FAP values.
+  // The wide face is the default face stretched per region (in its pupil frame: the mouth 1.1
+  // times wider, everything 0.75 times as tall); the table, carried onto it through its
+  // reference neutral, stretches with it. In FAP units, which stretch with the face too, the
+  // lip corners then stretch as much (MW) ...
+  CHECK(c.value(53) == doctest::Approx(a.value(53)).epsilon(1e-6));
+  // ... while the nose tip's sideways bend, measured in the eye-nose height ENS, is 1 / 0.75 as large.
+  CHECK(c.value(64) == doctest::Approx(a.value(64) / 0.75).epsilon(1e-6));
+  // Each FAP moves its point where the carried table puts it, to the rounding of FAP values.
   CHECK(worst_axis_gap(plain, a, table) < 2e-3);
   CHECK(worst_axis_gap(wide, c, table) < 2e-3);
   // FAPs of points the 68 layout does not observe (the cheeks 5.1-5.4) are left out.
@@ -167,10 +172,11 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
   CHECK(plateau.first < plateau.apex);
   CHECK(plateau.last > plateau.apex);
   CHECK(!plateau.cut);
-  // Estimated (corner) pupils: within a few hundredths of Table I on the dense regions.
+  // Estimated (corner) pupils: within a few hundredths of Table I on the lips (the cheeks, jaw-line
+  // landmarks, are lines: they keep only the motion along them, which test_landmarks_fit checks).
   const LandmarkFdtFitter fitter(frames_of(synthetic_track_csv(track, 3))[0], builtin_layout("ibug68"));
   for (const TrackFdt* result : {&apex, &plateau})
-    for (int region : {10, 11, 12, 13}) {
+    for (int region : {12, 13}) {
       double worst = 0;
       for (std::size_t i = 0; i < 68; ++i)
         if (builtin_layout("ibug68").landmarks[i].region == region) {

@@ -101,13 +101,16 @@ TEST_CASE("the default map is the identity and parameters round-trip") {
   CHECK_THROWS_AS(m.apply(points, too_small), InvalidArgument);
 }
 
-TEST_CASE("a known quadratic map is recovered to 1e-9 from exact points") {
+TEST_CASE("a known quadratic map is recovered to 1e-9 from exact points, cross-validated or not") {
   std::mt19937 random(20090701);
+  // These random maps fold inside their points' square: the fold bound would change them.
+  FitOptions unbounded;
+  unbounded.min_jacobian.reset();
   for (int trial = 0; trial < 20; ++trial) {
     const QuadraticMap truth = random_map(random);
     const auto from = random_points(random, 12 + trial);
     const auto to = truth.apply(from);
-    const FitResult fit = fit_quadratic_map(from, to);
+    const FitResult fit = fit_quadratic_map(from, to, trial % 2 == 0 ? unbounded : unbounded.exact());
     CHECK(fit.model == FitModel::quadratic);
     CHECK(fit.rank == 6);
     CHECK(fit.points == from.size());
@@ -254,7 +257,7 @@ TEST_CASE("three to five points fit an affine map; collinear ones the nearest qu
     check_maps_close(fit.map, affine, 1e-12);
   }
   const std::vector<Vec2> line{{-1, -1}, {0, 0}, {2, 2}};
-  const FitResult fit = fit_quadratic_map(line, affine.apply(line));
+  const FitResult fit = fit_quadratic_map(line, affine.apply(line), FitOptions{}.exact());
   CHECK(fit.model == FitModel::minimum_norm);
   CHECK(fit.sum_of_squares < 1e-24);
   for (double p : fit.map.parameters()) CHECK(std::isfinite(p));
@@ -331,8 +334,10 @@ TEST_CASE("max_condition bounds the parameters of a thin band of points and says
     from.push_back({x, -2 + 0.02 * x * x + 0.001 * (i % 2)});
   }
   for (Vec2 p : from) to.push_back(p + Vec2{0.1 * p.x + noise(random), 0.05 + noise(random)});
-  const FitResult free = fit_quadratic_map(from, to);
-  FitOptions options;
+  // The paper's least squares (by default such a band is a line, FitModel::line).
+  const FitResult free = fit_quadratic_map(from, to, FitOptions{}.exact());
+  CHECK(fit_quadratic_map(from, to).model == FitModel::line);
+  FitOptions options = FitOptions{}.exact();
   options.max_condition = 100;
   const FitResult bound = fit_quadratic_map(from, to, options);
   CHECK_FALSE(free.bounded);
@@ -359,4 +364,93 @@ TEST_CASE("model names") {
   CHECK(to_string(FitModel::identity) == "identity");
   CHECK(to_string(FitModel::similarity) == "similarity");
   CHECK(to_string(FitModel::minimum_norm) == "minimum_norm");
+}
+
+TEST_CASE("points along one line get the line model: motion along it, none across, no fold, no blow-up") {
+  // The 68 layout's cheek: jaw-line points on a gentle arc, moved with 2% noise.
+  std::mt19937 random(7);
+  std::normal_distribution<double> noise(0, 0.02);
+  std::vector<Vec2> from, to;
+  for (int i = 0; i < 6; ++i) {
+    const double t = -1 + 0.4 * i;
+    from.push_back({-1.6 + 0.05 * t * t, -0.4 + t});
+    to.push_back(from.back() + Vec2{0.05 + noise(random), 0.1 + 0.03 * t + noise(random)});
+  }
+  const FitResult line = fit_quadratic_map(from, to);
+  CHECK(line.model == FitModel::line);
+  CHECK(line.min_jacobian > 0.9);
+  // A point a unit off the line (where the cheek's feature points are) moves as the line's
+  // nearest points do: the mean motion plus the stretch, nothing that grows across the line.
+  const Vec2 off = line.map.displacement({-0.6, -0.4});
+  CHECK(off.x == doctest::Approx(0.05).epsilon(0.5));
+  CHECK(std::abs(off.y - 0.1) < 0.05);
+  // The paper's plain least squares through the same points extrapolates wildly there.
+  const FitResult exact = fit_quadratic_map(from, to, FitOptions{}.exact());
+  CHECK(exact.model != FitModel::line);
+  CHECK(norm(exact.map.displacement({-0.6, -0.4})) > 3 * norm(off));
+}
+
+TEST_CASE("cross-validation keeps noise-free quadratic motion exact and damps noise") {
+  std::mt19937 random(11);
+  const QuadraticMap truth = random_map(random, 0.1);
+  const std::vector<Vec2> from = random_points(random, 12);
+  std::vector<Vec2> to = truth.apply(from);
+  const FitResult clean = fit_quadratic_map(from, to);
+  CHECK(clean.ridge == 0);
+  CHECK(clean.model == FitModel::quadratic);
+  for (std::size_t k = 0; k < 6; ++k) {
+    CHECK(clean.map.a[k] == doctest::Approx(truth.a[k]).epsilon(1e-9).scale(1));
+    CHECK(clean.map.b[k] == doctest::Approx(truth.b[k]).epsilon(1e-9).scale(1));
+  }
+
+  // Pure noise of 1% of the pupil distance (0.02 units) on a neutral of 10 points, many draws:
+  // the cross-validated second-order terms stay well below the plain fit's.
+  std::normal_distribution<double> noise(0, 0.02);
+  double plain_sum = 0, ridge_sum = 0;
+  for (int draw = 0; draw < 50; ++draw) {
+    const std::vector<Vec2> neutral = random_points(random, 10, {0, -2}, 0.6);
+    std::vector<Vec2> noisy = neutral;
+    for (Vec2& p : noisy) p = p + Vec2{noise(random), noise(random)};
+    const auto second_order = [](const QuadraticMap& m) {
+      return std::sqrt(m.a[0] * m.a[0] + m.a[1] * m.a[1] + m.a[2] * m.a[2] + m.b[0] * m.b[0] + m.b[1] * m.b[1] + m.b[2] * m.b[2]);
+    };
+    plain_sum += second_order(fit_quadratic_map(neutral, noisy, FitOptions{}.exact()).map);
+    const FitResult fitted = fit_quadratic_map(neutral, noisy);
+    ridge_sum += second_order(fitted.map);
+    CHECK(fitted.min_jacobian >= default_min_jacobian);
+  }
+  MESSAGE("mean second-order norm on noise: plain ", plain_sum / 50, ", cross-validated ", ridge_sum / 50);
+  CHECK(ridge_sum < 0.5 * plain_sum);
+}
+
+TEST_CASE("the fold bound holds by default: a region whose points turn over is unfolded, and says so") {
+  // Five points whose targets mirror them (det J = -1 for the affine fit).
+  const std::vector<Vec2> from{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {0.5, 0.4}};
+  std::vector<Vec2> to;
+  for (Vec2 p : from) to.push_back({-p.x, p.y});
+  const FitResult exact = fit_quadratic_map(from, to, FitOptions{}.exact());
+  CHECK(exact.min_jacobian == doctest::Approx(-1));
+  const FitResult bounded = fit_quadratic_map(from, to);
+  CHECK(bounded.model == FitModel::affine);
+  CHECK(bounded.min_jacobian >= default_min_jacobian);
+  CHECK(bounded.min_jacobian < default_min_jacobian + 1e-6);
+  CHECK(bounded.unfolding > 0);
+  CHECK(bounded.fold_limited());
+  // The centroid keeps its least-squares motion.
+  const Vec2 centroid{0.5, 0.48};
+  CHECK(bounded.map.apply(centroid).x == doctest::Approx(exact.map.apply(centroid).x));
+  CHECK(bounded.map.apply(centroid).y == doctest::Approx(exact.map.apply(centroid).y));
+}
+
+TEST_CASE("exact() is the paper's plain least squares: count ladder, no ridge, no bound") {
+  const FitOptions exact = FitOptions{}.exact();
+  CHECK_FALSE(exact.cross_validate);
+  CHECK_FALSE(exact.line_spread);
+  CHECK_FALSE(exact.min_jacobian);
+  const std::vector<Vec2> line{{0, 0}, {1, 0.01}, {2, 0}, {3, 0.01}};
+  CHECK(QuadraticFitter(line, exact).model() == FitModel::affine);
+  CHECK(QuadraticFitter(line).model() == FitModel::line);
+  FitOptions bad;
+  bad.line_spread = 1.5;
+  CHECK_THROWS_AS(QuadraticFitter(line, bad), InvalidArgument);
 }

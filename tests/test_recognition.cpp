@@ -184,10 +184,11 @@ TEST_CASE("fapkit classify --pair: a landmark pair, fitted on every landmark (de
   };
   const std::string neutral = write_points(default_face(), "neutral.csv");
   const std::string sad = write_points(deformed_face(default_rig(), blended(builtin_expression_library().get("sadness"), 0.8)), "sad.csv");
-  const auto result = run_fapkit({"classify", "--format", "csv", "--pair", neutral, sad});
+  const auto result = run_fapkit({"classify", "--format", "csv", "--exact", "--pair", neutral, sad});
   REQUIRE(result.exit_code == 0);
   INFO(result.out);
-  // The pair's table moves the 35 FAP-carried points as the library's sadness at 0.8 does.
+  // The pair's table, fitted by plain least squares, moves the 35 FAP-carried points as the
+  // library's sadness at 0.8 does.
   CHECK(lines_of(result.out).at(1).starts_with(sad + ",sadness,0.0000,0.800,"));
   CHECK(run_fapkit({"classify"}).exit_code == 2);  // no input at all
 }

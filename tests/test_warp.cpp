@@ -125,9 +125,9 @@ TEST_CASE("field: intensity scales the displacement exactly; bad arguments refus
   const DeformationField full(face.anchors(), smile()), half(face.anchors(), smile(), 0.5);
   for (Vec2 q : {Vec2{0.3, -1.2}, Vec2{-0.8, -2.1}, Vec2{1.4, 0.2}, Vec2{0, 1.9}})
     CHECK(norm(half.displacement(q) - 0.5 * full.displacement(q)) < 1e-12);
-  CHECK_THROWS_AS(DeformationField({{{0, 0}, 17}}, Fdt{}), InvalidArgument);
-  CHECK_THROWS_AS(DeformationField({{{0, 0}, 3}}, Fdt{}, 1, {.reach = 0}), InvalidArgument);
-  CHECK_THROWS_AS(DeformationField({{{std::nan(""), 0}, 3}}, Fdt{}), InvalidArgument);
+  CHECK_THROWS_AS(DeformationField({{{0, 0}, 17, ""}}, Fdt{}), InvalidArgument);
+  CHECK_THROWS_AS(DeformationField({{{0, 0}, 3, ""}}, Fdt{}, 1, {.reach = 0}), InvalidArgument);
+  CHECK_THROWS_AS(DeformationField({{{std::nan(""), 0}, 3, ""}}, Fdt{}), InvalidArgument);
   CHECK(DeformationField({}, smile()).displacement({0.2, 0.1}) == Vec2{0, 0});
 }
 
@@ -214,7 +214,8 @@ TEST_CASE("warp: a table and then its fitted inverse give the image back") {
   for (auto& p : carried)
     if (p) p = face.to_pixel(field.apply(face.to_normalised(*p)));
   const LandmarkFrame neutral = frame_of(face.pixels), moved = frame_of(carried);
-  const LandmarkFdtFitter fitter(moved, feature_point_layout(), {.pupils = PupilSource::neutral});
+  const LandmarkFdtFitter fitter(moved, feature_point_layout(),
+                                 {.fit = LandmarkFitOptions{}.fit.exact(), .pupils = PupilSource::neutral});
   const Fdt inverse = fitter.fit_table(neutral);
   const ImageFace moved_face = locate_face(moved, feature_point_layout(), size, size);
   const FaceWarp backward(warped, moved_face, inverse);

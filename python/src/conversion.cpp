@@ -225,7 +225,7 @@ class Rig {
     if (found == converters_.end()) {
       ConvertOptions options;
       options.use_shared_points = shared_points;
-      options.fit.min_jacobian = min_jacobian;
+      if (min_jacobian) options.fit.min_jacobian = *min_jacobian;
       found = converters_.emplace(key, FapToFdtConverter(rig_, options)).first;
     }
     return found->second;

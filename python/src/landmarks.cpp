@@ -67,7 +67,7 @@ py::dict read_set(const std::string& path, const std::optional<std::string>& lay
 py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, const std::optional<std::string>& layout,
                      bool y_down, std::optional<double> min_jacobian) {
   LandmarkFitOptions options;
-  options.fit.min_jacobian = min_jacobian;
+  if (min_jacobian) options.fit.min_jacobian = *min_jacobian;
   const LandmarkFrame from = frame_of(neutral, y_down, "neutral"), to = frame_of(expressive, y_down, "expressive");
   FrameFdt fdt;
   std::string layout_name;

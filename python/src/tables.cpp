@@ -12,7 +12,8 @@ py::list fit_report_to_python(const std::array<RegionFitReport, region_count>& r
                          py::arg("rank") = region.rank, py::arg("condition") = region.condition,
                          py::arg("rms_residual") = region.rms_residual,
                          py::arg("model") = std::string(to_string(region.model)), py::arg("bounded") = region.bounded,
-                         py::arg("min_jacobian") = region.min_jacobian, py::arg("damping") = region.damping));
+                         py::arg("min_jacobian") = region.min_jacobian, py::arg("ridge") = region.ridge,
+                         py::arg("damping") = region.damping, py::arg("unfolding") = region.unfolding));
   return rows;
 }
 

@@ -69,6 +69,9 @@ FaceRig::FaceRig(const Face& face, const RegionSet& regions) {
       if (data->present[at(point)]) data->owned[at(region.number - 1)].push_back(point);
     for (int point : region.shared)
       if (data->present[at(point)]) data->shared[at(region.number - 1)].push_back(point);
+    auto& named = data->named[at(region.number - 1)];
+    for (const auto* points : {&data->owned[at(region.number - 1)], &data->shared[at(region.number - 1)]})
+      for (int point : *points) named.push_back({feature_point_table()[at(point)].id, data->neutral[at(point)]});
   }
   data_ = std::move(data);
 }
@@ -82,15 +85,24 @@ const FaceRig& default_rig() {
   return rig;
 }
 
-Vec2 point_motion(const FaceRig& rig, const Fdt& table, int point) {
-  const int region = rig.regions().owner(point);
-  return region > 0 ? table.region(region).displacement(rig.neutral(point)) : Vec2{};
+RigMotion::RigMotion(const FaceRig& rig, const Fdt& table) : rig_(rig), transfer_(transfer_table(table, rig.named_points())) {}
+
+Vec2 RigMotion::operator()(int point) const {
+  const int region = rig_.regions().owner(point);
+  return region > 0 ? displacement(region, rig_.neutral(point)) : Vec2{};
 }
 
+Vec2 RigMotion::displacement(int region, Vec2 position) const {
+  return transfer_.regions[at(region - 1)].displacement(position);
+}
+
+Vec2 point_motion(const FaceRig& rig, const Fdt& table, int point) { return RigMotion(rig, table)(point); }
+
 RigPoints deformed_points(const FaceRig& rig, const Fdt& table) {
+  const RigMotion motion(rig, table);
   RigPoints moved = rig.neutral();
   for (int region = 1; region <= region_count; ++region)
-    for (int point : rig.owned(region)) moved[at(point)] = moved[at(point)] + point_motion(rig, table, point);
+    for (int point : rig.owned(region)) moved[at(point)] = moved[at(point)] + motion(point);
   return moved;
 }
 

@@ -1,5 +1,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -9,8 +11,18 @@ std::size_t at(int index) { return static_cast<std::size_t>(index); }
 }  // namespace
 
 RegionFitReport region_report(int region, const FitResult& fit) {
-  return {region,    fit.points,  fit.rank,         fit.condition, fit.rms_residual,
-          fit.model, fit.bounded, fit.min_jacobian, fit.damping};
+  return {region,      fit.points,      fit.rank,  fit.condition, fit.rms_residual, fit.model,
+          fit.bounded, fit.min_jacobian, fit.ridge, fit.damping,   fit.unfolding};
+}
+
+std::optional<Warning> fold_warning(const FrameFdt& fdt, const SourceLocation& where) {
+  std::string regions;
+  for (const RegionFitReport& region : fdt.report)
+    if (region.fold_limited()) regions += (regions.empty() ? "" : ", ") + std::to_string(region.region);
+  if (regions.empty()) return std::nullopt;
+  return Warning{"W-FIT-FOLD", where,
+                 fmt::format("the fit of region{} {} folded between its points and was damped to keep det J >= its bound",
+                             regions.find(',') == std::string::npos ? "" : "s", regions)};
 }
 
 FapToFdtConverter::FapToFdtConverter(FaceRig rig, ConvertOptions options)
@@ -48,17 +60,21 @@ std::array<bool, feature_point_count> FapToFdtConverter::observed(const FapFrame
   return seen;
 }
 
-const QuadraticFitter& FapToFdtConverter::fitter(int region, std::uint64_t observed_key,
-                                                 std::span<const int> points) const {
+const FapToFdtConverter::ObservedFit& FapToFdtConverter::fitter(int region, std::uint64_t observed_key,
+                                                                 std::span<const int> points) const {
   auto& last = last_[at(region - 1)];
   if (last.second && last.first == observed_key) return *last.second;
   auto& cache = fitters_[at(region - 1)];
   auto found = cache.find(observed_key);
   if (found == cache.end()) {
     std::vector<Vec2> sources;
+    RegionReference reference;
     sources.reserve(points.size());
-    for (int point : points) sources.push_back(rig_.neutral(point));
-    found = cache.emplace(observed_key, QuadraticFitter(sources, options_.fit)).first;
+    for (int point : points) {
+      sources.push_back(rig_.neutral(point));
+      reference.push_back({feature_point_table()[at(point)].id, sources.back()});
+    }
+    found = cache.emplace(observed_key, ObservedFit{QuadraticFitter(sources, options_.fit), std::move(reference)}).first;
   }
   last = {observed_key, &found->second};
   return found->second;
@@ -90,9 +106,10 @@ void FapToFdtConverter::fit_regions(const FapFrame& frame, Visit&& visit) const 
 FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
   FrameFdt result;
   result.table.points = FittedPoints::fap;
-  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
-    FitResult fit = fitter.fit(goal);
+  fit_regions(frame, [&](int region, const ObservedFit& observed, std::span<const Vec2> goal) {
+    FitResult fit = observed.fitter.fit(goal);
     result.table.region(region) = fit.map;
+    result.table.reference[at(region - 1)] = observed.reference;
     result.report[at(region - 1)] = region_report(region, fit);
   });
   return result;
@@ -101,8 +118,8 @@ FrameFdt FapToFdtConverter::convert(const FapFrame& frame) const {
 Fdt FapToFdtConverter::convert_table(const FapFrame& frame) const {
   Fdt table;
   table.points = FittedPoints::fap;
-  fit_regions(frame, [&](int region, const QuadraticFitter& fitter, std::span<const Vec2> goal) {
-    table.region(region) = fitter.solve(goal);
+  fit_regions(frame, [&](int region, const ObservedFit& observed, std::span<const Vec2> goal) {
+    table.region(region) = observed.fitter.solve(goal);
   });
   return table;
 }

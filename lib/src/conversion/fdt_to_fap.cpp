@@ -14,7 +14,8 @@ FdtToFapConverter::FdtToFapConverter(FaceRig rig) : rig_(std::move(rig)) {
 
 FapFrame FdtToFapConverter::convert(const Fdt& table) const {
   FapFrame frame;
-  for (const Target& target : targets_) frame.set(target.fap, dot(point_motion(rig_, table, target.point), target.weight));
+  const RigMotion motion(rig_, table);
+  for (const Target& target : targets_) frame.set(target.fap, dot(motion(target.point), target.weight));
   return frame;
 }
 

@@ -45,8 +45,9 @@ double PointMotion::rms(const std::bitset<feature_point_count>& on) const {
 PointMotion table_motion(const FaceRig& rig, const Fdt& table) {
   PointMotion motion;
   motion.known = table.points == FittedPoints::fap ? fap_carried_points(rig) : owned_points(rig);
+  const RigMotion moved(rig, table);
   for (std::size_t p = 0; p < motion.known.size(); ++p)
-    if (motion.known[p]) motion.displacement[p] = point_motion(rig, table, int(p));
+    if (motion.known[p]) motion.displacement[p] = moved(int(p));
   return motion;
 }
 

@@ -26,9 +26,12 @@ LandmarkFdtFitter::LandmarkFdtFitter(const LandmarkFrame& neutral, LandmarkLayou
       neutral_(normalise(neutral, pupils_)) {
   for (std::size_t i = 0; i < neutral_.size(); ++i)
     if (neutral_[i] && layout_.landmarks[i].region > 0) members_[std::size_t(layout_.landmarks[i].region - 1)].push_back(int(i));
-  for (const auto& members : members_) {
+  for (std::size_t k = 0; k < members_.size(); ++k) {
     std::vector<Vec2> sources;
-    for (int i : members) sources.push_back(*neutral_[std::size_t(i)]);
+    for (int i : members_[k]) {
+      sources.push_back(*neutral_[std::size_t(i)]);
+      reference_[k].push_back({landmark_name(layout_, std::size_t(i)), sources.back()});
+    }
     fitters_.emplace_back(sources, options_.fit);
   }
 }
@@ -54,25 +57,30 @@ void LandmarkFdtFitter::fit_regions(const LandmarkFrame& expressive, Visit&& vis
       else complete = false;
     }
     if (complete) {
-      visit(int(k) + 1, fitters_[k], targets);
+      visit(int(k) + 1, fitters_[k], targets, reference_[k]);
       continue;
     }
     // A feature-point set may lack points the neutral has: fit the ones both have.
     std::vector<Vec2> sources;
+    RegionReference reference;
     targets.clear();
-    for (int i : members)
-      if (std::size_t(i) < moved.size() && moved[std::size_t(i)])
-        sources.push_back(*neutral_[std::size_t(i)]), targets.push_back(*moved[std::size_t(i)]);
-    visit(int(k) + 1, QuadraticFitter(sources, options_.fit), targets);
+    for (std::size_t position = 0; position < members.size(); ++position) {
+      const std::size_t i = std::size_t(members[position]);
+      if (i < moved.size() && moved[i])
+        sources.push_back(*neutral_[i]), targets.push_back(*moved[i]), reference.push_back(reference_[k][position]);
+    }
+    visit(int(k) + 1, QuadraticFitter(sources, options_.fit), targets, reference);
   }
 }
 
 FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
   FrameFdt result;
   result.table.points = FittedPoints::dense;
-  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
+  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets,
+                              const RegionReference& reference) {
     const FitResult fit = fitter.fit(targets);
     result.table.region(region) = fit.map;
+    result.table.reference[std::size_t(region - 1)] = reference;
     result.report[std::size_t(region - 1)] = region_report(region, fit);
   });
   return result;
@@ -81,8 +89,10 @@ FrameFdt LandmarkFdtFitter::fit(const LandmarkFrame& expressive) const {
 Fdt LandmarkFdtFitter::fit_table(const LandmarkFrame& expressive) const {
   Fdt table;
   table.points = FittedPoints::dense;
-  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets) {
+  fit_regions(expressive, [&](int region, const QuadraticFitter& fitter, const std::vector<Vec2>& targets,
+                              const RegionReference& reference) {
     table.region(region) = fitter.solve(targets);
+    table.reference[std::size_t(region - 1)] = reference;
   });
   return table;
 }

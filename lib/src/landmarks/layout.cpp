@@ -209,4 +209,10 @@ std::string known_layout_counts() {
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 
+std::string landmark_name(const LandmarkLayout& layout, std::size_t index) {
+  if (index < layout.landmarks.size() && layout.landmarks[index].feature_point >= 0)
+    return feature_point_table()[std::size_t(layout.landmarks[index].feature_point)].id;
+  return fmt::format("{}:{}", layout.name, index);
+}
+
 }  // namespace fapkit

@@ -27,13 +27,20 @@ double squared_gap(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 }  // namespace
 
+std::array<std::vector<NamedPoint>, fdt_region_count> anchor_points(const std::vector<FieldAnchor>& anchors) {
+  std::array<std::vector<NamedPoint>, fdt_region_count> named;
+  for (const FieldAnchor& anchor : anchors)
+    if (anchor.region >= 1 && anchor.region <= fdt_region_count)
+      named[std::size_t(anchor.region - 1)].push_back({anchor.name, anchor.position});
+  return named;
+}
+
 DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& table, double intensity,
                                    FieldOptions options)
     : anchors_(std::move(anchors)), intensity_(intensity), options_(options) {
   if (!std::isfinite(intensity)) throw InvalidArgument({}, "the field's intensity is not finite");
   if (!(options.reach > 0) || !std::isfinite(options.reach))
     throw InvalidArgument({}, fmt::format("the field's reach must be positive, not {}", options.reach));
-  for (int k = 1; k <= fdt_region_count; ++k) maps_[std::size_t(k - 1)] = table.region(k).blend(intensity);
   const double inf = std::numeric_limits<double>::infinity();
   low_ = {inf, inf}, high_ = {-inf, -inf};
   for (const FieldAnchor& anchor : anchors_) {
@@ -44,6 +51,7 @@ DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& 
     high_ = {std::max(high_.x, anchor.position.x), std::max(high_.y, anchor.position.y)};
   }
   if (anchors_.empty()) low_ = high_ = {0, 0};
+  transfer_ = transfer_table(table, anchor_points(anchors_));
   build_skeleton();
   const double margin = cutoff_reaches * options.reach;
   low_ = low_ - Vec2{margin, margin}, high_ = high_ + Vec2{margin, margin};
@@ -136,9 +144,9 @@ Vec2 DeformationField::displacement(Vec2 q) const {
   Vec2 d;
   visit_weights(q, [&](const auto& w) {
     for (int k = 1; k <= fdt_region_count; ++k)
-      if (w[std::size_t(k)] > 0) d = d + w[std::size_t(k)] * maps_[std::size_t(k - 1)].displacement(q);
+      if (w[std::size_t(k)] > 0) d = d + w[std::size_t(k)] * transfer_.regions[std::size_t(k - 1)].displacement(q);
   });
-  return d;
+  return intensity_ * d;
 }
 
 }  // namespace fapkit

@@ -129,6 +129,12 @@ std::optional<FittedPoints> parse_fitted_points(std::string_view name) {
   return std::nullopt;
 }
 
+bool has_reference(const Fdt& table) {
+  for (const RegionReference& region : table.reference)
+    if (!region.empty()) return true;
+  return false;
+}
+
 bool has_provenance(const Fdt& table) {
   return table.points || !table.sources.empty() || !table.licence.empty() || !table.note.empty();
 }
@@ -227,6 +233,26 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
       spread[k][j] = tables.size() > 1 ? std::sqrt(squares[j] / (n - 1)) : 0.0;
   }
   if (tables.size() > 1) mean.std_dev = spread;
+  bool same_points = true;
+  for (const Fdt& table : tables) same_points = same_points && table.points == tables.front().points;
+  if (same_points) mean.points = tables.front().points;
+  for (int k = 0; k < fdt_region_count; ++k) {
+    const RegionReference& first = tables.front().reference[k];
+    bool same = true;
+    for (const Fdt& table : tables) {
+      const RegionReference& other = table.reference[k];
+      same = same && other.size() == first.size();
+      for (std::size_t i = 0; same && i < first.size(); ++i) same = other[i].name == first[i].name;
+    }
+    if (!same) continue;
+    RegionReference average = first;
+    for (std::size_t i = 0; i < average.size(); ++i) {
+      Vec2 sum;
+      for (const Fdt& table : tables) sum = sum + table.reference[k][i].position;
+      average[i].position = (1 / n) * sum;
+    }
+    mean.reference[k] = std::move(average);
+  }
   return mean;
 }
 

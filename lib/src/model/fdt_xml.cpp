@@ -15,9 +15,26 @@ bool is_blank_text(pugi::xml_node node) {
   return (node.type() != pugi::node_pcdata && node.type() != pugi::node_cdata) || trim(node.value()).empty();
 }
 
+// <point name="8.4" x="..." y="..."/>: one point of a region's reference neutral (version 3).
+ReferencePoint read_reference_point(const XmlInput& xml, pugi::xml_node node, const RegionReference& earlier) {
+  for (pugi::xml_attribute attribute : node.attributes()) {
+    const std::string_view name = attribute.name();
+    if (name != "name" && name != "x" && name != "y")
+      xml.fail(node, fmt::format("unknown attribute \"{}\" (expected name, x, y)", name));
+  }
+  ReferencePoint point{std::string(xml.text(node, "name")), {xml.number(node, "x"), xml.number(node, "y")}};
+  if (point.name.empty()) xml.fail(node, "a <point> needs a non-empty name");
+  for (const ReferencePoint& other : earlier)
+    if (other.name == point.name) xml.fail(node, fmt::format("point \"{}\" is given twice in one region", point.name));
+  if (!node.first_child().empty()) xml.fail(node, "<point> holds no content");
+  return point;
+}
+
 // The twelve parameters of `node`, as attributes a1="..." or child elements <a1>...</a1>.
-// A region may hold one <std> child with the same layout; `std_dev` receives it.
-FdtParameters read_parameters(const XmlInput& xml, pugi::xml_node node, std::optional<FdtParameters>* std_dev) {
+// A region may hold one <std> child with the same layout; `std_dev` receives it; and
+// <point> children (its reference neutral), which `reference` receives.
+FdtParameters read_parameters(const XmlInput& xml, pugi::xml_node node, std::optional<FdtParameters>* std_dev,
+                              RegionReference* reference) {
   std::array<std::optional<double>, quadratic_parameter_count> values;
   const auto store = [&](pugi::xml_node at, std::string_view name, double value) {
     const auto index = parameter_index(name);
@@ -37,10 +54,15 @@ FdtParameters read_parameters(const XmlInput& xml, pugi::xml_node node, std::opt
     const std::string_view name = child.name();
     if (std_dev && name == "std") {
       if (*std_dev) xml.fail(child, "a second <std> in one region");
-      *std_dev = read_parameters(xml, child, nullptr);
+      *std_dev = read_parameters(xml, child, nullptr, nullptr);
       continue;
     }
-    if (!parameter_index(name)) xml.fail(child, std_dev ? "unknown element (expected a1..b6 or <std>)" : "unknown element (expected a1..b6)");
+    if (reference && name == "point") {
+      reference->push_back(read_reference_point(xml, child, *reference));
+      continue;
+    }
+    if (!parameter_index(name))
+      xml.fail(child, std_dev ? "unknown element (expected a1..b6, <std> or <point>)" : "unknown element (expected a1..b6)");
     const std::string_view text = trim(child.child_value());
     const auto value = parse_double(text);
     if (!value) xml.fail(child, fmt::format("\"{}\" is not a number", text));
@@ -123,6 +145,7 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
   }
 
   FdtBuilder builder(file);
+  std::array<RegionReference, fdt_region_count> references;
   std::vector<FdtSource> sources;
   std::string licence, note;
   for (pugi::xml_node child : root.children()) {
@@ -140,8 +163,12 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
     } else if (name == "region") {
       const int number = xml.integer(child, "number");
       std::optional<FdtParameters> std_dev;
-      const FdtParameters parameters = read_parameters(xml, child, &std_dev);
+      RegionReference reference;
+      const FdtParameters parameters = read_parameters(xml, child, &std_dev, &reference);
+      if (!reference.empty() && *version_number < 3)
+        xml.fail(child.child("point"), fmt::format("<point> needs version 3 (this file says version {})", *version_number));
       builder.add(number, parameters, std_dev, xml.where(child));
+      if (number >= 1 && number <= fdt_region_count) references[std::size_t(number - 1)] = std::move(reference);
     } else {
       xml.fail(child, *version_number < 2 ? "unknown element (expected <region>)"
                                           : "unknown element (expected <region>, <source>, <licence> or <note>)");
@@ -152,6 +179,7 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
   table.sources = std::move(sources);
   table.licence = std::move(licence);
   table.note = std::move(note);
+  table.reference = std::move(references);
   return table;
 }
 
@@ -161,7 +189,7 @@ std::string format_fdt_xml(const Fdt& table) {
   declaration.append_attribute("version").set_value("1.0");
   declaration.append_attribute("encoding").set_value("UTF-8");
   pugi::xml_node root = document.append_child("fdt");
-  root.append_attribute("version").set_value(has_provenance(table) ? 2 : 1);
+  root.append_attribute("version").set_value(has_reference(table) ? 3 : has_provenance(table) ? 2 : 1);
   root.append_attribute("expression").set_value(table.expression.c_str());
   if (table.subjects) root.append_attribute("subjects").set_value(*table.subjects);
   if (table.points) root.append_attribute("points").set_value(std::string(to_string(*table.points)).c_str());
@@ -188,6 +216,12 @@ std::string format_fdt_xml(const Fdt& table) {
     region.append_attribute("number").set_value(k + 1);
     set_parameters(region, table.regions[k].parameters(), style);
     if (table.std_dev) set_parameters(region.append_child("std"), (*table.std_dev)[k], std_style);
+    for (const ReferencePoint& point : table.reference[std::size_t(k)]) {
+      pugi::xml_node node = region.append_child("point");
+      node.append_attribute("name").set_value(point.name.c_str());
+      node.append_attribute("x").set_value(format_number(point.position.x, NumberStyle{}).c_str());
+      node.append_attribute("y").set_value(format_number(point.position.y, NumberStyle{}).c_str());
+    }
   }
   std::ostringstream out;
   document.save(out, "  ", pugi::format_default, pugi::encoding_utf8);

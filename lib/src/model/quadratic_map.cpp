@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/model/fold.hpp"
@@ -58,6 +59,24 @@ Frame centre_and_scale(std::span<const Vec2> points) {
 
 bool all_coincide(const Frame& frame) {
   return frame.scale == 0 || frame.scale <= coincidence_tolerance * norm(frame.centre);
+}
+
+struct PrincipalAxis {
+  Vec2 direction;            // unit vector of the largest spread
+  double along = 0, across = 0;  // RMS spread along and across it
+};
+
+PrincipalAxis principal_axis(std::span<const Vec2> points, Vec2 centre) {
+  double xx = 0, xy = 0, yy = 0;
+  for (Vec2 p : points) {
+    const Vec2 d = p - centre;
+    xx += d.x * d.x, xy += d.x * d.y, yy += d.y * d.y;
+  }
+  const double n = static_cast<double>(points.size());
+  xx /= n, xy /= n, yy /= n;
+  const double half = 0.5 * (xx + yy), gap = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
+  const double angle = 0.5 * std::atan2(2 * xy, xx - yy);
+  return {{std::cos(angle), std::sin(angle)}, std::sqrt(half + gap), std::sqrt(std::max(0.0, half - gap))};
 }
 
 // Coefficients in the pupil frame from coefficients in the frame u = (x - cx) / s,
@@ -198,6 +217,7 @@ std::string_view to_string(FitModel model) {
     case FitModel::identity: return "identity";
     case FitModel::translation: return "translation";
     case FitModel::similarity: return "similarity";
+    case FitModel::line: return "line";
     case FitModel::affine: return "affine";
     case FitModel::quadratic: return "quadratic";
     case FitModel::minimum_norm: return "minimum_norm";
@@ -212,6 +232,16 @@ void check_fit_options(const FitOptions& options) {
     throw InvalidArgument({}, fmt::format("max condition {} is below 1", *options.max_condition));
   if (options.min_jacobian && !(*options.min_jacobian >= 0 && *options.min_jacobian < 1))
     throw InvalidArgument({}, fmt::format("minimum Jacobian determinant {} is not in [0, 1)", *options.min_jacobian));
+  if (options.line_spread && !(*options.line_spread >= 0 && *options.line_spread < 1))
+    throw InvalidArgument({}, fmt::format("line spread {} is not in [0, 1)", *options.line_spread));
+}
+
+FitOptions FitOptions::exact() const {
+  FitOptions plain = *this;
+  plain.cross_validate = false;
+  plain.line_spread.reset();
+  plain.min_jacobian.reset();
+  return plain;
 }
 
 QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions& options)
@@ -238,9 +268,33 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
     for (int k = 0; k < 6; ++k) design(static_cast<Eigen::Index>(i), k) = m[k];
   }
   rank_ = numerical_rank(design, options.rank_tolerance);
+  centre_ = frame.centre, scale_ = frame.scale;
   if (n == 2) {
     model_ = FitModel::similarity;
     return;
+  }
+  // Three points fix an affine map exactly (a FAP frame's cheek: no motion is lost); from four
+  // on, points along a line fix nothing across it.
+  if (options.line_spread && n >= 4) {
+    const auto line = principal_axis(sources, frame.centre);
+    if (line.across <= *options.line_spread * line.along) {
+      // Least squares of d = c0 + c1 s + c2 s^2 (s: the position along the line, in units of
+      // the spread along it).
+      model_ = FitModel::line;
+      line_direction_ = line.direction;
+      line_scale_ = line.along;
+      constexpr int degree = 2;
+      Eigen::MatrixXd basis(static_cast<Eigen::Index>(n), degree + 1);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double along = dot(line_direction_, sources[i] - frame.centre) / line_scale_;
+        for (int k = 0; k <= degree; ++k) basis(static_cast<Eigen::Index>(i), k) = std::pow(along, k);
+      }
+      const Eigen::MatrixXd pseudo_inverse = basis.completeOrthogonalDecomposition().pseudoInverse();
+      line_weights_.assign(n, {0, 0, 0});
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k <= degree; ++k) line_weights_[i][std::size_t(k)] = pseudo_inverse(k, static_cast<Eigen::Index>(i));
+      return;
+    }
   }
 
   const double truncation = options.max_condition ? 1.0 / *options.max_condition : 0.0;
@@ -254,20 +308,87 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
       for (int k = 0; k < 6; ++k) weights_[i][k] = solve.weights(k, static_cast<Eigen::Index>(i));
   };
 
-  if (n < 6) {
-    const int affine_rank = numerical_rank(design.rightCols(3), options.rank_tolerance);
-    if (affine_rank == 3) {
-      adopt(FitModel::affine, solve_by_svd(design, 3, frame, cut_ratio), 3);
-      return;
-    }
+  const int affine_rank = numerical_rank(design.rightCols(3), options.rank_tolerance);
+  if (n < 6 && affine_rank == 3) {
+    adopt(FitModel::affine, solve_by_svd(design, 3, frame, cut_ratio), 3);
+    return;
   }
   const FitModel model = rank_ == 6 ? FitModel::quadratic : FitModel::minimum_norm;
   adopt(model, solve_by_svd(design, 0, frame, cut_ratio), 6);
-  if (!min_jacobian_) return;
-  centre_ = frame.centre, scale_ = frame.scale;
+  mean_square_ = (design.transpose() * design).trace() / 6;
   scaled_monomials_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 6; ++k) scaled_monomials_[i][k] = design(static_cast<Eigen::Index>(i), k);
+  // Leaving a point out of six leaves the quadratic undetermined: the points must leave a
+  // residual to judge the ridge by.
+  if (!options.cross_validate || affine_rank < 3 || n <= 6) return;
+
+  // The ridge on the second-order coefficients c alone: min |D - A b - Q c|^2 + lambda |c|^2.
+  // With b eliminated it is a plain ridge on Q projected off A's columns, Q_perp = U S V^T, so
+  // fitted values, leverages and leave-one-out residuals are closed forms in lambda.
+  cross_validate_ = true;
+  const Eigen::MatrixXd affine = design.rightCols(3), second = design.leftCols(3);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(affine);
+  const Eigen::MatrixXd basis = qr.householderQ() * Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(n), 3);
+  const Eigen::MatrixXd projected = second - basis * (basis.transpose() * second);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(projected, Eigen::ComputeThinU);
+  affine_basis_.resize(n);
+  second_order_u_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      affine_basis_[i][std::size_t(k)] = basis(static_cast<Eigen::Index>(i), k);
+      second_order_u_[i][std::size_t(k)] = svd.matrixU()(static_cast<Eigen::Index>(i), k);
+    }
+  for (int k = 0; k < 3; ++k) {
+    const double sigma = svd.singularValues()(k);
+    // Directions the points do not determine stay out of the fit at every ridge, as they do
+    // in the plain least squares.
+    second_order_sigma_[std::size_t(k)] = sigma > options.rank_tolerance * svd.singularValues()(0) ? sigma : 0;
+  }
+}
+
+double QuadraticFitter::cross_validated_ridge(std::span<const Vec2> targets) const {
+  // Per point i: D_i, its affine fit's residual e_i = D_i - sum_k B_ik w_k (w = B^T D), and
+  // z = U^T D. At ridge lambda, f_k = s_k^2 / (s_k^2 + lambda); the fit's residual is
+  // e_i - sum_k U_ik f_k z_k and its leverage h_i = sum_k B_ik^2 + sum_k U_ik^2 f_k, so the
+  // left-out residual is the residual over 1 - h_i.
+  std::array<Vec2, 3> w{}, z{};
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Vec2 d = targets[i] - sources_[i];
+    for (std::size_t k = 0; k < 3; ++k) {
+      w[k] = w[k] + affine_basis_[i][k] * d;
+      z[k] = z[k] + second_order_u_[i][k] * d;
+    }
+  }
+  const double top = second_order_sigma_[0] * second_order_sigma_[0];
+  if (!(top > 0)) return 0;
+  // lambda = 0, then 10^-8 .. 10^4 times the largest s^2, four steps a decade.
+  constexpr int steps = 49;
+  double best_lambda = 0, best_press = std::numeric_limits<double>::infinity();
+  for (int step = -1; step < steps; ++step) {
+    const double lambda = step < 0 ? 0 : top * std::pow(10.0, -8.0 + 0.25 * step);
+    std::array<double, 3> f{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double s2 = second_order_sigma_[k] * second_order_sigma_[k];
+      f[k] = s2 > 0 ? s2 / (s2 + lambda) : 0;
+    }
+    double press = 0;
+    bool defined = true;
+    for (std::size_t i = 0; i < targets.size() && defined; ++i) {
+      Vec2 r = targets[i] - sources_[i];
+      double leverage = 0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        r = r - affine_basis_[i][k] * w[k] - (second_order_u_[i][k] * f[k]) * z[k];
+        leverage += affine_basis_[i][k] * affine_basis_[i][k] + second_order_u_[i][k] * second_order_u_[i][k] * f[k];
+      }
+      const double free = 1 - leverage;
+      defined = free > 1e-9;
+      press += dot(r, r) / (free * free);
+    }
+    // Ties (noise-free points) go to the smaller ridge: the plain fit where it predicts as well.
+    if (defined && press < best_press * (1 - 1e-9)) best_press = press, best_lambda = lambda;
+  }
+  return best_lambda / mean_square_;
 }
 
 QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double damping) const {
@@ -283,9 +404,8 @@ QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double dampi
   // The tiny ridge on every term keeps the system solvable where the points leave directions
   // undetermined; the rest of the damping falls on x², xy, y² alone, so that strong damping
   // tends to the affine least-squares fit, not to the identity.
-  const double mean = normal.trace() / 6;
-  normal.diagonal().array() += 1e-12 * mean;
-  normal.diagonal().head<3>().array() += damping * mean;
+  normal.diagonal().array() += 1e-12 * mean_square_;
+  normal.diagonal().head<3>().array() += damping * mean_square_;
   const Eigen::Matrix<double, 6, 2> coefficients = expansion({centre_, scale_}) * normal.ldlt().solve(right);
   QuadraticMap map;
   for (int k = 0; k < 6; ++k) {
@@ -295,19 +415,29 @@ QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double dampi
   return map;
 }
 
-QuadraticMap QuadraticFitter::solve_without_folds(std::span<const Vec2> targets, double& damping) const {
-  damping = 0;
-  const QuadraticMap plain = least_squares(targets);
+QuadraticFitter::Solution QuadraticFitter::solve_regularised(std::span<const Vec2> targets) const {
+  Solution solution;
+  if (cross_validate_) solution.ridge = cross_validated_ridge(targets);
+  solution.map = solution.ridge > 0 ? damped(targets, solution.ridge) : least_squares(targets);
+  if (!min_jacobian_ || sources_.size() < 2 || min_jacobian(solution.map, hull_).value >= *min_jacobian_)
+    return solution;
+  if (!scaled_monomials_.empty()) {
+    const Solution lifted = lift_by_damping(targets, solution);
+    if (lifted.damping > 0) return lifted;
+  }
+  return unfold_linear_part(targets, solution);
+}
+
+QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2> targets, Solution start) const {
+  // The smallest damping (to 0.1%) above the ridge that lifts the determinant to the bound:
+  // widen by decades, then bisect on a log scale. Where even the affine limit stays below it,
+  // the points themselves turn over: start comes back undamped.
   const double bound = *min_jacobian_;
-  if (scaled_monomials_.empty() || min_jacobian(plain, hull_).value >= bound) return plain;
-  // The smallest damping (to 0.1%) that lifts the determinant to the bound: widen by decades,
-  // then bisect on a log scale. Where even the affine limit stays below it, the points
-  // themselves turn over, and damping would only lose the fit: keep it.
   constexpr double least = 1e-6, most = 1e8;
-  double low = 0, high = least;
+  double low = start.ridge, high = std::max(least, 10 * start.ridge);
   QuadraticMap lifted = damped(targets, high);
   while (min_jacobian(lifted, hull_).value < bound) {
-    if (high >= most) return plain;
+    if (high >= most) return start;
     low = high, high *= 10;
     lifted = damped(targets, high);
   }
@@ -317,15 +447,56 @@ QuadraticMap QuadraticFitter::solve_without_folds(std::span<const Vec2> targets,
     if (min_jacobian(candidate, hull_).value >= bound) high = middle, lifted = candidate;
     else low = middle;
   }
-  damping = high;
-  return lifted;
+  start.map = lifted;
+  start.damping = high - start.ridge;
+  return start;
 }
 
-QuadraticMap QuadraticFitter::solve(std::span<const Vec2> targets) const {
-  if (!min_jacobian_) return least_squares(targets);
-  double damping = 0;
-  return solve_without_folds(targets, damping);
+QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Vec2> targets, Solution start) const {
+  const double bound = *min_jacobian_;
+  // The affine limit of the fit (second-order terms dropped): its determinant is constant.
+  QuadraticMap affine = scaled_monomials_.empty() ? start.map : damped(targets, 1e8);
+  affine.a[0] = affine.a[1] = affine.a[2] = affine.b[0] = affine.b[1] = affine.b[2] = 0;
+  // The points' least-squares similarity z' = s z + h (complex numbers), about their centroid.
+  const double n = static_cast<double>(sources_.size());
+  Vec2 centroid, moved;
+  for (std::size_t i = 0; i < sources_.size(); ++i) centroid = centroid + sources_[i], moved = moved + targets[i];
+  centroid = (1 / n) * centroid, moved = (1 / n) * moved;
+  double sr = 0, si = 0, spread = 0;
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    const Vec2 p = sources_[i] - centroid, q = targets[i] - moved;
+    sr += p.x * q.x + p.y * q.y, si += p.x * q.y - p.y * q.x, spread += dot(p, p);
+  }
+  std::array<double, 4> goal{1, 0, 0, 1};  // the identity's linear part, row-major
+  if (spread > 0 && (sr * sr + si * si) / (spread * spread) >= bound)
+    goal = {sr / spread, -si / spread, si / spread, sr / spread};
+  const std::array<double, 4> linear{affine.a[3], affine.a[4], affine.b[3], affine.b[4]};
+  const auto blended = [&](double share) {
+    std::array<double, 4> m;
+    for (std::size_t k = 0; k < 4; ++k) m[k] = linear[k] + share * (goal[k] - linear[k]);
+    return m;
+  };
+  const auto determinant = [](const std::array<double, 4>& m) { return m[0] * m[3] - m[1] * m[2]; };
+  double low = 0, high = 1;
+  if (determinant(blended(0)) < bound)
+    for (int iteration = 0; iteration < 60; ++iteration) {
+      const double middle = 0.5 * (low + high);
+      (determinant(blended(middle)) >= bound ? high : low) = middle;
+    }
+  else high = 0;
+  const auto m = blended(high);
+  // The centroid keeps its least-squares motion.
+  QuadraticMap map;
+  map.a[3] = m[0], map.a[4] = m[1], map.b[3] = m[2], map.b[4] = m[3];
+  map.a[5] = moved.x - (m[0] * centroid.x + m[1] * centroid.y);
+  map.b[5] = moved.y - (m[2] * centroid.x + m[3] * centroid.y);
+  start.map = map;
+  start.damping = 0;
+  start.unfolding = high;
+  return start;
 }
+
+QuadraticMap QuadraticFitter::solve(std::span<const Vec2> targets) const { return solve_regularised(targets).map; }
 
 QuadraticMap QuadraticFitter::least_squares(std::span<const Vec2> targets) const {
   assert(targets.size() == sources_.size());
@@ -339,6 +510,24 @@ QuadraticMap QuadraticFitter::least_squares(std::span<const Vec2> targets) const
     const double gx = (f.x * e.x + f.y * e.y) / e2, gy = (f.y * e.x - f.x * e.y) / e2;
     map.a[3] = 1 + gx, map.a[4] = -gy, map.a[5] = d0.x - (gx * z0.x - gy * z0.y);
     map.b[3] = gy, map.b[4] = 1 + gx, map.b[5] = d0.y - (gy * z0.x + gx * z0.y);
+    return map;
+  }
+  if (model_ == FitModel::line) {
+    // d(p) = c0 + c1 s + c2 s^2 with s = u . (p - centre) / scale = ux' x + uy' y + s0, expanded.
+    std::array<Vec2, 3> c{};
+    for (std::size_t i = 0; i < sources_.size(); ++i) {
+      const Vec2 d = targets[i] - sources_[i];
+      for (std::size_t k = 0; k < 3; ++k) c[k] = c[k] + line_weights_[i][k] * d;
+    }
+    const Vec2 u = (1 / line_scale_) * line_direction_;
+    const double s0 = -dot(u, centre_);
+    const auto expand = [&](double c0, double c1, double c2, std::array<double, 6>& out) {
+      out[0] += c2 * u.x * u.x, out[1] += 2 * c2 * u.x * u.y, out[2] += c2 * u.y * u.y;
+      out[3] += c1 * u.x + 2 * c2 * u.x * s0, out[4] += c1 * u.y + 2 * c2 * u.y * s0;
+      out[5] += c0 + c1 * s0 + c2 * s0 * s0;
+    };
+    expand(c[0].x, c[1].x, c[2].x, map.a);
+    expand(c[0].y, c[1].y, c[2].y, map.b);
     return map;
   }
   for (std::size_t i = 0; i < weights_.size(); ++i) {
@@ -356,7 +545,9 @@ FitResult QuadraticFitter::fit(std::span<const Vec2> targets) const {
     throw InvalidArgument({}, fmt::format("fit: {} source points but {} targets", sources_.size(), targets.size()));
   require_finite(targets, "target");
   FitResult result;
-  result.map = min_jacobian_ ? solve_without_folds(targets, result.damping) : least_squares(targets);
+  const Solution solution = solve_regularised(targets);
+  result.map = solution.map;
+  result.ridge = solution.ridge, result.damping = solution.damping, result.unfolding = solution.unfolding;
   result.min_jacobian = min_jacobian(result.map, hull_).value;
   result.model = model_;
   result.points = sources_.size();

@@ -60,7 +60,8 @@ void draw_grids(SvgWriter& svg, const Scene& scene, const RegionSet& regions, co
     }
     low = low - Vec2{pad, pad}, high = high + Vec2{pad, pad};
     auto warped = [&](double u, double v) {
-      return page(frame.inverse(map->apply({low.x + u * (high.x - low.x), low.y + v * (high.y - low.y)})));
+      const Vec2 at{low.x + u * (high.x - low.x), low.y + v * (high.y - low.y)};
+      return page(frame.inverse(at + map->displacement(at)));
     };
     std::string d;
     for (int line = 0; line < grid_lines; ++line) {
@@ -227,7 +228,8 @@ Scene face_scene(const Face& face) { return {face, std::nullopt, std::nullopt, {
 
 Scene fdt_scene(const FaceRig& rig, const Fdt& table) {
   Scene scene{rig.face(), deformed_face(rig, table), rig.pupils(), {}, std::nullopt};
-  for (int k = 1; k <= region_count; ++k) scene.maps[std::size_t(k - 1)] = table.region(k);
+  const RigMotion motion(rig, table);
+  for (std::size_t k = 0; k < scene.maps.size(); ++k) scene.maps[k] = motion.transfer().regions[k];
   return scene;
 }
 
@@ -235,7 +237,8 @@ Scene fdt_field_scene(const FaceRig& rig, const Fdt& table) {
   Scene scene = fdt_scene(rig, table);
   std::vector<FieldAnchor> anchors;
   for (int region = 1; region <= region_count; ++region)
-    for (int point : rig.owned(region)) anchors.push_back({rig.neutral(point), region});
+    for (int point : rig.owned(region))
+      anchors.push_back({rig.neutral(point), region, feature_point_table()[std::size_t(point)].id});
   scene.field = DeformationField(std::move(anchors), table);
   return scene;
 }
@@ -244,12 +247,16 @@ Scene frame_scene(const FaceRig& rig, const FapFrame& frame) {
   Scene scene{rig.face(), apply_faps(rig, frame).face, rig.pupils(), {}, std::nullopt};
   const FrameFdt fitted = FapToFdtConverter(rig).convert(frame);
   const double tolerance = moved_tolerance * rig.pupils().scale();
+  const RigMotion motion(rig, fitted.table);
   for (int region = 1; region <= region_count; ++region) {
     const auto& owned = rig.owned(region);
     const bool any_moved = std::any_of(owned.begin(), owned.end(), [&](int index) {
       return moved(*rig.face().points[std::size_t(index)], *scene.deformed->points[std::size_t(index)], tolerance);
     });
-    if (any_moved) scene.maps[std::size_t(region - 1)] = fitted.table.region(region);
+    if (any_moved) {
+      const std::size_t k = std::size_t(region - 1);
+      scene.maps[k] = motion.transfer().regions[k];
+    }
   }
   return scene;
 }

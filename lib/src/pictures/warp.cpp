@@ -49,15 +49,16 @@ double first_fold(double a, double b, double c, double d) {
 std::vector<FieldAnchor> ImageFace::anchors() const {
   std::vector<FieldAnchor> out;
   for (std::size_t i = 0; i < pixels.size(); ++i)
-    if (pixels[i] && regions[i] > 0) out.push_back({to_normalised(*pixels[i]), regions[i]});
+    if (pixels[i] && regions[i] > 0) out.push_back({to_normalised(*pixels[i]), regions[i], names[i]});
   return out;
 }
 
 ImageFace locate_face(const LandmarkFrame& frame, const LandmarkLayout& layout, int width, int height) {
-  ImageFace face{width, height, landmark_pupil_frame(frame, layout), {}, {}};
+  ImageFace face{width, height, landmark_pupil_frame(frame, layout), {}, {}, {}};
   std::size_t outside = 0, first = 0;
   for (std::size_t i = 0; i < frame.points.size(); ++i) {
     face.regions.push_back(i < layout.landmarks.size() ? layout.landmarks[i].region : 0);
+    face.names.push_back(landmark_name(layout, i));
     face.pixels.push_back(std::nullopt);
     const auto& p = frame.points[i];
     if (!p) continue;
@@ -91,11 +92,13 @@ ImageFace read_image_face(const std::string& path, int width, int height, const 
 }
 
 std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fdt& table, double intensity) {
+  const std::vector<FieldAnchor> anchors = face.anchors();
+  const TableTransfer transfer = transfer_table(table, anchor_points(anchors));
   std::vector<std::optional<Vec2>> out = face.pixels;
   for (std::size_t i = 0; i < out.size(); ++i)
     if (out[i] && face.regions[i] > 0) {
-      const QuadraticMap map = table.region(face.regions[i]).blend(intensity);
-      *out[i] = *out[i] + pixel_offset(face.pupils, map.displacement(face.to_normalised(*out[i])));
+      const Vec2 d = transfer.regions[std::size_t(face.regions[i] - 1)].displacement(face.to_normalised(*out[i]));
+      *out[i] = *out[i] + pixel_offset(face.pupils, intensity * d);
     }
   return out;
 }

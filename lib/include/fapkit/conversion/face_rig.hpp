@@ -17,6 +17,7 @@
 #include "fapkit/faces/regions.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/normalize.hpp"
+#include "fapkit/model/region_transfer.hpp"
 
 namespace fapkit {
 
@@ -62,6 +63,9 @@ class FaceRig {
   // A region's owned and shared points that the face has, in the regions file's order.
   const std::vector<int>& owned(int region) const { return data_->owned[std::size_t(region - 1)]; }
   const std::vector<int>& shared(int region) const { return data_->shared[std::size_t(region - 1)]; }
+  // Per region (k - 1 for region k), its owned and shared points named by their feature point,
+  // in the pupil frame: what a table's reference neutral is aligned with (region_transfer.hpp).
+  const std::array<std::vector<NamedPoint>, region_count>& named_points() const { return data_->named; }
 
   // True when both rigs are the same preparation (copies of one rig).
   bool same_as(const FaceRig& other) const { return data_ == other.data_; }
@@ -80,6 +84,7 @@ class FaceRig {
     std::array<std::size_t, fap_count + 2> first_step{};  // steps of FAP n: [first_step[n], first_step[n + 1])
     std::vector<int> in_plane_faps, representable_faps;
     std::array<std::vector<int>, region_count> owned, shared;
+    std::array<std::vector<NamedPoint>, region_count> named;
   };
   std::shared_ptr<const Data> data_;
 };
@@ -87,9 +92,26 @@ class FaceRig {
 // The built-in face and regions, prepared once.
 const FaceRig& default_rig();
 
-// How far a table moves one point of the rig, in the pupil frame: its owning region's map
-// applied to its neutral position, as a displacement (QuadraticMap::displacement, exact near
-// the identity); zero for points no region owns.
+// A table applied to the rig's face: the one place where a table moves a face's points. Each
+// region's map goes through RegionTransfer with the rig's named region points, so a table
+// fitted on another face is evaluated where it was fitted (its reference neutral) and does not
+// extrapolate; a table without a reference applies as it is. Made once per table and rig.
+class RigMotion {
+ public:
+  RigMotion(const FaceRig& rig, const Fdt& table);
+  // How far the table moves one point of the rig, in the pupil frame: its owning region's
+  // motion at the point's neutral position; zero for points no region owns.
+  Vec2 operator()(int point) const;
+  // The same for any position in the pupil frame, by the motion of region 1..16.
+  Vec2 displacement(int region, Vec2 position) const;
+  const TableTransfer& transfer() const { return transfer_; }
+
+ private:
+  FaceRig rig_;
+  TableTransfer transfer_;
+};
+
+// RigMotion(rig, table)(point), for a single point.
 Vec2 point_motion(const FaceRig& rig, const Fdt& table, int point);
 // Where a table puts the rig's points: each neutral point plus its point_motion.
 RigPoints deformed_points(const FaceRig& rig, const Fdt& table);

@@ -28,7 +28,7 @@ enum class PupilSource {
 struct LandmarkFitOptions {
   // As for FAP streams (ConvertOptions): lip and lid contours lie in thin bands, so singular
   // values below largest / max_condition are dropped (reported per region).
-  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8, .min_jacobian = {}};
+  FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8};
   PupilSource pupils = PupilSource::own;
 };
 
@@ -42,7 +42,8 @@ class LandmarkFdtFitter {
   LandmarkFdtFitter(const LandmarkFrame& neutral, LandmarkLayout layout, LandmarkFitOptions options = {});
 
   // The table of neutral -> expressive with the fit report per region (points, rank, condition,
-  // residual in normalised units, model). table.expression stays empty. Throws ParseError (at
+  // residual in normalised units, model), and the neutral's region landmarks as its reference
+  // (named by landmark_name). table.expression stays empty. Throws ParseError (at
   // the expressive set's place) when it does not fit the layout.
   FrameFdt fit(const LandmarkFrame& expressive) const;
   // The maps alone.
@@ -68,6 +69,7 @@ class LandmarkFdtFitter {
   std::vector<std::optional<Vec2>> neutral_;
   std::array<std::vector<int>, region_count> members_;  // region landmarks the neutral set has
   std::vector<QuadraticFitter> fitters_;                 // one per region, over members_
+  std::array<RegionReference, region_count> reference_;  // the neutral's members_, named
 };
 
 // LandmarkFdtFitter(neutral, layout, options).fit(expressive).

@@ -50,6 +50,10 @@ struct LandmarkLayout {
   std::string count_text() const;
 };
 
+// How a landmark is named in a table's reference neutral (Fdt::reference): its feature point
+// ("8.4") where it is one, else "layout:index" ("ibug68:12", 0-based).
+std::string landmark_name(const LandmarkLayout& layout, std::size_t index);
+
 // The layouts of the library: "ibug68" and "mediapipe478" (embedded from specs/layouts/, parsed
 // once). Throws InvalidArgument for another name.
 const LandmarkLayout& builtin_layout(std::string_view name);

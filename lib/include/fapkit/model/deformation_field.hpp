@@ -14,20 +14,29 @@
 // anchors (a few reaches) the Gaussian window leaves only the identity. Anchors that coincide
 // share their place equally. Terms beyond 6 reaches (phi < 1e-9) are left out.
 //
-// Intensity blends each map toward the identity (QuadraticMap::blend), which scales d exactly.
+// M_k(q) - q is region k's motion through RegionTransfer (region_transfer.hpp) with the anchors
+// of region k as the target's points: a table fitted on another face is evaluated where it was
+// fitted. Intensity scales every region's motion, which is blending its map toward the identity.
 #include <array>
+#include <string>
 #include <vector>
 
 #include "fapkit/core/geometry.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/quadratic_map.hpp"
+#include "fapkit/model/region_transfer.hpp"
 
 namespace fapkit {
 
 struct FieldAnchor {
-  Vec2 position;   // in the pupil frame
-  int region = 0;  // 1..16
+  Vec2 position;     // in the pupil frame
+  int region = 0;    // 1..16
+  std::string name;  // the point it is, as the table's reference names points (region_transfer.hpp)
 };
+
+// The anchors of each region as a transfer's target points ([k - 1] is region k); the views
+// name the anchors' strings.
+std::array<std::vector<NamedPoint>, fdt_region_count> anchor_points(const std::vector<FieldAnchor>& anchors);
 
 struct FieldOptions {
   // The kernels' Gaussian window, in normalised units (half pupil distances). Larger: the field
@@ -51,7 +60,6 @@ class DeformationField {
   Vec2 high() const { return high_; }
 
   const std::vector<FieldAnchor>& anchors() const { return anchors_; }
-  const std::array<QuadraticMap, fdt_region_count>& maps() const { return maps_; }  // blended
   double intensity() const { return intensity_; }
   const FieldOptions& options() const { return options_; }
 
@@ -67,7 +75,7 @@ class DeformationField {
   std::vector<Bone> skeleton_;
 
   std::vector<FieldAnchor> anchors_;
-  std::array<QuadraticMap, fdt_region_count> maps_;
+  TableTransfer transfer_;
   double intensity_ = 1;
   FieldOptions options_;
   Vec2 low_, high_;

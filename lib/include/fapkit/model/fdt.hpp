@@ -14,9 +14,10 @@
 namespace fapkit {
 
 inline constexpr int fdt_region_count = 16;
-// The newest XML version this build writes and reads. Version 1 (expression, subjects,
-// regions) is still read, and is what a table without provenance is written as.
-inline constexpr int fdt_format_version = 2;
+// The newest XML version this build writes and reads. Versions 1 (expression, subjects,
+// regions) and 2 (provenance) are still read; a table is written in the lowest version that
+// holds what it has: 3 where it carries a reference neutral, 2 where it has provenance.
+inline constexpr int fdt_format_version = 3;
 
 using FdtParameters = std::array<double, quadratic_parameter_count>;  // a1..a6, b1..b6
 
@@ -41,6 +42,17 @@ struct FdtSource {
   friend bool operator==(const FdtSource&, const FdtSource&) = default;
 };
 
+// A point a region's map was fitted on, where it was on the neutral face the table was fitted
+// on (in its pupil frame; for a table averaged over subjects, the subjects' mean). `name` says
+// which point it is, so that another face's points can be matched to it: the MPEG-4 feature
+// point ("8.4") where the point is one, else the layout's landmark ("ibug68:12").
+struct ReferencePoint {
+  std::string name;
+  Vec2 position;
+  friend bool operator==(const ReferencePoint&, const ReferencePoint&) = default;
+};
+using RegionReference = std::vector<ReferencePoint>;
+
 struct Fdt {
   std::string expression;
   std::optional<int> subjects;  // how many per-subject tables were averaged
@@ -52,6 +64,11 @@ struct Fdt {
   std::array<QuadraticMap, fdt_region_count> regions;  // regions[k - 1] is region k
   // Per-parameter standard deviation over the subjects, when known; [k - 1] is region k.
   std::optional<std::array<FdtParameters, fdt_region_count>> std_dev;
+  // The neutral each region was fitted on (format version 3); [k - 1] is region k. Empty for a
+  // region of a table that has none (versions 1 and 2, CSV, the text table, Table I): its map
+  // is then taken to be fitted on the points of whichever face it is applied to, and applies
+  // to them as it is.
+  std::array<RegionReference, fdt_region_count> reference;
 
   // Region by the paper's number 1..16; throws InvalidArgument otherwise.
   const QuadraticMap& region(int number) const;
@@ -89,10 +106,13 @@ void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtForma
 
 // True when the table carries provenance, which needs format version 2.
 bool has_provenance(const Fdt& table);
+// True when some region carries its reference neutral, which needs format version 3.
+bool has_reference(const Fdt& table);
 
 // The mean table over subjects: parameter means, their sample standard deviation (divided
-// by n - 1; absent for a single table) and subjects = the number of tables. The tables'
-// own std, subject counts and provenance are not used. Throws InvalidArgument on an empty list or
+// by n - 1; absent for a single table) and subjects = the number of tables. Each region's
+// reference is the tables' mean where all of them have the same points there (by name, in
+// order), and none otherwise. The tables' own std, subject counts and provenance are not used. Throws InvalidArgument on an empty list or
 // tables of different expressions.
 Fdt mean_fdt(const std::vector<Fdt>& tables);
 

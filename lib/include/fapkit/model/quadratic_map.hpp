@@ -45,12 +45,27 @@ struct QuadraticMap {
   friend bool operator==(const QuadraticMap&, const QuadraticMap&) = default;
 };
 
-// The model a fit settled on, from the number and layout of the source points:
-// 0 points identity, 1 translation, 2 similarity, 3-5 affine, 6+ quadratic; where the
-// points cannot determine that model (collinear, on one conic), minimum_norm: the
-// quadratic least-squares solution nearest the identity.
-enum class FitModel { identity, translation, similarity, affine, quadratic, minimum_norm };
+// The model a fit settled on, from the number and spread of the source points:
+// 0 points identity, 1 translation, 2 similarity, 4+ points along one line (their spread across
+// their principal axis below FitOptions::line_spread of the spread along it) line, other 3-5
+// affine, 6+ quadratic; where the points cannot determine that model (on one conic),
+// minimum_norm: the quadratic least-squares solution nearest the identity.
+//
+// line: the points fix how the motion varies along the line and nothing across it: d(p) = f(s),
+// s = u . (p - c) the position along the line (u its direction, c the centre), f a quadratic
+// fitted by least squares. A point off the line moves as the line does at its foot: nothing
+// grows across the line.
+enum class FitModel { identity, translation, similarity, line, affine, quadratic, minimum_norm };
 std::string_view to_string(FitModel model);
+
+// The fold bound every fit keeps unless told otherwise: det J stays at or above it over the
+// region's hull, so no region is turned inside out (a tenth keeps strong compressions, such as
+// pressed lips, while refusing folds).
+inline constexpr double default_min_jacobian = 0.1;
+// Points whose RMS spread across their principal axis is below this fraction of their spread
+// along it are a line (the 68 layout's jaw-line cheeks): across the line they say nothing about
+// how motion varies.
+inline constexpr double default_line_spread = 0.12;
 
 struct FitOptions {
   // Singular values below rank_tolerance * largest count as zero (centred, scaled frame).
@@ -58,12 +73,27 @@ struct FitOptions {
   // When set, singular values below largest / max_condition are dropped as well, which
   // bounds |P - P_identity| on badly conditioned point sets at the cost of some residual.
   std::optional<double> max_condition;
-  // When set, a quadratic fit whose Jacobian determinant falls below this bound somewhere in
-  // the convex hull of its source points (it folds, or nearly, between them) has its
-  // second-order terms damped, by the least damping that lifts it to the bound: the points
-  // then move a little less exactly, and the region is not turned inside out. Affine and
-  // lower models have a constant determinant and are left as they are.
-  std::optional<double> min_jacobian;
+  // A quadratic fit's second-order terms are pulled toward the affine least-squares map by a
+  // ridge whose weight leave-one-point-out cross-validation chooses for each fit: the weight
+  // whose fits, each made without one of the points, predict the left-out points best
+  // (PRESS). Noise-free quadratic motion keeps a zero ridge; noise and too few points for the
+  // terms damp them. Six points determine the quadratic exactly and leave nothing to judge
+  // by: cross-validation takes seven or more (a FAP frame's six lip points stay exact).
+  bool cross_validate = true;
+  // See FitModel::line; unset: the ladder goes by point count alone.
+  std::optional<double> line_spread = default_line_spread;
+  // When set, a fit whose Jacobian determinant falls below this bound somewhere in the convex
+  // hull of its source points (it folds, or nearly, between them) is made to keep it: a
+  // quadratic map's second-order terms are damped, by the least damping that lifts it to the
+  // bound; where even the affine limit stays below (the points themselves turn over), its
+  // linear part is blended toward the similarity of the points (or the identity) by the least
+  // share that does. The points then move a little less exactly, and the region is not
+  // turned inside out.
+  std::optional<double> min_jacobian = default_min_jacobian;
+
+  // The paper's plain least squares: models by point count, no ridge, no fold bound (the
+  // rank tolerance and condition bound as given).
+  FitOptions exact() const;
 };
 
 // Throws InvalidArgument for options out of range (what QuadraticFitter refuses), so that a
@@ -85,9 +115,16 @@ struct FitResult {
   bool bounded = false;       // max_condition dropped singular values above the rank tolerance
   // Smallest Jacobian determinant of the map over the convex hull of the source points.
   double min_jacobian = 1;
-  // The damping min_jacobian called for, relative to the design's mean squared monomial
-  // (0: none).
+  // The ridge cross-validation chose, relative to the design's mean squared monomial (0: none
+  // or plain least squares).
+  double ridge = 0;
+  // The damping min_jacobian called for beyond the ridge, relative likewise (0: none).
   double damping = 0;
+  // The share of the linear part min_jacobian moved toward the similarity or the identity,
+  // where damping could not keep the bound (0: none).
+  double unfolding = 0;
+  // True when the fold bound changed the fit (damping or unfolding).
+  bool fold_limited() const { return damping > 0 || unfolding > 0; }
 };
 
 // Fits many target point sets against one fixed source (neutral) point set. The
@@ -117,8 +154,18 @@ class QuadraticFitter {
   QuadraticMap least_squares(std::span<const Vec2> targets) const;
   // The least-squares map with the second-order terms damped by `damping`.
   QuadraticMap damped(std::span<const Vec2> targets, double damping) const;
-  // solve() with min_jacobian enforced; the damping used goes to `damping`.
-  QuadraticMap solve_without_folds(std::span<const Vec2> targets, double& damping) const;
+  // The ridge leave-one-point-out cross-validation chooses for these targets (0: none).
+  double cross_validated_ridge(std::span<const Vec2> targets) const;
+  struct Solution {
+    QuadraticMap map;
+    double ridge = 0, damping = 0, unfolding = 0;
+  };
+  // The map with the cross-validated ridge and the fold bound, as the options ask.
+  Solution solve_regularised(std::span<const Vec2> targets) const;
+  // Lifts a fit that folds to the bound by more damping (from `ridge` on).
+  Solution lift_by_damping(std::span<const Vec2> targets, Solution start) const;
+  // Blends the linear part toward the points' similarity (or the identity) until the bound holds.
+  Solution unfold_linear_part(std::span<const Vec2> targets, Solution start) const;
 
   std::vector<Vec2> sources_;
   std::vector<Vec2> hull_;  // convex hull of the sources, where folds are looked for
@@ -128,6 +175,17 @@ class QuadraticFitter {
   std::vector<std::array<double, 6>> scaled_monomials_;
   Vec2 centre_;
   double scale_ = 1;
+  double mean_square_ = 1;  // the design's mean squared monomial, the unit of ridge and damping
+  // Leave-one-point-out cross-validation of the ridge (quadratic models): the affine columns'
+  // orthonormal basis and the SVD of the second-order columns projected off them, per point.
+  bool cross_validate_ = false;
+  std::vector<std::array<double, 3>> affine_basis_, second_order_u_;
+  std::array<double, 3> second_order_sigma_{};
+  // The line model: the line's direction, the sources' spread along it, and each source's share
+  // in the coefficients of d = c0 + c1 s + c2 s^2.
+  Vec2 line_direction_;
+  double line_scale_ = 1;
+  std::vector<std::array<double, 3>> line_weights_;
   // weights_[i][k]: the share of point i's displacement in coefficient k of P - P_identity
   // (the same for x and y). Unused by the similarity model, which mixes x and y.
   std::vector<std::array<double, 6>> weights_;

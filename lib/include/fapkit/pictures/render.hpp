@@ -24,6 +24,7 @@
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/normalize.hpp"
 #include "fapkit/model/quadratic_map.hpp"
+#include "fapkit/model/region_transfer.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -34,9 +35,9 @@ struct Scene {
   std::optional<Face> deformed;
   // The neutral face's pupil frame, for a deformation: the frame its maps work in.
   std::optional<PupilFrame> pupils;
-  // Per region ([k - 1] is region k), the map in the pupil frame that the picture shows as a
-  // warped grid; empty: no grid for that region.
-  std::array<std::optional<QuadraticMap>, region_count> maps;
+  // Per region ([k - 1] is region k), the region's motion in the pupil frame (the table through
+  // RigMotion) that the picture shows as a warped grid; empty: no grid for that region.
+  std::array<std::optional<RegionTransfer>, region_count> maps;
   // Set (fdt_field_scene): the table's dense field in the pupil frame. The picture then shows a
   // grid over the whole face and the deformed contours carried by the field, instead of each
   // region's grid and straight lines between moved points.

@@ -24,6 +24,7 @@ struct ImageFace {
   PupilFrame pupils;
   std::vector<std::optional<Vec2>> pixels;  // by landmark index, in pixels
   std::vector<int> regions;                 // by landmark index: the layout's region, 0 for none
+  std::vector<std::string> names;           // by landmark index: landmark_name
 
   Vec2 to_normalised(Vec2 pixel) const { return pupils.forward({pixel.x, -pixel.y}); }
   Vec2 to_pixel(Vec2 normalised) const {
@@ -46,8 +47,9 @@ ImageFace locate_face(const LandmarkFrame& frame, const LandmarkLayout& layout, 
 ImageFace read_image_face(const std::string& path, int width, int height, const std::optional<std::string>& layout = {},
                           const WarningSink& warnings = {});
 
-// Where a table moves the face's landmarks, in pixels: each region landmark by its region's map
-// (blended to `intensity`), the others not at all. The field moves them the same way.
+// Where a table moves the face's landmarks, in pixels: each region landmark by its region's
+// motion (region_transfer.hpp, with the face's anchors as the target; scaled by `intensity`), the
+// others not at all. The field moves them the same way.
 std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fdt& table, double intensity = 1);
 
 // What the fold check found: the field as the warp applies it (the lattice, bilinear between its
