@@ -1,5 +1,6 @@
 // fapkit expressions list [--library DIR]
 // fapkit expressions build CORPUS -o DIR [--table-i FILE]
+// fapkit expressions build-aus CORPUS -o DIR
 // fapkit expressions evaluate CORPUS [--table-i FILE] [--into FILE.md]
 #include <fmt/core.h>
 
@@ -41,15 +42,23 @@ std::vector<LibrarySample> samples(const Options& options, const FaceRig& rig) {
   return load_library_samples({options.corpus, options.table_i}, rig, print_warning);
 }
 
-int build(const Options& options) {
-  const FaceRig& rig = default_rig();
-  const std::vector<Fdt> tables = build_library_tables(samples(options, rig), rig);
+int write_tables(const Options& options, const std::vector<Fdt>& tables) {
   std::filesystem::create_directories(options.output);
   for (const LibraryFile& file : library_files(tables)) {
     write_file_atomic((std::filesystem::path(options.output) / file.name).string(), file.text);
     fmt::print(stderr, "{}/{}\n", options.output, file.name);
   }
   return 0;
+}
+
+int build(const Options& options) {
+  const FaceRig& rig = default_rig();
+  return write_tables(options, build_library_tables(samples(options, rig), rig));
+}
+
+int build_aus(const Options& options) {
+  const FaceRig& rig = default_rig();
+  return write_tables(options, build_action_unit_tables(load_action_unit_samples({options.corpus, {}}, rig, print_warning), rig));
 }
 
 int evaluate(const Options& options) {
@@ -81,6 +90,11 @@ Action setup(CLI::App& command) {
   add_sources(build_command);
   build_command->add_option("-o,--output", options->output, "Folder for the .fdt files")->required();
 
+  CLI::App* build_aus_command =
+      command.add_subcommand("build-aus", "Build the action-unit library (specs/aus) from its sources");
+  build_aus_command->add_option("CORPUS", options->corpus, "The corpus folder holding greta/")->required();
+  build_aus_command->add_option("-o,--output", options->output, "Folder for the .fdt files")->required();
+
   CLI::App* evaluate_command =
       command.add_subcommand("evaluate", "Leave-one-source-out recognition over the library's sources (Markdown)");
   add_sources(evaluate_command);
@@ -90,11 +104,12 @@ Action setup(CLI::App& command) {
   return [=]() -> int {
     if (list_command->parsed()) return list(*options);
     if (build_command->parsed()) return build(*options);
+    if (build_aus_command->parsed()) return build_aus(*options);
     return evaluate(*options);
   };
 }
 
-const Registration registration{"expressions", "The expression library: list, build, evaluate", setup};
+const Registration registration{"expressions", "The expression library: list, build, build-aus, evaluate", setup};
 
 }  // namespace
 

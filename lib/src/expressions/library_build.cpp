@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "fapkit/conversion/frame_choice.hpp"
+#include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/model/fold.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-enum class SourceKind { xface_stream, greta_lexicon, table_i };
+enum class SourceKind { xface_stream, greta_lexicon, table_i, facs_description };
 
 struct Origin {
   std::string_view kind, origin, licence;
@@ -38,6 +39,11 @@ Origin origin_of(SourceKind kind) {
               "Obaid, Mukundan, Billinghurst, Sagar: Facial Expression Representation Using A Quadratic "
               "Deformation Model, CGIV 2009, Table I (mean smile of 12 subjects)",
               "published measurements, cited; shipped by fapkit as samples/smile.fdt"};
+    case SourceKind::facs_description:
+      return {"description",
+              "FACS appearance description (Ekman and Friesen 1978; Ekman, Friesen and Hager 2002) written as FAP "
+              "values by fapkit, sizes after CANDIDE-3 (Ahlberg 2001) and Greta's AU lexicon",
+              "facts of a published description, cited; the FAP values are fapkit's"};
   }
   return {};
 }
@@ -86,6 +92,71 @@ const std::vector<SourceEntry>& source_list() {
   return list;
 }
 
+// One FAP value of an action unit's source: set (Greta's value replaced, or a FACS description's).
+struct FapValue {
+  int fap = 0;
+  int value = 0;
+};
+
+struct ActionUnitSource {
+  int unit = 0;                        // the FACS number
+  SourceKind kind;                     // greta_lexicon: aulibrary.xml#AU<n>; facs_description
+  std::vector<FapValue> values;        // greta: corrections of its entry; facs: the whole description
+  std::string_view reason;             // why (the correction, or the description's FPs and sizes)
+};
+
+// Greta's AU lexicon where it agrees with FACS; corrected where it contradicts FACS (the
+// correction is named in the table's source detail); FACS's description where Greta has no
+// entry. docs/action-units.md gives the same list with its reasons.
+const std::vector<ActionUnitSource>& action_unit_sources() {
+  static const std::vector<ActionUnitSource> list{
+      {1, SourceKind::greta_lexicon, {}, "Greta's AU1"},
+      {2, SourceKind::greta_lexicon, {}, "Greta's AU2"},
+      {4, SourceKind::greta_lexicon, {}, "Greta's AU4"},
+      {5, SourceKind::greta_lexicon, {}, "Greta's AU5"},
+      {6, SourceKind::greta_lexicon, {}, "Greta's AU6"},
+      {7, SourceKind::greta_lexicon, {}, "Greta's AU7"},
+      {9, SourceKind::facs_description,
+       {{63, 211}, {61, 60}, {62, 60}, {31, -150}, {32, -150}, {21, 217}, {22, 217}, {4, -150}, {8, -200}, {9, -200},
+        {51, -100}, {55, -100}, {56, -100}},
+       "not in Greta's AU lexicon. FACS: the nose skin wrinkles and the nostril wings and nose tip rise "
+       "(raise_nose +211 and the lower lids up by 217 IRISD, CANDIDE-3's AUV8; the wings widen by 60 ENS as in "
+       "Greta's AU10), the inner brows are pulled down (raise_i_eyebrow -150, three quarters of Greta's AU4) and "
+       "the upper lip rises (lower_t_midlip -150, lower_t_lip_lm/rm -200, outer contour -100: a third of Greta's "
+       "AU10, the lip being pulled with the nose rather than lifted)"},
+      {10, SourceKind::greta_lexicon, {{51, -195}, {55, -600}, {56, -600}},
+       "Greta's AU10 with the outer contour of the upper lip raised as its inner one (lower_t_midlip_o -195, "
+       "lower_t_lip_lm/rm_o -600, as lower_t_midlip and lower_t_lip_lm/rm): the lexicon lifts the inner line "
+       "600 MNS but the outer only 130-182, so the inner passes through the outer and the fit had to drop nine "
+       "tenths of the motion to keep the lip from folding; FACS raises the upper lip as a whole"},
+      {12, SourceKind::greta_lexicon, {}, "Greta's AU12"},
+      {14, SourceKind::greta_lexicon, {{53, -50}, {54, -50}, {6, -50}, {7, -50}},
+       "Greta's AU14 with the lip corners drawn in (FACS: the buccinator tightens the corners and pulls them in): "
+       "its stretch_l/r_cornerlip_o +50 (outward) becomes -50, and the inner corners (stretch_l/r_cornerlip) follow "
+       "at -50 so that the two lip contours stay together"},
+      {15, SourceKind::greta_lexicon, {{53, 20}},
+       "Greta's AU15 with stretch_l_cornerlip_o +20 for its -20, the mirror of its right corner's +20 (FACS: the "
+       "corners go down and slightly out on both sides; the lexicon's sign slip pulled the left corner in)"},
+      {16, SourceKind::greta_lexicon, {}, "Greta's AU16"},
+      {17, SourceKind::greta_lexicon, {}, "Greta's AU17"},
+      {20, SourceKind::greta_lexicon, {}, "Greta's AU20"},
+      {23, SourceKind::greta_lexicon, {}, "Greta's AU23"},
+      {24, SourceKind::greta_lexicon, {}, "Greta's AU24"},
+      {25, SourceKind::greta_lexicon, {}, "Greta's AU25"},
+      {26, SourceKind::greta_lexicon, {}, "Greta's AU26"},
+      {27, SourceKind::greta_lexicon, {{52, -1170}, {57, -1290}, {58, -1290}},
+       "Greta's AU27 with the outer contour of the lower lip lowered as its inner one (raise_b_midlip_o -1170, "
+       "raise_b_lip_lm/rm_o -1290, as raise_b_midlip and raise_b_lip_lm/rm): the lexicon drops the inner line "
+       "twice as far as the outer, which folds the lower lip and left a sixth of its motion; FACS stretches the "
+       "mouth open with the whole lower lip"},
+      {43, SourceKind::greta_lexicon, {{19, 824}, {20, 824}},
+       "Greta's AU43 with the upper lids lowered by 824 IRISD for its 940, so that with the lower lids' 200 the "
+       "lids meet (1024 IRISD, one iris diameter) instead of passing each other; also AU45 (a blink is AU43's "
+       "closure held a few frames)"},
+  };
+  return list;
+}
+
 // Parameters rounded to 6 decimals: far below what a table's displacements resolve (1e-6
 // normalised units is 3e-5 mm), and what makes a rebuild give the same bytes on any build.
 Fdt rounded(Fdt table) {
@@ -107,33 +178,6 @@ Fdt blended(const Fdt& table, double t) {
   return result;
 }
 
-using RegionHulls = std::array<std::vector<Vec2>, region_count>;
-
-// Per region, the hull of its owned points on the rig: where its map acts.
-RegionHulls region_hulls(const FaceRig& rig) {
-  RegionHulls hulls;
-  for (int region = 1; region <= region_count; ++region) {
-    std::vector<Vec2> points;
-    for (int point : rig.owned(region)) points.push_back(rig.neutral(point));
-    hulls[std::size_t(region - 1)] = convex_hull(points);
-  }
-  return hulls;
-}
-
-// Blends each region that folds toward identity until it keeps library_min_jacobian; says
-// which regions kept how much ("" when none had to).
-std::string unfold(Fdt& table, const RegionHulls& hulls) {
-  std::string said;
-  for (int region = 1; region <= region_count; ++region) {
-    QuadraticMap& map = table.region(region);
-    const double kept = fold_free_intensity(map, hulls[std::size_t(region - 1)], library_min_jacobian);
-    if (kept == 1) continue;
-    map = map.blend(kept);
-    said += fmt::format("; region {} blended to {:.3f} of its motion, the most that does not fold", region, kept);
-  }
-  return said;
-}
-
 constexpr std::string_view derived_licence =
     "A derived numeric table: means and standard deviations of quadratic maps that fapkit fitted to "
     "the sources listed, on its built-in face. It holds no text, code or media of the sources, only "
@@ -141,83 +185,25 @@ constexpr std::string_view derived_licence =
     "as data it made; whoever needs certainty about the terms that derived numbers carry where they "
     "live should read the sources' licences.";
 
-}  // namespace
-
-std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, const FaceRig& rig,
-                                                const WarningSink& warnings) {
-  const fs::path corpus(inputs.corpus);
-  const std::string au_path = (corpus / greta_lexicons / "aulibrary.xml").string();
-  const std::string face_path = (corpus / greta_lexicons / "facelibrary.xml").string();
-  std::optional<AuLexicon> units;
-  std::optional<FaceLexicon> lexicon;
-  ConvertOptions fold_free;
-  fold_free.fit.min_jacobian = library_min_jacobian;
-  const FapToFdtConverter converter(rig, fold_free);
-  const RegionHulls hulls = region_hulls(rig);
-
-  std::vector<LibrarySample> samples;
-  for (const SourceEntry& entry : source_list()) {
-    const Origin origin = origin_of(entry.kind);
-    LibrarySample sample;
-    sample.source = {.id = std::string(entry.kind == SourceKind::greta_lexicon ? std::string(greta_lexicons) + std::string(entry.id)
-                                                                               : std::string(entry.id)),
-                     .kind = std::string(origin.kind),
-                     .label = std::string(entry.label),
-                     .subjects = entry.kind == SourceKind::table_i ? 12 : 1,
-                     .origin = std::string(origin.origin),
-                     .licence = std::string(origin.licence),
-                     .detail = {}};
-    sample.expression = entry.expression;
-    sample.reason = entry.reason;
-    switch (entry.kind) {
-      case SourceKind::table_i: {
-        sample.table = read_fdt(inputs.table_i);
-        sample.table.points = FittedPoints::dense;
-        sample.motion = table_motion(rig, sample.table);
-        sample.source.detail = "the published table (fitted on the paper's markers: dense points)";
-        break;
-      }
-      case SourceKind::xface_stream: {
-        FapReader reader((corpus / entry.id).string(), {.warnings = warnings, .unmasked = UnmaskedPolicy::zero});
-        const ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
-        sample.table = converter.convert_table(chosen.frame);
-        sample.motion = frame_motion(rig, chosen.frame);
-        sample.source.detail = fmt::format(
-            "median of frames {}..{} around the apex, frame {} (unmasked FAPs read as 0, as Xface reads them)",
-            chosen.plateau->first, chosen.plateau->last, chosen.frame.number);
-        break;
-      }
-      case SourceKind::greta_lexicon: {
-        if (!units) units = read_au_lexicon(au_path, warnings), lexicon = read_face_lexicon(face_path, warnings);
-        const std::string_view instance = entry.id.substr(entry.id.find('#') + 1);
-        const LexiconExpression* expression = lexicon->find(instance);
-        if (!expression) throw InvalidArgument({face_path}, fmt::format("no expression \"{}\" in the lexicon", instance));
-        const ChainedExpression chained = chain_expression(*expression, *units);
-        sample.table = converter.convert_table(chained.frame);
-        sample.motion = frame_motion(rig, chained.frame);
-        std::string actions;
-        for (const LexiconAction& action : expression->actions)
-          actions += fmt::format("{}{} {:g}", actions.empty() ? "" : " + ", action.unit, action.intensity);
-        sample.source.detail = fmt::format("{} chained through aulibrary.xml by Greta's rule", actions);
-        for (const std::string& missing : chained.missing_units)
-          sample.source.detail += fmt::format("; {} is not in aulibrary.xml (Greta skips it too)", missing);
-        break;
-      }
-    }
-    sample.source.detail += unfold(sample.table, hulls);
-    sample.table.expression = sample.expression;
-    if (entry.kind != SourceKind::table_i) sample.table.points = FittedPoints::fap;
-    samples.push_back(std::move(sample));
-  }
-  return samples;
+FdtSource source_of(SourceKind kind, std::string id, std::string_view label, int subjects) {
+  const Origin origin = origin_of(kind);
+  return {.id = std::move(id),
+          .kind = std::string(origin.kind),
+          .label = std::string(label),
+          .subjects = subjects,
+          .origin = std::string(origin.origin),
+          .licence = std::string(origin.licence),
+          .detail = {}};
 }
 
-std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
-                                      std::string_view left_out) {
+// The library's tables of `names` (in that order) from the samples of each name, as
+// build_library_tables says; `built_by` ends each table's note.
+std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
+                              std::span<const std::string> names, std::string_view left_out, std::string_view built_by) {
   const auto carried = fap_carried_points(rig);
   const RegionHulls hulls = region_hulls(rig);
   std::vector<Fdt> tables;
-  for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) {
+  for (const std::string& expression : names) {
     std::vector<const LibrarySample*> members;
     for (const LibrarySample& sample : samples)
       if (sample.expression == expression && sample.source.id != left_out) members.push_back(&sample);
@@ -249,11 +235,163 @@ std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, co
     mean.note = fmt::format(
         "The mean of {} source{} on fapkit's built-in face, each first blended toward identity to the "
         "sources' mean RMS motion on the FAP-carried points ({:.4f} normalised units); parameters rounded to "
-        "6 decimals{}. Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.",
-        members.size(), members.size() == 1 ? "" : "s", mean_magnitude, unfolded);
+        "6 decimals{}. {}",
+        members.size(), members.size() == 1 ? "" : "s", mean_magnitude, unfolded, built_by);
     tables.push_back(std::move(mean));
   }
   return tables;
+}
+
+}  // namespace
+
+RegionHulls region_hulls(const FaceRig& rig) {
+  RegionHulls hulls;
+  for (int region = 1; region <= region_count; ++region) {
+    std::vector<Vec2> points;
+    for (int point : rig.owned(region)) points.push_back(rig.neutral(point));
+    hulls[std::size_t(region - 1)] = convex_hull(points);
+  }
+  return hulls;
+}
+
+std::string unfold(Fdt& table, const RegionHulls& hulls) {
+  std::string said;
+  for (int region = 1; region <= region_count; ++region) {
+    QuadraticMap& map = table.region(region);
+    const double kept = fold_free_intensity(map, hulls[std::size_t(region - 1)], library_min_jacobian);
+    if (kept == 1) continue;
+    map = map.blend(kept);
+    said += fmt::format("; region {} blended to {:.3f} of its motion, the most that does not fold", region, kept);
+  }
+  return said;
+}
+
+std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, const FaceRig& rig,
+                                                const WarningSink& warnings) {
+  const fs::path corpus(inputs.corpus);
+  const std::string au_path = (corpus / greta_lexicons / "aulibrary.xml").string();
+  const std::string face_path = (corpus / greta_lexicons / "facelibrary.xml").string();
+  std::optional<AuLexicon> units;
+  std::optional<FaceLexicon> lexicon;
+  ConvertOptions fold_free;
+  fold_free.fit.min_jacobian = library_min_jacobian;
+  const FapToFdtConverter converter(rig, fold_free);
+  const RegionHulls hulls = region_hulls(rig);
+
+  std::vector<LibrarySample> samples;
+  for (const SourceEntry& entry : source_list()) {
+    LibrarySample sample;
+    sample.source = source_of(entry.kind,
+                              entry.kind == SourceKind::greta_lexicon ? std::string(greta_lexicons) + std::string(entry.id)
+                                                                      : std::string(entry.id),
+                              entry.label, entry.kind == SourceKind::table_i ? 12 : 1);
+    sample.expression = entry.expression;
+    sample.reason = entry.reason;
+    switch (entry.kind) {
+      case SourceKind::table_i: {
+        sample.table = read_fdt(inputs.table_i);
+        sample.table.points = FittedPoints::dense;
+        sample.motion = table_motion(rig, sample.table);
+        sample.source.detail = "the published table (fitted on the paper's markers: dense points)";
+        break;
+      }
+      case SourceKind::xface_stream: {
+        FapReader reader((corpus / entry.id).string(), {.warnings = warnings, .unmasked = UnmaskedPolicy::zero});
+        const ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
+        sample.table = converter.convert_table(chosen.frame);
+        sample.motion = frame_motion(rig, chosen.frame);
+        sample.source.detail = fmt::format(
+            "median of frames {}..{} around the apex, frame {} (unmasked FAPs read as 0, as Xface reads them)",
+            chosen.plateau->first, chosen.plateau->last, chosen.frame.number);
+        break;
+      }
+      case SourceKind::facs_description:
+        break;  // only action units are described
+      case SourceKind::greta_lexicon: {
+        if (!units) units = read_au_lexicon(au_path, warnings), lexicon = read_face_lexicon(face_path, warnings);
+        const std::string_view instance = entry.id.substr(entry.id.find('#') + 1);
+        const LexiconExpression* expression = lexicon->find(instance);
+        if (!expression) throw InvalidArgument({face_path}, fmt::format("no expression \"{}\" in the lexicon", instance));
+        const ChainedExpression chained = chain_expression(*expression, *units);
+        sample.table = converter.convert_table(chained.frame);
+        sample.motion = frame_motion(rig, chained.frame);
+        std::string actions;
+        for (const LexiconAction& action : expression->actions)
+          actions += fmt::format("{}{} {:g}", actions.empty() ? "" : " + ", action.unit, action.intensity);
+        sample.source.detail = fmt::format("{} chained through aulibrary.xml by Greta's rule", actions);
+        for (const std::string& missing : chained.missing_units)
+          sample.source.detail += fmt::format("; {} is not in aulibrary.xml (Greta skips it too)", missing);
+        break;
+      }
+    }
+    sample.source.detail += unfold(sample.table, hulls);
+    sample.table.expression = sample.expression;
+    if (entry.kind != SourceKind::table_i) sample.table.points = FittedPoints::fap;
+    samples.push_back(std::move(sample));
+  }
+  return samples;
+}
+
+std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
+                                      std::string_view left_out) {
+  std::vector<std::string> names;
+  for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) names.emplace_back(expression);
+  return build_tables(samples, rig, names, left_out,
+                      "Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.");
+}
+
+std::vector<LibrarySample> load_action_unit_samples(const LibraryInputs& inputs, const FaceRig& rig,
+                                                    const WarningSink& warnings) {
+  const fs::path corpus(inputs.corpus);
+  const std::string au_path = (corpus / greta_lexicons / "aulibrary.xml").string();
+  const AuLexicon lexicon = read_au_lexicon(au_path, warnings);
+  ConvertOptions fold_free;
+  fold_free.fit.min_jacobian = library_min_jacobian;
+  const FapToFdtConverter converter(rig, fold_free);
+  const RegionHulls hulls = region_hulls(rig);
+
+  std::vector<LibrarySample> samples;
+  for (const ActionUnitSource& entry : action_unit_sources()) {
+    const std::string name = fmt::format("AU{}", entry.unit);
+    ActionUnit unit;
+    LibrarySample sample;
+    if (entry.kind == SourceKind::greta_lexicon) {
+      const ActionUnit* declared = lexicon.find(name);
+      if (!declared) throw InvalidArgument({au_path}, fmt::format("no action unit \"{}\" in the lexicon", name));
+      unit = *declared;
+      sample.source = source_of(entry.kind, std::string(greta_lexicons) + "aulibrary.xml#" + name, name, 1);
+      sample.source.detail = fmt::format("{} alone at intensity 1, chained by Greta's rule", name);
+    } else {
+      unit.name = name;
+      sample.source = source_of(entry.kind, fmt::format("facs#AU{}", entry.unit), name, 1);
+      sample.source.detail = "the description's FAP values, chained by Greta's rule";
+    }
+    for (const FapValue& value : entry.values) {
+      auto it = std::find_if(unit.faps.begin(), unit.faps.end(), [&](const ActionUnitFap& f) { return f.fap == value.fap; });
+      if (it == unit.faps.end()) unit.faps.push_back({value.fap, value.value});
+      else it->value = value.value;
+    }
+    std::string values;
+    for (const ActionUnitFap& fap : unit.faps) values += fmt::format("{}{} {}", values.empty() ? "" : ", ", fap.fap, fap.value);
+    sample.source.detail += fmt::format(" (FAP values {}); {}", values, entry.reason);
+    const LexiconExpression alone{.instance = name, .type = "faceexp", .actions = {{.unit = name, .intensity = 1, .side = LexiconSide::both, .where = {}}}, .where = {}};
+    const ChainedExpression chained = chain_expression(alone, AuLexicon{{unit}});
+    sample.table = converter.convert_table(chained.frame);
+    sample.motion = frame_motion(rig, chained.frame);
+    sample.source.detail += unfold(sample.table, hulls);
+    sample.expression = action_unit_code(entry.unit);
+    sample.reason = entry.reason;
+    sample.table.expression = sample.expression;
+    sample.table.points = FittedPoints::fap;
+    samples.push_back(std::move(sample));
+  }
+  return samples;
+}
+
+std::vector<Fdt> build_action_unit_tables(std::span<const LibrarySample> samples, const FaceRig& rig) {
+  std::vector<std::string> names;
+  for (const ActionUnitInfo& unit : library_action_units()) names.push_back(action_unit_code(unit.number));
+  return build_tables(samples, rig, names, {}, "Built by scripts/build-expressions; sources: docs/action-units.md.");
 }
 
 std::vector<LibraryFile> library_files(std::span<const Fdt> tables) {

@@ -1,10 +1,13 @@
 #pragma once
-// How the built-in expression library (specs/expressions/*.fdt) is made, from data the project
-// may redistribute tables of: the Xface emotion streams and Greta's expression -> AU -> FAP
-// lexicons in the shared corpus, and Table I of the paper (samples/smile.fdt). Which source
-// gives which expression, and why some are left out, is a table of data in
-// library_build.cpp, documented in docs/expressions.md. scripts/build-expressions drives this
-// through `fapkit expressions build`; a test checks that the shipped files are what it gives.
+// How the built-in expression library (specs/expressions/*.fdt) and the action-unit library
+// (specs/aus/*.fdt) are made, from data the project may redistribute tables of: the Xface
+// emotion streams and Greta's expression -> AU -> FAP lexicons in the shared corpus, Table I of
+// the paper (samples/smile.fdt), and for action units Greta's lexicon lacks, FACS's description
+// of their appearance written as FAP values. Which source gives which table, and why some are
+// left out or corrected, is a table of data in library_build.cpp, documented in
+// docs/expressions.md and docs/action-units.md. scripts/build-expressions drives this through
+// `fapkit expressions build` and `build-aus`; tests check that the shipped files are what it gives.
+#include <array>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,6 +25,13 @@ namespace fapkit {
 // a quarter, not turn over). Fits are damped to it (FitOptions::min_jacobian); a region whose
 // source points themselves turn over is blended toward identity until it holds.
 inline constexpr double library_min_jacobian = 0.25;
+
+using RegionHulls = std::array<std::vector<Vec2>, region_count>;
+// Per region, the hull of its owned points on the rig: where its map acts.
+RegionHulls region_hulls(const FaceRig& rig);
+// Blends each region that folds toward identity until it keeps library_min_jacobian over its
+// hull; says which regions kept how much ("" when none had to).
+std::string unfold(Fdt& table, const RegionHulls& hulls);
 
 struct LibraryInputs {
   std::string corpus;   // the folder holding xface/ and greta/ (../shared/corpus)
@@ -55,6 +65,18 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 // and the provenance is filled in.
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out = {});
+
+// The action-unit library's sources (docs/action-units.md), one per action unit of
+// library_action_units(): a unit Greta's AU lexicon declares is chained alone at full intensity
+// by Greta's rule, with the corrections the list gives where the lexicon contradicts FACS (each
+// named in the source's detail); the others are FACS's description of the unit's appearance,
+// written as FAP values in the same form. Fitted, unfolded and described as the expression
+// sources are; the sample's expression is the unit's code ("AU12").
+std::vector<LibrarySample> load_action_unit_samples(const LibraryInputs& inputs, const FaceRig& rig,
+                                                    const WarningSink& warnings = {});
+// The action-unit library's tables (one source each), in library_action_units() order, made as
+// build_library_tables makes the expressions'.
+std::vector<Fdt> build_action_unit_tables(std::span<const LibrarySample> samples, const FaceRig& rig);
 
 struct LibraryFile {
   std::string name;  // "joy.fdt"
