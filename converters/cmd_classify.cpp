@@ -1,6 +1,7 @@
 // fapkit classify INPUT... [--pair NEUTRAL EXPRESSIVE]... [--library DIR] [--format table|csv]
-// [--face FACE] [--all]: which expression of the library a FAP stream (its plateau, or each
-// segment with --all), an FDT or a landmark pair shows.
+// [--face FACE] [--all] [--by expressions|aus]: which expression of the library a FAP stream (its
+// plateau, or each segment with --all), an FDT or a landmark pair shows; --by aus: which EMFACS
+// emotion its estimated action units show (au_emotions.hpp).
 #include <fmt/core.h>
 
 #include <array>
@@ -10,6 +11,8 @@
 
 #include "command.hpp"
 #include "fapkit/core/file_kind.hpp"
+#include "fapkit/expressions/action_units.hpp"
+#include "fapkit/expressions/au_emotions.hpp"
 #include "fapkit/expressions/recognition.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -23,7 +26,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::vector<std::array<std::string, 2>> pairs;
   LandmarkOptions landmarks;
-  std::string library, format = "table", unmasked;
+  std::string library, format = "table", unmasked, by = "expressions";
   bool all = false;
   double threshold = ClassifyOptions{}.neutral_threshold;
   ModelOptions model;
@@ -32,6 +35,16 @@ struct Options {
 struct Row {
   std::string input, what;  // what: which frames or table
   Classification result;
+  bool emotions = false;    // EMFACS prototypes rather than library tables
+};
+
+// The two ways to classify: the library's tables, or EMFACS prototypes over estimated AUs.
+struct Classifier {
+  FaceRig rig;
+  std::optional<ExpressionClassifier> tables;
+  std::optional<ActionUnitEmotionClassifier> units;
+  Classification classify(const FapFrame& frame) const { return tables ? tables->classify(frame) : units->classify(frame); }
+  Classification classify(const Fdt& table) const { return tables ? tables->classify(table) : units->classify(table); }
 };
 
 void print_table(const Row& row, double threshold) {
@@ -41,7 +54,7 @@ void print_table(const Row& row, double threshold) {
                r.motion, row.what);
   else
     fmt::print("{}: {}; {}\n", row.input, r.ranking.front().expression, row.what);
-  fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", "expression", "distance", "intensity", "points");
+  fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", row.emotions ? "emotion" : "expression", "distance", "intensity", "points");
   for (const ExpressionMatch& match : r.ranking)
     fmt::print("  {:<12} {:>8.4f} {:>9.3f} {:>6}\n", match.expression, match.distance, match.intensity, match.points);
   if (!r.neutral && r.ranking.size() > 1) fmt::print("  margin to the second: {:.4f}\n", r.margin());
@@ -58,15 +71,16 @@ void print_csv(const Row& row) {
              second ? fmt::format("{:.4f}", second->distance) : "");
 }
 
-void classify_stream(const Options& options, const std::string& input, const ExpressionClassifier& classifier,
+void classify_stream(const Options& options, const std::string& input, const Classifier& classifier,
                      std::vector<Row>& rows) {
+  const FrameClassifier classify = [&](const FapFrame& frame) { return classifier.classify(frame); };
   ReadOptions read;
   read.warnings = print_warning;
   if (options.unmasked == "hold") read.unmasked = UnmaskedPolicy::hold;
   if (options.unmasked == "zero") read.unmasked = UnmaskedPolicy::zero;
   FapReader reader(input, read);
   if (!options.all) {
-    StreamMatch match = classify_plateau(reader, classifier);
+    StreamMatch match = classify_plateau(reader, classifier.rig, classify);
     rows.push_back({input,
                     fmt::format("plateau median of frames {}..{} around the apex, frame {}", match.first, match.last,
                                 match.apex_number),
@@ -74,7 +88,7 @@ void classify_stream(const Options& options, const std::string& input, const Exp
     return;
   }
   const SegmentOptions segments{.threshold = options.threshold};
-  for (StreamMatch& match : classify_segments(reader, classifier, segments)) {
+  for (StreamMatch& match : classify_segments(reader, classifier.rig, classify, segments)) {
     if (match.part == StreamMatch::Part::no_segment) {
       rows.push_back({input,
                       fmt::format("no segment: no run of {} or more frames moves {} or more", segments.min_frames,
@@ -91,8 +105,10 @@ void classify_stream(const Options& options, const std::string& input, const Exp
 
 int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
-  const ExpressionLibrary library = expression_library(options.library);
-  const ExpressionClassifier classifier(library, rig, {.neutral_threshold = options.threshold});
+  Classifier classifier{rig, {}, {}};
+  const ClassifyOptions classify_options{.weights = PointWeights::per_region, .neutral_threshold = options.threshold};
+  if (options.by == "aus") classifier.units.emplace(builtin_action_unit_library(), rig, classify_options);
+  else classifier.tables.emplace(expression_library(options.library), rig, classify_options);
   if (options.format == "csv") fmt::print("input,expression,distance,intensity,second,second_distance\n");
   for (const auto& [neutral, expressive] : options.pairs) {
     // The paper's procedure on the pair (landmarks2fdt): a table fitted on every landmark.
@@ -100,7 +116,7 @@ int run(const Options& options) {
     Fdt table = pair.fdt.table;
     table.points = FittedPoints::dense;
     const Row row{expressive, fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
-                  classifier.classify(table)};
+                  classifier.classify(table), options.by == "aus"};
     options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
   }
   for (const std::string& input : options.inputs) {
@@ -109,11 +125,12 @@ int run(const Options& options) {
     if (file_kind_info(kind).family == FileFamily::fdt) {
       const Fdt table = read_fdt(input);
       rows.push_back({input, fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),
-                      classifier.classify(table)});
+                      classifier.classify(table), options.by == "aus"});
     } else {
       require_family(kind, FileFamily::stream, input);
       classify_stream(options, input, classifier, rows);
     }
+    for (Row& row : rows) row.emotions = options.by == "aus";
     for (const Row& row : rows) options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
   }
   return 0;
@@ -130,6 +147,10 @@ Action setup(CLI::App& command) {
   });
   options->landmarks.add_to(command);
   add_library_option(command, options->library);
+  command.add_option("--by", options->by,
+                     "expressions: the library's tables; aus: the EMFACS emotion prototypes over estimated action units")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"expressions", "aus"}));
   command.add_option("--format", options->format, "table or csv")
       ->capture_default_str()
       ->check(CLI::IsMember({"table", "csv"}));

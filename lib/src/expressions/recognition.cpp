@@ -144,26 +144,36 @@ void SegmentFinder::close() {
 }
 
 StreamMatch classify_plateau(FapReader& reader, const ExpressionClassifier& classifier) {
-  const FapToFdtConverter converter(classifier.rig());
-  ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
-  StreamMatch match;
-  match.first = chosen.plateau->first, match.last = chosen.plateau->last;
-  match.apex_number = chosen.frame.number;
-  match.result = classifier.classify(chosen.frame);
-  match.plateau = std::move(*chosen.plateau);
-  return match;
+  return classify_plateau(reader, classifier.rig(), [&](const FapFrame& frame) { return classifier.classify(frame); });
 }
 
 std::vector<StreamMatch> classify_segments(FapReader& reader, const ExpressionClassifier& classifier,
                                            const SegmentOptions& options) {
-  const FapToFdtConverter converter(classifier.rig());
+  return classify_segments(
+      reader, classifier.rig(), [&](const FapFrame& frame) { return classifier.classify(frame); }, options);
+}
+
+StreamMatch classify_plateau(FapReader& reader, const FaceRig& rig, const FrameClassifier& classify) {
+  const FapToFdtConverter converter(rig);
+  ChosenFrame chosen = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau);
+  StreamMatch match;
+  match.first = chosen.plateau->first, match.last = chosen.plateau->last;
+  match.apex_number = chosen.frame.number;
+  match.result = classify(chosen.frame);
+  match.plateau = std::move(*chosen.plateau);
+  return match;
+}
+
+std::vector<StreamMatch> classify_segments(FapReader& reader, const FaceRig& rig, const FrameClassifier& classify,
+                                           const SegmentOptions& options) {
+  const FapToFdtConverter converter(rig);
   std::vector<StreamMatch> matches;
   SegmentFinder finder(converter, options, [&](const Segment& segment) {
     StreamMatch& match = matches.emplace_back();
     match.part = StreamMatch::Part::segment;
     match.first = segment.first, match.last = segment.last;
     match.plateau = segment.plateau;
-    match.result = classifier.classify(segment.plateau.median);
+    match.result = classify(segment.plateau.median);
   });
   // The apex too: for a stream without a segment, how far from neutral it gets.
   ApexFinder apex(converter);
@@ -175,7 +185,7 @@ std::vector<StreamMatch> classify_segments(FapReader& reader, const ExpressionCl
     match.part = StreamMatch::Part::no_segment;
     match.first = match.last = apex.index();
     match.apex_number = apex.frame().number;
-    match.result = classifier.classify(apex.frame());
+    match.result = classify(apex.frame());
     match.result.neutral = true;
   }
   return matches;

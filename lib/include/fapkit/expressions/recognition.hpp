@@ -160,4 +160,10 @@ StreamMatch classify_plateau(FapReader& reader, const ExpressionClassifier& clas
 std::vector<StreamMatch> classify_segments(FapReader& reader, const ExpressionClassifier& classifier,
                                            const SegmentOptions& options = {});
 
+// The same with any classifier of frames on the rig (classify --by aus).
+using FrameClassifier = std::function<Classification(const FapFrame&)>;
+StreamMatch classify_plateau(FapReader& reader, const FaceRig& rig, const FrameClassifier& classify);
+std::vector<StreamMatch> classify_segments(FapReader& reader, const FaceRig& rig, const FrameClassifier& classify,
+                                           const SegmentOptions& options = {});
+
 }  // namespace fapkit
