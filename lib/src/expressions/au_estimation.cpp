@@ -171,7 +171,7 @@ std::vector<UnitPair> ActionUnitEstimator::inseparable(double threshold) const {
       const double gii = all.gram[i * n + i], gjj = all.gram[j * n + j];
       if (gii <= 0 || gjj <= 0) continue;
       const double cosine = all.gram[i * n + j] / std::sqrt(gii * gjj);
-      if (cosine >= threshold) pairs.push_back({names_[i], names_[j], cosine});
+      if (std::abs(cosine) >= threshold) pairs.push_back({names_[i], names_[j], cosine});
     }
   return pairs;
 }

@@ -30,7 +30,7 @@ struct AuEstimate {
 
 struct UnitPair {
   std::string first, second;
-  double cosine = 0;  // of their weighted motions over the points the tables know
+  double cosine = 0;  // of their weighted motions over the points the tables know (< 0: opposed)
 };
 
 // Prepares the units' motions on the rig once. estimate() keeps the normal matrix of the last
@@ -46,8 +46,10 @@ class ActionUnitEstimator {
   // The units' codes, in the order of AuEstimate::intensity.
   const std::vector<std::string>& units() const { return names_; }
   const FaceRig& rig() const { return rig_; }
-  // Unit pairs whose motions point nearly the same way (cosine >= threshold): their sum can be
-  // traded between them at little cost, so an estimate cannot tell them apart.
+  // Unit pairs whose motions lie nearly on one line (|cosine| >= threshold): pointing the same
+  // way, their sum can be traded between them at little cost; pointing opposite ways (an eye
+  // opened and closed), they cancel and only the net shows. Either way an estimate cannot tell
+  // them apart.
   std::vector<UnitPair> inseparable(double threshold = 0.95) const;
 
  private:
