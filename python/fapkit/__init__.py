@@ -551,6 +551,59 @@ def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: 
                                plateau=part["plateau"]) for part in parts]
 
 
+# --- action units ---
+
+# The action units of the library (docs/action-units.md), in the order of every intensity array.
+ACTION_UNITS: Tuple[str, ...] = tuple(_fapkit._action_units())
+
+
+def _au_intensities(aus) -> np.ndarray:
+    if isinstance(aus, dict):
+        unknown = [name for name in aus if name not in ACTION_UNITS]
+        if unknown:
+            raise InvalidArgument(f"no action unit {unknown[0]!r} in the library (it has {', '.join(ACTION_UNITS)})")
+        return np.array([float(aus.get(name, 0.0)) for name in ACTION_UNITS])
+    return np.asarray(aus, dtype=np.float64)
+
+
+def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> np.ndarray:
+    """FAP values of action-unit intensities, as ``fapkit au2fap`` blends them (displacements
+    add, the fold bound and the FAP ranges hold, values rounded): ``aus`` is a dict
+    ``{"AU12": 1.0}``, an array (20,) in :data:`ACTION_UNITS` order, or (frames, 20); 1 is a
+    unit's table at the intensity its source calls full. Returns (68,) or (frames, 68) values
+    (FAP n at index n - 1; 0 where no table moves the FAP)."""
+    return _rig_for(face)._rig.au_to_fap(_au_intensities(aus))
+
+
+@dataclass
+class AuEstimate:
+    """Action-unit intensities (in :data:`ACTION_UNITS` order; (20,) or (frames, 20)) and the
+    residual each leaves, relative to the input's motion (float or (frames,))."""
+    intensity: np.ndarray
+    residual: Any
+
+    def as_dict(self) -> dict:
+        """One estimate as {"AU01": ..., ...}."""
+        return dict(zip(ACTION_UNITS, (float(v) for v in self.intensity)))
+
+
+def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", all_frames: bool = False) -> AuEstimate:
+    """Action-unit intensities that ``what`` shows, as ``fapkit aus`` estimates them (the
+    non-negative combination of the units' point motions nearest its motion, region-weighted):
+
+    - FAP values (68,) or (frames, 68), with ``mask`` of the same shape (default: FAPs 3..68 set);
+    - an :class:`Fdt` or a (16, 12) array;
+    - the path of a .fap stream: its plateau, or every frame with ``all_frames``."""
+    rig = _rig_for(face)._rig
+    if isinstance(what, (str, os.PathLike)):
+        return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
+    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+        points = what.points if isinstance(what, Fdt) else None
+        return AuEstimate(**rig.estimate_aus_table(_parameters(what), points))
+    values = np.asarray(what, dtype=np.float64)
+    return AuEstimate(**rig.estimate_aus_frames(values, None if mask is None else np.asarray(mask, dtype=bool)))
+
+
 def expand_fap2(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
                 combine: str = "add") -> FapStream:
     """A stream with its FAP 2 (expression) records replaced by the library's low-level FAPs, as

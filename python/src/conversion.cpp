@@ -294,6 +294,25 @@ void bind_conversion(py::module_& module) {
           py::arg("path"), py::arg("segments"), py::arg("library"), py::arg("threshold"), py::arg("weights"),
           py::arg("min_frames"))
       .def(
+          "au_to_fap", [](const Rig& rig, const ValueArray& intensities) { return au_to_fap(rig.face_rig(), intensities); },
+          py::arg("intensities"))
+      .def(
+          "estimate_aus_frames",
+          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask) {
+            return estimate_aus_frames(rig.face_rig(), values, mask);
+          },
+          py::arg("values"), py::arg("mask"))
+      .def(
+          "estimate_aus_table",
+          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points) {
+            return estimate_aus_table(rig.face_rig(), fdt_from_python({}, std::nullopt, parameters, std::nullopt, points));
+          },
+          py::arg("parameters"), py::arg("points"))
+      .def(
+          "estimate_aus_stream",
+          [](const Rig& rig, const std::string& path, bool all) { return estimate_aus_stream(rig.face_rig(), path, all); },
+          py::arg("path"), py::arg("all"))
+      .def(
           "expand_fap2",
           [](const Rig& rig, const std::string& path, const std::optional<std::string>& library,
              const std::string& combine) { return expand_fap2(rig.face_rig(), path, library, combine); },

@@ -35,4 +35,15 @@ py::dict expand_fap2(const FaceRig& rig, const std::string& path, const std::opt
 py::dict animate_script(const FaceRig& rig, const std::string& path, const std::optional<std::string>& folder,
                         double fps);
 
+// Action units (action_units.cpp): the library's unit codes; intensities (20,) or (frames, 20)
+// to FAP values (68,) or (frames, 68) as au2fap blends them; intensities estimated as aus does,
+// as a dict of intensity and residual, from FAP values, a table, or a stream's plateau (every
+// frame with `all`).
+py::list action_unit_codes();
+py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& intensities);
+py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+                             const std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>>& mask);
+py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table);
+py::dict estimate_aus_stream(const FaceRig& rig, const std::string& path, bool all);
+
 }  // namespace fapkit::python

@@ -141,6 +141,7 @@ py::dict animate_script(const FaceRig& rig, const std::string& path, const std::
 }
 
 void bind_expressions(py::module_& module) {
+  module.def("_action_units", &action_unit_codes);
   module.def("_expression_library", [](const std::optional<std::string>& folder) {
     const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
     py::list tables;
