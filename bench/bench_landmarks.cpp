@@ -1,14 +1,20 @@
 // Landmark tracks: a generated one-hour OpenFace 2.x CSV at 30 fps (108,000 rows, every column
 // block: 714 fields a row; the synthetic smile track of the tests repeated), read alone, and
 // through track2fap (transfer onto the default face) and track2fdt --all; rows/s and how many
-// times faster than real time; track2fap's peak resident memory in a fresh process.
+// times faster than real time; track2fap's peak resident memory in a fresh process. The same
+// track with random AU intensities (AU01_r..AU45_r on 0..5, two decimals as OpenFace writes them;
+// presence columns 0/1) through au2fap, its peak resident memory in a fresh process too.
 // FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
 #include <benchmark/benchmark.h>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <string_view>
 
 #include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/expressions/action_unit_blend.hpp"
+#include "fapkit/expressions/action_units.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
@@ -51,6 +57,33 @@ const std::string& track_file() {
   static const std::string path = [] {
     std::string file = (bench_dir() / "openface-108000.csv").string();
     if (!fs::exists(file)) write_track(file, one_hour);
+    return file;
+  }();
+  return path;
+}
+
+// The track with random AU columns: each row's 35 AU fields (17 _r, 18 _c) replaced.
+const std::string& au_track_file() {
+  static const std::string path = [] {
+    std::string file = (bench_dir() / "openface-aus-108000.csv").string();
+    if (fs::exists(file)) return file;
+    std::ifstream in(track_file(), std::ios::binary);
+    std::ofstream out(file + ".tmp", std::ios::binary);
+    std::mt19937 random(45);
+    std::uniform_int_distribution<int> hundredths(0, 500);
+    std::string line;
+    std::getline(in, line);
+    out << line << '\n';
+    while (std::getline(in, line)) {
+      std::size_t at = line.size();
+      for (int field = 0; field < 35; ++field) at = line.rfind(", ", at - 1);
+      out << std::string_view(line).substr(0, at);
+      for (int au = 0; au < 17; ++au) out << fmt::format(", {:.2f}", hundredths(random) / 100.0);
+      for (int au = 0; au < 18; ++au) out << (hundredths(random) > 250 ? ", 1" : ", 0");
+      out << '\n';
+    }
+    out.close();
+    fs::rename(file + ".tmp", file);
     return file;
   }();
   return path;
@@ -110,6 +143,28 @@ void track2fap_peak_memory(benchmark::State& state) {
   state.counters["file_MiB"] = double(fs::file_size(track_file())) / (1 << 20);
 }
 
+long long run_au2fap(const std::string& path) {
+  const ActionUnitBlender blender(builtin_action_unit_library(), default_rig());
+  return au_file_to_fap(path, (bench_dir() / "aus.fap").string(), blender).frames;
+}
+
+void au2fap(benchmark::State& state) {
+  const std::string& path = au_track_file();
+  long long rows = 0;
+  for (auto _ : state) rows = run_au2fap(path);
+  state.counters["rows/s"] = benchmark::Counter(double(state.iterations() * rows), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(double(state.iterations() * rows) / track_fps, benchmark::Counter::kIsRate);
+  state.counters["file_MiB"] = double(fs::file_size(path)) / (1 << 20);
+}
+
+void au2fap_peak_memory(benchmark::State& state) {
+  double peak_kib = 0;
+  for (auto _ : state)
+    if ((peak_kib = bench::child_peak_kib("--au-rss", au_track_file())) < 0) state.SkipWithError("measuring child failed");
+  state.counters["peak_rss_KiB"] = peak_kib;
+}
+
 int measure_track_rss(const char* path) { return bench::print_peak(static_cast<long long>(run_track2fap(path, TrackRoute::transfer))); }
 
 }  // namespace
@@ -118,8 +173,11 @@ BENCHMARK(read_csv_alone)->Unit(benchmark::kMillisecond)->Iterations(2)->UseReal
 BENCHMARK(track2fap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(track2fdt_all)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(track2fap_peak_memory)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(au2fap)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(au2fap_peak_memory)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--track-rss") == 0) return measure_track_rss(argv[2]);
+  if (argc == 3 && std::strcmp(argv[1], "--au-rss") == 0) return bench::print_peak(run_au2fap(argv[2]));
   return bench::run_benchmarks(argc, argv);
 }

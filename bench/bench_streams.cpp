@@ -24,6 +24,8 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
+#include "fapkit/expressions/action_units.hpp"
+#include "fapkit/expressions/au_estimation.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/pictures/player.hpp"
 #include "fapkit/streams/fap_compare.hpp"
@@ -127,6 +129,21 @@ const std::vector<NamedCore>& cores() {
          FdtSequenceWriter writer(output_file("csv"));
          convert_stream_to_sequence(reader, default_rig(), writer, {.convert = {}, .threads = 1});
          writer.finish();
+       }},
+      {"aus --all (csv)", 1,
+       [](auto& in) {  // as the command: read a frame, estimate its action units, write its CSV row
+         const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
+         FapReader reader(in[0]);
+         std::FILE* out = std::fopen(output_file("csv").c_str(), "wb");
+         std::string line;
+         append_au_csv_header(line, estimator.units());
+         FapFrame frame;
+         while (reader.next(frame)) {
+           append_au_csv_row(line, in[0], std::to_string(frame.number), estimator.estimate(frame));
+           std::fwrite(line.data(), 1, line.size(), out);
+           line.clear();
+         }
+         std::fclose(out);
        }},
       {"player", 1,
        [](auto& in) {

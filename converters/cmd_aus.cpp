@@ -37,18 +37,14 @@ class Printer {
  public:
   Printer(const ActionUnitEstimator& estimator, bool csv) : estimator_(estimator), csv_(csv) {
     if (!csv_) return;
-    std::string header = "input,frame";
-    for (const std::string& unit : estimator_.units()) header += "," + unit;
-    fmt::print("{},residual\n", header);
+    append_au_csv_header(line_, estimator_.units());
+    std::fwrite(line_.data(), 1, line_.size(), stdout);
   }
   // frame: the frame number, or empty for a table.
   void row(const std::string& input, const std::string& frame, const std::string& what, const AuEstimate& estimate) {
     if (csv_) {
       line_.clear();
-      const bool quote = input.find_first_of(",\"") != std::string::npos;
-      fmt::format_to(std::back_inserter(line_), "{}{}{},{}", quote ? "\"" : "", input, quote ? "\"" : "", frame);
-      for (double value : estimate.intensity) fmt::format_to(std::back_inserter(line_), ",{:.3f}", value + 0.0);
-      fmt::format_to(std::back_inserter(line_), ",{:.4f}\n", estimate.residual);
+      append_au_csv_row(line_, input, frame, estimate);
       std::fwrite(line_.data(), 1, line_.size(), stdout);
       return;
     }

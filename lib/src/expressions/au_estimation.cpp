@@ -1,5 +1,7 @@
 #include "fapkit/expressions/au_estimation.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -160,6 +162,28 @@ AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side
   }
   result.residual = std::sqrt(left / uu);
   return result;
+}
+
+void append_au_csv_header(std::string& out, const std::vector<std::string>& units) {
+  out += "input,frame";
+  for (const std::string& unit : units) out += "," + unit;
+  out += ",residual\n";
+}
+
+void append_au_csv_row(std::string& out, std::string_view input, std::string_view frame, const AuEstimate& estimate) {
+  const bool quote = input.find_first_of(",\"") != std::string_view::npos;
+  auto at = std::back_inserter(out);
+  if (quote) {
+    out += '"';
+    for (char c : input) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    out += '"';
+  } else {
+    out += input;
+  }
+  out += ',';
+  out += frame;
+  for (double value : estimate.intensity) fmt::format_to(at, ",{:.3f}", value + 0.0);
+  fmt::format_to(at, ",{:.4f}\n", estimate.residual);
 }
 
 std::vector<UnitPair> ActionUnitEstimator::inseparable(double threshold) const {

@@ -10,6 +10,7 @@
 #include <bitset>
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fapkit/expressions/library.hpp"
@@ -64,6 +65,12 @@ class ActionUnitEstimator {
   std::bitset<feature_point_count> left_, right_;
   mutable std::shared_ptr<Normal> cached_;
 };
+
+// The CSV of `fapkit aus --format csv`: "input,frame,AU01,...,AU43,residual" (the units'
+// codes), then per estimate the input (quoted when it holds a comma or quote), the frame number
+// (empty for a table or a pair), each intensity to 3 decimals and the residual to 4. Appends.
+void append_au_csv_header(std::string& out, const std::vector<std::string>& units);
+void append_au_csv_row(std::string& out, std::string_view input, std::string_view frame, const AuEstimate& estimate);
 
 // Lawson-Hanson non-negative least squares on normal equations: the a >= 0 minimising
 // a'Ga/2 - b'a for a symmetric positive semi-definite G (n x n, row-major).
