@@ -59,6 +59,8 @@ class Printer {
         if (action_unit_code(unit.number) == code) name = unit.name;
       fmt::print("  {:<6} {:>9.3f}  {}\n", code, estimate.intensity[i], name);
     }
+    const std::string present = present_units(estimate, estimator_.units());
+    fmt::print("  present (intensity {} or more): {}\n", au_presence_threshold, present.empty() ? "none" : present);
     fmt::print("  residual {:.4f} of the input's motion ({} points; the largest moves {:.4f})\n", estimate.residual,
                estimate.points, estimate.motion);
   }

@@ -487,3 +487,26 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
   }
   MESSAGE("correlation over " << ours.size() << " frames: " << report);
 }
+
+TEST_CASE("the expression library's tables through aus: the units present and their EMFACS emotion") {
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
+  const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
+  const std::map<std::string, std::string> present{
+      {"joy", "AU06+AU12"},                                // EMFACS happiness 6+12
+      {"sadness", "AU01+AU04+AU15"},                       // EMFACS 1+4+15
+      {"surprise", "AU01+AU02+AU05+AU26"},                 // EMFACS 1+2+5+26
+      {"anger", "AU04+AU05+AU20+AU25"},                    // EMFACS 4+5+7+23: Xface's speech opens the lips
+      {"fear", "AU01+AU02+AU04+AU05+AU15+AU23+AU27"},      // EMFACS 1+2+4+5+7+20+26
+      {"disgust", "AU10+AU15+AU16+AU17+AU25"},             // EMFACS 9+15+16; FACS 1978's 10+17 variant
+  };
+  const std::map<std::string, std::string> emotion{{"joy", "happiness"}, {"sadness", "sadness"}, {"surprise", "surprise"},
+                                                   {"anger", "anger"}};
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const AuEstimate estimate = estimator.estimate(table);
+    MESSAGE(table.expression << ": " << present_units(estimate, estimator.units()) << ", residual " << estimate.residual
+                             << ", EMFACS " << classifier.classify(table).ranking[0].expression);
+    CHECK(present_units(estimate, estimator.units()) == present.at(table.expression));
+    if (emotion.count(table.expression)) CHECK(classifier.classify(table).ranking[0].expression == emotion.at(table.expression));
+  }
+}

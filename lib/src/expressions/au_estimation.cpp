@@ -164,6 +164,13 @@ AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side
   return result;
 }
 
+std::string present_units(const AuEstimate& estimate, const std::vector<std::string>& units) {
+  std::string present;
+  for (std::size_t i = 0; i < estimate.intensity.size() && i < units.size(); ++i)
+    if (estimate.intensity[i] >= au_presence_threshold) present += (present.empty() ? "" : "+") + units[i];
+  return present;
+}
+
 void append_au_csv_header(std::string& out, const std::vector<std::string>& units) {
   out += "input,frame";
   for (const std::string& unit : units) out += "," + unit;

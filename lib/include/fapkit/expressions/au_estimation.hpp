@@ -29,6 +29,12 @@ struct AuEstimate {
   std::size_t points = 0;         // points the input and the tables both know
 };
 
+// An estimated unit is called present from this intensity on: 0.2 of the table's full
+// intensity, FACS's A (trace) on the r / 5 reading of the 0-5 scale (docs/action-units.md).
+inline constexpr double au_presence_threshold = 0.2;
+// The codes of the units present in an estimate ("AU06+AU12"; "" when none is).
+std::string present_units(const AuEstimate& estimate, const std::vector<std::string>& units);
+
 struct UnitPair {
   std::string first, second;
   double cosine = 0;  // of their weighted motions over the points the tables know (< 0: opposed)
