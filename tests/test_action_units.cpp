@@ -481,11 +481,25 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
       sxy += dx * dy, sxx += dx * dx, syy += dy * dy;
       largest = std::max(largest, theirs[rows[k]].intensity[i] * 5);
     }
-    const double r = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+    if (syy == 0 || sxx == 0) {  // one side constant: no correlation to speak of
+      report += fmt::format("AU{:02} undefined ({} constant); ", unit, syy == 0 ? "OpenFace's" : "ours");
+      continue;
+    }
+    const double r = sxy / std::sqrt(sxx * syy);
     report += fmt::format("AU{:02} r={:+.2f} (OpenFace max {:.2f}); ", unit, r, largest);
-    CHECK(std::isfinite(r));
+    CHECK(std::abs(r) <= 1);
   }
   MESSAGE("correlation over " << ours.size() << " frames: " << report);
+  // The one unit the clip shows clearly: the blinks (AU45, up to 1.4 of 5), through AU43's table.
+  const std::size_t blink = index_of(45);
+  double sxy = 0, sxx = 0, syy = 0, mx = 0, my = 0;
+  const double n = double(ours.size());
+  for (std::size_t k = 0; k < ours.size(); ++k) mx += ours[k].intensity[blink] / n, my += theirs[rows[k]].intensity[blink] / n;
+  for (std::size_t k = 0; k < ours.size(); ++k) {
+    const double dx = ours[k].intensity[blink] - mx, dy = theirs[rows[k]].intensity[blink] - my;
+    sxy += dx * dy, sxx += dx * dx, syy += dy * dy;
+  }
+  CHECK(sxy / std::sqrt(sxx * syy) >= 0.7);
 }
 
 TEST_CASE("the expression library's tables through aus: the units present and their EMFACS emotion") {
