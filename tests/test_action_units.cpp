@@ -23,26 +23,12 @@
 #include "fapkit/model/fold.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
+#include "table_faps.hpp"
 
 using namespace fapkit;
 using namespace fapkit::test;
 
 namespace {
-
-std::map<int, long> fap_values(const Fdt& table) {
-  const FapFrame frame = FdtToFapConverter(default_rig()).convert(table);
-  std::map<int, long> values;
-  for (int fap = 3; fap <= fap_count; ++fap)
-    if (frame.has(fap)) values[fap] = std::lround(frame.value(fap));
-  return values;
-}
-
-std::string describe(const std::map<int, long>& values) {
-  std::string text;
-  for (const auto& [fap, value] : values)
-    if (std::abs(value) >= 10) text += fap_info(fap).name + "=" + std::to_string(value) + " ";
-  return text;
-}
 
 constexpr long moves = 15;  // FAPU: a FAP moves when it is at least this far from 0
 

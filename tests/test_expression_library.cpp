@@ -10,27 +10,12 @@
 #include "fapkit/expressions/library_build.hpp"
 #include "fapkit/model/fold.hpp"
 #include "support.hpp"
+#include "table_faps.hpp"
 
 using namespace fapkit;
 using namespace fapkit::test;
 
 namespace {
-
-// The FAP values a table gives the built-in face, rounded as a .fap file carries them.
-std::map<int, long> fap_values(const Fdt& table) {
-  const FapFrame frame = FdtToFapConverter(default_rig()).convert(table);
-  std::map<int, long> values;
-  for (int fap = 3; fap <= fap_count; ++fap)
-    if (frame.has(fap)) values[fap] = std::lround(frame.value(fap));
-  return values;
-}
-
-std::string describe(const std::map<int, long>& values) {
-  std::string text;
-  for (const auto& [fap, value] : values)
-    if (std::abs(value) >= 10) text += fap_info(fap).name + "=" + std::to_string(value) + " ";
-  return text;
-}
 
 // A FAP moves in a direction when its value is at least this far from 0 (FAPU units; the
 // largest values of the tables are 200-600).

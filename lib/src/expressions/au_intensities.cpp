@@ -25,10 +25,6 @@ struct AuColumn {
   double high = 1;      // the file's scale: 0..high
 };
 
-std::string_view without_bom(std::string_view line) {
-  return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
-}
-
 }  // namespace
 
 std::string_view to_string(AuCsvKind kind) {
@@ -70,7 +66,7 @@ struct AuIntensityReader::Impl {
   void read_header() {
     std::string_view text;
     if (!read_line(text)) throw ParseError({name, 1, 1}, "empty file: expected a header of action-unit columns");
-    detail::split_fields(without_bom(text), fields);
+    detail::split_fields(detail::without_bom(text), fields);
     bool openface = false, pyfeat = false;
     for (const Field& field : fields) {
       header.emplace_back(field.text);

@@ -14,6 +14,12 @@ struct Field {
   int column = 0;         // 1-based column of its first character
 };
 
+// A UTF-8 byte order mark, which some editors put before a CSV header (detect_file_kind skips it
+// too), removed.
+inline std::string_view without_bom(std::string_view line) {
+  return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
+}
+
 // Splits on ',' (a line of n commas has n + 1 fields), reusing `fields`.
 void split_fields(std::string_view line, std::vector<Field>& fields);
 

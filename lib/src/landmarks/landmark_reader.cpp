@@ -29,12 +29,6 @@ bool is_skipped_at_start(std::string_view line) {
   return content.empty() || content.front() == '#';
 }
 
-// A UTF-8 byte order mark, which some editors put before a CSV header (detect_file_kind skips it
-// too).
-std::string_view without_bom(std::string_view line) {
-  return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
-}
-
 }  // namespace
 
 std::string_view to_string(LandmarkFormat format) {
@@ -86,14 +80,14 @@ struct LandmarkReader::Impl {
   void start() {
     std::string head;
     while (read_line()) {
-      head.append(line == 1 ? without_bom(line_text) : line_text).push_back('\n');
+      head.append(line == 1 ? detail::without_bom(line_text) : line_text).push_back('\n');
       if (is_skipped_at_start(line_text)) continue;
       format = options.format ? *options.format : detect_landmark_format(head, name);
       break;
     }
     if (!format) format = detect_landmark_format(head, name);  // throws: empty or only comments
     if (*format == LandmarkFormat::openface || *format == LandmarkFormat::fp_sequence) {
-      detail::split_fields(without_bom(line_text), fields);
+      detail::split_fields(detail::without_bom(line_text), fields);
       if (*format == LandmarkFormat::openface)
         openface.emplace(fields, name, line, options);
       else
