@@ -510,3 +510,30 @@ TEST_CASE("the expression library's tables through aus: the units present and th
     if (emotion.count(table.expression)) CHECK(classifier.classify(table).ranking[0].expression == emotion.at(table.expression));
   }
 }
+
+TEST_CASE("aus and classify --by aus on the command line: tables, streams, tracks and pairs") {
+  const TempDir dir;
+  write_text(dir / "smile.csv", "frame,AU06,AU12\n0,0,0\n1,0.3,0.5\n2,0.6,1\n3,0.6,1\n4,0.3,0.5\n");
+  REQUIRE(run_fapkit({"au2fap", (dir / "smile.csv").string(), "-o", (dir / "smile.fap").string()}).exit_code == 0);
+  const auto table = run_fapkit({"aus", (dir / "smile.fap").string()});
+  REQUIRE(table.exit_code == 0);
+  CHECK(table.out.find("present (intensity 0.2 or more): AU06+AU12\n") != std::string::npos);
+  const auto emotion = run_fapkit({"classify", "--by", "aus", (dir / "smile.fap").string(), "--format", "csv"});
+  REQUIRE(emotion.exit_code == 0);
+  CHECK(emotion.out.find(",happiness,") != std::string::npos);
+  const auto twelve = run_fapkit({"aus", (source_dir() / "specs" / "aus" / "AU12.fdt").string(), "--format", "csv"});
+  REQUIRE(twelve.exit_code == 0);
+  CHECK(twelve.out.find("AU12.fdt,,0.000,") != std::string::npos);
+
+  FAPKIT_REQUIRE_CORPUS();
+  const std::string track = (corpus_dir() / "landmarks/py-feat/feat/tests/data/OpenFace_Test.csv").string();
+  const auto frames = run_fapkit({"aus", track, "--all", "--format", "csv"});
+  REQUIRE(frames.exit_code == 0);
+  CHECK(std::count(frames.out.begin(), frames.out.end(), '\n') == 101);  // the header and 100 frames
+  const auto plateau = run_fapkit({"aus", track});
+  REQUIRE(plateau.exit_code == 0);
+  CHECK(plateau.out.find("plateau median of frames") != std::string::npos);
+  const auto pair = run_fapkit({"aus", "--pair", track, track, "--format", "csv"});
+  REQUIRE(pair.exit_code == 0);
+  CHECK(std::count(pair.out.begin(), pair.out.end(), '\n') == 2);
+}
