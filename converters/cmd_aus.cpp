@@ -100,15 +100,17 @@ void track_input(const Options& options, const std::string& input, const ActionU
     while (source.next(frame)) {
       Fdt table = fitter.fit_table(frame);
       table.points = FittedPoints::dense;
-      printer.row(input, std::to_string(frame.number), fmt::format("frame {}", frame.number), estimator.estimate(table));
+      printer.row(input, std::to_string(frame.number), fmt::format("frame {}", frame.number),
+                  estimator.estimate(layout_table_motion(estimator.rig(), table, source.layout())));
     }
     return;
   }
+  const LandmarkLayout layout = TrackSource(input, track.source).layout();
   TrackFdt result = track_to_fdt(input, TrackFdtChoice::plateau, track);
   result.fdt.table.points = FittedPoints::dense;
   printer.row(input, std::to_string(result.apex_number),
               fmt::format("plateau median of frames {}..{} around frame {}", result.first, result.last, result.apex),
-              estimator.estimate(result.fdt.table));
+              estimator.estimate(layout_table_motion(estimator.rig(), result.fdt.table, layout)));
 }
 
 int run(const Options& options) {
@@ -120,7 +122,7 @@ int run(const Options& options) {
     Fdt table = pair.fdt.table;
     table.points = FittedPoints::dense;
     printer.row(expressive, "", fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
-                estimator.estimate(table));
+                estimator.estimate(layout_table_motion(estimator.rig(), table, pair.neutral.layout)));
   }
   for (const std::string& input : options.inputs) {
     const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);

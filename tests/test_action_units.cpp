@@ -452,7 +452,7 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
   while (track.next(frame)) {
     Fdt table = fitter.fit_table(frame);
     table.points = FittedPoints::dense;
-    ours.push_back(estimator.estimate(table));
+    ours.push_back(estimator.estimate(layout_table_motion(default_rig(), table, track.layout())));
     rows.push_back(std::size_t(frame.number - theirs.front().number));
   }
   REQUIRE(ours.size() >= 90);

@@ -164,6 +164,20 @@ AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side
   return result;
 }
 
+PointMotion layout_table_motion(const FaceRig& rig, const Fdt& table, const LandmarkLayout& layout) {
+  PointMotion motion = table_motion(rig, table);
+  if (layout.by_feature_point()) return motion;
+  PointSet given;
+  for (const LayoutLandmark& landmark : layout.landmarks)
+    if (landmark.feature_point >= 0) given.set(std::size_t(landmark.feature_point));
+  for (const DerivedPoint& point : layout.derived)
+    if (point.feature_point >= 0) given.set(std::size_t(point.feature_point));
+  motion.known &= given;
+  for (std::size_t p = 0; p < motion.known.size(); ++p)
+    if (!motion.known[p]) motion.displacement[p] = {};
+  return motion;
+}
+
 std::string present_units(const AuEstimate& estimate, const std::vector<std::string>& units) {
   std::string present;
   for (std::size_t i = 0; i < estimate.intensity.size() && i < units.size(); ++i)

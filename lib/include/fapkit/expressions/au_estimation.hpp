@@ -15,6 +15,7 @@
 
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/landmarks/layout.hpp"
 
 namespace fapkit {
 
@@ -71,6 +72,13 @@ class ActionUnitEstimator {
   std::bitset<feature_point_count> left_, right_;
   mutable std::shared_ptr<Normal> cached_;
 };
+
+// A table fitted on landmarks of `layout`, as motion that knows only the points the layout
+// gives (its landmarks' and derived feature points): elsewhere the table's maps extrapolate
+// (a 68-point set has no cheek points 5.x, no nostril wings 9.1/9.2, no chin boss 2.10), and an
+// estimate should not read AU6 or AU9 out of an extrapolation. The "fp" layout gives every
+// point: the table's own motion.
+PointMotion layout_table_motion(const FaceRig& rig, const Fdt& table, const LandmarkLayout& layout);
 
 // The CSV of `fapkit aus --format csv`: "input,frame,AU01,...,AU43,residual" (the units'
 // codes), then per estimate the input (quoted when it holds a comma or quote), the frame number
