@@ -115,8 +115,12 @@ int run(const Options& options) {
     const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {options.landmarks.input(rig.regions()), options.landmarks.fit(), {}});
     Fdt table = pair.fdt.table;
     table.points = FittedPoints::dense;
+    // Action units are read only where the layout has landmarks (layout_table_motion).
+    const Classification result = classifier.units
+                                      ? classifier.units->classify(layout_table_motion(rig, table, pair.neutral.layout))
+                                      : classifier.classify(table);
     const Row row{expressive, fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
-                  classifier.classify(table), options.by == "aus"};
+                  result, options.by == "aus"};
     options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
   }
   for (const std::string& input : options.inputs) {

@@ -536,4 +536,7 @@ TEST_CASE("aus and classify --by aus on the command line: tables, streams, track
   const auto pair = run_fapkit({"aus", "--pair", track, track, "--format", "csv"});
   REQUIRE(pair.exit_code == 0);
   CHECK(std::count(pair.out.begin(), pair.out.end(), '\n') == 2);
+  const auto pair_emotion = run_fapkit({"classify", "--by", "aus", "--pair", track, track, "--format", "csv"});
+  REQUIRE(pair_emotion.exit_code == 0);
+  CHECK(std::count(pair_emotion.out.begin(), pair_emotion.out.end(), '\n') == 2);
 }
