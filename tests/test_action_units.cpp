@@ -86,10 +86,11 @@ TEST_CASE("each action-unit table moves the built-in face as FACS describes the 
     for (int fap : {35, 36}) CHECK(v[fap] == 360);
     CHECK(v[35] > v[31]);
   }
-  SUBCASE("AU4 brow lowerer: brows down (-193) and together (squeeze 148)") {
+  SUBCASE("AU4 brow lowerer: brows down (-195 inner, -194 middle) and together (squeeze 150)") {
     auto v = values("AU04");
-    for (int fap : {31, 32, 33, 34}) CHECK(v[fap] == -193);
-    for (int fap : {37, 38}) CHECK(v[fap] == 148);
+    for (int fap : {31, 32}) CHECK(v[fap] == -195);
+    for (int fap : {33, 34}) CHECK(v[fap] == -194);
+    for (int fap : {37, 38}) CHECK(v[fap] == 150);
   }
   SUBCASE("AU5 upper lid raiser: upper lids up (close_t_eyelid -450)") {
     auto v = values("AU05");
@@ -225,8 +226,8 @@ TEST_CASE("blending: displacements add, and the fold bound holds") {
   const BlendedFrame brows = blender.frame(intensities({{1, 1}, {2, 1}}));
   CHECK(brows.faps.value(31) == 460);
   CHECK(brows.faps.value(35) == 410);
-  // AU1 + AU4 at 0.5: 370 - 96.5 = 273.5, rounded.
-  CHECK(blender.frame(intensities({{1, 1}, {4, 0.5}})).faps.value(31) == doctest::Approx(274).epsilon(0.005));
+  // AU1 + AU4 at 0.5: 370 - 97.5 = 272.5, rounded.
+  CHECK(blender.frame(intensities({{1, 1}, {4, 0.5}})).faps.value(31) == doctest::Approx(272.5).epsilon(0.005));
   // Everything at once folds where units share regions; the bound holds anyway.
   const std::vector<double> all(library_action_unit_count, 1.0);
   int unfolded = 0;
@@ -269,14 +270,17 @@ TEST_CASE("random combinations of up to four separable units come back within 0.
   const std::vector<UnitPair> inseparable = estimator.inseparable();
   std::string pairs;
   for (const UnitPair& pair : inseparable) pairs += pair.first + "/" + pair.second + " " + std::to_string(pair.cosine) + "; ";
-  MESSAGE("not separable (|cosine| >= 0.95): " << pairs);
-  // AU5 opens the upper lid that AU43 closes; AU23 and AU24 both close the lips' outer contours.
-  REQUIRE(inseparable.size() == 2);
-  CHECK(inseparable[0].first == "AU05");
-  CHECK(inseparable[0].second == "AU43");
+  MESSAGE("not separable (|cosine| >= 0.9): " << pairs);
+  // AU5 opens the upper lid that AU43 closes; AU16 and AU25 both lower the lower lip; AU23 and
+  // AU24 both close the lips' outer contours; AU26 and AU27 both drop the jaw.
+  REQUIRE(inseparable.size() == 4);
+  const std::vector<std::pair<std::string, std::string>> expected{
+      {"AU05", "AU43"}, {"AU16", "AU25"}, {"AU23", "AU24"}, {"AU26", "AU27"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    CHECK(inseparable[i].first == expected[i].first);
+    CHECK(inseparable[i].second == expected[i].second);
+  }
   CHECK(inseparable[0].cosine < -0.95);
-  CHECK(inseparable[1].first == "AU23");
-  CHECK(inseparable[1].second == "AU24");
   const auto clash = [&](std::size_t a, std::size_t b) {
     const std::string& x = estimator.units()[a];
     const std::string& y = estimator.units()[b];
@@ -496,8 +500,8 @@ TEST_CASE("the expression library's tables through aus: the units present and th
       {"sadness", "AU01+AU04+AU15"},                       // EMFACS 1+4+15
       {"surprise", "AU01+AU02+AU05+AU26"},                 // EMFACS 1+2+5+26
       {"anger", "AU04+AU05+AU20+AU25"},                    // EMFACS 4+5+7+23: Xface's speech opens the lips
-      {"fear", "AU01+AU02+AU04+AU05+AU15+AU23+AU27"},      // EMFACS 1+2+4+5+7+20+26
-      {"disgust", "AU10+AU15+AU16+AU17+AU25"},             // EMFACS 9+15+16; FACS 1978's 10+17 variant
+      {"fear", "AU01+AU02+AU04+AU05+AU15+AU16+AU27"},      // EMFACS 1+2+4+5+7+20+26
+      {"disgust", "AU10+AU15+AU17+AU25"},             // EMFACS 9+15+16; FACS 1978's 10+17 variant
   };
   const std::map<std::string, std::string> emotion{{"joy", "happiness"}, {"sadness", "sadness"}, {"surprise", "surprise"},
                                                    {"anger", "anger"}};

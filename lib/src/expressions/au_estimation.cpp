@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fapkit/conversion/fdt_to_fap.hpp"
+
 namespace fapkit {
 
 namespace {
@@ -91,9 +93,13 @@ std::vector<double> nonnegative_least_squares(const std::vector<double>& gram, c
 ActionUnitEstimator::ActionUnitEstimator(const ExpressionLibrary& units, FaceRig rig, PointWeights weights)
     : rig_(std::move(rig)), weights_(weights) {
   known_.set();
+  // Each unit as its FAPs move the face (unrounded): what a stream made of it carries, so that a
+  // unit comes back from its own stream even where its table, held to the fold bound, leaves its
+  // points a little off the FAP axes.
+  const FdtToFapConverter to_faps(rig_);
   for (const Fdt& table : units.tables()) {
     names_.push_back(table.expression);
-    motions_.push_back(table_motion(rig_, table));
+    motions_.push_back(frame_motion(rig_, to_faps.convert(table)));
     known_ &= motions_.back().known;
   }
   for (std::size_t p = 0; p < feature_point_count; ++p) {

@@ -58,7 +58,7 @@ class ActionUnitEstimator {
   // way, their sum can be traded between them at little cost; pointing opposite ways (an eye
   // opened and closed), they cancel and only the net shows. Either way an estimate cannot tell
   // them apart.
-  std::vector<UnitPair> inseparable(double threshold = 0.95) const;
+  std::vector<UnitPair> inseparable(double threshold = 0.9) const;
 
  private:
   struct Normal;
