@@ -265,6 +265,9 @@ class Fdt:
     expression: str = ""
     subjects: Optional[int] = None
     points: Optional[str] = None  # what it was fitted on: "fap" (FAP-carried points), "dense", or unknown
+    # The neutral each region was fitted on: 16 lists of (name, x, y) in its pupil frame, or None
+    # (FDT format version 3; docs/fitting.md).
+    reference: Optional[list] = None
 
     @staticmethod
     def identity(expression: str = "neutral") -> "Fdt":
@@ -278,12 +281,18 @@ class Fdt:
 
     def text(self, format: str = "table") -> str:
         """The table as the file of that format would hold it (xml, csv or table)."""
-        return _fapkit._format_fdt(self.expression, self.subjects, self.parameters, self.std, self.points, format)
+        return _fapkit._format_fdt(self.expression, self.subjects, self.parameters, self.std, self.points, format,
+                                   self.reference)
 
 
 def _fdt_of(data) -> Fdt:
-    expression, subjects, parameters, std, points = data
-    return Fdt(parameters=parameters, std=std, expression=expression, subjects=subjects, points=points)
+    expression, subjects, parameters, std, points, reference = data
+    return Fdt(parameters=parameters, std=std, expression=expression, subjects=subjects, points=points,
+               reference=reference)
+
+
+def _reference(table):
+    return table.reference if isinstance(table, Fdt) else None
 
 
 def _parameters(table) -> np.ndarray:
@@ -297,7 +306,8 @@ def load_fdt(path: PathLike) -> Fdt:
 
 def save_fdt(table: Fdt, path: PathLike, format: Optional[str] = None) -> None:
     """Writes an FDT whole or not at all; the format follows the extension unless given."""
-    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, table.points, format)
+    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, table.points, format,
+                      table.reference)
 
 
 # --- conversion ---
@@ -330,13 +340,14 @@ class Rig:
 
     def fdt_to_fap(self, table) -> Tuple[np.ndarray, np.ndarray]:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
-        return self._rig.fdt_to_fap(_parameters(table))
+        return self._rig.fdt_to_fap(_parameters(table), _reference(table))
 
     def animate(self, table: Fdt, fps: float = 25, onset: float = 0.5, hold: float = 1.0, offset: float = 0.5,
                 intensity: float = 1.0) -> FapStream:
         """The table as an animation: raised-cosine onset, hold, offset; integer FAP values."""
         expression = table.expression if isinstance(table, Fdt) else ""
-        return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity))
+        return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity,
+                                            _reference(table)))
 
     def stream_to_fdt(self, path: PathLike, frame: Union[str, int] = "apex",
                       shared_points: bool = False, min_jacobian: Optional[float] = None) -> Tuple[Fdt, dict]:
@@ -350,7 +361,7 @@ class Rig:
 
     def compare(self, a, b, fap_points_only: bool = False) -> dict:
         """How far apart two tables move this face's owned points (RMS, normalised units), per region."""
-        return self._rig.compare(_parameters(a), _parameters(b), fap_points_only)
+        return self._rig.compare(_parameters(a), _parameters(b), fap_points_only, _reference(a), _reference(b))
 
 
 _default_rig: Optional[Rig] = None
@@ -431,6 +442,19 @@ def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
     data = _fapkit._landmarks_to_fdt(np.asarray(neutral, dtype=np.float64), np.asarray(expressive, dtype=np.float64),
                                      layout, coordinates == "image", min_jacobian)
     return _fdt_of(data["table"]), data["report"]
+
+
+def apply_fdt(table, points, layout: Optional[str] = None, intensity: float = 1.0,
+              coordinates: str = "image") -> np.ndarray:
+    """A person's landmark set (n, 2) deformed by a table (an :class:`Fdt`, a (16, 12) array or a
+    path), as ``fapkit fdt apply`` does: each region's map evaluated where the table was fitted
+    (its reference neutral; docs/fitting.md), scaled by ``intensity``. Returns the moved set in
+    the same coordinates ("image": y down, or "fapkit": y up)."""
+    if coordinates not in ("image", "fapkit"):
+        raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
+    table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
+    return _fapkit._apply_fdt(_parameters(table), _reference(table), np.asarray(points, dtype=np.float64), layout,
+                              intensity, coordinates == "image")
 
 
 @dataclass
@@ -534,7 +558,8 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
                                   plateau=part["plateau"])
     if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
         points = what.points if isinstance(what, Fdt) else None
-        return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights))
+        return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights,
+                                                     _reference(what)))
     values = np.asarray(what, dtype=np.float64)
     data = rig.classify_frame(values, None if mask is None else np.asarray(mask, dtype=bool), folder, threshold, weights)
     return _classification_of(data, part="frame")
@@ -599,7 +624,7 @@ def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", 
         return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
     if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
         points = what.points if isinstance(what, Fdt) else None
-        return AuEstimate(**rig.estimate_aus_table(_parameters(what), points))
+        return AuEstimate(**rig.estimate_aus_table(_parameters(what), points, _reference(what)))
     values = np.asarray(what, dtype=np.float64)
     return AuEstimate(**rig.estimate_aus_frames(values, None if mask is None else np.asarray(mask, dtype=bool)))
 
@@ -644,12 +669,14 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     check: min_jacobian, worst (x, y), fold_free_intensity, max_displacement (pixels), folds.
     A field that folds the image raises InvalidArgument unless ``allow_folds``."""
     pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
-    parameters = _parameters(load_fdt(table) if isinstance(table, (str, os.PathLike)) else table)
+    table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
+    parameters = _parameters(table)
     if isinstance(landmarks, (str, os.PathLike)):
         points, landmark_file = None, _path(landmarks)
     else:
         points, landmark_file = np.asarray(landmarks, dtype=np.float64), None
-    picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side)
+    picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side,
+                                   _reference(table))
     if check["folds"] and not allow_folds:
         raise InvalidArgument(
             f"the field folds the image (Jacobian determinant {check['min_jacobian']:.3f} at pixel "
@@ -678,7 +705,7 @@ def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default
         return rig.render(None, "", None, None, field, labels, title, label)
     if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
         expression = what.expression if isinstance(what, Fdt) else ""
-        return rig.render(_parameters(what), expression, None, None, field, labels, title, label)
+        return rig.render(_parameters(what), expression, None, None, field, labels, title, label, _reference(what))
     values = np.asarray(what, dtype=np.float64)
     return rig.render(None, "", values, None if mask is None else np.asarray(mask, dtype=bool), field, labels, title,
                       label)

@@ -88,8 +88,8 @@ class Rig {
     return out;
   }
 
-  py::tuple fdt_to_fap(const ParameterArray& parameters) const {
-    const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt);
+  py::tuple fdt_to_fap(const ParameterArray& parameters, const ReferenceList& reference) const {
+    const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
     FapFrame frame;
     {
       py::gil_scoped_release released;
@@ -99,8 +99,8 @@ class Rig {
   }
 
   py::dict animate(const ParameterArray& parameters, const std::string& expression, double fps, double onset,
-                   double hold, double offset, double intensity) const {
-    Fdt table = fdt_from_python(expression, std::nullopt, parameters, std::nullopt);
+                   double hold, double offset, double intensity, const ReferenceList& reference) const {
+    Fdt table = fdt_from_python(expression, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
     FapStream stream;
     {
       py::gil_scoped_release released;
@@ -174,9 +174,10 @@ class Rig {
     return py::make_tuple(owned_array(std::move(values), {frames, py::ssize_t(fap_count)}), last[1]);
   }
 
-  py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only) const {
-    const FdtDifference difference = compare_fdt(fdt_from_python({}, std::nullopt, a, std::nullopt),
-                                                 fdt_from_python({}, std::nullopt, b, std::nullopt), rig_,
+  py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only, const ReferenceList& reference_a,
+                   const ReferenceList& reference_b) const {
+    const FdtDifference difference = compare_fdt(fdt_from_python({}, std::nullopt, a, std::nullopt, std::nullopt, reference_a),
+                                                 fdt_from_python({}, std::nullopt, b, std::nullopt, std::nullopt, reference_b), rig_,
                                                  fap_points_only);
     py::dict result;
     result["rms"] = difference.rms;
@@ -259,23 +260,26 @@ void bind_conversion(py::module_& module) {
            py::arg("points"), py::arg("regions"))
       .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"),
            py::arg("out") = py::none(), py::arg("min_jacobian") = py::none())
-      .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"))
+      .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"), py::arg("reference") = py::none())
       .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
-           py::arg("hold"), py::arg("offset"), py::arg("intensity"))
+           py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("reference") = py::none())
       .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
            py::arg("shared_points"), py::arg("min_jacobian") = py::none())
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("neutral_index"), py::arg("layout"))
-      .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
+      .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"),
+           py::arg("reference_a") = py::none(), py::arg("reference_b") = py::none())
       .def("info", &Rig::info)
       .def(
           "classify_table",
           [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const std::optional<std::string>& library, double threshold, const std::string& weights) {
+             const std::optional<std::string>& library, double threshold, const std::string& weights,
+             const ReferenceList& reference) {
             const ExpressionRequest request(library, threshold, weights);
-            return classify_table(rig.face_rig(), fdt_from_python({}, std::nullopt, parameters, std::nullopt, points),
-                                  request);
+            return classify_table(rig.face_rig(),
+                                  fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference), request);
           },
-          py::arg("parameters"), py::arg("points"), py::arg("library"), py::arg("threshold"), py::arg("weights"))
+          py::arg("parameters"), py::arg("points"), py::arg("library"), py::arg("threshold"), py::arg("weights"),
+          py::arg("reference") = py::none())
       .def(
           "classify_frame",
           [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask,
@@ -304,10 +308,12 @@ void bind_conversion(py::module_& module) {
           py::arg("values"), py::arg("mask"))
       .def(
           "estimate_aus_table",
-          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points) {
-            return estimate_aus_table(rig.face_rig(), fdt_from_python({}, std::nullopt, parameters, std::nullopt, points));
+          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
+             const ReferenceList& reference) {
+            return estimate_aus_table(rig.face_rig(),
+                                      fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference));
           },
-          py::arg("parameters"), py::arg("points"))
+          py::arg("parameters"), py::arg("points"), py::arg("reference") = py::none())
       .def(
           "estimate_aus_stream",
           [](const Rig& rig, const std::string& path, bool all) { return estimate_aus_stream(rig.face_rig(), path, all); },
@@ -327,15 +333,15 @@ void bind_conversion(py::module_& module) {
           "render",
           [](const Rig& rig, const std::optional<ParameterArray>& parameters, const std::string& expression,
              const std::optional<ValueArray>& values, const std::optional<MaskArray>& mask, bool field, bool labels,
-             const std::string& title, const std::string& face_label) {
+             const std::string& title, const std::string& face_label, const ReferenceList& reference) {
             std::optional<Fdt> table;
-            if (parameters) table = fdt_from_python(expression, std::nullopt, *parameters, std::nullopt);
+            if (parameters) table = fdt_from_python(expression, std::nullopt, *parameters, std::nullopt, std::nullopt, reference);
             std::optional<FapFrame> frame;
             if (values) frame = Rig::frame_of(*values, mask);
             return render_picture(rig.face_rig(), table, frame, field, labels, title, face_label);
           },
           py::arg("parameters"), py::arg("expression"), py::arg("values"), py::arg("mask"), py::arg("field"),
-          py::arg("labels"), py::arg("title"), py::arg("face_label"))
+          py::arg("labels"), py::arg("title"), py::arg("face_label"), py::arg("reference") = py::none())
       .def(
           "player_of_file",
           [](const Rig& rig, const std::string& path, const std::string& title) {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "bindings.hpp"
+#include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
@@ -85,6 +86,22 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
   return result;
 }
 
+// A landmark set deformed by a table (apply_fdt), in the coordinates it came in.
+py::array_t<double> apply_table(const ParameterArray& parameters, const ReferenceList& reference, const PointArray& points,
+                                const std::optional<std::string>& layout, double intensity, bool y_down) {
+  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+  const LandmarkFrame set = frame_of(points, y_down, "points");
+  LandmarkFrame moved;
+  {
+    py::gil_scoped_release released;
+    moved = apply_fdt(table, set, resolve_layout(layout, LandmarkFormat::xy, set), intensity);
+  }
+  if (y_down)
+    for (auto& p : moved.points)
+      if (p) p->y = -p->y;
+  return points_of(moved);
+}
+
 // Every usable set of a landmark file (a track), as (frames, n, 2) with the frame numbers, the
 // times where the file has them (NaN otherwise) and the head rotations (NaN where absent).
 py::dict read_track(const std::string& path, bool frontalise) {
@@ -144,6 +161,8 @@ void bind_landmarks(py::module_& module) {
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
              py::arg("y_down"), py::arg("min_jacobian") = py::none());
   module.def("_layout_names", &layout_names);
+  module.def("_apply_fdt", &apply_table, py::arg("parameters"), py::arg("reference"), py::arg("points"), py::arg("layout"),
+             py::arg("intensity"), py::arg("y_down"));
 }
 
 }  // namespace fapkit::python

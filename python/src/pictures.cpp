@@ -51,9 +51,10 @@ LandmarkFrame pixel_frame(const ValueArray& points) {
 
 py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmarks,
                const std::optional<std::string>& landmark_file, const std::optional<std::string>& layout,
-               const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side) {
+               const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side,
+               const ReferenceList& reference) {
   Image image = image_from_python(pixels);
-  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt);
+  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
   Warnings warnings;
   Image picture;
   FieldCheck check;
@@ -103,7 +104,8 @@ void bind_pictures(py::module_& module) {
     write_png(image, path);
   });
   module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
-             py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"));
+             py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"),
+             py::arg("reference") = py::none());
 }
 
 }  // namespace fapkit::python

@@ -27,9 +27,19 @@ py::tuple fdt_to_python(const Fdt& table) {
     std_dev = owned_array(std::move(spread), {fdt_region_count, quadratic_parameter_count});
   }
   const py::object points = table.points ? py::object(py::str(std::string(to_string(*table.points)))) : py::none();
+  py::object reference = py::none();
+  if (has_reference(table)) {
+    py::list regions;
+    for (const RegionReference& region : table.reference) {
+      py::list named;
+      for (const ReferencePoint& point : region) named.append(py::make_tuple(point.name, point.position.x, point.position.y));
+      regions.append(named);
+    }
+    reference = regions;
+  }
   return py::make_tuple(table.expression, table.subjects,
                         owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev,
-                        points);
+                        points, reference);
 }
 
 namespace {
@@ -44,7 +54,8 @@ void copy_rows(const ParameterArray& array, const char* what, std::array<FdtPara
 }  // namespace
 
 Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
-                    const std::optional<ParameterArray>& std_dev, const std::optional<std::string>& points) {
+                    const std::optional<ParameterArray>& std_dev, const std::optional<std::string>& points,
+                    const ReferenceList& reference) {
   Fdt table;
   table.expression = expression;
   table.subjects = subjects;
@@ -58,6 +69,12 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   if (std_dev) {
     table.std_dev.emplace();
     copy_rows(*std_dev, "std", *table.std_dev);
+  }
+  if (reference) {
+    if (reference->size() != std::size_t(fdt_region_count))
+      throw InvalidArgument({}, "reference must hold 16 lists of (name, x, y), one per region");
+    for (std::size_t k = 0; k < reference->size(); ++k)
+      for (const auto& [name, x, y] : (*reference)[k]) table.reference[k].push_back({name, {x, y}});
   }
   return table;
 }
@@ -89,15 +106,17 @@ void bind_tables(py::module_& module) {
   });
   module.def("_save_fdt", [](const std::string& path, const std::string& expression, std::optional<int> subjects,
                              const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
-                             const std::optional<std::string>& points, const std::optional<std::string>& format) {
-    const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev, points);
+                             const std::optional<std::string>& points, const std::optional<std::string>& format,
+                             const ReferenceList& reference) {
+    const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev, points, reference);
     py::gil_scoped_release released;
     write_fdt(table, path, format_named(format));
   });
   module.def("_format_fdt", [](const std::string& expression, std::optional<int> subjects,
                                const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
-                               const std::optional<std::string>& points, const std::string& format) {
-    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points), *format_named(format));
+                               const std::optional<std::string>& points, const std::string& format,
+                               const ReferenceList& reference) {
+    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), *format_named(format));
   });
   module.def("_fdt_formats", &format_names);
 }
