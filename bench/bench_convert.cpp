@@ -1,7 +1,7 @@
 // Conversion speed on the default face and regions: one region fit (ns), one frame of FAP to
 // FDT (us), and FAP -> FDT and FDT -> FAP in frames per second over one-million-frame streams
 // (in memory, and read from a generated .fap file with the streaming reader; FDT -> FAP
-// through one FdtToFapConverter).
+// through one FdtToFapConverter, the tables carrying their reference neutral, and without it).
 // FAPKIT_BENCH_DIR chooses where the generated file goes (default: the temp folder).
 #include <benchmark/benchmark.h>
 
@@ -129,6 +129,36 @@ void fdt_to_fap_converter_stream(benchmark::State& state) {
   frames_per_second(state, state.range(0));
 }
 
+// The same tables without their reference neutral: each map applied as it is, the path before
+// tables carried one (the transfer's cost is the difference to the row above).
+void fdt_to_fap_without_reference_stream(benchmark::State& state) {
+  static const std::vector<Fdt> tables = [] {
+    std::vector<Fdt> plain = table_pool();
+    for (Fdt& table : plain) table.reference = {};
+    return plain;
+  }();
+  const FdtToFapConverter to_faps(default_rig());
+  for (auto _ : state)
+    for (long long i = 0; i < state.range(0); ++i)
+      benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
+  frames_per_second(state, state.range(0));
+}
+
+// Tables that share one reference, as the frames of one stream (one mask) or one track (one
+// neutral) do: the alignment is made once and remembered.
+void fdt_to_fap_one_reference_stream(benchmark::State& state) {
+  static const std::vector<Fdt> tables = [] {
+    std::vector<Fdt> shared = table_pool();
+    for (Fdt& table : shared) table.reference = shared.front().reference;
+    return shared;
+  }();
+  const FdtToFapConverter to_faps(default_rig());
+  for (auto _ : state)
+    for (long long i = 0; i < state.range(0); ++i)
+      benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
+  frames_per_second(state, state.range(0));
+}
+
 // animate_fdt builds the whole stream in memory: range(0) frames at 25 fps.
 void animate_fdt_stream(benchmark::State& state) {
   AnimationOptions options;
@@ -190,6 +220,8 @@ BENCHMARK(fap_to_fdt_table_frame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(fap_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fap_to_fdt_table_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fdt_to_fap_converter_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(fdt_to_fap_one_reference_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(fdt_to_fap_without_reference_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(animate_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(fap_file_to_fdt_stream)->Arg(million)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 

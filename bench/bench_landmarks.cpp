@@ -15,6 +15,7 @@
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
 #include "fapkit/expressions/action_units.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
@@ -169,6 +170,32 @@ int measure_track_rss(const char* path) { return bench::print_peak(static_cast<l
 
 }  // namespace
 
+// One subject's pair of 68-point sets to a table, the fitter made for the pair (its neutral is the
+// subject's): range(0) 0 with the default fits (line model, cross-validated ridge, fold bound),
+// 1 with --exact. Target: under 1 ms a pair.
+void landmark_pair_fit(benchmark::State& state) {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  std::mt19937 random(18);
+  std::normal_distribution<double> noise(0, 0.6);  // mm: 1% of the default face's pupil distance
+  const LandmarkFrame clean = test::ibug68_on(default_face());
+  std::vector<LandmarkFrame> neutrals, smiles;
+  for (int i = 0; i < 64; ++i) {
+    LandmarkFrame neutral = clean, smile = test::deformed(clean, layout, test::table_one(), pupil_frame(default_face()));
+    for (auto* set : {&neutral, &smile})
+      for (auto& p : set->points) p = *p + Vec2{noise(random), noise(random)};
+    neutrals.push_back(neutral), smiles.push_back(smile);
+  }
+  LandmarkFitOptions options;
+  if (state.range(0) == 1) options.fit = options.fit.exact();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const LandmarkFdtFitter fitter(neutrals[i % neutrals.size()], layout, options);
+    benchmark::DoNotOptimize(fitter.fit(smiles[i % smiles.size()]));
+    ++i;
+  }
+}
+
+BENCHMARK(landmark_pair_fit)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(read_csv_alone)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(track2fap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(track2fdt_all)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();

@@ -78,7 +78,7 @@ Fdt without_reference(Fdt table) {
 
 TEST_CASE("a region without a reference applies its map as it is, anywhere") {
   const QuadraticMap map = bending_map();
-  const RegionTransfer plain(map, {}, std::span<const MatchedPoint>{});
+  const RegionTransfer plain(map, nullptr);
   CHECK_FALSE(plain.has_reference());
   for (Vec2 p : {Vec2{0.3, -0.2}, Vec2{5, 7}}) {
     CHECK(plain.displacement(p).x == doctest::Approx(map.displacement(p).x).epsilon(1e-15));

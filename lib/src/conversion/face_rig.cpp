@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 namespace fapkit {
 namespace {
@@ -85,7 +86,27 @@ const FaceRig& default_rig() {
   return rig;
 }
 
-RigMotion::RigMotion(const FaceRig& rig, const Fdt& table) : rig_(rig), transfer_(transfer_table(table, rig.named_points())) {}
+namespace {
+
+// The placement of a table's reference on a rig, remembered per thread for the last reference
+// seen: the tables of one track or one stream's mask share their reference, so a stream of them
+// pays for the alignment once.
+const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
+  struct Last {
+    FaceRig rig;
+    std::array<RegionReference, fdt_region_count> reference;
+    TablePlacement placement;
+  };
+  thread_local std::optional<Last> last;
+  if (!last || !last->rig.same_as(rig) || last->reference != table.reference)
+    last = Last{rig, table.reference, place_table(table.reference, rig.named_points())};
+  return last->placement;
+}
+
+}  // namespace
+
+RigMotion::RigMotion(const FaceRig& rig, const Fdt& table)
+    : rig_(rig), transfer_(has_reference(table) ? transfer_table(table, placement_on(rig, table)) : transfer_table(table, TablePlacement{})) {}
 
 Vec2 RigMotion::operator()(int point) const {
   const int region = rig_.regions().owner(point);

@@ -111,54 +111,117 @@ std::string_view to_string(RegionAlignment alignment) {
   return "unknown";
 }
 
-RegionTransfer::RegionTransfer(const QuadraticMap& map, std::span<const ReferencePoint> reference,
-                               std::span<const MatchedPoint> own, std::span<const MatchedPoint> neighbours)
-    : map_(map) {
-  if (reference.empty()) return;
+namespace {
+
+// The placement of one region: the smallest set of matched points, the region's own first, whose
+// affine alignment is well posed and plausible; else a similarity or translation of its own.
+// `neighbours` is called only where the region's own points do not do.
+template <class Neighbours>
+RegionPlacement place_region(std::span<const ReferencePoint> reference, const std::vector<std::pair<Vec2, Vec2>>& own,
+                             Neighbours&& neighbours) {
+  RegionPlacement placement;
   std::vector<Vec2> positions;
   positions.reserve(reference.size());
   for (const ReferencePoint& point : reference) positions.push_back(point.position);
-  hull_ = convex_hull(positions);
-
-  // The smallest set, own points first, whose affine alignment is well posed and plausible.
-  const auto pairs_of = [&](std::size_t borrowed) {
+  placement.hull = convex_hull(positions);
+  const auto adopt = [&](const Fit& fit, RegionAlignment kind) {
+    placement.linear = fit.linear, placement.offset = fit.offset, placement.alignment = kind;
+    const Matrix2& m = fit.linear;
+    const double det = m[0] * m[3] - m[1] * m[2];
+    placement.back = {m[3] / det, -m[1] / det, -m[2] / det, m[0] / det};
+  };
+  const auto pairs_of = [&](const std::vector<std::pair<Vec2, Vec2>>& borrowed, std::size_t count) {
     Pairs pairs;
-    for (const MatchedPoint& m : own) pairs.from.push_back(m.target), pairs.to.push_back(m.reference);
-    for (std::size_t i = 0; i < borrowed; ++i) pairs.from.push_back(neighbours[i].target), pairs.to.push_back(neighbours[i].reference);
+    for (const auto& [target, at] : own) pairs.from.push_back(target), pairs.to.push_back(at);
+    for (std::size_t i = 0; i < count; ++i) pairs.from.push_back(borrowed[i].first), pairs.to.push_back(borrowed[i].second);
     pairs.centre();
     return pairs;
   };
-  const std::size_t most_borrowed = own.size() >= most_aligned ? 0 : std::min(neighbours.size(), most_aligned - own.size());
-  for (std::size_t borrowed = 0; borrowed <= most_borrowed; ++borrowed) {
-    if (own.size() + borrowed < 3) continue;
-    const Pairs pairs = pairs_of(borrowed);
-    if (const auto linear = affine_part(pairs); linear && plausible(*linear)) {
-      const Fit fit = pairs.with(*linear);
-      adopt(fit.linear, fit.offset, RegionAlignment::affine);
-      return;
-    }
+  const auto try_affine = [&](const std::vector<std::pair<Vec2, Vec2>>& borrowed, std::size_t count) {
+    if (own.size() + count < 3) return false;
+    const Pairs pairs = pairs_of(borrowed, count);
+    const auto linear = affine_part(pairs);
+    if (!linear || !plausible(*linear)) return false;
+    adopt(pairs.with(*linear), RegionAlignment::affine);
+    return true;
+  };
+  const std::vector<std::pair<Vec2, Vec2>> none;
+  if (try_affine(none, 0)) return placement;
+  if (own.size() < most_aligned) {
+    const std::vector<std::pair<Vec2, Vec2>>& borrowed = neighbours();
+    const std::size_t most = std::min(borrowed.size(), most_aligned - own.size());
+    for (std::size_t count = 1; count <= most; ++count)
+      if (try_affine(borrowed, count)) return placement;
   }
-  if (own.empty()) return;
-  const Pairs pairs = pairs_of(0);
+  if (own.empty()) return placement;
+  const Pairs pairs = pairs_of(none, 0);
   if (const auto linear = own.size() >= 2 ? similarity_part(pairs) : std::nullopt; linear && plausible(*linear)) {
-    const Fit fit = pairs.with(*linear);
-    adopt(fit.linear, fit.offset, RegionAlignment::similarity);
-    return;
+    adopt(pairs.with(*linear), RegionAlignment::similarity);
+    return placement;
   }
-  const Fit fit = pairs.with({1, 0, 0, 1});
-  adopt(fit.linear, fit.offset, RegionAlignment::translation);
+  adopt(pairs.with({1, 0, 0, 1}), RegionAlignment::translation);
+  return placement;
 }
 
-void RegionTransfer::adopt(const std::array<double, 4>& linear, Vec2 offset, RegionAlignment kind) {
-  linear_ = linear, offset_ = offset, alignment_ = kind;
-  const double det = linear_[0] * linear_[3] - linear_[1] * linear_[2];
-  back_ = {linear_[3] / det, -linear_[1] / det, -linear_[2] / det, linear_[0] / det};
+}  // namespace
+
+TablePlacement place_table(const std::array<RegionReference, fdt_region_count>& reference,
+                           const std::array<std::vector<NamedPoint>, fdt_region_count>& points) {
+  // Every target point by name, for lookups.
+  std::vector<std::pair<std::string_view, Vec2>> index;
+  for (const auto& region : points)
+    for (const NamedPoint& point : region) index.push_back({point.name, point.position});
+  std::sort(index.begin(), index.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto find = [&](std::string_view name) -> const Vec2* {
+    const auto at = std::lower_bound(index.begin(), index.end(), name, [](const auto& entry, std::string_view n) { return entry.first < n; });
+    return at != index.end() && at->first == name ? &at->second : nullptr;
+  };
+  const auto find_in = [](const std::vector<NamedPoint>& candidates, std::string_view name) -> const NamedPoint* {
+    for (const NamedPoint& candidate : candidates)
+      if (candidate.name == name) return &candidate;
+    return nullptr;
+  };
+  TablePlacement placement;
+  std::vector<std::pair<Vec2, Vec2>> own, borrowed;
+  for (std::size_t k = 0; k < placement.size(); ++k) {
+    const RegionReference& region = reference[k];
+    if (region.empty()) continue;
+    own.clear();
+    for (const ReferencePoint& point : region)
+      if (const NamedPoint* found = find_in(points[k], point.name)) own.push_back({found->position, point.position});
+    const auto neighbours = [&]() -> const std::vector<std::pair<Vec2, Vec2>>& {
+      Vec2 centre;
+      for (const ReferencePoint& point : region) centre = centre + point.position;
+      centre = (1.0 / static_cast<double>(region.size())) * centre;
+      std::vector<std::pair<double, std::pair<Vec2, Vec2>>> by_distance;
+      for (std::size_t other = 0; other < reference.size(); ++other) {
+        if (other == k) continue;
+        for (const ReferencePoint& point : reference[other]) {
+          bool in_region = false;
+          for (const ReferencePoint& mine : region) in_region = in_region || mine.name == point.name;
+          if (in_region) continue;
+          if (const Vec2* found = find(point.name))
+            by_distance.push_back({dot(point.position - centre, point.position - centre), {*found, point.position}});
+        }
+      }
+      std::sort(by_distance.begin(), by_distance.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      borrowed.clear();
+      for (const auto& entry : by_distance) borrowed.push_back(entry.second);
+      return borrowed;
+    };
+    placement[k] = std::make_shared<const RegionPlacement>(place_region(region, own, neighbours));
+  }
+  return placement;
 }
+
+RegionTransfer::RegionTransfer(const QuadraticMap& map, std::shared_ptr<const RegionPlacement> placement)
+    : map_(map), placement_(std::move(placement)) {}
 
 Vec2 RegionTransfer::displacement(Vec2 point) const {
-  if (hull_.empty()) return map_.displacement(point);
-  const Vec2 aligned = times(linear_, point) + offset_;
-  const Vec2 at = nearest_in_hull(hull_, aligned);
+  if (!has_reference()) return map_.displacement(point);
+  const RegionPlacement& placed = *placement_;
+  const Vec2 aligned = times(placed.linear, point) + placed.offset;
+  const Vec2 at = nearest_in_hull(placed.hull, aligned);
   Vec2 moved = map_.displacement(at);
   if (!(at == aligned)) {
     // First order at the hull: d(at) + (J(at) - I)(aligned - at).
@@ -169,52 +232,17 @@ Vec2 RegionTransfer::displacement(Vec2 point) const {
     const double dydy = map_.b[1] * at.x + 2 * map_.b[2] * at.y + map_.b[4] - 1;
     moved = moved + Vec2{dxdx * step.x + dxdy * step.y, dydx * step.x + dydy * step.y};
   }
-  return times(back_, moved);
+  return times(placed.back, moved);
+}
+
+TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement) {
+  TableTransfer transfer;
+  for (std::size_t k = 0; k < transfer.regions.size(); ++k) transfer.regions[k] = RegionTransfer(table.regions[k], placement[k]);
+  return transfer;
 }
 
 TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, fdt_region_count>& points) {
-  TableTransfer transfer;
-  const auto find_in = [](const std::vector<NamedPoint>& candidates, std::string_view name) -> const NamedPoint* {
-    for (const NamedPoint& candidate : candidates)
-      if (candidate.name == name) return &candidate;
-    return nullptr;
-  };
-  // Every reference point named anywhere on the target, by region.
-  std::array<std::vector<std::pair<std::string_view, MatchedPoint>>, fdt_region_count> anywhere;
-  for (std::size_t k = 0; k < anywhere.size(); ++k)
-    for (const ReferencePoint& point : table.reference[k])
-      for (const auto& candidates : points)
-        if (const NamedPoint* found = find_in(candidates, point.name)) {
-          anywhere[k].push_back({point.name, {found->position, point.position}});
-          break;
-        }
-  std::vector<MatchedPoint> own, neighbours;
-  std::vector<std::pair<double, MatchedPoint>> by_distance;
-  for (std::size_t k = 0; k < transfer.regions.size(); ++k) {
-    const RegionReference& reference = table.reference[k];
-    if (reference.empty()) {
-      transfer.regions[k] = RegionTransfer(table.regions[k], {}, {});
-      continue;
-    }
-    own.clear(), by_distance.clear(), neighbours.clear();
-    Vec2 centre;
-    for (const ReferencePoint& point : reference) centre = centre + point.position;
-    centre = (1.0 / static_cast<double>(reference.size())) * centre;
-    for (const ReferencePoint& point : reference)
-      if (const NamedPoint* found = find_in(points[k], point.name)) own.push_back({found->position, point.position});
-    for (std::size_t other = 0; other < anywhere.size(); ++other) {
-      if (other == k) continue;
-      for (const auto& [name, match] : anywhere[other]) {
-        bool in_region = false;
-        for (const ReferencePoint& point : reference) in_region = in_region || point.name == name;
-        if (!in_region) by_distance.push_back({dot(match.reference - centre, match.reference - centre), match});
-      }
-    }
-    std::sort(by_distance.begin(), by_distance.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& entry : by_distance) neighbours.push_back(entry.second);
-    transfer.regions[k] = RegionTransfer(table.regions[k], reference, own, neighbours);
-  }
-  return transfer;
+  return transfer_table(table, place_table(table.reference, points));
 }
 
 }  // namespace fapkit

@@ -22,6 +22,7 @@
 // taken to be fitted on the target's own points and applies as it is. On the face a table was
 // fitted on, the alignment is the identity and inside the hull nothing changes.
 #include <array>
+#include <memory>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -41,44 +42,50 @@ struct NamedPoint {
 enum class RegionAlignment { none, translation, similarity, affine };
 std::string_view to_string(RegionAlignment alignment);
 
-// A point of the target and the reference point of the same name.
-struct MatchedPoint {
-  Vec2 target, reference;
+// Where one region of a table is evaluated on a target: the alignment of the target onto the
+// reference (q = linear p + offset, row-major; back = linear^-1) and the reference's convex hull
+// (empty: the region has no reference). It depends on the reference and the target's points,
+// not on the map, so tables that share a reference (the frames of one track, the frames of one
+// stream's mask) share it.
+struct RegionPlacement {
+  RegionAlignment alignment = RegionAlignment::none;
+  std::array<double, 4> linear{1, 0, 0, 1}, back{1, 0, 0, 1};
+  Vec2 offset;
+  std::vector<Vec2> hull;
 };
+using TablePlacement = std::array<std::shared_ptr<const RegionPlacement>, fdt_region_count>;
+
+// `points[k - 1]`: the target's points of region k. A region's own matches are its reference
+// points named among its target points; where they do not fix an affine alignment, the other
+// regions' reference points named anywhere on the target join, nearest to the region's
+// reference centroid first.
+TablePlacement place_table(const std::array<RegionReference, fdt_region_count>& reference,
+                           const std::array<std::vector<NamedPoint>, fdt_region_count>& points);
 
 class RegionTransfer {
  public:
   // The identity motion.
   RegionTransfer() = default;
-  // `own`: the region's reference points matched on the target; `neighbours`: other regions'
-  // matched points, nearest to the region first (transfer_table finds both).
-  RegionTransfer(const QuadraticMap& map, std::span<const ReferencePoint> reference, std::span<const MatchedPoint> own,
-                 std::span<const MatchedPoint> neighbours = {});
+  // A null placement: the map applies as it is.
+  RegionTransfer(const QuadraticMap& map, std::shared_ptr<const RegionPlacement> placement);
 
   // The displacement of a target point, in the target's pupil frame.
   Vec2 displacement(Vec2 point) const;
 
-  RegionAlignment alignment() const { return alignment_; }
-  bool has_reference() const { return !hull_.empty(); }
+  RegionAlignment alignment() const { return placement_ ? placement_->alignment : RegionAlignment::none; }
+  bool has_reference() const { return placement_ && !placement_->hull.empty(); }
 
  private:
-  void adopt(const std::array<double, 4>& linear, Vec2 offset, RegionAlignment kind);
-
   QuadraticMap map_;
-  RegionAlignment alignment_ = RegionAlignment::none;
-  // Target -> reference: q = linear_ p + offset_ (row-major 2x2); back_ = linear_^-1.
-  std::array<double, 4> linear_{1, 0, 0, 1}, back_{1, 0, 0, 1};
-  Vec2 offset_;
-  std::vector<Vec2> hull_;  // the reference's convex hull (empty: no reference)
+  std::shared_ptr<const RegionPlacement> placement_;
 };
 
 // Every region of a table on one target face: regions[k - 1] is region k.
 struct TableTransfer {
   std::array<RegionTransfer, fdt_region_count> regions;
 };
-// `points[k - 1]`: the target's points of region k. A region's own matches are its reference
-// points named among its target points; its neighbours, the other regions' reference points
-// named among any of the target's points, nearest to the region's reference centroid first.
+TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement);
+// place_table, then transfer_table.
 TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, fdt_region_count>& points);
 
 }  // namespace fapkit
