@@ -1,4 +1,4 @@
-// fapkit warp IMAGE --landmarks FILE FDT -o OUT.png [--layout L] [--intensity X] [--grid]
+// fapkit warp IMAGE [--landmarks FILE] FDT -o OUT.png [--layout L] [--intensity X] [--grid]
 // [--side-by-side] [--animate N [--fps F]]: a face image deformed by a table (the paper's Figure 8
 // on a photograph); with --animate a looping GIF (-o OUT.gif) or numbered PNGs. The fold check
 // goes to stderr; a field that folds the image is refused.
@@ -18,6 +18,7 @@
 #include "fapkit/pictures/gif.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/warp.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "landmark_options.hpp"
 
 namespace fapkit::cli {
@@ -28,6 +29,7 @@ namespace fs = std::filesystem;
 struct Options {
   std::string image, landmarks, table, output;
   std::optional<std::string> layout;
+  std::string model = default_shape_model;
   WarpOptions warp;
   int animate = 0;
   std::optional<double> fps;
@@ -59,7 +61,11 @@ void write_clip(const FaceWarp& warp, const Options& o) {
 int run(const Options& o) {
   const Fdt table = read_fdt(o.table);
   Image image = read_image(o.image);
-  ImageFace face = read_image_face(o.landmarks, image.width, image.height, o.layout, print_warning);
+  // Without --landmarks the face tracker finds them in the image.
+  FaceTrackerOptions tracker;
+  tracker.model = o.model;
+  ImageFace face = read_image_face(o.landmarks.empty() ? o.image : o.landmarks, image.width, image.height, o.layout,
+                                   print_warning, face_tracker_detector(tracker));
   const FaceWarp warp(std::move(image), std::move(face), table, o.warp);
   const FieldCheck& check = warp.check();
   const std::string expression = table.expression.empty() ? fs::path(o.table).stem().string() : table.expression;
@@ -97,8 +103,9 @@ Action setup(CLI::App& command) {
   command.add_option("IMAGE", options->image, "Face image (PNG or JPEG)")->required();
   command.add_option("FDT", options->table, "The table (.fdt, .xml, .csv, .txt)")->required();
   command.add_option("--landmarks", options->landmarks,
-                     "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe)")
-      ->required();
+                     "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe; default: found in "
+                     "the image by the face tracker)");
+  add_model_option(command, options->model);
   command.add_option("-o,--output", options->output,
                      "PNG to write (- = stdout); with --animate, a GIF (OUT.gif) or OUT-000.png, OUT-001.png, ... "
                      "beside it")

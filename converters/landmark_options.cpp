@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -29,6 +30,11 @@ void add_layout_option(CLI::App& command, std::optional<std::string>& layout) {
                                  fmt::join(layout_names(), ", ")));
 }
 
+void add_model_option(CLI::App& command, std::string& model) {
+  command.add_option("--model", model, "For images and videos: dlib's 68-landmark shape predictor model (Debian: libdlib-data)")
+      ->capture_default_str();
+}
+
 void LandmarkOptions::add_to(CLI::App& command) {
   add_layout_option(command, layout);
   command.add_option("--pupils", pupils,
@@ -45,6 +51,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
           [](std::string& text) { return parse_image_size(text) ? std::string() : "expected WIDTHxHEIGHT, e.g. 1280x720"; },
           "WxH"));
   add_fold_option(command, min_jacobian);
+  add_model_option(command, model);
 }
 
 LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
@@ -55,6 +62,9 @@ LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
   input.layout = layout;
   input.regions = regions;
   if (!image_size.empty()) input.read.image_size = parse_image_size(image_size);
+  FaceTrackerOptions tracker;
+  tracker.model = model;
+  input.read.detector = face_tracker_detector(tracker);
   return input;
 }
 

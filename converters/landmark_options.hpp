@@ -1,6 +1,7 @@
 #pragma once
 // The options every command that reads landmark files shares (--layout, --pupils,
-// --min-confidence, --2d, --image-size, --min-jacobian), and those of the commands that read tracks
+// --min-confidence, --2d, --image-size, --min-jacobian, --model: images and videos are read
+// through the face tracker), and those of the commands that read tracks
 // (--neutral-frame | --neutral, --fps).
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -9,11 +10,14 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "fapkit/tracking/face_detector.hpp"
 
 namespace fapkit::cli {
 
 // --layout alone, for commands that take no other landmark option.
 void add_layout_option(CLI::App& command, std::optional<std::string>& layout);
+// --model: the shape predictor's model file, for the commands that find landmarks in images.
+void add_model_option(CLI::App& command, std::string& model);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
@@ -22,6 +26,7 @@ struct LandmarkOptions {
   bool flat = false;
   std::string image_size;
   std::optional<double> min_jacobian;
+  std::string model = default_shape_model;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.

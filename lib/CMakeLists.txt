@@ -21,7 +21,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 # Animated GIF out: Debian's libgif-dev (giflib), found by CMake's FindGIF.
 find_package(GIF REQUIRED)
-target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt PkgConfig::STB GIF::GIF)
+# The face tracker (lib/src/tracking): dlib's face detector and shape predictor (the predictor's
+# model is in libdlib-data, read at run time) and FFmpeg's libraries to decode video.
+include(${PROJECT_SOURCE_DIR}/cmake/tracking_dependencies.cmake)
+target_link_libraries(fapkit PRIVATE Eigen3::Eigen pugixml::pugixml fmt::fmt PkgConfig::STB GIF::GIF PkgConfig::DLIB
+  PkgConfig::FFMPEG)
+# dlib's detector and predictor are templates compiled into face_detector.cpp: unoptimised (the
+# Debug preset) they are too slow for the tests, so that file is optimised in every build type.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/face_detector.cpp PROPERTIES COMPILE_OPTIONS -O2)
 set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 
@@ -36,4 +43,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fapkitConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapkit)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fapkitConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fapkitConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/tracking_dependencies.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fapkit)

@@ -18,7 +18,10 @@ constexpr std::string_view fdt_commands = "fapkit fdt show, fdt compare, fdt mea
 constexpr std::string_view face_commands = "fapkit face info, render, and --face of every command";
 constexpr std::string_view landmark_commands = "fapkit landmarks2fdt, track2fap, track2fdt, render";
 
-constexpr std::array<FileKindInfo, 17> kinds = {{
+constexpr std::string_view image_commands = "fapkit landmarks, warp, and every command that takes landmarks";
+constexpr std::string_view video_commands = "fapkit track, and every command that takes a landmark track";
+
+constexpr std::array<FileKindInfo, 19> kinds = {{
     {FileKind::unknown, FileFamily::none, "of no kind fapkit knows", "no fapkit command"},
     {FileKind::fap_stream, FileFamily::stream, "a FAP stream", stream_commands},
     {FileKind::fdt_xml, FileFamily::fdt, "an FDT (XML)", fdt_commands},
@@ -38,19 +41,23 @@ constexpr std::array<FileKindInfo, 17> kinds = {{
     {FileKind::landmarks_openface, FileFamily::landmarks, "an OpenFace landmark track (CSV)", landmark_commands},
     {FileKind::landmarks_mediapipe_text, FileFamily::landmarks, "MediaPipe landmarks (text)", landmark_commands},
     {FileKind::landmarks_mediapipe_json, FileFamily::landmarks, "MediaPipe landmarks (JSON)", landmark_commands},
+    {FileKind::image, FileFamily::image, "an image (PNG or JPEG)", image_commands},
+    {FileKind::video, FileFamily::video, "a video", video_commands},
 }};
 
 struct FamilyName {
   FileFamily family;
   std::string_view name;
 };
-constexpr std::array<FamilyName, 6> family_names = {{
+constexpr std::array<FamilyName, 8> family_names = {{
     {FileFamily::none, "a file fapkit knows"},
     {FileFamily::stream, "a FAP stream"},
     {FileFamily::fdt, "an FDT"},
     {FileFamily::fdt_frames, "a per-frame FDT CSV"},
     {FileFamily::face, "a face"},
     {FileFamily::landmarks, "a landmark file"},
+    {FileFamily::image, "an image"},
+    {FileFamily::video, "a video"},
 }};
 
 // A text that names a kind: an extension, an XML root element, the start of a first line.
@@ -59,10 +66,43 @@ struct KindRule {
   FileKind kind;
 };
 // Where the content is silent: the extension's usual kind.
-constexpr std::array<KindRule, 3> extension_rules = {{
+constexpr std::array<KindRule, 18> extension_rules = {{
     {".fap", FileKind::fap_stream},
     {".fdt", FileKind::fdt_xml},
     {".fdp", FileKind::face_visage},
+    {".png", FileKind::image},
+    {".jpg", FileKind::image},
+    {".jpeg", FileKind::image},
+    {".mp4", FileKind::video},
+    {".m4v", FileKind::video},
+    {".mov", FileKind::video},
+    {".mkv", FileKind::video},
+    {".webm", FileKind::video},
+    {".avi", FileKind::video},
+    {".mpg", FileKind::video},
+    {".mpeg", FileKind::video},
+    {".ts", FileKind::video},
+    {".ogv", FileKind::video},
+    {".wmv", FileKind::video},
+    {".3gp", FileKind::video},
+}};
+
+// Binary files by their first bytes (the signatures the formats define).
+struct Signature {
+  std::size_t offset;
+  std::string_view bytes;
+  FileKind kind;
+};
+constexpr std::array<Signature, 9> signatures = {{
+    {0, "\x89PNG\r\n\x1a\n", FileKind::image},
+    {0, "\xFF\xD8\xFF", FileKind::image},                     // JPEG
+    {4, "ftyp", FileKind::video},                              // MP4, QuickTime, 3GP (ISO base media)
+    {0, "\x1A\x45\xDF\xA3", FileKind::video},                 // Matroska, WebM (EBML)
+    {8, "AVI ", FileKind::video},                              // RIFF AVI
+    {0, "OggS", FileKind::video},
+    {0, "FLV\x01", FileKind::video},
+    {0, std::string_view("\x00\x00\x01\xBA", 4), FileKind::video},  // MPEG program stream
+    {0, "\x30\x26\xB2\x75\x8E\x66\xCF\x11", FileKind::video},   // ASF (WMV)
 }};
 
 constexpr std::array<KindRule, 3> xml_roots = {{
@@ -133,6 +173,10 @@ bool looks_like_fap_start(std::string_view line) {
 }
 
 FileKind by_content(std::string_view text) {
+  for (const Signature& signature : signatures)
+    if (text.size() >= signature.offset + signature.bytes.size() &&
+        text.substr(signature.offset, signature.bytes.size()) == signature.bytes)
+      return signature.kind;
   std::string_view body = text;
   if (body.starts_with("\xEF\xBB\xBF")) body.remove_prefix(3);
   body = detail::trim(body);
@@ -194,8 +238,9 @@ FileKind detect_file_kind_of(const std::string& path) {
   std::string head(64 * 1024, '\0');
   in.read(head.data(), std::streamsize(head.size()));
   head.resize(std::size_t(in.gcount()));
-  // A cut last line would look like another kind of line: keep whole lines only.
-  if (!in.eof())
+  // A cut last line would look like another kind of line: keep whole lines only (binary files are
+  // told by their first bytes).
+  if (!in.eof() && by_content(head.substr(0, 16)) != FileKind::image && by_content(head.substr(0, 16)) != FileKind::video)
     if (const std::size_t end = head.rfind('\n'); end != std::string::npos) head.resize(end + 1);
   return detect_file_kind(head, path);
 }

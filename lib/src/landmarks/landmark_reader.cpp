@@ -46,6 +46,7 @@ std::string_view to_string(LandmarkFormat format) {
     case LandmarkFormat::openface: return "openface";
     case LandmarkFormat::mediapipe_text: return "mediapipe-text";
     case LandmarkFormat::mediapipe_json: return "mediapipe-json";
+    case LandmarkFormat::detected: return "detected";
   }
   return "?";
 }
@@ -79,6 +80,14 @@ struct LandmarkReader::Impl {
   }
   Impl(const std::string& path, LandmarkReadOptions options_)
       : name(path), options(std::move(options_)), source(detail::open_input(path, file), name, max_landmark_line_length) {
+    // Pictures and videos are binary: told by their first bytes before any line is read.
+    const FileKind kind = path == "-" ? FileKind::unknown : detect_file_kind_of(path);
+    if (kind == FileKind::image || kind == FileKind::video) {
+      if (!options.detector) require_family(kind, FileFamily::landmarks, name);
+      detected = options.detector(path, options);
+      format = LandmarkFormat::detected;
+      return;
+    }
     start();
   }
 
@@ -203,6 +212,7 @@ struct LandmarkReader::Impl {
   bool single_done = false, pending = false;
   std::optional<detail::OpenFaceRows> openface;
   std::optional<detail::FeaturePointRows> feature_points;
+  std::unique_ptr<DetectedLandmarks> detected;
   long long frames = 0;
 };
 
@@ -219,6 +229,7 @@ bool LandmarkReader::next(LandmarkFrame& frame) {
   switch (*impl_->format) {
     case LandmarkFormat::openface: got = impl_->next_openface(frame); break;
     case LandmarkFormat::fp_sequence: got = impl_->next_feature_points(frame); break;
+    case LandmarkFormat::detected: got = impl_->detected->next(frame); break;
     default: got = impl_->next_single(frame); break;
   }
   if (!got) return false;
@@ -231,7 +242,10 @@ bool LandmarkReader::next(LandmarkFrame& frame) {
 }
 
 long long LandmarkReader::frames_read() const { return impl_->frames; }
-long long LandmarkReader::skipped() const { return impl_->openface ? impl_->openface->skipped() : 0; }
+long long LandmarkReader::skipped() const {
+  if (impl_->detected) return impl_->detected->skipped();
+  return impl_->openface ? impl_->openface->skipped() : 0;
+}
 const std::string& LandmarkReader::name() const { return impl_->name; }
 
 std::vector<LandmarkFrame> parse_landmarks(std::string_view text, const std::string& name,

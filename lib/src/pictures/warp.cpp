@@ -76,9 +76,10 @@ ImageFace locate_face(const LandmarkFrame& frame, const LandmarkLayout& layout, 
 }
 
 ImageFace read_image_face(const std::string& path, int width, int height, const std::optional<std::string>& layout,
-                          const WarningSink& warnings) {
+                          const WarningSink& warnings, const LandmarkDetector& detector) {
   LandmarkInput input;
   input.read.warnings = warnings;
+  input.read.detector = detector;
   input.read.frontalise = false;
   input.read.image_size = ImageSize{double(width), double(height)};
   input.layout = layout;

@@ -5,7 +5,8 @@
 // render, fdt show, fdt2fap take it") instead of failing a parser it was never meant for.
 //
 // The content decides where it can (an XML root element, a CSV header, a FAP header or mask
-// line, Greta's #START, a .pts header, two numbers, a MediaPipe block or JSON); the extension
+// line, Greta's #START, a .pts header, two numbers, a MediaPipe block or JSON, an image's or a
+// video container's signature bytes); the extension
 // decides only where the content says nothing, so that
 // a damaged file still reaches the parser of its kind and gets that parser's line and column.
 #include <span>
@@ -33,10 +34,13 @@ enum class FileKind {
   landmarks_openface,        // OpenFace FeatureExtraction CSV
   landmarks_mediapipe_text,  // NormalizedLandmarkList, protobuf text
   landmarks_mediapipe_json,  // NormalizedLandmarkList, JSON
+  // Pictures and videos, whose landmarks the face tracker finds (fapkit/tracking/).
+  image,  // PNG or JPEG
+  video,  // a container FFmpeg reads (MP4, QuickTime, Matroska, WebM, AVI, Ogg, FLV, MPEG, ASF)
 };
 
 // What a kind holds, as a family of readers.
-enum class FileFamily { none, stream, fdt, fdt_frames, face, landmarks };
+enum class FileFamily { none, stream, fdt, fdt_frames, face, landmarks, image, video };
 
 struct FileKindInfo {
   FileKind kind;

@@ -21,6 +21,8 @@
 //               a NormalizedLandmarkList: "landmark { x: .. y: .. z: .. }" blocks in protobuf
 //               text format, or its JSON form {"landmark": [{"x": .., "y": ..}, ...]} (or the
 //               bare array); x, y are fractions of the image's width and height, y down.
+//   detected    an image or a video whose landmarks a detector finds (LandmarkReadOptions::
+//               detector; fapkit/tracking/media_landmarks.hpp gives the built-in face tracker's).
 // Points come out frontal, in fapkit's frame (landmark_frame.hpp). Malformed input raises
 // ParseError with file, line, column and what was expected; a warning names each tolerated
 // quirk once. Warning codes:
@@ -29,6 +31,7 @@
 //   W-PTS-3D             .pts points with three coordinates: z is not used
 //   W-PTS-BLOCK          .pts blocks after the points (OpenFace pose, gaze) skipped
 //   W-OPENFACE-GAZE-2-Z  the misspelt header gaze_2_z read as gaze_1_z
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -41,8 +44,23 @@
 
 namespace fapkit {
 
-enum class LandmarkFormat { pts, xy, fp_csv, fp_sequence, openface, mediapipe_text, mediapipe_json };
+enum class LandmarkFormat { pts, xy, fp_csv, fp_sequence, openface, mediapipe_text, mediapipe_json, detected };
 std::string_view to_string(LandmarkFormat format);  // "pts", "xy", "fp-csv", ...
+
+// The sets a detector finds in an image or a video, a set at a time.
+class DetectedLandmarks {
+ public:
+  virtual ~DetectedLandmarks() = default;
+  // The next set found; false at the end.
+  virtual bool next(LandmarkFrame& frame) = 0;
+  // Frames (of a video) where no face was found, so far.
+  virtual long long skipped() const = 0;
+};
+
+struct LandmarkReadOptions;
+// Makes the detector's sets of an image or video file (kind FileKind::image or video).
+using LandmarkDetector =
+    std::function<std::unique_ptr<DetectedLandmarks>(const std::string& path, const LandmarkReadOptions& options)>;
 
 struct ImageSize {
   double width = 0, height = 0;  // pixels
@@ -60,6 +78,9 @@ struct LandmarkReadOptions {
   std::optional<ImageSize> image_size;
   // Set: the input is read as this format, not told from its content.
   std::optional<LandmarkFormat> format;
+  // Set: images and videos are read through it (format detected); empty: they are refused as
+  // files of another kind.
+  LandmarkDetector detector;
 };
 
 // The longest line accepted (an OpenFace row with every block is about 10 KB).

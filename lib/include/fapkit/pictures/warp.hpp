@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fapkit/landmarks/landmark_frame.hpp"
+#include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/deformation_field.hpp"
 #include "fapkit/model/normalize.hpp"
@@ -42,9 +43,10 @@ ImageFace locate_face(const LandmarkFrame& frame, const LandmarkLayout& layout, 
 // The first set of a landmark file in image pixels, as a face in an image of width x height:
 // .pts, CK+ text, OpenFace CSV (its 2D landmarks) or MediaPipe (fractions of this image's size).
 // `layout` as resolve_layout takes it. Feature-point CSVs, in fapkit's frame rather than pixels,
-// are refused. Throws ParseError or IoError.
+// are refused. With a detector, the path may be the image itself (LandmarkReadOptions::detector).
+// Throws ParseError or IoError.
 ImageFace read_image_face(const std::string& path, int width, int height, const std::optional<std::string>& layout = {},
-                          const WarningSink& warnings = {});
+                          const WarningSink& warnings = {}, const LandmarkDetector& detector = {});
 
 // Where a table moves the face's landmarks, in pixels: each region landmark by its region's map
 // (blended to `intensity`), the others not at all. The field moves them the same way.

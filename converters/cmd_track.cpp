@@ -1,0 +1,54 @@
+// fapkit track VIDEO -o TRACK.csv [--every N] [--no-smooth] [--model FILE]: a video's face
+// tracked a frame at a time into an OpenFace-compatible CSV (fapkit/tracking/video_track.hpp),
+// which track2fap, track2fdt and other tools read. A progress bar on stderr when it is a terminal.
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "command.hpp"
+#include "fapkit/tracking/video_track.hpp"
+#include "landmark_options.hpp"
+#include "progress.hpp"
+
+namespace fapkit::cli {
+namespace {
+
+struct Options {
+  std::string video, output;
+  FaceTrackerOptions tracker;
+  bool no_smooth = false;
+};
+
+int run(Options o) {
+  o.tracker.smooth = !o.no_smooth;
+  std::unique_ptr<ProgressBar> bar;
+  const TrackSummary summary =
+      track_video_to_csv(o.video, o.output, o.tracker, [&](long long done, std::optional<long long> total) {
+        if (!bar) bar = std::make_unique<ProgressBar>(std::size_t(total.value_or(0)));
+        bar->show(std::size_t(done));
+      });
+  bar.reset();
+  const VideoInfo& video = summary.video;
+  fmt::print(stderr, "{}: {} frames, {}x{}, {:.6g} fps ({}, {}); a face in {} frames ({:.1f}%)\n", o.video, summary.frames,
+             video.width, video.height, video.fps, video.container, video.codec, summary.found,
+             100.0 * double(summary.found) / double(summary.frames));
+  return 0;
+}
+
+Action setup(CLI::App& command) {
+  auto options = std::make_shared<Options>();
+  command.add_option("VIDEO", options->video, "A video file (any container and codec FFmpeg reads)")->required();
+  command.add_option("-o,--output", options->output, "The track: an OpenFace-compatible CSV (- = stdout)")->required();
+  command.add_option("--every", options->tracker.detect_every,
+                     "Search the whole frame every N frames too (default 0: only on the first frame and when the face "
+                     "is lost; 1: every frame)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_flag("--no-smooth", options->no_smooth, "No temporal smoothing (the One Euro filter) of the landmarks");
+  add_model_option(command, options->tracker.model);
+  return [options] { return run(*options); };
+}
+
+const Registration registration{"track", "Track a video's face into an OpenFace-compatible landmark CSV", setup};
+
+}  // namespace
+}  // namespace fapkit::cli
