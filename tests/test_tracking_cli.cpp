@@ -1,0 +1,215 @@
+// fapkit landmarks and track, and photographs and videos given to the commands that take
+// landmarks: the closed loop on the project's own video (picture -> smile -> video -> track ->
+// FAP stream) and every bad input refused with exit 1, one message and no output.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/pictures/image.hpp"
+#include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/tracking/face_detector.hpp"
+#include "support.hpp"
+#include "tracking_video.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+#define FAPKIT_REQUIRE_TRACKER()                                                                            \
+  do {                                                                                                      \
+    if (!fs::exists(default_shape_model)) skip_test(std::string(default_shape_model) + " is absent (libdlib-data)"); \
+    if (!have_ffmpeg()) skip_test("the ffmpeg command is not installed");                                   \
+  } while (false)
+
+void check_refused(const CommandResult& result, const std::string& message, const fs::path& output) {
+  CAPTURE(result.err);
+  CHECK(result.exit_code == 1);
+  CHECK(result.err.find(message) != std::string::npos);
+  CHECK_FALSE(fs::exists(output));
+  for (const auto& entry : fs::directory_iterator(output.parent_path()))
+    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+}
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = double(a.size());
+  const double ma = std::accumulate(a.begin(), a.end(), 0.0) / n, mb = std::accumulate(b.begin(), b.end(), 0.0) / n;
+  double ab = 0, aa = 0, bb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ab += (a[i] - ma) * (b[i] - mb);
+    aa += (a[i] - ma) * (a[i] - ma);
+    bb += (b[i] - mb) * (b[i] - mb);
+  }
+  return ab / std::sqrt(aa * bb);
+}
+
+}  // namespace
+
+TEST_CASE("the closed loop: the smile video tracked to a FAP stream whose smile FAPs follow its intensity") {
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  const std::vector<int> curve = smile_curve();
+  const std::string video = make_smile_video(dir, curve);
+  const std::string fap = (dir / "smile.fap").string();
+  const auto made = run_fapkit({"track2fap", video, "-o", fap, "--neutral-frame", "0"});
+  REQUIRE_MESSAGE(made.exit_code == 0, made.err);
+  const FapStream stream = read_fap_file(fap);
+  REQUIRE(stream.frames.size() == curve.size());
+  std::vector<double> intensity;
+  for (const int step : curve) intensity.push_back(double(step) / smile_steps);
+  // Joy's FAPs: the inner lip corners stretched and raised (53, 54 / 59, 60).
+  for (const int number : {53, 54, 59, 60}) {
+    std::vector<double> values;
+    for (const FapFrame& frame : stream.frames) values.push_back(frame.value(number));
+    const double r = correlation(values, intensity);
+    double peak = 0, neutral = 0;
+    int neutral_frames = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      peak = std::max(peak, std::abs(values[i]));
+      if (curve[i] == 0) neutral += std::abs(values[i]), ++neutral_frames;
+    }
+    neutral /= neutral_frames;
+    MESSAGE(fmt::format("FAP {}: correlation {:.3f} with the intensity; peak {:.0f}, neutral frames' mean |value| {:.1f} "
+                        "({:.0f}% of the peak)",
+                        number, r, peak, neutral, 100 * neutral / peak));
+    CHECK(r >= 0.9);
+    CHECK(neutral < 0.3 * peak);
+  }
+}
+
+TEST_CASE("track: an OpenFace-compatible CSV that fapkit's own reader reads, one row per frame") {
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  const std::vector<int> curve = smile_curve(4, 2, 4);
+  const std::string video = make_smile_video(dir, curve);
+  const std::string csv = (dir / "smile.csv").string();
+  const auto tracked = run_fapkit({"track", video, "-o", csv});
+  REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
+  const std::vector<std::string> lines = lines_of(read_text(csv));
+  REQUIRE(lines.size() == curve.size() + 1);
+  CHECK(lines[0].starts_with("frame, face_id, timestamp, confidence, success, x_0, x_1"));
+  CHECK(lines[0].ends_with("y_66, y_67"));
+  CHECK(lines[1].starts_with("1, 0, 0, "));
+  LandmarkReadOptions options;
+  options.frontalise = false;
+  LandmarkReader reader(csv, options);
+  CHECK(reader.format() == LandmarkFormat::openface);
+  LandmarkFrame frame;
+  long long frames = 0;
+  while (reader.next(frame)) {
+    CHECK(frame.points.size() == 68);
+    CHECK(frame.time == doctest::Approx(double(frames) / smile_fps));
+    ++frames;
+  }
+  CHECK(frames == long(curve.size()));
+  // --no-smooth and --every change the landmarks, not the rows.
+  const std::string raw = (dir / "raw.csv").string();
+  REQUIRE(run_fapkit({"track", video, "-o", raw, "--no-smooth", "--every", "1"}).exit_code == 0);
+  CHECK(lines_of(read_text(raw)).size() == lines.size());
+  CHECK(read_text(raw) != read_text(csv));
+}
+
+TEST_CASE("a video without a face in its first seconds: those frames fail, the track starts where the face shows") {
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  std::vector<int> curve(std::size_t(2 * smile_fps), -1);  // two seconds of grey
+  const std::vector<int> smile = smile_curve(6, 4, 4);
+  curve.insert(curve.end(), smile.begin(), smile.end());
+  const std::string video = make_smile_video(dir, curve, "late.mp4");
+  const std::string csv = (dir / "late.csv").string();
+  REQUIRE(run_fapkit({"track", video, "-o", csv}).exit_code == 0);
+  const std::vector<std::string> lines = lines_of(read_text(csv));
+  REQUIRE(lines.size() == curve.size() + 1);
+  CHECK(lines[1].find(", 0.000, 0, ") != std::string::npos);   // frame 1: no face
+  CHECK(lines.back().find(", 0, ") != std::string::npos);
+  const auto fap = run_fapkit({"track2fap", video, "-o", (dir / "late.fap").string()});
+  CAPTURE(fap.err);
+  REQUIRE(fap.exit_code == 0);
+  CHECK(fap.err.find("W-LANDMARKS-SKIPPED") != std::string::npos);
+  CHECK(read_fap_file((dir / "late.fap").string()).frames.size() == smile.size());
+}
+
+TEST_CASE("photographs where landmark files go: landmarks2fdt, classify --pair and warp without --landmarks") {
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  make_smile_video(dir, {0});  // the warped pictures step-000 (neutral) ... step-008 (the smile)
+  const std::string neutral = (dir / "step-000.png").string(), smile = (dir / fmt::format("step-{:03d}.png", smile_steps)).string();
+  const auto fitted = run_fapkit({"landmarks2fdt", neutral, smile, "-o", (dir / "smile.fdt").string()});
+  CAPTURE(fitted.err);
+  CHECK(fitted.exit_code == 0);
+  const auto classified = run_fapkit({"classify", "--pair", neutral, smile});
+  CAPTURE(classified.out);
+  CHECK(classified.exit_code == 0);
+  CHECK(classified.out.find("joy") != std::string::npos);
+  const auto warped = run_fapkit({"warp", neutral, (source_dir() / "samples/smile.fdt").string(), "--intensity", "0.3", "-o",
+                                  (dir / "warped.png").string(), "-q"});
+  CAPTURE(warped.err);
+  CHECK(warped.exit_code == 0);
+  CHECK(read_image((dir / "warped.png").string()).width == 512);
+}
+
+TEST_CASE("landmarks: a .pts of one photograph and a CSV of several (the corpus faces)") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  const fs::path folder = corpus_dir() / "video";
+  const std::string pts = (dir / "one.pts").string();
+  const auto one = run_fapkit({"landmarks", (folder / "single_face.jpg").string(), "-o", pts});
+  REQUIRE_MESSAGE(one.exit_code == 0, one.err);
+  const auto sets = parse_landmarks(read_text(pts), "one.pts");
+  REQUIRE(sets.size() == 1);
+  CHECK(sets[0].points.size() == 68);
+  const auto all = run_fapkit({"landmarks", (folder / "single_face.jpg").string(), (folder / "multi_face.jpg").string(),
+                               "--all-faces"});
+  REQUIRE_MESSAGE(all.exit_code == 0, all.err);
+  const std::vector<std::string> rows = lines_of(all.out);
+  CHECK(rows[0] == "image,face,landmark,x,y");
+  CHECK(rows.size() == 1 + 68 * 5);  // one face and four
+}
+
+TEST_CASE("track and landmarks: bad inputs exit 1 with one message and write nothing") {
+  TempDir dir;
+  const fs::path out = dir / "out.csv";
+  write_png(blank_image(160, 120, 3, 128), (dir / "grey.png").string());
+  write_text(dir / "notes.mp4", "these are notes, not a video\n");
+  // A missing model names the package that provides it, before anything else is read.
+  check_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "--model", (dir / "absent.dat").string(), "-o",
+                            out.string()}),
+                "libdlib-data", out);
+  check_refused(run_fapkit({"track", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
+  check_refused(run_fapkit({"track2fap", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
+  if (!fs::exists(default_shape_model)) return;
+  check_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
+  check_refused(run_fapkit({"landmarks2fdt", (dir / "grey.png").string(), (dir / "grey.png").string(), "-o", out.string()}),
+                "no face found", out);
+  if (!have_ffmpeg()) return;
+  const std::string video = make_smile_video(dir, smile_curve(4, 2, 4));
+  const std::string bytes = read_text(video);
+  write_text(dir / "cut.mp4", bytes.substr(0, bytes.size() / 2));
+  check_refused(run_fapkit({"track", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
+  check_refused(run_fapkit({"track2fap", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
+  std::string damaged = bytes;
+  for (std::size_t i = damaged.size() / 3; i < damaged.size(); i += 97) damaged[i] = char(damaged[i] ^ 0x5A);
+  write_text(dir / "damaged.mp4", damaged);
+  check_refused(run_fapkit({"track", (dir / "damaged.mp4").string(), "-o", out.string()}), "frame ", out);
+  // A wrong extension changes nothing: the content decides.
+  write_text(dir / "video.pts", bytes);
+  REQUIRE(run_fapkit({"track", (dir / "video.pts").string(), "-o", out.string()}).exit_code == 0);
+  fs::remove(out);
+  check_refused(run_fapkit({"track", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
+}
+
+TEST_CASE("track: the corpus videos, one face in every frame and none") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  const fs::path folder = corpus_dir() / "video";
+  const fs::path out = dir / "track.csv";
+  const auto tracked = run_fapkit({"track", (folder / "single_face.mp4").string(), "-o", out.string()});
+  REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
+  CHECK(tracked.err.find("a face in 72 frames (100.0%)") != std::string::npos);
+  fs::remove(out);
+  check_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
+}
