@@ -216,3 +216,24 @@ TEST_CASE("tracker: the smile video is tracked in every frame, the mouth corners
   }
   CHECK(smiling > neutral);
 }
+
+TEST_CASE("video reader: the project's tiny video whole, and cut anywhere refused, never shorter") {
+  const std::string bytes = read_file((test_data() / "video/tiny.mp4").string());
+  VideoReader reader(bytes, "tiny.mp4");
+  CHECK(reader.info().width == 48);
+  CHECK(reader.info().frames == 6);
+  VideoFrame frame;
+  long long frames = 0;
+  while (reader.next(frame)) ++frames;
+  CHECK(frames == 6);
+  for (std::size_t size = 0; size < bytes.size(); size += bytes.size() / 16 + 1) {
+    CAPTURE(size);
+    CHECK_THROWS_AS(
+        [&] {
+          VideoReader cut(std::string_view(bytes).substr(0, size), "cut.mp4");
+          while (cut.next(frame)) {
+          }
+        }(),
+        ParseError);
+  }
+}

@@ -451,11 +451,34 @@ class LandmarkTrack:
     skipped: int = 0
 
 
-def read_landmark_track(path: PathLike, frontalise: bool = True) -> LandmarkTrack:
+def read_landmark_track(path: PathLike, frontalise: bool = True, model: Optional[PathLike] = None) -> LandmarkTrack:
     """Reads a tracked sequence (OpenFace CSV, frame,fp CSV) or a single set as a one-frame
     track. OpenFace rows that failed tracking are skipped (counted in ``skipped``); with
-    frontalise, OpenFace's 3D landmarks are turned frontal by undoing the head pose."""
-    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), frontalise))
+    frontalise, OpenFace's 3D landmarks are turned frontal by undoing the head pose. A video or
+    a photograph is tracked on the way (:func:`track_video`)."""
+    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), frontalise, _model(model), 0, True))
+
+
+def _model(model: Optional[PathLike]) -> str:
+    return _fapkit.default_shape_model if model is None else _path(model)
+
+
+def track_video(path: PathLike, every: int = 0, smooth: bool = True, model: Optional[PathLike] = None) -> LandmarkTrack:
+    """A video's face tracked a frame at a time (as ``fapkit track``: dlib's detector and 68-point
+    shape predictor, FFmpeg to decode, One Euro smoothing unless ``smooth`` is false, the whole
+    frame searched every ``every`` frames too), as the arrays the track readers give: frames
+    without a face are left out (counted in ``skipped``), points in fapkit's frame (y up) of the
+    ibug68 layout, times from the container. ``model``: dlib's shape predictor (default: where
+    Debian's libdlib-data installs it)."""
+    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, _model(model), every, smooth))
+
+
+def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = None) -> np.ndarray:
+    """The faces of an image (a (height, width[, channels]) uint8 array or a PNG/JPEG path) and
+    their 68 landmarks, largest face first, as (faces, 68, 2) pixels (x right, y down);
+    (0, 68, 2) when there is no face. Only the largest face unless ``all_faces``."""
+    pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
+    return _fapkit._detect_landmarks(pixels, all_faces, _model(model))
 
 
 def track_to_fap(track, neutral_index: int = 0, layout: Optional[str] = None,

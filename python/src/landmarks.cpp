@@ -8,6 +8,7 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_time.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -87,7 +88,7 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
 
 // Every usable set of a landmark file (a track), as (frames, n, 2) with the frame numbers, the
 // times where the file has them (NaN otherwise) and the head rotations (NaN where absent).
-py::dict read_track(const std::string& path, bool frontalise) {
+py::dict read_track(const std::string& path, bool frontalise, const std::string& model, int detect_every, bool smooth) {
   Warnings warnings;
   std::vector<LandmarkFrame> frames;
   std::string format;
@@ -97,6 +98,11 @@ py::dict read_track(const std::string& path, bool frontalise) {
     LandmarkReadOptions options;
     options.warnings = warnings.sink();
     options.frontalise = frontalise;
+    FaceTrackerOptions tracker;  // images and videos: the built-in face tracker finds the landmarks
+    tracker.model = model;
+    tracker.detect_every = detect_every;
+    tracker.smooth = smooth;
+    options.detector = face_tracker_detector(tracker);
     LandmarkReader reader(path, options);
     format = std::string(to_string(reader.format()));
     LandmarkFrame frame;
@@ -139,7 +145,9 @@ py::dict read_track(const std::string& path, bool frontalise) {
 }  // namespace
 
 void bind_landmarks(py::module_& module) {
-  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"));
+  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("model"),
+             py::arg("detect_every"), py::arg("smooth"));
+  module.attr("default_shape_model") = default_shape_model;
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
              py::arg("y_down"), py::arg("min_jacobian") = py::none());

@@ -11,6 +11,7 @@
 #include "fapkit/pictures/render.hpp"
 #include "fapkit/pictures/warp.hpp"
 #include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -86,6 +87,26 @@ py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmar
   return py::make_tuple(image_to_python(std::move(picture)), report);
 }
 
+// The faces of an image and their 68 landmarks (pixels, x right, y down), largest first, as
+// (faces, 68, 2); no face: (0, 68, 2).
+py::array_t<double> detect_landmarks(const ByteArray& pixels, bool all_faces, const std::string& model) {
+  const Image image = image_from_python(pixels);
+  std::vector<double> points;
+  py::ssize_t faces = 0;
+  {
+    py::gil_scoped_release released;
+    const FaceDetector detector(model);
+    try {
+      for (const DetectedFace& face : detect_image_faces(detector, image, "image", all_faces)) {
+        for (const Vec2& p : face.points) points.insert(points.end(), {p.x, p.y});
+        ++faces;
+      }
+    } catch (const ParseError&) {  // no face: an empty array, not an error
+    }
+  }
+  return owned_array(std::move(points), {faces, 68, 2});
+}
+
 }  // namespace
 
 void bind_pictures(py::module_& module) {
@@ -102,6 +123,7 @@ void bind_pictures(py::module_& module) {
     py::gil_scoped_release released;
     write_png(image, path);
   });
+  module.def("_detect_landmarks", &detect_landmarks, py::arg("image"), py::arg("all_faces"), py::arg("model"));
   module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
              py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"));
 }

@@ -1,4 +1,5 @@
 """The landmark path through the module, against landmarks2fdt on the same files."""
+import os
 import numpy as np
 import pytest
 
@@ -68,3 +69,34 @@ def test_the_example_turns_the_openface_track_into_a_valid_stream_and_a_plot(tmp
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     moved = np.abs(stream.values).max(axis=0)
     assert moved[2] > 0  # the jaw moves in this track
+
+
+def _tracker_or_skip():
+    if not os.path.exists(fapkit._fapkit.default_shape_model):
+        pytest.skip("dlib's shape predictor model is absent (Debian: libdlib-data)")
+
+
+def test_detect_landmarks_finds_the_photograph_as_landmarks2fdt_reads_it(corpus):
+    _tracker_or_skip()
+    folder = corpus / "video"
+    faces = fapkit.detect_landmarks(folder / "multi_face.jpg")
+    assert faces.shape == (4, 68, 2)
+    assert fapkit.detect_landmarks(folder / "multi_face.jpg", all_faces=False).shape == (1, 68, 2)
+    assert fapkit.detect_landmarks(np.full((120, 160, 3), 128, np.uint8)).shape == (0, 68, 2)
+    # The same points the command line finds (landmarks writes them to .pts).
+    photo = fapkit.read_image(folder / "single_face.jpg")
+    from_array = fapkit.detect_landmarks(photo, all_faces=False)[0]
+    as_set = fapkit.read_landmark_track(folder / "single_face.jpg")
+    np.testing.assert_allclose(as_set.points[0] * [1, -1], from_array)
+
+
+def test_track_video_gives_the_track_readers_arrays(corpus):
+    _tracker_or_skip()
+    track = fapkit.track_video(corpus / "video" / "single_face.mp4")
+    assert track.points.shape == (72, 68, 2)
+    assert track.format == "detected"
+    assert track.fps == pytest.approx(30)
+    np.testing.assert_allclose(track.times, np.arange(72) / 30)
+    raw = fapkit.track_video(corpus / "video" / "single_face.mp4", smooth=False, every=1)
+    assert raw.points.shape == track.points.shape
+    assert not np.allclose(raw.points, track.points)

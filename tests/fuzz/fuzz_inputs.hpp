@@ -29,6 +29,7 @@
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/pictures/image.hpp"
+#include "fapkit/tracking/video_reader.hpp"
 
 namespace fapkit::fuzz {
 
@@ -234,6 +235,24 @@ inline void image(std::string_view input) {
   if (!(decode_image(encode_png(decoded), "again.png") == decoded)) violated("a decoded image reads back different as PNG");
 }
 
+// A video's container and stream as FFmpeg reads them from memory (truncated files, damaged
+// data, any bytes under any name): a frame that decodes is grey with the promised size and
+// bytes, its index counts from 0 and its time is finite. The pixel cap and the frame count keep
+// each input fast.
+inline void video(std::string_view input) {
+  accepted([&] {
+    VideoReader reader(input, "fuzz.mp4", {.max_pixels = std::size_t(1) << 20});
+    VideoFrame frame;
+    for (long long count = 0; count < 16 && reader.next(frame); ++count) {
+      if (frame.image.channels != 1 || frame.image.width < 1 || frame.image.height < 1 ||
+          frame.image.pixels.size() != std::size_t(frame.image.width) * std::size_t(frame.image.height))
+        violated("a decoded video frame's size and bytes disagree");
+      if (frame.index != count) violated("video frames are not numbered from 0");
+      if (!std::isfinite(frame.time)) violated("a video frame's time is not finite");
+    }
+  });
+}
+
 // A script that parses has events with finite, non-negative times; its named events (paths are
 // not followed: a fuzzer must not read files) animate with the built-in library, every frame
 // setting the same FAPs with finite values.
@@ -285,6 +304,7 @@ inline constexpr Target targets[] = {
     {"landmarks_openface", landmarks_openface}, {"landmarks_mediapipe_text", landmarks_mediapipe_text},
     {"landmarks_mediapipe_json", landmarks_mediapipe_json},
     {"animation_script", animation_script}, {"greta_lexicon", greta_lexicon}, {"image", image},
+    {"video", video},
 };
 
 inline const Target* find_target(std::string_view name) {
