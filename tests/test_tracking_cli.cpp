@@ -10,6 +10,7 @@
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/tracking/face_detector.hpp"
+#include "refused_command.hpp"
 #include "support.hpp"
 #include "tracking_video.hpp"
 
@@ -23,15 +24,6 @@ namespace {
     if (!fs::exists(default_shape_model)) skip_test(std::string(default_shape_model) + " is absent (libdlib-data)"); \
     if (!have_ffmpeg()) skip_test("the ffmpeg command is not installed");                                   \
   } while (false)
-
-void check_refused(const CommandResult& result, const std::string& message, const fs::path& output) {
-  CAPTURE(result.err);
-  CHECK(result.exit_code == 1);
-  CHECK(result.err.find(message) != std::string::npos);
-  CHECK_FALSE(fs::exists(output));
-  for (const auto& entry : fs::directory_iterator(output.parent_path()))
-    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
-}
 
 double correlation(const std::vector<double>& a, const std::vector<double>& b) {
   const double n = double(a.size());
@@ -175,30 +167,30 @@ TEST_CASE("track and landmarks: bad inputs exit 1 with one message and write not
   write_png(blank_image(160, 120, 3, 128), (dir / "grey.png").string());
   write_text(dir / "notes.mp4", "these are notes, not a video\n");
   // A missing model names the package that provides it, before anything else is read.
-  check_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "--model", (dir / "absent.dat").string(), "-o",
+  check_command_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "--model", (dir / "absent.dat").string(), "-o",
                             out.string()}),
                 "libdlib-data", out);
-  check_refused(run_fapkit({"track", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
-  check_refused(run_fapkit({"track2fap", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
+  check_command_refused(run_fapkit({"track", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
+  check_command_refused(run_fapkit({"track2fap", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
   if (!fs::exists(default_shape_model)) return;
-  check_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
-  check_refused(run_fapkit({"landmarks2fdt", (dir / "grey.png").string(), (dir / "grey.png").string(), "-o", out.string()}),
+  check_command_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
+  check_command_refused(run_fapkit({"landmarks2fdt", (dir / "grey.png").string(), (dir / "grey.png").string(), "-o", out.string()}),
                 "no face found", out);
   if (!have_ffmpeg()) return;
   const std::string video = make_smile_video(dir, smile_curve(4, 2, 4));
   const std::string bytes = read_text(video);
   write_text(dir / "cut.mp4", bytes.substr(0, bytes.size() / 2));
-  check_refused(run_fapkit({"track", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
-  check_refused(run_fapkit({"track2fap", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
+  check_command_refused(run_fapkit({"track", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
+  check_command_refused(run_fapkit({"track2fap", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
   std::string damaged = bytes;
   for (std::size_t i = damaged.size() / 3; i < damaged.size(); i += 97) damaged[i] = char(damaged[i] ^ 0x5A);
   write_text(dir / "damaged.mp4", damaged);
-  check_refused(run_fapkit({"track", (dir / "damaged.mp4").string(), "-o", out.string()}), "frame ", out);
+  check_command_refused(run_fapkit({"track", (dir / "damaged.mp4").string(), "-o", out.string()}), "frame ", out);
   // A wrong extension changes nothing: the content decides.
   write_text(dir / "video.pts", bytes);
   REQUIRE(run_fapkit({"track", (dir / "video.pts").string(), "-o", out.string()}).exit_code == 0);
   fs::remove(out);
-  check_refused(run_fapkit({"track", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
+  check_command_refused(run_fapkit({"track", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
 }
 
 TEST_CASE("track: the corpus videos, one face in every frame and none") {
@@ -211,5 +203,5 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
   CHECK(tracked.err.find("a face in 72 frames (100.0%)") != std::string::npos);
   fs::remove(out);
-  check_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
+  check_command_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
 }

@@ -14,6 +14,7 @@
 #include "fapkit/pictures/image.hpp"
 #include "gif_frames.hpp"
 #include "image_samples.hpp"
+#include "refused_command.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -38,16 +39,6 @@ struct Sample {
     return args;
   }
 };
-
-// Exit 1, the message, and nothing written into the folder but what was there.
-void check_refused(const CommandResult& result, const std::string& message, const fs::path& output) {
-  CAPTURE(result.err);
-  CHECK(result.exit_code == 1);
-  CHECK(result.err.find(message) != std::string::npos);
-  CHECK_FALSE(fs::exists(output));
-  for (const auto& entry : fs::directory_iterator(output.parent_path()))
-    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
-}
 
 }  // namespace
 
@@ -181,7 +172,7 @@ TEST_CASE("warp: the sample face as a GIF clip") {
 TEST_CASE("warp: a field that folds is refused unless allowed") {
   Sample sample;
   const fs::path out = sample.dir / "folded.png";
-  check_refused(run_fapkit(sample.warp({"-o", out.string()})),
+  check_command_refused(run_fapkit(sample.warp({"-o", out.string()})),
                 "the field folds the image (Jacobian determinant -0.0", out);
   const auto allowed = run_fapkit(sample.warp({"-o", out.string(), "--allow-folds"}));
   CHECK(allowed.exit_code == 0);
@@ -206,7 +197,7 @@ TEST_CASE("warp: bad images give exit 1, a clear message, no output") {
     const fs::path bad = sample.dir / "bad.png";
     write_text(bad, bytes);
     const auto result = run_fapkit(sample.warp({"-o", out.string(), "--intensity", "0.5"}, bad.string()));
-    check_refused(result, message, out);
+    check_command_refused(result, message, out);
     CHECK(result.err.find("bad.png") != std::string::npos);
   }
 }
@@ -217,19 +208,19 @@ TEST_CASE("warp: landmarks outside the image or of another size, and landmarks n
   // The same landmarks on a smaller image: they reach outside it.
   const fs::path small = sample.dir / "small.png";
   write_png(gradient_image(128, 128, 3), small.string());
-  check_refused(run_fapkit(sample.warp({"-o", out.string(), "--intensity", "0.5"}, small.string())),
+  check_command_refused(run_fapkit(sample.warp({"-o", out.string(), "--intensity", "0.5"}, small.string())),
                 "landmarks lie outside the 128x128 image", out);
   // One landmark moved far outside.
   std::string pts = read_text(sample.landmarks);
   const auto first = pts.find("{\n") + 2;
   pts.replace(first, pts.find('\n', first) - first, "2400.5 130.25");
   write_text(sample.dir / "far.pts", pts);
-  check_refused(run_fapkit({"warp", sample.image, "--landmarks", (sample.dir / "far.pts").string(), "--layout", "fp",
+  check_command_refused(run_fapkit({"warp", sample.image, "--landmarks", (sample.dir / "far.pts").string(), "--layout", "fp",
                             smile_path(), "-o", out.string(), "--intensity", "0.5"}),
                 "1 of 84 landmarks lie outside the 256x256 image (landmark 0 at (2400.5, 130.2))", out);
   // A feature-point CSV is in fapkit's frame, not in pixels.
   write_text(sample.dir / "face.csv", "fp,x,y\n3.5,10,0\n3.6,-10,0\n2.1,0,-30\n4.1,3,8\n4.2,-3,8\n");
-  check_refused(run_fapkit({"warp", sample.image, "--landmarks", (sample.dir / "face.csv").string(), smile_path(), "-o",
+  check_command_refused(run_fapkit({"warp", sample.image, "--landmarks", (sample.dir / "face.csv").string(), smile_path(), "-o",
                             out.string()}),
                 "fp-csv file holds points in fapkit's frame, not in image pixels", out);
 }
