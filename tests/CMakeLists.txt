@@ -19,9 +19,18 @@ target_compile_definitions(fapkit_test_support PUBLIC
   FAPKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FAPKIT_BIN="$<IF:$<TARGET_EXISTS:fapkit_cli>,$<TARGET_FILE:fapkit_cli>,fapkit>")
 
+# Tests labelled release_only, which scripts/test leaves out of the sanitizer build: the
+# tracking commands' tests run the face detector on many frames through the fapkit command,
+# which takes minutes under ASan, and test_tracking covers the same library code there.
+set(FAPKIT_RELEASE_ONLY_TESTS test_tracking_cli)
+
 file(GLOB FAPKIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source IN LISTS FAPKIT_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
+  set(labels "")
+  if(name IN_LIST FAPKIT_RELEASE_ONLY_TESTS)
+    set(labels release_only)
+  endif()
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE fapkit_test_support)
   fapkit_warnings(${name} TEST_CODE)
@@ -30,10 +39,10 @@ foreach(source IN LISTS FAPKIT_TEST_SOURCES)
     add_dependencies(${name} fapkit_cli)
   endif()
   if(have_discover)
-    doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
+    doctest_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}")
   else()
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}")
   endif()
 endforeach()
 
