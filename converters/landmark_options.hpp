@@ -1,6 +1,7 @@
 #pragma once
 // The options every command that reads landmark files shares (--layout, --pupils,
-// --min-confidence, --2d, --image-size, --min-jacobian), and those of the commands that read tracks
+// --min-confidence, --2d, --image-size, --min-jacobian, --model: images and videos are read
+// through the face tracker), and those of the commands that read tracks
 // (--neutral-frame | --neutral, --fps).
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "fapkit/tracking/face_detector.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -18,6 +20,8 @@ void add_layout_option(CLI::App& command, std::optional<std::string>& layout);
 // --image-size WxH (MediaPipe's fractions), and its parse: nullopt when the text is no size.
 void add_image_size_option(CLI::App& command, std::string& image_size);
 std::optional<ImageSize> parse_image_size(const std::string& text);
+// --model: the shape predictor's model file, for the commands that find landmarks in images.
+void add_model_option(CLI::App& command, std::string& model);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
@@ -26,6 +30,7 @@ struct LandmarkOptions {
   bool flat = false;
   std::string image_size;
   FitRegularisationOptions regularisation;
+  std::string model = default_shape_model;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.
