@@ -17,6 +17,7 @@
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/landmark_writer.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
 
@@ -39,6 +40,7 @@ struct FdtOptions {
   double intensity = 1;
   std::optional<std::string> layout;
   std::string image_size;
+  std::string shape_model = default_shape_model;
 };
 
 const std::vector<std::string> format_names{"table", "csv", "xml"};
@@ -85,6 +87,9 @@ int apply(const FdtOptions& options) {
   input.read.frontalise = false;  // the set is written back as the file holds it
   input.layout = options.layout;
   if (!options.image_size.empty()) input.read.image_size = parse_image_size(options.image_size);
+  FaceTrackerOptions tracker;
+  tracker.model = options.shape_model;
+  input.read.detector = face_tracker_detector(tracker);
   const LandmarkFileSet set = read_landmark_set(options.landmarks, input);
   const LandmarkFrame moved = apply_fdt(table, set.frame, set.layout, options.intensity);
   write_file_atomic(options.output, format_landmarks(moved, set.format, {input.read.image_size}));
@@ -122,7 +127,8 @@ Action setup_fdt(CLI::App& command) {
                "the format it was read in");
   apply_command->add_option("TABLE", options->file, "The table (.fdt, .csv, .txt)")->required();
   apply_command->add_option("LANDMARKS", options->landmarks, "A landmark file (.pts, CK+ text, OpenFace CSV, MediaPipe, "
-                                                             "feature-point CSV); a sequence gives its first set")
+                                                             "feature-point CSV; a photograph: its face's landmarks, "
+                                                             "written as .pts); a sequence gives its first set")
       ->required();
   apply_command->add_option("-o,--output", options->output, "Where to write the deformed set; - is standard output")
       ->required();
@@ -130,6 +136,7 @@ Action setup_fdt(CLI::App& command) {
       ->capture_default_str();
   add_layout_option(*apply_command, options->layout);
   add_image_size_option(*apply_command, options->image_size);
+  add_model_option(*apply_command, options->shape_model);
 
   return [=]() -> int {
     if (apply_command->parsed()) return apply(*options);

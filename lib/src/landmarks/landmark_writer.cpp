@@ -67,7 +67,8 @@ std::string mediapipe(const LandmarkFrame& frame, const LandmarkWriteOptions& op
 
 std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, const LandmarkWriteOptions& options) {
   switch (format) {
-    case LandmarkFormat::pts: {
+    case LandmarkFormat::pts:
+    case LandmarkFormat::detected: {  // found in a picture: its pixels, as fapkit landmarks writes them
       const std::vector<Vec2> points = image_points(frame, ".pts");
       return format_pts(std::vector<std::optional<Vec2>>(points.begin(), points.end()));
     }

@@ -17,7 +17,7 @@ struct LandmarkWriteOptions {
 };
 
 // The set as `format` holds it:
-//   pts, xy (CK+ "x y" lines), openface (one row: frame, face_id, timestamp, confidence, success
+//   pts (and landmarks detected in a picture), xy (CK+ "x y" lines), openface (one row: frame, face_id, timestamp, confidence, success
 //   and the 2D columns x_0.., y_0..): image pixels, y down;
 //   fp-csv ("fp,x,y"), fp-sequence ("frame,fp,x,y"): fapkit's frame, y up, present points only;
 //   mediapipe-json, mediapipe-text: fractions of the image size, y down.
