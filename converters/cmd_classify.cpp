@@ -1,7 +1,8 @@
-// fapkit classify INPUT... [--pair NEUTRAL EXPRESSIVE]... [--library DIR] [--format table|csv]
-// [--face FACE] [--all] [--by expressions|aus]: which expression of the library a FAP stream (its
-// plateau, or each segment with --all), an FDT or a landmark pair shows; --by aus: which EMFACS
-// emotion its estimated action units show (au_emotions.hpp).
+// fapkit classify INPUT... [--pair NEUTRAL EXPRESSIVE]... [--library DIR | --model DIR]
+// [--format table|csv] [--face FACE] [--all] [--by expressions|aus] [--unknown-above X]: which
+// expression of the library a FAP stream (its plateau, or each segment with --all), an FDT or a
+// landmark pair (the subject's own neutral deformed by each table; a model's discriminant) shows;
+// --by aus: which EMFACS emotion its estimated action units show (au_emotions.hpp).
 #include <fmt/core.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_emotions.hpp"
+#include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/recognition.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -26,9 +28,10 @@ struct Options {
   std::vector<std::string> inputs;
   std::vector<std::array<std::string, 2>> pairs;
   LandmarkOptions landmarks;
-  std::string library, format = "table", unmasked, by = "expressions";
+  std::string library, model_folder, format = "table", unmasked, by = "expressions";
   bool all = false;
   double threshold = ClassifyOptions{}.neutral_threshold;
+  double unknown_above = ClassifyOptions{}.unknown_above;
   ModelOptions model;
 };
 
@@ -47,13 +50,18 @@ struct Classifier {
   Classification classify(const Fdt& table) const { return tables ? tables->classify(table) : units->classify(table); }
 };
 
-void print_table(const Row& row, double threshold) {
+void print_table(const Row& row, const ClassifyOptions& options) {
   const Classification& r = row.result;
   if (r.neutral)
-    fmt::print("{}: neutral (no known point moves {} or more; the largest moves {:.4f}); {}\n", row.input, threshold,
-               r.motion, row.what);
+    fmt::print("{}: neutral (no known point moves {} or more; the largest moves {:.4f}); {}\n", row.input,
+               options.neutral_threshold, r.motion, row.what);
+  else if (r.unknown)
+    fmt::print("{}: unknown (no table explains the motion: the nearest distance is above {}); {}\n", row.input,
+               options.unknown_above, row.what);
+  else if (r.tied() > 1)
+    fmt::print("{}: tie between {}; {}\n", row.input, r.verdict(), row.what);
   else
-    fmt::print("{}: {}; {}\n", row.input, r.ranking.front().expression, row.what);
+    fmt::print("{}: {}; {}\n", row.input, r.verdict(), row.what);
   fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", row.emotions ? "emotion" : "expression", "distance", "intensity", "points");
   for (const ExpressionMatch& match : r.ranking)
     fmt::print("  {:<12} {:>8.4f} {:>9.3f} {:>6}\n", match.expression, match.distance, match.intensity, match.points);
@@ -66,7 +74,7 @@ void print_csv(const Row& row) {
   // A neutral input has distance 0 and intensity 0; its second is the nearest table.
   const ExpressionMatch* second = r.neutral ? &best : r.ranking.size() > 1 ? &r.ranking[1] : nullptr;
   const std::string input = row.input.find_first_of(",\"") == std::string::npos ? row.input : fmt::format("\"{}\"", row.input);
-  fmt::print("{},{},{:.4f},{:.3f},{},{}\n", input, r.neutral ? "neutral" : best.expression, r.neutral ? 0.0 : best.distance,
+  fmt::print("{},{},{:.4f},{:.3f},{},{}\n", input, r.verdict(), r.neutral ? 0.0 : best.distance,
              r.neutral ? 0.0 : best.intensity, second ? second->expression : "",
              second ? fmt::format("{:.4f}", second->distance) : "");
 }
@@ -106,22 +114,34 @@ void classify_stream(const Options& options, const std::string& input, const Cla
 int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
   Classifier classifier{rig, {}, {}};
-  const ClassifyOptions classify_options{.weights = PointWeights::per_region, .neutral_threshold = options.threshold};
+  const ClassifyOptions classify_options{
+      .weights = PointWeights::per_region, .neutral_threshold = options.threshold, .unknown_above = options.unknown_above};
+  std::optional<ExpressionModel> model;
+  if (!options.model_folder.empty()) model = load_expression_model(options.model_folder);
+  const ExpressionLibrary library = model ? model->tables : expression_library(options.library);
   if (options.by == "aus") classifier.units.emplace(builtin_action_unit_library(), rig, classify_options);
-  else classifier.tables.emplace(expression_library(options.library), rig, classify_options);
+  else classifier.tables.emplace(library, rig, classify_options);
+  std::optional<ExpressionModelClassifier> pairs;
+  if (!classifier.units && !options.pairs.empty())
+    pairs.emplace(model ? *model : ExpressionModel{library, {}},
+                  PairClassifyOptions{classify_options, options.landmarks.fit().pupils}, options.landmarks.fit());
   if (options.format == "csv") fmt::print("input,expression,distance,intensity,second,second_distance\n");
   for (const auto& [neutral, expressive] : options.pairs) {
-    // The paper's procedure on the pair (landmarks2fdt): a table fitted on every landmark.
     const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {options.landmarks.input(rig.regions()), options.landmarks.fit(), {}});
-    Fdt table = pair.fdt.table;
-    table.points = FittedPoints::dense;
-    // Action units are read only where the layout has landmarks (layout_table_motion).
-    const Classification result = classifier.units
-                                      ? classifier.units->classify(layout_table_motion(rig, table, pair.neutral.layout))
-                                      : classifier.classify(table);
+    Classification result;
+    if (classifier.units) {
+      // Action units from the pair's table, read only where the layout has landmarks (layout_table_motion).
+      Fdt table = pair.fdt.table;
+      table.points = FittedPoints::dense;
+      result = classifier.units->classify(layout_table_motion(rig, table, pair.neutral.layout));
+    } else {
+      // The follow-up's procedure: the subject's own neutral deformed by each table (and a
+      // model's discriminant over the pair's table).
+      result = pairs->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
+    }
     const Row row{expressive, fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
                   result, options.by == "aus"};
-    options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
+    options.format == "csv" ? print_csv(row) : print_table(row, classify_options);
   }
   for (const std::string& input : options.inputs) {
     std::vector<Row> rows;
@@ -135,7 +155,7 @@ int run(const Options& options) {
       classify_stream(options, input, classifier, rows);
     }
     for (Row& row : rows) row.emotions = options.by == "aus";
-    for (const Row& row : rows) options.format == "csv" ? print_csv(row) : print_table(row, options.threshold);
+    for (const Row& row : rows) options.format == "csv" ? print_csv(row) : print_table(row, classify_options);
   }
   return 0;
 }
@@ -150,7 +170,12 @@ Action setup(CLI::App& command) {
     if (inputs->count() == 0 && pairs->count() == 0) throw CLI::RequiredError("INPUT or --pair");
   });
   options->landmarks.add_to(command);
-  add_library_option(command, options->library);
+  auto* library = command.add_option("--library", options->library,
+                                     "A folder of .fdt expression tables (default: the built-in library)");
+  command.add_option("--model", options->model_folder,
+                     "A model folder that `fapkit expressions train` wrote (pairs: its discriminant; tables and streams: "
+                     "its tables)")
+      ->excludes(library);
   command.add_option("--by", options->by,
                      "expressions: the library's tables; aus: the EMFACS emotion prototypes over estimated action units")
       ->capture_default_str()
@@ -164,6 +189,10 @@ Action setup(CLI::App& command) {
       ->check(CLI::IsMember({"hold", "zero"}));
   command.add_option("--threshold", options->threshold,
                      "Neutral below this motion (normalised units; also what starts a segment)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command.add_option("--unknown-above", options->unknown_above,
+                     "Unknown when the nearest distance is above this (the share of the motion left unexplained)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   options->model.add_to(command);

@@ -2,6 +2,8 @@
 // fapkit expressions build CORPUS -o DIR [--table-i FILE]
 // fapkit expressions build-aus CORPUS -o DIR
 // fapkit expressions evaluate CORPUS [--table-i FILE] [--into FILE.md]
+// fapkit expressions train --pairs PAIRS.csv | --ckplus DIR -o MODEL_DIR
+// fapkit expressions evaluate --pairs PAIRS.csv | --ckplus DIR --leave-one-subject-out [--format markdown|json]
 #include <fmt/core.h>
 
 #include <filesystem>
@@ -10,9 +12,11 @@
 
 #include "command.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/library_build.hpp"
 #include "fapkit/expressions/recognition_evaluation.hpp"
+#include "landmark_options.hpp"
 #include "model_options.hpp"
 
 namespace fapkit::cli {
@@ -23,7 +27,37 @@ struct Options {
   std::string library;
   std::string corpus, table_i = "samples/smile.fdt";
   std::string output, into;
+  // Labelled pairs (train, evaluate --leave-one-subject-out).
+  std::string pairs, ckplus, format = "markdown";
+  bool leave_one_subject_out = false, nearest_table = false;
+  LandmarkOptions landmarks;
 };
+
+std::vector<LabelledPair> labelled_pairs(const Options& options) {
+  const std::vector<LabelledPairFiles> files =
+      options.pairs.empty() ? ckplus_pairs(options.ckplus) : read_labelled_pairs(options.pairs);
+  return read_labelled_pair_sets(files, options.landmarks.input(default_rig().regions()));
+}
+
+int train(const Options& options) {
+  const std::vector<LabelledPair> pairs = labelled_pairs(options);
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs, options.landmarks.fit());
+  const ExpressionModel model = train_expression_model(pairs, tables, options.output, options.landmarks.fit());
+  for (const std::string& path : write_expression_model(model, options.output)) fmt::print(stderr, "{}\n", path);
+  return 0;
+}
+
+int evaluate_pairs(const Options& options) {
+  const std::vector<LabelledPair> pairs = labelled_pairs(options);
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs, options.landmarks.fit());
+  const PairClassifyOptions classify{.classify = {}, .pupils = options.landmarks.fit().pupils};
+  const PairEvaluation evaluation = options.nearest_table
+                                        ? evaluate_leave_one_subject_out(pairs, tables, classify, options.landmarks.fit())
+                                        : evaluate_model_leave_one_subject_out(pairs, tables, classify, options.landmarks.fit());
+  fmt::print("{}", options.format == "json" ? format_pair_evaluation_json(evaluation)
+                                            : format_pair_evaluation_markdown(evaluation));
+  return 0;
+}
 
 int list(const Options& options) {
   const ExpressionLibrary library = expression_library(options.library);
@@ -62,6 +96,7 @@ int build_aus(const Options& options) {
 }
 
 int evaluate(const Options& options) {
+  if (options.leave_one_subject_out) return evaluate_pairs(options);
   const FaceRig& rig = default_rig();
   const std::vector<LibrarySample> sources = samples(options, rig);
   const RecognitionEvaluation chosen = evaluate_recognition(sources, rig);
@@ -83,11 +118,24 @@ Action setup(CLI::App& command) {
   add_library_option(*list_command, options->library);
 
   const auto add_sources = [&](CLI::App* sub) {
-    sub->add_option("CORPUS", options->corpus, "The corpus folder holding xface/ and greta/")->required();
+    return sub->add_option("CORPUS", options->corpus, "The corpus folder holding xface/ and greta/");
+  };
+  const auto add_table_i = [&](CLI::App* sub) {
     sub->add_option("--table-i", options->table_i, "Table I of the paper")->capture_default_str();
   };
+  // --pairs or --ckplus, one of them.
+  const auto add_labelled = [&](CLI::App* sub) {
+    auto* pairs = sub->add_option("--pairs", options->pairs,
+                                  "A CSV of labelled pairs: subject,neutral,expressive,label (paths relative to it)");
+    auto* ckplus = sub->add_option("--ckplus", options->ckplus,
+                                   "A CK+ distribution folder (Landmarks/, Emotion/): first frame neutral, last the apex");
+    pairs->excludes(ckplus);
+    options->landmarks.add_to(*sub);
+    return std::pair{pairs, ckplus};
+  };
   CLI::App* build_command = command.add_subcommand("build", "Build the expression library from its sources");
-  add_sources(build_command);
+  add_sources(build_command)->required();
+  add_table_i(build_command);
   build_command->add_option("-o,--output", options->output, "Folder for the .fdt files")->required();
 
   CLI::App* build_aus_command =
@@ -96,8 +144,34 @@ Action setup(CLI::App& command) {
   build_aus_command->add_option("-o,--output", options->output, "Folder for the .fdt files")->required();
 
   CLI::App* evaluate_command =
-      command.add_subcommand("evaluate", "Leave-one-source-out recognition over the library's sources (Markdown)");
-  add_sources(evaluate_command);
+      command.add_subcommand("evaluate",
+                             "Leave-one-source-out recognition over the library's sources, or leave-one-subject-out over "
+                             "labelled pairs");
+  auto* corpus = add_sources(evaluate_command);
+  add_table_i(evaluate_command);
+  const auto [evaluate_pairs_option, evaluate_ckplus] = add_labelled(evaluate_command);
+  auto* loso = evaluate_command->add_flag("--leave-one-subject-out", options->leave_one_subject_out,
+                                          "Over --pairs or --ckplus: each subject classified by tables trained on the others");
+  evaluate_command->add_flag("--nearest-table", options->nearest_table,
+                             "Name each pair by the nearest table alone, not by the model's discriminant");
+  evaluate_command->add_option("--format", options->format, "markdown or json (--leave-one-subject-out)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"markdown", "json"}));
+  corpus->excludes(loso);
+  evaluate_command->callback([=, pairs_option = evaluate_pairs_option, ckplus_option = evaluate_ckplus] {
+    const bool labelled = pairs_option->count() + ckplus_option->count() > 0;
+    if (loso->count() > 0 && !labelled) throw CLI::RequiredError("--pairs or --ckplus");
+    if (loso->count() == 0 && labelled) throw CLI::RequiredError("--leave-one-subject-out");
+    if (loso->count() == 0 && corpus->count() == 0) throw CLI::RequiredError("CORPUS");
+  });
+
+  CLI::App* train_command =
+      command.add_subcommand("train", "Tables trained on labelled landmark pairs: one mean +- std table per label");
+  const auto [train_pairs, train_ckplus] = add_labelled(train_command);
+  train_command->add_option("-o,--output", options->output, "The model folder: one .fdt per label")->required();
+  train_command->callback([pairs_option = train_pairs, ckplus_option = train_ckplus] {
+    if (pairs_option->count() + ckplus_option->count() == 0) throw CLI::RequiredError("--pairs or --ckplus");
+  });
   evaluate_command->add_option("--into", options->into,
                                "Replace the generated section of this Markdown file instead of printing");
 
@@ -105,11 +179,12 @@ Action setup(CLI::App& command) {
     if (list_command->parsed()) return list(*options);
     if (build_command->parsed()) return build(*options);
     if (build_aus_command->parsed()) return build_aus(*options);
+    if (train_command->parsed()) return train(*options);
     return evaluate(*options);
   };
 }
 
-const Registration registration{"expressions", "The expression library: list, build, build-aus, evaluate", setup};
+const Registration registration{"expressions", "The expression library: list, build, build-aus, train, evaluate", setup};
 
 }  // namespace
 

@@ -500,34 +500,52 @@ class Classification:
     motion: float
     margin: float
     ranking: Tuple[ExpressionMatch, ...]
+    unknown: bool = False  # the nearest table leaves more than 0.9 of the motion unexplained
+    tied: int = 1  # tables sharing the nearest distance
     part: str = "table"  # "table", "frame", "plateau", "segment" or "no_segment"
     frames: Optional[Tuple[int, int]] = None  # the stream frames (from 0) of a plateau or segment
     plateau: Optional[Tuple[int, int]] = None  # the frames whose per-FAP median was classified
 
     @property
     def expression(self) -> str:
-        """The nearest table's expression, or "neutral"."""
-        return "neutral" if self.neutral or not self.ranking else self.ranking[0].expression
+        """The verdict: the nearest table's expression, "neutral", "unknown", or tied names joined
+        by "|" (docs/recognition.md)."""
+        if self.neutral:
+            return "neutral"
+        if self.unknown or not self.ranking:
+            return "unknown"
+        return "|".join(match.expression for match in self.ranking[:max(1, self.tied)])
 
 
 def _classification_of(data: dict, **where) -> Classification:
     ranking = tuple(ExpressionMatch(**match) for match in data["ranking"])
     return Classification(neutral=data["neutral"], motion=data["motion"], margin=data["margin"], ranking=ranking,
-                          **where)
+                          unknown=data["unknown"], tied=data["tied"], **where)
 
 
 def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
-             threshold: float = 0.02, weights: str = "per_region"):
+             threshold: float = 0.02, weights: str = "per_region", model: Optional[PathLike] = None):
     """Which expression of the library ``what`` shows, as ``fapkit classify`` finds it:
 
     - an :class:`Fdt` (its ``points`` say where it was fitted) or a (16, 12) array;
     - FAP values of one frame (68,), with ``mask`` (default: every FAP 3..68 set);
-    - the path of a .fap stream: its plateau around the apex.
+    - the path of a .fap stream: its plateau around the apex;
+    - a (neutral, expressive) pair of landmark file paths: the subject's own neutral deformed by
+      each table (``fapkit classify --pair``).
 
+    ``model``: a folder :func:`train_expressions` wrote, instead of ``library``: a pair is named
+    by its discriminant, tables and streams by its tables.
     Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`.
     weights: "per_region" (every region counts once) or "per_point"."""
-    rig = _rig_for(face)._rig
+    if model is not None and library is not None:
+        raise InvalidArgument("give library or model, not both")
+    if model is not None:
+        library = model
     folder = None if library is None else _path(library)
+    if isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, os.PathLike)) for p in what):
+        return _classification_of(_fapkit._classify_pair(_path(what[0]), _path(what[1]), folder, model is not None,
+                                                         threshold), part="pair")
+    rig = _rig_for(face)._rig
     if isinstance(what, (str, os.PathLike)):
         (part,) = rig.classify_stream(_path(what), False, folder, threshold, weights, 0)
         return _classification_of(part["classification"], part="plateau", frames=(part["first"], part["last"]),
@@ -538,6 +556,25 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     values = np.asarray(what, dtype=np.float64)
     data = rig.classify_frame(values, None if mask is None else np.asarray(mask, dtype=bool), folder, threshold, weights)
     return _classification_of(data, part="frame")
+
+
+def train_expressions(pairs: PathLike, output: Optional[PathLike] = None) -> dict:
+    """Tables trained on labelled landmark pairs (``fapkit expressions train``): ``pairs`` is a
+    CSV with the header subject,neutral,expressive,label (paths relative to it) or a CK+ folder
+    (Landmarks/, Emotion/). Returns one mean +- std :class:`Fdt` per label; with ``output``, writes
+    the model folder there (the tables and discriminant.xml), for ``classify(..., model=output)``."""
+    tables, _has_discriminant = _fapkit._train_expressions(_path(pairs), None if output is None else _path(output))
+    return {table.expression: table for table in map(_fdt_of, tables)}
+
+
+def evaluate_expressions(pairs: PathLike, leave_one_subject_out: bool = True, nearest_table: bool = False) -> dict:
+    """Leave-one-subject-out recognition over labelled pairs (``fapkit expressions evaluate
+    --leave-one-subject-out``): a dict of recognised, total, accuracy, labels and confusion
+    (rows: the pair's label, columns: recognised as), as its json."""
+    if not leave_one_subject_out:
+        raise InvalidArgument("only leave_one_subject_out=True is evaluated: a subject in its own training fold "
+                              "measures nothing")
+    return _fapkit._evaluate_expressions(_path(pairs), nearest_table)
 
 
 def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",

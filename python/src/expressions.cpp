@@ -5,8 +5,10 @@
 #include <filesystem>
 
 #include "fapkit/expressions/animation_script.hpp"
+#include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/fap2_expansion.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "table_data.hpp"
 
@@ -41,8 +43,9 @@ py::dict classification_to_python(const Classification& result) {
   for (const ExpressionMatch& match : result.ranking)
     ranking.append(py::dict(py::arg("expression") = match.expression, py::arg("distance") = match.distance,
                             py::arg("intensity") = match.intensity, py::arg("points") = match.points));
-  return py::dict(py::arg("neutral") = result.neutral, py::arg("motion") = result.motion,
-                  py::arg("margin") = result.margin(), py::arg("ranking") = ranking);
+  return py::dict(py::arg("neutral") = result.neutral, py::arg("unknown") = result.unknown,
+                  py::arg("tied") = result.tied(), py::arg("motion") = result.motion, py::arg("margin") = result.margin(),
+                  py::arg("ranking") = ranking);
 }
 
 }  // namespace
@@ -140,7 +143,67 @@ py::dict animate_script(const FaceRig& rig, const std::string& path, const std::
   return stream_to_python(stream);
 }
 
+py::dict evaluation_to_python(const PairEvaluation& evaluation) {
+  py::list labels, confusion;
+  for (const std::string& label : evaluation.labels) labels.append(label);
+  for (const auto& row : evaluation.confusion) {
+    py::list counts;
+    for (std::size_t count : row) counts.append(count);
+    confusion.append(counts);
+  }
+  return py::dict(py::arg("recognised") = evaluation.recognised, py::arg("total") = evaluation.total,
+                  py::arg("accuracy") = evaluation.accuracy(), py::arg("labels") = labels,
+                  py::arg("confusion") = confusion);
+}
+
 void bind_expressions(py::module_& module) {
+  module.def(
+      "_train_expressions",
+      [](const std::string& pairs, const std::optional<std::string>& output) {
+        std::optional<ExpressionModel> model;
+        {
+          py::gil_scoped_release released;
+          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), {});
+          const std::vector<Fdt> tables = labelled_pair_tables(sets);
+          model = train_expression_model(sets, tables, output.value_or(pairs));
+          if (output) write_expression_model(*model, *output);
+        }
+        py::list tables;
+        for (const Fdt& table : model->tables.tables()) tables.append(fdt_to_python(table));
+        return py::make_tuple(tables, model->discriminant.has_value());
+      },
+      py::arg("pairs"), py::arg("output"));
+  module.def(
+      "_evaluate_expressions",
+      [](const std::string& pairs, bool nearest_table) {
+        PairEvaluation evaluation;
+        {
+          py::gil_scoped_release released;
+          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), {});
+          const std::vector<Fdt> tables = labelled_pair_tables(sets);
+          evaluation = nearest_table ? evaluate_leave_one_subject_out(sets, tables)
+                                     : evaluate_model_leave_one_subject_out(sets, tables);
+        }
+        return evaluation_to_python(evaluation);
+      },
+      py::arg("pairs"), py::arg("nearest_table"));
+  module.def(
+      "_classify_pair",
+      [](const std::string& neutral, const std::string& expressive, const std::optional<std::string>& folder,
+         bool model, double threshold) {
+        if (!(threshold > 0)) throw InvalidArgument({}, "neutral_threshold must be above 0");
+        Classification result;
+        {
+          py::gil_scoped_release released;
+          const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {});
+          ExpressionModel chosen = model ? load_expression_model(*folder)
+                                         : ExpressionModel{expression_library(folder.value_or("")), {}};
+          const ExpressionModelClassifier classifier(std::move(chosen), {.classify = {.neutral_threshold = threshold}});
+          result = classifier.classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
+        }
+        return classification_to_python(result);
+      },
+      py::arg("neutral"), py::arg("expressive"), py::arg("folder"), py::arg("model"), py::arg("threshold"));
   module.def("_action_units", &action_unit_codes);
   module.def("_expression_library", [](const std::optional<std::string>& folder) {
     const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();

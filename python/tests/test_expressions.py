@@ -130,3 +130,50 @@ def test_tables_keep_what_they_were_fitted_on(tmp_path):
     table.save(tmp_path / "wave.fdt")
     assert fapkit.load_fdt(tmp_path / "wave.fdt").points == "fap"
     assert 'points="fap"' in table.text("xml")
+
+
+def _labelled_pairs(tmp_path):
+    """Three subjects (the built-in face stretched, as feature-point CSVs), each showing joy and surprise through
+    `fapkit fdt apply`, written with a pairs CSV beside them."""
+    face = fapkit.load_face()
+    library = fapkit.expression_library()
+    rows = ["subject,neutral,expressive,label"]
+    for subject, (sx, sy) in enumerate([(1.0, 1.0), (1.15, 0.95), (0.9, 1.1)]):
+        neutral = tmp_path / f"s{subject}.csv"
+        neutral.write_text("fp,x,y\n" + "".join(f"{pid},{p[0] * sx},{p[1] * sy}\n" for pid, p in face.as_dict().items()))
+        for label, name, intensity in [("smiling", "joy", 0.8), ("astonished", "surprise", 0.7)]:
+            library[name].save(tmp_path / f"{name}.fdt")
+            out = tmp_path / f"s{subject}-{label}.csv"
+            result = run_fapkit("fdt", "apply", tmp_path / f"{name}.fdt", neutral, "-o", out, "--intensity", intensity)
+            assert result.returncode == 0, result.stderr
+            rows.append(f"S{subject},{neutral.name},{out.name},{label}")
+    (tmp_path / "pairs.csv").write_text("\n".join(rows) + "\n")
+    return tmp_path / "pairs.csv"
+
+
+def test_train_evaluate_and_classify_pairs_as_the_command_line_does(tmp_path):
+    pairs = _labelled_pairs(tmp_path)
+    tables = fapkit.train_expressions(pairs, output=tmp_path / "model")
+    assert sorted(tables) == ["astonished", "smiling"]
+    assert tables["smiling"].subjects == 3
+    assert (tmp_path / "model" / "discriminant.xml").is_file()
+
+    evaluation = fapkit.evaluate_expressions(pairs, leave_one_subject_out=True)
+    assert set(evaluation) == {"recognised", "total", "accuracy", "labels", "confusion"}
+    assert evaluation["total"] == 6 and evaluation["labels"] == ["astonished", "smiling"]
+    cli = run_fapkit("expressions", "evaluate", "--pairs", pairs, "--leave-one-subject-out", "--format", "json")
+    assert cli.returncode == 0, cli.stderr
+    import json
+    expected = json.loads(cli.stdout)
+    assert evaluation["recognised"] == expected["recognised"] and evaluation["confusion"] == expected["confusion"]
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.evaluate_expressions(pairs, leave_one_subject_out=False)
+
+    pair = (tmp_path / "s1.csv", tmp_path / "s1-smiling.csv")
+    by_model = fapkit.classify(pair, model=tmp_path / "model")
+    assert by_model.expression == "smiling"
+    by_library = fapkit.classify(pair)
+    assert by_library.expression == "joy"
+    assert by_library.ranking[0].intensity == pytest.approx(0.8, abs=1e-3)
+    csv_line = run_fapkit("classify", "--format", "csv", "--model", tmp_path / "model", "--pair", *pair).stdout.splitlines()[1]
+    assert csv_line.split(",")[1] == "smiling"

@@ -96,23 +96,44 @@ IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const P
 
 double Classification::margin() const { return ranking.size() < 2 ? 0.0 : ranking[1].distance - ranking[0].distance; }
 
+std::size_t Classification::tied() const {
+  std::size_t count = 0;
+  while (count < ranking.size() && ranking[count].distance - ranking.front().distance <= tie_tolerance) ++count;
+  return count;
+}
+
+std::string Classification::verdict() const {
+  if (neutral) return "neutral";
+  if (unknown || ranking.empty()) return "unknown";
+  std::string names = ranking.front().expression;
+  for (std::size_t i = 1; i < tied(); ++i) names += "|" + ranking[i].expression;
+  return names;
+}
+
+Classification ranked_classification(std::vector<ExpressionMatch> matches, double motion, const ClassifyOptions& options) {
+  Classification result;
+  result.motion = motion;
+  result.neutral = motion < options.neutral_threshold;
+  result.ranking = std::move(matches);
+  std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const ExpressionMatch& a, const ExpressionMatch& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.expression < b.expression);
+  });
+  result.unknown = !result.neutral && (result.ranking.empty() || result.ranking.front().distance > options.unknown_above);
+  return result;
+}
+
 ExpressionClassifier::ExpressionClassifier(const ExpressionLibrary& library, FaceRig rig, ClassifyOptions options)
     : rig_(std::move(rig)), options_(options) {
   for (const Fdt& table : library.tables()) tables_.emplace_back(table.expression, table_motion(rig_, table));
 }
 
 Classification ExpressionClassifier::classify(const PointMotion& input) const {
-  Classification result;
-  result.motion = input.largest();
-  result.neutral = result.motion < options_.neutral_threshold;
+  std::vector<ExpressionMatch> matches;
   for (const auto& [name, motion] : tables_) {
     const IntensityFit fit = fit_intensity(rig_, input, motion, options_.weights);
-    result.ranking.push_back({name, fit.distance, fit.intensity, fit.points});
+    matches.push_back({name, fit.distance, fit.intensity, fit.points});
   }
-  // Tables come in name order; a stable sort keeps it among equal distances.
-  std::stable_sort(result.ranking.begin(), result.ranking.end(),
-                   [](const ExpressionMatch& a, const ExpressionMatch& b) { return a.distance < b.distance; });
-  return result;
+  return ranked_classification(std::move(matches), input.largest(), options_);
 }
 
 SegmentFinder::SegmentFinder(const FapToFdtConverter& converter, SegmentOptions options, Visit visit)

@@ -10,28 +10,33 @@
 
 namespace fapkit {
 
-LandmarkFrame apply_fdt(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout, double intensity) {
-  if (!std::isfinite(intensity)) throw InvalidArgument({}, fmt::format("intensity {} is not finite", intensity));
+std::vector<std::optional<Vec2>> fdt_landmark_displacements(const Fdt& table, const LandmarkFrame& set,
+                                                            const LandmarkLayout& layout) {
   check_landmarks(set, layout);
   const PupilFrame pupils = landmark_pupil_frame(set, layout);
-  std::vector<std::string> names(set.points.size());
   std::vector<Vec2> normalised(set.points.size());
   std::array<std::vector<NamedPoint>, fdt_region_count> regions;
   const auto region_of = [&](std::size_t i) { return i < layout.landmarks.size() ? layout.landmarks[i].region : 0; };
   for (std::size_t i = 0; i < set.points.size(); ++i) {
     if (!set.points[i] || region_of(i) <= 0) continue;
-    names[i] = landmark_name(layout, i);
     normalised[i] = pupils.forward(*set.points[i]);
+    regions[std::size_t(region_of(i) - 1)].push_back({landmark_name(layout, i), normalised[i]});
   }
-  for (std::size_t i = 0; i < set.points.size(); ++i)
-    if (set.points[i] && region_of(i) > 0) regions[std::size_t(region_of(i) - 1)].push_back({names[i], normalised[i]});
   const TableTransfer transfer = transfer_table(table, regions);
+  std::vector<std::optional<Vec2>> displacements(set.points.size());
+  for (std::size_t i = 0; i < set.points.size(); ++i)
+    if (set.points[i] && region_of(i) > 0)
+      displacements[i] = transfer.regions[std::size_t(region_of(i) - 1)].displacement(normalised[i]);
+  return displacements;
+}
+
+LandmarkFrame apply_fdt(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout, double intensity) {
+  if (!std::isfinite(intensity)) throw InvalidArgument({}, fmt::format("intensity {} is not finite", intensity));
+  const std::vector<std::optional<Vec2>> displacements = fdt_landmark_displacements(table, set, layout);
+  const PupilFrame pupils = landmark_pupil_frame(set, layout);
   LandmarkFrame moved = set;
-  for (std::size_t i = 0; i < set.points.size(); ++i) {
-    if (!set.points[i] || region_of(i) <= 0) continue;
-    const Vec2 d = transfer.regions[std::size_t(region_of(i) - 1)].displacement(normalised[i]);
-    moved.points[i] = pupils.inverse(normalised[i] + intensity * d);
-  }
+  for (std::size_t i = 0; i < set.points.size(); ++i)
+    if (displacements[i]) moved.points[i] = pupils.inverse(pupils.forward(*set.points[i]) + intensity * *displacements[i]);
   return moved;
 }
 

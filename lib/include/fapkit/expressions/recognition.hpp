@@ -64,6 +64,10 @@ struct ClassifyOptions {
   // An input whose known points all move less than this (normalised units: 1 = half the
   // pupil distance, so 0.02 is 0.63 mm on the built-in face) is neutral.
   double neutral_threshold = 0.02;
+  // An input whose nearest table leaves more than this share of its motion unexplained (its
+  // distance; 0.9: the table explains less than a fifth of the motion's weighted energy,
+  // 1 - 0.9^2) is unknown: the library has no expression for it.
+  double unknown_above = 0.9;
 };
 
 struct ExpressionMatch {
@@ -73,13 +77,27 @@ struct ExpressionMatch {
   std::size_t points = 0;
 };
 
+// Distances this close (absolute) are equal: a tie, which no name order resolves.
+inline constexpr double tie_tolerance = 1e-9;
+
 struct Classification {
   bool neutral = false;
+  bool unknown = false;  // not neutral, and the nearest distance is above ClassifyOptions::unknown_above
   double motion = 0;  // PointMotion::largest of the input
-  std::vector<ExpressionMatch> ranking;  // nearest first; equal distances in name order
+  std::vector<ExpressionMatch> ranking;  // nearest first; equal distances in name order (see tied)
   // The second-nearest distance less the nearest (0 with fewer than two tables).
   double margin() const;
+  // How many tables share the nearest distance (within tie_tolerance): 1 when one is nearest,
+  // 0 with no table. With 2 or more the input is a tie between ranking[0..tied()).
+  std::size_t tied() const;
+  // What the input shows: "neutral", "unknown", the nearest expression, or for a tie the tied
+  // expressions joined by '|' ("anger|fear").
+  std::string verdict() const;
 };
+
+// Sorts `matches` nearest first (name order among equal distances, for a stable listing) and
+// tells neutral (motion below options.neutral_threshold) and unknown.
+Classification ranked_classification(std::vector<ExpressionMatch> matches, double motion, const ClassifyOptions& options);
 
 // Prepares every table's motion once; classify() is then a few dot products per table.
 class ExpressionClassifier {

@@ -5,6 +5,9 @@
 // region's motion (region_transfer.hpp: the table is evaluated where it was fitted, the set's
 // region landmarks named by landmark_name as the target), scaled by the intensity; landmarks in
 // no region stay. The result is in the set's own frame.
+#include <optional>
+#include <vector>
+
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/fdt.hpp"
@@ -14,5 +17,13 @@ namespace fapkit {
 // Throws ParseError (at the set's place) when the set does not fit the layout
 // (check_landmarks), InvalidArgument for an intensity that is not finite.
 LandmarkFrame apply_fdt(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout, double intensity = 1);
+
+// What apply_fdt adds at intensity 1, in the set's pupil frame (normalised units), by landmark
+// index; empty where the set has no point or the landmark is in no region. apply_fdt at
+// intensity s moves landmark i to pupils.inverse(normalised + s * displacement[i]), so an
+// intensity can be fitted to an observed motion by least squares over these. Throws as
+// apply_fdt.
+std::vector<std::optional<Vec2>> fdt_landmark_displacements(const Fdt& table, const LandmarkFrame& set,
+                                                            const LandmarkLayout& layout);
 
 }  // namespace fapkit

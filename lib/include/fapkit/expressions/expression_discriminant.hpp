@@ -1,0 +1,53 @@
+#pragma once
+// A linear discriminant over labelled pairs' table motions (docs/recognition.md): what a model
+// trained on labelled people (expression_training.hpp) adds to its tables. Every table is
+// compared where it acts on one face, the model's mean neutral (the pairs' neutral landmarks
+// in their pupil frames, averaged): its features are the displacements it gives the mean
+// neutral's region landmarks (fdt_landmark_displacements), x then y, each times
+// sqrt(1 / the landmarks of its region), so that every region counts once. The discriminant is
+// shrinkage LDA: per label the mean feature vector, one within-label covariance pooled over the
+// labels, shrunk toward a multiple of the identity by the Ledoit-Wolf estimate of the share
+// (chosen from the data), and the label of largest posterior (priors: the labels' shares of
+// the pairs). Stored as text a person can read (format_discriminant_xml).
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/landmarks/landmark_frame.hpp"
+#include "fapkit/landmarks/layout.hpp"
+#include "fapkit/model/fdt.hpp"
+
+namespace fapkit {
+
+struct ExpressionDiscriminant {
+  std::string layout;                 // the layout's name: pairs of other layouts cannot be scored
+  std::vector<std::size_t> landmarks; // the region landmarks the features use, by index
+  LandmarkFrame neutral;              // the mean neutral (pupil frame), every landmark of the layout
+  std::vector<double> weights;        // per entry of `landmarks`: sqrt(1 / landmarks of its region)
+  double shrinkage = 0;               // the share of the identity target, 0..1
+  std::size_t pairs = 0;
+  std::vector<std::string> labels;    // in name order
+  std::vector<std::size_t> label_pairs;
+  std::vector<std::vector<double>> coefficients;  // per label: Sigma^-1 mean, 2 per landmark
+  std::vector<double> offsets;                    // per label: -mean . Sigma^-1 mean / 2 + log prior
+};
+
+// Throws InvalidArgument for no pair, pairs of several layouts, tables that are not the pairs'
+// (labelled_pair_tables), or fewer than two labels.
+ExpressionDiscriminant train_expression_discriminant(std::span<const LabelledPair> pairs, std::span<const Fdt> tables);
+
+// The features of a table (see above).
+std::vector<double> discriminant_features(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                          const Fdt& table);
+// Per label (discriminant.labels' order) its posterior probability for the table.
+std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                            const Fdt& table);
+
+// The discriminant as XML (docs/recognition.md), numbers in their shortest exact form, and back.
+// parse throws ParseError at the text's line.
+std::string format_discriminant_xml(const ExpressionDiscriminant& discriminant);
+ExpressionDiscriminant parse_discriminant_xml(std::string_view text, const std::string& source = {});
+
+}  // namespace fapkit

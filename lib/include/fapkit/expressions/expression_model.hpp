@@ -1,0 +1,63 @@
+#pragma once
+// A model trained on labelled people (`fapkit expressions train`, docs/recognition.md): one mean
+// +- std table per label (expression_training.hpp) and a discriminant over the pairs' table
+// motions (expression_discriminant.hpp), in a folder: the tables as .fdt files, the
+// discriminant as discriminant.xml. A landmark pair or a table is named by the discriminant;
+// the tables say how much of the motion they explain (distance, intensity), and where none
+// explains it (the nearest distance above the limit) the answer is unknown, as without a model.
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fapkit/expressions/expression_discriminant.hpp"
+#include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/expressions/library.hpp"
+#include "fapkit/expressions/pair_recognition.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
+
+namespace fapkit {
+
+struct ExpressionModel {
+  ExpressionLibrary tables;
+  std::optional<ExpressionDiscriminant> discriminant;  // none with fewer than two labels
+};
+
+// The tables (train_expression_library) and, with two labels or more, the discriminant.
+ExpressionModel train_expression_model(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
+                                       const std::string& origin, const LandmarkFitOptions& fit = {},
+                                       bool with_std = true);
+
+inline constexpr const char* discriminant_file_name = "discriminant.xml";
+// write_expression_library and discriminant.xml; returns the paths written.
+std::vector<std::string> write_expression_model(const ExpressionModel& model, const std::string& folder);
+// The folder's tables and its discriminant.xml where there is one (a plain library folder is a
+// model without a discriminant). Throws as load_expression_library, ParseError for a bad
+// discriminant.xml.
+ExpressionModel load_expression_model(const std::string& folder);
+
+// Classifies pairs and tables by a model. Thread-safe.
+class ExpressionModelClassifier {
+ public:
+  ExpressionModelClassifier(ExpressionModel model, PairClassifyOptions options = {}, LandmarkFitOptions fit = {});
+
+  // With a discriminant: the ranking is by its posterior, each match's distance 1 - posterior
+  // and intensity the label's table's fitted one (PairClassifier); neutral and unknown are the
+  // tables' (PairClassifier). Without: PairClassifier's answer. Throws as PairClassifier, and
+  // InvalidArgument for a pair of another layout than the discriminant's.
+  Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) const;
+
+  const ExpressionModel& model() const { return model_; }
+
+ private:
+  ExpressionModel model_;
+  PairClassifier tables_;
+  LandmarkFitOptions fit_;
+};
+
+// Leave-one-subject-out as evaluate_leave_one_subject_out, each fold a whole model
+// (train_expression_model) classifying by its discriminant.
+PairEvaluation evaluate_model_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
+                                                    const PairClassifyOptions& options = {}, const LandmarkFitOptions& fit = {});
+
+}  // namespace fapkit

@@ -1,0 +1,58 @@
+#pragma once
+// Which expression of a library a landmark pair shows, the way the paper's follow-up (Obaid et
+// al., DICTA 2009) recognises people: the subject's own neutral set is deformed by each table
+// (landmark_apply.hpp: each region's map evaluated where the table was fitted, through its
+// reference neutral), at the intensity s >= 0 that brings it nearest the expressive set (least
+// squares over the landmarks' displacements), and compared with the expressive set. No fit is
+// made and nothing is carried to another face.
+//
+// The displacements are in pupil-normalised units: the neutral's landmarks in the neutral's
+// pupil frame, the expressive's in its own (PupilSource::own) or the neutral's. The distance is
+// recognition.hpp's, |u - s v| / |u| with u the observed and v the table's displacement, each
+// landmark weighing 1 / (the landmarks of its region the pair has) under PointWeights::per_region,
+// so that every region counts once.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fapkit/expressions/library.hpp"
+#include "fapkit/expressions/recognition.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
+#include "fapkit/landmarks/landmark_frame.hpp"
+#include "fapkit/landmarks/layout.hpp"
+
+namespace fapkit {
+
+struct PairClassifyOptions {
+  ClassifyOptions classify;
+  PupilSource pupils = PupilSource::own;
+};
+
+// The observed motion of a pair: each region landmark's normalised displacement, by landmark
+// index (empty where either set lacks it or it is in no region). Throws ParseError (at the set's
+// place) for a set that does not fit the layout.
+std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
+                                                      const LandmarkLayout& layout, PupilSource pupils = PupilSource::own);
+
+// The intensity and distance of one table's displacements `table` against the observed `motion`
+// (both by landmark index, as above), weighted as `weights` says over the layout's regions.
+IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
+                                    const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                    PointWeights weights = PointWeights::per_region);
+
+// Classifies pairs by a library's tables. Thread-safe.
+class PairClassifier {
+ public:
+  explicit PairClassifier(ExpressionLibrary library, PairClassifyOptions options = {});
+  // Classification::motion is the largest observed displacement. Throws as landmark_pair_motion.
+  Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) const;
+
+  const ExpressionLibrary& library() const { return library_; }
+  const PairClassifyOptions& options() const { return options_; }
+
+ private:
+  ExpressionLibrary library_;
+  PairClassifyOptions options_;
+};
+
+}  // namespace fapkit

@@ -1,0 +1,75 @@
+#include "fapkit/expressions/expression_model.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <set>
+
+#include "fapkit/core/io.hpp"
+
+namespace fapkit {
+namespace fs = std::filesystem;
+
+ExpressionModel train_expression_model(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
+                                       const std::string& origin, const LandmarkFitOptions& fit, bool with_std) {
+  ExpressionModel model{train_expression_library(pairs, tables, origin, fit, with_std), {}};
+  if (model.tables.tables().size() >= 2) model.discriminant = train_expression_discriminant(pairs, tables);
+  return model;
+}
+
+std::vector<std::string> write_expression_model(const ExpressionModel& model, const std::string& folder) {
+  std::vector<std::string> paths = write_expression_library(model.tables, folder);
+  if (model.discriminant) {
+    paths.push_back((fs::path(folder) / discriminant_file_name).string());
+    write_file_atomic(paths.back(), format_discriminant_xml(*model.discriminant));
+  }
+  return paths;
+}
+
+ExpressionModel load_expression_model(const std::string& folder) {
+  ExpressionModel model{load_expression_library(folder), {}};
+  const fs::path file = fs::path(folder) / discriminant_file_name;
+  if (fs::exists(file)) model.discriminant = parse_discriminant_xml(read_file(file.string()), file.string());
+  return model;
+}
+
+ExpressionModelClassifier::ExpressionModelClassifier(ExpressionModel model, PairClassifyOptions options, LandmarkFitOptions fit)
+    : model_(std::move(model)), tables_(model_.tables, options), fit_(fit) {}
+
+Classification ExpressionModelClassifier::classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
+                                                   const LandmarkLayout& layout) const {
+  Classification by_tables = tables_.classify(neutral, expressive, layout);
+  if (!model_.discriminant) return by_tables;
+  Fdt table = LandmarkFdtFitter(neutral, layout, fit_).fit_table(expressive);
+  const std::vector<double> posteriors = discriminant_posteriors(*model_.discriminant, layout, table);
+  std::vector<ExpressionMatch> matches;
+  for (std::size_t k = 0; k < posteriors.size(); ++k) {
+    ExpressionMatch match{model_.discriminant->labels[k], 1 - posteriors[k], 0, 0};
+    for (const ExpressionMatch& fit : by_tables.ranking)
+      if (fit.expression == match.expression) match.intensity = fit.intensity, match.points = fit.points;
+    matches.push_back(std::move(match));
+  }
+  Classification result = ranked_classification(std::move(matches), by_tables.motion, tables_.options().classify);
+  result.neutral = by_tables.neutral;
+  result.unknown = by_tables.unknown;
+  return result;
+}
+
+PairEvaluation evaluate_model_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
+                                                    const PairClassifyOptions& options, const LandmarkFitOptions& fit) {
+  if (pairs.size() != tables.size())
+    throw InvalidArgument({}, fmt::format("{} pairs but {} tables", pairs.size(), tables.size()));
+  return evaluate_leave_one_subject_out(pairs, [&](const std::vector<std::size_t>& indices) {
+    std::vector<Fdt> training;
+    std::vector<LabelledPair> training_pairs;
+    for (std::size_t i : indices) training.push_back(tables[i]), training_pairs.push_back(pairs[i]);
+    auto classifier = std::make_shared<ExpressionModelClassifier>(
+        train_expression_model(training_pairs, training, "leave-one-subject-out", fit, false), options, fit);
+    return PairClassify([classifier](const LabelledPair& pair) {
+      return classifier->classify(pair.neutral, pair.expressive, pair.layout);
+    });
+  });
+}
+
+}  // namespace fapkit

@@ -1,0 +1,72 @@
+#include "fapkit/expressions/pair_recognition.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
+
+namespace fapkit {
+
+std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
+                                                      const LandmarkLayout& layout, PupilSource pupils) {
+  check_landmarks(neutral, layout);
+  check_landmarks(expressive, layout);
+  const PupilFrame from = landmark_pupil_frame(neutral, layout);
+  const PupilFrame to = pupils == PupilSource::own ? landmark_pupil_frame(expressive, layout) : from;
+  std::vector<std::optional<Vec2>> motion(neutral.points.size());
+  for (std::size_t i = 0; i < neutral.points.size() && i < expressive.points.size(); ++i)
+    if (neutral.points[i] && expressive.points[i] && i < layout.landmarks.size() && layout.landmarks[i].region > 0)
+      motion[i] = to.forward(*expressive.points[i]) - from.forward(*neutral.points[i]);
+  return motion;
+}
+
+IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
+                                    const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                    PointWeights weights) {
+  const std::size_t count = std::min(motion.size(), table.size());
+  const auto both = [&](std::size_t i) { return i < layout.landmarks.size() && motion[i] && table[i]; };
+  std::array<int, region_count + 1> per_region{};
+  IntensityFit fit;
+  for (std::size_t i = 0; i < count; ++i)
+    if (both(i)) ++per_region[std::size_t(layout.landmarks[i].region)], ++fit.points;
+  const auto weight = [&](std::size_t i) {
+    return weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(layout.landmarks[i].region)] : 1.0;
+  };
+  double uu = 0, uv = 0, vv = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!both(i)) continue;
+    const Vec2 u = *motion[i], v = *table[i];
+    uu += weight(i) * dot(u, u), uv += weight(i) * dot(u, v), vv += weight(i) * dot(v, v);
+  }
+  if (uu == 0) return fit;
+  fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
+  double left = 0;  // summed point by point, as fit_intensity does, to keep the digits of a near match
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!both(i)) continue;
+    const Vec2 r = *motion[i] - fit.intensity * *table[i];
+    left += weight(i) * dot(r, r);
+  }
+  fit.distance = std::sqrt(left / uu);
+  return fit;
+}
+
+PairClassifier::PairClassifier(ExpressionLibrary library, PairClassifyOptions options)
+    : library_(std::move(library)), options_(options) {}
+
+Classification PairClassifier::classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
+                                        const LandmarkLayout& layout) const {
+  const std::vector<std::optional<Vec2>> motion = landmark_pair_motion(neutral, expressive, layout, options_.pupils);
+  double largest = 0;
+  for (const auto& d : motion)
+    if (d) largest = std::max(largest, norm(*d));
+  std::vector<ExpressionMatch> matches;
+  for (const Fdt& table : library_.tables()) {
+    const IntensityFit fit = fit_landmark_intensity(motion, fdt_landmark_displacements(table, neutral, layout), layout,
+                                                    options_.classify.weights);
+    matches.push_back({table.expression, fit.distance, fit.intensity, fit.points});
+  }
+  return ranked_classification(std::move(matches), largest, options_.classify);
+}
+
+}  // namespace fapkit

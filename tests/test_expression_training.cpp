@@ -1,0 +1,266 @@
+// Tables trained on labelled people: pairs from a CSV or CK+'s layout, one mean +- std table per
+// label, leave-one-subject-out evaluation, and the synthetic labelled population.
+#include <fmt/format.h>
+
+#include <set>
+
+#include "fapkit/expressions/expression_model.hpp"
+#include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
+#include "labelled_population.hpp"
+#include "landmark_files.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+std::vector<Vec2> points_of(const LandmarkFrame& set) {
+  std::vector<Vec2> points;
+  for (const auto& p : set.points) points.push_back(*p);
+  return points;
+}
+
+// The base faces of the population: the built-in face, the wider one, and those of the
+// corpus's Greta heads whose 68 landmarks the layout accepts (check_landmarks; the greta head's
+// come out upside down after pupil normalisation, its eye points mirrored, and it is left out).
+std::vector<Face> population_faces() {
+  std::vector<Face> faces{default_face(), wide_face()};
+  if (const fs::path corpus = corpus_dir(); !corpus.empty())
+    for (const char* head : {"girl", "greta"}) {
+      const fs::path path = corpus / "semaine/c++/src/Greta/Greta/bin/characters/heads/vertices" / fmt::format("{}_FDPs.txt", head);
+      if (!fs::exists(path)) continue;
+      Face face = load_face(path.string(), [](const Warning&) {});
+      face.name = head;
+      try {
+        check_landmarks(ibug68_on(face), builtin_layout("ibug68"));
+      } catch (const ParseError& e) {
+        MESSAGE("left out of the population: " << e.what());
+        continue;
+      }
+      faces.push_back(std::move(face));
+    }
+  return faces;
+}
+
+// Pairs of the population written as .pts files with a pairs CSV beside them.
+fs::path write_pairs_csv(const fs::path& dir, const std::vector<LabelledPair>& pairs) {
+  std::string csv = "subject,neutral,expressive,label\n";
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const std::string neutral = fmt::format("sets/{}_n.pts", i), expressive = fmt::format("sets/{}_e.pts", i);
+    fs::create_directories(dir / "sets");
+    write_text(dir / neutral, pts_text(points_of(pairs[i].neutral)));
+    write_text(dir / expressive, pts_text(points_of(pairs[i].expressive)));
+    csv += fmt::format("{},{},{},{}\n", pairs[i].subject, neutral, expressive, pairs[i].label);
+  }
+  write_text(dir / "pairs.csv", csv);
+  return dir / "pairs.csv";
+}
+
+}  // namespace
+
+TEST_CASE("read_labelled_pairs: paths relative to the CSV, columns by name, located errors") {
+  const TempDir dir;
+  fs::create_directories(dir / "a");
+  write_text(dir / "a" / "pairs.csv", "label,subject,neutral,expressive\nvery happy,S1,n.pts,sub/e.pts\n\n");
+  const std::vector<LabelledPairFiles> pairs = read_labelled_pairs((dir / "a" / "pairs.csv").string());
+  REQUIRE(pairs.size() == 1);
+  CHECK(pairs[0].label == "very happy");
+  CHECK(pairs[0].subject == "S1");
+  CHECK(pairs[0].neutral == (dir / "a" / "n.pts").lexically_normal().string());
+  CHECK(pairs[0].expressive == (dir / "a" / "sub" / "e.pts").lexically_normal().string());
+  write_text(dir / "bad.csv", "subject,neutral,expressive\nS1,a,b\n");
+  CHECK_THROWS_WITH_AS(read_labelled_pairs((dir / "bad.csv").string()), doctest::Contains("no column label"), ParseError);
+  write_text(dir / "empty.csv", "subject,neutral,expressive,label\nS1,a,b,\n");
+  try {
+    read_labelled_pairs((dir / "empty.csv").string());
+    FAIL("an empty label was accepted");
+  } catch (const ParseError& e) {
+    CHECK(e.where().line == 2);
+    CHECK(e.where().column == 8);
+  }
+}
+
+TEST_CASE("ckplus_pairs: CK+'s layout, first frame neutral, last the apex, the emotion's code") {
+  const TempDir dir;
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  const Fdt& joy = builtin_expression_library().get("joy");
+  const auto sequence = [&](const std::string& subject, const std::string& take, int code, const Fdt& table) {
+    const fs::path landmarks = dir / "Landmarks" / subject / take, emotion = dir / "Emotion" / subject / take;
+    fs::create_directories(landmarks);
+    for (int frame = 1; frame <= 3; ++frame)
+      write_text(landmarks / fmt::format("{}_{}_{:08}_landmarks.txt", subject, take, frame),
+                 ckplus_text(points_of(apply_fdt(table, neutral, layout, 0.5 * (frame - 1)))));
+    if (code > 0) {
+      fs::create_directories(emotion);
+      write_text(emotion / fmt::format("{}_{}_{:08}_emotion.txt", subject, take, 3), fmt::format("   {:.7e}\n", double(code)));
+    }
+  };
+  sequence("S005", "001", 5, joy);
+  sequence("S010", "002", 6, builtin_expression_library().get("sadness"));
+  sequence("S010", "003", 0, joy);  // no emotion file: not labelled, not used
+  const std::vector<LabelledPairFiles> pairs = ckplus_pairs(dir.path().string());
+  REQUIRE(pairs.size() == 2);
+  CHECK(pairs[0].subject == "S005");
+  CHECK(pairs[0].label == "happy");
+  CHECK(fs::path(pairs[0].neutral).filename() == "S005_001_00000001_landmarks.txt");
+  CHECK(fs::path(pairs[0].expressive).filename() == "S005_001_00000003_landmarks.txt");
+  CHECK(pairs[1].label == "sadness");
+  CHECK(ckplus_emotion(2) == "contempt");
+  CHECK_THROWS_AS(ckplus_emotion(8), InvalidArgument);
+
+  // train --ckplus: one table per label, read back as a model for classify.
+  const auto trained = run_fapkit({"expressions", "train", "--ckplus", dir.path().string(), "-o", (dir / "model").string()});
+  REQUIRE(trained.exit_code == 0);
+  CHECK(fs::exists(dir / "model" / "happy.fdt"));
+  CHECK(fs::exists(dir / "model" / "sadness.fdt"));
+  const Fdt happy = read_fdt((dir / "model" / "happy.fdt").string());
+  CHECK(happy.expression == "happy");
+  CHECK(has_reference(happy));
+  const auto classified = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), "--pair",
+                                      pairs[0].neutral, pairs[0].expressive});
+  REQUIRE(classified.exit_code == 0);
+  INFO(classified.out);
+  CHECK(lines_of(classified.out).at(1).starts_with(pairs[0].expressive + ",happy,"));
+
+  write_text(dir / "Emotion" / "S005" / "001" / "S005_001_00000003_emotion.txt", "9\n");
+  CHECK_THROWS_AS(ckplus_pairs(dir.path().string()), ParseError);
+}
+
+TEST_CASE("train: one mean +- std table per label, named by it, with its reference neutral") {
+  const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 1});
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs);
+  const ExpressionLibrary library = train_expression_library(pairs, tables, "population");
+  REQUIRE(library.tables().size() == 6);
+  for (const Fdt& table : library.tables()) {
+    CAPTURE(table.expression);
+    CHECK(table.subjects == 8);  // 4 faces, 2 intensities each
+    CHECK(table.std_dev.has_value());
+    CHECK(has_reference(table));
+  }
+  const TempDir dir;
+  Fdt odd = library.tables().front();
+  odd.expression = "a/b c";
+  const std::vector<std::string> written = write_expression_library(ExpressionLibrary({odd}, "odd"), (dir / "m").string());
+  REQUIRE(written.size() == 1);
+  CHECK(fs::path(written[0]).filename() == "a_b_c.fdt");
+  CHECK(load_expression_library((dir / "m").string()).tables().front().expression == "a/b c");
+}
+
+TEST_CASE("the synthetic labelled population: leave-one-subject-out, as docs/recognition.md reports") {
+  const std::vector<Face> faces = population_faces();
+  std::string report = fmt::format("{} base faces, {} subjects\n", faces.size(), faces.size() * 5);
+  // Without noise (what the tables, the transfer and the discriminant lose by themselves), then
+  // with the noise the population is specified with (0.5-2% of the pupil distance); each with
+  // the default unknown limit and with none.
+  for (const bool noisy : {false, true}) {
+    PopulationOptions population;
+    if (!noisy) population.min_noise = population.max_noise = 0;
+    const std::vector<LabelledPair> pairs = labelled_population(faces, population);
+    const std::vector<Fdt> tables = labelled_pair_tables(pairs);
+    for (const double limit : {ClassifyOptions{}.unknown_above, 10.0}) {
+      PairClassifyOptions options;
+      options.classify.unknown_above = limit;
+      const PairEvaluation nearest = evaluate_leave_one_subject_out(pairs, tables, options);
+      const PairEvaluation model = evaluate_model_leave_one_subject_out(pairs, tables, options);
+      report += fmt::format("noise {}, unknown above {}:\nnearest table:\n{}\nmodel (discriminant):\n{}\n",
+                            noisy ? "0.5-2%" : "none", limit, format_pair_evaluation_markdown(nearest),
+                            format_pair_evaluation_markdown(model));
+      CHECK(nearest.total == faces.size() * 5 * 6 * 2);
+      std::size_t sum = 0;
+      for (const auto& row : model.confusion)
+        for (std::size_t count : row) sum += count;
+      CHECK(sum + model.neutral + model.unknown + model.tied == model.total);
+      // Chance is 1 in 6. Noise-free, the discriminant names nearly every unseen subject's
+      // expression once the tables' unknown verdict is out of the way; the figures are in
+      // docs/recognition.md.
+      if (!noisy) {
+        CHECK(nearest.accuracy() > 0.5);
+        CHECK(model.accuracy() > (limit > 1 ? 0.9 : 0.5));
+      } else {
+        CHECK(nearest.accuracy() > 0.3);
+        CHECK(model.accuracy() > 0.25);
+      }
+    }
+  }
+  MESSAGE(report);
+}
+
+TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate is pinned") {
+  const TempDir dir;
+  const std::vector<LabelledPair> pairs = labelled_population({default_face()}, {.variants = 2, .intensities = 1});
+  const fs::path csv = write_pairs_csv(dir.path(), pairs);
+  const auto json = run_fapkit({"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out", "--format", "json"});
+  REQUIRE(json.exit_code == 0);
+  // Recomputed in the library, the same pairs read from their files.
+  const std::vector<LabelledPair> read = read_labelled_pair_sets(read_labelled_pairs(csv.string()), {});
+  const PairEvaluation evaluation = evaluate_model_leave_one_subject_out(read, labelled_pair_tables(read));
+  CHECK(json.out == format_pair_evaluation_json(evaluation));
+  const auto nearest = run_fapkit(
+      {"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out", "--nearest-table", "--format", "json"});
+  REQUIRE(nearest.exit_code == 0);
+  CHECK(nearest.out == format_pair_evaluation_json(evaluate_leave_one_subject_out(read, labelled_pair_tables(read))));
+  CHECK(json.out.starts_with(fmt::format("{{\"recognised\": {}, \"total\": 18, \"accuracy\": ", evaluation.recognised)));
+  CHECK(json.out.find("\"labels\": [\"anger\", \"disgust\", \"fear\", \"joy\", \"sadness\", \"surprise\"], \"confusion\": [[") !=
+        std::string::npos);
+  const auto markdown = run_fapkit({"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out"});
+  REQUIRE(markdown.exit_code == 0);
+  CHECK(markdown.out.starts_with("### Leave-one-subject-out: "));
+  CHECK(run_fapkit({"expressions", "evaluate", "--pairs", csv.string()}).exit_code == 2);
+  CHECK(run_fapkit({"expressions", "evaluate", "--leave-one-subject-out"}).exit_code == 2);
+
+  const auto trained = run_fapkit({"expressions", "train", "--pairs", csv.string(), "-o", (dir / "model").string()});
+  REQUIRE(trained.exit_code == 0);
+  CHECK(load_expression_library((dir / "model").string()).tables().size() == 6);
+  const ExpressionModel model = load_expression_model((dir / "model").string());
+  REQUIRE(model.discriminant.has_value());
+  CHECK(model.discriminant->labels.size() == 6);
+  CHECK(model.discriminant->pairs == 18);
+  const auto classified = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), "--pair",
+                                      (dir / "sets" / "0_n.pts").string(), (dir / "sets" / "0_e.pts").string()});
+  REQUIRE(classified.exit_code == 0);
+  INFO(classified.out);
+  CHECK(lines_of(classified.out).at(1).find("," + pairs[0].label + ",") != std::string::npos);
+  CHECK(run_fapkit({"expressions", "train", "-o", (dir / "x").string()}).exit_code == 2);
+}
+
+TEST_CASE("format_pair_evaluation_json: exactly the documented object") {
+  PairEvaluation evaluation;
+  evaluation.labels = {"anger", "say \"hi\""};
+  evaluation.confusion = {{3, 1}, {0, 2}};
+  evaluation.pairs = {4, 3};
+  evaluation.recognised = 5, evaluation.total = 7, evaluation.unknown = 1;
+  CHECK(format_pair_evaluation_json(evaluation) ==
+        "{\"recognised\": 5, \"total\": 7, \"accuracy\": 0.7143, \"labels\": [\"anger\", \"say \\\"hi\\\"\"], "
+        "\"confusion\": [[3, 1], [0, 2]]}\n");
+}
+
+TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly") {
+  const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs);
+  const ExpressionDiscriminant discriminant = train_expression_discriminant(pairs, tables);
+  CHECK(discriminant.labels.size() == 6);
+  CHECK(discriminant.shrinkage > 0);
+  CHECK(discriminant.shrinkage <= 1);
+  CHECK(discriminant.landmarks.size() == discriminant.weights.size());
+  const std::vector<double> posteriors = discriminant_posteriors(discriminant, pairs[0].layout, tables[0]);
+  double sum = 0;
+  for (double p : posteriors) sum += p;
+  CHECK(sum == doctest::Approx(1));
+  const std::string xml = format_discriminant_xml(discriminant);
+  const ExpressionDiscriminant back = parse_discriminant_xml(xml, "d.xml");
+  CHECK(back.coefficients == discriminant.coefficients);
+  CHECK(back.offsets == discriminant.offsets);
+  CHECK(back.labels == discriminant.labels);
+  CHECK(back.landmarks == discriminant.landmarks);
+  CHECK(back.shrinkage == discriminant.shrinkage);
+  CHECK(discriminant_posteriors(back, pairs[0].layout, tables[0]) == posteriors);
+  CHECK_THROWS_AS(parse_discriminant_xml("<discriminant layout=\"ibug68\" pairs=\"1\" shrinkage=\"0\"/>", "d.xml"), ParseError);
+  CHECK_THROWS_AS(train_expression_discriminant(std::span(pairs).first(1), std::span(tables).first(1)), InvalidArgument);
+}
+
+

@@ -1,0 +1,121 @@
+// classify --pair the follow-up's way: the subject's own neutral deformed by each table at a
+// fitted intensity, compared with the expressive set; unknown above the limit; ties as ties.
+#include <fmt/format.h>
+
+#include "fapkit/expressions/library.hpp"
+#include "fapkit/expressions/pair_recognition.hpp"
+#include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/layout.hpp"
+#include "landmark_faces.hpp"
+#include "landmark_files.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+std::vector<Vec2> points_of(const LandmarkFrame& set) {
+  std::vector<Vec2> points;
+  for (const auto& p : set.points) points.push_back(*p);
+  return points;
+}
+
+// The motion a table gives the set at intensity 1, reversed: no table with s >= 0 explains it.
+LandmarkFrame against(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout) {
+  return apply_fdt(table, set, layout, -1);
+}
+
+}  // namespace
+
+TEST_CASE("pair recognition: a neutral deformed by a library table is that table, at its intensity") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  // apply_fdt leaves the set in the neutral's frame: the expressive set's own pupils (from its
+  // eye landmarks, which the tables move) would add a motion of their own.
+  const PairClassifier classifier(builtin_expression_library(), {.classify = {}, .pupils = PupilSource::neutral});
+  for (const Face& face : {default_face(), wide_face()}) {
+    const LandmarkFrame neutral = ibug68_on(face);
+    for (const Fdt& table : builtin_expression_library().tables()) {
+      CAPTURE(face.name);
+      CAPTURE(table.expression);
+      const Classification result = classifier.classify(neutral, apply_fdt(table, neutral, layout, 0.7), layout);
+      CHECK(result.verdict() == table.expression);
+      CHECK(result.ranking.front().intensity == doctest::Approx(0.7).epsilon(1e-6));
+      CHECK(result.ranking.front().distance < 1e-6);
+      CHECK(result.tied() == 1);
+      CHECK(!result.unknown);
+    }
+  }
+}
+
+TEST_CASE("pair recognition: a motion no table explains is unknown, and no name order breaks a tie") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  Fdt sadness = builtin_expression_library().get("sadness");
+  // One table: its reversed motion has s = 0, distance 1.
+  const PairClassifier one(ExpressionLibrary({sadness}, "test"));
+  const Classification reversed = one.classify(neutral, against(sadness, neutral, layout), layout);
+  CHECK(reversed.unknown);
+  CHECK(reversed.verdict() == "unknown");
+  CHECK(reversed.ranking.front().distance == doctest::Approx(1));
+  CHECK(reversed.ranking.front().intensity == 0);
+  // Two names for one table: a tie, whatever the names' order.
+  Fdt zeta = sadness, alpha = sadness;
+  zeta.expression = "zeta", alpha.expression = "alpha";
+  const PairClassifier twins(ExpressionLibrary({zeta, alpha}, "test"));
+  const Classification tie = twins.classify(neutral, apply_fdt(sadness, neutral, layout, 0.5), layout);
+  CHECK(tie.tied() == 2);
+  CHECK(tie.verdict() == "alpha|zeta");
+  // Still: the motion is below the neutral threshold.
+  const Classification still = twins.classify(neutral, neutral, layout);
+  CHECK(still.neutral);
+  CHECK(!still.unknown);
+  CHECK(still.verdict() == "neutral");
+  // The limit is the option's: at 1.5 the reversed motion is named (distance 1).
+  PairClassifyOptions lenient;
+  lenient.classify.unknown_above = 1.5;
+  CHECK(PairClassifier(ExpressionLibrary({sadness}, "test"), lenient)
+            .classify(neutral, against(sadness, neutral, layout), layout)
+            .verdict() == "sadness");
+}
+
+TEST_CASE("fapkit classify --pair: own neutral deformed by each table; unknown and ties in table and csv") {
+  const TempDir dir;
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  const Fdt& sadness = builtin_expression_library().get("sadness");
+  const auto write_set = [&](const LandmarkFrame& set, const std::string& name) {
+    write_text(dir / name, pts_text(points_of(set)));
+    return (dir / name).string();
+  };
+  const std::string n = write_set(neutral, "neutral.pts");
+  const std::string sad = write_set(apply_fdt(sadness, neutral, layout, 0.6), "sad.pts");
+  const std::string odd = write_set(against(sadness, neutral, layout), "odd.pts");
+
+  const auto csv = run_fapkit({"classify", "--format", "csv", "--pair", n, sad});
+  REQUIRE(csv.exit_code == 0);
+  INFO(csv.out);
+  CHECK(lines_of(csv.out).at(1).starts_with(sad + ",sadness,0.0000,0.600,"));
+
+  // A library of sadness alone, twice under two names: the reversed motion is unknown, the
+  // sad set a tie.
+  const fs::path library = dir / "library";
+  fs::create_directories(library);
+  for (const char* name : {"zeta", "alpha"}) {
+    Fdt table = sadness;
+    table.expression = name;
+    write_fdt(table, (library / fmt::format("{}.fdt", name)).string());
+  }
+  const auto lib = run_fapkit({"classify", "--format", "csv", "--library", library.string(), "--pair", n, odd, "--pair", n, sad});
+  REQUIRE(lib.exit_code == 0);
+  INFO(lib.out);
+  CHECK(lines_of(lib.out).at(1).starts_with(odd + ",unknown,1.0000,0.000,"));
+  CHECK(lines_of(lib.out).at(2).starts_with(sad + ",alpha|zeta,0.0000,0.600,"));
+  const auto table = run_fapkit({"classify", "--library", library.string(), "--pair", n, odd, "--pair", n, sad});
+  REQUIRE(table.exit_code == 0);
+  CHECK(table.out.find(odd + ": unknown (no table explains the motion: the nearest distance is above 0.9)") != std::string::npos);
+  CHECK(table.out.find(sad + ": tie between alpha|zeta") != std::string::npos);
+  // The limit is an option.
+  const auto lenient = run_fapkit({"classify", "--format", "csv", "--unknown-above", "1.5", "--library", library.string(), "--pair", n, odd});
+  CHECK(lines_of(lenient.out).at(1).starts_with(odd + ",alpha|zeta,1.0000,"));
+}
