@@ -18,12 +18,6 @@ using namespace fapkit::test;
 
 namespace {
 
-std::vector<Vec2> points_of(const LandmarkFrame& set) {
-  std::vector<Vec2> points;
-  for (const auto& p : set.points) points.push_back(*p);
-  return points;
-}
-
 // The base faces of the population: the built-in face, the wider one, and those of the
 // corpus's Greta heads whose 68 landmarks the layout accepts (check_landmarks; the greta head's
 // come out upside down after pupil normalisation, its eye points mirrored, and it is left out).
@@ -52,8 +46,8 @@ fs::path write_pairs_csv(const fs::path& dir, const std::vector<LabelledPair>& p
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const std::string neutral = fmt::format("sets/{}_n.pts", i), expressive = fmt::format("sets/{}_e.pts", i);
     fs::create_directories(dir / "sets");
-    write_text(dir / neutral, pts_text(points_of(pairs[i].neutral)));
-    write_text(dir / expressive, pts_text(points_of(pairs[i].expressive)));
+    write_text(dir / neutral, pts_text(present(pairs[i].neutral)));
+    write_text(dir / expressive, pts_text(present(pairs[i].expressive)));
     csv += fmt::format("{},{},{},{}\n", pairs[i].subject, neutral, expressive, pairs[i].label);
   }
   write_text(dir / "pairs.csv", csv);
@@ -94,7 +88,7 @@ TEST_CASE("ckplus_pairs: CK+'s layout, first frame neutral, last the apex, the e
     fs::create_directories(landmarks);
     for (int frame = 1; frame <= 3; ++frame)
       write_text(landmarks / fmt::format("{}_{}_{:08}_landmarks.txt", subject, take, frame),
-                 ckplus_text(points_of(apply_fdt(table, neutral, layout, 0.5 * (frame - 1)))));
+                 ckplus_text(present(apply_fdt(table, neutral, layout, 0.5 * (frame - 1)))));
     if (code > 0) {
       fs::create_directories(emotion);
       write_text(emotion / fmt::format("{}_{}_{:08}_emotion.txt", subject, take, 3), fmt::format("   {:.7e}\n", double(code)));

@@ -15,12 +15,6 @@ using namespace fapkit::test;
 
 namespace {
 
-std::vector<Vec2> points_of(const LandmarkFrame& set) {
-  std::vector<Vec2> points;
-  for (const auto& p : set.points) points.push_back(*p);
-  return points;
-}
-
 // The motion a table gives the set at intensity 1, reversed: no table with s >= 0 explains it.
 LandmarkFrame against(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout) {
   return apply_fdt(table, set, layout, -1);
@@ -85,7 +79,7 @@ TEST_CASE("fapkit classify --pair: own neutral deformed by each table; unknown a
   const LandmarkFrame neutral = ibug68_on(default_face());
   const Fdt& sadness = builtin_expression_library().get("sadness");
   const auto write_set = [&](const LandmarkFrame& set, const std::string& name) {
-    write_text(dir / name, pts_text(points_of(set)));
+    write_text(dir / name, pts_text(present(set)));
     return (dir / name).string();
   };
   const std::string n = write_set(neutral, "neutral.pts");

@@ -163,7 +163,8 @@ void bind_expressions(py::module_& module) {
         std::optional<ExpressionModel> model;
         {
           py::gil_scoped_release released;
-          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), {});
+          const LandmarkInput input = LandmarkInput();
+          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), input);
           const std::vector<Fdt> tables = labelled_pair_tables(sets);
           model = train_expression_model(sets, tables, output.value_or(pairs));
           if (output) write_expression_model(*model, *output);
@@ -179,7 +180,8 @@ void bind_expressions(py::module_& module) {
         PairEvaluation evaluation;
         {
           py::gil_scoped_release released;
-          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), {});
+          const LandmarkInput input = LandmarkInput();
+          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), input);
           const std::vector<Fdt> tables = labelled_pair_tables(sets);
           evaluation = nearest_table ? evaluate_leave_one_subject_out(sets, tables)
                                      : evaluate_model_leave_one_subject_out(sets, tables);
@@ -195,7 +197,8 @@ void bind_expressions(py::module_& module) {
         Classification result;
         {
           py::gil_scoped_release released;
-          const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {});
+          const LandmarkPairOptions options = LandmarkPairOptions();
+          const LandmarkPair pair = fit_landmark_pair(neutral, expressive, options);
           ExpressionModel chosen = model ? load_expression_model(*folder)
                                          : ExpressionModel{expression_library(folder.value_or("")), {}};
           const ExpressionModelClassifier classifier(std::move(chosen), {.classify = {.neutral_threshold = threshold}});

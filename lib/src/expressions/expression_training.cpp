@@ -15,6 +15,7 @@
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "core/json_text.hpp"
 #include "landmarks/fields.hpp"
 
 namespace fapkit {
@@ -294,13 +295,7 @@ PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pair
 std::string format_pair_evaluation_json(const PairEvaluation& evaluation) {
   std::string labels, confusion;
   for (std::size_t i = 0; i < evaluation.labels.size(); ++i) {
-    std::string escaped;
-    for (char c : evaluation.labels[i]) {
-      if (c == '"' || c == '\\') escaped += '\\';
-      if (static_cast<unsigned char>(c) < 0x20) escaped += fmt::format("\\u{:04x}", int(c));
-      else escaped += c;
-    }
-    labels += fmt::format("{}\"{}\"", i ? ", " : "", escaped);
+    labels += fmt::format("{}{}", i ? ", " : "", detail::json_string(evaluation.labels[i]));
     std::string row;
     for (std::size_t j = 0; j < evaluation.confusion[i].size(); ++j) row += fmt::format("{}{}", j ? ", " : "", evaluation.confusion[i][j]);
     confusion += fmt::format("{}[{}]", i ? ", " : "", row);
