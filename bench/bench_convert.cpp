@@ -119,15 +119,18 @@ void fap_to_fdt_table_stream(benchmark::State& state) {
   frames_per_second(state, state.range(0));
 }
 
-// The per-face work done once: what a stream of tables should use.
-void fdt_to_fap_converter_stream(benchmark::State& state) {
-  const auto& tables = table_pool();
+// range(0) tables of the pool converted through one FdtToFapConverter.
+void convert_tables(benchmark::State& state, const std::vector<Fdt>& tables) {
   const FdtToFapConverter to_faps(default_rig());
   for (auto _ : state)
     for (long long i = 0; i < state.range(0); ++i)
       benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
   frames_per_second(state, state.range(0));
 }
+
+// The per-face work done once: what a stream of tables should use. Each table carries the
+// reference of its own frame's mask.
+void fdt_to_fap_converter_stream(benchmark::State& state) { convert_tables(state, table_pool()); }
 
 // The same tables without their reference neutral: each map applied as it is, the path before
 // tables carried one (the transfer's cost is the difference to the row above).
@@ -137,11 +140,7 @@ void fdt_to_fap_without_reference_stream(benchmark::State& state) {
     for (Fdt& table : plain) table.reference = {};
     return plain;
   }();
-  const FdtToFapConverter to_faps(default_rig());
-  for (auto _ : state)
-    for (long long i = 0; i < state.range(0); ++i)
-      benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
-  frames_per_second(state, state.range(0));
+  convert_tables(state, tables);
 }
 
 // Tables that share one reference, as the frames of one stream (one mask) or one track (one
@@ -152,11 +151,7 @@ void fdt_to_fap_one_reference_stream(benchmark::State& state) {
     for (Fdt& table : shared) table.reference = shared.front().reference;
     return shared;
   }();
-  const FdtToFapConverter to_faps(default_rig());
-  for (auto _ : state)
-    for (long long i = 0; i < state.range(0); ++i)
-      benchmark::DoNotOptimize(to_faps.convert(tables[static_cast<std::size_t>(i) % pool_size]));
-  frames_per_second(state, state.range(0));
+  convert_tables(state, tables);
 }
 
 // animate_fdt builds the whole stream in memory: range(0) frames at 25 fps.
