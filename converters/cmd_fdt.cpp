@@ -136,7 +136,7 @@ Action setup_fdt(CLI::App& command) {
       ->capture_default_str();
   add_layout_option(*apply_command, options->layout);
   add_image_size_option(*apply_command, options->image_size);
-  add_model_option(*apply_command, options->shape_model);
+  add_model_option(*apply_command, options->shape_model, "--shape-model");
 
   return [=]() -> int {
     if (apply_command->parsed()) return apply(*options);

@@ -105,7 +105,7 @@ Action setup(CLI::App& command) {
   command.add_option("--landmarks", options->landmarks,
                      "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe; default: found in "
                      "the image by the face tracker)");
-  add_model_option(command, options->model);
+  add_model_option(command, options->model, "--shape-model");
   command.add_option("-o,--output", options->output,
                      "PNG to write (- = stdout); with --animate, a GIF (OUT.gif) or OUT-000.png, OUT-001.png, ... "
                      "beside it")

@@ -274,3 +274,11 @@ TEST_CASE("fdt apply: every landmark format is written back in its own format, d
   CHECK(bad.exit_code == 1);
   CHECK_FALSE(fs::exists(dir / "never.pts"));
 }
+
+TEST_CASE("classify has both a trained --model and a --shape-model for photographs (two --model options crashed it)") {
+  const CommandResult r = run_fapkit({"classify", "--help"});
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "--model"));
+  CHECK(contains(r.out, "--shape-model"));
+  CHECK(run_fapkit({"info", "--help"}).exit_code == 0);
+}
