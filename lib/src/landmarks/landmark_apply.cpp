@@ -15,17 +15,18 @@ std::vector<std::optional<Vec2>> fdt_landmark_displacements(const Fdt& table, co
   check_landmarks(set, layout);
   const PupilFrame pupils = landmark_pupil_frame(set, layout);
   std::vector<Vec2> normalised(set.points.size());
-  // The names outlive the views the transfer's target points hold.
-  std::vector<std::string> names(set.points.size());
+  // A person's own landmarks are aligned with the table's reference by their pupil frames alone:
+  // no region is matched by name. Measured on the synthetic labelled population
+  // (test_expression_training), aligning each region's landmarks onto the reference by name cut
+  // leave-one-subject-out accuracy (nearest table, noise-free) from 62% to 28%; beyond the
+  // reference's hull the maps still continue to first order.
   std::array<std::vector<NamedPoint>, fdt_region_count> regions;
   const auto region_of = [&](std::size_t i) { return i < layout.landmarks.size() ? layout.landmarks[i].region : 0; };
   for (std::size_t i = 0; i < set.points.size(); ++i) {
     if (!set.points[i] || region_of(i) <= 0) continue;
     normalised[i] = pupils.forward(*set.points[i]);
-    names[i] = landmark_name(layout, i);
+    regions[std::size_t(region_of(i) - 1)].push_back({std::string_view{}, normalised[i]});
   }
-  for (std::size_t i = 0; i < set.points.size(); ++i)
-    if (!names[i].empty()) regions[std::size_t(region_of(i) - 1)].push_back({names[i], normalised[i]});
   const TableTransfer transfer = transfer_table(table, regions);
   std::vector<std::optional<Vec2>> displacements(set.points.size());
   for (std::size_t i = 0; i < set.points.size(); ++i)
