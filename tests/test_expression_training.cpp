@@ -169,16 +169,12 @@ TEST_CASE("the synthetic labelled population: leave-one-subject-out, as docs/rec
       for (const auto& row : model.confusion)
         for (std::size_t count : row) sum += count;
       CHECK(sum + model.neutral + model.unknown + model.tied == model.total);
-      // Chance is 1 in 6. Noise-free, the discriminant names nearly every unseen subject's
-      // expression once the tables' unknown verdict is out of the way; the figures are in
-      // docs/recognition.md.
-      if (!noisy) {
-        CHECK(nearest.accuracy() > 0.5);
-        CHECK(model.accuracy() > (limit > 1 ? 0.9 : 0.5));
-      } else {
-        CHECK(nearest.accuracy() > 0.3);
-        CHECK(model.accuracy() > 0.25);
-      }
+      // Chance is 1 in 6. The discriminant, on each pair's table where it was fitted, names
+      // nearly every unseen subject's expression, noise or not (its unknown limit adapts to the
+      // noise its training pairs show); the nearest table, carried to each face, far fewer. The
+      // figures are in docs/recognition.md.
+      CHECK(model.accuracy() > 0.9);
+      CHECK(nearest.accuracy() > (noisy ? 0.3 : 0.6));
     }
   }
   MESSAGE(report);
@@ -222,6 +218,23 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   CHECK(run_fapkit({"expressions", "train", "-o", (dir / "x").string()}).exit_code == 2);
 }
 
+TEST_CASE("a model answers unknown for a motion no label's explains, and names its own pairs") {
+  const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs);
+  const ExpressionModelClassifier classifier(train_expression_model(pairs, tables, "population", {}, false));
+  const Classification joy = classifier.classify(pairs[6].neutral, pairs[6].expressive, pairs[6].layout);
+  REQUIRE(pairs[6].label == "joy");
+  CHECK_FALSE(joy.unknown);
+  CHECK(joy.ranking.front().expression == "joy");
+  // Only the jaw line moves, sideways: no expression of the population does that.
+  LandmarkFrame odd = pairs[6].neutral;
+  const double eyes = norm(*odd.points[45] - *odd.points[36]);
+  for (std::size_t i = 0; i <= 16; ++i) *odd.points[i] = *odd.points[i] + Vec2{0.2 * eyes, 0};
+  const Classification unexplained = classifier.classify(pairs[6].neutral, odd, pairs[6].layout);
+  CHECK(unexplained.unknown);
+  CHECK_FALSE(unexplained.neutral);
+}
+
 TEST_CASE("format_pair_evaluation_json: exactly the documented object") {
   PairEvaluation evaluation;
   evaluation.labels = {"anger", "say \"hi\""};
@@ -253,6 +266,27 @@ TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly
   CHECK(back.landmarks == discriminant.landmarks);
   CHECK(back.shrinkage == discriminant.shrinkage);
   CHECK(discriminant_posteriors(back, pairs[0].layout, tables[0]) == posteriors);
+  REQUIRE(back.means.size() == 6);
+  CHECK(back.means == discriminant.means);
+  CHECK(back.worst_unexplained == discriminant.worst_unexplained);
+  CHECK(discriminant_unexplained(back, pairs[0].layout, tables[0]) == discriminant_unexplained(discriminant, pairs[0].layout, tables[0]));
+  for (double worst : discriminant.worst_unexplained) {
+    CHECK(worst > 0);
+    CHECK(worst < 1);
+  }
+  // Version 1 held the coefficients as the label's text and no means: read, with no unexplained share.
+  std::string numbers;
+  for (double c : discriminant.coefficients[0]) numbers += fmt::format("{} ", c);
+  std::string landmarks;
+  for (std::size_t k = 0; k < discriminant.landmarks.size(); ++k)
+    landmarks += fmt::format("<landmark index=\"{}\" x=\"0\" y=\"0\" weight=\"1\"/>", discriminant.landmarks[k]);
+  const ExpressionDiscriminant old = parse_discriminant_xml(
+      fmt::format("<discriminant version=\"1\" layout=\"ibug68\" pairs=\"2\" shrinkage=\"0.5\">{}<label name=\"a\" pairs=\"2\" offset=\"0\">{}</label></discriminant>",
+                  landmarks, numbers),
+      "d.xml");
+  CHECK(old.coefficients.front() == discriminant.coefficients[0]);
+  CHECK(old.means.empty());
+  CHECK(discriminant_unexplained(old, pairs[0].layout, tables[0]).empty());
   CHECK_THROWS_AS(parse_discriminant_xml("<discriminant layout=\"ibug68\" pairs=\"1\" shrinkage=\"0\"/>", "d.xml"), ParseError);
   CHECK_THROWS_AS(train_expression_discriminant(std::span(pairs).first(1), std::span(tables).first(1)), InvalidArgument);
 }

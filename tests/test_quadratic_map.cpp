@@ -390,6 +390,35 @@ TEST_CASE("points along one line get the line model: motion along it, none acros
   CHECK(norm(exact.map.displacement({-0.6, -0.4})) > 3 * norm(off));
 }
 
+TEST_CASE("a line of two clusters is fitted to first order, and a line that folds keeps its points' motion") {
+  // A brow whose middle points sit far from its ends (a landmark placed wrongly): five points in
+  // two clusters along one line, the far pair moved. The s^2 term is undetermined there; fitted
+  // anyway, its huge coefficients were cut by the fold bound into a map that moved the points
+  // by 100 times their motion.
+  const std::vector<Vec2> from{{-1.5207, 0.5270}, {-13.9788, 209.2220}, {-1.0265, 0.5710}, {-13.4567, 209.2411}, {-0.4333, 0.5452}};
+  const std::vector<Vec2> to{{-1.5403, 0.5591}, {-12.6859, 211.6995}, {-0.9661, 0.5229}, {-12.1265, 211.6477}, {-0.2638, 0.4246}};
+  const FitResult fit = fit_quadratic_map(from, to);
+  CHECK(fit.model == FitModel::line);
+  CHECK(fit.min_jacobian >= default_min_jacobian);
+  CHECK(fit.rms_residual < 0.1);
+  for (std::size_t i = 0; i < from.size(); ++i) CHECK(norm(fit.map.apply(from[i]) - to[i]) < 0.2);
+
+  // A well-spread line whose quadratic folds: blended toward its first-order fit, not cut.
+  std::vector<Vec2> arc, bent;
+  for (int i = 0; i < 6; ++i) {
+    const double t = -1 + 0.4 * i;
+    arc.push_back({5 + 0.02 * t * t, 3 + t});
+    bent.push_back(arc.back() + Vec2{0, -1.2 * t * t});  // the middle overtakes the ends
+  }
+  const FitResult folded = fit_quadratic_map(arc, bent);
+  CHECK(folded.model == FitModel::line);
+  CHECK(folded.damping > 0);
+  CHECK(folded.damping <= 1);
+  CHECK(folded.min_jacobian >= default_min_jacobian - 1e-9);
+  // Its points move by no more than the data moves them (the motion stays bounded near the points).
+  for (std::size_t i = 0; i < arc.size(); ++i) CHECK(norm(folded.map.displacement(arc[i])) < 1.3);
+}
+
 TEST_CASE("cross-validation keeps noise-free quadratic motion exact and damps noise") {
   std::mt19937 random(11);
   const QuadraticMap truth = random_map(random, 0.1);

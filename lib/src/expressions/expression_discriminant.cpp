@@ -17,14 +17,37 @@ namespace fapkit {
 namespace {
 
 Eigen::VectorXd features_of(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout, const Fdt& table) {
-  const std::vector<std::optional<Vec2>> moved = fdt_landmark_displacements(table, discriminant.neutral, layout);
+  // Each landmark's motion where the table was fitted: at its reference neutral's point of that
+  // name, as the fit saw it. A map evaluated on another face's points extrapolates, and with
+  // noisy fits that swamps what tells the expressions apart. Landmarks the reference lacks move
+  // as the table moves the mean neutral.
+  std::optional<std::vector<std::optional<Vec2>>> at_mean;
   Eigen::VectorXd x(Eigen::Index(2 * discriminant.landmarks.size()));
   for (std::size_t k = 0; k < discriminant.landmarks.size(); ++k) {
-    const Vec2 d = moved[discriminant.landmarks[k]].value_or(Vec2{});
+    const std::size_t landmark = discriminant.landmarks[k];
+    const std::size_t region = std::size_t(layout.landmarks[landmark].region - 1);
+    const std::string name = landmark_name(layout, landmark);
+    const RegionReference& reference = table.reference[region];
+    const auto own = std::find_if(reference.begin(), reference.end(), [&](const ReferencePoint& p) { return p.name == name; });
+    Vec2 d;
+    if (own != reference.end()) {
+      d = table.regions[region].displacement(own->position);
+    } else {
+      if (!at_mean) at_mean = fdt_landmark_displacements(table, discriminant.neutral, layout);
+      d = (*at_mean)[landmark].value_or(Vec2{});
+    }
     x[Eigen::Index(2 * k)] = discriminant.weights[k] * d.x;
     x[Eigen::Index(2 * k + 1)] = discriminant.weights[k] * d.y;
   }
   return x;
+}
+
+// |x - s m| / |x| at the best s >= 0; 1 for x = 0.
+double unexplained_share(const Eigen::VectorXd& x, const Eigen::Ref<const Eigen::VectorXd>& mean) {
+  const double xx = x.squaredNorm(), mm = mean.squaredNorm();
+  if (!(xx > 0)) return 1;
+  const double scale = mm > 0 ? std::max(0.0, x.dot(mean) / mm) : 0.0;
+  return (x - scale * mean).norm() / std::sqrt(xx);
 }
 
 // A label (free text) as an XML attribute value.
@@ -76,9 +99,15 @@ ExpressionDiscriminant train_expression_discriminant(std::span<const LabelledPai
     Eigen::MatrixXd x(d, Eigen::Index(members.size()));
     for (std::size_t m = 0; m < members.size(); ++m) x.col(Eigen::Index(m)) = features_of(discriminant, layout, tables[members[m]]);
     const Eigen::VectorXd mean = x.rowwise().mean();
-    for (Eigen::Index m = 0; m < x.cols(); ++m) centred.col(column++) = x.col(m) - mean;
+    double worst = 0;
+    for (Eigen::Index m = 0; m < x.cols(); ++m) {
+      centred.col(column++) = x.col(m) - mean;
+      worst = std::max(worst, unexplained_share(x.col(m), mean));
+    }
+    discriminant.worst_unexplained.push_back(worst);
     discriminant.labels.push_back(label);
     discriminant.label_pairs.push_back(members.size());
+    discriminant.means.emplace_back(mean.data(), mean.data() + mean.size());
     means.push_back(mean);
   }
   // Ledoit-Wolf: the pooled covariance S (divided by n) shrunk toward nu I, nu = tr(S) / d, by
@@ -128,13 +157,26 @@ std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discri
   return scores;
 }
 
+std::vector<double> discriminant_unexplained(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                             const Fdt& table) {
+  if (discriminant.means.empty()) return {};
+  if (layout.name != discriminant.layout)
+    throw InvalidArgument({}, fmt::format("the discriminant is of layout {}, the input of {}", discriminant.layout, layout.name));
+  const Eigen::VectorXd x = features_of(discriminant, layout, table);
+  std::vector<double> unexplained;
+  for (const std::vector<double>& values : discriminant.means)
+    unexplained.push_back(unexplained_share(x, Eigen::Map<const Eigen::VectorXd>(values.data(), x.size())));
+  return unexplained;
+}
+
 std::string format_discriminant_xml(const ExpressionDiscriminant& discriminant) {
   std::string text = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<!-- Shrinkage linear discriminant over labelled pairs' table motions (fapkit docs/recognition.md).\n"
-      "     Features: each table's displacement of the mean neutral's region landmarks (pupil units), x then y,\n"
-      "     times the landmark's weight. Score of a label: coefficients . features + offset. -->\n"
-      "<discriminant version=\"1\" layout=\"{}\" pairs=\"{}\" shrinkage=\"{}\">\n",
+      "     Features: each table's displacement of the region landmarks where it was fitted (pupil units), x then y,\n"
+      "     times the landmark's weight. Score of a label: coefficients . features + offset; mean: its pairs'\n"
+      "     mean features, worst_unexplained: the most of one of its pairs' motion the mean leaves unexplained. -->\n"
+      "<discriminant version=\"2\" layout=\"{}\" pairs=\"{}\" shrinkage=\"{}\">\n",
       discriminant.layout, discriminant.pairs, discriminant.shrinkage);
   for (std::size_t i = 0; i < discriminant.neutral.points.size(); ++i)
     if (const auto& p = discriminant.neutral.points[i]) {
@@ -145,12 +187,19 @@ std::string format_discriminant_xml(const ExpressionDiscriminant& discriminant) 
       else
         text += fmt::format("  <landmark index=\"{}\" x=\"{}\" y=\"{}\"/>\n", i, p->x, p->y);
     }
+  const auto numbers = [](const std::vector<double>& values) {
+    std::string text;
+    for (std::size_t j = 0; j < values.size(); ++j) text += fmt::format("{}{}", j ? " " : "", values[j]);
+    return text;
+  };
   for (std::size_t k = 0; k < discriminant.labels.size(); ++k) {
-    std::string numbers;
-    for (std::size_t j = 0; j < discriminant.coefficients[k].size(); ++j)
-      numbers += fmt::format("{}{}", j ? " " : "", discriminant.coefficients[k][j]);
-    text += fmt::format("  <label name=\"{}\" pairs=\"{}\" offset=\"{}\">{}</label>\n", attribute_text(discriminant.labels[k]),
-                        discriminant.label_pairs[k], discriminant.offsets[k], numbers);
+    text += fmt::format("  <label name=\"{}\" pairs=\"{}\" offset=\"{}\">\n    <coefficients>{}</coefficients>\n",
+                        attribute_text(discriminant.labels[k]), discriminant.label_pairs[k], discriminant.offsets[k],
+                        numbers(discriminant.coefficients[k]));
+    if (k < discriminant.means.size())
+      text += fmt::format("    <mean worst_unexplained=\"{}\">{}</mean>\n", discriminant.worst_unexplained[k],
+                          numbers(discriminant.means[k]));
+    text += "  </label>\n";
   }
   return text + "</discriminant>\n";
 }
@@ -173,10 +222,7 @@ ExpressionDiscriminant parse_discriminant_xml(std::string_view text, const std::
       discriminant.weights.push_back(xml.number(node, "weight"));
     }
   }
-  for (pugi::xml_node node : root.children("label")) {
-    discriminant.labels.emplace_back(xml.text(node, "name"));
-    discriminant.label_pairs.push_back(std::size_t(xml.integer(node, "pairs")));
-    discriminant.offsets.push_back(xml.number(node, "offset"));
+  const auto numbers_of = [&](pugi::xml_node node) {
     std::vector<double> numbers;
     for (const detail::Token& token : detail::tokenize(node.child_value(), " \t\r\n")) {
       const std::optional<double> value = detail::parse_double(token.text);
@@ -184,10 +230,24 @@ ExpressionDiscriminant parse_discriminant_xml(std::string_view text, const std::
       numbers.push_back(*value);
     }
     if (numbers.size() != 2 * discriminant.landmarks.size())
-      xml.fail(node, fmt::format("{} coefficients, expected {} (2 per weighted landmark)", numbers.size(),
+      xml.fail(node, fmt::format("{} numbers, expected {} (2 per weighted landmark)", numbers.size(),
                                  2 * discriminant.landmarks.size()));
-    discriminant.coefficients.push_back(std::move(numbers));
+    return numbers;
+  };
+  for (pugi::xml_node node : root.children("label")) {
+    discriminant.labels.emplace_back(xml.text(node, "name"));
+    discriminant.label_pairs.push_back(std::size_t(xml.integer(node, "pairs")));
+    discriminant.offsets.push_back(xml.number(node, "offset"));
+    // Version 1 holds the coefficients as the label's text; version 2 in <coefficients>, beside <mean>.
+    const pugi::xml_node coefficients = node.child("coefficients");
+    discriminant.coefficients.push_back(numbers_of(coefficients ? coefficients : node));
+    if (const pugi::xml_node mean = node.child("mean")) {
+      discriminant.means.push_back(numbers_of(mean));
+      discriminant.worst_unexplained.push_back(xml.number(mean, "worst_unexplained"));
+    }
   }
+  if (!discriminant.means.empty() && discriminant.means.size() != discriminant.labels.size())
+    xml.fail(root, "some labels have a <mean> and some do not");
   if (discriminant.labels.empty()) xml.fail(root, "no <label>");
   return discriminant;
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -52,7 +53,19 @@ Classification ExpressionModelClassifier::classify(const LandmarkFrame& neutral,
   }
   Classification result = ranked_classification(std::move(matches), by_tables.motion, tables_.options().classify);
   result.neutral = by_tables.neutral;
-  result.unknown = by_tables.unknown;
+  // Nothing explains the motion when the named label's mean motion leaves more of it unexplained
+  // than the limit does and than any of the label's own training pairs did (noise and people's
+  // variety leave that much); a version 1 discriminant has no means, and the tables decide.
+  const std::vector<double> unexplained = discriminant_unexplained(*model_.discriminant, layout, table);
+  if (unexplained.empty() || result.ranking.empty()) {
+    result.unknown = by_tables.unknown;
+  } else {
+    const auto named = std::size_t(std::find(model_.discriminant->labels.begin(), model_.discriminant->labels.end(),
+                                             result.ranking.front().expression) -
+                                   model_.discriminant->labels.begin());
+    result.unknown = !result.neutral && unexplained[named] > std::max(tables_.options().classify.unknown_above,
+                                                                      model_.discriminant->worst_unexplained[named]);
+  }
   return result;
 }
 

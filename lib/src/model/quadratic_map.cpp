@@ -38,6 +38,10 @@ void require_finite(std::span<const Vec2> points, const char* what) {
 // Spread below this fraction of the points' distance from the origin is rounding noise
 // after centring, so the points count as one.
 constexpr double coincidence_tolerance = 1e-12;
+// A line's points determine its s^2 term when the third singular value of [1 s s^2] is at least
+// this share of the first (s in units of the points' spread along the line): three or more
+// distinct places along it, not two clusters.
+constexpr double line_curvature_tolerance = 1e-2;
 
 struct Frame {
   Vec2 centre;
@@ -283,16 +287,26 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
       model_ = FitModel::line;
       line_direction_ = line.direction;
       line_scale_ = line.along;
-      constexpr int degree = 2;
-      Eigen::MatrixXd basis(static_cast<Eigen::Index>(n), degree + 1);
+      Eigen::MatrixXd basis(static_cast<Eigen::Index>(n), 3);
       for (std::size_t i = 0; i < n; ++i) {
         const double along = dot(line_direction_, sources[i] - frame.centre) / line_scale_;
-        for (int k = 0; k <= degree; ++k) basis(static_cast<Eigen::Index>(i), k) = std::pow(along, k);
+        basis(static_cast<Eigen::Index>(i), 0) = 1, basis(static_cast<Eigen::Index>(i), 1) = along;
+        basis(static_cast<Eigen::Index>(i), 2) = along * along;
       }
-      const Eigen::MatrixXd pseudo_inverse = basis.completeOrthogonalDecomposition().pseudoInverse();
-      line_weights_.assign(n, {0, 0, 0});
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k <= degree; ++k) line_weights_[i][std::size_t(k)] = pseudo_inverse(k, static_cast<Eigen::Index>(i));
+      // Points in two clusters along the line (two brow ends) leave the s^2 term undetermined;
+      // it would take huge, cancelling coefficients. The line is then fitted to first order.
+      const Eigen::JacobiSVD<Eigen::MatrixXd> spread(basis);
+      const bool curved = spread.singularValues()(2) > line_curvature_tolerance * spread.singularValues()(0);
+      const auto weights_of = [&](int degree) {
+        const Eigen::MatrixXd pseudo_inverse =
+            basis.leftCols(degree + 1).completeOrthogonalDecomposition().pseudoInverse();
+        std::vector<std::array<double, 3>> weights(n, {0, 0, 0});
+        for (std::size_t i = 0; i < n; ++i)
+          for (int k = 0; k <= degree; ++k) weights[i][std::size_t(k)] = pseudo_inverse(k, static_cast<Eigen::Index>(i));
+        return weights;
+      };
+      line_linear_weights_ = weights_of(1);
+      line_weights_ = curved ? weights_of(2) : line_linear_weights_;
       return;
     }
   }
@@ -421,8 +435,8 @@ QuadraticFitter::Solution QuadraticFitter::solve_regularised(std::span<const Vec
   solution.map = solution.ridge > 0 ? damped(targets, solution.ridge) : least_squares(targets);
   if (!min_jacobian_ || sources_.size() < 2 || min_jacobian(solution.map, hull_).value >= *min_jacobian_)
     return solution;
-  if (!scaled_monomials_.empty()) {
-    const Solution lifted = lift_by_damping(targets, solution);
+  if (model_ == FitModel::line || !scaled_monomials_.empty()) {
+    const Solution lifted = model_ == FitModel::line ? lift_line(targets, solution) : lift_by_damping(targets, solution);
     if (lifted.damping > 0) return lifted;
   }
   return unfold_linear_part(targets, solution);
@@ -454,8 +468,11 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
 
 QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Vec2> targets, Solution start) const {
   const double bound = *min_jacobian_;
-  // The affine limit of the fit (second-order terms dropped): its determinant is constant.
-  QuadraticMap affine = scaled_monomials_.empty() ? start.map : damped(targets, 1e8);
+  // The affine limit of the fit (second-order terms dropped; a line's first-order fit): its
+  // determinant is constant.
+  QuadraticMap affine = model_ == FitModel::line          ? line_fit(targets, line_linear_weights_)
+                        : scaled_monomials_.empty() ? start.map
+                                                    : damped(targets, 1e8);
   affine.a[0] = affine.a[1] = affine.a[2] = affine.b[0] = affine.b[1] = affine.b[2] = 0;
   // The points' least-squares similarity z' = s z + h (complex numbers), about their centroid.
   const double n = static_cast<double>(sources_.size());
@@ -496,6 +513,49 @@ QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Ve
   return start;
 }
 
+QuadraticMap QuadraticFitter::line_fit(std::span<const Vec2> targets,
+                                       const std::vector<std::array<double, 3>>& weights) const {
+  // d(p) = c0 + c1 s + c2 s^2 with s = u . (p - centre) / scale = ux' x + uy' y + s0, expanded.
+  std::array<Vec2, 3> c{};
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    const Vec2 d = targets[i] - sources_[i];
+    for (std::size_t k = 0; k < 3; ++k) c[k] = c[k] + weights[i][k] * d;
+  }
+  const Vec2 u = (1 / line_scale_) * line_direction_;
+  const double s0 = -dot(u, centre_);
+  const auto expand = [&](double c0, double c1, double c2, std::array<double, 6>& out) {
+    out[0] += c2 * u.x * u.x, out[1] += 2 * c2 * u.x * u.y, out[2] += c2 * u.y * u.y;
+    out[3] += c1 * u.x + 2 * c2 * u.x * s0, out[4] += c1 * u.y + 2 * c2 * u.y * s0;
+    out[5] += c0 + c1 * s0 + c2 * s0 * s0;
+  };
+  QuadraticMap map;
+  expand(c[0].x, c[1].x, c[2].x, map.a);
+  expand(c[0].y, c[1].y, c[2].y, map.b);
+  return map;
+}
+
+QuadraticFitter::Solution QuadraticFitter::lift_line(std::span<const Vec2> targets, Solution start) const {
+  // The line's s^2 term blended toward its first-order fit, by the least share (to 0.1%) that
+  // keeps the bound; where the first-order fit folds too, start comes back as it was.
+  const double bound = *min_jacobian_;
+  const QuadraticMap curved = start.map, straight = line_fit(targets, line_linear_weights_);
+  const auto at = [&](double share) {
+    const auto p = curved.parameters(), q = straight.parameters();
+    std::array<double, quadratic_parameter_count> blended;
+    for (std::size_t k = 0; k < blended.size(); ++k) blended[k] = p[k] + share * (q[k] - p[k]);
+    return QuadraticMap::from_parameters(blended);
+  };
+  if (min_jacobian(straight, hull_).value < bound) return start;
+  double low = 0, high = 1;
+  while (high - low > 1e-3) {
+    const double middle = 0.5 * (low + high);
+    (min_jacobian(at(middle), hull_).value >= bound ? high : low) = middle;
+  }
+  start.map = at(high);
+  start.damping = high;
+  return start;
+}
+
 QuadraticMap QuadraticFitter::solve(std::span<const Vec2> targets) const { return solve_regularised(targets).map; }
 
 QuadraticMap QuadraticFitter::least_squares(std::span<const Vec2> targets) const {
@@ -512,24 +572,7 @@ QuadraticMap QuadraticFitter::least_squares(std::span<const Vec2> targets) const
     map.b[3] = gy, map.b[4] = 1 + gx, map.b[5] = d0.y - (gy * z0.x + gx * z0.y);
     return map;
   }
-  if (model_ == FitModel::line) {
-    // d(p) = c0 + c1 s + c2 s^2 with s = u . (p - centre) / scale = ux' x + uy' y + s0, expanded.
-    std::array<Vec2, 3> c{};
-    for (std::size_t i = 0; i < sources_.size(); ++i) {
-      const Vec2 d = targets[i] - sources_[i];
-      for (std::size_t k = 0; k < 3; ++k) c[k] = c[k] + line_weights_[i][k] * d;
-    }
-    const Vec2 u = (1 / line_scale_) * line_direction_;
-    const double s0 = -dot(u, centre_);
-    const auto expand = [&](double c0, double c1, double c2, std::array<double, 6>& out) {
-      out[0] += c2 * u.x * u.x, out[1] += 2 * c2 * u.x * u.y, out[2] += c2 * u.y * u.y;
-      out[3] += c1 * u.x + 2 * c2 * u.x * s0, out[4] += c1 * u.y + 2 * c2 * u.y * s0;
-      out[5] += c0 + c1 * s0 + c2 * s0 * s0;
-    };
-    expand(c[0].x, c[1].x, c[2].x, map.a);
-    expand(c[0].y, c[1].y, c[2].y, map.b);
-    return map;
-  }
+  if (model_ == FitModel::line) return line_fit(targets, line_weights_);
   for (std::size_t i = 0; i < weights_.size(); ++i) {
     const Vec2 d = targets[i] - sources_[i];
     for (int k = 0; k < 6; ++k) {

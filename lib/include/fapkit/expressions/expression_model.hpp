@@ -3,8 +3,8 @@
 // +- std table per label (expression_training.hpp) and a discriminant over the pairs' table
 // motions (expression_discriminant.hpp), in a folder: the tables as .fdt files, the
 // discriminant as discriminant.xml. A landmark pair or a table is named by the discriminant;
-// the tables say how much of the motion they explain (distance, intensity), and where none
-// explains it (the nearest distance above the limit) the answer is unknown, as without a model.
+// the tables give the intensity, and where the named label's mean motion explains less of the
+// pair's than the limit and than it did of each of its own training pairs, the answer is unknown.
 #include <optional>
 #include <span>
 #include <string>
@@ -42,8 +42,10 @@ class ExpressionModelClassifier {
   ExpressionModelClassifier(ExpressionModel model, PairClassifyOptions options = {}, LandmarkFitOptions fit = {});
 
   // With a discriminant: the ranking is by its posterior, each match's distance 1 - posterior
-  // and intensity the label's table's fitted one (PairClassifier); neutral and unknown are the
-  // tables' (PairClassifier). Without: PairClassifier's answer. Throws as PairClassifier, and
+  // and intensity the label's table's fitted one (PairClassifier); neutral is the tables'
+  // (PairClassifier), unknown the named label's discriminant_unexplained above both
+  // ClassifyOptions::unknown_above and the label's worst_unexplained (the tables' verdict for a
+  // version 1 discriminant, which has no means). Without: PairClassifier's answer. Throws as PairClassifier, and
   // InvalidArgument for a pair of another layout than the discriminant's.
   Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) const;
 

@@ -118,7 +118,8 @@ struct FitResult {
   // The ridge cross-validation chose, relative to the design's mean squared monomial (0: none
   // or plain least squares).
   double ridge = 0;
-  // The damping min_jacobian called for beyond the ridge, relative likewise (0: none).
+  // The damping min_jacobian called for beyond the ridge, relative likewise (0: none); for the
+  // line model, the share (0..1] of the way from its quadratic to its first-order fit.
   double damping = 0;
   // The share of the linear part min_jacobian moved toward the similarity or the identity,
   // where damping could not keep the bound (0: none).
@@ -164,6 +165,10 @@ class QuadraticFitter {
   Solution solve_regularised(std::span<const Vec2> targets) const;
   // Lifts a fit that folds to the bound by more damping (from `ridge` on).
   Solution lift_by_damping(std::span<const Vec2> targets, Solution start) const;
+  // A line model's map from per-point coefficient weights (line_weights_ or line_linear_weights_).
+  QuadraticMap line_fit(std::span<const Vec2> targets, const std::vector<std::array<double, 3>>& weights) const;
+  // Lifts a line fit that folds to the bound by blending it toward the line's first-order fit.
+  Solution lift_line(std::span<const Vec2> targets, Solution start) const;
   // Blends the linear part toward the points' similarity (or the identity) until the bound holds.
   Solution unfold_linear_part(std::span<const Vec2> targets, Solution start) const;
 
@@ -185,7 +190,7 @@ class QuadraticFitter {
   // in the coefficients of d = c0 + c1 s + c2 s^2.
   Vec2 line_direction_;
   double line_scale_ = 1;
-  std::vector<std::array<double, 3>> line_weights_;
+  std::vector<std::array<double, 3>> line_weights_, line_linear_weights_;
   // weights_[i][k]: the share of point i's displacement in coefficient k of P - P_identity
   // (the same for x and y). Unused by the similarity model, which mixes x and y.
   std::vector<std::array<double, 6>> weights_;
