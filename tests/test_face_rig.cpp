@@ -5,6 +5,8 @@
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/model/region_transfer.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -105,4 +107,38 @@ TEST_CASE("a table moves each region's owned points by that region's map, and on
                                                                 0.1 * rig.pupils().scale()));
   CHECK(face.points[std::size_t(corner)]->z == default_face().points[std::size_t(corner)]->z);
   CHECK(deformed_face(rig, Fdt{}).points == default_face().points);
+}
+
+TEST_CASE("a table fitted on the rig's own face moves its points as the general alignment does") {
+  // Tables of FAP frames on this rig carry the rig's own points as their reference; RigMotion
+  // places them without aligning anything, remembering each region's hull by the points seen.
+  const FaceRig& rig = default_rig();
+  const FapToFdtConverter to_fdt(rig);
+  FapFrame partial;  // some regions see only some of their points
+  partial.set(4, 120), partial.set(8, -80), partial.set(12, 60), partial.set(19, 300), partial.set(31, 150);
+  FapFrame full;
+  for (int fap = 3; fap <= fap_count; ++fap) full.set(fap, 40.0 * ((fap * 7) % 11 - 5));
+  for (const FapFrame& frame : {partial, full}) {
+    const Fdt table = to_fdt.convert(frame).table;
+    REQUIRE(has_reference(table));
+    const TableTransfer general = transfer_table(table, place_table(table.reference, rig.named_points()));
+    const RigMotion motion(rig, table);
+    for (int region = 1; region <= region_count; ++region)
+      for (int point : rig.owned(region)) {
+        CAPTURE(point);
+        const Vec2 expected = general.regions[std::size_t(region - 1)].displacement(rig.neutral(point));
+        CHECK(norm(motion(point) - expected) < 1e-9);
+      }
+    // Twice: the second time from the remembered hulls.
+    const RigMotion again(rig, table);
+    for (int point : rig.owned(8)) CHECK(again(point) == motion(point));
+  }
+  // A table whose reference is not the rig's points (moved a little) takes the general path.
+  Fdt moved = to_fdt.convert(full).table;
+  for (auto& region : moved.reference)
+    for (ReferencePoint& point : region) point.position = point.position + Vec2{0.01, 0};
+  const TableTransfer general = transfer_table(moved, place_table(moved.reference, rig.named_points()));
+  const RigMotion motion(rig, moved);
+  for (int point : rig.owned(8))
+    CHECK(norm(motion(point) - general.regions[7].displacement(rig.neutral(point))) < 1e-12);
 }

@@ -3,7 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <unordered_map>
+
+#include "fapkit/model/fold.hpp"
 
 namespace fapkit {
 namespace {
@@ -88,6 +93,55 @@ const FaceRig& default_rig() {
 
 namespace {
 
+// A table fitted on the rig's own face (a FAP frame's or a stream's, on this rig) has reference
+// points that are the rig's points of the same names, exactly where they are: its regions need
+// no alignment, only the hull of the points each saw. That hull depends on which of the region's
+// points they were, so it is remembered per thread by region and that set (a stream's tables
+// have a few masks between them). Empty for any other table.
+std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fdt& table) {
+  const auto& named = rig.named_points();
+  std::array<std::uint64_t, fdt_region_count> seen{};
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    const std::vector<NamedPoint>& points = named[k];
+    if (table.reference[k].size() > points.size() || points.size() > 64) return std::nullopt;
+    std::size_t next = 0;
+    for (const ReferencePoint& reference : table.reference[k]) {
+      // The reference lists its points in the rig's order, as the converter fits them; any
+      // other order is looked up from the start.
+      std::size_t j = next;
+      while (j < points.size() && points[j].name != reference.name) ++j;
+      if (j == points.size())
+        for (j = 0; j < points.size() && points[j].name != reference.name;) ++j;
+      if (j == points.size() || !(points[j].position == reference.position)) return std::nullopt;
+      seen[k] |= std::uint64_t{1} << j;
+      next = j + 1;
+    }
+  }
+  struct Hulls {
+    FaceRig rig;
+    std::array<std::unordered_map<std::uint64_t, std::shared_ptr<const RegionPlacement>>, fdt_region_count> by_points;
+  };
+  thread_local std::optional<Hulls> hulls;
+  if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}};
+  constexpr std::size_t most_remembered = 4096;  // per region; a stream has far fewer masks
+  TablePlacement placement;
+  for (std::size_t k = 0; k < placement.size(); ++k) {
+    if (table.reference[k].empty()) continue;
+    auto& remembered = hulls->by_points[k];
+    if (remembered.size() >= most_remembered) remembered.clear();
+    std::shared_ptr<const RegionPlacement>& region = remembered[seen[k]];
+    if (!region) {
+      std::vector<Vec2> positions;
+      for (const ReferencePoint& reference : table.reference[k]) positions.push_back(reference.position);
+      RegionPlacement own;
+      own.hull = convex_hull(positions);
+      region = std::make_shared<const RegionPlacement>(std::move(own));
+    }
+    placement[k] = region;
+  }
+  return placement;
+}
+
 // The placement of a table's reference on a rig, remembered per thread for the last reference
 // seen: the tables of one track or one stream's mask share their reference, so a stream of them
 // pays for the alignment once.
@@ -105,8 +159,17 @@ const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
 
 }  // namespace
 
-RigMotion::RigMotion(const FaceRig& rig, const Fdt& table)
-    : rig_(rig), transfer_(has_reference(table) ? transfer_table(table, placement_on(rig, table)) : transfer_table(table, TablePlacement{})) {}
+namespace {
+
+TableTransfer rig_transfer(const FaceRig& rig, const Fdt& table) {
+  if (!has_reference(table)) return transfer_table(table, TablePlacement{});
+  if (const std::optional<TablePlacement> own = placement_on_own_face(rig, table)) return transfer_table(table, *own);
+  return transfer_table(table, placement_on(rig, table));
+}
+
+}  // namespace
+
+RigMotion::RigMotion(const FaceRig& rig, const Fdt& table) : rig_(rig), transfer_(rig_transfer(rig, table)) {}
 
 Vec2 RigMotion::operator()(int point) const {
   const int region = rig_.regions().owner(point);
