@@ -3,10 +3,11 @@
 
     python3 examples/openface_to_fap.py TRACK.csv OUT.fap [PLOT.png]
 
-Reads the tracked landmarks with fapkit (rows where tracking failed are skipped and counted),
-takes the first frame as the neutral face, turns every frame into the FDT of neutral -> frame
-and that into FAP values on the default face (the paper's expression transfer), writes the
-stream and plots the lip-corner, jaw and brow FAPs over time.
+Turns the track into a FAP stream as `fapkit track2fap --neutral-frame 0` does (rows where
+tracking failed are skipped; the first usable frame is the neutral face; every frame becomes
+the FDT of neutral -> frame and that FAP values on the default face, the paper's expression
+transfer, with the head rotations), writes the stream and plots the lip-corner, jaw and brow
+FAPs over time.
 """
 import sys
 
@@ -23,14 +24,13 @@ PLOTTED = {3: "open_jaw", 12: "raise_l_cornerlip", 13: "raise_r_cornerlip", 31: 
 
 
 def main(track_path, fap_path, plot_path=None):
-    track = fapkit.read_landmark_track(track_path)
-    values, mask = fapkit.track_to_fap(track, neutral_index=0)
-    values = np.round(values)
-    fapkit.write_fap(fap_path, values, np.tile(mask, (len(values), 1)), fps=track.fps, name="openface")
-    print(f"{track_path}: {len(values)} frames ({track.skipped} rows skipped) at {track.fps:g} fps"
-          f"{' (' + track.fps_note + ')' if track.fps_note else ''} -> {fap_path}, {int(mask.sum())} FAPs")
+    stream = fapkit.track_to_fap(track_path, neutral_index=0)
+    values = stream.values
+    fapkit.write_fap(fap_path, values, stream.mask, fps=stream.fps, name="openface")
+    print(f"{track_path}: {len(values)} frames at {stream.fps:g} fps -> {fap_path}, "
+          f"{int(stream.mask.any(axis=0).sum())} FAPs")
     if plot_path:
-        seconds = np.arange(len(values)) / track.fps
+        seconds = np.arange(len(values)) / stream.fps
         figure, axes = plt.subplots(figsize=(8, 4), dpi=100)
         for fap, name in PLOTTED.items():
             axes.plot(seconds, values[:, fap - 1], label=f"{fap} {name}")

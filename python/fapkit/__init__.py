@@ -505,14 +505,30 @@ def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = 
     return _fapkit._detect_landmarks(pixels, all_faces, _model(model))
 
 
-def track_to_fap(track, neutral_index: int = 0, layout: Optional[str] = None,
-                 face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
-    """A track (frames, n, 2) in fapkit's frame, or a LandmarkTrack, to FAP values on a face:
-    per frame the FDT of neutral -> frame on the tracked subject, applied to the target face
-    (the paper's expression transfer). Returns values (frames, 68), unrounded (negative values of
-    unidirectional FAPs at 0), and the mask (68,)."""
+def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[str] = None,
+                 face: Union[PathLike, Face, Rig] = "default", direct: bool = False, fps: Optional[float] = None,
+                 model: Optional[PathLike] = None) -> FapStream:
+    """A tracked landmark sequence to a FAP stream on a face, by the library's one track -> FAP
+    pipeline (``fapkit track2fap``): per frame the FDT of neutral -> frame on the tracked subject
+    applied to the target face (the paper's expression transfer; ``direct``: straight from the
+    subject's feature points in its own FAPU), only the FAPs whose feature point the layout
+    observes, head rotations (48-50) where the track has them, eye rotations (23-26) where it has
+    gaze, values rounded and limited to each FAP's range.
+
+    track: a file path (read as the command reads it: the same values; ``neutral_index`` None
+    lets fapkit choose the least deformed of the first seconds, ``fps`` None takes the
+    timestamps'), a :class:`LandmarkTrack` (its points and head rotations) or an array
+    (frames, n, 2) in fapkit's frame (``neutral_index`` None: frame 0; ``fps`` None: the
+    track's, else 30)."""
+    rig = _rig_for(face)._rig
+    if isinstance(track, (str, os.PathLike)):
+        return _stream_of(rig.track_file_to_fap(_path(track), neutral_index, layout, direct, fps, _model(model)))
+    head = track.head_rotation if isinstance(track, LandmarkTrack) else None
+    rate = fps if fps is not None else (track.fps if isinstance(track, LandmarkTrack) else 30.0)
     points = track.points if isinstance(track, LandmarkTrack) else track
-    return _rig_for(face)._rig.track_to_fap(np.asarray(points, dtype=np.float64), neutral_index, layout)
+    return _stream_of(rig.track_to_fap(np.asarray(points, dtype=np.float64),
+                                       None if head is None else np.asarray(head, dtype=np.float64),
+                                       neutral_index or 0, layout, direct, rate))
 
 
 # --- expressions ---

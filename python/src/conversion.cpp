@@ -17,6 +17,8 @@
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/landmarks/track_to_fap.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -136,13 +138,41 @@ class Rig {
     return result;
   }
 
-  // A track (frames, n, 2) in fapkit's frame: per frame the FDT of neutral -> frame on the
-  // tracked subject, as FAP values on this rig's face (expression transfer), negative values
-  // of unidirectional FAPs at 0. Returns (values (frames, 68), mask (68,)).
-  py::tuple track_to_fap(const ValueArray& track, std::size_t neutral_index, const std::optional<std::string>& layout) {
+  // A track file through the library's track -> FAP pipeline (TrackFapSource), as fapkit
+  // track2fap reads it: the same neutral choice, layout, rate and frames.
+  py::dict track_file_to_fap(const std::string& path, std::optional<std::size_t> neutral_frame,
+                             const std::optional<std::string>& layout, bool direct, std::optional<double> fps,
+                             const std::string& model) const {
+    Warnings warnings;
+    FapStream stream;
+    {
+      py::gil_scoped_release released;
+      TrackFapOptions options;
+      options.source.input.read.warnings = warnings.sink();
+      options.source.input.layout = layout;
+      options.source.input.regions = rig_.regions();
+      FaceTrackerOptions tracker;  // images and videos: the built-in face tracker finds the landmarks
+      tracker.model = model;
+      options.source.input.read.detector = face_tracker_detector(tracker);
+      options.source.neutral_frame = neutral_frame;
+      options.source.fps = fps;
+      options.route = direct ? TrackRoute::direct : TrackRoute::transfer;
+      TrackFapSource source(path, rig_, options);
+      stream = drained(source, source.header());
+    }
+    warnings.emit();
+    return stream_to_python(stream);
+  }
+
+  // A track (frames, n, 2) in fapkit's frame with its head rotations (frames, 3: pitch, yaw,
+  // roll in radians, NaN where unknown) or None, through the same pipeline.
+  py::dict track_to_fap(const ValueArray& track, const std::optional<ValueArray>& head, std::size_t neutral_index,
+                        const std::optional<std::string>& layout, bool direct, double fps) const {
     if (track.ndim() != 3 || track.shape(2) != 2)
       throw InvalidArgument({}, "a track must be an array of frames x points x 2");
     const py::ssize_t frames = track.shape(0), count = track.shape(1);
+    if (head && (head->ndim() != 2 || head->shape(0) != frames || head->shape(1) != 3))
+      throw InvalidArgument({}, "head rotations must be an array of frames x 3");
     if (neutral_index >= std::size_t(frames)) throw InvalidArgument({}, "the neutral frame is past the track's end");
     auto frame_at = [&](py::ssize_t i) {
       LandmarkFrame frame;
@@ -154,24 +184,30 @@ class Rig {
           frame.points.emplace_back();
         else
           frame.points.push_back(Vec2{row[2 * k], row[2 * k + 1]});
+      if (const double* pose = head ? head->data() + i * 3 : nullptr;
+          pose && !std::isnan(pose[0]) && !std::isnan(pose[1]) && !std::isnan(pose[2]))
+        frame.head = HeadRotation{pose[0], pose[1], pose[2]};
       return frame;
     };
-    std::vector<double> values(std::size_t(frames) * fap_count);
-    FapFrame mask_frame;
+    FapStream stream;
     {
       py::gil_scoped_release released;
       const LandmarkFrame neutral = frame_at(py::ssize_t(neutral_index));
-      const LandmarkFdtFitter fitter(neutral, resolve_layout(layout, LandmarkFormat::xy, neutral));
-      const FdtToFapConverter to_fap(rig_);
-      for (py::ssize_t i = 0; i < frames; ++i) {
-        const FapFrame faps = to_fap.convert(fitter.fit_table(frame_at(i)));
-        for (int fap = 1; fap <= fap_count; ++fap)
-          values[std::size_t(i * fap_count + fap - 1)] = realisable_value(fap, faps.value(fap));
-        mask_frame = faps;
-      }
+      py::ssize_t next = 0;
+      TrackFapSource source(
+          [&](LandmarkFrame& frame) {
+            if (next == frames) return false;
+            frame = frame_at(next++);
+            return true;
+          },
+          neutral, resolve_layout(layout, LandmarkFormat::xy, neutral), rig_,
+          direct ? TrackRoute::direct : TrackRoute::transfer);
+      FapHeader header;
+      header.present = true;
+      header.fps = fps;
+      stream = drained(source, header);
     }
-    const py::tuple last = frame_arrays(mask_frame);  // the mask is the same in every frame
-    return py::make_tuple(owned_array(std::move(values), {frames, py::ssize_t(fap_count)}), last[1]);
+    return stream_to_python(stream);
   }
 
   py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only, const ReferenceList& reference_a,
@@ -233,6 +269,14 @@ class Rig {
   }
 
 
+  static FapStream drained(TrackFapSource& source, FapHeader header) {
+    FapStream stream;
+    stream.header = std::move(header);
+    FapFrame frame;
+    while (source.next(frame)) stream.frames.push_back(frame);
+    return stream;
+  }
+
   static py::tuple frame_arrays(const FapFrame& frame) {
     std::vector<double> values(static_cast<std::size_t>(fap_count));
     py::array_t<bool> mask(static_cast<py::ssize_t>(fap_count));
@@ -265,7 +309,10 @@ void bind_conversion(py::module_& module) {
            py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("reference") = py::none())
       .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
            py::arg("shared_points"), py::arg("min_jacobian") = py::none())
-      .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("neutral_index"), py::arg("layout"))
+      .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("head"), py::arg("neutral_index"),
+           py::arg("layout"), py::arg("direct"), py::arg("fps"))
+      .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("neutral_frame"), py::arg("layout"),
+           py::arg("direct"), py::arg("fps"), py::arg("model"))
       .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"),
            py::arg("reference_a") = py::none(), py::arg("reference_b") = py::none())
       .def("info", &Rig::info)

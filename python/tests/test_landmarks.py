@@ -124,3 +124,62 @@ def test_track_video_gives_the_track_readers_arrays(corpus):
     raw = fapkit.track_video(corpus / "video" / "single_face.mp4", smooth=False, every=1)
     assert raw.points.shape == track.points.shape
     assert not np.allclose(raw.points, track.points)
+
+
+def _track2fap(tmp_path, track, *args):
+    out = tmp_path / "cli.fap"
+    cli = run_fapkit("track2fap", track, "-o", out, *args)
+    assert cli.returncode == 0, cli.stderr
+    return fapkit.read_fap(out)
+
+
+def _same_stream(python, cli):
+    assert python.values.shape == cli.values.shape
+    np.testing.assert_array_equal(python.mask, cli.mask)
+    np.testing.assert_array_equal(python.values, cli.values)
+    np.testing.assert_array_equal(python.frame_numbers, cli.frame_numbers)
+    assert python.fps == cli.fps
+
+
+def test_track_to_fap_of_the_corpus_openface_track_is_what_track2fap_writes(tmp_path, corpus):
+    track = corpus / "landmarks" / "py-feat" / "feat" / "tests" / "data" / "OpenFace_Test.csv"
+    for route in ((), ("--direct",)):
+        python = fapkit.track_to_fap(track, direct=bool(route))
+        _same_stream(python, _track2fap(tmp_path, track, *route))
+        # The library's pipeline: only observed FAPs (no cheek centres 5.1 / 5.2: FAPs 39, 40),
+        # the head rotations, every value inside its FAP's range.
+        used = python.mask.any(axis=0)
+        assert not used[38] and not used[39]
+        assert used[47] and used[48] and used[49]
+    assert fapkit.validate(tmp_path / "cli.fap").valid(strict=True)
+
+
+def _synthetic_track():
+    """The built-in face's feature points widening the mouth and raising the brows over 20
+    frames, in fapkit's frame (the fp layout)."""
+    rest = fapkit.load_face().points[:, :2]
+    ids = fapkit.FEATURE_POINT_IDS
+    moved = {"8.3": (4, 2), "8.4": (-4, 2), "4.1": (0, 3), "4.2": (0, 3), "2.1": (0, -6)}
+    frames = []
+    for i in range(20):
+        w = np.sin(np.pi * i / 19)
+        points = rest.copy()
+        for name, (dx, dy) in moved.items():
+            points[ids.index(name)] += w * np.array([dx, dy])
+        frames.append(points)
+    return np.array(frames)
+
+
+def test_track_to_fap_of_arrays_and_of_their_file_is_what_track2fap_writes(tmp_path):
+    track = _synthetic_track()
+    ids = fapkit.FEATURE_POINT_IDS
+    rows = ["frame,fp,x,y"] + [f"{i},{ids[k]},{x!r},{y!r}" for i, points in enumerate(track)
+                               for k, (x, y) in enumerate(points) if not np.isnan(x)]
+    csv = tmp_path / "synthetic.csv"
+    csv.write_text("\n".join(rows) + "\n")
+    cli = _track2fap(tmp_path, csv, "--neutral-frame", "0", "--fps", "25")
+    _same_stream(fapkit.track_to_fap(csv, neutral_index=0, fps=25), cli)
+    _same_stream(fapkit.track_to_fap(track, neutral_index=0, fps=25, layout="fp"), cli)
+    # The values move: the jaw opens, the lip corners stretch, and are whole numbers.
+    assert np.abs(cli.fap(3)).max() > 0 and np.abs(cli.fap(53)).max() > 0
+    assert np.array_equal(cli.values, np.round(cli.values))

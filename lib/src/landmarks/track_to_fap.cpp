@@ -83,39 +83,75 @@ void FapValueLimiter::apply(FapFrame& frame) {
   }
 }
 
+struct TrackFapSource::Impl {
+  Impl(LandmarkFrames frames, const LandmarkFrame& neutral, const LandmarkLayout& layout, const FaceRig& target,
+       TrackRoute route, LandmarkFitOptions fit)
+      : frames(std::move(frames)), converter(neutral, layout, target, route, fit) {}
+
+  std::unique_ptr<TrackSource> track;  // a track file's; null for frames from elsewhere
+  FapHeader header;
+  LandmarkFrames frames;
+  TrackToFap converter;
+  FapValueLimiter limiter;
+  std::optional<FapFrame> last_eyes;
+  long long given = 0;
+  bool head = false, eyes = false;
+};
+
+TrackFapSource::TrackFapSource(const std::string& track, const FaceRig& target, const TrackFapOptions& options) {
+  auto source = std::make_unique<TrackSource>(track, options.source);
+  TrackSource& frames = *source;
+  impl_ = std::make_unique<Impl>([&frames](LandmarkFrame& frame) { return frames.next(frame); },
+                                 source->neutral().frame, source->layout(), target, options.route, options.fit);
+  impl_->header.present = true;
+  impl_->header.name = options.name.empty() ? std::filesystem::path(track).stem().string() : options.name;
+  impl_->header.fps = source->rate().fps;
+  impl_->track = std::move(source);
+}
+
+TrackFapSource::TrackFapSource(LandmarkFrames frames, const LandmarkFrame& neutral, const LandmarkLayout& layout,
+                               const FaceRig& target, TrackRoute route, LandmarkFitOptions fit)
+    : impl_(std::make_unique<Impl>(std::move(frames), neutral, layout, target, route, fit)) {}
+
+TrackFapSource::~TrackFapSource() = default;
+
+bool TrackFapSource::next(FapFrame& faps) {
+  LandmarkFrame frame;
+  if (!impl_->frames(frame)) return false;
+  faps = impl_->converter.convert(frame);
+  // A frame without gaze holds the eyes where they were: players differ on unmasked FAPs.
+  if (faps.has(23) || faps.has(24)) impl_->last_eyes = faps;
+  else if (impl_->last_eyes)
+    for (int fap : {23, 24, 25, 26})
+      if (impl_->last_eyes->has(fap)) faps.set(fap, impl_->last_eyes->value(fap));
+  impl_->head = impl_->head || faps.has(48);
+  impl_->eyes = impl_->eyes || faps.has(23) || faps.has(24);
+  impl_->limiter.apply(faps);
+  faps.number = impl_->given++;
+  return true;
+}
+
+TrackFapSummary TrackFapSource::summary() const {
+  TrackFapSummary summary;
+  if (impl_->track) summary.track = impl_->track->info();
+  summary.in_plane_faps = impl_->converter.in_plane_faps();
+  summary.head = impl_->head;
+  summary.eyes = impl_->eyes;
+  summary.negative = impl_->limiter.negative();
+  summary.beyond = impl_->limiter.beyond();
+  return summary;
+}
+
+FapHeader TrackFapSource::header() const { return impl_->header; }
+
 TrackFapSummary track_to_fap(const std::string& track, const std::string& output, const FaceRig& target,
                              const TrackFapOptions& options) {
-  TrackSource source(track, options.source);
-  const TrackToFap converter(source.neutral().frame, source.layout(), target, options.route, options.fit);
-  TrackFapSummary summary;
-  summary.in_plane_faps = converter.in_plane_faps();
-
-  FapHeader header;
-  header.present = true;
-  header.name = options.name.empty() ? std::filesystem::path(track).stem().string() : options.name;
-  header.fps = source.rate().fps;
-  FapWriter writer(output, header);
-  FapValueLimiter limiter;
-  LandmarkFrame frame;
-  std::optional<FapFrame> last_eyes;
-  while (source.next(frame)) {
-    FapFrame faps = converter.convert(frame);
-    // A frame without gaze holds the eyes where they were: players differ on unmasked FAPs.
-    if (faps.has(23) || faps.has(24)) last_eyes = faps;
-    else if (last_eyes)
-      for (int fap : {23, 24, 25, 26})
-        if (last_eyes->has(fap)) faps.set(fap, last_eyes->value(fap));
-    summary.head = summary.head || faps.has(48);
-    summary.eyes = summary.eyes || faps.has(23) || faps.has(24);
-    limiter.apply(faps);
-    faps.number = static_cast<long long>(source.frames_read() - 1);
-    writer.write(faps);
-  }
+  TrackFapSource source(track, target, options);
+  FapWriter writer(output, source.header());
+  FapFrame faps;
+  while (source.next(faps)) writer.write(faps);
   writer.finish();
-  summary.track = source.info();
-  summary.negative = limiter.negative();
-  summary.beyond = limiter.beyond();
-  return summary;
+  return source.summary();
 }
 
 }  // namespace fapkit

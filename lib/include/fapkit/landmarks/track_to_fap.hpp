@@ -15,6 +15,8 @@
 // head (23-26) where it has gaze; a frame without gaze holds the last eye values. Values are
 // rounded; a unidirectional FAP's negative value becomes 0 and a value beyond a FAP's coding
 // range is clamped to it (counted), so that the stream passes `fapkit validate --strict`.
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,8 +79,38 @@ struct TrackFapSummary {
   long long negative = 0, beyond = 0;  // FapValueLimiter's counts
 };
 
-// Streams the track into a FAP file (frames numbered 0..n-1 at the track's rate), whole or not
-// at all. Throws ParseError, IoError, InvalidArgument as TrackSource and TrackToFap do.
+// The one track -> FAP pipeline, a frame at a time in constant memory: each landmark frame
+// through TrackToFap, the eyes held where a frame has no gaze, FapValueLimiter; frames numbered
+// 0..n-1. fapkit track2fap writes its frames to a file, the Python module fills arrays from it.
+class TrackFapSource {
+ public:
+  // Gives the next landmark frame; false at the end.
+  using LandmarkFrames = std::function<bool(LandmarkFrame&)>;
+
+  // A track file read by TrackSource (its neutral, layout and rate). Throws as TrackSource and
+  // TrackToFap do.
+  TrackFapSource(const std::string& track, const FaceRig& target, const TrackFapOptions& options);
+  // Frames from elsewhere (sets in memory), of one subject whose neutral is given.
+  TrackFapSource(LandmarkFrames frames, const LandmarkFrame& neutral, const LandmarkLayout& layout, const FaceRig& target,
+                 TrackRoute route, LandmarkFitOptions fit = {});
+  ~TrackFapSource();
+  TrackFapSource(const TrackFapSource&) = delete;
+  TrackFapSource& operator=(const TrackFapSource&) = delete;
+
+  // The next frame's FAP values, rounded and limited; false at the end.
+  bool next(FapFrame& frame);
+  // So far: the FAPs, rotations and limiter counts; for a track file its TrackInfo too.
+  TrackFapSummary summary() const;
+  // For a track file: the stream's header (its name or the file's stem, the track's rate).
+  FapHeader header() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Streams the track into a FAP file (TrackFapSource's frames), whole or not at all. Throws
+// ParseError, IoError, InvalidArgument as TrackSource and TrackToFap do.
 TrackFapSummary track_to_fap(const std::string& track, const std::string& output, const FaceRig& target,
                              const TrackFapOptions& options);
 
