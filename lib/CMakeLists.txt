@@ -1,14 +1,27 @@
 file(GLOB_RECURSE FAPKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# Data the library carries (cmake/embed.cmake): the specs/ tables, and the player page's style
+# and script (lib/src/pictures/player/).
 file(GLOB_RECURSE FAPKIT_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.xml ${PROJECT_SOURCE_DIR}/specs/*.fdt)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_specs.cpp)
 add_custom_command(
   OUTPUT ${embedded}
-  COMMAND ${CMAKE_COMMAND} "-DSPECS=${FAPKIT_SPECS}" -DSPECS_DIR=${PROJECT_SOURCE_DIR}/specs -DOUTPUT=${embedded} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${FAPKIT_SPECS}" -DFOLDER=${PROJECT_SOURCE_DIR}/specs -DNAME=spec
+    -DHEADER=faces/embedded_specs.hpp -DLISTING=ON -DOUTPUT=${embedded} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   DEPENDS ${FAPKIT_SPECS} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
   COMMENT "Embedding specs/ into the library"
   VERBATIM)
+set(player_assets_dir ${CMAKE_CURRENT_SOURCE_DIR}/src/pictures/player)
+file(GLOB FAPKIT_PLAYER_ASSETS CONFIGURE_DEPENDS ${player_assets_dir}/*.css ${player_assets_dir}/*.js)
+set(embedded_assets ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets.cpp)
+add_custom_command(
+  OUTPUT ${embedded_assets}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${FAPKIT_PLAYER_ASSETS}" -DFOLDER=${player_assets_dir} -DNAME=asset
+    -DHEADER=pictures/embedded_assets.hpp -DOUTPUT=${embedded_assets} -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${FAPKIT_PLAYER_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding the player's style and script into the library"
+  VERBATIM)
 
-add_library(fapkit ${FAPKIT_SOURCES} ${embedded})
+add_library(fapkit ${FAPKIT_SOURCES} ${embedded} ${embedded_assets})
 add_library(fapkit::fapkit ALIAS fapkit)
 target_include_directories(fapkit
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

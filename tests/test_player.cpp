@@ -67,6 +67,16 @@ TEST_CASE("the player is one self-contained page with its controls") {
   CHECK(std::string(document.select_node("//*[local-name()='title']").node().child_value()).find("two") != std::string::npos);
 }
 
+TEST_CASE("the page carries the player's style and script files byte for byte, embedded at build time") {
+  const std::string html = player_html(default_rig(), two_frames());
+  const std::string style = read_text(source_dir() / "lib/src/pictures/player/player.css");
+  const std::string script = read_text(source_dir() / "lib/src/pictures/player/player.js");
+  REQUIRE(style.find("#face") != std::string::npos);
+  REQUIRE(script.find("\"use strict\";") == 0);
+  CHECK(html.find("<style>\n" + style + "</style>") != std::string::npos);
+  CHECK(html.find("//<![CDATA[\n\n" + script + "\n//]]>") != std::string::npos);
+}
+
 TEST_CASE("the page carries the face, each FAP's steps and the resolved values") {
   const Face& face = default_face();
   const std::string data = embedded_data(parse_page(player_html(default_rig(), two_frames())));
