@@ -3,12 +3,12 @@
 // the others are still reported and no table is written.
 #include <fmt/core.h>
 
-#include <filesystem>
 #include <optional>
 
 #include "batch_run.hpp"
 #include "command.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
+#include "fapkit/model/expression_name.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "model_options.hpp"
@@ -30,10 +30,7 @@ struct Options {
 };
 
 std::string default_expression(const Options& options) {
-  if (!options.expression.empty()) return options.expression;
-  std::filesystem::path first(options.inputs.front());
-  if (!first.has_filename()) first = first.parent_path();  // a folder given as "joy/"
-  return first.stem().string();
+  return options.expression.empty() ? expression_from_file(options.inputs.front()) : options.expression;
 }
 
 // Every frame of one stream as an FDT sequence (fdt_sequence.hpp), in constant memory, fitted

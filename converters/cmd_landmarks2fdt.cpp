@@ -3,10 +3,10 @@
 // several pairs give the mean +- std table. A fit report per region goes to stderr.
 #include <fmt/core.h>
 
-#include <filesystem>
 
 #include "command.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/model/expression_name.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
@@ -40,8 +40,7 @@ int run(const Options& options) {
                                           pair.fdt));
     tables.push_back(pair.fdt.table);
   }
-  const std::string name = options.expression.empty() ? std::filesystem::path(options.inputs[1]).stem().string()
-                                                      : options.expression;
+  const std::string name = options.expression.empty() ? expression_from_file(options.inputs[1]) : options.expression;
   for (Fdt& table : tables) table.expression = name;
   write_fdt(tables.size() == 1 ? tables.front() : mean_fdt(tables), options.output);
   return 0;

@@ -2,11 +2,11 @@
 // tracked landmark sequence, as fap2fdt makes them of FAP streams.
 #include <fmt/core.h>
 
-#include <filesystem>
 
 #include "command.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
+#include "fapkit/model/expression_name.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
 
@@ -43,7 +43,7 @@ int run(const Options& o) {
                   : fmt::format("apex, frame {} (number {})", result.apex, result.apex_number);
     fmt::print(stderr, "{}", fit_report(o.track, which, result.fdt));
   }
-  result.fdt.table.expression = o.expression.empty() ? std::filesystem::path(o.track).stem().string() : o.expression;
+  result.fdt.table.expression = o.expression.empty() ? expression_from_file(o.track) : o.expression;
   write_fdt(result.fdt.table, o.output);
   return 0;
 }

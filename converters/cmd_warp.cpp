@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/model/expression_name.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/pictures/gif.hpp"
 #include "fapkit/pictures/image.hpp"
@@ -68,20 +69,15 @@ int run(const Options& o) {
                                    print_warning, face_tracker_detector(tracker));
   const FaceWarp warp(std::move(image), std::move(face), table, o.warp);
   const FieldCheck& check = warp.check();
-  const std::string expression = table.expression.empty() ? fs::path(o.table).stem().string() : table.expression;
-  const std::string fold_free = std::isinf(check.fold_free_scale)
-                                    ? std::string("at any intensity")
-                                    : fmt::format("up to intensity {:.3g}", check.fold_free_scale * o.warp.intensity);
+  const std::string expression = table.expression.empty() ? expression_from_file(o.table) : table.expression;
   if (!o.quiet)
     fmt::print(stderr,
                "{}: {} at intensity {:g}: largest displacement {:.2f} px; Jacobian determinant >= {:.3f} (at pixel "
                "{:.0f}, {:.0f}); fold-free {}\n",
                o.image, expression, o.warp.intensity, check.max_displacement, check.min_jacobian, check.worst.x,
-               check.worst.y, fold_free);
+               check.worst.y, fold_free_range(check, o.warp.intensity));
   if (check.folds()) {
-    const std::string what = fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}); "
-                                         "this table on this face is fold-free {}",
-                                         check.min_jacobian, check.worst.x, check.worst.y, fold_free);
+    const std::string what = fold_refusal(check, o.warp.intensity);
     if (!o.allow_folds) throw InvalidArgument({o.table}, what + ": lower --intensity, or --allow-folds");
     Warning fold;  // member by member: GCC 12 warns falsely on the aggregate temporary
     fold.code = "W-WARP-FOLD", fold.where.file = o.table, fold.message = what;

@@ -2,10 +2,10 @@
 
 #include <fmt/core.h>
 
-#include <filesystem>
 #include <iterator>
 
 #include "command.hpp"
+#include "fapkit/faces/face_label.hpp"
 
 namespace fapkit::cli {
 
@@ -28,8 +28,7 @@ RegionSet ModelOptions::load_regions() const {
 FaceRig ModelOptions::load_rig() const { return FaceRig(load_face(), load_regions()); }
 
 std::string ModelOptions::describe_face(const Face& loaded) const {
-  if (face == default_face_path) return loaded.name + " (built in)";
-  return fmt::format("{} ({})", loaded.name, std::filesystem::path(face).filename().string());
+  return face_label(loaded.name, face);
 }
 
 void FitCommandOptions::add_to(CLI::App& command) {

@@ -22,11 +22,6 @@ from typing import Iterator, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-FAP_COUNT = 68
-REGION_COUNT = 16
-PARAMETER_NAMES = ("a1", "a2", "a3", "a4", "a5", "a6", "b1", "b2", "b3", "b4", "b5", "b6")
-
-
 class FapkitError(Exception):
     """An error of the fapkit library, with where it happened (file, line and column; 0 = unknown)."""
 
@@ -63,6 +58,10 @@ class FapWarning(UserWarning):
 
 from . import _fapkit  # noqa: E402  (the exceptions above must exist before the module raises them)
 
+FAP_COUNT: int = _fapkit.fap_count
+REGION_COUNT: int = _fapkit.region_count
+PARAMETER_NAMES: Tuple[str, ...] = tuple(_fapkit.parameter_names)
+_TABLE_SHAPE = (REGION_COUNT, len(PARAMETER_NAMES))
 FEATURE_POINT_IDS: Tuple[str, ...] = tuple(_fapkit._feature_point_ids())
 FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
 
@@ -271,10 +270,7 @@ class Fdt:
 
     @staticmethod
     def identity(expression: str = "neutral") -> "Fdt":
-        parameters = np.zeros((REGION_COUNT, 12))
-        parameters[:, 3] = 1  # a4: x' = x
-        parameters[:, 10] = 1  # b5: y' = y
-        return Fdt(parameters, expression=expression)
+        return Fdt(np.tile(np.asarray(_fapkit._identity_map()), (REGION_COUNT, 1)), expression=expression)
 
     def save(self, path: PathLike, format: Optional[str] = None) -> None:
         save_fdt(self, path, format)
@@ -355,9 +351,7 @@ class Rig:
         "plateau" or a frame index. Returns the table and how it was chosen and fitted."""
         choice, index = ("index", int(frame)) if isinstance(frame, int) else (frame, 0)
         data = self._rig.stream_to_fdt(_path(path), choice, index, shared_points, min_jacobian)
-        table = _fdt_of(data.pop("table"))
-        table.expression = os.path.splitext(os.path.basename(_path(path)))[0]
-        return table, data
+        return _fdt_of(data.pop("table")), data
 
     def compare(self, a, b, fap_points_only: bool = False) -> dict:
         """How far apart two tables move this face's owned points (RMS, normalised units), per region."""
@@ -533,7 +527,7 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
 
 # --- expressions ---
 
-EXPRESSIONS: Tuple[str, ...] = ("joy", "sadness", "anger", "fear", "disgust", "surprise")
+EXPRESSIONS: Tuple[str, ...] = tuple(_fapkit.expressions)
 
 
 def expression_library(folder: Optional[PathLike] = None) -> dict:
@@ -613,7 +607,7 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
         (part,) = rig.classify_stream(_path(what), False, folder, threshold, weights, 0)
         return _classification_of(part["classification"], part="plateau", frames=(part["first"], part["last"]),
                                   plateau=part["plateau"])
-    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights,
                                                      _reference(what)))
@@ -698,7 +692,7 @@ def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", 
     rig = _rig_for(face)._rig
     if isinstance(what, (str, os.PathLike)):
         return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
-    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return AuEstimate(**rig.estimate_aus_table(_parameters(what), points, _reference(what)))
     values = np.asarray(what, dtype=np.float64)
@@ -742,7 +736,8 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     positions (x right, y down; any layout of the landmark path, by default from n) or a landmark
     file (.pts, CK+, OpenFace, MediaPipe); table: an :class:`Fdt`, a (16, 12) array or a path.
     Returns the picture (the input's size; twice as wide with ``side_by_side``) and the fold
-    check: min_jacobian, worst (x, y), fold_free_intensity, max_displacement (pixels), folds.
+    check: min_jacobian, worst (x, y), fold_free_intensity, max_displacement (pixels), folds and
+    fold_refusal (why a field that folds is refused, as ``fapkit warp`` says it; empty otherwise).
     A field that folds the image raises InvalidArgument unless ``allow_folds``."""
     pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
     table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
@@ -754,10 +749,7 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side,
                                    _reference(table))
     if check["folds"] and not allow_folds:
-        raise InvalidArgument(
-            f"the field folds the image (Jacobian determinant {check['min_jacobian']:.3f} at pixel "
-            f"{check['worst'][0]:.0f}, {check['worst'][1]:.0f}); fold-free up to intensity "
-            f"{check['fold_free_intensity']:.3g}: lower intensity, or allow_folds=True")
+        raise InvalidArgument(check["fold_refusal"] + ": lower intensity, or allow_folds=True")
     if pixels.ndim == 2 and picture.shape[2] == 1:
         picture = picture[:, :, 0]
     return picture, check
@@ -770,16 +762,13 @@ def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default
     with ``mask``; or, with nothing, the face alone. ``labels`` writes each point's id."""
     prepared = _rig_for(face)
     rig = prepared._rig
-    # The face as fapkit render names it: "(built in)", or the file it came from.
-    if isinstance(face, (str, os.PathLike)):
-        label = prepared.face.name + (" (built in)" if face == "default" else f" ({os.path.basename(_path(face))})")
-    else:
-        label = ""
+    # A face from a file is labelled as fapkit render labels it.
+    label = _fapkit._face_label(prepared.face.name, _path(face)) if isinstance(face, (str, os.PathLike)) else ""
     if isinstance(what, (str, os.PathLike)):
         what = load_fdt(what)
     if what is None:
         return rig.render(None, "", None, None, field, labels, title, label)
-    if isinstance(what, Fdt) or np.shape(what) == (REGION_COUNT, 12):
+    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
         expression = what.expression if isinstance(what, Fdt) else ""
         return rig.render(_parameters(what), expression, None, None, field, labels, title, label, _reference(what))
     values = np.asarray(what, dtype=np.float64)

@@ -18,6 +18,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
+#include "fapkit/model/expression_name.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
 #include "table_data.hpp"
 
@@ -128,6 +129,7 @@ class Rig {
     warnings.emit();
     const py::list report = fit_report_to_python(fdt.report);
     py::dict result;
+    fdt.table.expression = expression_from_file(path);
     result["table"] = fdt_to_python(fdt.table);
     result["frame_index"] = chosen.index;
     result["frame_number"] = chosen.frame.number;

@@ -208,6 +208,8 @@ void bind_expressions(py::module_& module) {
       },
       py::arg("neutral"), py::arg("expressive"), py::arg("folder"), py::arg("model"), py::arg("threshold"));
   module.def("_action_units", &action_unit_codes);
+  // The six basic expressions in FAP 2's numbering, neutral left out.
+  module.attr("expressions") = std::vector<std::string>(mpeg4_expressions.begin() + 1, mpeg4_expressions.end());
   module.def("_expression_library", [](const std::optional<std::string>& folder) {
     const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
     py::list tables;

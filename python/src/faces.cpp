@@ -6,6 +6,7 @@
 #include "bindings.hpp"
 #include "face_data.hpp"
 #include "fapkit/faces/face.hpp"
+#include "fapkit/faces/face_label.hpp"
 
 namespace fapkit::python {
 
@@ -74,6 +75,7 @@ std::vector<std::string> point_ids() {
 void bind_faces(py::module_& module) {
   module.def("_load_face", &load, py::arg("path"));
   module.def("_feature_point_ids", &point_ids);
+  module.def("_face_label", &face_label, py::arg("name"), py::arg("path"));
   module.def("_check_face_points", [](const std::string& name, py::array_t<double> points) {
     return face_to_python(face_from_python(name, points));
   });

@@ -84,7 +84,8 @@ py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmar
                   py::arg("worst") = py::make_tuple(check.worst.x, check.worst.y),
                   py::arg("fold_free_intensity") =
                       std::isinf(check.fold_free_scale) ? infinity : check.fold_free_scale * intensity,
-                  py::arg("max_displacement") = check.max_displacement, py::arg("folds") = check.folds());
+                  py::arg("max_displacement") = check.max_displacement, py::arg("folds") = check.folds(),
+                  py::arg("fold_refusal") = check.folds() ? fold_refusal(check, intensity) : std::string());
   return py::make_tuple(image_to_python(std::move(picture)), report);
 }
 

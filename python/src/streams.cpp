@@ -236,6 +236,7 @@ std::size_t stream_frames(const std::string& path) {
 }  // namespace
 
 void bind_streams(py::module_& module) {
+  module.attr("fap_count") = fap_count;
   module.def("_stream_frames", &stream_frames, py::arg("path"));
   module.def("_read_fap", &read_whole, py::arg("path"), py::arg("unmasked") = py::none());
   py::class_<ChunkReader>(module, "_ChunkReader")

@@ -119,6 +119,14 @@ void bind_tables(py::module_& module) {
     return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), *format_named(format));
   });
   module.def("_fdt_formats", &format_names);
+  module.attr("region_count") = region_count;
+  module.attr("parameter_names") = std::vector<std::string>(quadratic_parameter_names.begin(), quadratic_parameter_names.end());
+  module.def("_identity_map", [] {
+    const QuadraticMap identity = QuadraticMap::identity();
+    std::vector<double> parameters(identity.a.begin(), identity.a.end());
+    parameters.insert(parameters.end(), identity.b.begin(), identity.b.end());
+    return parameters;
+  });
 }
 
 }  // namespace fapkit::python

@@ -118,3 +118,22 @@ def test_the_gallery_example_warps_a_photograph_by_every_expression(tmp_path, ph
     sheet = fapkit.read_image(out)
     panel = (sheet.shape[1] - 6 * 8) / 7
     assert panel == int(panel) and sheet.shape[0] > 0
+
+
+def test_the_fold_refusal_is_the_one_fapkit_warp_gives(tmp_path):
+    with pytest.raises(fapkit.InvalidArgument) as raised:
+        fapkit.warp(FACE, POINTS, SMILE, layout="fp")
+    cli = run_fapkit("warp", FACE, "--landmarks", POINTS, "--layout", "fp", SMILE, "-q", "-o", tmp_path / "out.png")
+    assert cli.returncode == 1
+    # The same words up to the remedy, which names each front end's own switch.
+    reason = str(raised.value).split(": lower intensity")[0]
+    assert reason.startswith("the field folds the image (Jacobian determinant")
+    assert reason + ": lower --intensity, or --allow-folds" in cli.stderr
+
+
+def test_the_built_in_face_is_labelled_as_fapkit_render_labels_it(tmp_path):
+    cli = run_fapkit("render", "default", "-o", tmp_path / "face.svg")
+    assert cli.returncode == 0, cli.stderr
+    label = fapkit.load_face().name + " (built in)"
+    assert label in (tmp_path / "face.svg").read_text()
+    assert label in fapkit.render_svg()

@@ -134,3 +134,27 @@ def test_min_jacobian_damps_a_lip_that_folds_as_fap2fdt_does(tmp_path):
     assert fapkit.stream_to_fdt(stream)[1]["report"][11]["min_jacobian"] < 0.25
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.fap_to_fdt(values, mask, min_jacobian=1.5)
+
+
+def test_the_constants_are_the_library_s():
+    assert fapkit.FAP_COUNT == 68 and fapkit.REGION_COUNT == 16
+    assert fapkit.PARAMETER_NAMES == ("a1", "a2", "a3", "a4", "a5", "a6", "b1", "b2", "b3", "b4", "b5", "b6")
+    # The built-in library holds exactly the expressions named, in FAP 2's order.
+    assert fapkit.EXPRESSIONS == ("joy", "sadness", "anger", "fear", "disgust", "surprise")
+    assert set(fapkit.expression_library()) == set(fapkit.EXPRESSIONS)
+    # The identity moves nothing: x' = x (a4), y' = y (b5).
+    identity = fapkit.Fdt.identity()
+    assert identity.parameters.shape == (16, 12)
+    assert np.count_nonzero(identity.parameters) == 32
+    assert np.all(identity.parameters[:, 3] == 1) and np.all(identity.parameters[:, 10] == 1)
+    values, mask = fapkit.fdt_to_fap(identity)
+    assert mask.any() and np.all(values[mask] == 0)
+
+
+def test_a_stream_s_table_is_named_after_the_file_as_fap2fdt_names_it(tmp_path, corpus_streams):
+    stream = corpus_streams[0]
+    table, _ = fapkit.default_rig().stream_to_fdt(stream)
+    out = tmp_path / "apex.fdt"
+    cli = run_fapkit("fap2fdt", stream, "--apex", "-o", out)
+    assert cli.returncode == 0, cli.stderr
+    assert table.expression == fapkit.load_fdt(out).expression == stream.stem

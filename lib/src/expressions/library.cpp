@@ -8,6 +8,7 @@
 
 #include "faces/embedded_specs.hpp"
 #include "fapkit/core/error.hpp"
+#include "fapkit/model/expression_name.hpp"
 
 namespace fapkit {
 
@@ -62,7 +63,7 @@ ExpressionLibrary load_expression_library(const std::string& folder) {
   std::vector<Fdt> tables;
   for (const fs::path& path : paths) {
     Fdt table = read_fdt(path.string());
-    if (table.expression.empty()) table.expression = path.stem().string();
+    if (table.expression.empty()) table.expression = expression_from_file(path.string());
     tables.push_back(std::move(table));
   }
   if (tables.empty()) throw InvalidArgument({folder}, "the library folder holds no .fdt file");

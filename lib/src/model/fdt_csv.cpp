@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "fapkit/model/expression_name.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
 
@@ -35,11 +36,6 @@ std::vector<Token> split_fields(std::string_view line) {
     start = end + 1;
   }
   return fields;
-}
-
-std::string expression_from_name(const std::string& file) {
-  if (file.empty() || file == "-") return {};
-  return std::filesystem::path(file).stem().string();
 }
 
 FdtParameters row_values(const std::vector<Token>& fields, std::size_t first, const std::vector<std::string>& columns,
@@ -93,7 +89,7 @@ Fdt parse_fdt_csv(std::string_view text, const std::string& file) {
     if (with_std) std_dev = row_values(fields, 1 + quadratic_parameter_count, columns, file, line.number);
     builder.add(*number, parameters, std_dev, {file, line.number, 1});
   }
-  return builder.finish(expression_from_name(file), std::nullopt, {file, lines.back().number});
+  return builder.finish(expression_from_file(file), std::nullopt, {file, lines.back().number});
 }
 
 std::string format_fdt_csv(const Fdt& table) {
