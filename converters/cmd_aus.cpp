@@ -106,10 +106,12 @@ void track_input(const Options& options, const std::string& input, const ActionU
     return;
   }
   const LandmarkLayout layout = TrackSource(input, track.source).layout();
-  TrackFdt result = track_to_fdt(input, TrackFdtChoice::plateau, track);
+  track.choice = FrameChoice::plateau;
+  TrackFdt result = track_to_fdt(input, track);
   result.fdt.table.points = FittedPoints::dense;
-  printer.row(input, std::to_string(result.apex_number),
-              fmt::format("plateau median of frames {}..{} around frame {}", result.first, result.last, result.apex),
+  const PlateauOf<LandmarkFrame>& plateau = *result.chosen.plateau;
+  printer.row(input, std::to_string(plateau.median.number),
+              fmt::format("plateau median of frames {}..{} around frame {}", plateau.first, plateau.last, plateau.apex),
               estimator.estimate(layout_table_motion(estimator.rig(), result.fdt.table, layout)));
 }
 

@@ -1,4 +1,4 @@
-// fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex] [--labels] [--field]: a
+// fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex | --plateau] [--labels] [--field]: a
 // picture of a face, of an FDT on a face (--field: through its dense field), of one frame of a
 // FAP stream on a face, or of a landmark set (one set of a track: --frame N), as SVG.
 #include <fmt/core.h>
@@ -29,7 +29,7 @@ struct RenderCommandOptions {
   ModelOptions model;
   LandmarkOptions landmarks;
   std::optional<std::size_t> frame;
-  bool apex = false, labels = false, field = false;
+  bool apex = false, plateau = false, labels = false, field = false;
 };
 
 // A landmark set: the layout's points, regions and pupils.
@@ -55,8 +55,9 @@ int render(const RenderCommandOptions& o) {
   }
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
   if (family == FileFamily::landmarks) {
-    if (o.apex) {
-      fmt::print(stderr, "fapkit render: --apex is for FAP streams; a landmark track's set is chosen with --frame N\n");
+    if (o.apex || o.plateau) {
+      fmt::print(stderr, "fapkit render: --{} is for FAP streams; a landmark track's set is chosen with --frame N\n",
+                 o.apex ? "apex" : "plateau");
       return 2;
     }
     write_file_atomic(output_path(o), render_landmarks(o, legend));
@@ -72,10 +73,13 @@ int render(const RenderCommandOptions& o) {
       scene = o.field ? fdt_field_scene(rig, table) : fdt_scene(rig, table);
     } else {
       FapReader reader(o.input, {print_warning, default_unmasked_policy});
-      const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), o.apex ? FrameChoice::apex : FrameChoice::index,
-                                              o.frame.value_or(0));
+      const FrameChoice choice = o.plateau ? FrameChoice::plateau : o.apex ? FrameChoice::apex : FrameChoice::index;
+      const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), choice, o.frame.value_or(0));
       legend.frame = fmt::format("{} of {} (number {}){}", chosen.index, chosen.stream_frames, chosen.frame.number,
-                                 o.apex ? ", apex" : "");
+                                 chosen.plateau ? fmt::format(", plateau median of frames {}..{}", chosen.plateau->first,
+                                                              chosen.plateau->last)
+                                 : o.apex       ? std::string(", apex")
+                                                : std::string());
       legend.expression = reader.header().name;
       scene = frame_scene(rig, chosen.frame);
     }
@@ -100,7 +104,9 @@ Action setup_render(CLI::App& command) {
   auto* frame = command.add_option("--frame", options->frame,
                                    "Frame of a FAP stream or set of a landmark track, counted from 0 (default 0)")
                     ->check(CLI::NonNegativeNumber);
-  command.add_flag("--apex", options->apex, "The stream's frame of largest in-plane displacement")->excludes(frame);
+  auto* apex = command.add_flag("--apex", options->apex, "The stream's frame of largest in-plane displacement")->excludes(frame);
+  command.add_flag("--plateau", options->plateau, "The per-FAP median of the stream's frames near the apex")
+      ->excludes(frame, apex);
   command.add_flag("--labels", options->labels, "Write each feature point's id (each landmark's index) beside it");
   command.add_flag("--field", options->field,
                    "An FDT drawn through its dense field: contours and a grid over the face bend smoothly with it");

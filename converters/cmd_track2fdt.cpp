@@ -1,7 +1,6 @@
-// fapkit track2fdt TRACK -o OUT [--all | --apex | --plateau]: Facial Deformation Tables of a
-// tracked landmark sequence, as fap2fdt makes them of FAP streams.
+// fapkit track2fdt TRACK -o OUT [--all | --frame N | --apex | --plateau]: Facial Deformation
+// Tables of a tracked landmark sequence, as fap2fdt makes them of FAP streams.
 #include <fmt/core.h>
-
 
 #include "command.hpp"
 #include "fapkit/core/io.hpp"
@@ -17,7 +16,8 @@ struct Options {
   std::string track, output, expression, regions;
   LandmarkOptions landmarks;
   TrackOptions tracking;
-  bool all = false, apex = false, plateau = false, quiet = false;
+  FrameOptions which;
+  bool all = false, quiet = false;
   unsigned jobs = 0;
 };
 
@@ -34,14 +34,12 @@ int run(const Options& o) {
     if (!o.quiet) print_track(o.track, info, o.tracking.fps.has_value());
     return 0;
   }
-  TrackFdt result = track_to_fdt(o.track, o.plateau ? TrackFdtChoice::plateau : TrackFdtChoice::apex, options);
+  options.choice = o.which.choice();
+  options.index = o.which.index();
+  TrackFdt result = track_to_fdt(o.track, options);
   if (!o.quiet) {
     print_track(o.track, result.track, o.tracking.fps.has_value());
-    const std::string which =
-        o.plateau ? fmt::format("plateau median of frames {}..{} around frame {}{}", result.first, result.last,
-                                result.apex, result.cut ? " (cut at the search window)" : "")
-                  : fmt::format("apex, frame {} (number {})", result.apex, result.apex_number);
-    fmt::print(stderr, "{}", fit_report(o.track, which, result.fdt));
+    fmt::print(stderr, "{}", fit_report(o.track, o.which.describe(result.chosen), result.fdt));
   }
   result.fdt.table.expression = o.expression.empty() ? expression_from_file(o.track) : o.expression;
   write_fdt(result.fdt.table, o.output);
@@ -57,10 +55,7 @@ Action setup(CLI::App& command) {
   command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
       ->capture_default_str()
       ->needs(all);
-  auto* apex = command.add_flag("--apex", options->apex, "The apex: the frame of largest in-plane motion (default)");
-  auto* plateau = command.add_flag("--plateau", options->plateau, "The median of the frames near the apex");
-  all->excludes(apex, plateau);
-  apex->excludes(plateau);
+  for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--expression", options->expression, "Expression name (default: the track's file name)");
   command.add_option("--regions", options->regions, "Regions file (default: the built-in regions)");
   command.add_flag("-q,--quiet", options->quiet, "No report on stderr");

@@ -56,8 +56,14 @@ struct FrameOptions {
   std::vector<CLI::Option*> add_to(CLI::App& command);
   FrameChoice choice() const;
   std::size_t index() const { return frame.value_or(0); }
-  // How the chosen frame is described in reports.
-  std::string describe(const ChosenFrame& chosen) const;
+  // How the chosen frame (of a stream or a track) is described in reports.
+  template <class Frame>
+  std::string describe(const ChosenOf<Frame>& chosen) const {
+    if (!chosen.plateau) return describe_frame(chosen.frame.number);
+    return describe_plateau(chosen.plateau->first, chosen.plateau->last, chosen.frame.number, chosen.plateau->cut);
+  }
+  std::string describe_frame(long long number) const;
+  std::string describe_plateau(std::size_t first, std::size_t last, long long number, bool cut) const;
 };
 
 // The per-region fit report of one table (points, rank, condition, residual, model), as fap2fdt

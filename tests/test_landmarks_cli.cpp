@@ -156,6 +156,25 @@ TEST_CASE("track2fdt: every frame, the apex, the plateau") {
   }
 }
 
+TEST_CASE("track2fdt takes fap2fdt's frame options; the plateau of standard input in one pass") {
+  TempDir dir;
+  CommandResult r = run_fapkit({"track2fdt", sample_track(), "--frame", "75", "-o", (dir / "f.fdt").string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "frame index 75"));
+  r = run_fapkit({"track2fdt", sample_track(), "--frame", "121", "-o", (dir / "past.fdt").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.err, "frame 121 is past the last frame (120)"));
+  CHECK(!fs::exists(dir / "past.fdt"));
+  CHECK(run_fapkit({"track2fdt", sample_track(), "--all", "--frame", "3", "-o", (dir / "x.csv").string()}).exit_code == 2);
+  REQUIRE(run_fapkit({"track2fdt", sample_track(), "--plateau", "-q", "-o", (dir / "file.fdt").string()}).exit_code == 0);
+  const auto quoted = [](const std::string& path) { return "'" + path + "'"; };  // test paths hold no quote
+  const std::string command = quoted(FAPKIT_BIN) + " track2fdt - --plateau -q -o " + quoted((dir / "stdin.fdt").string()) +
+                              " < " + quoted(sample_track());
+  REQUIRE(std::system(command.c_str()) == 0);
+  CHECK(read_fdt((dir / "stdin.fdt").string()).regions == read_fdt((dir / "file.fdt").string()).regions);
+}
+
 TEST_CASE("malformed landmark files through every command: exit 1, file:line, no output file") {
   TempDir dir;
   for (const MalformedLandmarks& bad : malformed_landmark_files()) {

@@ -163,15 +163,18 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
   TempDir dir;
   write_text(dir / "smile.csv", synthetic_track_csv(track, 3));
   TrackFdtOptions options;
-  const TrackFdt apex = track_to_fdt((dir / "smile.csv").string(), TrackFdtChoice::apex, options);
-  const TrackFdt plateau = track_to_fdt((dir / "smile.csv").string(), TrackFdtChoice::plateau, options);
+  const TrackFdt apex = track_to_fdt((dir / "smile.csv").string(), options);
+  options.choice = FrameChoice::plateau;
+  const TrackFdt plateau = track_to_fdt((dir / "smile.csv").string(), options);
   CHECK(apex.track.frames == 121);
   CHECK(apex.track.neutral.index < 45);  // in the rest before the onset
-  CHECK(apex.apex >= 60);
-  CHECK(apex.apex <= 90);  // anywhere in the hold
-  CHECK(plateau.first < plateau.apex);
-  CHECK(plateau.last > plateau.apex);
-  CHECK(!plateau.cut);
+  CHECK(apex.chosen.index >= 60);
+  CHECK(apex.chosen.index <= 90);  // anywhere in the hold
+  CHECK(!apex.chosen.plateau);
+  REQUIRE(plateau.chosen.plateau);
+  CHECK(plateau.chosen.plateau->first < plateau.chosen.index);
+  CHECK(plateau.chosen.plateau->last > plateau.chosen.index);
+  CHECK(!plateau.chosen.plateau->cut);
   // Estimated (corner) pupils: within a few hundredths of Table I on the lips (the cheeks, jaw-line
   // landmarks, are lines: they keep only the motion along them, which test_landmarks_fit checks).
   const LandmarkFdtFitter fitter(frames_of(synthetic_track_csv(track, 3))[0], builtin_layout("ibug68"));
@@ -185,6 +188,40 @@ TEST_CASE("track2fdt: the apex and the plateau of a smile track give Table I's d
         }
       CHECK(worst < 0.06);
     }
+}
+
+TEST_CASE("track2fdt chooses as fap2fdt does: set N by index, the first largest displacement, a plateau cut at its window") {
+  SyntheticTrack track;
+  track.table = &table_one();
+  TempDir dir;
+  const std::string csv = (dir / "smile.csv").string();
+  write_text(csv, synthetic_track_csv(track, 3));
+  const auto frames = frames_of(synthetic_track_csv(track, 3));
+  TrackFdtOptions options;
+  options.choice = FrameChoice::index;
+  options.index = 30;
+  const TrackFdt at = track_to_fdt(csv, options);
+  CHECK(at.chosen.index == 30);
+  CHECK(at.chosen.frame.number == frames[30].number);
+  const LandmarkFdtFitter fitter(at.track.neutral.frame, builtin_layout("ibug68"));
+  CHECK(at.fdt.table == fitter.fit(frames[30]).table);
+  options.index = frames.size();
+  CHECK_THROWS_WITH_AS(track_to_fdt(csv, options), doctest::Contains("is past the last frame"), InvalidArgument);
+
+  options.choice = FrameChoice::apex;
+  std::size_t largest = 0;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    if (fitter.displacement(frames[i]) > fitter.displacement(frames[largest])) largest = i;
+  CHECK(track_to_fdt(csv, options).chosen.index == largest);
+
+  options.choice = FrameChoice::plateau;
+  options.plateau.half_window = 5;  // the hold is 30 frames: the run reaches the window
+  const TrackFdt cut = track_to_fdt(csv, options);
+  REQUIRE(cut.chosen.plateau);
+  CHECK(cut.chosen.plateau->cut);
+  CHECK(cut.chosen.plateau->first + 5 == cut.chosen.index);
+  CHECK(cut.chosen.plateau->last == cut.chosen.index + 5);
+  CHECK(cut.chosen.frame.number == frames[cut.chosen.index].number);  // the median set is numbered as the apex
 }
 
 TEST_CASE("the real OpenFace sequence: a strictly valid stream, both routes, jitter") {

@@ -5,7 +5,9 @@
 #include <set>
 #include <sstream>
 
+#include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/model/normalize.hpp"
 #include "fapkit/pictures/render.hpp"
 #include "support.hpp"
@@ -214,4 +216,18 @@ TEST_CASE("fapkit render: faces, FDTs and frames of streams") {
 
   CHECK(run_fapkit({"render", wave, "--frame", "100", "-o", "-"}).exit_code == 1);
   CHECK(run_fapkit({"render", wave, "--frame", "3", "--apex"}).exit_code == 2);
+}
+
+TEST_CASE("fapkit render --plateau draws the plateau's median frame, as fap2fdt --plateau chooses it") {
+  const std::string wave = (test_data() / "wave.fap").string();
+  const CommandResult result = run_fapkit({"render", wave, "--plateau", "-o", "-"});
+  REQUIRE(result.exit_code == 0);
+  const auto plateau = parse_svg(result.out);
+  CHECK(count_class(plateau, "arrow") > 5);
+  const ChosenFrame chosen = choose_frame(read_fap_file(wave), FapToFdtConverter(default_rig()), FrameChoice::plateau);
+  REQUIRE(chosen.plateau);
+  CHECK(legend_text(plateau).find(fmt::format("plateau median of frames {}..{}", chosen.plateau->first,
+                                              chosen.plateau->last)) != std::string::npos);
+  CHECK(run_fapkit({"render", wave, "--plateau", "--apex"}).exit_code == 2);
+  CHECK(run_fapkit({"render", wave, "--plateau", "--frame", "2"}).exit_code == 2);
 }

@@ -11,16 +11,13 @@ namespace {
 
 using detail::median;
 
-// The per-landmark median of the normalised sets of frames first..last, as a set placed in the
-// neutral's image frame (so that either pupil source normalises it back).
-LandmarkFrame plateau_median(const std::string& track, const TrackFdtOptions& options, const LandmarkFdtFitter& fitter,
-                             std::size_t first, std::size_t last) {
-  TrackSource source(track, options.source);
+// The per-landmark median of the normalised sets of a run, as a set placed in the neutral's
+// image frame (so that either pupil source normalises it back), numbered as the apex.
+LandmarkFrame median_set(const LandmarkFdtFitter& fitter, const std::vector<const LandmarkFrame*>& run,
+                         const LandmarkFrame& apex) {
   std::vector<std::vector<std::optional<Vec2>>> sets;
-  LandmarkFrame frame, apex_frame;
-  for (std::size_t index = 0; index <= last && source.next(frame); ++index)
-    if (index >= first) sets.push_back(fitter.normalised(frame)), apex_frame = frame;
-  LandmarkFrame median_set = apex_frame;
+  for (const LandmarkFrame* frame : run) sets.push_back(fitter.normalised(*frame));
+  LandmarkFrame median_set = apex;
   std::vector<double> xs, ys;
   for (std::size_t i = 0; i < median_set.points.size(); ++i) {
     xs.clear(), ys.clear();
@@ -34,33 +31,21 @@ LandmarkFrame plateau_median(const std::string& track, const TrackFdtOptions& op
 
 }  // namespace
 
-TrackFdt track_to_fdt(const std::string& track, TrackFdtChoice choice, const TrackFdtOptions& options) {
-  if (choice == TrackFdtChoice::plateau && track == "-")
-    throw InvalidArgument({track}, "the plateau reads the track twice: give a file, not standard input");
+TrackFdt track_to_fdt(const std::string& track, const TrackFdtOptions& options) {
   TrackSource source(track, options.source);
   const LandmarkFdtFitter fitter(source.neutral().frame, source.layout(), options.fit);
+  FrameChooser<LandmarkFrame> chooser(
+      [&fitter](const LandmarkFrame& frame) { return fitter.displacement(frame); },
+      [&fitter](const std::vector<const LandmarkFrame*>& run, const LandmarkFrame& apex) {
+        return median_set(fitter, run, apex);
+      },
+      options.choice, options.index, options.plateau);
+  LandmarkFrame frame;
+  while (source.next(frame)) chooser.add(frame);
   TrackFdt result;
-  std::vector<double> sizes;
-  LandmarkFrame frame, apex_frame;
-  while (source.next(frame)) {
-    sizes.push_back(fitter.displacement(frame));
-    if (sizes.size() == 1 || sizes.back() > sizes[result.apex]) result.apex = sizes.size() - 1, apex_frame = frame;
-  }
   result.track = source.info();
-  result.apex_number = apex_frame.number;
-  result.first = result.last = result.apex;
-  if (choice == TrackFdtChoice::apex) {
-    result.fdt = fitter.fit(apex_frame);
-    return result;
-  }
-  const double threshold = options.plateau_fraction * sizes[result.apex];
-  const std::size_t reach = options.plateau_half_window;
-  while (result.first > 0 && result.apex - result.first < reach && sizes[result.first - 1] >= threshold) --result.first;
-  while (result.last + 1 < sizes.size() && result.last - result.apex < reach && sizes[result.last + 1] >= threshold)
-    ++result.last;
-  result.cut = (result.first > 0 && result.apex - result.first == reach && sizes[result.first - 1] >= threshold) ||
-               (result.last + 1 < sizes.size() && result.last - result.apex == reach && sizes[result.last + 1] >= threshold);
-  result.fdt = fitter.fit(plateau_median(track, options, fitter, result.first, result.last));
+  result.chosen = chooser.result(track);
+  result.fdt = fitter.fit(result.chosen.frame);
   return result;
 }
 
