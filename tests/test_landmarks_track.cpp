@@ -131,6 +131,44 @@ TEST_CASE("a frame without gaze holds the eyes where the last frame with gaze ha
   }
 }
 
+TEST_CASE("the track's FAP frames are one pipeline: sets in memory give what track2fap writes of their file") {
+  SyntheticTrack track;
+  track.table = &table_one();
+  TempDir dir;
+  const std::string csv = (dir / "smile.csv").string();
+  write_text(csv, synthetic_track_csv(track));
+  TrackFapOptions options;
+  options.source.neutral_frame = 0;
+  const TrackFapSummary summary = track_to_fap(csv, (dir / "smile.fap").string(), default_rig(), options);
+  const FapStream written = read_fap_file((dir / "smile.fap").string());
+
+  const auto frames = frames_of(synthetic_track_csv(track));
+  std::size_t next = 0;
+  TrackFapSource source(
+      [&](LandmarkFrame& frame) {
+        if (next == frames.size()) return false;
+        frame = frames[next++];
+        return true;
+      },
+      frames[0], builtin_layout("ibug68"), default_rig(), TrackRoute::transfer);
+  FapFrame frame;
+  std::size_t count = 0;
+  while (source.next(frame)) {
+    REQUIRE(count < written.frames.size());
+    CHECK(frame == written.frames[count]);
+    ++count;
+  }
+  CHECK(count == written.frames.size());
+  CHECK(source.summary().in_plane_faps == summary.in_plane_faps);
+  // Observed FAPs only (not the cheek centres 5.1 / 5.2: FAPs 39, 40), the rotations, whole values.
+  CHECK(!frame.has(39));
+  CHECK(!frame.has(40));
+  CHECK(frame.has(48));
+  CHECK(frame.has(23));
+  for (int fap = 3; fap <= fap_count; ++fap)
+    if (frame.has(fap)) CHECK(frame.value(fap) == std::round(frame.value(fap)));
+}
+
 TEST_CASE("the neutral is the least deformed frame of the first seconds; the rate comes from timestamps") {
   SyntheticTrack track;
   track.table = &table_one();
