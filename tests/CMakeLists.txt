@@ -4,7 +4,8 @@ include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE have_discover)
 set(FAPKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
   "The real FAP streams and faces; tests that need them are skipped where it is absent")
 
-# One executable per tests/test_*.cpp, so that each module's tests build and fail alone.
+# One executable per tests/test_*.cpp and tests/cli/test_*.cpp, so that each module's tests build
+# and fail alone.
 add_library(fapkit_test_support STATIC main.cpp support.cpp)
 target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
 target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,7 +25,8 @@ target_compile_definitions(fapkit_test_support PUBLIC
 # which takes minutes under ASan, and test_tracking covers the same library code there.
 set(FAPKIT_RELEASE_ONLY_TESTS test_tracking_cli)
 
-file(GLOB FAPKIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The command's own tests (they run the fapkit executable) are under cli/.
+file(GLOB FAPKIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 foreach(source IN LISTS FAPKIT_TEST_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   set(labels "")

@@ -251,7 +251,7 @@ TEST_CASE("warp: a table and then its fitted inverse give the image back") {
   CHECK(error < 0.35 * moved_by);
 }
 
-TEST_CASE("fold check: Table I on the default face folds just above intensity 0.96") {
+TEST_CASE("fold check: Table I on the default portrait folds at intensity 1, is fold-free below a bound above 0.9, and the determinant is 0 at the bound") {
   const ImageFace& face = portrait_face();
   const PixelField field(DeformationField(face.anchors(), smile()), face);
   const FieldCheck check = field.check();
