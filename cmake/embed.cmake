@@ -7,6 +7,8 @@ set(table "")
 set(index 0)
 foreach(path IN LISTS SPECS)
   file(RELATIVE_PATH name "${SPECS_DIR}" "${path}")
+  # A file beside specs/ (samples/smile.fdt) is named by its path from the project root.
+  string(REGEX REPLACE "^\\.\\./" "" name "${name}")
   file(READ "${path}" hex HEX)
   string(LENGTH "${hex}" hex_length)
   math(EXPR size "${hex_length} / 2")

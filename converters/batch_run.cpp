@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "command.hpp"
 #include "fapkit/core/error.hpp"
+#include "number_checks.hpp"
 #include "progress.hpp"
 
 namespace fapkit::cli {
@@ -17,7 +19,9 @@ std::vector<std::string> fap_inputs(const std::vector<std::string>& paths) {
 }
 
 void add_jobs_option(CLI::App& command, unsigned& jobs) {
-  command.add_option("-j,--jobs", jobs, "Files processed at once (0: one per core)")->capture_default_str();
+  command.add_option("-j,--jobs", jobs, "Files processed at once (0: one per core)")
+      ->capture_default_str()
+      ->check(whole_number_from(0));
 }
 
 std::vector<BatchResult> run_files(const std::vector<std::string>& files, const FileJob& job, unsigned jobs,
@@ -36,7 +40,7 @@ std::vector<BatchResult> run_files(const std::vector<std::string>& files, const 
       std::fputs(output.out.c_str(), stdout);
       printed_any = true;
     } else {
-      fmt::print(stderr, "fapkit: error: {}\n", result.error);
+      fmt::print(stderr, "{}{}\n", error_prefix, result.error);
     }
     std::fflush(stdout);
     output = {};  // printed: free the text of long batches as they go

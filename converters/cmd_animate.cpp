@@ -5,9 +5,12 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/expressions/animation_script.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
+#include "progress.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -20,6 +23,7 @@ struct Options {
 };
 
 int run(const Options& options) {
+  check_fap_output_name(options.output);
   const AnimationScript script = read_animation_script(options.script);
   const ExpressionLibrary library = expression_library(options.library);
   const FdtToFapConverter converter(options.model.load_rig());
@@ -28,9 +32,17 @@ int run(const Options& options) {
   header.present = true;
   header.name = options.script == "-" ? "animate" : std::filesystem::path(options.script).stem().string();
   header.fps = options.fps;
-  FapWriter writer(options.output, header, options.output_format.write_options());
+  header.declared_frames = animator.frame_count();
+  WriteOptions write = options.output_format.write_options();
+  write.exact_frame_count = true;  // the animator's count: -o - streams
+  FapWriter writer(options.output, header, write);
+  ProgressBar bar(std::size_t(animator.frame_count()), "frames");
   FapFrame frame;
-  while (animator.next(frame)) writer.write(frame);
+  for (std::size_t done = 1; animator.next(frame); ++done) {
+    writer.write(frame);
+    bar.show(done);
+  }
+  bar.clear();
   writer.finish();
   return 0;
 }
@@ -39,7 +51,7 @@ Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   command.add_option("script", options->script, "Animation script (- for stdin)")->required();
   command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
-  command.add_option("--fps", options->fps, "Frames per second")->capture_default_str()->check(CLI::PositiveNumber);
+  command.add_option("--fps", options->fps, "Frames per second")->capture_default_str()->check(positive_number());
   add_library_option(command, options->library);
   options->output_format.add_to(command);
   options->model.add_to(command);

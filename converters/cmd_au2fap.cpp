@@ -8,6 +8,8 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "model_options.hpp"
@@ -23,6 +25,7 @@ struct Options {
 
 int run(const Options& options) {
   const ActionUnitBlender blender(builtin_action_unit_library(), options.model.load_rig());
+  check_fap_output_name(options.output);
   const AuFileReport report = au_file_to_fap(options.input, options.output, blender, {options.fps, print_warning});
   fmt::print(stderr, "{}: {} frames at {:g} fps from {} action units ({}){}{}\n", options.output, report.frames, report.fps,
              to_string(report.kind), options.input,
@@ -36,7 +39,7 @@ Action setup(CLI::App& command) {
   command.add_option("input", options->input, "AU intensities: OpenFace CSV, py-feat CSV or frame,AU01,... CSV")->required();
   command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
   command.add_option("--fps", options->fps, "Frames per second (default: the file's timestamps, else 25)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_emotions.hpp"
@@ -151,6 +152,11 @@ int run(const Options& options) {
       rows.push_back({input, fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),
                       classifier.classify(table), options.by == "aus"});
     } else {
+      // Landmarks alone show no motion: they are classified against their own neutral.
+      const FileFamily family = file_kind_info(kind).family;
+      if (family == FileFamily::landmarks || family == FileFamily::image || family == FileFamily::video)
+        throw UsageError(fmt::format("{} is {}: classify takes landmarks as pairs, --pair NEUTRAL {}", input,
+                                     file_kind_info(kind).description, input));
       require_family(kind, FileFamily::stream, input);
       classify_stream(options, input, classifier, rows);
     }
@@ -190,11 +196,11 @@ Action setup(CLI::App& command) {
   command.add_option("--threshold", options->threshold,
                      "Neutral below this motion (normalised units; also what starts a segment)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   command.add_option("--unknown-above", options->unknown_above,
                      "Unknown when the nearest distance is above this (the share of the motion left unexplained)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   options->model.add_to(command);
   return [options] { return run(*options); };
 }

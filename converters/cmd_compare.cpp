@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/faces/spec.hpp"
@@ -46,7 +47,8 @@ Action setup_compare(CLI::App& command) {
   command.add_option("a", o->a, "First FAP file")->required();
   command.add_option("b", o->b, "Second FAP file")->required();
   command.add_option("--tolerance", o->tolerance, "Largest difference accepted, in FAP units")
-      ->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(non_negative_number());
   return [o] { return compare(*o); };
 }
 

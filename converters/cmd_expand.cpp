@@ -8,6 +8,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "output_names.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/expressions/fap2_expansion.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -38,6 +39,7 @@ void copy_unchanged(const std::string& input, const std::string& output) {
 }
 
 int run(const Options& options) {
+  check_fap_output_name(options.output);
   const ExpressionLibrary library = expression_library(options.library);
   const FdtToFapConverter converter(options.model.load_rig());
   const Fap2Expander expander(library, converter, parse_combine(options.combine));

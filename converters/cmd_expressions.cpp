@@ -25,7 +25,7 @@ namespace {
 
 struct Options {
   std::string library;
-  std::string corpus, table_i = "samples/smile.fdt";
+  std::string corpus, table_i;  // empty: the library's built-in copy
   std::string output, into;
   // Labelled pairs (train, evaluate --leave-one-subject-out).
   std::string pairs, ckplus, format = "markdown";
@@ -121,7 +121,7 @@ Action setup(CLI::App& command) {
     return sub->add_option("CORPUS", options->corpus, "The corpus folder holding xface/ and greta/");
   };
   const auto add_table_i = [&](CLI::App* sub) {
-    sub->add_option("--table-i", options->table_i, "Table I of the paper")->capture_default_str();
+    sub->add_option("--table-i", options->table_i, "Table I of the paper (default: samples/smile.fdt, built in)");
   };
   // --pairs or --ckplus, one of them.
   const auto add_labelled = [&](CLI::App* sub) {

@@ -33,7 +33,11 @@ void print_fapu(const Face& face) {
 }
 
 int info(const FaceOptions& options) {
-  Face face = load_face(options.file, print_warning);
+  std::size_t warnings = 0;
+  Face face = load_face(options.file, [&](const Warning& warning) {
+    print_warning(warning);
+    ++warnings;
+  });
   fmt::print("face: {}\n", face.name);
   if (!face.source.empty()) fmt::print("file: {}\n", face.source);
   std::vector<std::string> missing;
@@ -45,6 +49,8 @@ int info(const FaceOptions& options) {
   else
     fmt::print("missing ({}): {}\n", missing.size(), fmt::join(missing, " "));
   print_fapu(face);
+  // The warnings are on stderr, above this; "problems: none" alone would read as if there were none.
+  if (warnings > 0) fmt::print("warnings: {} (on stderr; the face is usable with them)\n", warnings);
   std::vector<FaceProblem> problems = face_problems(face);
   if (problems.empty()) {
     fmt::print("problems: none\n");

@@ -8,6 +8,7 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -29,8 +30,14 @@ struct Options {
   unsigned jobs = 0;
 };
 
-std::string default_expression(const Options& options) {
+// The expression's name: --expression, else the first input's name; standard input has none,
+// so the stream's own name (its header's) stands for it.
+std::string default_expression(const Options& options, const FapHeader& first_header) {
   if (!options.expression.empty()) return options.expression;
+  if (options.inputs.front() == "-") {
+    if (first_header.name.empty()) throw UsageError("a stream on standard input has no name: give --expression");
+    return std::filesystem::path(first_header.name).stem().string();
+  }
   std::filesystem::path first(options.inputs.front());
   if (!first.has_filename()) first = first.parent_path();  // a folder given as "joy/"
   return first.stem().string();
@@ -70,13 +77,13 @@ int run(const Options& options) {
     const ChosenFrame chosen = choose_frame(reader, converter, options.which.choice(), options.which.index());
     FrameFdt fdt = converter.convert(chosen.frame);
     if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(chosen), fdt);
-    fdt.table.expression = default_expression(options);
+    fdt.table.expression = default_expression(options, reader.header());
     tables[item] = std::move(fdt.table);
   };
   std::size_t failed = count_failed(run_files(inputs, convert_one, options.jobs));
   if (failed > 0) {
     if (inputs.size() > 1)
-      fmt::print(stderr, "fapkit: {} of {} inputs failed; {} not written\n", failed, inputs.size(), options.output);
+      fmt::print(stderr, "{}{} of {} inputs failed; {} not written\n", error_prefix, failed, inputs.size(), options.output);
     return 1;
   }
   Fdt result = tables.size() == 1 ? tables.front() : mean_fdt(tables);
@@ -95,7 +102,7 @@ Action setup(CLI::App& command) {
       ->check(CLI::IsMember(fdt_sequence_format_names()))
       ->needs(all);
   command.add_option("--decimals", options->decimals, "--all, csv: fixed decimals, not the shortest exact form")
-      ->check(CLI::Range(0, 17))
+      ->check(whole_number_in(0, max_fdt_decimals))
       ->needs(all);
   command.add_option("--expression", options->expression, "Expression name (default: the first input's name)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");

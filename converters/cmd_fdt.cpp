@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
@@ -73,7 +74,7 @@ int compare(const FdtOptions& options) {
     fmt::print("  region {:>2}: {:.4f}\n", region, difference.region_rms[static_cast<std::size_t>(region - 1)]);
   fmt::print("all regions: {:.4f}\n", difference.rms);
   if (options.tolerance && difference.rms > *options.tolerance) {
-    fmt::print(stderr, "fapkit: {} and {} differ by {:.4f}, above the tolerance {}\n", options.pair[0], options.pair[1],
+    fmt::print(stderr, "{}{} and {} differ by {:.4f}, above the tolerance {}\n", error_prefix, options.pair[0], options.pair[1],
                difference.rms, *options.tolerance);
     return 1;
   }
@@ -106,7 +107,7 @@ Action setup_fdt(CLI::App& command) {
       ->check(CLI::IsMember(format_names))
       ->capture_default_str();
   show_command->add_option("--decimals", options->decimals, "Round every number to this many decimals (default: exact)")
-      ->check(CLI::Range(0, 12));
+      ->check(whole_number_in(0, max_fdt_decimals));
 
   CLI::App* mean_command =
       command.add_subcommand("mean", "The mean table over subjects, with the sample std (n - 1) of every parameter");
@@ -118,7 +119,8 @@ Action setup_fdt(CLI::App& command) {
   CLI::App* compare_command =
       command.add_subcommand("compare", "How far apart two tables move the points of a face, per region");
   compare_command->add_option("FILES", options->pair, "The two tables")->required()->expected(2);
-  compare_command->add_option("--tolerance", options->tolerance, "Exit 1 when the RMS distance is above this");
+  compare_command->add_option("--tolerance", options->tolerance, "Exit 1 when the RMS distance is above this (default: report only)")
+      ->check(non_negative_number());
   compare_command->add_flag("--fap-points", options->fap_points, "Only points that an in-plane FAP moves");
   options->model.add_to(*compare_command);
 
@@ -132,8 +134,9 @@ Action setup_fdt(CLI::App& command) {
       ->required();
   apply_command->add_option("-o,--output", options->output, "Where to write the deformed set; - is standard output")
       ->required();
-  apply_command->add_option("--intensity", options->intensity, "How much of the table: 0 neutral, 1 the table as it is")
-      ->capture_default_str();
+  apply_command->add_option("--intensity", options->intensity, "How much of the table: 0 neutral, 1 the table as it is, above 1 exaggerated (below 0 refused)")
+      ->capture_default_str()
+      ->check(number());
   add_layout_option(*apply_command, options->layout);
   add_image_size_option(*apply_command, options->image_size);
   add_model_option(*apply_command, options->shape_model, "--shape-model");

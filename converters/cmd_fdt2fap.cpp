@@ -1,5 +1,7 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
@@ -15,6 +17,7 @@ struct Options {
 };
 
 int run(const Options& options) {
+  check_fap_output_name(options.output);
   Fdt table = read_fdt(options.input);
   FapStream stream = animate_fdt(table, FdtToFapConverter(options.model.load_rig()), options.animation);
   write_fap_file(options.output, stream, options.output_format.write_options());
@@ -26,11 +29,13 @@ Action setup(CLI::App& command) {
   auto& animation = options->animation;
   command.add_option("input", options->input, "Facial Deformation Table (.fdt, .csv, .txt)")->required();
   command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
-  command.add_option("--fps", animation.fps, "Frames per second")->capture_default_str()->check(CLI::PositiveNumber);
-  command.add_option("--onset", animation.onset, "Seconds from neutral to the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(CLI::NonNegativeNumber);
-  command.add_option("--intensity", animation.intensity, "Blend toward neutral: 0 none, 1 the table")->capture_default_str();
+  command.add_option("--fps", animation.fps, "Frames per second")->capture_default_str()->check(positive_number());
+  command.add_option("--onset", animation.onset, "Seconds from neutral to the apex")->capture_default_str()->check(non_negative_number());
+  command.add_option("--hold", animation.hold, "Seconds at the apex")->capture_default_str()->check(non_negative_number());
+  command.add_option("--offset", animation.offset, "Seconds back to neutral")->capture_default_str()->check(non_negative_number());
+  command.add_option("--intensity", animation.intensity, "How much of the table: 0 neutral, 1 the table as it is, above 1 exaggerated (below 0 refused)")
+      ->capture_default_str()
+      ->check(number());
   options->output_format.add_to(command);
   options->model.add_to(command);
   return [options] { return run(*options); };

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_options.hpp"
@@ -23,11 +24,9 @@ struct Options {
 };
 
 int run(const Options& options) {
-  if (options.inputs.size() % 2 != 0) {
-    fmt::print(stderr, "fapkit landmarks2fdt: the inputs are pairs NEUTRAL EXPRESSIVE; {} files given\n",
-               options.inputs.size());
-    return 2;
-  }
+  if (options.inputs.size() % 2 != 0)
+    throw UsageError(fmt::format("the inputs are pairs NEUTRAL EXPRESSIVE; {} file{} given", options.inputs.size(),
+                                 options.inputs.size() == 1 ? "" : "s"));
   const RegionSet regions = options.regions.empty() ? default_regions() : load_regions(options.regions);
   LandmarkPairOptions pair_options{options.landmarks.input(regions), options.landmarks.fit(), options.frame};
   std::vector<Fdt> tables;
@@ -54,7 +53,8 @@ Action setup(CLI::App& command) {
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
   command.add_option("--expression", options->expression, "Expression name (default: the first expressive file's name)");
   command.add_option("--frame", options->frame,
-                     "Which set of an expressive sequence file (0-based over its usable sets; default: its apex)");
+                     "Which set of an expressive sequence file (0-based over its usable sets; default: its apex)")
+      ->check(whole_number_from(0));
   command.add_option("--regions", options->regions, "Regions file (default: the built-in regions)");
   command.add_flag("-q,--quiet", options->quiet, "No fit report on stderr");
   options->landmarks.add_to(command);

@@ -1,9 +1,10 @@
-// fapkit player IN.fap [-o OUT.html] [--face FACE]: a self-contained HTML page that plays the
+// fapkit player IN.fap -o OUT.html [--face FACE]: a self-contained HTML page that plays the
 // stream on a face.
 #include <filesystem>
 #include <memory>
 
 #include "command.hpp"
+#include "output_names.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/core/io.hpp"
@@ -21,20 +22,20 @@ struct PlayerCommandOptions {
 };
 
 int player(const PlayerCommandOptions& o) {
+  check_output_name(o.output, {".html", ".htm"}, "an HTML page");
   const FaceRig rig = o.model.load_rig();
   FapReader reader(o.input, {print_warning, {}});
   const PlayerTrack track = read_player_track(reader);
   PlayerOptions options;
   options.title = track.header().name.empty() ? fs::path(o.input).filename().string() : track.header().name;
-  const std::string output = o.output.empty() ? fs::path(o.input).replace_extension(".html").string() : o.output;
-  write_file_atomic(output, player_html(rig, track, options));
+  write_file_atomic(o.output, player_html(rig, track, options));
   return 0;
 }
 
 Action setup_player(CLI::App& command) {
   auto options = std::make_shared<PlayerCommandOptions>();
   command.add_option("IN", options->input, "FAP stream (.fap)")->required();
-  command.add_option("-o,--output", options->output, "HTML file to write (- = stdout); default: IN with .html");
+  command.add_option("-o,--output", options->output, "HTML file to write (- = stdout)")->required();
   options->model.add_to(command, false);
   return [options] { return player(*options); };
 }

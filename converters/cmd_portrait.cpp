@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
@@ -20,20 +22,32 @@ struct Options {
   int size = 512;
 };
 
+// OUT.png's landmarks go to OUT.pts unless --landmarks names them; standard output has no
+// name to put .pts on.
+std::string landmarks_path(const Options& o) {
+  if (!o.landmarks.empty()) return o.landmarks;
+  if (o.output == "-") throw UsageError("-o - writes the PNG to standard output: give --landmarks FILE.pts for its landmarks");
+  return std::filesystem::path(o.output).replace_extension(".pts").string();
+}
+
 int run(const Options& o) {
+  check_output_name(o.output, {".png"}, "a PNG image");
+  const std::string landmarks = landmarks_path(o);
+  check_output_name(landmarks, {".pts"}, "landmarks as .pts");
+  if (landmarks == "-" && o.output == "-") throw UsageError("the PNG and the landmarks cannot both go to standard output");
   const Portrait portrait = draw_portrait(o.model.load_face(), o.size);
   const std::string pts = format_pts(portrait.landmarks);
   write_png(portrait.image, o.output);
-  write_file_atomic(o.landmarks.empty() ? std::filesystem::path(o.output).replace_extension(".pts").string() : o.landmarks, pts);
+  write_file_atomic(landmarks, pts);
   return 0;
 }
 
 Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
-  command.add_option("-o,--output", options->output, "PNG to write")->required();
+  command.add_option("-o,--output", options->output, "PNG to write (- = stdout, with --landmarks)")->required();
   command.add_option("--landmarks", options->landmarks,
                      "Where the landmarks go (.pts, every feature point: --layout fp); default: OUTPUT with .pts");
-  command.add_option("--size", options->size, "Width and height in pixels")->check(CLI::Range(64, 8192))->capture_default_str();
+  command.add_option("--size", options->size, "Width and height in pixels")->check(whole_number_in(64, 8192))->capture_default_str();
   options->model.add_to(command, false);
   return [options] { return run(*options); };
 }

@@ -1,4 +1,4 @@
-// fapkit render INPUT [-o OUT.svg] [--face FACE] [--frame N | --apex] [--labels] [--field]: a
+// fapkit render INPUT -o OUT.svg [--face FACE] [--frame N | --apex] [--labels] [--field]: a
 // picture of a face, of an FDT on a face (--field: through its dense field), of one frame of a
 // FAP stream on a face, or of a landmark set (one set of a track: --frame N), as SVG.
 #include <fmt/core.h>
@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/faces/face.hpp"
@@ -42,24 +44,19 @@ std::string render_landmarks(const RenderCommandOptions& o, Legend legend) {
   return render_landmarks_svg(set.frame, set.layout, legend, {o.labels}, regions);
 }
 
-std::string output_path(const RenderCommandOptions& o) {
-  return o.output.empty() ? fs::path(o.input).replace_extension(".svg").string() : o.output;
-}
-
 int render(const RenderCommandOptions& o) {
+  check_output_name(o.output, {".svg"}, "an SVG picture");
   const FileKind kind = o.input == default_face_path ? FileKind::face_xml : detect_file_kind_of(o.input);
   const FileFamily family = file_kind_info(kind).family;
   if (o.field && family != FileFamily::fdt) {
-    fmt::print(stderr, "fapkit render: --field draws an FDT; {} is {}\n", o.input, file_kind_info(kind).description);
-    return 2;
+    throw UsageError(fmt::format("--field draws an FDT; {} is {}", o.input, file_kind_info(kind).description));
   }
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
   if (family == FileFamily::landmarks) {
     if (o.apex) {
-      fmt::print(stderr, "fapkit render: --apex is for FAP streams; a landmark track's set is chosen with --frame N\n");
-      return 2;
+      throw UsageError("--apex is for FAP streams; a landmark track's set is chosen with --frame N");
     }
-    write_file_atomic(output_path(o), render_landmarks(o, legend));
+    write_file_atomic(o.output, render_landmarks(o, legend));
     return 0;
   }
   Scene scene;
@@ -86,7 +83,7 @@ int render(const RenderCommandOptions& o) {
     legend.face = ModelOptions{o.input, {}}.describe_face(face);
     scene = face_scene(face);
   }
-  write_file_atomic(output_path(o), render_svg(scene, legend, {o.labels}, o.model.load_regions()));
+  write_file_atomic(o.output, render_svg(scene, legend, {o.labels}, o.model.load_regions()));
   return 0;
 }
 
@@ -95,11 +92,11 @@ Action setup_render(CLI::App& command) {
   command.add_option("INPUT", options->input,
                      "A face file, an FDT (.fdt, .xml, .csv, .txt), a FAP stream (.fap) or a landmark file")
       ->required();
-  command.add_option("-o,--output", options->output, "SVG file to write (- = stdout); default: INPUT with .svg");
+  command.add_option("-o,--output", options->output, "SVG file to write (- = stdout)")->required();
   options->model.add_to(command);
   auto* frame = command.add_option("--frame", options->frame,
                                    "Frame of a FAP stream or set of a landmark track, counted from 0 (default 0)")
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(whole_number_from(0));
   command.add_flag("--apex", options->apex, "The stream's frame of largest in-plane displacement")->excludes(frame);
   command.add_flag("--labels", options->labels, "Write each feature point's id (each landmark's index) beside it");
   command.add_flag("--field", options->field,

@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "model_options.hpp"
@@ -37,9 +38,11 @@ int run(const Options& options) {
     for (const auto& row : trip.rows)
       fmt::print("{:>4} {:<24} {:>9} {:>9} {:>8}\n", row.fap, fap_info(row.fap).name, row.original, row.result,
                  row.error());
-    fmt::print("per region relative RMS error:");
-    for (int region = 1; region <= region_count; ++region)
-      fmt::print(" {}:{:.2f}%", region, 100 * trip.region_relative_error[static_cast<std::size_t>(region - 1)]);
+    fmt::print("per region relative RMS error (-: the frame moves none of its FAPs):");
+    for (int region = 1; region <= region_count; ++region) {
+      const std::optional<double> error = trip.region_relative_error[static_cast<std::size_t>(region - 1)];
+      fmt::print(" {}:{}", region, error ? fmt::format("{:.2f}%", 100 * *error) : "-");
+    }
     fmt::print("\nRMS error {:.3f} over RMS value {:.3f}: relative error {:.3f}%\n", trip.rms_error, trip.rms_original,
                100 * trip.relative_error());
   }
@@ -56,7 +59,8 @@ Action setup(CLI::App& command) {
   command.add_option("input", options->input, "FAP stream")->required();
   options->which.add_to(command);
   command.add_option("--format", options->format, "table or csv")->capture_default_str()->check(CLI::IsMember({"table", "csv"}));
-  command.add_option("--max-error", options->max_error, "Exit 1 when the relative RMS error is above this (0.02 = 2%)");
+  command.add_option("--max-error", options->max_error, "Exit 1 when the relative RMS error is above this (0.02 = 2%)")
+      ->check(non_negative_number());
   options->model.add_to(command);
   options->fit.add_to(command);
   return [options] { return run(*options); };

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/tracking/video_track.hpp"
 #include "landmark_options.hpp"
 #include "progress.hpp"
@@ -24,7 +25,7 @@ int run(Options o) {
   std::unique_ptr<ProgressBar> bar;
   const TrackSummary summary =
       track_video_to_csv(o.video, o.output, o.tracker, [&](long long done, std::optional<long long> total) {
-        if (!bar) bar = std::make_unique<ProgressBar>(std::size_t(total.value_or(0)));
+        if (!bar) bar = std::make_unique<ProgressBar>(std::size_t(total.value_or(0)), "frames");
         bar->show(std::size_t(done));
       });
   bar.reset();
@@ -42,7 +43,7 @@ Action setup(CLI::App& command) {
   command.add_option("--every", options->tracker.detect_every,
                      "Search the whole frame every N frames too (default 0: only on the first frame and when the face "
                      "is lost; 1: every frame)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number_from(0));
   command.add_flag("--no-smooth", options->no_smooth, "No temporal smoothing (the One Euro filter) of the landmarks");
   add_model_option(command, options->tracker.model);
   return [options] { return run(*options); };

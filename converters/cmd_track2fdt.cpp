@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
 #include "landmark_options.hpp"
@@ -56,6 +57,7 @@ Action setup(CLI::App& command) {
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
   command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
       ->capture_default_str()
+      ->check(whole_number_from(0))
       ->needs(all);
   auto* apex = command.add_flag("--apex", options->apex, "The apex: the frame of largest in-plane motion (default)");
   auto* plateau = command.add_flag("--plateau", options->plateau, "The median of the frames near the apex");

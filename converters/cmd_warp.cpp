@@ -12,6 +12,8 @@
 #include <optional>
 
 #include "command.hpp"
+#include "output_names.hpp"
+#include "number_checks.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/model/fdt.hpp"
@@ -20,6 +22,7 @@
 #include "fapkit/pictures/warp.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
 #include "landmark_options.hpp"
+#include "progress.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -54,11 +57,20 @@ constexpr double default_fps = 12.5;
 void write_clip(const FaceWarp& warp, const Options& o) {
   GifEncoder gif({.delay = int(std::lround(100 / o.fps.value_or(default_fps)))});
   const int last = o.animate - 1;
-  for (int k = 0; k < 2 * last; ++k) gif.add(warp.picture(double(k <= last ? k : 2 * last - k) / last));
+  ProgressBar bar(std::size_t(2 * last), "pictures");
+  for (int k = 0; k < 2 * last; ++k) {
+    gif.add(warp.picture(double(k <= last ? k : 2 * last - k) / last));
+    bar.show(std::size_t(k + 1));
+  }
+  bar.clear();
   write_file_atomic(o.output, gif.finish());
 }
 
 int run(const Options& o) {
+  if (o.animate > 0)
+    check_output_name(o.output, {".gif", ".png"}, "a GIF, or numbered PNG images");
+  else
+    check_output_name(o.output, {".png"}, "a PNG image");
   const Fdt table = read_fdt(o.table);
   Image image = read_image(o.image);
   // Without --landmarks the face tracker finds them in the image.
@@ -93,8 +105,13 @@ int run(const Options& o) {
   }
   if (is_gif(o.output))
     write_clip(warp, o);
-  else
-    for (int k = 0; k < o.animate; ++k) write_png(warp.picture(double(k) / (o.animate - 1)), frame_path(o.output, k));
+  else {
+    ProgressBar bar(std::size_t(o.animate), "pictures");
+    for (int k = 0; k < o.animate; ++k) {
+      write_png(warp.picture(double(k) / (o.animate - 1)), frame_path(o.output, k));
+      bar.show(std::size_t(k + 1));
+    }
+  }
   return 0;
 }
 
@@ -111,31 +128,29 @@ Action setup(CLI::App& command) {
                      "beside it")
       ->required();
   add_layout_option(command, options->layout);
-  command.add_option("--intensity", options->warp.intensity, "Blend of each region's map toward the identity (1: the table)")
-      ->check(CLI::Range(-10.0, 10.0))
+  command.add_option("--intensity", options->warp.intensity, "How much of the table: 0 neutral, 1 the table as it is, above 1 exaggerated (below 0 refused)")
+      ->check(number())
       ->capture_default_str();
   command.add_option("--reach", options->warp.field.reach,
                      "How far the field reaches from the landmarks, in half pupil distances")
-      ->check(CLI::Range(0.05, 5.0))
+      ->check(number_in(0.05, 5))
       ->capture_default_str();
   command.add_flag("--grid", options->warp.grid, "Draw the region outlines and a grid carried by the field (Figure 8)");
   command.add_flag("--side-by-side", options->warp.side_by_side, "Write the neutral image and the warped one side by side");
   command.add_option("--animate", options->animate,
                      "N pictures from neutral to the full intensity: -o OUT.gif loops them forth and back "
                      "(2N - 2 frames), -o OUT.png numbers them OUT-000.png ...")
-      ->check(CLI::Range(2, 1000));
+      ->check(whole_number_in(2, 1000));
   command.add_option("--fps", options->fps, fmt::format("Frames a second of the GIF (default {:g}; GIF delays are in 1/100 s)", default_fps))
-      ->check(CLI::Range(1.0, 50.0));
+      ->check(number_in(1, 50));
   command.add_flag("--allow-folds", options->allow_folds, "Write the picture even where the field folds the image");
   command.add_flag("-q,--quiet", options->quiet, "No report on stderr");
   return [options] {
     if (options->animate > 0 && options->output == "-") {
-      fmt::print(stderr, "fapkit warp: --animate writes a GIF or numbered files: give -o a file name\n");
-      return 2;
+      throw UsageError("--animate writes a GIF or numbered files: give -o a file name");
     }
     if (options->fps && !(options->animate > 0 && is_gif(options->output))) {
-      fmt::print(stderr, "fapkit warp: --fps sets the rate of an animated GIF: give --animate N and -o OUT.gif\n");
-      return 2;
+      throw UsageError("--fps sets the rate of an animated GIF: give --animate N and -o OUT.gif");
     }
     return run(*options);
   };

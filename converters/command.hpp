@@ -5,6 +5,7 @@
 // after parsing; the action returns the exit code (0 ok, 1 bad input or failed check).
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,15 @@ struct Registration {
 
 // Prints a warning to stderr in the one format the command line uses.
 void print_warning(const Warning& warning);
+
+// Options that parse but do not go together, found by a command's action: main prints it as
+// every error ("fapkit: error: ...") and exits 2, as for CLI11's own usage errors.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The one prefix of every error the command prints.
+inline constexpr const char* error_prefix = "fapkit: error: ";
 
 }  // namespace fapkit::cli

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "number_checks.hpp"
+#include "number_checks.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
 #include "model_options.hpp"
 
@@ -46,7 +48,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"own", "neutral"}))
       ->capture_default_str();
   command.add_option("--min-confidence", min_confidence, "OpenFace rows below this confidence are skipped")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(number_in(0, 1))
       ->capture_default_str();
   command.add_flag("--2d", flat, "OpenFace: the 2D image landmarks, not the frontalised 3D ones");
   add_image_size_option(command, image_size);
@@ -77,11 +79,12 @@ LandmarkFitOptions LandmarkOptions::fit() const {
 
 void TrackOptions::add_to(CLI::App& command) {
   auto* index = command.add_option("--neutral-frame", neutral_frame,
-                                   "The track's neutral: this frame (0-based over its usable frames)");
+                                   "The track's neutral: this frame (0-based over its usable frames)")
+                    ->check(whole_number_from(0));
   auto* file = command.add_option("--neutral", neutral_file, "The neutral: a landmark file of its own");
   index->excludes(file);
   command.add_option("--fps", fps, "Frame rate (default: from the track's timestamps, else 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 TrackSourceOptions TrackOptions::source(LandmarkInput input) const {

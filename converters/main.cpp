@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   CLI::App app{"fapkit: MPEG-4 facial animation streams and quadratic Facial Deformation Tables"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "fapkit 0.1.0");
+  app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
+    return cli::error_prefix + CLI::FailureMessage::simple(failed, error);
+  });
 
   auto& registered = cli::commands();
   std::sort(registered.begin(), registered.end(), [](auto& a, auto& b) { return a.name < b.name; });
@@ -44,11 +47,11 @@ int main(int argc, char** argv) {
   try {
     // A command with subcommands of its own (fdt show, fdt mean) dispatches inside its action.
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
-  } catch (const Error& error) {
-    fmt::print(stderr, "fapkit: error: {}\n", error.what());
-    return 1;
+  } catch (const cli::UsageError& error) {
+    fmt::print(stderr, "{}{}\n", cli::error_prefix, error.what());
+    return 2;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "fapkit: error: {}\n", error.what());
+    fmt::print(stderr, "{}{}\n", cli::error_prefix, error.what());
     return 1;
   }
   return 2;

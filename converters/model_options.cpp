@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 
 namespace fapkit::cli {
 
@@ -52,7 +53,7 @@ void FitRegularisationOptions::add_to(CLI::App& command) {
                       fmt::format("Keep each region's map from folding between its points: its Jacobian determinant "
                                   "stays at or above this over the points' hull (default {})",
                                   default_min_jacobian))
-          ->check(CLI::Range(0.0, 0.999));
+          ->check(number_in(0, 0.999));
   command
       .add_flag("--exact", exact,
                 "The paper's plain least squares: no cross-validated ridge, no line model, no fold bound")
@@ -66,7 +67,7 @@ FitOptions FitRegularisationOptions::apply(FitOptions options) const {
 }
 
 std::vector<CLI::Option*> FrameOptions::add_to(CLI::App& command) {
-  auto* index = command.add_option("--frame", frame, "Use this frame (0-based index)");
+  auto* index = command.add_option("--frame", frame, "Use this frame (0-based index)")->check(whole_number_from(0));
   auto* at_apex = command.add_flag("--apex", apex, "Use the apex: the frame of largest in-plane motion (default)");
   auto* median = command.add_flag("--plateau", plateau, "Use the per-FAP median of the frames near the apex");
   index->excludes(at_apex, median);

@@ -1,13 +1,19 @@
 #pragma once
-// A progress bar for long batches, on stderr only when stderr is a terminal, so that pipes,
-// logs and tests never see it. Output printed during the batch goes through clear() first.
+// A progress bar for long jobs (many files, the frames of a long animation, a video), on
+// stderr only when stderr is a terminal, so that pipes, logs and tests never see it. It
+// appears once the job has run a second (shorter jobs finish before it would be worth seeing)
+// and is redrawn at most ten times a second. Output printed during the job goes through
+// clear() first.
+#include <chrono>
 #include <cstddef>
+#include <string>
 
 namespace fapkit::cli {
 
 class ProgressBar {
  public:
-  explicit ProgressBar(std::size_t total);
+  // total: the units of work (0: unknown, a count alone is shown); unit: what they are ("frames").
+  explicit ProgressBar(std::size_t total, std::string unit = "files");
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
@@ -17,9 +23,12 @@ class ProgressBar {
   void clear();
 
  private:
+  using Clock = std::chrono::steady_clock;
   std::size_t total_;
+  std::string unit_;
   bool enabled_;
   bool drawn_ = false;
+  Clock::time_point start_, last_drawn_;
 };
 
 }  // namespace fapkit::cli

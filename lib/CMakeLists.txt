@@ -1,5 +1,8 @@
 file(GLOB_RECURSE FAPKIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB_RECURSE FAPKIT_SPECS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/specs/*.xml ${PROJECT_SOURCE_DIR}/specs/*.fdt)
+# Table I of the paper, a source of the expression library that `expressions build` and
+# `evaluate` read by default: built in, so that they work from any folder.
+list(APPEND FAPKIT_SPECS ${PROJECT_SOURCE_DIR}/samples/smile.fdt)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_specs.cpp)
 add_custom_command(
   OUTPUT ${embedded}

@@ -75,13 +75,13 @@ void write_text(const fs::path& path, const std::string& text) {
   out << text;
 }
 
-CommandResult run_fapkit(const std::vector<std::string>& args) {
+CommandResult run_fapkit(const std::vector<std::string>& args, const fs::path& input) {
   TempDir scratch;
   std::string command = shell_quote(FAPKIT_BIN);
   // Appended piece by piece: `" " + std::string&&` makes GCC 12 report a false -Wrestrict.
   for (const auto& arg : args) command.append(" ").append(shell_quote(arg));
   command.append(" >").append(shell_quote((scratch / "out").string()));
-  command.append(" 2>").append(shell_quote((scratch / "err").string())).append(" </dev/null");
+  command.append(" 2>").append(shell_quote((scratch / "err").string())).append(" <").append(shell_quote(input.string()));
   int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

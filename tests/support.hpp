@@ -58,8 +58,9 @@ struct CommandResult {
   std::string err;
 };
 
-// Runs the built fapkit command with a shell-quoted argument list.
-CommandResult run_fapkit(const std::vector<std::string>& args);
+// Runs the built fapkit command with a shell-quoted argument list; standard input is empty,
+// or the file `input`.
+CommandResult run_fapkit(const std::vector<std::string>& args, const fs::path& input = "/dev/null");
 
 // Parses generated XML (SVG, the player page) and checks its root element's name.
 pugi::xml_document parse_xml(const std::string& text, const std::string& root);

@@ -269,8 +269,10 @@ TEST_CASE("mean and sample std of known tables") {
       CHECK((*mean.std_dev)[k][j] == 1.0);
     }
   }
-  // Two values x, y: std |x - y| / sqrt(2) (n - 1 = 1).
-  Fdt a = read_fdt(smile_path()), b = a;
+  // Two values x, y: std |x - y| / sqrt(2) (n - 1 = 1). Table I states 12 subjects: one each here.
+  Fdt a = read_fdt(smile_path());
+  a.subjects.reset();
+  Fdt b = a;
   b.region(14).a[0] = 0.418;
   const Fdt two = mean_fdt({a, b});
   CHECK(two.region(14).a[0] == doctest::Approx(0.368));
@@ -287,9 +289,39 @@ TEST_CASE("mean and sample std of known tables") {
   CHECK_THROWS_WITH_AS(mean_fdt({a, b}), doctest::Contains("different expressions"), InvalidArgument);
 }
 
+TEST_CASE("mean_fdt weighs each table by its subjects and pools their std; points kept when all agree") {
+  // A 3-subject table (every parameter 1, std 0.5) and a 1-subject table (every parameter 5):
+  // 4 subjects, mean (3 x 1 + 5) / 4 = 2; sum of squares (3 - 1) 0.25 + 3 (1 - 2)^2 + (5 - 2)^2 = 12.5.
+  Fdt three, one;
+  three.expression = one.expression = "joy";
+  three.subjects = 3;
+  three.points = one.points = FittedPoints::fap;
+  FdtParameters ones, fives, halves;
+  ones.fill(1), fives.fill(5), halves.fill(0.5);
+  for (int k = 0; k < fdt_region_count; ++k) {
+    three.regions[k] = QuadraticMap::from_parameters(ones);
+    one.regions[k] = QuadraticMap::from_parameters(fives);
+  }
+  three.std_dev.emplace();
+  three.std_dev->fill(halves);
+  const Fdt mean = mean_fdt({three, one});
+  CHECK(mean.subjects == 4);
+  CHECK(mean.points == FittedPoints::fap);
+  REQUIRE(mean.std_dev.has_value());
+  for (int k = 0; k < fdt_region_count; ++k)
+    for (int j = 0; j < quadratic_parameter_count; ++j) {
+      CHECK(mean.regions[k].parameters()[j] == doctest::Approx(2));
+      CHECK((*mean.std_dev)[k][j] == doctest::Approx(std::sqrt(12.5 / 3)));
+    }
+  one.points = FittedPoints::dense;
+  CHECK_FALSE(mean_fdt({three, one}).points.has_value());
+}
+
 TEST_CASE("fapkit fdt mean writes the mean table") {
   const TempDir dir;
-  Fdt a = read_fdt(smile_path()), b = a;
+  Fdt a = read_fdt(smile_path());
+  a.subjects.reset();  // one subject each, not Table I's 12
+  Fdt b = a;
   b.region(3).b[5] = 0.003;
   write_fdt(a, (dir / "a.fdt").string());
   write_fdt(b, (dir / "b.csv").string());
@@ -297,7 +329,8 @@ TEST_CASE("fapkit fdt mean writes the mean table") {
   // b.csv reads as expression "b": mixing it with "smile" is refused.
   const auto mixed = run_fapkit({"fdt", "mean", (dir / "a.fdt").string(), (dir / "b.csv").string(), "-o", out});
   CHECK(mixed.exit_code == 1);
-  CHECK(mixed.err.find("different expressions") != std::string::npos);
+  CHECK(mixed.err.find("fapkit: error: tables of different expressions") != std::string::npos);
+  CHECK(mixed.err.find("<input>") == std::string::npos);  // no placeholder where a file name belongs
   CHECK_FALSE(fs::exists(out));
 
   write_fdt(b, (dir / "b.fdt").string());

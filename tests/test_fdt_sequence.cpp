@@ -152,9 +152,22 @@ TEST_CASE("fapkit fap2fdt --all: csv that reads back, npy, --decimals") {
   std::memcpy(&last, npy.data() + npy.size() - 8, 8);
   CHECK(last == frames.back().table.region(16).b[5]);
 
-  r = run_fapkit({"fap2fdt", stream, "--all", "--format", "npy", "-o", (dir / "x.bin").string()});
+  // --format for a name without an extension; an extension that says another format, or none
+  // that a table per frame has, is refused and nothing is written.
+  r = run_fapkit({"fap2fdt", stream, "--all", "--format", "npy", "-o", (dir / "x").string()});
   CHECK(r.exit_code == 0);
-  CHECK(read_text(dir / "x.bin") == npy);
+  CHECK(read_text(dir / "x") == npy);
+  for (const char* name : {"x.bin", "x.fdt", "x.csv"}) {
+    CAPTURE(name);
+    r = run_fapkit({"fap2fdt", stream, "--all", "--format", "npy", "-o", (dir / name).string()});
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(name) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / name));
+  }
+  r = run_fapkit({"fap2fdt", stream, "--all", "-o", (dir / "all.fdt").string()});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find(".fdt is no extension of a table per frame: .csv or .npy") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "all.fdt"));
   r = run_fapkit({"fap2fdt", stream, "--all", "--decimals", "2", "-o", (dir / "d.csv").string()});
   CHECK(r.exit_code == 0);
   CHECK(read_text(dir / "d.csv").find("\n0,1,") != std::string::npos);

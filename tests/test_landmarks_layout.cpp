@@ -123,7 +123,7 @@ TEST_CASE("layouts by point count; fp takes the regions' owners") {
   CHECK(layout_for_count(478)->name == "mediapipe478");
   CHECK(layout_for_count(67) == nullptr);
   CHECK(layout_for_count(66) == nullptr);
-  CHECK(known_layout_counts() == "68 (ibug68), 468 or 478 (mediapipe478)");
+  CHECK(known_layout_counts() == "68 (ibug68), 468 or 478 (mediapipe478), 84 (fp)");
   const LandmarkLayout fps = load_layout("fp");
   CHECK(fps.by_feature_point());
   CHECK(fps.landmarks[std::size_t(fp("8.3"))].region == 15);

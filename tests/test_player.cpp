@@ -135,7 +135,8 @@ TEST_CASE("fapkit player writes the page") {
   CHECK(stream.frames.size() == 100);
 
   write_text(dir / "copy.fap", read_text(wave));
-  REQUIRE(run_fapkit({"player", (dir / "copy.fap").string()}).exit_code == 0);
-  CHECK(fs::exists(dir / "copy.html"));
-  CHECK(run_fapkit({"player", (dir / "missing.fap").string()}).exit_code == 1);
+  // Without -o: refused (exit 2), nothing written beside the input.
+  CHECK(run_fapkit({"player", (dir / "copy.fap").string()}).exit_code == 2);
+  CHECK_FALSE(fs::exists(dir / "copy.html"));
+  CHECK(run_fapkit({"player", (dir / "missing.fap").string(), "-o", (dir / "missing.html").string()}).exit_code == 1);
 }

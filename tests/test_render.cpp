@@ -195,9 +195,11 @@ TEST_CASE("fapkit render: faces, FDTs and frames of streams") {
   CHECK(count_class(apex, "arrow") > 5);
   CHECK(legend_text(apex).find("apex") != std::string::npos);
 
-  // Without -o: beside the input, with its stem.
+  // Without -o: refused, as by every command that writes a file (nothing is written beside the input).
   write_text(dir / "copy.fap", read_text(wave));
-  REQUIRE(run_fapkit({"render", (dir / "copy.fap").string(), "--frame", "40"}).exit_code == 0);
+  CHECK(run_fapkit({"render", (dir / "copy.fap").string(), "--frame", "40"}).exit_code == 2);
+  CHECK_FALSE(fs::exists(dir / "copy.svg"));
+  REQUIRE(run_fapkit({"render", (dir / "copy.fap").string(), "--frame", "40", "-o", (dir / "copy.svg").string()}).exit_code == 0);
   CHECK(count_class(parse_svg(read_text(dir / "copy.svg")), "arrow") > 5);
 
   // .csv and .txt hold faces or FDTs: the content decides.
@@ -213,5 +215,5 @@ TEST_CASE("fapkit render: faces, FDTs and frames of streams") {
   CHECK(count_class(small, "region") == 1);  // only region 16 (2.1) has points; the pupils are unowned
 
   CHECK(run_fapkit({"render", wave, "--frame", "100", "-o", "-"}).exit_code == 1);
-  CHECK(run_fapkit({"render", wave, "--frame", "3", "--apex"}).exit_code == 2);
+  CHECK(run_fapkit({"render", wave, "--frame", "3", "--apex", "-o", "-"}).exit_code == 2);
 }

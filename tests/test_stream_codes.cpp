@@ -18,7 +18,13 @@ namespace {
 
 const char* severity_word(Severity severity) { return severity == Severity::error ? "error" : "warning"; }
 const char* stage_word(StreamStage stage) {
-  return stage == StreamStage::reader ? "reader" : stage == StreamStage::checks ? "checks" : "writer";
+  switch (stage) {
+    case StreamStage::reader: return "reader";
+    case StreamStage::checks: return "checks";
+    case StreamStage::writer: return "writer";
+    case StreamStage::compare: return "compare";
+  }
+  return "";
 }
 
 // The row docs/stream-codes.md holds for a code.

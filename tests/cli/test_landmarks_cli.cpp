@@ -140,7 +140,10 @@ TEST_CASE("track2fdt: every frame, the apex, the plateau") {
   REQUIRE(r.exit_code == 0);
   const std::string all = read_text(dir / "all.csv");
   CHECK(std::count(all.begin(), all.end(), '\n') == 1 + 16 * 121);
-  CHECK(all.starts_with("frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n1,1,"));
+  // The frame column counts from 0, as fap2fdt --all's and --frame N do (OpenFace numbers from 1).
+  CHECK(all.starts_with("frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n0,1,"));
+  CHECK(all.find("\n120,16,") != std::string::npos);
+  CHECK(all.find("\n121,") == std::string::npos);
   // Fitted on one thread or three, in chunks: the same file, and the frames the apex gives.
   for (const char* jobs : {"1", "3"}) {
     REQUIRE(run_fapkit({"track2fdt", sample_track(), "--all", "-j", jobs, "-o", (dir / "j.csv").string()}).exit_code == 0);

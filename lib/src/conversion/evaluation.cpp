@@ -34,7 +34,7 @@ RoundTrip round_trip(const FapFrame& frame, const FapToFdtConverter& to_fdt, con
   trip.rms_error = rms(error_total, trip.rows.size());
   trip.rms_original = rms(original_total, trip.rows.size());
   for (std::size_t k = 0; k < region_count; ++k)
-    trip.region_relative_error[k] = original_sum[k] > 0 ? std::sqrt(error_sum[k] / original_sum[k]) : 0;
+    if (original_sum[k] > 0) trip.region_relative_error[k] = std::sqrt(error_sum[k] / original_sum[k]);
   return trip;
 }
 

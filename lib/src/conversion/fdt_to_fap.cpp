@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "fapkit/model/intensity.hpp"
+
 namespace fapkit {
 
 FdtToFapConverter::FdtToFapConverter(FaceRig rig) : rig_(std::move(rig)) {
@@ -40,7 +42,7 @@ void check_animation_options(const AnimationOptions& options) {
   if (!(options.onset >= 0 && options.hold >= 0 && options.offset >= 0) ||
       !std::isfinite(options.onset + options.hold + options.offset))
     throw InvalidArgument({}, "onset, hold and offset must be non-negative seconds");
-  if (!std::isfinite(options.intensity)) throw InvalidArgument({}, "intensity must be a finite number");
+  check_intensity(options.intensity);
 }
 
 FapFrame weighted_faps(std::span<const WeightedFaps> parts, FapFrame base) {

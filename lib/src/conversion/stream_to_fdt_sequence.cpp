@@ -16,12 +16,24 @@ long long convert_stream_to_sequence(FapReader& reader, const FaceRig& rig, FdtS
   };
   std::vector<Converter> converters(detail::worker_count(options.threads));
   const FdtSequenceFormatter& formatter = writer.formatter();
-  return detail::run_ordered_chunks<FapFrame>(
-      options.chunk_frames, unsigned(converters.size()), [&](FapFrame& frame) { return reader.next(frame); },
-      [&](unsigned worker, const FapFrame& frame, std::string& text) {
+  // Rows carry the frame's 0-based index in the stream, as --frame N counts and as the .npy's
+  // first axis does, not the file's own numbering.
+  struct IndexedFrame {
+    FapFrame frame;
+    long long index = 0;
+  };
+  long long next_index = 0;
+  return detail::run_ordered_chunks<IndexedFrame>(
+      options.chunk_frames, unsigned(converters.size()),
+      [&](IndexedFrame& item) {
+        if (!reader.next(item.frame)) return false;
+        item.index = next_index++;
+        return true;
+      },
+      [&](unsigned worker, const IndexedFrame& item, std::string& text) {
         auto& converter = converters[worker].converter;
         if (!converter) converter.emplace(rig, options.convert);
-        formatter.append(text, frame.number, converter->convert_table(frame));
+        formatter.append(text, item.index, converter->convert_table(item.frame));
       },
       [&](const std::string& text, long long frames) { writer.write_formatted(text, frames); });
 }

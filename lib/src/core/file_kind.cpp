@@ -21,7 +21,7 @@ constexpr std::string_view landmark_commands = "fapkit landmarks2fdt, track2fap,
 constexpr std::string_view image_commands = "fapkit landmarks, warp, and every command that takes landmarks";
 constexpr std::string_view video_commands = "fapkit track, and every command that takes a landmark track";
 
-constexpr std::array<FileKindInfo, 19> kinds = {{
+constexpr std::array<FileKindInfo, 20> kinds = {{
     {FileKind::unknown, FileFamily::none, "of no kind fapkit knows", "no fapkit command"},
     {FileKind::fap_stream, FileFamily::stream, "a FAP stream", stream_commands},
     {FileKind::fdt_xml, FileFamily::fdt, "an FDT (XML)", fdt_commands},
@@ -43,13 +43,14 @@ constexpr std::array<FileKindInfo, 19> kinds = {{
     {FileKind::landmarks_mediapipe_json, FileFamily::landmarks, "MediaPipe landmarks (JSON)", landmark_commands},
     {FileKind::image, FileFamily::image, "an image (PNG or JPEG)", image_commands},
     {FileKind::video, FileFamily::video, "a video", video_commands},
+    {FileKind::animation_script, FileFamily::script, "an animation script", "fapkit animate"},
 }};
 
 struct FamilyName {
   FileFamily family;
   std::string_view name;
 };
-constexpr std::array<FamilyName, 8> family_names = {{
+constexpr std::array<FamilyName, 9> family_names = {{
     {FileFamily::none, "a file fapkit knows"},
     {FileFamily::stream, "a FAP stream"},
     {FileFamily::fdt, "an FDT"},
@@ -58,6 +59,7 @@ constexpr std::array<FamilyName, 8> family_names = {{
     {FileFamily::landmarks, "a landmark file"},
     {FileFamily::image, "an image"},
     {FileFamily::video, "a video"},
+    {FileFamily::script, "an animation script"},
 }};
 
 // A text that names a kind: an extension, an XML root element, the start of a first line.
@@ -66,8 +68,9 @@ struct KindRule {
   FileKind kind;
 };
 // Where the content is silent: the extension's usual kind.
-constexpr std::array<KindRule, 18> extension_rules = {{
+constexpr std::array<KindRule, 19> extension_rules = {{
     {".fap", FileKind::fap_stream},
+    {".anim", FileKind::animation_script},
     {".fdt", FileKind::fdt_xml},
     {".fdp", FileKind::face_visage},
     {".png", FileKind::image},

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/text_input.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/core/io.hpp"
 
 namespace fapkit {
@@ -86,6 +87,9 @@ double AnimationScript::duration() const {
 }
 
 AnimationScript parse_animation_script(std::string_view text, const std::string& file) {
+  // A file of another kind (a FAP stream, an image) is named for what it is, not taken
+  // through the script grammar (whose first error would be about its first bytes).
+  require_family(detect_file_kind(text, file), FileFamily::script, file);
   AnimationScript script;
   script.file = file;
   for (const detail::TextLine& line : detail::split_lines(text)) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "faces/embedded_specs.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
@@ -18,6 +19,9 @@ namespace fapkit {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Table I as embedded (lib/CMakeLists.txt) and as its source is cited.
+constexpr const char* table_i_name = "samples/smile.fdt";
 
 enum class SourceKind { xface_stream, greta_lexicon, table_i, facs_description };
 
@@ -63,7 +67,7 @@ constexpr std::string_view greta_lexicons = "greta/extra/bin/BehaviorRealizer/Be
 // parts of the same display, not further examples of it.
 const std::vector<SourceEntry>& source_list() {
   static const std::vector<SourceEntry> list{
-      {SourceKind::table_i, "samples/smile.fdt", "smile", "joy", "the paper's smile is its happy expression"},
+      {SourceKind::table_i, table_i_name, "smile", "joy", "the paper's smile is its happy expression"},
       {SourceKind::xface_stream, "xface/Faps/joy.fap", "joy", "joy", "same name"},
       {SourceKind::greta_lexicon, "facelibrary.xml#joy", "joy", "joy", "same name"},
       {SourceKind::greta_lexicon, "facelibrary.xml#sadness", "sadness", "sadness", "same name"},
@@ -221,6 +225,10 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
     for (std::size_t i = 0; i < members.size(); ++i) {
       const double scale = magnitudes[i] > 0 ? mean_magnitude / magnitudes[i] : 1.0;
       scaled.push_back(blended(members[i]->table, scale));
+      // Each source is one sample of the expression, whatever it averages (Table I: 12
+      // subjects): mean_fdt would weigh it by its subjects and pool its own std.
+      scaled.back().subjects.reset();
+      scaled.back().std_dev.reset();
       FdtSource source = members[i]->source;
       source.detail += fmt::format("; scaled by {:.3f} to the sources' mean motion", scale);
       table.sources.push_back(std::move(source));
@@ -289,7 +297,8 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
     sample.reason = entry.reason;
     switch (entry.kind) {
       case SourceKind::table_i: {
-        sample.table = read_fdt(inputs.table_i);
+        sample.table = inputs.table_i.empty() ? parse_fdt(detail::embedded_spec(table_i_name), table_i_name)
+                                              : read_fdt(inputs.table_i);
         sample.table.points = FittedPoints::dense;
         sample.motion = table_motion(rig, sample.table);
         sample.source.detail = "the published table (fitted on the paper's markers: dense points)";

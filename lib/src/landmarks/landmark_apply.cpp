@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/model/intensity.hpp"
 #include "fapkit/model/region_transfer.hpp"
 
 namespace fapkit {
@@ -36,7 +37,7 @@ std::vector<std::optional<Vec2>> fdt_landmark_displacements(const Fdt& table, co
 }
 
 LandmarkFrame apply_fdt(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout, double intensity) {
-  if (!std::isfinite(intensity)) throw InvalidArgument({}, fmt::format("intensity {} is not finite", intensity));
+  check_intensity(intensity);
   const std::vector<std::optional<Vec2>> displacements = fdt_landmark_displacements(table, set, layout);
   const PupilFrame pupils = landmark_pupil_frame(set, layout);
   LandmarkFrame moved = set;

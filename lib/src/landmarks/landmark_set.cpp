@@ -47,6 +47,8 @@ LandmarkLayout resolve_layout(const std::optional<std::string>& requested, Landm
   if (requested) return load_layout(*requested, regions);
   if (format == LandmarkFormat::fp_csv || format == LandmarkFormat::fp_sequence) return feature_point_layout(regions);
   if (const LandmarkLayout* layout = layout_for_count(first.points.size())) return *layout;
+  // Every feature point in the table's order (what `fapkit portrait` writes as .pts).
+  if (first.points.size() == std::size_t(feature_point_count)) return feature_point_layout(regions);
   fail(first, fmt::format("{} landmarks: no layout has that many (known: {}); give --layout FILE for another layout",
                           first.points.size(), known_layout_counts()));
 }

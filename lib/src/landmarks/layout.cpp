@@ -206,6 +206,7 @@ std::string known_layout_counts() {
   std::vector<std::string> parts;
   for (std::string_view name : builtin_names)
     parts.push_back(fmt::format("{} ({})", builtin_layout(name).count_text(), name));
+  parts.push_back(fmt::format("{} (fp)", feature_point_count));
   return fmt::format("{}", fmt::join(parts, ", "));
 }
 

@@ -69,10 +69,22 @@ TrackInfo track_to_fdt_frames(const std::string& track, FdtSequenceWriter& write
   const LandmarkFdtFitter fitter(source.neutral().frame, source.layout(), options.fit);  // thread-safe
   const FdtSequenceFormatter& formatter = writer.formatter();
   constexpr std::size_t chunk_frames = 512;
-  detail::run_ordered_chunks<LandmarkFrame>(
-      chunk_frames, options.threads, [&](LandmarkFrame& frame) { return source.next(frame); },
-      [&](unsigned, const LandmarkFrame& frame, std::string& text) {
-        formatter.append(text, frame.number, fitter.fit_table(frame));
+  // Rows carry the frame's 0-based index over the usable frames, as fap2fdt --all's do (not
+  // the track's own numbering, which OpenFace starts at 1).
+  struct IndexedFrame {
+    LandmarkFrame frame;
+    long long index = 0;
+  };
+  long long next_index = 0;
+  detail::run_ordered_chunks<IndexedFrame>(
+      chunk_frames, options.threads,
+      [&](IndexedFrame& item) {
+        if (!source.next(item.frame)) return false;
+        item.index = next_index++;
+        return true;
+      },
+      [&](unsigned, const IndexedFrame& item, std::string& text) {
+        formatter.append(text, item.index, fitter.fit_table(item.frame));
       },
       [&](const std::string& text, long long frames) { writer.write_formatted(text, frames); });
   return source.info();

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/model/intensity.hpp"
 
 namespace fapkit {
 namespace {
@@ -38,7 +39,7 @@ std::array<std::vector<NamedPoint>, fdt_region_count> anchor_points(const std::v
 DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& table, double intensity,
                                    FieldOptions options)
     : anchors_(std::move(anchors)), intensity_(intensity), options_(options) {
-  if (!std::isfinite(intensity)) throw InvalidArgument({}, "the field's intensity is not finite");
+  check_intensity(intensity);
   if (!(options.reach > 0) || !std::isfinite(options.reach))
     throw InvalidArgument({}, fmt::format("the field's reach must be positive, not {}", options.reach));
   const double inf = std::numeric_limits<double>::infinity();

@@ -49,7 +49,7 @@ Fdt FdtBuilder::finish(std::string expression, std::optional<int> subjects, cons
 
 NumberStyle lossless_style(std::span<const double> values) {
   // Three decimals at least, the paper's own layout; more only when a value needs them.
-  for (int decimals = 3; decimals <= 12; ++decimals) {
+  for (int decimals = 3; decimals <= max_fdt_decimals; ++decimals) {
     const bool exact = std::all_of(values.begin(), values.end(), [&](double v) {
       return parse_double(format_number(v, {decimals})) == v;
     });
@@ -186,7 +186,8 @@ std::string format_fdt(const Fdt& table, FdtFormat format) {
 }
 
 std::string format_fdt(const Fdt& table, FdtFormat format, int decimals) {
-  if (decimals < 0 || decimals > 12) throw InvalidArgument({}, fmt::format("decimals must be 0..12, not {}", decimals));
+  if (decimals < 0 || decimals > max_fdt_decimals)
+    throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_fdt_decimals, decimals));
   const double scale = std::pow(10.0, decimals);
   auto rounded = [scale](double value) { return std::round(value * scale) / scale + 0.0; };
   Fdt shown = table;
@@ -201,7 +202,16 @@ std::string format_fdt(const Fdt& table, FdtFormat format, int decimals) {
 }
 
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format) {
-  const FdtFormat chosen = format.value_or(fdt_format_for_path(path).value_or(FdtFormat::xml));
+  const std::optional<FdtFormat> named = fdt_format_for_path(path);
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (!named && path != "-" && !extension.empty())
+    throw InvalidArgument({path}, fmt::format("{} is no table format's extension: .fdt or .xml (XML), .csv (CSV), "
+                                              ".txt (the text table)",
+                                              extension));
+  if (format && named && *format != *named)
+    throw InvalidArgument({path}, fmt::format("a table written as {} would be named {}, which is read as {}",
+                                              to_string(*format), extension, to_string(*named)));
+  const FdtFormat chosen = format.value_or(named.value_or(FdtFormat::xml));
   write_file_atomic(path, format_fdt(table, chosen));
 }
 
@@ -211,28 +221,39 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
     if (table.expression != tables.front().expression)
       throw InvalidArgument({}, fmt::format("tables of different expressions: \"{}\" and \"{}\"",
                                             tables.front().expression, table.expression));
-  const double n = static_cast<double>(tables.size());
+  const auto weight = [](const Fdt& table) {
+    if (table.subjects && *table.subjects < 1)
+      throw InvalidArgument({}, fmt::format("a table of \"{}\" averages {} subjects", table.expression, *table.subjects));
+    return static_cast<double>(table.subjects.value_or(1));
+  };
+  double n = 0;
+  for (const Fdt& table : tables) n += weight(table);
   Fdt mean;
   mean.expression = tables.front().expression;
-  mean.subjects = static_cast<int>(tables.size());
+  mean.subjects = static_cast<int>(n);
   std::array<FdtParameters, fdt_region_count> spread{};
   for (int k = 0; k < fdt_region_count; ++k) {
     FdtParameters sum{};
     for (const Fdt& table : tables) {
       const auto p = table.regions[k].parameters();
-      for (int j = 0; j < quadratic_parameter_count; ++j) sum[j] += p[j];
+      for (int j = 0; j < quadratic_parameter_count; ++j) sum[j] += weight(table) * p[j];
     }
     for (double& s : sum) s /= n;
+    // Sum of squares about the mean of all N subjects: within each table, (n_i - 1) s_i^2;
+    // between them, n_i (mean_i - mean)^2.
     FdtParameters squares{};
     for (const Fdt& table : tables) {
       const auto p = table.regions[k].parameters();
-      for (int j = 0; j < quadratic_parameter_count; ++j) squares[j] += (p[j] - sum[j]) * (p[j] - sum[j]);
+      const double w = weight(table);
+      for (int j = 0; j < quadratic_parameter_count; ++j) {
+        const double within = table.std_dev ? (*table.std_dev)[k][j] : 0.0;
+        squares[j] += (w - 1) * within * within + w * (p[j] - sum[j]) * (p[j] - sum[j]);
+      }
     }
     mean.regions[k] = QuadraticMap::from_parameters(sum);
-    for (int j = 0; j < quadratic_parameter_count; ++j)
-      spread[k][j] = tables.size() > 1 ? std::sqrt(squares[j] / (n - 1)) : 0.0;
+    for (int j = 0; j < quadratic_parameter_count; ++j) spread[k][j] = n > 1 ? std::sqrt(squares[j] / (n - 1)) : 0.0;
   }
-  if (tables.size() > 1) mean.std_dev = spread;
+  if (n > 1) mean.std_dev = spread;
   bool same_points = true;
   for (const Fdt& table : tables) same_points = same_points && table.points == tables.front().points;
   if (same_points) mean.points = tables.front().points;
@@ -248,7 +269,7 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
     RegionReference average = first;
     for (std::size_t i = 0; i < average.size(); ++i) {
       Vec2 sum;
-      for (const Fdt& table : tables) sum = sum + table.reference[k][i].position;
+      for (const Fdt& table : tables) sum = sum + weight(table) * table.reference[k][i].position;
       average[i].position = (1 / n) * sum;
     }
     mean.reference[k] = std::move(average);

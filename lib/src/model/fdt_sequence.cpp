@@ -7,6 +7,7 @@
 #include <bit>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <ostream>
 
 #include "core/text_input.hpp"
@@ -22,7 +23,6 @@ struct NamedFormat {
 };
 constexpr NamedFormat sequence_formats[] = {{FdtSequenceFormat::csv, "csv"}, {FdtSequenceFormat::npy, "npy"}};
 
-constexpr int max_decimals = 17;
 // Output is gathered into blocks this large before it goes to the file.
 constexpr std::size_t block_size = 1 << 20;
 
@@ -59,6 +59,16 @@ void append_double_le(std::string& out, double value) {
 
 }  // namespace
 
+namespace {
+
+std::string_view name_of(FdtSequenceFormat format) {
+  for (const NamedFormat& f : sequence_formats)
+    if (f.format == format) return f.name;
+  return {};
+}
+
+}  // namespace
+
 std::vector<std::string> fdt_sequence_format_names() {
   std::vector<std::string> names;
   for (const NamedFormat& f : sequence_formats) names.emplace_back(f.name);
@@ -72,12 +82,15 @@ FdtSequenceFormat parse_fdt_sequence_format(std::string_view name) {
 }
 
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
-  return path.ends_with(".npy") ? FdtSequenceFormat::npy : FdtSequenceFormat::csv;
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".npy") return FdtSequenceFormat::npy;
+  if (extension == ".csv" || extension.empty() || path == "-") return FdtSequenceFormat::csv;
+  throw InvalidArgument({std::string(path)}, fmt::format("{} is no extension of a table per frame: .csv or .npy", extension));
 }
 
 FdtSequenceFormatter::FdtSequenceFormatter(FdtSequenceOptions options) : options_(options) {
-  if (options_.decimals && (*options_.decimals < 0 || *options_.decimals > max_decimals))
-    throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_decimals, *options_.decimals));
+  if (options_.decimals && (*options_.decimals < 0 || *options_.decimals > max_fdt_decimals))
+    throw InvalidArgument({}, fmt::format("decimals must be 0..{}, not {}", max_fdt_decimals, *options_.decimals));
 }
 
 void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& table) const {
@@ -109,7 +122,12 @@ void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& 
 struct FdtSequenceWriter::Impl {
   Impl(std::string path, FdtSequenceOptions options_) : options(options_), formatter(options_) {
     if (options.format == FdtSequenceFormat::npy && path == "-")
-      throw InvalidArgument({}, "npy output needs a file: its header, written last, holds the frame count");
+      throw InvalidArgument({}, "npy output needs a file, not standard output: its header, written last, holds the "
+                                "frame count");
+    if (path != "-" && std::filesystem::path(path).has_extension() && fdt_sequence_format_for_path(path) != options.format)
+      throw InvalidArgument({path}, fmt::format("{} frames would be named {}, the other format's extension",
+                                                name_of(options.format),
+                                                std::filesystem::path(path).extension().string()));
     out = std::make_unique<AtomicOutput>(std::move(path));
     block.reserve(block_size + 8192);
     block = options.format == FdtSequenceFormat::csv ? csv_header() : npy_header(0);

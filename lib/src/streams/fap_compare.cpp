@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/streams/stream_codes.hpp"
 
 namespace fapkit {
 namespace {
@@ -115,6 +116,11 @@ FapComparison compare_fap_files(const std::string& a, const std::string& b, cons
   as_written.unmasked.reset();  // resolved here, after the masks are compared
   FapReader reader_a(a, as_written);
   FapReader reader_b(b, as_written);
+  if (reader_a.header().fps != reader_b.header().fps && options.warnings)
+    options.warnings(make_warning(StreamCode::fps_mismatch, {b},
+                                  fmt::format("{} fps in {}, {} fps here; resample one to the other's rate to compare "
+                                              "them in time",
+                                              reader_a.header().fps, a, reader_b.header().fps)));
   return compare_in_step([&](FapFrame& frame) { return reader_a.next(frame); },
                          [&](FapFrame& frame) { return reader_b.next(frame); }, policy);
 }

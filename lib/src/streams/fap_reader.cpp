@@ -282,8 +282,10 @@ struct FapReader::Impl {
       fail(1, fmt::format("expected a header `version name fps nframes` or a mask line of 68 0/1 entries, found {}",
                           shown(line.substr(0, 40))));
     }
-    if (!version_ok(words[0]))
+    if (!version_ok(words[0])) {
+      refuse_other_kind();  // an animation script's first line, "0.0 joy intensity 0.9", starts as a header
       fail(1, fmt::format("unsupported version {}: FAP files are 2.0 or 2.1 (3.x are BAP files)", shown(words[0])));
+    }
     header.present = true;
     header.version = std::string(words[0]);
     header_line = line_number;

@@ -203,6 +203,12 @@ struct FapWriter::Impl {
       }
       direct.reset();  // a device or a pipe, which cannot be rewritten
     }
+    if (options.exact_frame_count && header.declared_frames) {
+      // Standard output, a device or a pipe, with a count that holds: streamed, never rewritten.
+      streamed = std::make_unique<AtomicOutput>(path);
+      formatter.header(block, header, *header.declared_frames);
+      return;
+    }
     body = std::tmpfile();
     if (!body) throw IoError({path}, std::string("cannot create a temporary file: ") + std::strerror(errno));
   }
@@ -218,7 +224,11 @@ struct FapWriter::Impl {
 
 
   void flush() {
-    if (direct) {
+    if (streamed) {
+      std::ostream& stream = streamed->stream();
+      stream.write(block.data(), static_cast<std::streamsize>(block.size()));
+      stream.flush();
+    } else if (direct) {
       direct->stream().write(block.data(), static_cast<std::streamsize>(block.size()));
     } else if (std::fwrite(block.data(), 1, block.size(), body) != block.size()) {
       throw IoError({path}, std::string("cannot write the temporary file: ") + std::strerror(errno));
@@ -228,6 +238,13 @@ struct FapWriter::Impl {
 
   void finish() {
     flush();
+    if (streamed) {
+      if (frames != *header.declared_frames)
+        throw IoError({path}, fmt::format("{} frame{} written under a header declaring {}", frames, frames == 1 ? "" : "s",
+                                          *header.declared_frames));
+      streamed->commit();
+      return;
+    }
     if (direct && frames == *header.declared_frames) {
       direct->commit();
       return;
@@ -260,6 +277,7 @@ struct FapWriter::Impl {
   WriteOptions options;
   FapFormatter formatter;
   std::unique_ptr<AtomicOutput> direct;  // the output itself, when the header's count is known
+  std::unique_ptr<AtomicOutput> streamed;  // standard output or a pipe, with an exact count
   std::size_t direct_header_size = 0;
   std::FILE* body = nullptr;  // otherwise the frames, until the count is
   std::string block;          // frames not yet written

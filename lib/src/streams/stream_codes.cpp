@@ -8,7 +8,8 @@ namespace {
 
 using enum StreamCode;
 constexpr Severity W = Severity::warning, E = Severity::error;
-constexpr StreamStage reader = StreamStage::reader, checks = StreamStage::checks, writer = StreamStage::writer;
+constexpr StreamStage reader = StreamStage::reader, checks = StreamStage::checks, writer = StreamStage::writer,
+                      compare = StreamStage::compare;
 #define FAPKIT_FLAG(name) &FapDialect::name, #name
 #define FAPKIT_NO_FLAG nullptr, ""
 
@@ -62,6 +63,10 @@ constexpr StreamCodeInfo table[] = {
      FAPKIT_NO_FLAG},
     {renumbered, "W-RENUMBERED", W, writer,
      "frames renumbered 0..n-1 (a frame's time is its number / fps); the source's numbers are not kept",
+     FAPKIT_NO_FLAG},
+
+    {fps_mismatch, "W-FPS-MISMATCH", W, compare,
+     "the two streams have different frame rates: frames are matched by number, so a pair is two different times",
      FAPKIT_NO_FLAG},
 };
 #undef FAPKIT_FLAG

@@ -2,6 +2,7 @@
 // How well conversions keep what they are given: FAP -> FDT -> FAP round trips, the distance
 // between two tables by what they do to a face, and FAP frames seen in a mirror.
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "fapkit/conversion/face_rig.hpp"
@@ -23,8 +24,9 @@ struct RoundTrip {
   double rms_error = 0;
   double rms_original = 0;
   double relative_error() const { return rms_original > 0 ? rms_error / rms_original : 0; }
-  // The same per region (over the FAPs of its owned points); 0 where it has none.
-  std::array<double, region_count> region_relative_error{};
+  // The same per region (over the FAPs of its owned points); none where the frame moves none
+  // of them (a 0 there would read as a perfect fit).
+  std::array<std::optional<double>, region_count> region_relative_error{};
 };
 
 // FAP -> FDT -> FAP for one frame, on the face both converters were built from. Throws

@@ -45,15 +45,15 @@ struct AnimationOptions {
   double onset = 0.5;   // seconds from neutral to apex
   double hold = 1.0;    // seconds at the apex
   double offset = 0.5;  // seconds back to neutral
-  double intensity = 1; // blends the FDT toward identity: 0 neutral, 1 the table as it is
+  double intensity = 1; // how much of the table (model/intensity.hpp): 0 neutral, 1 the table
 };
 
 // The envelope weight (0..1) at time t seconds: a raised-cosine onset, a hold, a
 // raised-cosine offset.
 double envelope(const AnimationOptions& options, double t);
 
-// Throws InvalidArgument for fps <= 0 or not finite, negative durations or a non-finite
-// intensity, naming the option.
+// Throws InvalidArgument for fps <= 0 or not finite, negative durations or an intensity that
+// check_intensity refuses (model/intensity.hpp), naming the option.
 void check_animation_options(const AnimationOptions& options);
 
 // A table's FAP values (FdtToFapConverter::convert) with the weight it takes in a frame.
@@ -74,7 +74,7 @@ void round_for_stream(FapFrame& frame);
 // An animation of the table: round((onset + hold + offset) * fps) + 1 frames numbered from 0,
 // each FAP value = round(envelope x intensity x apex value), which is exactly the FDT blended
 // toward identity by that weight. Negative values of unidirectional FAPs become 0. Throws
-// InvalidArgument for fps <= 0, negative durations or a non-finite intensity.
+// InvalidArgument as check_animation_options does.
 FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options);
 
 }  // namespace fapkit

@@ -21,7 +21,8 @@ struct SourceLocation {
   int column = 0;    // 1-based; 0 = the whole line
 };
 
-// "file:line:column" with the parts that are known.
+// "file:line:column" with the parts that are known: "line 3" without a file, empty when
+// neither is (an Error's text is then its message alone).
 std::string to_string(const SourceLocation& where);
 
 class Error : public std::runtime_error {

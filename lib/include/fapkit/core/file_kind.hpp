@@ -37,10 +37,11 @@ enum class FileKind {
   // Pictures and videos, whose landmarks the face tracker finds (fapkit/tracking/).
   image,  // PNG or JPEG
   video,  // a container FFmpeg reads (MP4, QuickTime, Matroska, WebM, AVI, Ogg, FLV, MPEG, ASF)
+  animation_script,  // a timeline of expressions (.anim, fapkit/expressions/animation_script.hpp)
 };
 
 // What a kind holds, as a family of readers.
-enum class FileFamily { none, stream, fdt, fdt_frames, face, landmarks, image, video };
+enum class FileFamily { none, stream, fdt, fdt_frames, face, landmarks, image, video, script };
 
 struct FileKindInfo {
   FileKind kind;

@@ -40,8 +40,8 @@ struct AnimationScript {
   double duration() const;          // the end of the last event
 };
 
-// Throws ParseError at file:line:column for anything the grammar does not take, and for a
-// script without events.
+// Throws ParseError at file:line:column for anything the grammar does not take, for a
+// script without events, and (at the file) for a file that is of another kind.
 AnimationScript parse_animation_script(std::string_view text, const std::string& file);
 AnimationScript read_animation_script(const std::string& path);
 

@@ -35,7 +35,7 @@ std::string unfold(Fdt& table, const RegionHulls& hulls);
 
 struct LibraryInputs {
   std::string corpus;   // the folder holding xface/ and greta/ (../shared/corpus)
-  std::string table_i;  // Table I of the paper (samples/smile.fdt)
+  std::string table_i;  // Table I of the paper; empty: samples/smile.fdt as built into the library
 };
 
 // One source, read and fitted.

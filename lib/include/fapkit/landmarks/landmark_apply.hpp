@@ -15,7 +15,7 @@
 namespace fapkit {
 
 // Throws ParseError (at the set's place) when the set does not fit the layout
-// (check_landmarks), InvalidArgument for an intensity that is not finite.
+// (check_landmarks), InvalidArgument for an intensity check_intensity refuses.
 LandmarkFrame apply_fdt(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout, double intensity = 1);
 
 // What apply_fdt adds at intensity 1, in the set's pupil frame (normalised units), by landmark

@@ -75,7 +75,8 @@ LandmarkLayout parse_layout(std::string_view text, const std::string& source = {
 // The built-in layout for a point count: 68 -> ibug68, 468 or 478 -> mediapipe478; nullptr
 // for any other count.
 const LandmarkLayout* layout_for_count(std::size_t count);
-// "68 (ibug68), 468 or 478 (mediapipe478)": the counts layout_for_count knows, for messages.
+// "68 (ibug68), 468 or 478 (mediapipe478), 84 (fp)": the counts a file's layout is told by
+// (layout_for_count's, and every feature point's), for messages.
 std::string known_layout_counts();
 
 }  // namespace fapkit

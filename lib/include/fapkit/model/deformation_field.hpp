@@ -46,8 +46,8 @@ struct FieldOptions {
 
 class DeformationField {
  public:
-  // Throws InvalidArgument for a region outside 1..16, a position or intensity that is not
-  // finite, or a reach that is not positive. With no anchors the field is the identity.
+  // Throws InvalidArgument for a region outside 1..16, a position that is not finite, an
+  // intensity check_intensity refuses (intensity.hpp), or a reach that is not positive. With no anchors the field is the identity.
   DeformationField(std::vector<FieldAnchor> anchors, const Fdt& table, double intensity = 1, FieldOptions options = {});
 
   Vec2 displacement(Vec2 q) const;

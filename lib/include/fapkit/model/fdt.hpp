@@ -93,15 +93,21 @@ Fdt parse_fdt(std::string_view text, const std::string& source_name = {}, std::o
 // face) is refused with a message that names it. Throws IoError or ParseError.
 Fdt read_fdt(const std::string& path);
 
+// The most fixed decimals a table's numbers are written with, by any writer: twelve keep every
+// parameter of a fitted table (values of order 1) to double precision's last useful digits.
+inline constexpr int max_fdt_decimals = 12;
+
 // The text of the table. Numbers are lossless: every group (parameters, std) is written
 // with the fewest fixed decimals, at most 12, that give back each value exactly (Table I
 // comes out with its three decimals), or else each number in its shortest exact form.
 std::string format_fdt(const Fdt& table, FdtFormat format);
-// For display: every number rounded to `decimals` (0..12) first, so a fitted table prints
-// as compactly as Table I. Not lossless. Throws InvalidArgument outside 0..12.
+// For display: every number rounded to `decimals` (0..max_fdt_decimals) first, so a fitted
+// table prints as compactly as Table I. Not lossless. Throws InvalidArgument outside that.
 std::string format_fdt(const Fdt& table, FdtFormat format, int decimals);
 // Writes whole or not at all; the format defaults to the extension's, XML for "-" (stdout)
-// or an unknown extension.
+// or a path without an extension. Throws InvalidArgument, writing nothing, for an extension
+// that names no table format (x.json) or another format than the one asked for (format csv,
+// x.fdt): a file holds what its name says.
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format = {});
 
 // True when the table carries provenance, which needs format version 2.
@@ -109,11 +115,14 @@ bool has_provenance(const Fdt& table);
 // True when some region carries its reference neutral, which needs format version 3.
 bool has_reference(const Fdt& table);
 
-// The mean table over subjects: parameter means, their sample standard deviation (divided
-// by n - 1; absent for a single table) and subjects = the number of tables. Each region's
-// reference is the tables' mean where all of them have the same points there (by name, in
-// order), and none otherwise. The tables' own std, subject counts and provenance are not used. Throws InvalidArgument on an empty list or
-// tables of different expressions.
+// The mean table over the subjects of all the tables: a table of n subjects (its `subjects`,
+// 1 when unstated) weighs n, so that the mean of a 3-subject and a 1-subject table is the mean
+// of 4 subjects. The std is the pooled sample standard deviation (divided by N - 1) of those
+// N subjects: each table's own std (0 when it has none) plus the spread of the tables' means;
+// absent when N is 1. subjects = N. Each region's reference is the tables' weighted mean where
+// all of them have the same points there (by name, in order), and none otherwise; `points` is
+// kept where every table states the same. Provenance is not carried. Throws InvalidArgument on
+// an empty list or tables of different expressions.
 Fdt mean_fdt(const std::vector<Fdt>& tables);
 
 }  // namespace fapkit

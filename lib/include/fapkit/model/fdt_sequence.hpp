@@ -2,7 +2,8 @@
 // A Facial Deformation Table per frame of a stream (what `fapkit fap2fdt --all` writes),
 // written a frame at a time in constant memory.
 //   csv: the header `frame,region,a1,...,a6,b1,...,b6`, then 16 rows per frame (regions
-//     1..16 in order). Numbers are the shortest decimal that reads back as the same double,
+//     1..16 in order); `frame` is the frame's 0-based index in the sequence (fap2fdt --all and
+//     track2fdt --all alike: what --frame N counts, and the .npy's first axis). Numbers are the shortest decimal that reads back as the same double,
 //     or rounded to a fixed number of decimals when one is chosen (not lossless then).
 //   npy: NumPy's .npy format 1.0: one float64 array, little-endian, C order, of shape
 //     (frames, 16, 12): [f][k - 1][j] is parameter j (a1..a6, b1..b6) of region k in frame
@@ -25,19 +26,21 @@ enum class FdtSequenceFormat { csv, npy };
 std::vector<std::string> fdt_sequence_format_names();
 // One of those names; throws InvalidArgument for anything else.
 FdtSequenceFormat parse_fdt_sequence_format(std::string_view name);
-// npy for a path ending in .npy, csv otherwise.
+// npy for a path ending in .npy; csv for .csv, "-" or a path without an extension. Throws
+// InvalidArgument for any other extension: a table per frame is not a table (.fdt) nor
+// anything else its name would say.
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path);
 
 struct FdtSequenceOptions {
   FdtSequenceFormat format = FdtSequenceFormat::csv;
-  std::optional<int> decimals;  // csv: fixed decimals (0..17) instead of the shortest exact form
+  std::optional<int> decimals;  // csv: fixed decimals (0..max_fdt_decimals) instead of the shortest exact form
 };
 
 // How frames look in the file, apart from the writing, so that several threads can format
 // frames at once (FdtSequenceWriter::write_formatted then takes their text in order).
 class FdtSequenceFormatter {
  public:
-  // Throws InvalidArgument for decimals outside 0..17.
+  // Throws InvalidArgument for decimals outside 0..max_fdt_decimals.
   explicit FdtSequenceFormatter(FdtSequenceOptions options = {});
   // Appends the frame's rows (csv) or its 192 doubles (npy).
   void append(std::string& out, long long frame, const Fdt& table) const;

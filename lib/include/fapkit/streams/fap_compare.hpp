@@ -45,7 +45,8 @@ inline constexpr std::size_t worst_frame_count = 5;
 FapComparison compare_fap_streams(const FapStream& a, const FapStream& b,
                                   UnmaskedPolicy policy = default_unmasked_policy);
 // Reads both files ("-" = standard input, for one of them) frame by frame; options' warning
-// sink gets both readers' warnings (its unmasked policy is not used: policy is).
+// sink gets both readers' warnings (its unmasked policy is not used: policy is), and
+// W-FPS-MISMATCH when the headers' frame rates differ (frames are still matched by number).
 FapComparison compare_fap_files(const std::string& a, const std::string& b, const ReadOptions& options = {},
                                 UnmaskedPolicy policy = default_unmasked_policy);
 

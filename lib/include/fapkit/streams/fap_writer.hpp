@@ -28,6 +28,11 @@ struct WriteOptions {
   FapOutputDialect dialect = FapOutputDialect::mpeg4;
   bool keep_frame_numbers = false;
   WarningSink warnings;  // empty: warnings are dropped
+  // FapWriter: the header's declared_frames is the count that will be written (a generator's,
+  // not a file's claim). Standard output and pipes then get the header at once and the frames
+  // as they are written, so that the stream can feed a pipe; finish() throws IoError when
+  // the count differs. Otherwise they get everything at finish(), once the count is known.
+  bool exact_frame_count = false;
 };
 
 // The names of the output dialects ("mpeg4", "greta"), as the command line offers them.

@@ -24,14 +24,16 @@ enum class StreamCode {
   parse, io, frame_order, rotation, viseme, expression, frame_count_short,
   // The writer's.
   rounded, greta_record, renumbered,
+  // Comparing two streams.
+  fps_mismatch,
 };
 
-inline constexpr std::size_t stream_code_count = static_cast<std::size_t>(StreamCode::renumbered) + 1;
+inline constexpr std::size_t stream_code_count = static_cast<std::size_t>(StreamCode::fps_mismatch) + 1;
 
 enum class Severity { warning, error };
 
 // Who raises a code.
-enum class StreamStage { reader, checks, writer };
+enum class StreamStage { reader, checks, writer, compare };
 
 struct StreamCodeInfo {
   StreamCode code;
