@@ -88,8 +88,13 @@ double AnimationScript::duration() const {
 
 AnimationScript parse_animation_script(std::string_view text, const std::string& file) {
   // A file of another kind (a FAP stream, an image) is named for what it is, not taken
-  // through the script grammar (whose first error would be about its first bytes).
-  require_family(detect_file_kind(text, file), FileFamily::script, file);
+  // through the script grammar (whose first error would be about its first bytes). A .anim
+  // file is a script unless its bytes are a picture's: a short broken script ("0") can look
+  // like another text format, and the grammar's own message says more about it.
+  const FileKind kind = detect_file_kind(text, file);
+  const FileFamily family = file_kind_info(kind).family;
+  if (std::filesystem::path(file).extension() != ".anim" || family == FileFamily::image || family == FileFamily::video)
+    require_family(kind, FileFamily::script, file);
   AnimationScript script;
   script.file = file;
   for (const detail::TextLine& line : detail::split_lines(text)) {
