@@ -8,6 +8,8 @@ set(table "")
 set(index 0)
 foreach(path IN LISTS FILES)
   file(RELATIVE_PATH name "${FOLDER}" "${path}")
+  # A file beside the folder (samples/smile.fdt beside specs/) is named by its path from the project root.
+  string(REGEX REPLACE "^\\.\\./" "" name "${name}")
   file(READ "${path}" hex HEX)
   string(LENGTH "${hex}" hex_length)
   math(EXPR size "${hex_length} / 2")

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "number_checks.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
 #include "fapkit/model/expression_name.hpp"
@@ -54,6 +55,7 @@ Action setup(CLI::App& command) {
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
   command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
       ->capture_default_str()
+      ->check(whole_number_from(0))
       ->needs(all);
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--expression", options->expression, "Expression name (default: the track's file name)");
