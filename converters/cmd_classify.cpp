@@ -12,12 +12,14 @@
 
 #include "command.hpp"
 #include "number_checks.hpp"
+#include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_emotions.hpp"
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/recognition.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/landmarks/layout.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
@@ -47,8 +49,22 @@ struct Classifier {
   FaceRig rig;
   std::optional<ExpressionClassifier> tables;
   std::optional<ActionUnitEmotionClassifier> units;
-  Classification classify(const FapFrame& frame) const { return tables ? tables->classify(frame) : units->classify(frame); }
-  Classification classify(const Fdt& table) const { return tables ? tables->classify(table) : units->classify(table); }
+  // A model with a discriminant ranks tables and streams' frames by it (rank_by_discriminant).
+  const ExpressionModel* model = nullptr;
+  std::optional<FapToFdtConverter> to_table;
+  ClassifyOptions options;
+
+  Classification classify(const FapFrame& frame) const {
+    if (units) return units->classify(frame);
+    if (!discriminates()) return tables->classify(frame);
+    return classify(to_table->convert(frame).table);
+  }
+  Classification classify(const Fdt& table) const {
+    if (units) return units->classify(table);
+    if (!discriminates()) return tables->classify(table);
+    return rank_by_discriminant(*model, table, builtin_layout(model->discriminant->layout), tables->classify(table), options);
+  }
+  bool discriminates() const { return model && model->discriminant; }
 };
 
 void print_table(const Row& row, const ClassifyOptions& options) {
@@ -114,14 +130,18 @@ void classify_stream(const Options& options, const std::string& input, const Cla
 
 int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
-  Classifier classifier{rig, {}, {}};
   const ClassifyOptions classify_options{
       .weights = PointWeights::per_region, .neutral_threshold = options.threshold, .unknown_above = options.unknown_above};
+  Classifier classifier{rig, {}, {}, nullptr, {}, classify_options};
   std::optional<ExpressionModel> model;
   if (!options.model_folder.empty()) model = load_expression_model(options.model_folder);
   const ExpressionLibrary library = model ? model->tables : expression_library(options.library);
   if (options.by == "aus") classifier.units.emplace(builtin_action_unit_library(), rig, classify_options);
   else classifier.tables.emplace(library, rig, classify_options);
+  if (model && model->discriminant && !classifier.units) {
+    classifier.model = &*model;
+    classifier.to_table.emplace(rig);
+  }
   std::optional<ExpressionModelClassifier> pairs;
   if (!classifier.units && !options.pairs.empty())
     pairs.emplace(model ? *model : ExpressionModel{library, {}},
@@ -179,8 +199,8 @@ Action setup(CLI::App& command) {
   auto* library = command.add_option("--library", options->library,
                                      "A folder of .fdt expression tables (default: the built-in library)");
   command.add_option("--model", options->model_folder,
-                     "A model folder that `fapkit expressions train` wrote (pairs: its discriminant; tables and streams: "
-                     "its tables)")
+                     "A model folder that `fapkit expressions train` wrote: its discriminant ranks pairs, tables and streams; "
+                     "its tables give the intensities")
       ->excludes(library);
   command.add_option("--by", options->by,
                      "expressions: the library's tables; aus: the EMFACS emotion prototypes over estimated action units")

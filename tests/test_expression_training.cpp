@@ -215,6 +215,23 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   REQUIRE(classified.exit_code == 0);
   INFO(classified.out);
   CHECK(lines_of(classified.out).at(1).find("," + pairs[0].label + ",") != std::string::npos);
+  // The pair's table, fitted by landmarks2fdt, is ranked by the discriminant as the pair is.
+  const fs::path table = dir / "pair0.fdt";
+  REQUIRE(run_fapkit({"landmarks2fdt", (dir / "sets" / "0_n.pts").string(), (dir / "sets" / "0_e.pts").string(), "-o",
+                      table.string(), "-q"})
+              .exit_code == 0);
+  const auto by_table = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), table.string()});
+  REQUIRE(by_table.exit_code == 0);
+  INFO(by_table.out);
+  const std::string pair_row = lines_of(classified.out).at(1), table_row = lines_of(by_table.out).at(1);
+  // input,expression,distance,...: the same expression at the same distance (1 - posterior).
+  CHECK(table_row.substr(table_row.find(',')).substr(0, 20) == pair_row.substr(pair_row.find(',')).substr(0, 20));
+  // A stream is ranked by it too: its frame's table on the face, read through the mean neutral.
+  const fs::path stream = dir / "pair0.fap";
+  REQUIRE(run_fapkit({"fdt2fap", table.string(), "-o", stream.string()}).exit_code == 0);
+  const auto by_stream = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), stream.string()});
+  REQUIRE(by_stream.exit_code == 0);
+  CHECK(lines_of(by_stream.out).size() == 2);
   CHECK(run_fapkit({"expressions", "train", "-o", (dir / "x").string()}).exit_code == 2);
 }
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <memory>
 #include <set>
 
 #include "fapkit/core/io.hpp"
@@ -42,47 +41,46 @@ Classification ExpressionModelClassifier::classify(const LandmarkFrame& neutral,
                                                    const LandmarkLayout& layout) const {
   Classification by_tables = tables_.classify(neutral, expressive, layout);
   if (!model_.discriminant) return by_tables;
-  Fdt table = LandmarkFdtFitter(neutral, layout, fit_).fit_table(expressive);
-  const std::vector<double> posteriors = discriminant_posteriors(*model_.discriminant, layout, table);
+  return rank_by_discriminant(model_, LandmarkFdtFitter(neutral, layout, fit_).fit_table(expressive), layout,
+                              std::move(by_tables), tables_.options().classify);
+}
+
+Classification rank_by_discriminant(const ExpressionModel& model, const Fdt& table, const LandmarkLayout& layout,
+                                    Classification by_tables, const ClassifyOptions& options) {
+  if (!model.discriminant) return by_tables;
+  const ExpressionDiscriminant& discriminant = *model.discriminant;
+  const std::vector<double> posteriors = discriminant_posteriors(discriminant, layout, table);
   std::vector<ExpressionMatch> matches;
   for (std::size_t k = 0; k < posteriors.size(); ++k) {
-    ExpressionMatch match{model_.discriminant->labels[k], 1 - posteriors[k], 0, 0};
+    ExpressionMatch match{discriminant.labels[k], 1 - posteriors[k], 0, 0};
     for (const ExpressionMatch& fit : by_tables.ranking)
       if (fit.expression == match.expression) match.intensity = fit.intensity, match.points = fit.points;
     matches.push_back(std::move(match));
   }
-  Classification result = ranked_classification(std::move(matches), by_tables.motion, tables_.options().classify);
+  Classification result = ranked_classification(std::move(matches), by_tables.motion, options);
   result.neutral = by_tables.neutral;
   // Nothing explains the motion when the named label's mean motion leaves more of it unexplained
   // than the limit does and than any of the label's own training pairs did (noise and people's
   // variety leave that much); a version 1 discriminant has no means, and the tables decide.
-  const std::vector<double> unexplained = discriminant_unexplained(*model_.discriminant, layout, table);
+  const std::vector<double> unexplained = discriminant_unexplained(discriminant, layout, table);
   if (unexplained.empty() || result.ranking.empty()) {
     result.unknown = by_tables.unknown;
   } else {
-    const auto named = std::size_t(std::find(model_.discriminant->labels.begin(), model_.discriminant->labels.end(),
+    const auto named = std::size_t(std::find(discriminant.labels.begin(), discriminant.labels.end(),
                                              result.ranking.front().expression) -
-                                   model_.discriminant->labels.begin());
-    result.unknown = !result.neutral && unexplained[named] > std::max(tables_.options().classify.unknown_above,
-                                                                      model_.discriminant->worst_unexplained[named]);
+                                   discriminant.labels.begin());
+    result.unknown = !result.neutral && unexplained[named] > std::max(options.unknown_above, discriminant.worst_unexplained[named]);
   }
   return result;
 }
 
 PairEvaluation evaluate_model_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
                                                     const PairClassifyOptions& options, const LandmarkFitOptions& fit) {
-  if (pairs.size() != tables.size())
-    throw InvalidArgument({}, fmt::format("{} pairs but {} tables", pairs.size(), tables.size()));
-  return evaluate_leave_one_subject_out(pairs, [&](const std::vector<std::size_t>& indices) {
-    std::vector<Fdt> training;
-    std::vector<LabelledPair> training_pairs;
-    for (std::size_t i : indices) training.push_back(tables[i]), training_pairs.push_back(pairs[i]);
-    auto classifier = std::make_shared<ExpressionModelClassifier>(
-        train_expression_model(training_pairs, training, "leave-one-subject-out", fit, false), options, fit);
-    return PairClassify([classifier](const LabelledPair& pair) {
-      return classifier->classify(pair.neutral, pair.expressive, pair.layout);
-    });
-  });
+  return evaluate_leave_one_subject_out(
+      pairs, fold_trainer(pairs, tables, [&](const std::vector<LabelledPair>& fold, const std::vector<Fdt>& fold_tables) {
+        return ExpressionModelClassifier(train_expression_model(fold, fold_tables, "leave-one-subject-out", fit, false),
+                                         options, fit);
+      }));
 }
 
 }  // namespace fapkit

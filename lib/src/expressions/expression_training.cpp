@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <memory>
 #include <set>
 
 #include "fapkit/core/io.hpp"
@@ -239,20 +238,17 @@ std::vector<std::string> write_expression_library(const ExpressionLibrary& libra
   return paths;
 }
 
-PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
-                                              const PairClassifyOptions& options, const LandmarkFitOptions& fit) {
+void check_pair_tables(std::span<const LabelledPair> pairs, std::span<const Fdt> tables) {
   if (pairs.size() != tables.size())
     throw InvalidArgument({}, fmt::format("{} pairs but {} tables", pairs.size(), tables.size()));
-  return evaluate_leave_one_subject_out(pairs, [&](const std::vector<std::size_t>& indices) {
-    std::vector<Fdt> training;
-    std::vector<LabelledPair> training_pairs;
-    for (std::size_t i : indices) training.push_back(tables[i]), training_pairs.push_back(pairs[i]);
-    auto classifier = std::make_shared<PairClassifier>(
-        train_expression_library(training_pairs, training, "leave-one-subject-out", fit, false), options);
-    return PairClassify([classifier](const LabelledPair& pair) {
-      return classifier->classify(pair.neutral, pair.expressive, pair.layout);
-    });
-  });
+}
+
+PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,
+                                              const PairClassifyOptions& options, const LandmarkFitOptions& fit) {
+  return evaluate_leave_one_subject_out(
+      pairs, fold_trainer(pairs, tables, [&](const std::vector<LabelledPair>& fold, const std::vector<Fdt>& fold_tables) {
+        return PairClassifier(train_expression_library(fold, fold_tables, "leave-one-subject-out", fit, false), options);
+      }));
 }
 
 PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pairs, const FoldTrainer& train) {

@@ -57,6 +57,15 @@ class ExpressionModelClassifier {
   LandmarkFitOptions fit_;
 };
 
+// A table ranked by a model's discriminant, as ExpressionModelClassifier ranks a pair's table:
+// distances 1 - posterior, intensities and neutral from `by_tables` (the model's tables' own
+// classification of the same input), unknown as there. A table fitted on landmarks is read
+// where it was fitted (its reference); any other table (a FAP stream's, on a face) through the
+// model's mean neutral (expression_discriminant.hpp). Without a discriminant, `by_tables`.
+// Throws InvalidArgument for a layout other than the discriminant's.
+Classification rank_by_discriminant(const ExpressionModel& model, const Fdt& table, const LandmarkLayout& layout,
+                                    Classification by_tables, const ClassifyOptions& options);
+
 // Leave-one-subject-out as evaluate_leave_one_subject_out, each fold a whole model
 // (train_expression_model) classifying by its discriminant.
 PairEvaluation evaluate_model_leave_one_subject_out(std::span<const LabelledPair> pairs, std::span<const Fdt> tables,

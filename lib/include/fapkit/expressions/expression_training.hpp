@@ -8,6 +8,7 @@
 // deformed by each table.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -102,6 +103,25 @@ PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pair
 using PairClassify = std::function<Classification(const LabelledPair&)>;
 using FoldTrainer = std::function<PairClassify(const std::vector<std::size_t>& training)>;
 PairEvaluation evaluate_leave_one_subject_out(std::span<const LabelledPair> pairs, const FoldTrainer& train);
+
+// A FoldTrainer over the pairs' own tables (labelled_pair_tables): a fold's pairs and tables go
+// to `train(pairs, tables)`, and the classifier it returns (anything with classify(neutral,
+// expressive, layout)) names the left-out pairs. The views must outlive the evaluation. Throws
+// InvalidArgument for pairs and tables of different counts.
+void check_pair_tables(std::span<const LabelledPair> pairs, std::span<const Fdt> tables);
+template <class Train>
+FoldTrainer fold_trainer(std::span<const LabelledPair> pairs, std::span<const Fdt> tables, Train train) {
+  check_pair_tables(pairs, tables);
+  return [pairs, tables, train](const std::vector<std::size_t>& indices) {
+    std::vector<LabelledPair> fold_pairs;
+    std::vector<Fdt> fold_tables;
+    for (std::size_t i : indices) fold_pairs.push_back(pairs[i]), fold_tables.push_back(tables[i]);
+    auto classifier = std::make_shared<decltype(train(fold_pairs, fold_tables))>(train(fold_pairs, fold_tables));
+    return PairClassify([classifier](const LabelledPair& pair) {
+      return classifier->classify(pair.neutral, pair.expressive, pair.layout);
+    });
+  };
+}
 
 // {"recognised": N, "total": M, "accuracy": P, "labels": [...], "confusion": [[...]]} and a newline.
 std::string format_pair_evaluation_json(const PairEvaluation& evaluation);
