@@ -223,9 +223,13 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   const auto by_table = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), table.string()});
   REQUIRE(by_table.exit_code == 0);
   INFO(by_table.out);
-  const std::string pair_row = lines_of(classified.out).at(1), table_row = lines_of(by_table.out).at(1);
-  // input,expression,distance,...: the same expression at the same distance (1 - posterior).
-  CHECK(table_row.substr(table_row.find(',')).substr(0, 20) == pair_row.substr(pair_row.find(',')).substr(0, 20));
+  // input,expression,distance,...: the same expression at the same distance (1 - posterior); the
+  // intensity is the tables' on the face for a table, on the subject's neutral for a pair.
+  const auto verdict = [](const std::string& row) {
+    const std::size_t expression = row.find(',') + 1, distance = row.find(',', expression) + 1;
+    return row.substr(expression, row.find(',', distance) - expression);
+  };
+  CHECK(verdict(lines_of(by_table.out).at(1)) == verdict(lines_of(classified.out).at(1)));
   // A stream is ranked by it too: its frame's table on the face, read through the mean neutral.
   const fs::path stream = dir / "pair0.fap";
   REQUIRE(run_fapkit({"fdt2fap", table.string(), "-o", stream.string()}).exit_code == 0);

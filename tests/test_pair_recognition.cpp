@@ -15,9 +15,14 @@ using namespace fapkit::test;
 
 namespace {
 
-// The motion a table gives the set at intensity 1, reversed: no table with s >= 0 explains it.
+// The motion a table gives the set at intensity 1, reversed: no table with s >= 0 explains it
+// (made by hand: apply_fdt refuses negative intensities).
 LandmarkFrame against(const Fdt& table, const LandmarkFrame& set, const LandmarkLayout& layout) {
-  return apply_fdt(table, set, layout, -1);
+  const LandmarkFrame moved = apply_fdt(table, set, layout, 1);
+  LandmarkFrame reversed = set;
+  for (std::size_t i = 0; i < set.points.size(); ++i)
+    if (set.points[i] && moved.points[i]) reversed.points[i] = *set.points[i] - (*moved.points[i] - *set.points[i]);
+  return reversed;
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ TEST_CASE("landmarks: a .pts of one photograph and a CSV of several (the corpus 
 
 TEST_CASE("track and landmarks: bad inputs exit 1 with one message and write nothing") {
   TempDir dir;
-  const fs::path out = dir / "out.csv";
+  const fs::path out = dir / "out.csv", stream = dir / "out.fap";
   write_png(blank_image(160, 120, 3, 128), (dir / "grey.png").string());
   write_text(dir / "notes.mp4", "these are notes, not a video\n");
   // A missing model names the package that provides it, before anything else is read.
@@ -174,7 +174,7 @@ TEST_CASE("track and landmarks: bad inputs exit 1 with one message and write not
                             out.string()}),
                 "libdlib-data", out);
   check_command_refused(run_fapkit({"track", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
-  check_command_refused(run_fapkit({"track2fap", (dir / "notes.mp4").string(), "-o", out.string()}), "not a video", out);
+  check_command_refused(run_fapkit({"track2fap", (dir / "notes.mp4").string(), "-o", stream.string()}), "not a video", stream);
   if (!fs::exists(default_shape_model)) return;
   check_command_refused(run_fapkit({"landmarks", (dir / "grey.png").string(), "-o", out.string()}), "no face found", out);
   check_command_refused(run_fapkit({"landmarks2fdt", (dir / "grey.png").string(), (dir / "grey.png").string(), "-o", out.string()}),
@@ -184,7 +184,7 @@ TEST_CASE("track and landmarks: bad inputs exit 1 with one message and write not
   const std::string bytes = read_text(video);
   write_text(dir / "cut.mp4", bytes.substr(0, bytes.size() / 2));
   check_command_refused(run_fapkit({"track", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
-  check_command_refused(run_fapkit({"track2fap", (dir / "cut.mp4").string(), "-o", out.string()}), "frame ", out);
+  check_command_refused(run_fapkit({"track2fap", (dir / "cut.mp4").string(), "-o", stream.string()}), "frame ", stream);
   std::string damaged = bytes;
   for (std::size_t i = damaged.size() / 3; i < damaged.size(); i += 97) damaged[i] = char(damaged[i] ^ 0x5A);
   write_text(dir / "damaged.mp4", damaged);
