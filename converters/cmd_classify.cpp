@@ -52,7 +52,6 @@ struct Classifier {
   // A model with a discriminant ranks tables and streams' frames by it (rank_by_discriminant).
   const ExpressionModel* model = nullptr;
   std::optional<FapToFdtConverter> to_table;
-  ClassifyOptions options;
 
   Classification classify(const FapFrame& frame) const {
     if (units) return units->classify(frame);
@@ -62,7 +61,8 @@ struct Classifier {
   Classification classify(const Fdt& table) const {
     if (units) return units->classify(table);
     if (!discriminates()) return tables->classify(table);
-    return rank_by_discriminant(*model, table, builtin_layout(model->discriminant->layout), tables->classify(table), options);
+    return rank_by_discriminant(*model, table, builtin_layout(model->discriminant->layout), tables->classify(table),
+                                tables->options());
   }
   bool discriminates() const { return model && model->discriminant; }
 };
@@ -132,7 +132,7 @@ int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
   const ClassifyOptions classify_options{
       .weights = PointWeights::per_region, .neutral_threshold = options.threshold, .unknown_above = options.unknown_above};
-  Classifier classifier{rig, {}, {}, nullptr, {}, classify_options};
+  Classifier classifier{rig, {}, {}, nullptr, {}};
   std::optional<ExpressionModel> model;
   if (!options.model_folder.empty()) model = load_expression_model(options.model_folder);
   const ExpressionLibrary library = model ? model->tables : expression_library(options.library);

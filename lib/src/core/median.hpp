@@ -1,5 +1,6 @@
 #pragma once
-// The median of a list of numbers, shared by the frame choices of streams and tracks.
+// The median of a list of numbers: the frame choices of streams and tracks, the neutral frame, the
+// trained tables.
 #include <algorithm>
 #include <vector>
 

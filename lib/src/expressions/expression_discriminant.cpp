@@ -9,6 +9,7 @@
 #include <pugixml.hpp>
 
 #include "core/text_input.hpp"
+#include "core/xml_text.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 
@@ -48,21 +49,6 @@ double unexplained_share(const Eigen::VectorXd& x, const Eigen::Ref<const Eigen:
   if (!(xx > 0)) return 1;
   const double scale = mm > 0 ? std::max(0.0, x.dot(mean) / mm) : 0.0;
   return (x - scale * mean).norm() / std::sqrt(xx);
-}
-
-// A label (free text) as an XML attribute value.
-std::string attribute_text(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -194,7 +180,7 @@ std::string format_discriminant_xml(const ExpressionDiscriminant& discriminant) 
   };
   for (std::size_t k = 0; k < discriminant.labels.size(); ++k) {
     text += fmt::format("  <label name=\"{}\" pairs=\"{}\" offset=\"{}\">\n    <coefficients>{}</coefficients>\n",
-                        attribute_text(discriminant.labels[k]), discriminant.label_pairs[k], discriminant.offsets[k],
+                        detail::xml_escape(discriminant.labels[k]), discriminant.label_pairs[k], discriminant.offsets[k],
                         numbers(discriminant.coefficients[k]));
     if (k < discriminant.means.size())
       text += fmt::format("    <mean worst_unexplained=\"{}\">{}</mean>\n", discriminant.worst_unexplained[k],

@@ -15,6 +15,7 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "core/json_text.hpp"
+#include "core/median.hpp"
 #include "landmarks/fields.hpp"
 
 namespace fapkit {
@@ -41,15 +42,6 @@ std::vector<fs::path> sorted_entries(const fs::path& folder, bool directories) {
   if (error) throw IoError({folder.string(), 0, 0}, fmt::format("cannot list {}: {}", folder.string(), error.message()));
   std::sort(entries.begin(), entries.end());
   return entries;
-}
-
-// The median (the mean of the middle two for an even count); reorders `values`.
-double median_of(std::vector<double>& values) {
-  const std::size_t half = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(half), values.end());
-  const double upper = values[half];
-  if (values.size() % 2 == 1) return upper;
-  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + std::ptrdiff_t(half)));
 }
 
 std::string file_stem_for(const std::string& label) {
@@ -210,7 +202,7 @@ ExpressionLibrary train_expression_library(std::span<const LabelledPair> pairs, 
     }
     std::vector<std::optional<Vec2>> typical(neutral.points.size());
     for (std::size_t k = 0; k < typical.size(); ++k)
-      if (!xs[k].empty()) typical[k] = Vec2{median_of(xs[k]), median_of(ys[k])};
+      if (!xs[k].empty()) typical[k] = Vec2{detail::median(xs[k]), detail::median(ys[k])};
     Fdt table = fitter.fit(moved_by(typical)).table;
     if (!refitted.empty()) table.std_dev = mean_fdt(refitted).std_dev;
     table.expression = label;

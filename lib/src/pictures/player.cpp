@@ -11,7 +11,7 @@
 #include "fapkit/pictures/render.hpp"
 #include "core/json_text.hpp"
 #include "pictures/embedded_assets.hpp"
-#include "pictures/svg_text.hpp"
+#include "core/xml_text.hpp"
 
 namespace fapkit {
 namespace {
@@ -115,7 +115,7 @@ std::string player_html(const FaceRig& rig, const FapStream& stream, const Playe
 std::string player_html(const FaceRig& rig, const PlayerTrack& track, const PlayerOptions& options) {
   if (track.size() == 0) throw InvalidArgument({}, "the stream has no frames: nothing to play");
   const std::string title = options.title.empty() ? track.header().name : options.title;
-  const std::string shown_title = detail::svg_escape(title.empty() ? std::string("FAP stream") : title);
+  const std::string shown_title = detail::xml_escape(title.empty() ? std::string("FAP stream") : title);
   return fmt::format(
       R"html(<!DOCTYPE html>
 <html xmlns="http://www.w3.org/1999/xhtml" lang="en">
@@ -158,7 +158,7 @@ std::string player_html(const FaceRig& rig, const PlayerTrack& track, const Play
 </html>
 )html",
       fmt::arg("title", shown_title), fmt::arg("style", detail::embedded_asset("player.css")), fmt::arg("autoplay", options.autoplay ? 1 : 0),
-      fmt::arg("face", detail::svg_escape(rig.face().name)), fmt::arg("fps", track.header().fps),
+      fmt::arg("face", detail::xml_escape(rig.face().name)), fmt::arg("fps", track.header().fps),
       fmt::arg("frames", track.size()), fmt::arg("data", player_data(rig, track, title)),
       fmt::arg("script", detail::embedded_asset("player.js")));
 }

@@ -11,7 +11,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "pictures/field_lines.hpp"
 #include "pictures/svg_drawing.hpp"
-#include "pictures/svg_text.hpp"
+#include "core/xml_text.hpp"
 
 namespace fapkit {
 namespace {

@@ -2,7 +2,7 @@
 
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "pictures/svg_drawing.hpp"
-#include "pictures/svg_text.hpp"
+#include "core/xml_text.hpp"
 
 namespace fapkit {
 
@@ -85,7 +85,7 @@ std::string render_landmarks_svg(const LandmarkFrame& frame, const LandmarkLayou
            panel_x, y, colour_of_region(12));
   svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">&#9711; a landmark that is a feature point</text>", panel_x, y + 17);
   svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">&#10005; pupil, as layout {} gives it</text>", panel_x, y + 34,
-           svg_escape(layout.name));
+           xml_escape(layout.name));
   svg.line("</g>");
   svg.line("</svg>");
   return std::move(svg.text);

@@ -1,6 +1,6 @@
 #include "pictures/svg_drawing.hpp"
 
-#include "pictures/svg_text.hpp"
+#include "core/xml_text.hpp"
 
 namespace fapkit::detail {
 
@@ -29,7 +29,7 @@ void draw_regions(SvgWriter& svg, const RegionSet& regions, const RegionPixels& 
     svg.line("<path class=\"region\" id=\"region-{}\" d=\"{}\" fill=\"{}\" fill-opacity=\"0.10\" stroke=\"{}\" "
              "stroke-width=\"1.6\" stroke-linejoin=\"round\"><title>{} {}</title></path>",
              region.number, path_data(padded_outline(pixels, region_padding), true), colour, colour, region.number,
-             svg_escape(region.name));
+             xml_escape(region.name));
   }
   svg.line("</g>");
 }
@@ -58,12 +58,12 @@ void start_document(SvgWriter& svg, double width, double height, const std::stri
   svg.line("<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
   svg.line("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\">",
            width, height, width, height);
-  svg.line("<title>{}</title>", svg_escape(title.empty() ? std::string("fapkit render") : title));
+  svg.line("<title>{}</title>", xml_escape(title.empty() ? std::string("fapkit render") : title));
   svg.line("<rect id=\"background\" width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>");
 }
 
 double draw_legend_start(SvgWriter& svg, const Legend& legend, const RegionSet& regions, double x) {
-  auto or_dash = [](const std::string& s) { return s.empty() ? std::string("-") : svg_escape(s); };
+  auto or_dash = [](const std::string& s) { return s.empty() ? std::string("-") : xml_escape(s); };
   svg.line("<g id=\"legend\" font-family=\"sans-serif\" font-size=\"13\" fill=\"#202020\">");
   double y = margin + 6;
   svg.line("<text class=\"legend-title\" x=\"{}\" y=\"{}\" font-size=\"17\" font-weight=\"bold\">fapkit render</text>", x, y);
@@ -81,7 +81,7 @@ double draw_legend_start(SvgWriter& svg, const Legend& legend, const RegionSet& 
     const std::string colour = colour_of_region(region.number);
     svg.line("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" fill-opacity=\"0.35\" stroke=\"{}\"/>", x,
              y - 10, colour, colour);
-    svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">{} {}</text>", x + 18, y, region.number, svg_escape(region.name));
+    svg.line("<text x=\"{}\" y=\"{}\" font-size=\"12\">{} {}</text>", x + 18, y, region.number, xml_escape(region.name));
   }
   return y;
 }

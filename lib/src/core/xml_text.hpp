@@ -1,12 +1,12 @@
 #pragma once
-// Text inside SVG and HTML documents.
+// Text inside XML documents (the SVG and HTML pictures, the discriminant's XML).
 #include <string>
 #include <string_view>
 
 namespace fapkit::detail {
 
 // Escapes the characters XML (and HTML) give a meaning to: & < > " '.
-inline std::string svg_escape(std::string_view text) {
+inline std::string xml_escape(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
