@@ -1,6 +1,6 @@
 // Tables applied to faces they were not fitted on (model/region_transfer.hpp, RigMotion,
-// apply_fdt): the alignment onto the reference neutral, the first-order continuation beyond
-// the fitted hull, and transfer between faces of other proportions against each face's own
+// apply_fdt): the alignment onto the reference neutral, the motion held beyond the fitted
+// hull, and transfer between faces of other proportions against each face's own
 // motion.
 #include <cmath>
 #include <random>
@@ -97,71 +97,74 @@ TEST_CASE("on the face it was fitted on, the map applies as it is inside its hul
   }
 }
 
-TEST_CASE("beyond the hull the motion continues to first order: it grows linearly, not quadratically") {
+TEST_CASE("beyond the hull the motion is held: each point moves as the nearest hull point does") {
   const RegionReference reference = square_reference();
   const RegionTransfer transfer = transfer_of(bending_map(), reference, named(reference));
-  // Along a ray leaving the hull square to its edge at (1, 0.2), equal steps add equal displacements.
+  // Along a ray leaving the hull square to its edge at (1, 0.2), every point moves as (1, 0.2).
   const Vec2 start{1, 0.2}, step{1.5, 0};
-  const Vec2 d1 = transfer.displacement(start + step), d2 = transfer.displacement(start + 2 * step),
-             d3 = transfer.displacement(start + 3 * step);
-  CHECK((d3 - d2).x == doctest::Approx((d2 - d1).x).epsilon(1e-12));
-  CHECK((d3 - d2).y == doctest::Approx((d2 - d1).y).epsilon(1e-12));
-  // The plain map's second differences there are 2 x (quadratic part of step): far larger.
-  const QuadraticMap& map = bending_map();
-  const Vec2 plain_second = map.displacement(start + 3 * step) - 2.0 * map.displacement(start + 2 * step) +
-                            map.displacement(start + step);
-  CHECK(norm(plain_second) > 0.3);
+  const Vec2 at_edge = bending_map().displacement(start);
+  for (int k = 1; k <= 3; ++k) {
+    const Vec2 d = transfer.displacement(start + double(k) * step);
+    CHECK(d.x == doctest::Approx(at_edge.x).epsilon(1e-12));
+    CHECK(d.y == doctest::Approx(at_edge.y).epsilon(1e-12));
+  }
+  // The plain map keeps growing there: its motion three steps out is far from the edge's.
+  CHECK(norm(bending_map().displacement(start + 3 * step) - at_edge) > 0.3);
   // Continuous at the hull: just inside and just outside agree.
   const Vec2 inside = transfer.displacement({0.999999, 0.2}), outside = transfer.displacement({1.000001, 0.2});
   CHECK(norm(inside - outside) < 1e-5);
 }
 
 TEST_CASE("the target is aligned onto the reference: a scaled copy of the region moves as the scaled motion") {
-  // Target = reference scaled by 1.5 in x and 0.8 in y about (0.4, -0.3): an affine alignment
+  // Target = reference scaled by 1.4 in x and 0.8 in y about (0.4, -0.3): an affine alignment
   // undoes it, and the displacement comes back scaled the same way.
   const RegionReference reference = square_reference();
   std::vector<NamedPoint> target;
-  const auto stretch = [](Vec2 p) { return Vec2{0.4 + 1.5 * p.x, -0.3 + 0.8 * p.y}; };
+  const auto stretch = [](Vec2 p) { return Vec2{0.4 + 1.4 * p.x, -0.3 + 0.8 * p.y}; };
   for (const ReferencePoint& p : reference) target.push_back({p.name, stretch(p.position)});
   const RegionTransfer transfer = transfer_of(bending_map(), reference, target);
   REQUIRE(transfer.alignment() == RegionAlignment::affine);
   for (Vec2 p : {Vec2{0.5, 0.5}, Vec2{-0.7, 0.1}}) {
     const Vec2 d = transfer.displacement(stretch(p)), at_reference = bending_map().displacement(p);
-    CHECK(d.x == doctest::Approx(1.5 * at_reference.x).epsilon(1e-12));
+    CHECK(d.x == doctest::Approx(1.4 * at_reference.x).epsilon(1e-12));
     CHECK(d.y == doctest::Approx(0.8 * at_reference.y).epsilon(1e-12));
   }
 }
 
 TEST_CASE("alignment by what is matched: two names a similarity, one a translation, none nothing") {
   const RegionReference reference = square_reference();
-  const std::vector<NamedPoint> two{{"a", {-2, -2}}, {"c", {2, 2}}}, one{{"e", {0.5, 0}}}, none{{"x", {9, 9}}};
+  const std::vector<NamedPoint> two{{"a", {-1.2, -1.2}}, {"c", {1.2, 1.2}}}, one{{"e", {0.5, 0}}}, none{{"x", {9, 9}}};
   CHECK(transfer_of(bending_map(), reference, two).alignment() == RegionAlignment::similarity);
   CHECK(transfer_of(bending_map(), reference, one).alignment() == RegionAlignment::translation);
   CHECK(transfer_of(bending_map(), reference, none).alignment() == RegionAlignment::none);
   // Translation: the target's e is the reference's e.
   const Vec2 d = transfer_of(bending_map(), reference, one).displacement({0.5, 0});
   CHECK(d.x == doctest::Approx(bending_map().displacement({0, 0}).x));
-  // An implausible alignment (a region seen 10 times larger) falls back to a translation.
+  // An implausible alignment (a region seen 10 times larger) falls back to a translation; so does
+  // one seen 1.6 times larger, a few points fitted badly rather than the same region.
   const std::vector<NamedPoint> huge{{"a", {-10, -10}}, {"b", {10, -10}}, {"c", {10, 10}}, {"d", {-10, 10}}};
   CHECK(transfer_of(bending_map(), reference, huge).alignment() == RegionAlignment::translation);
+  std::vector<NamedPoint> larger;
+  for (const ReferencePoint& p : reference) larger.push_back({p.name, 1.6 * p.position});
+  CHECK(transfer_of(bending_map(), reference, larger).alignment() != RegionAlignment::affine);
 }
 
 TEST_CASE("a region of two points borrows its neighbours' points for an affine alignment") {
   // Region 1 has two points on a line; region 2 three more around it. On a target stretched by
-  // (1.5, 0.8), region 1 aligns affinely with the borrowed points, and its motion comes back
+  // (1.4, 0.8), region 1 aligns affinely with the borrowed points, and its motion comes back
   // scaled per axis.
   Fdt table;
   table.regions[0] = bending_map();
   table.reference[0] = {{"a", {-0.2, 0}}, {"b", {0.2, 0}}};
   table.reference[1] = {{"c", {0, 0.5}}, {"d", {0.6, -0.4}}, {"e", {-0.6, -0.4}}};
-  const auto stretch = [](Vec2 p) { return Vec2{1.5 * p.x, 0.8 * p.y}; };
+  const auto stretch = [](Vec2 p) { return Vec2{1.4 * p.x, 0.8 * p.y}; };
   std::array<std::vector<NamedPoint>, fdt_region_count> points;
   for (int k = 0; k < 2; ++k)
     for (const ReferencePoint& p : table.reference[std::size_t(k)]) points[std::size_t(k)].push_back({p.name, stretch(p.position)});
   const TableTransfer transfer = transfer_table(table, points);
   REQUIRE(transfer.regions[0].alignment() == RegionAlignment::affine);
   const Vec2 d = transfer.regions[0].displacement(stretch({0.1, 0})), at_reference = bending_map().displacement({0.1, 0});
-  CHECK(d.x == doctest::Approx(1.5 * at_reference.x).epsilon(1e-12));
+  CHECK(d.x == doctest::Approx(1.4 * at_reference.x).epsilon(1e-12));
   CHECK(d.y == doctest::Approx(0.8 * at_reference.y).epsilon(1e-12));
 }
 

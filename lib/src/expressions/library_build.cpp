@@ -236,6 +236,7 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
     }
     Fdt mean = mean_fdt(scaled);
     const std::string unfolded = unfold(mean, hulls);
+    mean.reference = owned_reference(rig);
     mean = rounded(mean);
     mean.points = table.points;
     mean.sources = std::move(table.sources);
@@ -251,6 +252,14 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
 }
 
 }  // namespace
+
+std::array<RegionReference, region_count> owned_reference(const FaceRig& rig) {
+  std::array<RegionReference, region_count> reference;
+  for (int region = 1; region <= region_count; ++region)
+    for (int point : rig.owned(region))
+      reference[std::size_t(region - 1)].push_back({feature_point_table()[std::size_t(point)].id, rig.neutral(point)});
+  return reference;
+}
 
 RegionHulls region_hulls(const FaceRig& rig) {
   RegionHulls hulls;

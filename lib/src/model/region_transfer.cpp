@@ -19,9 +19,12 @@ std::pair<double, double> singular_values(const Matrix2& m) {
   return {q + r, std::abs(q - r)};
 }
 
-// An alignment's scales must stay within this factor of one: a region seen three times larger
-// or smaller than its reference is no longer the same region matched.
-constexpr double largest_scale = 3;
+// An alignment's scales must stay within this factor of one: faces normalised by their pupils
+// differ in proportions by tens of percent, and a region seen half again as large or small as its
+// reference is no longer the same region matched but a few points fitted badly (a brow's three
+// points with borrowed neighbours gave a real photograph's brow a scale of 0.4 across, which the
+// displacement's way back doubled, folding the field).
+constexpr double largest_scale = 1.5;
 // Matched points whose RMS spread across their principal axis is below this share of the spread
 // along it do not fix an affine alignment.
 constexpr double least_affine_spread = 0.2;
@@ -130,9 +133,6 @@ RegionPlacement place_region(std::span<const ReferencePoint> reference, const st
   placement.hull = convex_hull(positions);
   const auto adopt = [&](const Fit& fit, RegionAlignment kind) {
     placement.linear = fit.linear, placement.offset = fit.offset, placement.alignment = kind;
-    const Matrix2& m = fit.linear;
-    const double det = m[0] * m[3] - m[1] * m[2];
-    placement.back = {m[3] / det, -m[1] / det, -m[2] / det, m[0] / det};
   };
   const auto pairs_of = [&](const std::vector<std::pair<Vec2, Vec2>>& borrowed, std::size_t count) {
     Pairs pairs;
@@ -224,19 +224,14 @@ RegionTransfer::RegionTransfer(const QuadraticMap& map, std::shared_ptr<const Re
 Vec2 RegionTransfer::displacement(Vec2 point) const {
   if (!has_reference()) return map_.displacement(point);
   const RegionPlacement& placed = *placement_;
-  const Vec2 aligned = times(placed.linear, point) + placed.offset;
-  const Vec2 at = nearest_in_hull(placed.hull, aligned);
-  Vec2 moved = map_.displacement(at);
-  if (!(at == aligned)) {
-    // First order at the hull: d(at) + (J(at) - I)(aligned - at).
-    const Vec2 step = aligned - at;
-    const double dxdx = 2 * map_.a[0] * at.x + map_.a[1] * at.y + map_.a[3] - 1;
-    const double dxdy = map_.a[1] * at.x + 2 * map_.a[2] * at.y + map_.a[4];
-    const double dydx = 2 * map_.b[0] * at.x + map_.b[1] * at.y + map_.b[3];
-    const double dydy = map_.b[1] * at.x + 2 * map_.b[2] * at.y + map_.b[4] - 1;
-    moved = moved + Vec2{dxdx * step.x + dxdy * step.y, dydx * step.x + dydy * step.y};
-  }
-  return times(placed.back, moved);
+  // Beyond the hull the map was not fitted: the nearest hull point's motion, held. Continued to
+  // any order there, the map's motion grows with the distance from the hull (a chin of two
+  // points fitted as a similarity scaled the whole jaw line); held, a region moves nowhere more
+  // than it does on its own points.
+  const Vec2 moved = map_.displacement(nearest_in_hull(placed.hull, times(placed.linear, point) + placed.offset));
+  const Matrix2& m = placed.linear;
+  const double det = m[0] * m[3] - m[1] * m[2];
+  return times(Matrix2{m[3] / det, -m[1] / det, -m[2] / det, m[0] / det}, moved);
 }
 
 TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement) {

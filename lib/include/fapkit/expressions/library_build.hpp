@@ -26,6 +26,10 @@ namespace fapkit {
 // source points themselves turn over is blended toward identity until it holds.
 inline constexpr double library_min_jacobian = 0.25;
 
+// Per region, its owned points on the rig, named by feature point: the reference neutral of every
+// library table. Their hulls are where the library's maps were fitted and keep
+// library_min_jacobian (region_hulls), so they are where the maps may act.
+std::array<RegionReference, region_count> owned_reference(const FaceRig& rig);
 using RegionHulls = std::array<std::vector<Vec2>, region_count>;
 // Per region, the hull of its owned points on the rig: where its map acts.
 RegionHulls region_hulls(const FaceRig& rig);
@@ -62,7 +66,9 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 // the samples' (every source gets one vote on the shape, the table keeps their typical
 // intensity); then mean_fdt gives the mean and the std (none from a single sample), kept from
 // folding as the samples are, rounded to 6 decimals so that rebuilding gives the same bytes,
-// and the provenance is filled in.
+// and the provenance is filled in. Every table carries owned_reference(rig) as its reference
+// neutral (format version 3): on another face each region is placed onto the rig's points and
+// holds its motion beyond their hull (region_transfer.hpp) instead of extrapolating its map.
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out = {});
 

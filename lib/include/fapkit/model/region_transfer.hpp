@@ -12,9 +12,8 @@
 //      eight in all), since faces differ in proportions (wider, shorter) that a similarity
 //      cannot follow; failing that a similarity with two points, a translation with one, and
 //      no alignment with none (the pupil frames are then the alignment);
-//   2. the map is evaluated at the aligned point; beyond the reference's convex hull it
-//      continues with its first-order part at the nearest hull point, so nothing grows
-//      quadratically outside the points it was fitted on;
+//   2. the map is evaluated at the aligned point; beyond the reference's convex hull, at the
+//      nearest hull point (its motion held): nothing grows outside the points it was fitted on;
 //   3. the displacement is brought back into the target's frame (the alignment's inverse
 //      linear part).
 //
@@ -43,13 +42,13 @@ enum class RegionAlignment { none, translation, similarity, affine };
 std::string_view to_string(RegionAlignment alignment);
 
 // Where one region of a table is evaluated on a target: the alignment of the target onto the
-// reference (q = linear p + offset, row-major; back = linear^-1) and the reference's convex hull
+// reference (q = linear p + offset, row-major; its scales within 1.5 of one) and the reference's convex hull
 // (empty: the region has no reference). It depends on the reference and the target's points,
 // not on the map, so tables that share a reference (the frames of one track, the frames of one
 // stream's mask) share it.
 struct RegionPlacement {
   RegionAlignment alignment = RegionAlignment::none;
-  std::array<double, 4> linear{1, 0, 0, 1}, back{1, 0, 0, 1};
+  std::array<double, 4> linear{1, 0, 0, 1};
   Vec2 offset;
   std::vector<Vec2> hull;
 };
