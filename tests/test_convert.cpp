@@ -354,7 +354,7 @@ TEST_CASE("fap2fdt and roundtrip on the command line") {
   CHECK(test::run_fapkit({"fap2fdt", fap, "--apex", "--all", "-o", "x.fdt"}).exit_code == 2);
 }
 
-TEST_CASE("FDT -> FAP -> FDT keeps about half of Table I's motion where FAPs carry it, a quarter overall") {
+TEST_CASE("FDT -> FAP -> FDT keeps about half of Table I's motion where FAPs carry it, over a third overall") {
   const Fdt table = smile();
   const FapToFdtConverter to_fdt(default_rig());
   const Fdt back = to_fdt.convert(fdt_to_faps(table)).table;
@@ -364,6 +364,8 @@ TEST_CASE("FDT -> FAP -> FDT keeps about half of Table I's motion where FAPs car
                    compare_fdt(table, Fdt{}, default_rig(), fap_points_only).rms;
   };
   MESSAGE("motion kept on owned points: " << kept(false) << ", on FAP-carried points: " << kept(true));
-  CHECK(kept(false) == doctest::Approx(0.229).epsilon(0.02));
+  // The points no FAP carries move as their region's nearest fitted points (the table's reference
+  // hull), not as its map extrapolates them: 0.229 when the map continued to first order.
+  CHECK(kept(false) == doctest::Approx(0.377).epsilon(0.02));
   CHECK(kept(true) == doctest::Approx(0.476).epsilon(0.02));
 }
