@@ -176,6 +176,18 @@ TEST_CASE("CSV faces") {
   CHECK_THROWS_AS(parse_face_csv(""), ParseError);
 }
 
+TEST_CASE("CSV faces: an empty field is a field, so values never shift left") {
+  // Split as CSV ("a,,b" has 3 fields), not as words: "2.1,0,,0,0" is 5 fields, and was taken
+  // for (0, 0, 0) when runs of commas counted as one.
+  ParseError extra = parse_error_of([] { parse_face_csv("fp,x,y,z\n2.1,0,,0,0\n"); });
+  CHECK(extra.where().line == 2);
+  CHECK(extra.message() == "expected 4 fields (fp,x,y,z), found 5");
+  ParseError empty = parse_error_of([] { parse_face_csv("fp,x,y,z\n2.1,0,,0\n"); });
+  CHECK(empty.where().column == 7);
+  CHECK(empty.message() == "y \"\" is not a number");
+  CHECK_THROWS_AS(parse_face_csv("fp,,x,y,z\n2.1,0,0,0\n"), ParseError);
+}
+
 namespace {
 // Group 3 with both eyelids of each eye, no pupils; 4.1 off the mesh; 4.2 on vertex 2.
 constexpr const char* small_greta =

@@ -240,6 +240,20 @@ TEST_CASE("errors name line, column and what was expected") {
   CHECK(e.message().find("declares 5 frames, the file has 1") != std::string::npos);
 }
 
+TEST_CASE("numbers follow the one grammar of the readers: a sign once, then digits") {
+  const std::string head = "2.1 x 25 1\n" + mask_line({3, 4}) + "\n";
+  // "+-5" was read as -5 by a grammar of the FAP reader's own.
+  ParseError e = parse_error(head + "0 +-5 1\n");
+  CHECK(e.where().column == 3);
+  CHECK(e.message() == "expected a number, found '+-5'");
+  e = parse_error(head + "+-0 5 1\n");
+  CHECK(e.message() == "expected the frame number (an integer), found '+-0'");
+  Read r = read(head + "+0 +5 -2.5\n");
+  CHECK(r.stream.frames.at(0).value(3) == 5);
+  CHECK(r.stream.frames.at(0).value(4) == -2.5);
+  CHECK_THROWS_AS(read("2.1 x +-25 1\n" + mask_line({3}) + "\n0 1\n"), ParseError);
+}
+
 TEST_CASE("streaming: one frame at a time, unmasked FAPs resolved on request") {
   std::istringstream in("2.1 x 25 3\n" + mask_line({3, 4}) + "\n0 10 20\n" + mask_line({3}) + "\n1 11\n" +
                         mask_line({}) + "\n2\n");

@@ -33,6 +33,26 @@ std::vector<Token> tokenize(std::string_view line, std::string_view separators) 
   return tokens;
 }
 
+void split_fields(std::string_view line, std::vector<Token>& fields) {
+  fields.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(line.find(',', start), line.size());
+    const std::string_view raw = line.substr(start, end - start);
+    const std::string_view text = trim(raw);
+    const std::size_t lead = text.empty() ? 0 : static_cast<std::size_t>(text.data() - raw.data());
+    fields.push_back({text, static_cast<int>(start + lead) + 1});
+    if (end == line.size()) return;
+    start = end + 1;
+  }
+}
+
+std::vector<Token> split_fields(std::string_view line) {
+  std::vector<Token> fields;
+  split_fields(line, fields);
+  return fields;
+}
+
 std::string_view trim(std::string_view text) {
   constexpr std::string_view blanks = " \t\r\n";
   std::size_t first = text.find_first_not_of(blanks);
@@ -59,13 +79,19 @@ std::optional<double> parse_double(std::string_view text) {
   return value;
 }
 
-std::optional<int> parse_int(std::string_view text) {
+namespace {
+template <class Integer>
+std::optional<Integer> parse_integer(std::string_view text) {
   if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
-  int value = 0;
+  Integer value = 0;
   auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
   return value;
 }
+}  // namespace
+
+std::optional<int> parse_int(std::string_view text) { return parse_integer<int>(text); }
+std::optional<long long> parse_long(std::string_view text) { return parse_integer<long long>(text); }
 
 SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file) {
   if (offset > text.size()) return {file};

@@ -21,15 +21,24 @@ struct Token {
   std::string_view text;
   int column = 0;  // 1-based
 };
-// Tokens separated by any of the separator characters (runs count as one).
+// Tokens separated by any of the separator characters (runs count as one): for formats of
+// words and numbers between blanks, never for CSV.
 std::vector<Token> tokenize(std::string_view line, std::string_view separators = " \t");
+// The fields of a CSV line: split at every comma, so empty fields count ("a,,b" has 3 and a line
+// of n commas n + 1), each trimmed, its column that of its first character (or of its place,
+// when empty). The second form reuses `fields`.
+std::vector<Token> split_fields(std::string_view line);
+void split_fields(std::string_view line, std::vector<Token>& fields);
 
 std::string_view trim(std::string_view text);
 // A token for a message, quoted: printable and short even when the input is garbage.
 std::string shown(std::string_view token);
 // The whole text as a number, or nothing ("1.5x", "", "nan" are not numbers).
 std::optional<double> parse_double(std::string_view text);
+// A whole number in decimal digits with an optional sign ("+-1", "1.0", "" are not); nothing
+// when it does not fit.
 std::optional<int> parse_int(std::string_view text);
+std::optional<long long> parse_long(std::string_view text);
 
 SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file);
 

@@ -248,12 +248,7 @@ Face parse_face_csv(std::string_view text, const std::string& source) {
   for (const auto& line : lines) {
     std::string_view content = detail::trim(line.text);
     if (content.empty() || content.starts_with('#')) continue;
-    std::vector<Token> fields = detail::tokenize(line.text, ",");
-    for (auto& field : fields) {
-      std::string_view trimmed = detail::trim(field.text);
-      field.column += int(trimmed.empty() ? 0 : trimmed.data() - field.text.data());
-      field.text = trimmed;
-    }
+    const std::vector<Token> fields = detail::split_fields(line.text);
     if (!header_seen) {
       std::vector<std::string> names;
       for (const auto& field : fields) names.push_back(lower(field.text));

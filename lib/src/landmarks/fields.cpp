@@ -8,21 +8,6 @@
 
 namespace fapkit::detail {
 
-void split_fields(std::string_view line, std::vector<Field>& fields) {
-  fields.clear();
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
-    std::size_t first = start, last = end;
-    while (first < last && (line[first] == ' ' || line[first] == '\t' || line[first] == '\r')) ++first;
-    while (last > first && (line[last - 1] == ' ' || line[last - 1] == '\t' || line[last - 1] == '\r')) --last;
-    fields.push_back({line.substr(first, last - first), int(first) + 1});
-    if (comma == std::string_view::npos) return;
-    start = comma + 1;
-  }
-}
-
 void warn(const WarningSink& sink, const char* code, SourceLocation where, std::string message) {
   if (!sink) return;
   Warning warning;

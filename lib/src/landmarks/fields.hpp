@@ -5,23 +5,19 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text_input.hpp"
 #include "fapkit/core/error.hpp"
 
 namespace fapkit::detail {
 
-struct Field {
-  std::string_view text;  // trimmed of spaces, tabs and CRs
-  int column = 0;         // 1-based column of its first character
-};
+// A comma-separated field (split_fields in core/text_input.hpp).
+using Field = Token;
 
 // A UTF-8 byte order mark, which some editors put before a CSV header (detect_file_kind skips it
 // too), removed.
 inline std::string_view without_bom(std::string_view line) {
   return line.starts_with("\xEF\xBB\xBF") ? line.substr(3) : line;
 }
-
-// Splits on ',' (a line of n commas has n + 1 fields), reusing `fields`.
-void split_fields(std::string_view line, std::vector<Field>& fields);
 
 // The field as a finite number; otherwise ParseError at (file, line, the field's column) saying
 // that `what` (e.g. "x_3") should be a number.

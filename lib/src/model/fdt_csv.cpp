@@ -21,22 +21,6 @@ std::vector<std::string> csv_columns(bool with_std) {
   return columns;
 }
 
-// Fields split at every comma (empty fields count), trimmed, with the column where each starts.
-std::vector<Token> split_fields(std::string_view line) {
-  std::vector<Token> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = std::min(line.find(',', start), line.size());
-    const std::string_view raw = line.substr(start, end - start);
-    const std::string_view text = trim(raw);
-    const std::size_t lead = text.empty() ? 0 : static_cast<std::size_t>(text.data() - raw.data());
-    fields.push_back({text, static_cast<int>(start + lead) + 1});
-    if (end == line.size()) break;
-    start = end + 1;
-  }
-  return fields;
-}
-
 std::string expression_from_name(const std::string& file) {
   if (file.empty() || file == "-") return {};
   return std::filesystem::path(file).stem().string();

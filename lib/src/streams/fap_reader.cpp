@@ -8,7 +8,6 @@
 #include <array>
 #include <cerrno>
 #include <bitset>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -90,43 +89,6 @@ class InputFile {
   const std::string& path_;
   int fd_ = 0;  // 0: standard input
 };
-
-bool parse_integer(std::string_view token, long long& value) {
-  const char* first = token.data();
-  const char* last = first + token.size();
-  if (first != last && *first == '+') ++first;
-  auto [end, error] = std::from_chars(first, last, value);
-  return error == std::errc{} && end == last;
-}
-
-// A decimal number as C writes it: [-]digits[.digits][e[+-]digits], at least one digit.
-bool looks_decimal(std::string_view token) {
-  std::size_t i = 0, n = token.size();
-  if (i < n && (token[i] == '-' || token[i] == '+')) ++i;
-  std::size_t digits = 0;
-  while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++digits;
-  if (i < n && token[i] == '.') {
-    ++i;
-    while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < n && (token[i] == 'e' || token[i] == 'E')) {
-    ++i;
-    if (i < n && (token[i] == '-' || token[i] == '+')) ++i;
-    std::size_t exponent = 0;
-    while (i < n && token[i] >= '0' && token[i] <= '9') ++i, ++exponent;
-    if (exponent == 0) return false;
-  }
-  return i == n;
-}
-
-bool parse_decimal(std::string_view token, double& value) {
-  if (!looks_decimal(token)) return false;
-  const char* first = token.data();
-  if (*first == '+') ++first;
-  auto [end, error] = std::from_chars(first, token.data() + token.size(), value);
-  return error == std::errc{} && end == token.data() + token.size();
-}
 
 bool is_mask_token(std::string_view token) { return token.size() == 1 && (token[0] == '0' || token[0] == '1'); }
 
@@ -250,9 +212,8 @@ struct FapReader::Impl {
       all_mask_tokens = all_mask_tokens && is_mask_token(token);
       if (words.size() > greta_mask_length + 1) break;
     }
-    long long lone = 0;
-    if (words.size() == 1 && parse_integer(words[0], lone)) {
-      warn_here(StreamCode::lone_integer, 1, std::to_string(lone));
+    if (const auto lone = words.size() == 1 ? detail::parse_long(words[0]) : std::nullopt) {
+      warn_here(StreamCode::lone_integer, 1, std::to_string(*lone));
       return;
     }
     if (all_mask_tokens && words.size() > 1) {
@@ -277,7 +238,7 @@ struct FapReader::Impl {
     std::string_view token;
     while (tokens.next(token)) words.push_back(token);
     auto version_ok = [](std::string_view v) { return v == "2.0" || v == "2.1"; };
-    if (!looks_decimal(words[0]) || words.size() < 3) {
+    if (!detail::parse_double(words[0]) || words.size() < 3) {
       refuse_other_kind();
       fail(1, fmt::format("expected a header `version name fps nframes` or a mask line of 68 0/1 entries, found {}",
                           shown(line.substr(0, 40))));
@@ -293,17 +254,17 @@ struct FapReader::Impl {
 
     std::string_view fps_token = words[words.size() - 2];
     std::string_view count_token = words.back();
-    double fps = 0;
-    if (!parse_decimal(fps_token, fps) || !std::isfinite(fps))
+    const std::optional<double> fps = detail::parse_double(fps_token);
+    if (!fps)
       fail(tokens.column(fps_token), fmt::format("expected the frame rate (a number), found {}", shown(fps_token)));
-    if (fps <= 0)
+    if (*fps <= 0)
       fail(tokens.column(fps_token), fmt::format("frame rate must be positive, found {}", shown(fps_token)));
-    long long count = 0;
-    if (!parse_integer(count_token, count) || count < 0)
+    const std::optional<long long> count = detail::parse_long(count_token);
+    if (!count || *count < 0)
       fail(tokens.column(count_token),
            fmt::format("expected the frame count (an integer 0 or more), found {}", shown(count_token)));
-    header.fps = fps;
-    header.declared_frames = count;
+    header.fps = *fps;
+    header.declared_frames = *count;
     header_count_column = tokens.column(count_token);
 
     const char* name_begin = words[0].data() + words[0].size();
@@ -402,20 +363,15 @@ struct FapReader::Impl {
   }
 
   double value_at(std::string_view token, const Tokens& tokens) {
-    long long integer = 0;
-    const char* first = token.data() + (token[0] == '+');
-    auto [end, error] = std::from_chars(first, token.data() + token.size(), integer);
-    if (end == token.data() + token.size() && error == std::errc{}) {
-      if (integer < int32_min || integer > int32_max) out_of_range(token, tokens);
-      return static_cast<double>(integer);
+    if (const std::optional<long long> integer = detail::parse_long(token)) {
+      if (*integer < int32_min || *integer > int32_max) out_of_range(token, tokens);
+      return static_cast<double>(*integer);
     }
-    if (error == std::errc::result_out_of_range && end == token.data() + token.size()) out_of_range(token, tokens);
-    double value = 0;
-    if (!parse_decimal(token, value))
-      fail(tokens.column(token), fmt::format("expected a number, found {}", shown(token)));
-    if (!(value >= int32_min && value <= int32_max)) out_of_range(token, tokens);
+    const std::optional<double> value = detail::parse_double(token);
+    if (!value) fail(tokens.column(token), fmt::format("expected a number, found {}", shown(token)));
+    if (!(*value >= int32_min && *value <= int32_max)) out_of_range(token, tokens);
     warn_here(StreamCode::decimal, tokens.column(token), shown(token));
-    return value;
+    return *value;
   }
 
   [[noreturn]] void out_of_range(std::string_view token, const Tokens& tokens) const {
@@ -423,11 +379,10 @@ struct FapReader::Impl {
   }
 
   int field_at(std::string_view token, const Tokens& tokens, const char* what) {
-    long long integer = 0;
-    if (!parse_integer(token, integer))
-      fail(tokens.column(token), fmt::format("expected an integer {} field, found {}", what, shown(token)));
-    if (integer < int32_min || integer > int32_max) out_of_range(token, tokens);
-    return static_cast<int>(integer);
+    const std::optional<long long> integer = detail::parse_long(token);
+    if (!integer) fail(tokens.column(token), fmt::format("expected an integer {} field, found {}", what, shown(token)));
+    if (*integer < int32_min || *integer > int32_max) out_of_range(token, tokens);
+    return static_cast<int>(*integer);
   }
 
   void parse_data(FapFrame& frame) {
@@ -453,12 +408,12 @@ struct FapReader::Impl {
     else if (extra == 8 && fap1 && fap2) viseme_record = expression_record = true;
     else if (extra != 0) data_count_error(values, tokens, words, count);
 
-    long long number = 0;
-    if (!parse_integer(words[0], number))
+    const std::optional<long long> number = detail::parse_long(words[0]);
+    if (!number)
       fail(tokens.column(words[0]), fmt::format("expected the frame number (an integer), found {}", shown(words[0])));
-    if (number < 0) fail(tokens.column(words[0]), fmt::format("frame number {} is negative", number));
+    if (*number < 0) fail(tokens.column(words[0]), fmt::format("frame number {} is negative", *number));
 
-    frame.number = number;
+    frame.number = *number;
     frame.mask.reset();
     frame.values.fill(0);
     frame.viseme.reset();
