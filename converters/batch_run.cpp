@@ -16,8 +16,9 @@ std::vector<std::string> fap_inputs(const std::vector<std::string>& paths) {
   return files;
 }
 
-void add_jobs_option(CLI::App& command, unsigned& jobs) {
-  command.add_option("-j,--jobs", jobs, "Files processed at once (0: one per core)")->capture_default_str();
+CLI::Option* add_jobs_option(CLI::App& command, unsigned& jobs) {
+  return command.add_option("-j,--jobs", jobs, "Worker threads: files at once, or the frames of --all (0: one per core)")
+      ->capture_default_str();
 }
 
 std::vector<BatchResult> run_files(const std::vector<std::string>& files, const FileJob& job, unsigned jobs,

@@ -9,12 +9,18 @@
 #include <vector>
 
 #include "fapkit/core/batch.hpp"
+#include "fapkit/core/error.hpp"
 
 namespace fapkit::cli {
 
 struct FileOutput {
   std::string out;
   std::string err;
+
+  // Warnings into err, a line each, as print_warning writes them.
+  WarningSink warning_sink() {
+    return [this](const Warning& warning) { err += to_string(warning) + "\n"; };
+  }
 };
 
 // item: the index into the files; worker: as for run_batch (one per thread).
@@ -24,8 +30,9 @@ using FileJob = std::function<void(std::size_t item, FileOutput& output, unsigne
 // InvalidArgument when that is none at all (an empty folder).
 std::vector<std::string> fap_inputs(const std::vector<std::string>& paths);
 
-// Declares --jobs N (0 = one per core) on the command.
-void add_jobs_option(CLI::App& command, unsigned& jobs);
+// -j, --jobs N: the threads a command works on (0: one per core), the one meaning of -j in
+// every command: several files at once, or the frames of --all.
+CLI::Option* add_jobs_option(CLI::App& command, unsigned& jobs);
 
 // separator: printed on stdout between the stdout texts of successive files.
 std::vector<BatchResult> run_files(const std::vector<std::string>& files, const FileJob& job, unsigned jobs,

@@ -5,9 +5,11 @@
 #include <string>
 
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "library_option.hpp"
+#include "model_options.hpp"
 #include "fapkit/expressions/animation_script.hpp"
 #include "fapkit/streams/fap_writer.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -8,9 +8,9 @@
 #include <string>
 
 #include "command.hpp"
+#include "model_options.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
 #include "fapkit/expressions/action_units.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

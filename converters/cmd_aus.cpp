@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
@@ -72,9 +73,7 @@ class Printer {
 };
 
 void stream_input(const Options& options, const std::string& input, const ActionUnitEstimator& estimator, Printer& printer) {
-  ReadOptions read;
-  read.warnings = print_warning;
-  FapReader reader(input, read);
+  FapReader reader(input, StreamInputOptions{}.read_options());
   if (options.all) {
     FapFrame frame;
     while (reader.next(frame))

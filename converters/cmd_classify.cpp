@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "enum_option.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_emotions.hpp"
@@ -28,7 +30,8 @@ struct Options {
   std::vector<std::string> inputs;
   std::vector<std::array<std::string, 2>> pairs;
   LandmarkOptions landmarks;
-  std::string library, model_folder, format = "table", unmasked, by = "expressions";
+  std::string library, model_folder, format = "table", by = "expressions";
+  StreamInputOptions stream;
   bool all = false;
   double threshold = ClassifyOptions{}.neutral_threshold;
   double unknown_above = ClassifyOptions{}.unknown_above;
@@ -82,11 +85,7 @@ void print_csv(const Row& row) {
 void classify_stream(const Options& options, const std::string& input, const Classifier& classifier,
                      std::vector<Row>& rows) {
   const FrameClassifier classify = [&](const FapFrame& frame) { return classifier.classify(frame); };
-  ReadOptions read;
-  read.warnings = print_warning;
-  if (options.unmasked == "hold") read.unmasked = UnmaskedPolicy::hold;
-  if (options.unmasked == "zero") read.unmasked = UnmaskedPolicy::zero;
-  FapReader reader(input, read);
+  FapReader reader(input, options.stream.read_options());
   if (!options.all) {
     StreamMatch match = classify_plateau(reader, classifier.rig, classify);
     rows.push_back({input,
@@ -184,9 +183,7 @@ Action setup(CLI::App& command) {
       ->capture_default_str()
       ->check(CLI::IsMember({"table", "csv"}));
   command.add_flag("--all", options->all, "Each segment of a stream (a run of frames that move), not only its plateau");
-  command.add_option("--unmasked", options->unmasked,
-                     "How to read FAPs a frame does not set: hold or zero (default: unknown, left out)")
-      ->check(CLI::IsMember({"hold", "zero"}));
+  options->stream.add_unmasked_option(command, "How to read FAPs a frame does not set (default: unknown, left out)");
   command.add_option("--threshold", options->threshold,
                      "Neutral below this motion (normalised units; also what starts a segment)")
       ->capture_default_str()

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/faces/spec.hpp"
@@ -18,9 +19,7 @@ struct CompareOptions {
 };
 
 int compare(const CompareOptions& o) {
-  ReadOptions read;
-  read.warnings = print_warning;
-  const FapComparison c = compare_fap_files(o.a, o.b, read);
+  const FapComparison c = compare_fap_files(o.a, o.b, StreamInputOptions{}.read_options());
   fmt::print("frames: {} in A, {} in B, {} in common\n", c.frames_a, c.frames_b, c.common_frames);
   if (c.common_frames == 0) {
     fmt::print("no frame numbers in common: nothing to compare\n");

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_resample.hpp"
 #include "fapkit/streams/fap_writer.hpp"
@@ -14,17 +15,15 @@ namespace fapkit::cli {
 namespace {
 
 struct ConvertOptions {
-  std::string input, output, dialect = "mpeg4";
+  std::string input, output;
+  StreamOutputOptions output_format;
   std::optional<double> fps;
   bool keep_frame_numbers = false;
 };
 
 int convert(const ConvertOptions& o) {
-  ReadOptions read;
-  read.warnings = print_warning;
-  WriteOptions write;
-  write.dialect = parse_output_dialect(o.dialect);
-  write.warnings = print_warning;
+  const ReadOptions read = StreamInputOptions{}.read_options();
+  WriteOptions write = o.output_format.write_options();
   write.keep_frame_numbers = o.keep_frame_numbers;
   if (o.fps && o.input == "-") {
     const StoredFapStream stream = read_fap_store(o.input, read);
@@ -53,7 +52,7 @@ Action setup_convert(CLI::App& command) {
   auto o = std::make_shared<ConvertOptions>();
   command.add_option("input", o->input, "FAP file to read (- = standard input)")->required();
   command.add_option("-o,--output", o->output, "FAP file to write (- = standard output)")->required();
-  command.add_option("--dialect", o->dialect, "Output dialect")->check(CLI::IsMember(output_dialect_names()));
+  o->output_format.add_to(command);
   command.add_option("--fps", o->fps, "Resample to this frame rate (linear interpolation)")
       ->check(CLI::PositiveNumber)
       ->excludes(command.add_flag("--keep-frame-numbers", o->keep_frame_numbers,

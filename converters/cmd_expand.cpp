@@ -8,25 +8,24 @@
 #include <string>
 
 #include "command.hpp"
+#include "enum_option.hpp"
+#include "stream_options.hpp"
+#include "library_option.hpp"
+#include "model_options.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/expressions/fap2_expansion.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_writer.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {
 
 struct Options {
-  std::string input, output, library, combine = "add";
+  std::string input, output, library;
+  ExpressionCombine combine = ExpressionCombine::add;
   ModelOptions model;
   StreamOutputOptions output_format;
 };
-
-ExpressionCombine parse_combine(const std::string& name) {
-  return name == "frame" ? ExpressionCombine::frame : name == "expression" ? ExpressionCombine::expression
-                                                                           : ExpressionCombine::add;
-}
 
 // Byte for byte, through a temporary file and a rename like every output.
 void copy_unchanged(const std::string& input, const std::string& output) {
@@ -40,8 +39,8 @@ void copy_unchanged(const std::string& input, const std::string& output) {
 int run(const Options& options) {
   const ExpressionLibrary library = expression_library(options.library);
   const FdtToFapConverter converter(options.model.load_rig());
-  const Fap2Expander expander(library, converter, parse_combine(options.combine));
-  FapReader reader(options.input, {.warnings = print_warning, .unmasked = std::nullopt});
+  const Fap2Expander expander(library, converter, options.combine);
+  FapReader reader(options.input, StreamInputOptions{}.read_options());
   FapWriter writer(options.output, reader.header(), options.output_format.write_options());
   long long expanded = 0, visemes = 0;
   FapFrame frame;
@@ -68,10 +67,8 @@ Action setup(CLI::App& command) {
   command.add_option("input", options->input, "FAP stream (- for stdin)")->required();
   command.add_option("-o,--output", options->output, "Output FAP stream (- for stdout)")->required();
   add_library_option(command, options->library);
-  command.add_option("--combine", options->combine,
-                     "Where the frame sets a FAP the expression sets: add them, or let the frame or the expression win")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"add", "frame", "expression"}));
+  add_enum_option(command, "--combine", options->combine,
+                  "Where the frame sets a FAP the expression sets: add them, or let the frame or the expression win");
   options->output_format.add_to(command);
   options->model.add_to(command);
   return [options] { return run(*options); };

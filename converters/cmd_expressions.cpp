@@ -17,7 +17,7 @@
 #include "fapkit/expressions/library_build.hpp"
 #include "fapkit/expressions/recognition_evaluation.hpp"
 #include "landmark_options.hpp"
-#include "model_options.hpp"
+#include "library_option.hpp"
 
 namespace fapkit::cli {
 

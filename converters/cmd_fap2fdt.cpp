@@ -8,10 +8,14 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "enum_option.hpp"
+#include "fit_options.hpp"
+#include "frame_options.hpp"
+#include "model_options.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -22,7 +26,7 @@ struct Options {
   FrameOptions which;
   FitCommandOptions fit;
   bool all = false, quiet = false;
-  std::optional<std::string> sequence_format;  // --all: csv or npy
+  std::optional<FdtSequenceFormat> sequence_format;  // --all
   std::optional<int> decimals;
   std::string expression;
   ModelOptions model;
@@ -40,12 +44,9 @@ std::string default_expression(const Options& options) {
 // and formatted on --jobs threads.
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const FaceRig& rig) {
   if (inputs.size() != 1) throw InvalidArgument({}, "--all takes one input stream");
-  ReadOptions read;
-  read.warnings = print_warning;
-  FapReader reader(inputs.front(), read);
+  FapReader reader(inputs.front(), StreamInputOptions{}.read_options());
   FdtSequenceOptions sequence;
-  sequence.format = options.sequence_format ? parse_fdt_sequence_format(*options.sequence_format)
-                                            : fdt_sequence_format_for_path(options.output);
+  sequence.format = options.sequence_format.value_or(fdt_sequence_format_for_path(options.output));
   sequence.decimals = options.decimals;
   FdtSequenceWriter writer(options.output, sequence);
   convert_stream_to_sequence(reader, rig, writer, {.convert = options.fit.convert_options(), .threads = options.jobs});
@@ -64,9 +65,7 @@ int run(const Options& options) {
   auto convert_one = [&](std::size_t item, FileOutput& output, unsigned worker) {
     if (!converters[worker]) converters[worker].emplace(rig, options.fit.convert_options());
     const FapToFdtConverter& converter = *converters[worker];
-    ReadOptions read;
-    read.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
-    FapReader reader(inputs[item], read);
+    FapReader reader(inputs[item], StreamInputOptions{}.read_options(output.warning_sink()));
     const ChosenFrame chosen = choose_frame(reader, converter, options.which.choice(), options.which.index());
     FrameFdt fdt = converter.convert(chosen.frame);
     if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(chosen), fdt);
@@ -91,8 +90,7 @@ Action setup(CLI::App& command) {
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt; - for stdout)")->required();
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy (fitted on --jobs threads)");
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
-  command.add_option("--format", options->sequence_format, "--all: csv or npy (default: npy for -o *.npy)")
-      ->check(CLI::IsMember(fdt_sequence_format_names()))
+  add_enum_option(command, "--format", options->sequence_format, "--all: the sequence's format (default: npy for -o *.npy)")
       ->needs(all);
   command.add_option("--decimals", options->decimals, "--all, csv: fixed decimals, not the shortest exact form")
       ->check(CLI::Range(0, 17))

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "enum_option.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
@@ -27,11 +28,11 @@ namespace {
 
 struct FdtOptions {
   std::string file;
-  std::string show_format = "table";
+  FdtFormat show_format = FdtFormat::table;
   std::optional<int> decimals;
   std::vector<std::string> inputs;
   std::string output;
-  std::string mean_format;
+  std::optional<FdtFormat> mean_format;
   std::vector<std::string> pair;
   std::optional<double> tolerance;
   bool fap_points = false;
@@ -43,21 +44,17 @@ struct FdtOptions {
   std::string shape_model = default_shape_model;
 };
 
-const std::vector<std::string> format_names{"table", "csv", "xml"};
-
 int show(const FdtOptions& options) {
   const Fdt table = read_fdt(options.file);
-  const FdtFormat format = *parse_fdt_format(options.show_format);
-  fmt::print("{}", options.decimals ? format_fdt(table, format, *options.decimals) : format_fdt(table, format));
+  fmt::print("{}", options.decimals ? format_fdt(table, options.show_format, *options.decimals)
+                                    : format_fdt(table, options.show_format));
   return 0;
 }
 
 int mean(const FdtOptions& options) {
   std::vector<Fdt> tables;
   for (const std::string& input : options.inputs) tables.push_back(read_fdt(input));
-  std::optional<FdtFormat> format;
-  if (!options.mean_format.empty()) format = parse_fdt_format(options.mean_format);
-  write_fdt(mean_fdt(tables), options.output, format);
+  write_fdt(mean_fdt(tables), options.output, options.mean_format);
   return 0;
 }
 
@@ -102,9 +99,7 @@ Action setup_fdt(CLI::App& command) {
 
   CLI::App* show_command = command.add_subcommand("show", "Print a Facial Deformation Table (.fdt, .csv or .txt)");
   show_command->add_option("FILE", options->file, "The table; - reads standard input")->required();
-  show_command->add_option("--format", options->show_format, "How to print it")
-      ->check(CLI::IsMember(format_names))
-      ->capture_default_str();
+  add_enum_option(*show_command, "--format", options->show_format, "How to print it");
   show_command->add_option("--decimals", options->decimals, "Round every number to this many decimals (default: exact)")
       ->check(CLI::Range(0, 12));
 
@@ -112,8 +107,7 @@ Action setup_fdt(CLI::App& command) {
       command.add_subcommand("mean", "The mean table over subjects, with the sample std (n - 1) of every parameter");
   mean_command->add_option("FILES", options->inputs, "Per-subject tables of one expression")->required();
   mean_command->add_option("-o,--output", options->output, "Where to write it; - is standard output")->required();
-  mean_command->add_option("--format", options->mean_format, "Output format (default: by the extension; xml for -)")
-      ->check(CLI::IsMember(format_names));
+  add_enum_option(*mean_command, "--format", options->mean_format, "Output format (default: by the extension; xml for -)");
 
   CLI::App* compare_command =
       command.add_subcommand("compare", "How far apart two tables move the points of a face, per region");

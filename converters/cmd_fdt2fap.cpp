@@ -1,8 +1,9 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "model_options.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

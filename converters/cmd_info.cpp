@@ -8,6 +8,7 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_summary.hpp"
 #include "fapkit/faces/spec.hpp"
@@ -16,10 +17,8 @@ namespace fapkit::cli {
 namespace {
 
 void describe(const std::string& path, FileOutput& output) {
-  ReadOptions options;
-  options.warnings = [&](const Warning& warning) { output.err += to_string(warning) + "\n"; };
   auto out = std::back_inserter(output.out);
-  FapReader reader(path, options);
+  FapReader reader(path, StreamInputOptions{}.read_options(output.warning_sink()));
   FapSummaryBuilder builder;
   FapFrame frame;
   while (reader.next(frame)) builder.add(frame);

@@ -9,7 +9,7 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_options.hpp"
-#include "model_options.hpp"
+#include "fit_options.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -4,11 +4,12 @@
 #include <memory>
 
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "model_options.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/pictures/player.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -22,7 +23,7 @@ struct PlayerCommandOptions {
 
 int player(const PlayerCommandOptions& o) {
   const FaceRig rig = o.model.load_rig();
-  FapReader reader(o.input, {print_warning, {}});
+  FapReader reader(o.input, StreamInputOptions{}.read_options());
   const PlayerTrack track = read_player_track(reader);
   PlayerOptions options;
   options.title = track.header().name.empty() ? fs::path(o.input).filename().string() : track.header().name;

@@ -5,11 +5,11 @@
 #include <memory>
 
 #include "command.hpp"
+#include "model_options.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/portrait.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

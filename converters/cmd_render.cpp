@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/faces/face.hpp"
@@ -71,7 +72,7 @@ int render(const RenderCommandOptions& o) {
       legend.expression = table.expression;
       scene = o.field ? fdt_field_scene(rig, table) : fdt_scene(rig, table);
     } else {
-      FapReader reader(o.input, {print_warning, default_unmasked_policy});
+      FapReader reader(o.input, StreamInputOptions{default_unmasked_policy}.read_options());
       const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), o.apex ? FrameChoice::apex : FrameChoice::index,
                                               o.frame.value_or(0));
       legend.frame = fmt::format("{} of {} (number {}){}", chosen.index, chosen.stream_frames, chosen.frame.number,

@@ -2,9 +2,12 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
+#include "stream_options.hpp"
+#include "fit_options.hpp"
+#include "frame_options.hpp"
+#include "model_options.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/streams/fap_reader.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -21,9 +24,7 @@ struct Options {
 int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
   const FapToFdtConverter to_fdt(rig, options.fit.convert_options());
-  ReadOptions read;
-  read.warnings = print_warning;
-  FapReader reader(options.input, read);
+  FapReader reader(options.input, StreamInputOptions{}.read_options());
   const ChosenFrame chosen = choose_frame(reader, to_fdt, options.which.choice(), options.which.index());
   const RoundTrip trip = round_trip(chosen.frame, to_fdt, FdtToFapConverter(rig));
 

@@ -5,10 +5,11 @@
 #include <filesystem>
 
 #include "command.hpp"
+#include "batch_run.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
 #include "landmark_options.hpp"
-#include "model_options.hpp"
+#include "fit_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -54,9 +55,7 @@ Action setup(CLI::App& command) {
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt), or with --all a CSV; - for stdout")
       ->required();
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
-  command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
-      ->capture_default_str()
-      ->needs(all);
+  add_jobs_option(command, options->jobs)->needs(all);
   auto* apex = command.add_flag("--apex", options->apex, "The apex: the frame of largest in-plane motion (default)");
   auto* plateau = command.add_flag("--plateau", options->plateau, "The median of the frames near the apex");
   all->excludes(apex, plateau);

@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "enum_option.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 
@@ -40,11 +40,9 @@ void add_model_option(CLI::App& command, std::string& model, const std::string& 
 
 void LandmarkOptions::add_to(CLI::App& command) {
   add_layout_option(command, layout);
-  command.add_option("--pupils", pupils,
-                     "Whose pupils normalise an expressive set: own (the paper; the head may move) or neutral (sets "
-                     "already in one frame)")
-      ->check(CLI::IsMember({"own", "neutral"}))
-      ->capture_default_str();
+  add_enum_option(command, "--pupils", pupils,
+                  "Whose pupils normalise an expressive set: own (the paper; the head may move) or neutral (sets "
+                  "already in one frame)");
   command.add_option("--min-confidence", min_confidence, "OpenFace rows below this confidence are skipped")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
@@ -70,7 +68,7 @@ LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
 
 LandmarkFitOptions LandmarkOptions::fit() const {
   LandmarkFitOptions options;
-  options.pupils = pupils == "neutral" ? PupilSource::neutral : PupilSource::own;
+  options.pupils = pupils;
   options.fit = regularisation.apply(options.fit);
   return options;
 }

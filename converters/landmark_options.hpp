@@ -11,7 +11,7 @@
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
 #include "fapkit/tracking/face_detector.hpp"
-#include "model_options.hpp"
+#include "fit_options.hpp"
 
 namespace fapkit::cli {
 
@@ -27,7 +27,7 @@ void add_model_option(CLI::App& command, std::string& model, const std::string& 
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
-  std::string pupils = "own";
+  PupilSource pupils = PupilSource::own;
   double min_confidence = LandmarkReadOptions{}.min_confidence;
   bool flat = false;
   std::string image_size;

@@ -132,10 +132,10 @@ TEST_CASE("a value that is not a 32-bit integer is refused") {
   CHECK_THROWS_AS(format_fap(s), InvalidArgument);
 }
 
-TEST_CASE("parse_output_dialect") {
-  CHECK(parse_output_dialect("mpeg4") == FapOutputDialect::mpeg4);
-  CHECK(parse_output_dialect("greta") == FapOutputDialect::greta);
-  CHECK_THROWS_AS(parse_output_dialect("xface"), InvalidArgument);
+TEST_CASE("output dialects by name: mpeg4 and greta, nothing else") {
+  CHECK(parse_enum<FapOutputDialect>("mpeg4") == FapOutputDialect::mpeg4);
+  CHECK(parse_enum<FapOutputDialect>("greta") == FapOutputDialect::greta);
+  CHECK_THROWS_AS(parse_enum_or_throw<FapOutputDialect>("xface", "dialect"), InvalidArgument);
 }
 
 TEST_CASE("streaming writer: the header counts what was written; no finish, no file") {

@@ -194,8 +194,8 @@ TEST_CASE("provenance (version 2) round-trips through XML; tables without it sta
   from_text.note = table.note;
   CHECK(from_text == table);
   CHECK(to_string(FittedPoints::dense) == "dense");
-  CHECK(parse_fitted_points("dense") == FittedPoints::dense);
-  CHECK_FALSE(parse_fitted_points("sparse").has_value());
+  CHECK(parse_enum<FittedPoints>("dense") == FittedPoints::dense);
+  CHECK_FALSE(parse_enum<FittedPoints>("sparse").has_value());
 }
 
 TEST_CASE("the reference neutral (version 3) round-trips through XML; versions 1 and 2 read without one") {
@@ -237,8 +237,8 @@ TEST_CASE("write_fdt and read_fdt go by the extension") {
   }
   CHECK(read_text(dir / "t.csv").starts_with("region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6,a1_std,"));
   CHECK_FALSE(fdt_format_for_path("t.json").has_value());
-  CHECK(parse_fdt_format("table") == FdtFormat::table);
-  CHECK_FALSE(parse_fdt_format("yaml").has_value());
+  CHECK(parse_enum<FdtFormat>("table") == FdtFormat::table);
+  CHECK_FALSE(parse_enum<FdtFormat>("yaml").has_value());
 }
 
 TEST_CASE("the XML reader takes parameters as attributes or child elements") {

@@ -105,9 +105,9 @@ TEST_CASE("a writer that is not finished leaves nothing; formats by name") {
     writer.write(0, Fdt{});
   }
   CHECK(fs::is_empty(dir.path()));
-  CHECK(parse_fdt_sequence_format("npy") == FdtSequenceFormat::npy);
-  CHECK(fdt_sequence_format_names() == std::vector<std::string>{"csv", "npy"});
-  CHECK_THROWS_AS(parse_fdt_sequence_format("xls"), InvalidArgument);
+  CHECK(parse_enum<FdtSequenceFormat>("npy") == FdtSequenceFormat::npy);
+  CHECK(enum_name_list<FdtSequenceFormat>() == std::vector<std::string>{"csv", "npy"});
+  CHECK_FALSE(parse_enum<FdtSequenceFormat>("xls").has_value());
 }
 
 TEST_CASE("csv errors name line and column") {
@@ -131,6 +131,24 @@ TEST_CASE("csv errors name line and column") {
   where = error_at(header + "0,1,0,0,x,1,0,0,0,0,0,0,1,0\n");
   CHECK(where.column == 9);
   CHECK(error_at(header + "0,1,0\n").line == 2);
+}
+
+TEST_CASE("csv: an empty field is a field, so a row cannot shift its values left") {
+  const std::string header = "frame,region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n";
+  // 15 fields, one of them empty: runs of commas taken as one made it the 14 a row has.
+  try {
+    parse_fdt_sequence_csv(header + "0,1,0,0,0,1,0,0,0,0,0,0,1,,0\n", "e.csv");
+    FAIL("no ParseError");
+  } catch (const ParseError& e) {
+    CHECK(e.message() == "the row has 15 fields, expected 14 (frame, region, a1..b6)");
+  }
+  try {
+    parse_fdt_sequence_csv(header + "0,1,,0,0,1,0,0,0,0,0,0,1,0\n", "e.csv");
+    FAIL("no ParseError");
+  } catch (const ParseError& e) {
+    CHECK(e.where().column == 5);
+    CHECK(e.message() == "a1: \"\" is not a number");
+  }
 }
 
 TEST_CASE("fapkit fap2fdt --all: csv that reads back, npy, --decimals") {

@@ -27,14 +27,6 @@ RegionSet regions_at(const std::optional<std::string>& path) {
   return path ? load_regions(*path) : default_regions();
 }
 
-FrameChoice choice_named(const std::string& name) {
-  constexpr std::pair<std::string_view, FrameChoice> names[] = {
-      {"apex", FrameChoice::apex}, {"plateau", FrameChoice::plateau}, {"index", FrameChoice::index}};
-  for (const auto& [known, choice] : names)
-    if (name == known) return choice;
-  throw InvalidArgument({}, "frame must be \"apex\", \"plateau\" or a frame index, not \"" + name + "\"");
-}
-
 class Rig {
  public:
   Rig(const std::string& face_path, const std::optional<std::string>& regions_path)
@@ -111,7 +103,7 @@ class Rig {
 
   py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points,
                          std::optional<double> min_jacobian) {
-    const FrameChoice chosen_by = choice_named(choice);
+    const FrameChoice chosen_by = parse_enum_or_throw<FrameChoice>(choice, "frame");
     Warnings warnings;
     FrameFdt fdt;
     ChosenFrame chosen;

@@ -15,20 +15,6 @@
 namespace fapkit::python {
 namespace {
 
-PointWeights weights_named(const std::string& name) {
-  if (name == "per_region") return PointWeights::per_region;
-  if (name == "per_point") return PointWeights::per_point;
-  throw InvalidArgument({}, "weights must be \"per_region\" or \"per_point\", not \"" + name + "\"");
-}
-
-ExpressionCombine combine_named(const std::string& name) {
-  constexpr std::pair<std::string_view, ExpressionCombine> names[] = {
-      {"add", ExpressionCombine::add}, {"frame", ExpressionCombine::frame}, {"expression", ExpressionCombine::expression}};
-  for (const auto& [known, combine] : names)
-    if (name == known) return combine;
-  throw InvalidArgument({}, "combine must be \"add\", \"frame\" or \"expression\", not \"" + name + "\"");
-}
-
 std::string_view part_name(StreamMatch::Part part) {
   switch (part) {
     case StreamMatch::Part::plateau: return "plateau";
@@ -53,7 +39,7 @@ py::dict classification_to_python(const Classification& result) {
 ExpressionRequest::ExpressionRequest(const std::optional<std::string>& folder, double neutral_threshold,
                                      const std::string& weights)
     : library(folder ? load_expression_library(*folder) : builtin_expression_library()),
-      options{.weights = weights_named(weights), .neutral_threshold = neutral_threshold} {
+      options{.weights = parse_enum_or_throw<PointWeights>(weights, "weights"), .neutral_threshold = neutral_threshold} {
   if (!(neutral_threshold > 0)) throw InvalidArgument({}, "neutral_threshold must be above 0");
 }
 
@@ -110,7 +96,7 @@ py::dict expand_fap2(const FaceRig& rig, const std::string& path, const std::opt
   Warnings warnings;
   FapStream stream;
   {
-    const ExpressionCombine how = combine_named(combine);
+    const ExpressionCombine how = parse_enum_or_throw<ExpressionCombine>(combine, "combine");
     py::gil_scoped_release released;
     const ExpressionLibrary library = folder ? load_expression_library(*folder) : builtin_expression_library();
     const FdtToFapConverter converter(rig);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "enum_names.hpp"
 #include "large_buffer.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_validate.hpp"
@@ -15,13 +16,6 @@ namespace fapkit::python {
 namespace {
 
 constexpr py::ssize_t columns = fap_count;
-
-std::optional<UnmaskedPolicy> policy_named(const std::optional<std::string>& name) {
-  if (!name) return std::nullopt;
-  if (*name == "hold") return UnmaskedPolicy::hold;
-  if (*name == "zero") return UnmaskedPolicy::zero;
-  throw InvalidArgument({}, "unmasked must be None, \"hold\" or \"zero\", not \"" + *name + "\"");
-}
 
 // Frames gathered in flat arrays while the GIL is released.
 struct FrameColumns {
@@ -107,7 +101,7 @@ py::dict read_whole(const std::string& path, const std::optional<std::string>& u
   FapDialect dialect;
   {
     py::gil_scoped_release released;
-    FapReader reader(path, {warnings.sink(), policy_named(unmasked)});
+    FapReader reader(path, {warnings.sink(), enum_named<UnmaskedPolicy>(unmasked, "unmasked")});
     columns.reserve(frames_to_reserve(reader.header(), path));
     FapFrame frame;
     while (reader.next(frame)) columns.add(frame);
@@ -128,7 +122,7 @@ class ChunkReader {
       : frames_(frames) {
     if (frames == 0) throw InvalidArgument({}, "chunk_frames must be at least 1");
     py::gil_scoped_release released;
-    reader_ = std::make_unique<FapReader>(path, ReadOptions{warnings_.sink(), policy_named(unmasked)});
+    reader_ = std::make_unique<FapReader>(path, ReadOptions{warnings_.sink(), enum_named<UnmaskedPolicy>(unmasked, "unmasked")});
   }
 
   py::dict next() {
@@ -180,7 +174,7 @@ void write_stream(const std::string& path, py::array_t<double, py::array::c_styl
   header.name = name;
   header.fps = fps;
   WriteOptions options;
-  options.dialect = parse_output_dialect(dialect);
+  options.dialect = parse_enum_or_throw<FapOutputDialect>(dialect, "dialect");
   Warnings warnings;
   options.warnings = warnings.sink();
   {

@@ -1,6 +1,7 @@
 // Facial Deformation Tables as plain data: (expression, subjects, parameters (16, 12),
 // std (16, 12) or None, points or None), read and written in every FDT format.
 #include "bindings.hpp"
+#include "enum_names.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -60,8 +61,7 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   table.expression = expression;
   table.subjects = subjects;
   if (points) {
-    table.points = parse_fitted_points(*points);
-    if (!table.points) throw InvalidArgument({}, "points must be \"fap\", \"dense\" or None, not \"" + *points + "\"");
+    table.points = parse_enum_or_throw<FittedPoints>(*points, "points");
   }
   std::array<FdtParameters, fdt_region_count> rows{};
   copy_rows(parameters, "parameters", rows);
@@ -79,22 +79,6 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   return table;
 }
 
-namespace {
-
-std::optional<FdtFormat> format_named(const std::optional<std::string>& name) {
-  if (!name) return std::nullopt;
-  if (auto format = parse_fdt_format(*name)) return format;
-  throw InvalidArgument({}, "unknown FDT format \"" + *name + "\"");
-}
-
-std::vector<std::string> format_names() {
-  std::vector<std::string> names;
-  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table}) names.emplace_back(to_string(format));
-  return names;
-}
-
-}  // namespace
-
 void bind_tables(py::module_& module) {
   module.def("_load_fdt", [](const std::string& path) {
     Fdt table;
@@ -110,15 +94,15 @@ void bind_tables(py::module_& module) {
                              const ReferenceList& reference) {
     const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev, points, reference);
     py::gil_scoped_release released;
-    write_fdt(table, path, format_named(format));
+    write_fdt(table, path, enum_named<FdtFormat>(format, "format"));
   });
   module.def("_format_fdt", [](const std::string& expression, std::optional<int> subjects,
                                const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
                                const std::optional<std::string>& points, const std::string& format,
                                const ReferenceList& reference) {
-    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), *format_named(format));
+    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), parse_enum_or_throw<FdtFormat>(format, "format"));
   });
-  module.def("_fdt_formats", &format_names);
+  module.def("_fdt_formats", &enum_name_list<FdtFormat>);
 }
 
 }  // namespace fapkit::python

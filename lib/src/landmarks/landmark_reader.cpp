@@ -31,20 +31,6 @@ bool is_skipped_at_start(std::string_view line) {
 
 }  // namespace
 
-std::string_view to_string(LandmarkFormat format) {
-  switch (format) {
-    case LandmarkFormat::pts: return "pts";
-    case LandmarkFormat::xy: return "xy";
-    case LandmarkFormat::fp_csv: return "fp-csv";
-    case LandmarkFormat::fp_sequence: return "fp-sequence";
-    case LandmarkFormat::openface: return "openface";
-    case LandmarkFormat::mediapipe_text: return "mediapipe-text";
-    case LandmarkFormat::mediapipe_json: return "mediapipe-json";
-    case LandmarkFormat::detected: return "detected";
-  }
-  return "?";
-}
-
 LandmarkFormat detect_landmark_format(std::string_view start, const std::string& name) {
   switch (const FileKind kind = detect_file_kind(start)) {
     case FileKind::landmarks_pts: return LandmarkFormat::pts;

@@ -121,14 +121,6 @@ QuadraticMap& Fdt::region(int number) {
   return regions[number - 1];
 }
 
-std::string_view to_string(FittedPoints points) { return points == FittedPoints::fap ? "fap" : "dense"; }
-
-std::optional<FittedPoints> parse_fitted_points(std::string_view name) {
-  for (FittedPoints points : {FittedPoints::fap, FittedPoints::dense})
-    if (name == to_string(points)) return points;
-  return std::nullopt;
-}
-
 bool has_reference(const Fdt& table) {
   for (const RegionReference& region : table.reference)
     if (!region.empty()) return true;
@@ -137,21 +129,6 @@ bool has_reference(const Fdt& table) {
 
 bool has_provenance(const Fdt& table) {
   return table.points || !table.sources.empty() || !table.licence.empty() || !table.note.empty();
-}
-
-std::string_view to_string(FdtFormat format) {
-  switch (format) {
-    case FdtFormat::xml: return "xml";
-    case FdtFormat::csv: return "csv";
-    case FdtFormat::table: return "table";
-  }
-  return "unknown";
-}
-
-std::optional<FdtFormat> parse_fdt_format(std::string_view name) {
-  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table})
-    if (name == to_string(format)) return format;
-  return std::nullopt;
 }
 
 std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {

@@ -16,12 +16,6 @@
 namespace fapkit {
 namespace {
 
-struct NamedFormat {
-  FdtSequenceFormat format;
-  const char* name;
-};
-constexpr NamedFormat sequence_formats[] = {{FdtSequenceFormat::csv, "csv"}, {FdtSequenceFormat::npy, "npy"}};
-
 constexpr int max_decimals = 17;
 // Output is gathered into blocks this large before it goes to the file.
 constexpr std::size_t block_size = 1 << 20;
@@ -58,18 +52,6 @@ void append_double_le(std::string& out, double value) {
 }
 
 }  // namespace
-
-std::vector<std::string> fdt_sequence_format_names() {
-  std::vector<std::string> names;
-  for (const NamedFormat& f : sequence_formats) names.emplace_back(f.name);
-  return names;
-}
-
-FdtSequenceFormat parse_fdt_sequence_format(std::string_view name) {
-  for (const NamedFormat& f : sequence_formats)
-    if (name == f.name) return f.format;
-  throw InvalidArgument({}, fmt::format("unknown format '{}': expected {}", name, fmt::join(fdt_sequence_format_names(), " or ")));
-}
 
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
   return path.ends_with(".npy") ? FdtSequenceFormat::npy : FdtSequenceFormat::csv;
@@ -190,14 +172,14 @@ std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, cons
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const TextLine& line = lines[i];
     if (detail::trim(line.text).empty()) continue;
-    const std::vector<detail::Token> fields = detail::tokenize(line.text, ",");
+    const std::vector<detail::Token> fields = detail::split_fields(line.text);
     if (fields.size() != 2 + quadratic_parameter_count)
       throw ParseError({file, line.number}, fmt::format("the row has {} fields, expected {} (frame, region, a1..b6)",
                                                         fields.size(), 2 + quadratic_parameter_count));
-    long long frame = 0;
-    auto [end, error] = std::from_chars(fields[0].text.data(), fields[0].text.data() + fields[0].text.size(), frame);
-    if (error != std::errc{} || end != fields[0].text.data() + fields[0].text.size())
+    const std::optional<long long> frame_number = detail::parse_long(fields[0].text);
+    if (!frame_number)
       throw ParseError({file, line.number, fields[0].column}, fmt::format("frame \"{}\" is not a whole number", fields[0].text));
+    const long long frame = *frame_number;
     const auto region = detail::parse_int(fields[1].text);
     if (!region || *region != expected_region)
       throw ParseError({file, line.number, fields[1].column},

@@ -140,7 +140,7 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
   if (root.attribute("subjects")) subjects = xml.integer(root, "subjects");
   std::optional<FittedPoints> points;
   if (root.attribute("points")) {
-    points = parse_fitted_points(root.attribute("points").value());
+    points = parse_enum<FittedPoints>(root.attribute("points").value());
     if (!points) xml.fail(root, fmt::format("points \"{}\" is neither \"fap\" nor \"dense\"", root.attribute("points").value()));
   }
 

@@ -155,26 +155,6 @@ class FapFormatter {
 
 }  // namespace
 
-namespace {
-struct NamedDialect {
-  FapOutputDialect dialect;
-  const char* name;
-};
-constexpr NamedDialect output_dialects[] = {{FapOutputDialect::mpeg4, "mpeg4"}, {FapOutputDialect::greta, "greta"}};
-}  // namespace
-
-std::vector<std::string> output_dialect_names() {
-  std::vector<std::string> names;
-  for (const NamedDialect& d : output_dialects) names.emplace_back(d.name);
-  return names;
-}
-
-FapOutputDialect parse_output_dialect(const std::string& name) {
-  for (const NamedDialect& d : output_dialects)
-    if (name == d.name) return d.dialect;
-  throw InvalidArgument({}, fmt::format("unknown dialect '{}': expected {}", name, fmt::join(output_dialect_names(), " or ")));
-}
-
 std::string format_fap(const FapStream& stream, const WriteOptions& options) {
   FapFormatter formatter(options);
   std::string out;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_stream.hpp"
@@ -13,6 +14,9 @@
 namespace fapkit {
 
 enum class FrameChoice { index, apex, plateau };
+inline constexpr EnumName<FrameChoice> frame_choice_names[] = {
+    {FrameChoice::index, "index"}, {FrameChoice::apex, "apex"}, {FrameChoice::plateau, "plateau"}};
+constexpr std::span<const EnumName<FrameChoice>> enum_names(FrameChoice) { return frame_choice_names; }
 
 // The frame of largest in-plane displacement (FapToFdtConverter::displacement), the first
 // of equals. Frames are added in stream order.

@@ -25,12 +25,16 @@
 #include <optional>
 
 #include "fapkit/conversion/fdt_to_fap.hpp"
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/library.hpp"
 
 namespace fapkit {
 
 enum class ExpressionCombine { add, frame, expression };
+inline constexpr EnumName<ExpressionCombine> expression_combine_names[] = {
+    {ExpressionCombine::add, "add"}, {ExpressionCombine::frame, "frame"}, {ExpressionCombine::expression, "expression"}};
+constexpr std::span<const EnumName<ExpressionCombine>> enum_names(ExpressionCombine) { return expression_combine_names; }
 
 class Fap2Expander {
  public:

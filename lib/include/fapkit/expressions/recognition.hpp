@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
@@ -55,6 +56,9 @@ struct IntensityFit {
 // of its region that both sides know), so that every region the paper fits counts once and the
 // lips' sixteen points do not outvote the brows' six. per_point: every point counts once.
 enum class PointWeights { per_region, per_point };
+inline constexpr EnumName<PointWeights> point_weights_names[] = {{PointWeights::per_region, "per_region"},
+                                                                 {PointWeights::per_point, "per_point"}};
+constexpr std::span<const EnumName<PointWeights>> enum_names(PointWeights) { return point_weights_names; }
 
 IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table,
                            PointWeights weights = PointWeights::per_region);

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/layout.hpp"
@@ -24,6 +25,9 @@ enum class PupilSource {
   neutral,  // the neutral set's: for sets already in one frame (registered images, frontalised
             // 3D), where the expressive set's own pupil estimate would only add its noise
 };
+inline constexpr EnumName<PupilSource> pupil_source_names[] = {{PupilSource::own, "own"},
+                                                               {PupilSource::neutral, "neutral"}};
+constexpr std::span<const EnumName<PupilSource>> enum_names(PupilSource) { return pupil_source_names; }
 
 struct LandmarkFitOptions {
   // As for FAP streams (ConvertOptions): lip and lid contours lie in thin bands, so singular

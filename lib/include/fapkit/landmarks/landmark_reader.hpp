@@ -39,13 +39,23 @@
 #include <string_view>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
 
 namespace fapkit {
 
 enum class LandmarkFormat { pts, xy, fp_csv, fp_sequence, openface, mediapipe_text, mediapipe_json, detected };
-std::string_view to_string(LandmarkFormat format);  // "pts", "xy", "fp-csv", ...
+inline constexpr EnumName<LandmarkFormat> landmark_format_names[] = {
+    {LandmarkFormat::pts, "pts"},
+    {LandmarkFormat::xy, "xy"},
+    {LandmarkFormat::fp_csv, "fp-csv"},
+    {LandmarkFormat::fp_sequence, "fp-sequence"},
+    {LandmarkFormat::openface, "openface"},
+    {LandmarkFormat::mediapipe_text, "mediapipe-text"},
+    {LandmarkFormat::mediapipe_json, "mediapipe-json"},
+    {LandmarkFormat::detected, "detected"}};
+constexpr std::span<const EnumName<LandmarkFormat>> enum_names(LandmarkFormat) { return landmark_format_names; }
 
 // The sets a detector finds in an image or a video, a set at a time.
 class DetectedLandmarks {

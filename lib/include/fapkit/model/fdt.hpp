@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/model/quadratic_map.hpp"
 
 namespace fapkit {
@@ -26,9 +27,9 @@ using FdtParameters = std::array<double, quadratic_parameter_count>;  // a1..a6,
 //          elsewhere the maps extrapolate.
 //   dense: every point of every region (markers, landmarks).
 enum class FittedPoints { fap, dense };
-std::string_view to_string(FittedPoints points);
-// "fap", "dense"; nullopt otherwise.
-std::optional<FittedPoints> parse_fitted_points(std::string_view name);
+inline constexpr EnumName<FittedPoints> fitted_points_names[] = {{FittedPoints::fap, "fap"},
+                                                                 {FittedPoints::dense, "dense"}};
+constexpr std::span<const EnumName<FittedPoints>> enum_names(FittedPoints) { return fitted_points_names; }
 
 // One source a table was built from (format version 2).
 struct FdtSource {
@@ -78,9 +79,9 @@ struct Fdt {
 };
 
 enum class FdtFormat { xml, csv, table };
-std::string_view to_string(FdtFormat format);
-// "xml", "csv", "table"; nullopt otherwise.
-std::optional<FdtFormat> parse_fdt_format(std::string_view name);
+inline constexpr EnumName<FdtFormat> fdt_format_names[] = {
+    {FdtFormat::xml, "xml"}, {FdtFormat::csv, "csv"}, {FdtFormat::table, "table"}};
+constexpr std::span<const EnumName<FdtFormat>> enum_names(FdtFormat) { return fdt_format_names; }
 // By extension: .fdt and .xml are XML, .csv CSV, .txt the text table; nullopt otherwise.
 std::optional<FdtFormat> fdt_format_for_path(std::string_view path);
 

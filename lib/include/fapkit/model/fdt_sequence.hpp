@@ -15,16 +15,17 @@
 #include <string_view>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/model/fdt.hpp"
 
 namespace fapkit {
 
 enum class FdtSequenceFormat { csv, npy };
-
-// "csv", "npy", as the command line offers them.
-std::vector<std::string> fdt_sequence_format_names();
-// One of those names; throws InvalidArgument for anything else.
-FdtSequenceFormat parse_fdt_sequence_format(std::string_view name);
+inline constexpr EnumName<FdtSequenceFormat> fdt_sequence_format_names[] = {{FdtSequenceFormat::csv, "csv"},
+                                                                            {FdtSequenceFormat::npy, "npy"}};
+constexpr std::span<const EnumName<FdtSequenceFormat>> enum_names(FdtSequenceFormat) {
+  return fdt_sequence_format_names;
+}
 // npy for a path ending in .npy, csv otherwise.
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path);
 

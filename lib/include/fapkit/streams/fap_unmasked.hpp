@@ -8,11 +8,15 @@
 // as written.
 #include <array>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
 
 enum class UnmaskedPolicy { hold, zero };
+inline constexpr EnumName<UnmaskedPolicy> unmasked_policy_names[] = {{UnmaskedPolicy::hold, "hold"},
+                                                                     {UnmaskedPolicy::zero, "zero"}};
+constexpr std::span<const EnumName<UnmaskedPolicy>> enum_names(UnmaskedPolicy) { return unmasked_policy_names; }
 
 inline constexpr UnmaskedPolicy default_unmasked_policy = UnmaskedPolicy::hold;
 

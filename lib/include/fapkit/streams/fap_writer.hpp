@@ -17,23 +17,22 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
 
 enum class FapOutputDialect { mpeg4, greta };
+inline constexpr EnumName<FapOutputDialect> output_dialect_names[] = {{FapOutputDialect::mpeg4, "mpeg4"},
+                                                                      {FapOutputDialect::greta, "greta"}};
+constexpr std::span<const EnumName<FapOutputDialect>> enum_names(FapOutputDialect) { return output_dialect_names; }
 
 struct WriteOptions {
   FapOutputDialect dialect = FapOutputDialect::mpeg4;
   bool keep_frame_numbers = false;
   WarningSink warnings;  // empty: warnings are dropped
 };
-
-// The names of the output dialects ("mpeg4", "greta"), as the command line offers them.
-std::vector<std::string> output_dialect_names();
-// One of those names; throws InvalidArgument for anything else.
-FapOutputDialect parse_output_dialect(const std::string& name);
 
 std::string format_fap(const FapStream& stream, const WriteOptions& options = {});
 void write_fap_file(const std::string& path, const FapStream& stream, const WriteOptions& options = {});

@@ -1,0 +1,27 @@
+#pragma once
+// Which frame of a stream a command works on.
+#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fapkit/conversion/frame_choice.hpp"
+
+namespace fapkit::cli {
+
+// --frame N | --apex | --plateau: which frame of a stream a command works on (default apex).
+struct FrameOptions {
+  std::optional<std::size_t> frame;
+  bool apex = false, plateau = false;
+
+  // Adds the three options, mutually exclusive; returns them so that a command can exclude
+  // its own options from them too.
+  std::vector<CLI::Option*> add_to(CLI::App& command);
+  FrameChoice choice() const;
+  std::size_t index() const { return frame.value_or(0); }
+  // How the chosen frame is described in reports.
+  std::string describe(const ChosenFrame& chosen) const;
+};
+
+}  // namespace fapkit::cli
