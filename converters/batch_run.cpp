@@ -4,14 +4,17 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "progress.hpp"
 
 namespace fapkit::cli {
 
 std::vector<std::string> fap_inputs(const std::vector<std::string>& paths) {
-  std::vector<std::string> files = expand_paths(paths, ".fap");
+  // A folder's streams: the files with the FAP stream's extension.
+  std::vector<std::string> files = expand_paths(paths, std::string(file_kind_named("fap_stream").extensions.front()));
   if (files.empty()) throw InvalidArgument({paths.front()}, "no .fap files found");
   return files;
 }
@@ -44,7 +47,16 @@ std::vector<BatchResult> run_files(const std::vector<std::string>& files, const 
   };
   options.progress = [&](std::size_t done, std::size_t) { bar.show(done); };
   return run_batch(
-      files.size(), [&](std::size_t item, unsigned worker) { job(item, outputs[item], worker); }, options);
+      files.size(),
+      [&](std::size_t item, unsigned worker) {
+        // The library's message with the command line's advice, as a single command prints it.
+        try {
+          job(item, outputs[item], worker);
+        } catch (const Error& error) {
+          throw std::runtime_error(error_text(error));
+        }
+      },
+      options);
 }
 
 std::size_t count_failed(const std::vector<BatchResult>& results) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "advice.hpp"
 #include "fapkit/core/batch.hpp"
 #include "fapkit/core/error.hpp"
 
@@ -19,7 +20,7 @@ struct FileOutput {
 
   // Warnings into err, a line each, as print_warning writes them.
   WarningSink warning_sink() {
-    return [this](const Warning& warning) { err += to_string(warning) + "\n"; };
+    return [this](const Warning& warning) { err += warning_text(warning) + "\n"; };
   }
 };
 

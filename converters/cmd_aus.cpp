@@ -124,8 +124,9 @@ int run(const Options& options) {
                 estimator.estimate(layout_table_motion(estimator.rig(), table, pair.neutral.layout)));
   }
   for (const std::string& input : options.inputs) {
-    const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);
-    const FileFamily family = file_kind_info(kind).family;
+    // Standard input is read as a stream: it cannot be read twice to tell its kind.
+    const FileKind& kind = input == "-" ? file_kind_named("fap_stream") : detect_file_kind_of(input);
+    const FileFamily family = kind.family;
     if (family == FileFamily::fdt) {
       const Fdt table = read_fdt(input);
       printer.row(input, "", fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),

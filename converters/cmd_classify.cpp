@@ -144,8 +144,8 @@ int run(const Options& options) {
   }
   for (const std::string& input : options.inputs) {
     std::vector<Row> rows;
-    const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);
-    if (file_kind_info(kind).family == FileFamily::fdt) {
+    const FileKind& kind = input == "-" ? file_kind_named("fap_stream") : detect_file_kind_of(input);
+    if (kind.family == FileFamily::fdt) {
       const Fdt table = read_fdt(input);
       rows.push_back({input, fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),
                       classifier.classify(table), options.by == "aus"});

@@ -48,10 +48,10 @@ std::string output_path(const RenderCommandOptions& o) {
 }
 
 int render(const RenderCommandOptions& o) {
-  const FileKind kind = o.input == default_face_path ? FileKind::face_xml : detect_file_kind_of(o.input);
-  const FileFamily family = file_kind_info(kind).family;
+  const FileKind& kind = o.input == default_face_path ? file_kind_named("face_xml") : detect_file_kind_of(o.input);
+  const FileFamily family = kind.family;
   if (o.field && family != FileFamily::fdt) {
-    fmt::print(stderr, "fapkit render: --field draws an FDT; {} is {}\n", o.input, file_kind_info(kind).description);
+    fmt::print(stderr, "fapkit render: --field draws an FDT; {} is {}\n", o.input, kind.description);
     return 2;
   }
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};

@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 
+#include "advice.hpp"
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
 
@@ -16,7 +17,7 @@ std::vector<Command>& commands() {
   return all;
 }
 
-void print_warning(const Warning& warning) { fmt::print(stderr, "{}\n", to_string(warning)); }
+void print_warning(const Warning& warning) { fmt::print(stderr, "{}\n", warning_text(warning)); }
 
 }  // namespace fapkit::cli
 
@@ -45,10 +46,10 @@ int main(int argc, char** argv) {
     // A command with subcommands of its own (fdt show, fdt mean) dispatches inside its action.
     for (CLI::App* sub : app.get_subcommands()) return actions.at(sub)();
   } catch (const Error& error) {
-    fmt::print(stderr, "fapkit: error: {}\n", error.what());
+    fmt::print(stderr, "fapkit: error: {}\n", cli::error_text(error));
     return 1;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "fapkit: error: {}\n", error.what());
+    fmt::print(stderr, "fapkit: error: {}\n", cli::error_text(error));
     return 1;
   }
   return 2;

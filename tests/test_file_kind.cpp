@@ -1,4 +1,6 @@
 // One detector for what a file is, and the message a file of the wrong kind gets.
+#include <set>
+
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/model/fdt.hpp"
@@ -9,57 +11,91 @@ using namespace fapkit;
 
 TEST_CASE("the content tells the kind, whatever the extension") {
   const std::string mask = test::mask_line({3});
-  CHECK(detect_file_kind("2.1 joy 25 10\n" + mask + "\n0 10\n", "x.txt") == FileKind::fap_stream);
-  CHECK(detect_file_kind("# made by hand\r\n\r\n2.0 a name with spaces 30 2\r\n", "") == FileKind::fap_stream);
-  CHECK(detect_file_kind(mask + "\n0 10\n", "x") == FileKind::fap_stream);                 // headerless
-  CHECK(detect_file_kind(test::mask_line({3}, 69) + "\n0 10\n", "x") == FileKind::fap_stream);  // Greta's 69
-  CHECK(detect_file_kind("151\n" + mask + "\n", "x") == FileKind::fap_stream);            // SEMAINE's lone count
-  CHECK(detect_file_kind("\xEF\xBB\xBF<?xml version=\"1.0\"?>\n<!-- <face> -->\n<fdt version=\"1\">", "a.xml") ==
-        FileKind::fdt_xml);
-  CHECK(detect_file_kind("<face name=\"x\">", "a.fdt") == FileKind::face_xml);
-  CHECK(detect_file_kind("<?xml version=\"1.0\"?><xfdp>", "alice.fdp") == FileKind::face_xface);
-  CHECK(detect_file_kind("region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n", "t.txt") == FileKind::fdt_csv);
-  CHECK(detect_file_kind("Frame, Region, a1\n", "") == FileKind::fdt_frames_csv);
-  CHECK(detect_file_kind("expression: smile\n", "") == FileKind::fdt_table);
-  CHECK(detect_file_kind("FP,X,Y,Z\n2.1,0,0,0\n", "face.txt") == FileKind::face_csv);
-  CHECK(detect_file_kind("#START\nGROUP 2 14\n", "") == FileKind::face_greta);
+  CHECK(detect_file_kind("2.1 joy 25 10\n" + mask + "\n0 10\n", "x.txt").name == "fap_stream");
+  CHECK(detect_file_kind("# made by hand\r\n\r\n2.0 a name with spaces 30 2\r\n", "").name == "fap_stream");
+  CHECK(detect_file_kind(mask + "\n0 10\n", "x").name == "fap_stream");                 // headerless
+  CHECK(detect_file_kind(test::mask_line({3}, 69) + "\n0 10\n", "x").name == "fap_stream");  // Greta's 69
+  CHECK(detect_file_kind("151\n" + mask + "\n", "x").name == "fap_stream");            // SEMAINE's lone count
+  CHECK(detect_file_kind("\xEF\xBB\xBF<?xml version=\"1.0\"?>\n<!-- <face> -->\n<fdt version=\"1\">", "a.xml").name == "fdt_xml");
+  CHECK(detect_file_kind("<face name=\"x\">", "a.fdt").name == "face_xml");
+  CHECK(detect_file_kind("<?xml version=\"1.0\"?><xfdp>", "alice.fdp").name == "face_xface");
+  CHECK(detect_file_kind("region,a1,a2,a3,a4,a5,a6,b1,b2,b3,b4,b5,b6\n", "t.txt").name == "fdt_csv");
+  CHECK(detect_file_kind("Frame, Region, a1\n", "").name == "fdt_frames_csv");
+  CHECK(detect_file_kind("expression: smile\n", "").name == "fdt_table");
+  CHECK(detect_file_kind("FP,X,Y,Z\n2.1,0,0,0\n", "face.txt").name == "face_csv");
+  CHECK(detect_file_kind("#START\nGROUP 2 14\n", "").name == "face_greta");
 }
 
 TEST_CASE("where the content says nothing, the extension does; otherwise the kind is unknown") {
-  CHECK(detect_file_kind("", "empty.fap") == FileKind::fap_stream);
-  CHECK(detect_file_kind("garbage\n", "broken.fdt") == FileKind::fdt_xml);
-  CHECK(detect_file_kind("1.0\n2.1 0 0 0 0.1\n", "head.fdp") == FileKind::face_visage);
-  CHECK(detect_file_kind("garbage\n", "notes.txt") == FileKind::unknown);
-  CHECK(detect_file_kind("<svg/>", "picture.svg") == FileKind::unknown);  // XML that is no fapkit root
-  CHECK(detect_file_kind_of((test::source_dir() / "samples" / "smile.fdt").string()) == FileKind::fdt_xml);
-  CHECK(detect_file_kind_of((test::test_data() / "wave.fap").string()) == FileKind::fap_stream);
-  CHECK(detect_file_kind_of((test::source_dir() / "specs" / "neutral_face.xml").string()) == FileKind::face_xml);
+  CHECK(detect_file_kind("", "empty.fap").name == "fap_stream");
+  CHECK(detect_file_kind("garbage\n", "broken.fdt").name == "fdt_xml");
+  CHECK(detect_file_kind("1.0\n2.1 0 0 0 0.1\n", "head.fdp").name == "face_visage");
+  CHECK(detect_file_kind("garbage\n", "notes.txt").name == "unknown");
+  CHECK(detect_file_kind("<svg/>", "picture.svg").name == "unknown");  // XML that is no fapkit root
+  CHECK(detect_file_kind_of((test::source_dir() / "samples" / "smile.fdt").string()).name == "fdt_xml");
+  CHECK(detect_file_kind_of((test::test_data() / "wave.fap").string()).name == "fap_stream");
+  CHECK(detect_file_kind_of((test::source_dir() / "specs" / "neutral_face.xml").string()).name == "face_xml");
   CHECK_THROWS_AS(detect_file_kind_of("no/such/file"), IoError);
 }
 
-TEST_CASE("every kind has a description and the commands that take it") {
-  for (const FileKindInfo& info : file_kinds()) {
-    CHECK_FALSE(info.description.empty());
-    CHECK_FALSE(info.commands.empty());
-    CHECK(&file_kind_info(info.kind) == &info);
+TEST_CASE("every layer registers its kinds once: named, described, with its extensions") {
+  const std::vector<const FileKind*> kinds = file_kinds();
+  std::set<std::string_view> names;
+  for (const FileKind* kind : kinds) {
+    CAPTURE(kind->name);
+    CHECK(names.insert(kind->name).second);
+    CHECK_FALSE(kind->description.empty());
+    CHECK(kind->family != FileFamily::none);
+    CHECK(&file_kind_named(kind->name) == kind);
+    for (std::string_view extension : kind->extensions) {
+      CHECK(extension.starts_with('.'));
+      CHECK(file_kind_for_extension(std::string("x") + std::string(extension), kind->family)->family == kind->family);
+    }
   }
+  // The four layers that read files and the two that read pictures and videos: all registered,
+  // in a static library too (an explicit registration call, not static initialisers).
+  for (const char* name : {"fap_stream", "fdt_xml", "fdt_csv", "fdt_table", "fdt_frames_csv", "face_xml", "face_csv",
+                           "face_greta", "face_visage", "face_xface", "landmarks_pts", "landmarks_xy",
+                           "landmarks_sequence", "landmarks_openface", "landmarks_mediapipe_text",
+                           "landmarks_mediapipe_json", "image", "video"})
+    CHECK_MESSAGE(file_kind_named(name).name == name, name);
+  CHECK(kinds.size() == 18);
+  CHECK(&file_kind_named("spreadsheet") == &unknown_file_kind());
 }
 
-TEST_CASE("a file of the wrong kind is named for what it is, with the commands that take it") {
+TEST_CASE("an extension several kinds claim decides nothing; a family picks its own format by it") {
+  CHECK(detect_file_kind("garbage\n", "notes.csv").name == "unknown");  // FDT, face, landmark CSVs
+  CHECK(detect_file_kind("garbage\n", "notes.xml").name == "unknown");  // FDT and face XML
+  CHECK(detect_file_kind("garbage\n", "PHOTO.JPG").name == "image");
+  CHECK(file_kind_for_extension("t.xml", FileFamily::fdt)->name == "fdt_xml");
+  CHECK(file_kind_for_extension("t.xml", FileFamily::face)->name == "face_xml");
+  CHECK(file_kind_for_extension("t.txt", FileFamily::fdt)->name == "fdt_table");
+  CHECK(file_kind_for_extension("t.json", FileFamily::fdt) == nullptr);
+  CHECK(fdt_format_for_path("T.CSV") == FdtFormat::csv);
+}
+
+TEST_CASE("a file of the wrong kind is named for what it is; the command adds what takes it") {
   const std::string wave = (test::test_data() / "wave.fap").string();
   const std::string smile = (test::source_dir() / "samples" / "smile.fdt").string();
-  CHECK_THROWS_WITH_AS(read_fdt(wave), doctest::Contains("this is a FAP stream, not an FDT: fapkit info"), ParseError);
+  // The library's message is the same for every caller (Python shows it as it is): no command names.
+  try {
+    read_fdt(wave);
+    FAIL("no WrongFileKind");
+  } catch (const WrongFileKind& error) {
+    CHECK(error.message() == "this is a FAP stream, not an FDT");
+    CHECK(error.kind().name == "fap_stream");
+    CHECK(error.wanted() == FileFamily::fdt);
+  }
   CHECK_THROWS_WITH_AS(load_face(smile), doctest::Contains("this is an FDT (XML), not a face"), ParseError);
 
   auto shown = test::run_fapkit({"fdt", "show", wave});
   CHECK(shown.exit_code == 1);
-  CHECK(shown.err.find("wave.fap: this is a FAP stream, not an FDT") != std::string::npos);
+  CHECK(shown.err.find("wave.fap: this is a FAP stream, not an FDT: fapkit info, validate") != std::string::npos);
   auto animated = test::run_fapkit({"fdt2fap", smile, "--face", smile, "-o", "-"});
   CHECK(animated.exit_code == 1);
   CHECK(animated.err.find("smile.fdt: this is an FDT (XML), not a face: fapkit fdt show") != std::string::npos);
-}
-
-TEST_CASE("a FAP header cut to two numbers is a damaged stream, not an x y landmark file") {
-  CHECK(detect_file_kind("2.1 25\n" + test::mask_line({3}) + "\n0 1\n", "bad.fap") == FileKind::fap_stream);
-  CHECK(detect_file_kind("2.1 25\n3.5 7\n", "points.txt") == FileKind::landmarks_xy);
+  // In a batch too: each failing file gets the same advice.
+  auto info = test::run_fapkit({"info", smile});
+  CHECK(info.exit_code == 1);
+  CHECK(info.err.find("this is an FDT (XML), not a FAP stream: fapkit fdt show") != std::string::npos);
 }

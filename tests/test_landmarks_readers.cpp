@@ -59,13 +59,13 @@ TEST_CASE("formats are told by content") {
   // The one file detector names files of other kinds, both ways.
   CHECK_THROWS_WITH_AS(detect_landmark_format("2.1 joy 25 1\n", "joy.fap"),
                        doctest::Contains("joy.fap: this is a FAP stream, not a landmark file"), ParseError);
-  CHECK(detect_file_kind("frame, timestamp, confidence, success, x_0\n") == FileKind::landmarks_openface);
+  CHECK(detect_file_kind("frame, timestamp, confidence, success, x_0\n").name == "landmarks_openface");
   std::string zeros = "0";
   for (int fap = 2; fap <= 68; ++fap) zeros += " 0";
   // A regression: a damaged FAP header of two numbers is not an "x y" line when a mask line follows.
-  CHECK(detect_file_kind("2.1 25\n" + zeros + "\n", "bad.fap") == FileKind::fap_stream);
-  CHECK(detect_file_kind("1 2\n3 4\n", "points.txt") == FileKind::landmarks_xy);
-  CHECK(file_kind_info(FileKind::landmarks_openface).family == FileFamily::landmarks);
+  CHECK(detect_file_kind("2.1 25\n" + zeros + "\n", "bad.fap").name == "fap_stream");
+  CHECK(detect_file_kind("1 2\n3 4\n", "points.txt").name == "landmarks_xy");
+  CHECK(file_kind_named("landmarks_openface").family == FileFamily::landmarks);
   const CommandResult r = run_fapkit({"fdt", "show", (source_dir() / "samples/smile-track.csv").string()});
   CHECK(r.exit_code == 1);
   CHECK(contains(r.err, "this is an OpenFace landmark track (CSV), not an FDT: fapkit landmarks2fdt, track2fap, track2fdt, render"));

@@ -69,17 +69,17 @@ TEST_CASE("One Euro filter: the first sample passes, a still signal stays, a ste
 }
 
 TEST_CASE("file kinds: images and videos by their first bytes, else by their extension") {
-  CHECK(detect_file_kind(std::string("\x89PNG\r\n\x1a\n\0\0", 10)) == FileKind::image);
-  CHECK(detect_file_kind("\xFF\xD8\xFF\xE0") == FileKind::image);
-  CHECK(detect_file_kind(std::string("\0\0\0\x20" "ftypisom", 12)) == FileKind::video);
-  CHECK(detect_file_kind("\x1A\x45\xDF\xA3 rest") == FileKind::video);
-  CHECK(detect_file_kind(std::string("RIFF\x10\0\0\0AVI LIST", 16)) == FileKind::video);
-  CHECK(detect_file_kind("", "clip.MP4") == FileKind::video);
-  CHECK(detect_file_kind("", "photo.jpeg") == FileKind::image);
+  CHECK(detect_file_kind(std::string("\x89PNG\r\n\x1a\n\0\0", 10)).name == "image");
+  CHECK(detect_file_kind("\xFF\xD8\xFF\xE0").name == "image");
+  CHECK(detect_file_kind(std::string("\0\0\0\x20" "ftypisom", 12)).name == "video");
+  CHECK(detect_file_kind("\x1A\x45\xDF\xA3 rest").name == "video");
+  CHECK(detect_file_kind(std::string("RIFF\x10\0\0\0AVI LIST", 16)).name == "video");
+  CHECK(detect_file_kind("", "clip.MP4").name == "video");
+  CHECK(detect_file_kind("", "photo.jpeg").name == "image");
   // Content wins over the extension: a .pts file named .mp4 is still landmarks.
-  CHECK(detect_file_kind("version: 1\nn_points: 68\n", "points.mp4") == FileKind::landmarks_pts);
-  CHECK(file_kind_info(FileKind::video).family == FileFamily::video);
-  CHECK(file_kind_info(FileKind::image).family == FileFamily::image);
+  CHECK(detect_file_kind("version: 1\nn_points: 68\n", "points.mp4").name == "landmarks_pts");
+  CHECK(file_kind_named("video").family == FileFamily::video);
+  CHECK(file_kind_named("image").family == FileFamily::image);
   // A landmark reader without a detector names what an image is.
   TempDir dir;
   write_png(blank_image(8, 8, 3, 100), (dir / "grey.png").string());

@@ -95,7 +95,7 @@ AuFileReport au_file_to_fap(const std::string& input, const std::string& output,
     const TrackRate rate = track_rate(times);
     report.fps = rate.fps;
     if (report.kind == AuCsvKind::openface && !rate.from_timestamps && options.warnings)
-      options.warnings({"W-AU-RATE", {input}, fmt::format("{}: written at {:g} fps (--fps sets the rate)", rate.note, rate.fps)});
+      options.warnings({"W-AU-RATE", {input}, fmt::format("{}: written at {:g} fps", rate.note, rate.fps)});
   }
   if (!(report.fps > 0) || !std::isfinite(report.fps)) throw InvalidArgument({}, "fps must be a positive number");
 

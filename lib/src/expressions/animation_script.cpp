@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/text_input.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "fapkit/core/io.hpp"
 
 namespace fapkit {
@@ -32,9 +33,9 @@ bool is_name(std::string_view text) {
                      [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
+// A table's file: a path, or a name with an FDT format's extension.
 bool is_path(std::string_view text) {
-  return text.find('/') != std::string_view::npos || text.ends_with(".fdt") || text.ends_with(".csv") ||
-         text.ends_with(".txt");
+  return text.find('/') != std::string_view::npos || file_kind_for_extension(text, FileFamily::fdt) != nullptr;
 }
 
 // The column just after a token: where something missing after it would have been.

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 
+#include "core/file_kind_registry.hpp"
+#include "faces/face_file_kinds.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/faces/face.hpp"
@@ -385,24 +387,54 @@ std::vector<Vec3> greta_mesh_beside(const std::string& path, const WarningSink& 
 }
 }  // namespace
 
+namespace {
+
+constexpr std::string_view xml_extensions[] = {".xml"};
+constexpr std::string_view greta_extensions[] = {".txt"};
+constexpr std::string_view visage_extensions[] = {".fdp"};
+constexpr FileKind face_xml_kind{"face_xml", FileFamily::face, 0, "a face (XML)", xml_extensions};
+constexpr FileKind face_greta_kind{"face_greta", FileFamily::face, 0, "a Greta face (*_FDPs.txt)", greta_extensions};
+constexpr FileKind face_visage_kind{"face_visage", FileFamily::face, 0, "a visage face (text .fdp)", visage_extensions};
+// Xface's .fdp is XML, told by its root: the extension names the visage text format.
+constexpr FileKind face_xface_kind{"face_xface", FileFamily::face, 0, "an Xface face (XML .fdp, no coordinates)", {}};
+
+}  // namespace
+
+namespace detail {
+
+constexpr std::string_view csv_extensions[] = {".csv"};
+const FileKind face_csv_kind{"face_csv", FileFamily::face, 0, "a face (CSV)", csv_extensions};
+
+void register_face_file_kinds(FileKindRegistry& registry) {
+  registry.add(face_xml_kind, [](const FileHead& head) { return xml_root_is(head, "face"); });
+  registry.add(face_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"fp,"}); });
+  // Greta's #START marks the point list wherever it stands.
+  registry.add(face_greta_kind, [](const FileHead& head) {
+    const bool marked =
+        std::any_of(head.lines.begin(), head.lines.end(), [](const TextLine& l) { return detail::trim(l.text) == "#START"; });
+    return marked ? Sniffed{Evidence::marker} : Sniffed{};
+  });
+  registry.add(face_visage_kind, [](const FileHead&) { return Sniffed{}; });
+  registry.add(face_xface_kind, [](const FileHead& head) { return xml_root_is(head, "xfdp"); });
+}
+
+}  // namespace detail
+
 Face load_face(const std::string& path, const WarningSink& warn) {
   if (path == default_face_path) return default_face();
   std::string text = read_file(path);
-  const FileKind kind = detect_file_kind(text, path);
+  const FileKind& kind = detect_file_kind(text, path);
   require_family(kind, FileFamily::face, path);
-  switch (kind) {
-    case FileKind::face_greta: {
-      const std::vector<Vec3> mesh = greta_mesh_beside(path, warn);
-      return parse_greta_fdps(text, path, warn, mesh.empty() ? nullptr : &mesh);
-    }
-    case FileKind::face_visage: return parse_visage_fdp(text, path, warn);
-    case FileKind::face_csv: return parse_face_csv(text, path);
-    default: break;
+  if (&kind == &face_greta_kind) {
+    const std::vector<Vec3> mesh = greta_mesh_beside(path, warn);
+    return parse_greta_fdps(text, path, warn, mesh.empty() ? nullptr : &mesh);
   }
+  if (&kind == &face_visage_kind) return parse_visage_fdp(text, path, warn);
+  if (&kind == &detail::face_csv_kind) return parse_face_csv(text, path);
   // The XML reader names a wrong root element (and refuses Xface's); a damaged CSV gets the
   // CSV reader's line and column.
   if (starts_with_xml(text)) return parse_face_xml(text, path);
-  if (lower(fs::path(path).extension().string()) == ".csv") return parse_face_csv(text, path);
+  if (file_kind_for_extension(path, FileFamily::face) == &detail::face_csv_kind) return parse_face_csv(text, path);
   throw ParseError({path},
                    "not a face file: expected the project's XML, CSV (fp,x,y,z), a Greta *_FDPs.txt or a "
                    "visage text .fdp");

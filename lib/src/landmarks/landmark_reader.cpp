@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/line_source.hpp"
+#include "core/file_kind_registry.hpp"
+#include "faces/face_file_kinds.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "core/text_input.hpp"
 #include "landmarks/fields.hpp"
@@ -29,19 +31,57 @@ bool is_skipped_at_start(std::string_view line) {
   return content.empty() || content.front() == '#';
 }
 
+constexpr std::string_view txt_extensions[] = {".txt"};
+constexpr std::string_view csv_extensions[] = {".csv"};
+constexpr FileKind pts_kind{"landmarks_pts", FileFamily::landmarks, int(LandmarkFormat::pts), "a landmark set (.pts)", {}};
+constexpr FileKind xy_kind{"landmarks_xy", FileFamily::landmarks, int(LandmarkFormat::xy), "a landmark set (x y lines)",
+                           txt_extensions};
+constexpr FileKind sequence_kind{"landmarks_sequence", FileFamily::landmarks, int(LandmarkFormat::fp_sequence),
+                                 "a feature-point landmark sequence (frame,fp,x,y)", csv_extensions};
+constexpr FileKind openface_kind{"landmarks_openface", FileFamily::landmarks, int(LandmarkFormat::openface),
+                                 "an OpenFace landmark track (CSV)", csv_extensions};
+constexpr FileKind mediapipe_text_kind{"landmarks_mediapipe_text", FileFamily::landmarks,
+                                       int(LandmarkFormat::mediapipe_text), "MediaPipe landmarks (text)", {}};
+constexpr FileKind mediapipe_json_kind{"landmarks_mediapipe_json", FileFamily::landmarks,
+                                       int(LandmarkFormat::mediapipe_json), "MediaPipe landmarks (JSON)", {}};
+
+// "x y" lines: the first two say so (a damaged FAP header of two numbers has a mask line next).
+detail::Sniffed sniff_xy(const detail::FileHead& head) {
+  auto is_point = [](std::string_view text) {
+    const auto tokens = detail::tokenize(text);
+    return tokens.size() == 2 && detail::parse_double(tokens[0].text) && detail::parse_double(tokens[1].text);
+  };
+  const bool points = is_point(head.first_line) && (head.next_line.empty() || is_point(head.next_line));
+  return points ? detail::Sniffed{detail::Evidence::numbers} : detail::Sniffed{};
+}
+
 }  // namespace
 
+namespace detail {
+
+void register_landmark_file_kinds(FileKindRegistry& registry) {
+  registry.add(pts_kind, [](const FileHead& head) {
+    if (head.header == "{") return Sniffed{Evidence::first_line, 1};  // a .pts file without header lines
+    return first_line_starts_with(head, {"version:", "n_points:", "npoints:"});  // npoints: OpenFace's
+  });
+  registry.add(xy_kind, sniff_xy);
+  registry.add(sequence_kind, [](const FileHead& head) { return first_line_starts_with(head, {"frame,fp,"}); });
+  // FeatureExtraction's header starts "frame,", FaceLandmarkImg's "face,".
+  registry.add(openface_kind, [](const FileHead& head) { return first_line_starts_with(head, {"frame,", "face,"}); });
+  registry.add(mediapipe_text_kind, [](const FileHead& head) { return first_line_starts_with(head, {"landmark{"}); });
+  registry.add(mediapipe_json_kind, [](const FileHead& head) {
+    const bool json = head.header != "{" && (head.header.starts_with('{') || head.header.starts_with('['));
+    return json ? Sniffed{Evidence::first_line, 1} : Sniffed{};
+  });
+}
+
+}  // namespace detail
+
 LandmarkFormat detect_landmark_format(std::string_view start, const std::string& name) {
-  switch (const FileKind kind = detect_file_kind(start)) {
-    case FileKind::landmarks_pts: return LandmarkFormat::pts;
-    case FileKind::landmarks_xy: return LandmarkFormat::xy;
-    case FileKind::face_csv: return LandmarkFormat::fp_csv;  // a face CSV is a feature-point set
-    case FileKind::landmarks_sequence: return LandmarkFormat::fp_sequence;
-    case FileKind::landmarks_openface: return LandmarkFormat::openface;
-    case FileKind::landmarks_mediapipe_text: return LandmarkFormat::mediapipe_text;
-    case FileKind::landmarks_mediapipe_json: return LandmarkFormat::mediapipe_json;
-    default: require_family(kind, FileFamily::landmarks, name);  // a file of another kind says what it is
-  }
+  const FileKind& kind = detect_file_kind(start);
+  if (kind.family == FileFamily::landmarks) return LandmarkFormat(kind.format);
+  if (&kind == &detail::face_csv_kind) return LandmarkFormat::fp_csv;  // a face CSV is a feature-point set
+  require_family(kind, FileFamily::landmarks, name);  // a file of another kind says what it is
   bool comments = false;
   for (const detail::TextLine& line : detail::split_lines(start)) {
     if (is_skipped_at_start(line.text)) {
@@ -61,8 +101,8 @@ struct LandmarkReader::Impl {
   Impl(const std::string& path, LandmarkReadOptions options_)
       : name(path), options(std::move(options_)), source(detail::open_input(path, file), name, max_landmark_line_length) {
     // Pictures and videos are binary: told by their first bytes before any line is read.
-    const FileKind kind = path == "-" ? FileKind::unknown : detect_file_kind_of(path);
-    if (kind == FileKind::image || kind == FileKind::video) {
+    const FileKind& kind = path == "-" ? unknown_file_kind() : detect_file_kind_of(path);
+    if (kind.family == FileFamily::image || kind.family == FileFamily::video) {
       if (!options.detector) require_family(kind, FileFamily::landmarks, name);
       detected = options.detector(path, options);
       format = LandmarkFormat::detected;

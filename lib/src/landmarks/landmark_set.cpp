@@ -47,8 +47,9 @@ LandmarkLayout resolve_layout(const std::optional<std::string>& requested, Landm
   if (requested) return load_layout(*requested, regions);
   if (format == LandmarkFormat::fp_csv || format == LandmarkFormat::fp_sequence) return feature_point_layout(regions);
   if (const LandmarkLayout* layout = layout_for_count(first.points.size())) return *layout;
-  fail(first, fmt::format("{} landmarks: no layout has that many (known: {}); give --layout FILE for another layout",
-                          first.points.size(), known_layout_counts()));
+  throw UnknownLayout(first.where, fmt::format("{} landmarks: no layout has that many (known: {}); another layout "
+                                               "needs its layout file",
+                                               first.points.size(), known_layout_counts()));
 }
 
 std::array<Vec2, 2> landmark_pupils(const LandmarkFrame& frame, const LandmarkLayout& layout) {

@@ -193,7 +193,7 @@ struct ImageScale {
       width = options.image_size->width, height = options.image_size->height;
     } else {
       warn(options.warnings, "W-MEDIAPIPE-ASPECT", {file},
-           "no image size given: x and y are taken as fractions of a square image (--image-size WxH)");
+           "no image size given: x and y are taken as fractions of a square image");
     }
   }
   Vec2 operator()(double x, double y) const { return from_image(x * width, y * height); }

@@ -10,6 +10,7 @@
 #include "fapkit/core/io.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
+#include "core/file_kind_registry.hpp"
 #include "fapkit/core/file_kind.hpp"
 
 namespace fapkit {
@@ -99,15 +100,19 @@ void require_region_number(int number) {
 // refused); where the content says nothing, the extension's, else the text table, whose
 // reader then says what it expected.
 FdtFormat format_of(std::string_view text, const std::string& source_name) {
-  const FileKind kind = detect_file_kind(text, source_name);
+  const FileKind& kind = detect_file_kind(text, source_name);
   require_family(kind, FileFamily::fdt, source_name);
-  switch (kind) {
-    case FileKind::fdt_xml: return FdtFormat::xml;
-    case FileKind::fdt_csv: return FdtFormat::csv;
-    case FileKind::fdt_table: return FdtFormat::table;
-    default: return fdt_format_for_path(source_name).value_or(FdtFormat::table);
-  }
+  if (kind.family == FileFamily::fdt) return FdtFormat(kind.format);
+  return fdt_format_for_path(source_name).value_or(FdtFormat::table);
 }
+
+constexpr std::string_view xml_extensions[] = {".fdt", ".xml"};
+constexpr std::string_view csv_extensions[] = {".csv"};
+constexpr std::string_view table_extensions[] = {".txt"};
+constexpr FileKind fdt_xml_kind{"fdt_xml", FileFamily::fdt, int(FdtFormat::xml), "an FDT (XML)", xml_extensions};
+constexpr FileKind fdt_csv_kind{"fdt_csv", FileFamily::fdt, int(FdtFormat::csv), "an FDT (CSV)", csv_extensions};
+constexpr FileKind fdt_table_kind{"fdt_table", FileFamily::fdt, int(FdtFormat::table), "an FDT (text table)",
+                                  table_extensions};
 
 }  // namespace
 
@@ -132,12 +137,19 @@ bool has_provenance(const Fdt& table) {
 }
 
 std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension == ".fdt" || extension == ".xml") return FdtFormat::xml;
-  if (extension == ".csv") return FdtFormat::csv;
-  if (extension == ".txt") return FdtFormat::table;
+  if (const FileKind* kind = file_kind_for_extension(path, FileFamily::fdt)) return FdtFormat(kind->format);
   return std::nullopt;
 }
+
+namespace detail {
+
+void register_model_file_kinds(FileKindRegistry& registry) {
+  registry.add(fdt_xml_kind, [](const FileHead& head) { return xml_root_is(head, "fdt"); });
+  registry.add(fdt_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"region,"}); });
+  registry.add(fdt_table_kind, [](const FileHead& head) { return first_line_starts_with(head, {"expression:", "subjects:"}); });
+}
+
+}  // namespace detail
 
 Fdt parse_fdt(std::string_view text, const std::string& source_name, std::optional<FdtFormat> format) {
   switch (format ? *format : format_of(text, source_name)) {

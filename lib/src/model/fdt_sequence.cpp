@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ostream>
 
+#include "core/file_kind_registry.hpp"
 #include "core/text_input.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
@@ -214,5 +215,19 @@ std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, cons
 std::vector<FdtSequenceFrame> read_fdt_sequence_csv(const std::string& path) {
   return parse_fdt_sequence_csv(read_file(path), path);
 }
+
+namespace {
+constexpr std::string_view frames_extensions[] = {".csv"};
+constexpr FileKind fdt_frames_kind{"fdt_frames_csv", FileFamily::fdt_frames, int(FdtSequenceFormat::csv),
+                                   "a per-frame FDT CSV", frames_extensions};
+}  // namespace
+
+namespace detail {
+
+void register_fdt_sequence_file_kinds(FileKindRegistry& registry) {
+  registry.add(fdt_frames_kind, [](const FileHead& head) { return first_line_starts_with(head, {"frame,region,"}); });
+}
+
+}  // namespace detail
 
 }  // namespace fapkit

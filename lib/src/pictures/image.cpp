@@ -4,11 +4,13 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <climits>
 #include <memory>
 #include <optional>
 #include <utility>
 
+#include "core/file_kind_registry.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
 
@@ -18,14 +20,17 @@ namespace {
 enum class Container { png, jpeg };
 
 constexpr std::string_view png_signature{"\x89PNG\r\n\x1a\n", 8};
+constexpr std::string_view jpeg_signature{"\xFF\xD8\xFF", 3};
+
+constexpr std::string_view image_extensions[] = {".png", ".jpg", ".jpeg"};
+constexpr FileKind image_kind{"image", FileFamily::image, 0, "an image (PNG or JPEG)", image_extensions};
 
 // PNG and JPEG only: stb_image would also take BMP, GIF, PSD, TGA, HDR, PIC and PNM, which
 // nothing here promises to read.
 Container container_of(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw ParseError({name}, "empty file: expected a PNG or JPEG image");
   if (bytes.substr(0, png_signature.size()) == png_signature) return Container::png;
-  if (bytes.size() >= 3 && std::uint8_t(bytes[0]) == 0xFF && std::uint8_t(bytes[1]) == 0xD8 && std::uint8_t(bytes[2]) == 0xFF)
-    return Container::jpeg;
+  if (bytes.starts_with(jpeg_signature)) return Container::jpeg;
   throw ParseError({name}, "not a PNG or JPEG image (its first bytes are neither signature)");
 }
 
@@ -178,5 +183,16 @@ std::string encode_png(const Image& image) {
 }
 
 void write_png(const Image& image, const std::string& path) { write_file_atomic(path, encode_png(image)); }
+
+namespace detail {
+
+void register_image_file_kinds(FileKindRegistry& registry) {
+  registry.add(image_kind, [](const FileHead& head) {
+    return std::max(signature_at(head, 0, png_signature), signature_at(head, 0, jpeg_signature),
+                    [](const Sniffed& a, const Sniffed& b) { return a.evidence < b.evidence; });
+  });
+}
+
+}  // namespace detail
 
 }  // namespace fapkit

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/file_kind_registry.hpp"
 #include "core/line_source.hpp"
 #include "core/text_input.hpp"
 #include "fapkit/core/file_kind.hpp"
@@ -598,5 +599,37 @@ FapStream read_fap_text(const std::string& text, const std::string& name, const 
   FapReader reader = FapReader::from_text(text, name, options);
   return read_all(reader, text.size());
 }
+
+namespace {
+
+constexpr std::string_view stream_extensions[] = {".fap"};
+constexpr FileKind stream_kind{"fap_stream", FileFamily::stream, 0, "a FAP stream", stream_extensions};
+
+// A FAP stream starts with a header "version name... fps frames", a mask line (68 or 69 entries
+// of 0/1) or, as SEMAINE writes, a lone frame count.
+detail::Sniffed sniff_stream(const detail::FileHead& head) {
+  const auto tokens = detail::tokenize(head.first_line);
+  auto all_digits = [](std::string_view token) {
+    return !token.empty() && std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  bool starts = false;
+  if (tokens.size() == 1)
+    starts = all_digits(tokens[0].text);
+  else if (tokens.size() >= std::size_t(fap_count) &&
+           std::all_of(tokens.begin(), tokens.end(), [](const detail::Token& t) { return is_mask_token(t.text); }))
+    starts = true;
+  else
+    starts = tokens.size() >= 3 && (tokens[0].text == "2.1" || tokens[0].text == "2.0") &&
+             detail::parse_double(tokens[tokens.size() - 1].text) && detail::parse_double(tokens[tokens.size() - 2].text);
+  return starts ? detail::Sniffed{detail::Evidence::first_line} : detail::Sniffed{};
+}
+
+}  // namespace
+
+namespace detail {
+
+void register_stream_file_kinds(FileKindRegistry& registry) { registry.add(stream_kind, sniff_stream); }
+
+}  // namespace detail
 
 }  // namespace fapkit

@@ -75,11 +75,11 @@ struct FaceDetector::Impl {
 FaceDetector::FaceDetector(const std::string& model) : impl_(std::make_unique<Impl>()) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(model, error))
-    throw IoError({model}, model == default_shape_model
-                               ? "the 68-landmark shape predictor model is not installed: Debian's package libdlib-data "
-                                 "provides it (apt-get install libdlib-data), or give --model FILE"
-                               : "no such shape predictor model (Debian's libdlib-data provides one at " +
-                                     std::string(default_shape_model) + ")");
+    throw MissingShapeModel({model}, model == default_shape_model
+                                         ? "the 68-landmark shape predictor model is not installed: Debian's package "
+                                           "libdlib-data provides it (apt-get install libdlib-data)"
+                                         : "no such shape predictor model (Debian's libdlib-data provides one at " +
+                                               std::string(default_shape_model) + ")");
   std::ifstream in(model, std::ios::binary);
   if (!in) throw IoError({model}, "cannot open the shape predictor model");
   try {

@@ -97,7 +97,7 @@ LandmarkDetector face_tracker_detector(const FaceTrackerOptions& options) {
   };
   auto loaded = std::make_shared<Loaded>();
   return [options, loaded](const std::string& path, const LandmarkReadOptions& read) -> std::unique_ptr<DetectedLandmarks> {
-    if (detect_file_kind_of(path) == FileKind::video) return std::make_unique<VideoLandmarks>(path, options, read);
+    if (detect_file_kind_of(path).family == FileFamily::video) return std::make_unique<VideoLandmarks>(path, options, read);
     const std::lock_guard lock(loaded->mutex);
     if (!loaded->detector) loaded->detector = std::make_shared<const FaceDetector>(options.model);
     return std::make_unique<ImageLandmarks>(path, loaded->detector);

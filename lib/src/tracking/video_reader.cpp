@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/file_kind_registry.hpp"
 #include "fapkit/core/error.hpp"
 
 extern "C" {
@@ -252,5 +253,41 @@ const VideoInfo& VideoReader::info() const { return impl_->info; }
 const std::string& VideoReader::name() const { return impl_->name; }
 bool VideoReader::next(VideoFrame& frame) { return impl_->next(frame); }
 long long VideoReader::frames_read() const { return impl_->frames_read; }
+
+namespace {
+
+constexpr std::string_view video_extensions[] = {".mp4", ".m4v", ".mov", ".mkv", ".webm", ".avi", ".mpg",
+                                                 ".mpeg", ".ts", ".ogv", ".wmv", ".3gp"};
+constexpr FileKind video_kind{"video", FileFamily::video, 0, "a video", video_extensions};
+
+// The containers' signatures, as their formats define them.
+struct Signature {
+  std::size_t offset;
+  std::string_view bytes;
+};
+constexpr Signature video_signatures[] = {
+    {4, "ftyp"},                                  // MP4, QuickTime, 3GP (ISO base media)
+    {0, "\x1A\x45\xDF\xA3"},                      // Matroska, WebM (EBML)
+    {8, "AVI "},                                  // RIFF AVI
+    {0, "OggS"},
+    {0, "FLV\x01"},
+    {0, std::string_view("\x00\x00\x01\xBA", 4)},  // MPEG program stream
+    {0, "\x30\x26\xB2\x75\x8E\x66\xCF\x11"},      // ASF (WMV)
+};
+
+}  // namespace
+
+namespace detail {
+
+void register_video_file_kinds(FileKindRegistry& registry) {
+  registry.add(video_kind, [](const FileHead& head) {
+    for (const Signature& signature : video_signatures)
+      if (const Sniffed found = signature_at(head, signature.offset, signature.bytes); found.evidence != Evidence::none)
+        return found;
+    return Sniffed{};
+  });
+}
+
+}  // namespace detail
 
 }  // namespace fapkit

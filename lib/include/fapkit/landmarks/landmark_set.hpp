@@ -13,9 +13,15 @@
 
 namespace fapkit {
 
+// A set whose point count no known layout has: the caller names a layout (a program says how).
+class UnknownLayout : public ParseError {
+ public:
+  using ParseError::ParseError;
+};
+
 // The layout of a file: `requested` ("ibug68", "mediapipe478", "fp" or a layout file) when
 // given; otherwise from the file: a feature-point CSV is "fp", other formats go by their point
-// count (layout_for_count). Throws ParseError at `where` naming the counts it knows.
+// count (layout_for_count). Throws UnknownLayout at `where` naming the counts it knows.
 LandmarkLayout resolve_layout(const std::optional<std::string>& requested, LandmarkFormat format,
                               const LandmarkFrame& first, const RegionSet& regions = default_regions());
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "fapkit/core/error.hpp"
 #include "fapkit/core/geometry.hpp"
 #include "fapkit/pictures/image.hpp"
 
@@ -50,10 +51,16 @@ struct DetectOptions {
   double scale = 1;
 };
 
+// The shape predictor's model file is absent: a program says how its user names another.
+class MissingShapeModel : public IoError {
+ public:
+  using IoError::IoError;
+};
+
 class FaceDetector {
  public:
-  // Loads the shape predictor's model. Throws IoError when the file is absent (naming the package
-  // libdlib-data, which provides the default) or ParseError when it is not such a model.
+  // Loads the shape predictor's model. Throws MissingShapeModel when the file is absent (naming the
+  // package libdlib-data, which provides the default) or ParseError when it is not such a model.
   explicit FaceDetector(const std::string& model = default_shape_model);
   ~FaceDetector();
   FaceDetector(FaceDetector&&) noexcept;
