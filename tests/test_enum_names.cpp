@@ -77,7 +77,7 @@ TEST_CASE("fapkit options take the table's names, show them and their default, a
   CommandResult help = run_fapkit({"expand", "--help"});
   REQUIRE(help.exit_code == 0);
   CHECK(help.out.find("{add,frame,expression}") != std::string::npos);
-  CHECK(help.out.find("[add]") != std::string::npos);  // the default, by name
+  CHECK(help.out.find("{add,frame,expression}=add") != std::string::npos);  // the default, by name
 
   TempDir dir;
   const std::string out = (dir / "greta.fap").string();

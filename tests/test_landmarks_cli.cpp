@@ -78,6 +78,8 @@ TEST_CASE("landmarks2fdt --layout FILE --exact: a user's layout with true pupils
       run_fapkit({"landmarks2fdt", (dir / "n.pts").string(), (dir / "s.pts").string(), "-o", (dir / "u.fdt").string()});
   CHECK(unknown.exit_code == 1);
   CHECK(contains(unknown.err, "n.pts:74: 70 landmarks: no layout has that many"));
+  // The option is the command's advice, added to the library's message (which names none).
+  CHECK(contains(unknown.err, "needs its layout file: give --layout FILE"));
   CHECK(!fs::exists(dir / "u.fdt"));
 }
 

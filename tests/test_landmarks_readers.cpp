@@ -101,6 +101,7 @@ TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up
     const auto warned = warnings_of(text);
     REQUIRE(warned.size() == 1);
     CHECK(warned[0].code == "W-MEDIAPIPE-ASPECT");
+    CHECK(warned[0].message.find("--") == std::string::npos);  // no command line option in the library
   }
 }
 
