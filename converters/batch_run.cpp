@@ -4,22 +4,25 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
 #include "number_checks.hpp"
+#include "fapkit/core/file_kind.hpp"
 #include "progress.hpp"
 
 namespace fapkit::cli {
 
 std::vector<std::string> fap_inputs(const std::vector<std::string>& paths) {
-  std::vector<std::string> files = expand_paths(paths, ".fap");
+  // A folder's streams: the files with the FAP stream's extension.
+  std::vector<std::string> files = expand_paths(paths, std::string(file_kind_named("fap_stream").extensions.front()));
   if (files.empty()) throw InvalidArgument({paths.front()}, "no .fap files found");
   return files;
 }
 
-void add_jobs_option(CLI::App& command, unsigned& jobs) {
-  command.add_option("-j,--jobs", jobs, "Files processed at once (0: one per core)")
+CLI::Option* add_jobs_option(CLI::App& command, unsigned& jobs) {
+  return command.add_option("-j,--jobs", jobs, "Worker threads: files at once, or the frames of --all (0: one per core)")
       ->capture_default_str()
       ->check(whole_number_from(0));
 }
@@ -47,7 +50,16 @@ std::vector<BatchResult> run_files(const std::vector<std::string>& files, const 
   };
   options.progress = [&](std::size_t done, std::size_t) { bar.show(done); };
   return run_batch(
-      files.size(), [&](std::size_t item, unsigned worker) { job(item, outputs[item], worker); }, options);
+      files.size(),
+      [&](std::size_t item, unsigned worker) {
+        // The library's message with the command line's advice, as a single command prints it.
+        try {
+          job(item, outputs[item], worker);
+        } catch (const Error& error) {
+          throw std::runtime_error(error_text(error));
+        }
+      },
+      options);
 }
 
 std::size_t count_failed(const std::vector<BatchResult>& results) {

@@ -10,6 +10,7 @@
 #include "fapkit/core/io.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
+#include "core/file_kind_registry.hpp"
 #include "fapkit/core/file_kind.hpp"
 
 namespace fapkit {
@@ -99,15 +100,19 @@ void require_region_number(int number) {
 // refused); where the content says nothing, the extension's, else the text table, whose
 // reader then says what it expected.
 FdtFormat format_of(std::string_view text, const std::string& source_name) {
-  const FileKind kind = detect_file_kind(text, source_name);
+  const FileKind& kind = detect_file_kind(text, source_name);
   require_family(kind, FileFamily::fdt, source_name);
-  switch (kind) {
-    case FileKind::fdt_xml: return FdtFormat::xml;
-    case FileKind::fdt_csv: return FdtFormat::csv;
-    case FileKind::fdt_table: return FdtFormat::table;
-    default: return fdt_format_for_path(source_name).value_or(FdtFormat::table);
-  }
+  if (kind.family == FileFamily::fdt) return FdtFormat(kind.format);
+  return fdt_format_for_path(source_name).value_or(FdtFormat::table);
 }
+
+constexpr std::string_view xml_extensions[] = {".fdt", ".xml"};
+constexpr std::string_view csv_extensions[] = {".csv"};
+constexpr std::string_view table_extensions[] = {".txt"};
+constexpr FileKind fdt_xml_kind{"fdt_xml", FileFamily::fdt, int(FdtFormat::xml), "an FDT (XML)", xml_extensions};
+constexpr FileKind fdt_csv_kind{"fdt_csv", FileFamily::fdt, int(FdtFormat::csv), "an FDT (CSV)", csv_extensions};
+constexpr FileKind fdt_table_kind{"fdt_table", FileFamily::fdt, int(FdtFormat::table), "an FDT (text table)",
+                                  table_extensions};
 
 }  // namespace
 
@@ -121,14 +126,6 @@ QuadraticMap& Fdt::region(int number) {
   return regions[number - 1];
 }
 
-std::string_view to_string(FittedPoints points) { return points == FittedPoints::fap ? "fap" : "dense"; }
-
-std::optional<FittedPoints> parse_fitted_points(std::string_view name) {
-  for (FittedPoints points : {FittedPoints::fap, FittedPoints::dense})
-    if (name == to_string(points)) return points;
-  return std::nullopt;
-}
-
 bool has_reference(const Fdt& table) {
   for (const RegionReference& region : table.reference)
     if (!region.empty()) return true;
@@ -139,28 +136,20 @@ bool has_provenance(const Fdt& table) {
   return table.points || !table.sources.empty() || !table.licence.empty() || !table.note.empty();
 }
 
-std::string_view to_string(FdtFormat format) {
-  switch (format) {
-    case FdtFormat::xml: return "xml";
-    case FdtFormat::csv: return "csv";
-    case FdtFormat::table: return "table";
-  }
-  return "unknown";
-}
-
-std::optional<FdtFormat> parse_fdt_format(std::string_view name) {
-  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table})
-    if (name == to_string(format)) return format;
-  return std::nullopt;
-}
-
 std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension == ".fdt" || extension == ".xml") return FdtFormat::xml;
-  if (extension == ".csv") return FdtFormat::csv;
-  if (extension == ".txt") return FdtFormat::table;
+  if (const FileKind* kind = file_kind_for_extension(path, FileFamily::fdt)) return FdtFormat(kind->format);
   return std::nullopt;
 }
+
+namespace detail {
+
+void register_model_file_kinds(FileKindRegistry& registry) {
+  registry.add(fdt_xml_kind, [](const FileHead& head) { return xml_root_is(head, "fdt"); });
+  registry.add(fdt_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"region,"}); });
+  registry.add(fdt_table_kind, [](const FileHead& head) { return first_line_starts_with(head, {"expression:", "subjects:"}); });
+}
+
+}  // namespace detail
 
 Fdt parse_fdt(std::string_view text, const std::string& source_name, std::optional<FdtFormat> format) {
   switch (format ? *format : format_of(text, source_name)) {

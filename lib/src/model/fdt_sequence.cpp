@@ -10,18 +10,13 @@
 #include <filesystem>
 #include <ostream>
 
+#include "core/file_kind_registry.hpp"
 #include "core/text_input.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
 
 namespace fapkit {
 namespace {
-
-struct NamedFormat {
-  FdtSequenceFormat format;
-  const char* name;
-};
-constexpr NamedFormat sequence_formats[] = {{FdtSequenceFormat::csv, "csv"}, {FdtSequenceFormat::npy, "npy"}};
 
 // Output is gathered into blocks this large before it goes to the file.
 constexpr std::size_t block_size = 1 << 20;
@@ -58,28 +53,6 @@ void append_double_le(std::string& out, double value) {
 }
 
 }  // namespace
-
-namespace {
-
-std::string_view name_of(FdtSequenceFormat format) {
-  for (const NamedFormat& f : sequence_formats)
-    if (f.format == format) return f.name;
-  return {};
-}
-
-}  // namespace
-
-std::vector<std::string> fdt_sequence_format_names() {
-  std::vector<std::string> names;
-  for (const NamedFormat& f : sequence_formats) names.emplace_back(f.name);
-  return names;
-}
-
-FdtSequenceFormat parse_fdt_sequence_format(std::string_view name) {
-  for (const NamedFormat& f : sequence_formats)
-    if (name == f.name) return f.format;
-  throw InvalidArgument({}, fmt::format("unknown format '{}': expected {}", name, fmt::join(fdt_sequence_format_names(), " or ")));
-}
 
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
   const std::string extension = std::filesystem::path(path).extension().string();
@@ -126,7 +99,7 @@ struct FdtSequenceWriter::Impl {
                                 "frame count");
     if (path != "-" && std::filesystem::path(path).has_extension() && fdt_sequence_format_for_path(path) != options.format)
       throw InvalidArgument({path}, fmt::format("{} frames would be named {}, the other format's extension",
-                                                name_of(options.format),
+                                                to_string(options.format),
                                                 std::filesystem::path(path).extension().string()));
     out = std::make_unique<AtomicOutput>(std::move(path));
     block.reserve(block_size + 8192);
@@ -208,14 +181,14 @@ std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, cons
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const TextLine& line = lines[i];
     if (detail::trim(line.text).empty()) continue;
-    const std::vector<detail::Token> fields = detail::tokenize(line.text, ",");
+    const std::vector<detail::Token> fields = detail::split_fields(line.text);
     if (fields.size() != 2 + quadratic_parameter_count)
       throw ParseError({file, line.number}, fmt::format("the row has {} fields, expected {} (frame, region, a1..b6)",
                                                         fields.size(), 2 + quadratic_parameter_count));
-    long long frame = 0;
-    auto [end, error] = std::from_chars(fields[0].text.data(), fields[0].text.data() + fields[0].text.size(), frame);
-    if (error != std::errc{} || end != fields[0].text.data() + fields[0].text.size())
+    const std::optional<long long> frame_number = detail::parse_long(fields[0].text);
+    if (!frame_number)
       throw ParseError({file, line.number, fields[0].column}, fmt::format("frame \"{}\" is not a whole number", fields[0].text));
+    const long long frame = *frame_number;
     const auto region = detail::parse_int(fields[1].text);
     if (!region || *region != expected_region)
       throw ParseError({file, line.number, fields[1].column},
@@ -250,5 +223,19 @@ std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, cons
 std::vector<FdtSequenceFrame> read_fdt_sequence_csv(const std::string& path) {
   return parse_fdt_sequence_csv(read_file(path), path);
 }
+
+namespace {
+constexpr std::string_view frames_extensions[] = {".csv"};
+constexpr FileKind fdt_frames_kind{"fdt_frames_csv", FileFamily::fdt_frames, int(FdtSequenceFormat::csv),
+                                   "a per-frame FDT CSV", frames_extensions};
+}  // namespace
+
+namespace detail {
+
+void register_fdt_sequence_file_kinds(FileKindRegistry& registry) {
+  registry.add(fdt_frames_kind, [](const FileHead& head) { return first_line_starts_with(head, {"frame,region,"}); });
+}
+
+}  // namespace detail
 
 }  // namespace fapkit
