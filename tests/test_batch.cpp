@@ -186,7 +186,7 @@ TEST_CASE("fap2fdt on a folder: the mean table; one failing stream writes nothin
   Fdt one = read_fdt((out / "single.fdt").string());
   CHECK(mean.expression == "joy");
   CHECK(mean.subjects == 2);
-  for (int region = 1; region <= fdt_region_count; ++region)
+  for (int region = 1; region <= region_count; ++region)
     for (std::size_t k = 0; k < quadratic_parameter_count; ++k)
       CHECK(mean.region(region).parameters()[k] == doctest::Approx(one.region(region).parameters()[k]).epsilon(1e-12));
 

@@ -19,7 +19,7 @@ using namespace fapkit::test;
 namespace {
 
 // Table I of the paper, as printed: region, a1..a6, b1..b6.
-const std::array<std::string, fdt_region_count> table_i{
+const std::array<std::string, region_count> table_i{
     "1 -0.003 0.009 -0.002 0.991 0.007 0.000 -0.007 0.015 0.011 -0.018 0.987 0.000",
     "2 -0.002 0.000 -0.007 1.005 0.015 0.000 0.005 0.005 0.004 -0.021 0.998 0.000",
     "3 -0.016 -0.119 0.093 1.070 -0.045 -0.001 0.009 -0.037 0.073 -0.009 0.951 0.001",
@@ -95,7 +95,7 @@ TEST_CASE("samples/smile.fdt is Table I of the paper") {
   CHECK(smile.expression == "smile");
   CHECK(smile.subjects == 12);
   CHECK_FALSE(smile.std_dev.has_value());
-  for (int k = 1; k <= fdt_region_count; ++k) {
+  for (int k = 1; k <= region_count; ++k) {
     const auto printed = words(table_i[k - 1]);
     REQUIRE(printed.size() == 13);
     CHECK(printed[0] == std::to_string(k));
@@ -123,7 +123,7 @@ TEST_CASE("fapkit fdt show samples/smile.fdt --format csv prints Table I: 16 row
   CHECK(lines[14] == "14,0.318,0.061,0.003,1.609,-0.014,0.000,-0.173,-0.322,0.073,-1.521,1.315,0.000");
   CHECK(lines[16] == "16,0.044,0.153,0.005,1.632,0.015,0.000,0.003,0.036,0.023,0.042,1.110,0.000");
   int numbers = 0;
-  for (int k = 1; k <= fdt_region_count; ++k) {
+  for (int k = 1; k <= region_count; ++k) {
     const auto printed = words(table_i[k - 1]);
     CHECK(lines[k] == fmt::format("{}", fmt::join(printed, ",")));
     numbers += static_cast<int>(printed.size()) - 1;
@@ -139,7 +139,7 @@ TEST_CASE("fdt show prints the text table and XML") {
   CHECK(lines[0] == "expression: smile");
   CHECK(lines[1] == "subjects: 12");
   CHECK(words(lines[3]) == words("region a1 a2 a3 a4 a5 a6 b1 b2 b3 b4 b5 b6"));
-  for (int k = 1; k <= fdt_region_count; ++k) CHECK(words(lines[3 + k]) == words(table_i[k - 1]));
+  for (int k = 1; k <= region_count; ++k) CHECK(words(lines[3 + k]) == words(table_i[k - 1]));
   CHECK(lines[4] == "     1  -0.003   0.009  -0.002   0.991   0.007   0.000  -0.007   0.015   0.011  -0.018   0.987   0.000");
 
   const auto xml = run_fapkit({"fdt", "show", smile_path(), "--format", "xml"});
@@ -252,7 +252,7 @@ TEST_CASE("mean and sample std of known tables") {
   std::vector<Fdt> tables(3);
   for (int i = 0; i < 3; ++i) {
     tables[i].expression = "smile";
-    for (int k = 0; k < fdt_region_count; ++k) {
+    for (int k = 0; k < region_count; ++k) {
       FdtParameters p;
       for (int j = 0; j < quadratic_parameter_count; ++j) p[j] = k + 0.25 * j + i;
       tables[i].regions[k] = QuadraticMap::from_parameters(p);
@@ -262,7 +262,7 @@ TEST_CASE("mean and sample std of known tables") {
   CHECK(mean.expression == "smile");
   CHECK(mean.subjects == 3);
   REQUIRE(mean.std_dev.has_value());
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     const auto p = mean.regions[k].parameters();
     for (int j = 0; j < quadratic_parameter_count; ++j) {
       CHECK(p[j] == k + 0.25 * j + 1);

@@ -44,7 +44,7 @@ RegionTransfer transfer_of(const QuadraticMap& map, const RegionReference& refer
   Fdt table;
   table.regions[0] = map;
   table.reference[0] = reference;
-  std::array<std::vector<NamedPoint>, fdt_region_count> points;
+  std::array<std::vector<NamedPoint>, region_count> points;
   points[0] = target;
   return transfer_table(table, points).regions[0];
 }
@@ -155,7 +155,7 @@ TEST_CASE("a region of two points borrows its neighbours' points for an affine a
   table.reference[0] = {{"a", {-0.2, 0}}, {"b", {0.2, 0}}};
   table.reference[1] = {{"c", {0, 0.5}}, {"d", {0.6, -0.4}}, {"e", {-0.6, -0.4}}};
   const auto stretch = [](Vec2 p) { return Vec2{1.5 * p.x, 0.8 * p.y}; };
-  std::array<std::vector<NamedPoint>, fdt_region_count> points;
+  std::array<std::vector<NamedPoint>, region_count> points;
   for (int k = 0; k < 2; ++k)
     for (const ReferencePoint& p : table.reference[std::size_t(k)]) points[std::size_t(k)].push_back({p.name, stretch(p.position)});
   const TableTransfer transfer = transfer_table(table, points);

@@ -285,7 +285,7 @@ TEST_CASE("fold check on the expression library: each table's largest fold-free 
     // Regions whose own map folds over its landmarks' hull: a fold of the table itself, which
     // any field that follows the table must show. The library keeps its maps from that.
     std::string folding;
-    for (int region = 1; region <= fdt_region_count; ++region) {
+    for (int region = 1; region <= region_count; ++region) {
       std::vector<Vec2> anchors;
       for (const FieldAnchor& a : field_anchors_of(face, region)) anchors.push_back(a.position);
       const bool folds = min_jacobian(table.region(region), convex_hull(anchors)).value <= 0;

@@ -25,7 +25,7 @@ py::tuple fdt_to_python(const Fdt& table) {
   py::object std_dev = py::none();
   if (table.std_dev) {
     for (const auto& row : *table.std_dev) spread.insert(spread.end(), row.begin(), row.end());
-    std_dev = owned_array(std::move(spread), {fdt_region_count, quadratic_parameter_count});
+    std_dev = owned_array(std::move(spread), {region_count, quadratic_parameter_count});
   }
   const py::object points = table.points ? py::object(py::str(std::string(to_string(*table.points)))) : py::none();
   py::object reference = py::none();
@@ -39,13 +39,13 @@ py::tuple fdt_to_python(const Fdt& table) {
     reference = regions;
   }
   return py::make_tuple(table.expression, table.subjects,
-                        owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev,
+                        owned_array(std::move(parameters), {region_count, quadratic_parameter_count}), std_dev,
                         points, reference);
 }
 
 namespace {
-void copy_rows(const ParameterArray& array, const char* what, std::array<FdtParameters, fdt_region_count>& rows) {
-  if (array.ndim() != 2 || array.shape(0) != fdt_region_count || array.shape(1) != quadratic_parameter_count)
+void copy_rows(const ParameterArray& array, const char* what, std::array<FdtParameters, region_count>& rows) {
+  if (array.ndim() != 2 || array.shape(0) != region_count || array.shape(1) != quadratic_parameter_count)
     throw InvalidArgument({}, std::string(what) + " must be an array of 16 regions x 12 parameters (a1..a6, b1..b6)");
   const double* data = array.data();
   for (std::size_t k = 0; k < rows.size(); ++k)
@@ -63,7 +63,7 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   if (points) {
     table.points = parse_enum_or_throw<FittedPoints>(*points, "points");
   }
-  std::array<FdtParameters, fdt_region_count> rows{};
+  std::array<FdtParameters, region_count> rows{};
   copy_rows(parameters, "parameters", rows);
   for (std::size_t k = 0; k < rows.size(); ++k) table.regions[k] = QuadraticMap::from_parameters(rows[k]);
   if (std_dev) {
@@ -71,7 +71,7 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
     copy_rows(*std_dev, "std", *table.std_dev);
   }
   if (reference) {
-    if (reference->size() != std::size_t(fdt_region_count))
+    if (reference->size() != std::size_t(region_count))
       throw InvalidArgument({}, "reference must hold 16 lists of (name, x, y), one per region");
     for (std::size_t k = 0; k < reference->size(); ++k)
       for (const auto& [name, x, y] : (*reference)[k]) table.reference[k].push_back({name, {x, y}});

@@ -94,7 +94,7 @@ namespace {
 const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
   struct Last {
     FaceRig rig;
-    std::array<RegionReference, fdt_region_count> reference;
+    std::array<RegionReference, region_count> reference;
     TablePlacement placement;
   };
   thread_local std::optional<Last> last;

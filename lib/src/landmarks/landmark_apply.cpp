@@ -20,7 +20,7 @@ std::vector<std::optional<Vec2>> fdt_landmark_displacements(const Fdt& table, co
   // (test_expression_training), aligning each region's landmarks onto the reference by name cut
   // leave-one-subject-out accuracy (nearest table, noise-free) from 62% to 28%; beyond the
   // reference's hull the maps still continue to first order.
-  std::array<std::vector<NamedPoint>, fdt_region_count> regions;
+  std::array<std::vector<NamedPoint>, region_count> regions;
   const auto region_of = [&](std::size_t i) { return i < layout.landmarks.size() ? layout.landmarks[i].region : 0; };
   for (std::size_t i = 0; i < set.points.size(); ++i) {
     if (!set.points[i] || region_of(i) <= 0) continue;

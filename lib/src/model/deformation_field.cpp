@@ -27,10 +27,10 @@ double squared_gap(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 }  // namespace
 
-std::array<std::vector<NamedPoint>, fdt_region_count> anchor_points(const std::vector<FieldAnchor>& anchors) {
-  std::array<std::vector<NamedPoint>, fdt_region_count> named;
+std::array<std::vector<NamedPoint>, region_count> anchor_points(const std::vector<FieldAnchor>& anchors) {
+  std::array<std::vector<NamedPoint>, region_count> named;
   for (const FieldAnchor& anchor : anchors)
-    if (anchor.region >= 1 && anchor.region <= fdt_region_count)
+    if (anchor.region >= 1 && anchor.region <= region_count)
       named[std::size_t(anchor.region - 1)].push_back({anchor.name, anchor.position});
   return named;
 }
@@ -44,7 +44,7 @@ DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& 
   const double inf = std::numeric_limits<double>::infinity();
   low_ = {inf, inf}, high_ = {-inf, -inf};
   for (const FieldAnchor& anchor : anchors_) {
-    if (anchor.region < 1 || anchor.region > fdt_region_count)
+    if (anchor.region < 1 || anchor.region > region_count)
       throw InvalidArgument({}, fmt::format("a field anchor in region {}: regions are 1..16", anchor.region));
     if (!finite(anchor.position)) throw InvalidArgument({}, "a field anchor is not finite");
     low_ = {std::min(low_.x, anchor.position.x), std::min(low_.y, anchor.position.y)};
@@ -61,7 +61,7 @@ void DeformationField::build_skeleton() {
   // Per region, the minimum spanning tree of its anchors (Prim), as segments; a lone anchor is a
   // segment of no length.
   std::vector<Bone> bones;
-  for (int region = 1; region <= fdt_region_count; ++region) {
+  for (int region = 1; region <= region_count; ++region) {
     std::vector<Vec2> points;
     for (const FieldAnchor& anchor : anchors_)
       if (anchor.region == region) points.push_back(anchor.position);
@@ -110,7 +110,7 @@ void DeformationField::build_skeleton() {
 // Calls visit(weights) with the 17 weights at q (identity first), normalised.
 template <class Visit>
 void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
-  std::array<double, fdt_region_count + 1> w{};
+  std::array<double, region_count + 1> w{};
   const double s2 = options_.reach * options_.reach, cut2 = cutoff_reaches * cutoff_reaches * s2;
   const double at2 = coincident * coincident * s2;
   int at_anchor = 0;
@@ -133,8 +133,8 @@ void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
   visit(w);
 }
 
-std::array<double, fdt_region_count + 1> DeformationField::weights(Vec2 q) const {
-  std::array<double, fdt_region_count + 1> out{};
+std::array<double, region_count + 1> DeformationField::weights(Vec2 q) const {
+  std::array<double, region_count + 1> out{};
   visit_weights(q, [&](const auto& w) { out = w; });
   return out;
 }
@@ -143,7 +143,7 @@ Vec2 DeformationField::displacement(Vec2 q) const {
   if (q.x < low_.x || q.y < low_.y || q.x > high_.x || q.y > high_.y) return {0, 0};
   Vec2 d;
   visit_weights(q, [&](const auto& w) {
-    for (int k = 1; k <= fdt_region_count; ++k)
+    for (int k = 1; k <= region_count; ++k)
       if (w[std::size_t(k)] > 0) d = d + w[std::size_t(k)] * transfer_.regions[std::size_t(k - 1)].displacement(q);
   });
   return intensity_ * d;

@@ -19,8 +19,8 @@ namespace detail {
 
 void FdtBuilder::add(int number, const FdtParameters& parameters, const std::optional<FdtParameters>& std_dev,
                      const SourceLocation& where) {
-  if (number < 1 || number > fdt_region_count)
-    throw ParseError(where, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+  if (number < 1 || number > region_count)
+    throw ParseError(where, fmt::format("region number {} is outside 1..{}", number, region_count));
   auto& seen = seen_[number - 1];
   if (seen) throw ParseError(where, fmt::format("region {} is given twice (first at {})", number, to_string(seen->where)));
   seen = Seen{where, std_dev.has_value()};
@@ -30,9 +30,9 @@ void FdtBuilder::add(int number, const FdtParameters& parameters, const std::opt
 
 Fdt FdtBuilder::finish(std::string expression, std::optional<int> subjects, const SourceLocation& end) {
   const auto found = std::count_if(seen_.begin(), seen_.end(), [](const auto& s) { return s.has_value(); });
-  for (int k = 0; k < fdt_region_count; ++k)
+  for (int k = 0; k < region_count; ++k)
     if (!seen_[k])
-      throw ParseError(end, fmt::format("{} regions expected, found {}: region {} is missing", fdt_region_count, found,
+      throw ParseError(end, fmt::format("{} regions expected, found {}: region {} is missing", region_count, found,
                                         k + 1));
   const auto with_std = std::find_if(seen_.begin(), seen_.end(), [](const auto& s) { return s->has_std; });
   if (with_std != seen_.end()) {
@@ -64,19 +64,19 @@ std::string format_number(double value, NumberStyle style) {
   return style.decimals ? fmt::format("{:.{}f}", value, *style.decimals) : fmt::format("{}", value);
 }
 
-std::array<double, fdt_region_count * quadratic_parameter_count> all_parameters(const Fdt& table) {
-  std::array<double, fdt_region_count * quadratic_parameter_count> values;
-  for (int k = 0; k < fdt_region_count; ++k) {
+std::array<double, region_count * quadratic_parameter_count> all_parameters(const Fdt& table) {
+  std::array<double, region_count * quadratic_parameter_count> values;
+  for (int k = 0; k < region_count; ++k) {
     const auto p = table.regions[k].parameters();
     std::copy(p.begin(), p.end(), values.begin() + k * quadratic_parameter_count);
   }
   return values;
 }
 
-std::array<double, fdt_region_count * quadratic_parameter_count> all_std(const Fdt& table) {
-  std::array<double, fdt_region_count * quadratic_parameter_count> values{};
+std::array<double, region_count * quadratic_parameter_count> all_std(const Fdt& table) {
+  std::array<double, region_count * quadratic_parameter_count> values{};
   if (table.std_dev)
-    for (int k = 0; k < fdt_region_count; ++k)
+    for (int k = 0; k < region_count; ++k)
       std::copy((*table.std_dev)[k].begin(), (*table.std_dev)[k].end(), values.begin() + k * quadratic_parameter_count);
   return values;
 }
@@ -92,8 +92,8 @@ std::optional<int> parameter_index(std::string_view name) {
 namespace {
 
 void require_region_number(int number) {
-  if (number < 1 || number > fdt_region_count)
-    throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+  if (number < 1 || number > region_count)
+    throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, region_count));
 }
 
 // The format the content shows (an FDT of another format, or another kind of file, is
@@ -204,8 +204,8 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
   Fdt mean;
   mean.expression = tables.front().expression;
   mean.subjects = static_cast<int>(tables.size());
-  std::array<FdtParameters, fdt_region_count> spread{};
-  for (int k = 0; k < fdt_region_count; ++k) {
+  std::array<FdtParameters, region_count> spread{};
+  for (int k = 0; k < region_count; ++k) {
     FdtParameters sum{};
     for (const Fdt& table : tables) {
       const auto p = table.regions[k].parameters();
@@ -225,7 +225,7 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
   bool same_points = true;
   for (const Fdt& table : tables) same_points = same_points && table.points == tables.front().points;
   if (same_points) mean.points = tables.front().points;
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     const RegionReference& first = tables.front().reference[k];
     bool same = true;
     for (const Fdt& table : tables) {

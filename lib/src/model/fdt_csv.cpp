@@ -84,7 +84,7 @@ std::string format_fdt_csv(const Fdt& table) {
   const NumberStyle style = lossless_style(all_parameters(table));
   const NumberStyle std_style = lossless_style(all_std(table));
   std::string out = fmt::format("{}\n", fmt::join(csv_columns(table.std_dev.has_value()), ","));
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     out += std::to_string(k + 1);
     for (double value : table.regions[k].parameters()) out.append(",").append(format_number(value, style));
     if (table.std_dev)

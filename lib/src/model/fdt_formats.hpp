@@ -31,8 +31,8 @@ class FdtBuilder {
   };
   std::string file_;
   Fdt table_;
-  std::array<std::optional<Seen>, fdt_region_count> seen_;
-  std::array<FdtParameters, fdt_region_count> std_dev_{};
+  std::array<std::optional<Seen>, region_count> seen_;
+  std::array<FdtParameters, region_count> std_dev_{};
 };
 
 // How a group of numbers is written: fixed decimals when some count from 3 to 12 gives
@@ -44,8 +44,8 @@ NumberStyle lossless_style(std::span<const double> values);
 std::string format_number(double value, NumberStyle style);
 
 // Every parameter (or std) of the table, region by region, for lossless_style.
-std::array<double, fdt_region_count * quadratic_parameter_count> all_parameters(const Fdt& table);
-std::array<double, fdt_region_count * quadratic_parameter_count> all_std(const Fdt& table);
+std::array<double, region_count * quadratic_parameter_count> all_parameters(const Fdt& table);
+std::array<double, region_count * quadratic_parameter_count> all_std(const Fdt& table);
 
 // Exactly "a1".."b6" -> 0..11.
 std::optional<int> parameter_index(std::string_view name);

@@ -30,7 +30,7 @@ std::string csv_header() { return fmt::format("frame,region,{}\n", fmt::join(qua
 constexpr std::size_t npy_header_size = 128;
 std::string npy_header(long long frames) {
   std::string dict = fmt::format("{{'descr': '<f8', 'fortran_order': False, 'shape': ({}, {}, {}), }}", frames,
-                                 fdt_region_count, quadratic_parameter_count);
+                                 region_count, quadratic_parameter_count);
   const std::size_t prefix = 10;
   std::string header = "\x93NUMPY";
   header += '\x01';
@@ -72,7 +72,7 @@ void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& 
   char prefix[32];
   char* end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
   *end++ = ',';
-  for (int region = 1; region <= fdt_region_count; ++region) {
+  for (int region = 1; region <= region_count; ++region) {
     out.append(prefix, end);
     char digits[4];
     out.append(digits, std::to_chars(digits, digits + sizeof digits, region).ptr);
@@ -203,7 +203,7 @@ std::vector<FdtSequenceFrame> parse_fdt_sequence_csv(std::string_view text, cons
       parameters[static_cast<std::size_t>(j)] = *value;
     }
     frames.back().table.region(*region) = QuadraticMap::from_parameters(parameters);
-    expected_region = expected_region == fdt_region_count ? 1 : expected_region + 1;
+    expected_region = expected_region == region_count ? 1 : expected_region + 1;
   }
   if (expected_region != 1)
     throw ParseError({file, lines.back().number + 1, 1},

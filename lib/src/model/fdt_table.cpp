@@ -127,7 +127,7 @@ std::string format_fdt_table(const Fdt& table) {
     for (double value : values) out += fmt::format("{:>{}}", format_number(value, row_style), width);
     out += '\n';
   };
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     row(std::to_string(k + 1), table.regions[k].parameters(), style);
     if (table.std_dev) row("std", (*table.std_dev)[k], std_style);
   }

@@ -145,7 +145,7 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
   }
 
   FdtBuilder builder(file);
-  std::array<RegionReference, fdt_region_count> references;
+  std::array<RegionReference, region_count> references;
   std::vector<FdtSource> sources;
   std::string licence, note;
   for (pugi::xml_node child : root.children()) {
@@ -168,7 +168,7 @@ Fdt parse_fdt_xml(std::string_view text, const std::string& file) {
       if (!reference.empty() && *version_number < 3)
         xml.fail(child.child("point"), fmt::format("<point> needs version 3 (this file says version {})", *version_number));
       builder.add(number, parameters, std_dev, xml.where(child));
-      if (number >= 1 && number <= fdt_region_count) references[std::size_t(number - 1)] = std::move(reference);
+      if (number >= 1 && number <= region_count) references[std::size_t(number - 1)] = std::move(reference);
     } else {
       xml.fail(child, *version_number < 2 ? "unknown element (expected <region>)"
                                           : "unknown element (expected <region>, <source>, <licence> or <note>)");
@@ -211,7 +211,7 @@ std::string format_fdt_xml(const Fdt& table) {
 
   const NumberStyle style = lossless_style(all_parameters(table));
   const NumberStyle std_style = lossless_style(all_std(table));
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     pugi::xml_node region = root.append_child("region");
     region.append_attribute("number").set_value(k + 1);
     set_parameters(region, table.regions[k].parameters(), style);

@@ -165,8 +165,8 @@ RegionPlacement place_region(std::span<const ReferencePoint> reference, const st
 
 }  // namespace
 
-TablePlacement place_table(const std::array<RegionReference, fdt_region_count>& reference,
-                           const std::array<std::vector<NamedPoint>, fdt_region_count>& points) {
+TablePlacement place_table(const std::array<RegionReference, region_count>& reference,
+                           const std::array<std::vector<NamedPoint>, region_count>& points) {
   // Every target point by name, for lookups.
   std::vector<std::pair<std::string_view, Vec2>> index;
   for (const auto& region : points)
@@ -241,7 +241,7 @@ TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement) 
   return transfer;
 }
 
-TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, fdt_region_count>& points) {
+TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, region_count>& points) {
   return transfer_table(table, place_table(table.reference, points));
 }
 

@@ -52,7 +52,7 @@ std::vector<std::vector<Vec2>> face_grid(const DeformationField& field, double s
 std::vector<RegionOutline> region_outlines(const DeformationField& field) {
   constexpr double padding = 0.07;
   std::vector<RegionOutline> out;
-  for (int region = 1; region <= fdt_region_count; ++region) {
+  for (int region = 1; region <= region_count; ++region) {
     std::vector<Vec2> points;
     for (const FieldAnchor& a : field.anchors())
       if (a.region == region) points.push_back(a.position);

@@ -9,10 +9,9 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/faces/spec.hpp"
+#include "fapkit/model/fdt.hpp"
 
 namespace fapkit {
-
-inline constexpr int region_count = 16;
 
 struct Region {
   int number = 0;  // 1..16

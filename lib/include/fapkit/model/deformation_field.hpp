@@ -36,7 +36,7 @@ struct FieldAnchor {
 
 // The anchors of each region as a transfer's target points ([k - 1] is region k); the views
 // name the anchors' strings.
-std::array<std::vector<NamedPoint>, fdt_region_count> anchor_points(const std::vector<FieldAnchor>& anchors);
+std::array<std::vector<NamedPoint>, region_count> anchor_points(const std::vector<FieldAnchor>& anchors);
 
 struct FieldOptions {
   // The kernels' Gaussian window, in normalised units (half pupil distances). Larger: the field
@@ -53,7 +53,7 @@ class DeformationField {
   Vec2 displacement(Vec2 q) const;
   Vec2 apply(Vec2 q) const { return q + displacement(q); }
   // w_0 (identity), w_1 .. w_16 at q; they sum to 1.
-  std::array<double, fdt_region_count + 1> weights(Vec2 q) const;
+  std::array<double, region_count + 1> weights(Vec2 q) const;
 
   // The field is the identity outside this box (anchors' bounds widened by the kernels' cut-off).
   Vec2 low() const { return low_; }

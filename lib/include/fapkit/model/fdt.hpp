@@ -14,7 +14,8 @@
 
 namespace fapkit {
 
-inline constexpr int fdt_region_count = 16;
+// The paper's 16 face regions, each with its own quadratic map (faces/regions.hpp names them).
+inline constexpr int region_count = 16;
 // The newest XML version this build writes and reads. Versions 1 (expression, subjects,
 // regions) and 2 (provenance) are still read; a table is written in the lowest version that
 // holds what it has: 3 where it carries a reference neutral, 2 where it has provenance.
@@ -62,14 +63,14 @@ struct Fdt {
   std::vector<FdtSource> sources;
   std::string licence;  // the table's own licence situation
   std::string note;     // how it was built
-  std::array<QuadraticMap, fdt_region_count> regions;  // regions[k - 1] is region k
+  std::array<QuadraticMap, region_count> regions;  // regions[k - 1] is region k
   // Per-parameter standard deviation over the subjects, when known; [k - 1] is region k.
-  std::optional<std::array<FdtParameters, fdt_region_count>> std_dev;
+  std::optional<std::array<FdtParameters, region_count>> std_dev;
   // The neutral each region was fitted on (format version 3); [k - 1] is region k. Empty for a
   // region of a table that has none (versions 1 and 2, CSV, the text table, Table I): its map
   // is then taken to be fitted on the points of whichever face it is applied to, and applies
   // to them as it is.
-  std::array<RegionReference, fdt_region_count> reference;
+  std::array<RegionReference, region_count> reference;
 
   // Region by the paper's number 1..16; throws InvalidArgument otherwise.
   const QuadraticMap& region(int number) const;

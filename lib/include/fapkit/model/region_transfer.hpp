@@ -53,14 +53,14 @@ struct RegionPlacement {
   Vec2 offset;
   std::vector<Vec2> hull;
 };
-using TablePlacement = std::array<std::shared_ptr<const RegionPlacement>, fdt_region_count>;
+using TablePlacement = std::array<std::shared_ptr<const RegionPlacement>, region_count>;
 
 // `points[k - 1]`: the target's points of region k. A region's own matches are its reference
 // points named among its target points; where they do not fix an affine alignment, the other
 // regions' reference points named anywhere on the target join, nearest to the region's
 // reference centroid first.
-TablePlacement place_table(const std::array<RegionReference, fdt_region_count>& reference,
-                           const std::array<std::vector<NamedPoint>, fdt_region_count>& points);
+TablePlacement place_table(const std::array<RegionReference, region_count>& reference,
+                           const std::array<std::vector<NamedPoint>, region_count>& points);
 
 class RegionTransfer {
  public:
@@ -82,10 +82,10 @@ class RegionTransfer {
 
 // Every region of a table on one target face: regions[k - 1] is region k.
 struct TableTransfer {
-  std::array<RegionTransfer, fdt_region_count> regions;
+  std::array<RegionTransfer, region_count> regions;
 };
 TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement);
 // place_table, then transfer_table.
-TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, fdt_region_count>& points);
+TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, region_count>& points);
 
 }  // namespace fapkit
