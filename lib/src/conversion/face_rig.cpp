@@ -100,7 +100,7 @@ namespace {
 // have a few masks between them). Empty for any other table.
 std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fdt& table) {
   const auto& named = rig.named_points();
-  std::array<std::uint64_t, fdt_region_count> seen{};
+  std::array<std::uint64_t, region_count> seen{};
   for (std::size_t k = 0; k < seen.size(); ++k) {
     const std::vector<NamedPoint>& points = named[k];
     if (table.reference[k].size() > points.size() || points.size() > 64) return std::nullopt;
@@ -119,7 +119,7 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
   }
   struct Hulls {
     FaceRig rig;
-    std::array<std::unordered_map<std::uint64_t, std::shared_ptr<const RegionPlacement>>, fdt_region_count> by_points;
+    std::array<std::unordered_map<std::uint64_t, std::shared_ptr<const RegionPlacement>>, region_count> by_points;
   };
   thread_local std::optional<Hulls> hulls;
   if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}};
@@ -148,7 +148,7 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
 const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
   struct Last {
     FaceRig rig;
-    std::array<RegionReference, fdt_region_count> reference;
+    std::array<RegionReference, region_count> reference;
     TablePlacement placement;
   };
   thread_local std::optional<Last> last;
