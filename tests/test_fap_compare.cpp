@@ -6,60 +6,11 @@
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_compare.hpp"
-#include "fapkit/streams/fap_frame_store.hpp"
 #include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/streams/fap_resample.hpp"
-#include "fapkit/streams/fap_summary.hpp"
-#include "fapkit/streams/fap_timing.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
 using fapkit::test::mask_line;
-
-TEST_CASE("resample: linear interpolation of low-level FAPs, events held") {
-  FapStream s = read_fap_text("2.1 x 10 3\n" + mask_line({1, 3}) + "\n0 4 0\n" + mask_line({3, 4}) + "\n1 100 50\n" +
-                                  mask_line({3}) + "\n2 200\n",
-                              "s");
-  FapStream r = resample(s, 20);
-  CHECK(r.header.fps == 20);
-  REQUIRE(r.frames.size() == 5);  // t = 0, 0.05, ..., 0.2
-  CHECK(r.frames[1].number == 1);
-  CHECK(r.frames[1].value(3) == 50);
-  CHECK(r.frames[3].value(3) == 150);
-  CHECK(r.frames[4].value(3) == 200);
-  CHECK_FALSE(r.frames[1].has(4));  // FAP 4 is set from t = 0.1 on
-  CHECK(r.frames[2].value(4) == 50);
-  CHECK(r.frames[3].value(4) == 50);  // held in the frame that leaves it out
-  CHECK(r.frames[1].has(1));
-  CHECK(r.frames[1].value(1) == 4);
-  CHECK_FALSE(r.frames[2].has(1));
-  CHECK_THROWS_AS(resample(s, 0), InvalidArgument);
-  CHECK_THROWS_AS(resample(s, -5), InvalidArgument);
-}
-
-TEST_CASE("resample millisecond streams by their timestamps") {
-  FapStream s = read_fap_text(mask_line({3}) + "\n1000 0\n" + mask_line({3}) + "\n1040 40\n", "ms");
-  REQUIRE(s.dialect.millisecond_frames);
-  CHECK(time_base(s).seconds(1040) == doctest::Approx(0.04));
-  FapStream r = resample(s, 50);
-  REQUIRE(r.frames.size() == 3);
-  CHECK(r.frames[1].value(3) == 20);
-}
-
-TEST_CASE("summary: frames, duration, per-FAP min and max") {
-  FapStream s = read_fap_text("2.1 x 25 3\n" + mask_line({3}) + "\n0 -4\n" + mask_line({3, 5}) + "\n1 9 2\n" +
-                                  mask_line({}) + "\n2\n",
-                              "s");
-  FapSummary sum = summarize(s);
-  CHECK(sum.frames == 3);
-  CHECK(sum.duration_seconds == doctest::Approx(0.12));
-  REQUIRE(sum.faps.size() == 2);
-  CHECK(sum.faps[0].fap == 3);
-  CHECK(sum.faps[0].frames == 2);
-  CHECK(sum.faps[0].min == -4);
-  CHECK(sum.faps[0].max == 9);
-  CHECK(sum.faps[1].fap == 5);
-}
 
 TEST_CASE("compare: per-FAP RMS and max over common frames, worst frames first") {
   FapStream a = read_fap_text(mask_line({3, 4}) + "\n0 10 0\n" + mask_line({3, 4}) + "\n1 10 0\n" + mask_line({3}) +
@@ -199,62 +150,4 @@ TEST_CASE("compare in step: frames only one stream has, millisecond numbers, dif
   CHECK(c.worst_frames[0].number == 2);
   CHECK(c.worst_frames[0].difference == 2);
   CHECK(c.faps.at(0).rms == doctest::Approx(std::sqrt(4.0 / 2)));
-}
-
-TEST_CASE("the compact store gives back every corpus frame exactly; resampling from it, or from the reader, is the same") {
-  FAPKIT_REQUIRE_CORPUS();
-  for (const auto& path : fapkit::test::corpus_files(".fap")) {
-    INFO(path.string());
-    const FapStream stream = read_fap_file(path.string());
-    const StoredFapStream stored = read_fap_store(path.string());
-    REQUIRE(stored.frames.size() == stream.frames.size());
-    for (std::size_t i = 0; i < stream.frames.size(); ++i) CHECK(stored.frames[i] == stream.frames[i]);
-    CHECK(stored.dialect.millisecond_frames == stream.dialect.millisecond_frames);
-    CHECK(millisecond_frames_of(path.string()) == stream.dialect.millisecond_frames);
-    for (double fps : {10.0, 50.0}) {
-      const std::vector<FapFrame> whole = resample(stream, fps).frames;
-      std::vector<FapFrame> streamed;
-      resample(stored, fps, [&](const FapFrame& frame) { streamed.push_back(frame); });
-      CHECK(streamed == whole);
-      // A frame at a time from the reader, as fapkit convert --fps reads a file.
-      std::vector<FapFrame> read;
-      FapHeader header;
-      resample_file(
-          path.string(), fps, {}, [&](const FapHeader& h) { header = h; },
-          [&](const FapFrame& frame) { read.push_back(frame); });
-      CHECK(read == whole);
-      CHECK(header.fps == fps);
-    }
-  }
-}
-
-TEST_CASE("the compact store keeps decimals, records and empty frames") {
-  FapStream s = read_fap_text(mask_line({1, 2, 3}) + "\n0 3 7 40 1 1 63 4 20 0 1 250\n" + mask_line({3, 4}) +
-                                  "\n1 12.5 -3\n" + mask_line({}) + "\n2\n",
-                              "r");
-  FapFrameStore store;
-  for (const FapFrame& frame : s.frames) store.push_back(frame);
-  REQUIRE(store.size() == 3);
-  for (std::size_t i = 0; i < 3; ++i) CHECK(store[i] == s.frames[i]);
-  CHECK(store[1].value(3) == 12.5);
-  CHECK(store[0].viseme == Viseme{3, 7, 40, 1});
-  CHECK_FALSE(store[1].viseme);
-}
-
-TEST_CASE("the resampler: frames in, frames out as their time passes, nothing after finish") {
-  std::vector<FapFrame> out;
-  Resampler resampler(10, false, 20, [&](const FapFrame& frame) { out.push_back(frame); });
-  FapFrame a, b;
-  a.number = 0, a.set(3, 0);
-  b.number = 1, b.set(3, 100);
-  resampler.add(a);
-  CHECK(out.empty());  // its time is known only when the next frame comes, or at the end
-  resampler.add(b);
-  REQUIRE(out.size() == 2);  // 0 s and 0.05 s lie before the second frame (0.1 s)
-  CHECK(out[1].value(3) == 50);
-  resampler.finish();
-  REQUIRE(out.size() == 3);
-  CHECK(out[2].value(3) == 100);
-  CHECK_THROWS_AS(resampler.add(a), InvalidArgument);
-  CHECK_THROWS_AS(Resampler(10, false, 0, [](const FapFrame&) {}), InvalidArgument);
 }

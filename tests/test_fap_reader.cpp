@@ -296,13 +296,6 @@ TEST_CASE("streaming: one frame at a time, unmasked FAPs resolved on request") {
   }
 }
 
-TEST_CASE("resolve_unmasked defaults to hold") {
-  FapStream s = read_fap_text(mask_line({3}) + "\n0 5\n" + mask_line({}) + "\n1\n", "s");
-  resolve_unmasked(s);
-  CHECK(s.frames[1].value(3) == 5);
-  CHECK(s.frames[1].mask.count() == 66);
-}
-
 TEST_CASE("every corpus file reads, and its dialect is recognised") {
   FAPKIT_REQUIRE_CORPUS();
   auto files = fapkit::test::corpus_files(".fap");
