@@ -90,6 +90,22 @@ CommandResult run_fapkit(const std::vector<std::string>& args, const fs::path& i
   return result;
 }
 
+CommandResult run_fapkit_on_terminal(const std::vector<std::string>& args) {
+  if (std::system("command -v script >/dev/null 2>&1") != 0) skip_test("the script command (util-linux) is not installed");
+  TempDir scratch;
+  std::string inner = shell_quote(FAPKIT_BIN);
+  for (const auto& arg : args) inner.append(" ").append(shell_quote(arg));
+  // -e: script exits with the command's status; -q: no banner; /dev/null: no typescript file.
+  std::string command = "script -qec ";
+  command.append(shell_quote(inner)).append(" /dev/null >").append(shell_quote((scratch / "out").string()));
+  command.append(" 2>&1 </dev/null");
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_text(scratch / "out");
+  return result;
+}
+
 const FdtToFapConverter& default_to_fap() {
   static const FdtToFapConverter converter(default_rig());
   return converter;

@@ -61,6 +61,10 @@ struct CommandResult {
 // Runs the built fapkit command with a shell-quoted argument list; standard input is empty,
 // or the file `input`.
 CommandResult run_fapkit(const std::vector<std::string>& args, const fs::path& input = "/dev/null");
+// The same with standard input, output and error on a pseudo-terminal (util-linux `script`), as a
+// user at a terminal runs it: `out` is all the terminal showed, both streams together. Skips the
+// test where `script` is not installed.
+CommandResult run_fapkit_on_terminal(const std::vector<std::string>& args);
 
 // Parses generated XML (SVG, the player page) and checks its root element's name.
 pugi::xml_document parse_xml(const std::string& text, const std::string& root);

@@ -205,6 +205,18 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   const auto tracked = run_fapkit({"track", (folder / "single_face.mp4").string(), "-o", out.string()});
   REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
   CHECK(tracked.err.find("a face in 72 frames (100.0%)") != std::string::npos);
+  CHECK(tracked.err.find("/72 frames") == std::string::npos);  // no bar: stderr is a file
+  // On a terminal the job (over a second) shows a progress bar, erases it before the summary,
+  // and writes the same track.
+  const fs::path on_terminal = dir / "terminal.csv";
+  const auto shown = run_fapkit_on_terminal({"track", (folder / "single_face.mp4").string(), "-o", on_terminal.string()});
+  REQUIRE_MESSAGE(shown.exit_code == 0, shown.out);
+  CHECK(shown.out.find("/72 frames") != std::string::npos);
+  CHECK(shown.out.find("\r[#") != std::string::npos);
+  const std::size_t erased = shown.out.rfind("\r\033[K");
+  REQUIRE(erased != std::string::npos);
+  CHECK(shown.out.find("a face in 72 frames (100.0%)", erased) != std::string::npos);
+  CHECK(read_text(on_terminal) == read_text(out));
   fs::remove(out);
   check_command_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
 }
