@@ -4,6 +4,7 @@
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "model_options.hpp"
+#include "progress.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 
@@ -19,9 +20,19 @@ struct Options {
 
 int run(const Options& options) {
   check_fap_output_name(options.output);
-  Fdt table = read_fdt(options.input);
-  FapStream stream = animate_fdt(table, FdtToFapConverter(options.model.load_rig()), options.animation);
-  write_fap_file(options.output, stream, options.output_format.write_options());
+  const Fdt table = read_fdt(options.input);
+  FdtAnimation animation(table, FdtToFapConverter(options.model.load_rig()), options.animation);
+  WriteOptions write = options.output_format.write_options();
+  write.exact_frame_count = true;  // the animation's count: -o - streams
+  FapWriter writer(options.output, animation.header(), write);
+  ProgressBar bar(std::size_t(animation.frame_count()), "frames");
+  FapFrame frame;
+  for (std::size_t done = 1; animation.next(frame); ++done) {
+    writer.write(frame);
+    bar.show(done);
+  }
+  bar.clear();
+  writer.finish();
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include "fap_text.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/intensity.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "support.hpp"
 
@@ -302,6 +303,21 @@ TEST_CASE("no progress bar where stderr is not a terminal; animate -o - streams 
   std::cout.rdbuf(saved);
   CHECK(before_finish > 1000000);  // at least one 1 MiB block went out
   CHECK(held == 0);
+}
+
+TEST_CASE("fdt2fap writes a frame at a time: -o - gives the bytes of -o FILE, the header counting every frame") {
+  const TempDir dir;
+  const fs::path file = dir / "smile.fap";
+  const CommandResult to_file = run_fapkit({"fdt2fap", smile(), "--hold", "2", "-o", file.string()});
+  REQUIRE(to_file.exit_code == 0);
+  const CommandResult to_stdout = run_fapkit({"fdt2fap", smile(), "--hold", "2", "-o", "-"});
+  REQUIRE(to_stdout.exit_code == 0);
+  CHECK(to_stdout.err.empty());
+  CHECK(to_stdout.out == read_text(file));
+  CHECK(to_stdout.out.starts_with("2.1 smile 25 76\n"));  // (0.5 + 2 + 0.5) s x 25 + 1
+  const FapStream stream = read_fap_text(to_stdout.out, "smile.fap");
+  REQUIRE(stream.frames.size() == 76);
+  CHECK(stream.frames == animate_fdt(read_fdt(smile()), default_to_fap(), {.hold = 2}).frames);
 }
 
 TEST_CASE("one error prefix; '1 file given'; fap2fdt names a stream from standard input by its header") {

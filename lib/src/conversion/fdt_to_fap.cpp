@@ -60,26 +60,33 @@ void round_for_stream(FapFrame& frame) {
   }
 }
 
-FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options) {
+FdtAnimation::FdtAnimation(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options)
+    : options_(options) {
   check_animation_options(options);
   const double duration = options.onset + options.hold + options.offset;
   if (duration * options.fps > 1e8) throw InvalidArgument({}, "the animation would be longer than 10^8 frames");
+  apex_ = converter.convert(table);
+  header_.present = true;
+  header_.name = table.expression.empty() ? "fdt2fap" : table.expression;
+  header_.fps = options.fps;
+  header_.declared_frames = std::llround(duration * options.fps) + 1;
+}
 
-  const FapFrame apex = converter.convert(table);
+bool FdtAnimation::next(FapFrame& frame) {
+  if (next_ == frame_count()) return false;
+  const WeightedFaps part{envelope(options_, static_cast<double>(next_) / options_.fps) * options_.intensity, &apex_};
+  frame = weighted_faps({&part, 1});
+  round_for_stream(frame);
+  frame.number = next_++;
+  return true;
+}
+
+FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options) {
+  FdtAnimation animation(table, converter, options);
   FapStream stream;
-  stream.header.present = true;
-  stream.header.name = table.expression.empty() ? "fdt2fap" : table.expression;
-  stream.header.fps = options.fps;
-  const auto last = static_cast<long long>(std::llround(duration * options.fps));
-  stream.frames.reserve(static_cast<std::size_t>(last + 1));
-  for (long long index = 0; index <= last; ++index) {
-    const WeightedFaps part{envelope(options, static_cast<double>(index) / options.fps) * options.intensity, &apex};
-    FapFrame frame = weighted_faps({&part, 1});
-    round_for_stream(frame);
-    frame.number = index;
-    stream.frames.push_back(frame);
-  }
-  stream.header.declared_frames = last + 1;
+  stream.header = animation.header();
+  stream.frames.resize(static_cast<std::size_t>(animation.frame_count()));
+  for (FapFrame& frame : stream.frames) animation.next(frame);
   return stream;
 }
 

@@ -71,10 +71,27 @@ FapFrame weighted_faps(std::span<const WeightedFaps> parts, FapFrame base = {});
 // FAPs (open_jaw, lift cheek) become 0.
 void round_for_stream(FapFrame& frame);
 
-// An animation of the table: round((onset + hold + offset) * fps) + 1 frames numbered from 0,
-// each FAP value = round(envelope x intensity x apex value), which is exactly the FDT blended
-// toward identity by that weight. Negative values of unidirectional FAPs become 0. Throws
-// InvalidArgument as check_animation_options does.
+// An animation of the table, a frame at a time in constant memory: round((onset + hold + offset)
+// * fps) + 1 frames numbered from 0, each FAP value = round(envelope x intensity x apex value),
+// which is exactly the FDT blended toward identity by that weight. Negative values of
+// unidirectional FAPs become 0. The header (named after the table's expression) declares the
+// exact count, so a writer told so streams it. Throws InvalidArgument as
+// check_animation_options does, and for more than 10^8 frames.
+class FdtAnimation {
+ public:
+  FdtAnimation(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options);
+  const FapHeader& header() const { return header_; }
+  long long frame_count() const { return *header_.declared_frames; }
+  bool next(FapFrame& frame);
+
+ private:
+  AnimationOptions options_;
+  FapFrame apex_;
+  FapHeader header_;
+  long long next_ = 0;
+};
+
+// The whole animation in memory.
 FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options);
 
 }  // namespace fapkit
