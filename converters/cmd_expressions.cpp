@@ -14,8 +14,8 @@
 #include "fapkit/core/io.hpp"
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/library.hpp"
-#include "fapkit/expressions/library_build.hpp"
-#include "fapkit/expressions/recognition_evaluation.hpp"
+#include "tools/library_build.hpp"
+#include "tools/recognition_evaluation.hpp"
 #include "landmark_options.hpp"
 #include "library_option.hpp"
 

@@ -48,6 +48,16 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/face_detect
 set_target_properties(fapkit PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   POSITION_INDEPENDENT_CODE ON)
 
+# The project's build tools for the shipped libraries (lib/tools: how specs/expressions and
+# specs/aus are made, the library's leave-one-source-out evaluation), for `fapkit expressions
+# build` and `evaluate` and their tests: in the tree only, not installed, not the library's API.
+add_library(fapkit_tools STATIC ${CMAKE_CURRENT_SOURCE_DIR}/tools/library_build.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/recognition_evaluation.cpp)
+target_include_directories(fapkit_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fapkit_tools PUBLIC fapkit PRIVATE fmt::fmt)
+fapkit_warnings(fapkit_tools)
+set_target_properties(fapkit_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 include(CMakePackageConfigHelpers)
 install(TARGETS fapkit EXPORT fapkitTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,7 +7,7 @@ set(FAPKIT_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH
 # One executable per tests/test_*.cpp and tests/cli/test_*.cpp, so that each module's tests build
 # and fail alone.
 add_library(fapkit_test_support STATIC main.cpp support.cpp)
-target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit doctest::doctest pugixml::pugixml fmt::fmt)
+target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit fapkit_tools doctest::doctest pugixml::pugixml fmt::fmt)
 target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 fapkit_warnings(fapkit_test_support TEST_CODE)
 target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)

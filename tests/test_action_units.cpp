@@ -16,7 +16,7 @@
 #include "fapkit/expressions/au_emotions.hpp"
 #include "fapkit/expressions/au_estimation.hpp"
 #include "fapkit/expressions/au_intensities.hpp"
-#include "fapkit/expressions/library_build.hpp"
+#include "tools/library_build.hpp"
 #include "fapkit/faces/spec.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/track_source.hpp"

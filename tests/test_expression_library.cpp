@@ -7,7 +7,7 @@
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/library.hpp"
-#include "fapkit/expressions/library_build.hpp"
+#include "tools/library_build.hpp"
 #include "fapkit/model/fold.hpp"
 #include "support.hpp"
 #include "table_faps.hpp"

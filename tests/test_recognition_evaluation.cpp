@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "fapkit/expressions/library_build.hpp"
-#include "fapkit/expressions/recognition_evaluation.hpp"
+#include "tools/library_build.hpp"
+#include "tools/recognition_evaluation.hpp"
 #include "support.hpp"
 
 using namespace fapkit;

@@ -18,7 +18,7 @@
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/expressions/au_intensities.hpp"
 #include "fapkit/expressions/library.hpp"
-#include "fapkit/expressions/library_build.hpp"
+#include "fapkit/expressions/table_unfold.hpp"
 
 namespace fapkit {
 

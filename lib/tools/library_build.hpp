@@ -7,6 +7,7 @@
 // left out or corrected, is a table of data in library_build.cpp, documented in
 // docs/expressions.md and docs/action-units.md. scripts/build-expressions drives this through
 // `fapkit expressions build` and `build-aus`; tests check that the shipped files are what it gives.
+// A build tool of the project (target fapkit_tools), not part of the installed library.
 #include <array>
 #include <span>
 #include <string>
@@ -16,22 +17,10 @@
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/expressions/table_unfold.hpp"
 #include "fapkit/model/fdt.hpp"
 
 namespace fapkit {
-
-// The library's tables do not fold: each region's map keeps its Jacobian determinant at or
-// above this over the hull of the region's points on the built-in face (an area may shrink to
-// a quarter, not turn over). Fits are damped to it (FitOptions::min_jacobian); a region whose
-// source points themselves turn over is blended toward identity until it holds.
-inline constexpr double library_min_jacobian = 0.25;
-
-using RegionHulls = std::array<std::vector<Vec2>, region_count>;
-// Per region, the hull of its owned points on the rig: where its map acts.
-RegionHulls region_hulls(const FaceRig& rig);
-// Blends each region that folds toward identity until it keeps library_min_jacobian over its
-// hull; says which regions kept how much ("" when none had to).
-std::string unfold(Fdt& table, const RegionHulls& hulls);
 
 struct LibraryInputs {
   std::string corpus;   // the folder holding xface/ and greta/ (../shared/corpus)

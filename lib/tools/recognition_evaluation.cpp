@@ -1,4 +1,4 @@
-#include "fapkit/expressions/recognition_evaluation.hpp"
+#include "tools/recognition_evaluation.hpp"
 
 #include <fmt/format.h>
 

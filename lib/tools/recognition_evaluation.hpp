@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fapkit/conversion/face_rig.hpp"
-#include "fapkit/expressions/library_build.hpp"
+#include "tools/library_build.hpp"
 
 namespace fapkit {
 
