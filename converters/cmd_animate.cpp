@@ -11,6 +11,8 @@
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
 #include "progress.hpp"
+#include "stream_options.hpp"
+#include "library_option.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "stream_options.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
@@ -72,9 +73,7 @@ class Printer {
 };
 
 void stream_input(const Options& options, const std::string& input, const ActionUnitEstimator& estimator, Printer& printer) {
-  ReadOptions read;
-  read.warnings = print_warning;
-  FapReader reader(input, read);
+  FapReader reader(input, StreamInputOptions{}.read_options());
   if (options.all) {
     FapFrame frame;
     while (reader.next(frame))
@@ -127,8 +126,9 @@ int run(const Options& options) {
                 estimator.estimate(layout_table_motion(estimator.rig(), table, pair.neutral.layout)));
   }
   for (const std::string& input : options.inputs) {
-    const FileKind kind = input == "-" ? FileKind::fap_stream : detect_file_kind_of(input);
-    const FileFamily family = file_kind_info(kind).family;
+    // Standard input is read as a stream: it cannot be read twice to tell its kind.
+    const FileKind& kind = input == "-" ? file_kind_named("fap_stream") : detect_file_kind_of(input);
+    const FileFamily family = kind.family;
     if (family == FileFamily::fdt) {
       const Fdt table = read_fdt(input);
       printer.row(input, "", fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),

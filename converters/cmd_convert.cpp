@@ -9,6 +9,7 @@
 #include "output_names.hpp"
 #include "model_options.hpp"
 #include "number_checks.hpp"
+#include "stream_options.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_resample.hpp"
 #include "fapkit/streams/fap_writer.hpp"
@@ -25,8 +26,7 @@ struct ConvertOptions {
 
 int convert(const ConvertOptions& o) {
   check_fap_output_name(o.output);
-  ReadOptions read;
-  read.warnings = print_warning;
+  const ReadOptions read = StreamInputOptions{}.read_options();
   WriteOptions write = o.output_format.write_options();
   write.keep_frame_numbers = o.keep_frame_numbers;
   if (o.fps && o.input == "-") {

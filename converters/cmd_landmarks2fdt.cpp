@@ -10,7 +10,7 @@
 #include "fapkit/model/expression_name.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_options.hpp"
-#include "model_options.hpp"
+#include "fit_options.hpp"
 
 namespace fapkit::cli {
 namespace {

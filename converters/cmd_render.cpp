@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
+#include "stream_options.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/faces/face.hpp"
@@ -46,10 +47,10 @@ std::string render_landmarks(const RenderCommandOptions& o, Legend legend) {
 
 int render(const RenderCommandOptions& o) {
   check_output_name(o.output, {".svg"}, "an SVG picture");
-  const FileKind kind = o.input == default_face_path ? FileKind::face_xml : detect_file_kind_of(o.input);
-  const FileFamily family = file_kind_info(kind).family;
+  const FileKind& kind = o.input == default_face_path ? file_kind_named("face_xml") : detect_file_kind_of(o.input);
+  const FileFamily family = kind.family;
   if (o.field && family != FileFamily::fdt) {
-    throw UsageError(fmt::format("--field draws an FDT; {} is {}", o.input, file_kind_info(kind).description));
+    throw UsageError(fmt::format("--field draws an FDT; {} is {}", o.input, kind.description));
   }
   Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
   if (family == FileFamily::landmarks) {
@@ -69,7 +70,7 @@ int render(const RenderCommandOptions& o) {
       legend.expression = table.expression;
       scene = o.field ? fdt_field_scene(rig, table) : fdt_scene(rig, table);
     } else {
-      FapReader reader(o.input, {print_warning, default_unmasked_policy});
+      FapReader reader(o.input, StreamInputOptions{default_unmasked_policy}.read_options());
       const FrameChoice choice = o.plateau ? FrameChoice::plateau : o.apex ? FrameChoice::apex : FrameChoice::index;
       const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), choice, o.frame.value_or(0));
       legend.frame = fmt::format("{} of {} (number {}){}", chosen.index, chosen.stream_frames, chosen.frame.number,

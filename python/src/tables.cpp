@@ -1,6 +1,7 @@
 // Facial Deformation Tables as plain data: (expression, subjects, parameters (16, 12),
 // std (16, 12) or None, points or None), read and written in every FDT format.
 #include "bindings.hpp"
+#include "enum_names.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -24,7 +25,7 @@ py::tuple fdt_to_python(const Fdt& table) {
   py::object std_dev = py::none();
   if (table.std_dev) {
     for (const auto& row : *table.std_dev) spread.insert(spread.end(), row.begin(), row.end());
-    std_dev = owned_array(std::move(spread), {fdt_region_count, quadratic_parameter_count});
+    std_dev = owned_array(std::move(spread), {region_count, quadratic_parameter_count});
   }
   const py::object points = table.points ? py::object(py::str(std::string(to_string(*table.points)))) : py::none();
   py::object reference = py::none();
@@ -38,13 +39,13 @@ py::tuple fdt_to_python(const Fdt& table) {
     reference = regions;
   }
   return py::make_tuple(table.expression, table.subjects,
-                        owned_array(std::move(parameters), {fdt_region_count, quadratic_parameter_count}), std_dev,
+                        owned_array(std::move(parameters), {region_count, quadratic_parameter_count}), std_dev,
                         points, reference);
 }
 
 namespace {
-void copy_rows(const ParameterArray& array, const char* what, std::array<FdtParameters, fdt_region_count>& rows) {
-  if (array.ndim() != 2 || array.shape(0) != fdt_region_count || array.shape(1) != quadratic_parameter_count)
+void copy_rows(const ParameterArray& array, const char* what, std::array<FdtParameters, region_count>& rows) {
+  if (array.ndim() != 2 || array.shape(0) != region_count || array.shape(1) != quadratic_parameter_count)
     throw InvalidArgument({}, std::string(what) + " must be an array of 16 regions x 12 parameters (a1..a6, b1..b6)");
   const double* data = array.data();
   for (std::size_t k = 0; k < rows.size(); ++k)
@@ -60,10 +61,9 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   table.expression = expression;
   table.subjects = subjects;
   if (points) {
-    table.points = parse_fitted_points(*points);
-    if (!table.points) throw InvalidArgument({}, "points must be \"fap\", \"dense\" or None, not \"" + *points + "\"");
+    table.points = parse_enum_or_throw<FittedPoints>(*points, "points");
   }
-  std::array<FdtParameters, fdt_region_count> rows{};
+  std::array<FdtParameters, region_count> rows{};
   copy_rows(parameters, "parameters", rows);
   for (std::size_t k = 0; k < rows.size(); ++k) table.regions[k] = QuadraticMap::from_parameters(rows[k]);
   if (std_dev) {
@@ -71,29 +71,13 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
     copy_rows(*std_dev, "std", *table.std_dev);
   }
   if (reference) {
-    if (reference->size() != std::size_t(fdt_region_count))
+    if (reference->size() != std::size_t(region_count))
       throw InvalidArgument({}, "reference must hold 16 lists of (name, x, y), one per region");
     for (std::size_t k = 0; k < reference->size(); ++k)
       for (const auto& [name, x, y] : (*reference)[k]) table.reference[k].push_back({name, {x, y}});
   }
   return table;
 }
-
-namespace {
-
-std::optional<FdtFormat> format_named(const std::optional<std::string>& name) {
-  if (!name) return std::nullopt;
-  if (auto format = parse_fdt_format(*name)) return format;
-  throw InvalidArgument({}, "unknown FDT format \"" + *name + "\"");
-}
-
-std::vector<std::string> format_names() {
-  std::vector<std::string> names;
-  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table}) names.emplace_back(to_string(format));
-  return names;
-}
-
-}  // namespace
 
 void bind_tables(py::module_& module) {
   module.def("_load_fdt", [](const std::string& path) {
@@ -110,15 +94,15 @@ void bind_tables(py::module_& module) {
                              const ReferenceList& reference) {
     const Fdt table = fdt_from_python(expression, subjects, parameters, std_dev, points, reference);
     py::gil_scoped_release released;
-    write_fdt(table, path, format_named(format));
+    write_fdt(table, path, enum_named<FdtFormat>(format, "format"));
   });
   module.def("_format_fdt", [](const std::string& expression, std::optional<int> subjects,
                                const ParameterArray& parameters, const std::optional<ParameterArray>& std_dev,
                                const std::optional<std::string>& points, const std::string& format,
                                const ReferenceList& reference) {
-    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), *format_named(format));
+    return format_fdt(fdt_from_python(expression, subjects, parameters, std_dev, points, reference), parse_enum_or_throw<FdtFormat>(format, "format"));
   });
-  module.def("_fdt_formats", &format_names);
+  module.def("_fdt_formats", &enum_name_list<FdtFormat>);
   module.attr("region_count") = region_count;
   module.attr("parameter_names") = std::vector<std::string>(quadratic_parameter_names.begin(), quadratic_parameter_names.end());
   module.def("_identity_map", [] {

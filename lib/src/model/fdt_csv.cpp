@@ -3,7 +3,6 @@
 // the file's stem.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <vector>
 
 #include "fapkit/model/expression_name.hpp"
@@ -20,22 +19,6 @@ std::vector<std::string> csv_columns(bool with_std) {
   if (with_std)
     for (auto name : quadratic_parameter_names) columns.push_back(std::string(name) + "_std");
   return columns;
-}
-
-// Fields split at every comma (empty fields count), trimmed, with the column where each starts.
-std::vector<Token> split_fields(std::string_view line) {
-  std::vector<Token> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = std::min(line.find(',', start), line.size());
-    const std::string_view raw = line.substr(start, end - start);
-    const std::string_view text = trim(raw);
-    const std::size_t lead = text.empty() ? 0 : static_cast<std::size_t>(text.data() - raw.data());
-    fields.push_back({text, static_cast<int>(start + lead) + 1});
-    if (end == line.size()) break;
-    start = end + 1;
-  }
-  return fields;
 }
 
 FdtParameters row_values(const std::vector<Token>& fields, std::size_t first, const std::vector<std::string>& columns,
@@ -96,7 +79,7 @@ std::string format_fdt_csv(const Fdt& table) {
   const NumberStyle style = lossless_style(all_parameters(table));
   const NumberStyle std_style = lossless_style(all_std(table));
   std::string out = fmt::format("{}\n", fmt::join(csv_columns(table.std_dev.has_value()), ","));
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     out += std::to_string(k + 1);
     for (double value : table.regions[k].parameters()) out.append(",").append(format_number(value, style));
     if (table.std_dev)

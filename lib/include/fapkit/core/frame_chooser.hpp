@@ -9,15 +9,20 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/core/error.hpp"
 
 namespace fapkit {
 
 enum class FrameChoice { index, apex, plateau };
+inline constexpr EnumName<FrameChoice> frame_choice_names[] = {
+    {FrameChoice::index, "index"}, {FrameChoice::apex, "apex"}, {FrameChoice::plateau, "plateau"}};
+constexpr std::span<const EnumName<FrameChoice>> enum_names(FrameChoice) { return frame_choice_names; }
 
 struct PlateauOptions {
   double fraction = 0.8;  // frames at least this fraction of the apex's displacement belong to it
