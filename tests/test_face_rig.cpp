@@ -1,6 +1,8 @@
 // The prepared face: one place for each FAP's step, the normalised neutral points and the
 // regions' points, and the one function that applies a table to them.
 #include <algorithm>
+#include <cmath>
+#include <fstream>
 
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/face_rig.hpp"
@@ -141,4 +143,85 @@ TEST_CASE("a table fitted on the rig's own face moves its points as the general 
   const RigMotion motion(rig, moved);
   for (int point : rig.owned(8))
     CHECK(norm(motion(point) - general.regions[7].displacement(rig.neutral(point))) < 1e-12);
+}
+
+namespace {
+
+// The face of the default rig drawn wider and shorter, with a curve: the default rig's tables
+// go through the general alignment on it, and its own tables through the own-face path.
+Face stretched_face() {
+  Face face = default_face();
+  face.name = "stretched";
+  face.declared_fapu.reset();
+  for (auto& point : face.points)
+    if (point) *point = {1.1 * point->x + 0.02 * point->y, 0.93 * point->y + 0.0004 * point->x * point->x, point->z};
+  return face;
+}
+
+// Maps of every kind of region, made from their numbers (no fitter: the pin concerns applying).
+Fdt pinned_maps() {
+  Fdt table;
+  for (int region = 1; region <= region_count; ++region) {
+    QuadraticMap& map = table.region(region);
+    for (int k = 0; k < 6; ++k) {
+      map.a[std::size_t(k)] += 0.03 * std::sin(region * 7.0 + k);
+      map.b[std::size_t(k)] += 0.03 * std::cos(region * 5.0 + k);
+    }
+  }
+  return table;
+}
+
+// The reference of each region: the rig's named points that `keep` accepts (by region and
+// position in the region), moved by `shift`.
+template <class Keep>
+Fdt with_reference(Fdt table, const FaceRig& rig, Keep keep, Vec2 shift = {}) {
+  for (std::size_t k = 0; k < table.reference.size(); ++k) {
+    const auto& named = rig.named_points()[k];
+    for (std::size_t j = 0; j < named.size(); ++j)
+      if (keep(k, j)) table.reference[k].push_back({std::string(named[j].name), named[j].position + shift});
+  }
+  return table;
+}
+
+// Every owned point's motion and each region's motion at its owned points pushed outward
+// (beyond the hull), for tables on the default and the stretched face, in a fixed order.
+std::vector<Vec2> pinned_motions() {
+  const FaceRig stretched(stretched_face());
+  std::vector<Vec2> motions;
+  for (const FaceRig* rig : {&default_rig(), &stretched}) {
+    const auto all = [](std::size_t, std::size_t) { return true; };
+    const auto some = [](std::size_t k, std::size_t j) { return (k + j) % 3 != 0; };
+    const Fdt maps = pinned_maps();
+    const std::vector<Fdt> tables{maps,
+                                  with_reference(maps, *rig, all),
+                                  with_reference(maps, *rig, some),
+                                  with_reference(maps, default_rig(), all),
+                                  with_reference(maps, default_rig(), some, {0.01, -0.02})};
+    for (const Fdt& table : tables) {
+      const RigMotion motion(*rig, table);
+      for (int region = 1; region <= region_count; ++region)
+        for (int point : rig->owned(region)) {
+          motions.push_back(motion(point));
+          motions.push_back(motion.displacement(region, 1.3 * rig->neutral(point)));
+        }
+    }
+  }
+  return motions;
+}
+
+}  // namespace
+
+TEST_CASE("applying a table moves the points as it did before the placement was made faster") {
+  // tests/data/rig_motions.txt: pinned_motions() as the reference path gave them before the
+  // own-face path and the hull test were sped up (issue 18), one "dx dy" per line.
+  std::ifstream pinned(test::test_data() / "rig_motions.txt");
+  REQUIRE(pinned);
+  std::vector<Vec2> expected;
+  for (Vec2 motion; pinned >> motion.x >> motion.y;) expected.push_back(motion);
+  const std::vector<Vec2> motions = pinned_motions();
+  REQUIRE(motions.size() == expected.size());
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    CAPTURE(i);
+    CHECK(norm(motions[i] - expected[i]) <= 1e-12);
+  }
 }
