@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -93,12 +94,22 @@ const FaceRig& default_rig() {
 
 namespace {
 
+using PointSet = std::bitset<feature_point_count>;
+
+// The owned points of region k + 1 that the placement puts within the region's hull.
+PointSet points_within(const FaceRig& rig, std::size_t k, std::shared_ptr<const RegionPlacement> placement) {
+  const RegionTransfer placed(QuadraticMap{}, std::move(placement));
+  PointSet within;
+  for (int point : rig.owned(static_cast<int>(k + 1))) within[at(point)] = placed.within(rig.neutral(point));
+  return within;
+}
+
 // A table fitted on the rig's own face (a FAP frame's or a stream's, on this rig) has reference
 // points that are the rig's points of the same names, exactly where they are: its regions need
 // no alignment, only the hull of the points each saw. That hull depends on which of the region's
 // points they were, so it is remembered per thread by region and that set (a stream's tables
 // have a few masks between them). Empty for any other table.
-std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fdt& table) {
+std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fdt& table, PointSet& within) {
   const auto& named = rig.named_points();
   std::array<std::uint64_t, fdt_region_count> seen{};
   for (std::size_t k = 0; k < seen.size(); ++k) {
@@ -117,9 +128,13 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
       next = j + 1;
     }
   }
+  struct Hull {
+    std::shared_ptr<const RegionPlacement> placement;
+    PointSet within;
+  };
   struct Hulls {
     FaceRig rig;
-    std::array<std::unordered_map<std::uint64_t, std::shared_ptr<const RegionPlacement>>, fdt_region_count> by_points;
+    std::array<std::unordered_map<std::uint64_t, Hull>, fdt_region_count> by_points;
   };
   thread_local std::optional<Hulls> hulls;
   if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}};
@@ -129,15 +144,17 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
     if (table.reference[k].empty()) continue;
     auto& remembered = hulls->by_points[k];
     if (remembered.size() >= most_remembered) remembered.clear();
-    std::shared_ptr<const RegionPlacement>& region = remembered[seen[k]];
-    if (!region) {
+    Hull& region = remembered[seen[k]];
+    if (!region.placement) {
       std::vector<Vec2> positions;
       for (const ReferencePoint& reference : table.reference[k]) positions.push_back(reference.position);
       RegionPlacement own;
       own.hull = convex_hull(positions);
-      region = std::make_shared<const RegionPlacement>(std::move(own));
+      region.placement = std::make_shared<const RegionPlacement>(std::move(own));
+      region.within = points_within(rig, k, region.placement);
     }
-    placement[k] = region;
+    placement[k] = region.placement;
+    within |= region.within;
   }
   return placement;
 }
@@ -145,15 +162,20 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
 // The placement of a table's reference on a rig, remembered per thread for the last reference
 // seen: the tables of one track or one stream's mask share their reference, so a stream of them
 // pays for the alignment once.
-const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
+const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table, PointSet& within) {
   struct Last {
     FaceRig rig;
     std::array<RegionReference, fdt_region_count> reference;
     TablePlacement placement;
+    PointSet within;
   };
   thread_local std::optional<Last> last;
-  if (!last || !last->rig.same_as(rig) || last->reference != table.reference)
-    last = Last{rig, table.reference, place_table(table.reference, rig.named_points())};
+  if (!last || !last->rig.same_as(rig) || last->reference != table.reference) {
+    last = Last{rig, table.reference, place_table(table.reference, rig.named_points()), {}};
+    for (std::size_t k = 0; k < last->placement.size(); ++k)
+      if (last->placement[k]) last->within |= points_within(rig, k, last->placement[k]);
+  }
+  within = last->within;
   return last->placement;
 }
 
@@ -161,19 +183,24 @@ const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table) {
 
 namespace {
 
-TableTransfer rig_transfer(const FaceRig& rig, const Fdt& table) {
+// The table's transfer on the rig; `within` gets the owned points its placement puts within
+// their region's hull.
+TableTransfer rig_transfer(const FaceRig& rig, const Fdt& table, PointSet& within) {
   if (!has_reference(table)) return transfer_table(table, TablePlacement{});
-  if (const std::optional<TablePlacement> own = placement_on_own_face(rig, table)) return transfer_table(table, *own);
-  return transfer_table(table, placement_on(rig, table));
+  if (std::optional<TablePlacement> own = placement_on_own_face(rig, table, within))
+    return transfer_table(table, std::move(*own));
+  return transfer_table(table, placement_on(rig, table, within));
 }
 
 }  // namespace
 
-RigMotion::RigMotion(const FaceRig& rig, const Fdt& table) : rig_(rig), transfer_(rig_transfer(rig, table)) {}
+RigMotion::RigMotion(const FaceRig& rig, const Fdt& table) : rig_(rig), transfer_(rig_transfer(rig, table, within_)) {}
 
 Vec2 RigMotion::operator()(int point) const {
   const int region = rig_.regions().owner(point);
-  return region > 0 ? displacement(region, rig_.neutral(point)) : Vec2{};
+  if (region <= 0) return {};
+  const RegionTransfer& transfer = transfer_.regions[at(region - 1)];
+  return within_[at(point)] ? transfer.displacement_within(rig_.neutral(point)) : transfer.displacement(rig_.neutral(point));
 }
 
 Vec2 RigMotion::displacement(int region, Vec2 position) const {

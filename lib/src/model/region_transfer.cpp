@@ -85,8 +85,8 @@ Vec2 nearest_in_hull(std::span<const Vec2> hull, Vec2 p) {
   if (hull.size() == 1) return hull[0];
   // Most points a table is applied to lie in their region's hull: the inside test alone first.
   if (hull.size() >= 3) {
-    bool inside = true;
-    for (std::size_t i = 0; i < hull.size() && inside; ++i) inside = cross(hull[i], hull[(i + 1) % hull.size()], p) >= 0;
+    bool inside = cross(hull.back(), hull.front(), p) >= 0;
+    for (std::size_t i = 1; i < hull.size() && inside; ++i) inside = cross(hull[i - 1], hull[i], p) >= 0;
     if (inside) return p;
   }
   double best = std::numeric_limits<double>::infinity();
@@ -221,10 +221,35 @@ TablePlacement place_table(const std::array<RegionReference, fdt_region_count>& 
 RegionTransfer::RegionTransfer(const QuadraticMap& map, std::shared_ptr<const RegionPlacement> placement)
     : map_(map), placement_(std::move(placement)) {}
 
+namespace {
+
+// Where a region's placement puts a target point: unaligned (a table on its own face), the
+// identity, skipped, gives the same numbers.
+Vec2 aligned_point(const RegionPlacement& placed, Vec2 point) {
+  return placed.alignment == RegionAlignment::none ? point : times(placed.linear, point) + placed.offset;
+}
+
+Vec2 aligned_back(const RegionPlacement& placed, Vec2 moved) {
+  return placed.alignment == RegionAlignment::none ? moved : times(placed.back, moved);
+}
+
+}  // namespace
+
+bool RegionTransfer::within(Vec2 point) const {
+  if (!has_reference()) return true;
+  const Vec2 aligned = aligned_point(*placement_, point);
+  return nearest_in_hull(placement_->hull, aligned) == aligned;
+}
+
+Vec2 RegionTransfer::displacement_within(Vec2 point) const {
+  if (!has_reference()) return map_.displacement(point);
+  return aligned_back(*placement_, map_.displacement(aligned_point(*placement_, point)));
+}
+
 Vec2 RegionTransfer::displacement(Vec2 point) const {
   if (!has_reference()) return map_.displacement(point);
   const RegionPlacement& placed = *placement_;
-  const Vec2 aligned = times(placed.linear, point) + placed.offset;
+  const Vec2 aligned = aligned_point(placed, point);
   const Vec2 at = nearest_in_hull(placed.hull, aligned);
   Vec2 moved = map_.displacement(at);
   if (!(at == aligned)) {
@@ -236,12 +261,13 @@ Vec2 RegionTransfer::displacement(Vec2 point) const {
     const double dydy = map_.b[1] * at.x + 2 * map_.b[2] * at.y + map_.b[4] - 1;
     moved = moved + Vec2{dxdx * step.x + dxdy * step.y, dydx * step.x + dydy * step.y};
   }
-  return times(placed.back, moved);
+  return aligned_back(placed, moved);
 }
 
-TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement) {
+TableTransfer transfer_table(const Fdt& table, TablePlacement placement) {
   TableTransfer transfer;
-  for (std::size_t k = 0; k < transfer.regions.size(); ++k) transfer.regions[k] = RegionTransfer(table.regions[k], placement[k]);
+  for (std::size_t k = 0; k < transfer.regions.size(); ++k)
+    transfer.regions[k] = RegionTransfer(table.regions[k], std::move(placement[k]));
   return transfer;
 }
 

@@ -8,6 +8,7 @@
 //
 // A rig is immutable and cheap to copy (copies share their data): converters keep one.
 #include <array>
+#include <bitset>
 #include <memory>
 #include <span>
 #include <vector>
@@ -108,6 +109,9 @@ class RigMotion {
 
  private:
   FaceRig rig_;
+  // The rig's owned points that the table's placement puts within their region's hull, where
+  // operator() skips the hull test (RegionTransfer::within). Filled while transfer_ is made.
+  std::bitset<feature_point_count> within_;
   TableTransfer transfer_;
 };
 

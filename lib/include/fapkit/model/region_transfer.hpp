@@ -71,6 +71,12 @@ class RegionTransfer {
 
   // The displacement of a target point, in the target's pupil frame.
   Vec2 displacement(Vec2 point) const;
+  // Whether the point, aligned, lies in the reference's hull (or the region has no reference):
+  // there the displacement is the map's own at the aligned point. A target's fixed points
+  // (a rig's) are tested once per placement, then moved by displacement_within.
+  bool within(Vec2 point) const;
+  // displacement(point) for a point that is within(): the same numbers without the hull test.
+  Vec2 displacement_within(Vec2 point) const;
 
   RegionAlignment alignment() const { return placement_ ? placement_->alignment : RegionAlignment::none; }
   bool has_reference() const { return placement_ && !placement_->hull.empty(); }
@@ -84,7 +90,7 @@ class RegionTransfer {
 struct TableTransfer {
   std::array<RegionTransfer, fdt_region_count> regions;
 };
-TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement);
+TableTransfer transfer_table(const Fdt& table, TablePlacement placement);
 // place_table, then transfer_table.
 TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, fdt_region_count>& points);
 
