@@ -104,6 +104,14 @@ PointSet points_within(const FaceRig& rig, std::size_t k, std::shared_ptr<const 
   return within;
 }
 
+// Feature point names are a few characters: compared in place, without a call to memcmp.
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) return false;
+  return true;
+}
+
 // A table fitted on the rig's own face (a FAP frame's or a stream's, on this rig) has reference
 // points that are the rig's points of the same names, exactly where they are: its regions need
 // no alignment, only the hull of the points each saw. That hull depends on which of the region's
@@ -118,9 +126,9 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
     std::size_t next = 0;
     for (const ReferencePoint& reference : table.reference[k]) {
       // The reference lists its points in the rig's order, as the converter fits them; any
-      // other order is looked up from the start.
+      // other order is looked up from the start. Positions first: they rarely match by chance.
       std::size_t j = next;
-      while (j < points.size() && points[j].name != reference.name) ++j;
+      while (j < points.size() && !(points[j].position == reference.position && same_name(points[j].name, reference.name))) ++j;
       if (j == points.size())
         for (j = 0; j < points.size() && points[j].name != reference.name;) ++j;
       if (j == points.size() || !(points[j].position == reference.position)) return std::nullopt;

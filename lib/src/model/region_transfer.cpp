@@ -242,8 +242,11 @@ bool RegionTransfer::within(Vec2 point) const {
 }
 
 Vec2 RegionTransfer::displacement_within(Vec2 point) const {
-  if (!has_reference()) return map_.displacement(point);
-  return aligned_back(*placement_, map_.displacement(aligned_point(*placement_, point)));
+  // Each case calls the map once on its own (no point chosen by a condition passes through
+  // memory first): this is the hot path of applying a table on its own face.
+  if (!has_reference() || placement_->alignment == RegionAlignment::none) return map_.displacement(point);
+  const RegionPlacement& placed = *placement_;
+  return times(placed.back, map_.displacement(times(placed.linear, point) + placed.offset));
 }
 
 Vec2 RegionTransfer::displacement(Vec2 point) const {
