@@ -143,16 +143,26 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
   struct Hulls {
     FaceRig rig;
     std::array<std::unordered_map<std::uint64_t, Hull>, fdt_region_count> by_points;
+    // Per region the last set seen and its hull: consecutive tables mostly share their masks,
+    // and that costs no hashing.
+    std::array<std::pair<std::uint64_t, const Hull*>, fdt_region_count> last{};
   };
   thread_local std::optional<Hulls> hulls;
-  if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}};
+  if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}, {}};
   constexpr std::size_t most_remembered = 4096;  // per region; a stream has far fewer masks
   TablePlacement placement;
   for (std::size_t k = 0; k < placement.size(); ++k) {
     if (table.reference[k].empty()) continue;
+    auto& [last_seen, last_hull] = hulls->last[k];
+    if (last_hull && last_seen == seen[k]) {
+      placement[k] = last_hull->placement;
+      within |= last_hull->within;
+      continue;
+    }
     auto& remembered = hulls->by_points[k];
     if (remembered.size() >= most_remembered) remembered.clear();
     Hull& region = remembered[seen[k]];
+    last_seen = seen[k], last_hull = &region;
     if (!region.placement) {
       std::vector<Vec2> positions;
       for (const ReferencePoint& reference : table.reference[k]) positions.push_back(reference.position);
