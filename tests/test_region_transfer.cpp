@@ -3,6 +3,7 @@
 // the fitted hull, and transfer between faces of other proportions against each face's own
 // motion.
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "fapkit/conversion/face_rig.hpp"
@@ -114,6 +115,34 @@ TEST_CASE("beyond the hull the motion continues to first order: it grows linearl
   // Continuous at the hull: just inside and just outside agree.
   const Vec2 inside = transfer.displacement({0.999999, 0.2}), outside = transfer.displacement({1.000001, 0.2});
   CHECK(norm(inside - outside) < 1e-5);
+}
+
+TEST_CASE("within the hull, displacement_within gives displacement's numbers without the hull test") {
+  const RegionReference reference = square_reference();
+  std::vector<NamedPoint> stretched;
+  for (const ReferencePoint& p : reference) stretched.push_back({p.name, {0.4 + 1.5 * p.position.x, 0.8 * p.position.y}});
+  auto unaligned = std::make_shared<RegionPlacement>();
+  unaligned->hull = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const RegionTransfer aligned = transfer_of(bending_map(), reference, stretched), own(bending_map(), unaligned);
+  REQUIRE(aligned.alignment() == RegionAlignment::affine);
+  REQUIRE(own.alignment() == RegionAlignment::none);
+  for (const RegionTransfer* transfer : {&aligned, &own}) {
+    const bool stretched_target = transfer == &aligned;
+    const auto on_target = [&](Vec2 p) { return stretched_target ? Vec2{0.4 + 1.5 * p.x, 0.8 * p.y} : p; };
+    // Inside and on a corner (a hull vertex: a rig point the reference was made of).
+    for (Vec2 p : {Vec2{0.3, -0.2}, Vec2{1, 1}, Vec2{-1, -1}}) {
+      CAPTURE(p.x);
+      CAPTURE(p.y);
+      CAPTURE(stretched_target);
+      CHECK(transfer->within(on_target(p)));
+      const Vec2 fast = transfer->displacement_within(on_target(p)), full = transfer->displacement(on_target(p));
+      CHECK(fast.x == full.x);
+      CHECK(fast.y == full.y);
+    }
+    CHECK_FALSE(transfer->within(on_target({1.5, 0.2})));
+    CHECK_FALSE(transfer->within(on_target({0, -1.01})));
+  }
+  CHECK(RegionTransfer(bending_map(), nullptr).within({40, 40}));  // no reference: the map anywhere
 }
 
 TEST_CASE("the target is aligned onto the reference: a scaled copy of the region moves as the scaled motion") {
