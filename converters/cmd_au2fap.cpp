@@ -10,9 +10,9 @@
 #include "command.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
+#include "model_options.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
 #include "fapkit/expressions/action_units.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

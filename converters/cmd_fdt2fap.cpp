@@ -2,9 +2,10 @@
 #include "command.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
+#include "stream_options.hpp"
+#include "model_options.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/streams/fap_writer.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -7,11 +7,11 @@
 #include "command.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
+#include "model_options.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/portrait.hpp"
-#include "model_options.hpp"
 
 namespace fapkit::cli {
 namespace {

@@ -4,11 +4,13 @@
 
 #include "command.hpp"
 #include "number_checks.hpp"
+#include "batch_run.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
 #include "fapkit/model/expression_name.hpp"
 #include "landmark_options.hpp"
-#include "model_options.hpp"
+#include "fit_options.hpp"
+#include "frame_options.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -53,10 +55,7 @@ Action setup(CLI::App& command) {
   command.add_option("-o,--output", options->output, "Output table (.fdt, .csv, .txt), or with --all a CSV; - for stdout")
       ->required();
   auto* all = command.add_flag("--all", options->all, "Every frame: a CSV of frame,region,a1..b6 rows, or .npy");
-  command.add_option("-j,--jobs", options->jobs, "--all: threads fitting frames (0: one per core)")
-      ->capture_default_str()
-      ->check(whole_number_from(0))
-      ->needs(all);
+  add_jobs_option(command, options->jobs)->needs(all);
   for (CLI::Option* choice : options->which.add_to(command)) all->excludes(choice);
   command.add_option("--expression", options->expression, "Expression name (default: the track's file name)");
   command.add_option("--regions", options->regions, "Regions file (default: the built-in regions)");

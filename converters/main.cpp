@@ -6,6 +6,7 @@
 #include <exception>
 #include <map>
 
+#include "advice.hpp"
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
 
@@ -16,7 +17,7 @@ std::vector<Command>& commands() {
   return all;
 }
 
-void print_warning(const Warning& warning) { fmt::print(stderr, "{}\n", to_string(warning)); }
+void print_warning(const Warning& warning) { fmt::print(stderr, "{}\n", warning_text(warning)); }
 
 }  // namespace fapkit::cli
 
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "{}{}\n", cli::error_prefix, error.what());
     return 2;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "{}{}\n", cli::error_prefix, error.what());
+    fmt::print(stderr, "{}{}\n", cli::error_prefix, cli::error_text(error));
     return 1;
   }
   return 2;

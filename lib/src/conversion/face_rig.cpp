@@ -119,7 +119,7 @@ bool same_name(std::string_view a, std::string_view b) {
 // have a few masks between them). Empty for any other table.
 std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fdt& table, PointSet& within) {
   const auto& named = rig.named_points();
-  std::array<std::uint64_t, fdt_region_count> seen{};
+  std::array<std::uint64_t, region_count> seen{};
   for (std::size_t k = 0; k < seen.size(); ++k) {
     const std::vector<NamedPoint>& points = named[k];
     if (table.reference[k].size() > points.size() || points.size() > 64) return std::nullopt;
@@ -142,10 +142,10 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
   };
   struct Hulls {
     FaceRig rig;
-    std::array<std::unordered_map<std::uint64_t, Hull>, fdt_region_count> by_points;
+    std::array<std::unordered_map<std::uint64_t, Hull>, region_count> by_points;
     // Per region the last set seen and its hull: consecutive tables mostly share their masks,
     // and that costs no hashing.
-    std::array<std::pair<std::uint64_t, const Hull*>, fdt_region_count> last{};
+    std::array<std::pair<std::uint64_t, const Hull*>, region_count> last{};
   };
   thread_local std::optional<Hulls> hulls;
   if (!hulls || !hulls->rig.same_as(rig)) hulls = Hulls{rig, {}, {}};
@@ -183,7 +183,7 @@ std::optional<TablePlacement> placement_on_own_face(const FaceRig& rig, const Fd
 const TablePlacement& placement_on(const FaceRig& rig, const Fdt& table, PointSet& within) {
   struct Last {
     FaceRig rig;
-    std::array<RegionReference, fdt_region_count> reference;
+    std::array<RegionReference, region_count> reference;
     TablePlacement placement;
     PointSet within;
   };

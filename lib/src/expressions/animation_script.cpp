@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 
+#include "core/file_kind_registry.hpp"
 #include "core/text_input.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/core/io.hpp"
@@ -33,9 +34,9 @@ bool is_name(std::string_view text) {
                      [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
 }
 
+// A table's file: a path, or a name with an FDT format's extension.
 bool is_path(std::string_view text) {
-  return text.find('/') != std::string_view::npos || text.ends_with(".fdt") || text.ends_with(".csv") ||
-         text.ends_with(".txt");
+  return text.find('/') != std::string_view::npos || file_kind_for_extension(text, FileFamily::fdt) != nullptr;
 }
 
 // The column just after a token: where something missing after it would have been.
@@ -91,8 +92,8 @@ AnimationScript parse_animation_script(std::string_view text, const std::string&
   // through the script grammar (whose first error would be about its first bytes). A .anim
   // file is a script unless its bytes are a picture's: a short broken script ("0") can look
   // like another text format, and the grammar's own message says more about it.
-  const FileKind kind = detect_file_kind(text, file);
-  const FileFamily family = file_kind_info(kind).family;
+  const FileKind& kind = detect_file_kind(text, file);
+  const FileFamily family = kind.family;
   if (std::filesystem::path(file).extension() != ".anim" || family == FileFamily::image || family == FileFamily::video)
     require_family(kind, FileFamily::script, file);
   AnimationScript script;
@@ -107,6 +108,22 @@ AnimationScript parse_animation_script(std::string_view text, const std::string&
 }
 
 AnimationScript read_animation_script(const std::string& path) { return parse_animation_script(read_file(path), path); }
+
+namespace {
+
+constexpr std::string_view script_extensions[] = {".anim"};
+constexpr FileKind script_kind{"animation_script", FileFamily::script, 0, "an animation script", script_extensions};
+
+}  // namespace
+
+namespace detail {
+
+// A script's lines are free text to any other reader: only its extension names it.
+void register_script_file_kinds(FileKindRegistry& registry) {
+  registry.add(script_kind, [](const FileHead&) { return Sniffed{}; });
+}
+
+}  // namespace detail
 
 ScriptAnimator::ScriptAnimator(const AnimationScript& script, const ExpressionLibrary& library,
                                const FdtToFapConverter& converter, double fps)

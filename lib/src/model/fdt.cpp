@@ -10,6 +10,7 @@
 #include "fapkit/core/io.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
+#include "core/file_kind_registry.hpp"
 #include "fapkit/core/file_kind.hpp"
 
 namespace fapkit {
@@ -18,8 +19,8 @@ namespace detail {
 
 void FdtBuilder::add(int number, const FdtParameters& parameters, const std::optional<FdtParameters>& std_dev,
                      const SourceLocation& where) {
-  if (number < 1 || number > fdt_region_count)
-    throw ParseError(where, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+  if (number < 1 || number > region_count)
+    throw ParseError(where, fmt::format("region number {} is outside 1..{}", number, region_count));
   auto& seen = seen_[number - 1];
   if (seen) throw ParseError(where, fmt::format("region {} is given twice (first at {})", number, to_string(seen->where)));
   seen = Seen{where, std_dev.has_value()};
@@ -29,9 +30,9 @@ void FdtBuilder::add(int number, const FdtParameters& parameters, const std::opt
 
 Fdt FdtBuilder::finish(std::string expression, std::optional<int> subjects, const SourceLocation& end) {
   const auto found = std::count_if(seen_.begin(), seen_.end(), [](const auto& s) { return s.has_value(); });
-  for (int k = 0; k < fdt_region_count; ++k)
+  for (int k = 0; k < region_count; ++k)
     if (!seen_[k])
-      throw ParseError(end, fmt::format("{} regions expected, found {}: region {} is missing", fdt_region_count, found,
+      throw ParseError(end, fmt::format("{} regions expected, found {}: region {} is missing", region_count, found,
                                         k + 1));
   const auto with_std = std::find_if(seen_.begin(), seen_.end(), [](const auto& s) { return s->has_std; });
   if (with_std != seen_.end()) {
@@ -63,19 +64,19 @@ std::string format_number(double value, NumberStyle style) {
   return style.decimals ? fmt::format("{:.{}f}", value, *style.decimals) : fmt::format("{}", value);
 }
 
-std::array<double, fdt_region_count * quadratic_parameter_count> all_parameters(const Fdt& table) {
-  std::array<double, fdt_region_count * quadratic_parameter_count> values;
-  for (int k = 0; k < fdt_region_count; ++k) {
+std::array<double, region_count * quadratic_parameter_count> all_parameters(const Fdt& table) {
+  std::array<double, region_count * quadratic_parameter_count> values;
+  for (int k = 0; k < region_count; ++k) {
     const auto p = table.regions[k].parameters();
     std::copy(p.begin(), p.end(), values.begin() + k * quadratic_parameter_count);
   }
   return values;
 }
 
-std::array<double, fdt_region_count * quadratic_parameter_count> all_std(const Fdt& table) {
-  std::array<double, fdt_region_count * quadratic_parameter_count> values{};
+std::array<double, region_count * quadratic_parameter_count> all_std(const Fdt& table) {
+  std::array<double, region_count * quadratic_parameter_count> values{};
   if (table.std_dev)
-    for (int k = 0; k < fdt_region_count; ++k)
+    for (int k = 0; k < region_count; ++k)
       std::copy((*table.std_dev)[k].begin(), (*table.std_dev)[k].end(), values.begin() + k * quadratic_parameter_count);
   return values;
 }
@@ -91,23 +92,27 @@ std::optional<int> parameter_index(std::string_view name) {
 namespace {
 
 void require_region_number(int number) {
-  if (number < 1 || number > fdt_region_count)
-    throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, fdt_region_count));
+  if (number < 1 || number > region_count)
+    throw InvalidArgument({}, fmt::format("region number {} is outside 1..{}", number, region_count));
 }
 
 // The format the content shows (an FDT of another format, or another kind of file, is
 // refused); where the content says nothing, the extension's, else the text table, whose
 // reader then says what it expected.
 FdtFormat format_of(std::string_view text, const std::string& source_name) {
-  const FileKind kind = detect_file_kind(text, source_name);
+  const FileKind& kind = detect_file_kind(text, source_name);
   require_family(kind, FileFamily::fdt, source_name);
-  switch (kind) {
-    case FileKind::fdt_xml: return FdtFormat::xml;
-    case FileKind::fdt_csv: return FdtFormat::csv;
-    case FileKind::fdt_table: return FdtFormat::table;
-    default: return fdt_format_for_path(source_name).value_or(FdtFormat::table);
-  }
+  if (kind.family == FileFamily::fdt) return FdtFormat(kind.format);
+  return fdt_format_for_path(source_name).value_or(FdtFormat::table);
 }
+
+constexpr std::string_view xml_extensions[] = {".fdt", ".xml"};
+constexpr std::string_view csv_extensions[] = {".csv"};
+constexpr std::string_view table_extensions[] = {".txt"};
+constexpr FileKind fdt_xml_kind{"fdt_xml", FileFamily::fdt, int(FdtFormat::xml), "an FDT (XML)", xml_extensions};
+constexpr FileKind fdt_csv_kind{"fdt_csv", FileFamily::fdt, int(FdtFormat::csv), "an FDT (CSV)", csv_extensions};
+constexpr FileKind fdt_table_kind{"fdt_table", FileFamily::fdt, int(FdtFormat::table), "an FDT (text table)",
+                                  table_extensions};
 
 }  // namespace
 
@@ -121,14 +126,6 @@ QuadraticMap& Fdt::region(int number) {
   return regions[number - 1];
 }
 
-std::string_view to_string(FittedPoints points) { return points == FittedPoints::fap ? "fap" : "dense"; }
-
-std::optional<FittedPoints> parse_fitted_points(std::string_view name) {
-  for (FittedPoints points : {FittedPoints::fap, FittedPoints::dense})
-    if (name == to_string(points)) return points;
-  return std::nullopt;
-}
-
 bool has_reference(const Fdt& table) {
   for (const RegionReference& region : table.reference)
     if (!region.empty()) return true;
@@ -139,28 +136,20 @@ bool has_provenance(const Fdt& table) {
   return table.points || !table.sources.empty() || !table.licence.empty() || !table.note.empty();
 }
 
-std::string_view to_string(FdtFormat format) {
-  switch (format) {
-    case FdtFormat::xml: return "xml";
-    case FdtFormat::csv: return "csv";
-    case FdtFormat::table: return "table";
-  }
-  return "unknown";
-}
-
-std::optional<FdtFormat> parse_fdt_format(std::string_view name) {
-  for (FdtFormat format : {FdtFormat::xml, FdtFormat::csv, FdtFormat::table})
-    if (name == to_string(format)) return format;
-  return std::nullopt;
-}
-
 std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
-  if (extension == ".fdt" || extension == ".xml") return FdtFormat::xml;
-  if (extension == ".csv") return FdtFormat::csv;
-  if (extension == ".txt") return FdtFormat::table;
+  if (const FileKind* kind = file_kind_for_extension(path, FileFamily::fdt)) return FdtFormat(kind->format);
   return std::nullopt;
 }
+
+namespace detail {
+
+void register_model_file_kinds(FileKindRegistry& registry) {
+  registry.add(fdt_xml_kind, [](const FileHead& head) { return xml_root_is(head, "fdt"); });
+  registry.add(fdt_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"region,"}); });
+  registry.add(fdt_table_kind, [](const FileHead& head) { return first_line_starts_with(head, {"expression:", "subjects:"}); });
+}
+
+}  // namespace detail
 
 Fdt parse_fdt(std::string_view text, const std::string& source_name, std::optional<FdtFormat> format) {
   switch (format ? *format : format_of(text, source_name)) {
@@ -231,8 +220,8 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
   Fdt mean;
   mean.expression = tables.front().expression;
   mean.subjects = static_cast<int>(n);
-  std::array<FdtParameters, fdt_region_count> spread{};
-  for (int k = 0; k < fdt_region_count; ++k) {
+  std::array<FdtParameters, region_count> spread{};
+  for (int k = 0; k < region_count; ++k) {
     FdtParameters sum{};
     for (const Fdt& table : tables) {
       const auto p = table.regions[k].parameters();
@@ -257,7 +246,7 @@ Fdt mean_fdt(const std::vector<Fdt>& tables) {
   bool same_points = true;
   for (const Fdt& table : tables) same_points = same_points && table.points == tables.front().points;
   if (same_points) mean.points = tables.front().points;
-  for (int k = 0; k < fdt_region_count; ++k) {
+  for (int k = 0; k < region_count; ++k) {
     const RegionReference& first = tables.front().reference[k];
     bool same = true;
     for (const Fdt& table : tables) {
