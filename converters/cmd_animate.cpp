@@ -5,12 +5,12 @@
 #include <string>
 
 #include "command.hpp"
+#include "counted_stream.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
 #include "fapkit/expressions/animation_script.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "model_options.hpp"
-#include "progress.hpp"
 #include "stream_options.hpp"
 #include "library_option.hpp"
 
@@ -34,18 +34,7 @@ int run(const Options& options) {
   header.present = true;
   header.name = options.script == "-" ? "animate" : std::filesystem::path(options.script).stem().string();
   header.fps = options.fps;
-  header.declared_frames = animator.frame_count();
-  WriteOptions write = options.output_format.write_options();
-  write.exact_frame_count = true;  // the animator's count: -o - streams
-  FapWriter writer(options.output, header, write);
-  ProgressBar bar(std::size_t(animator.frame_count()), "frames");
-  FapFrame frame;
-  for (std::size_t done = 1; animator.next(frame); ++done) {
-    writer.write(frame);
-    bar.show(done);
-  }
-  bar.clear();
-  writer.finish();
+  write_counted_stream(animator, options.output, header, options.output_format.write_options());
   return 0;
 }
 

@@ -14,7 +14,6 @@
 #include "number_checks.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "stream_options.hpp"
-#include "enum_option.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_emotions.hpp"

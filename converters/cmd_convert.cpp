@@ -7,7 +7,6 @@
 
 #include "command.hpp"
 #include "output_names.hpp"
-#include "model_options.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "fapkit/streams/fap_reader.hpp"

@@ -1,12 +1,11 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
+#include "counted_stream.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "model_options.hpp"
-#include "progress.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
-#include "fapkit/streams/fap_writer.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -22,17 +21,7 @@ int run(const Options& options) {
   check_fap_output_name(options.output);
   const Fdt table = read_fdt(options.input);
   FdtAnimation animation(table, FdtToFapConverter(options.model.load_rig()), options.animation);
-  WriteOptions write = options.output_format.write_options();
-  write.exact_frame_count = true;  // the animation's count: -o - streams
-  FapWriter writer(options.output, animation.header(), write);
-  ProgressBar bar(std::size_t(animation.frame_count()), "frames");
-  FapFrame frame;
-  for (std::size_t done = 1; animation.next(frame); ++done) {
-    writer.write(frame);
-    bar.show(done);
-  }
-  bar.clear();
-  writer.finish();
+  write_counted_stream(animation, options.output, animation.header(), options.output_format.write_options());
   return 0;
 }
 

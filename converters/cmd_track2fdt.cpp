@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include "command.hpp"
-#include "number_checks.hpp"
 #include "batch_run.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/landmarks/track_to_fdt.hpp"
