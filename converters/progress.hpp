@@ -1,8 +1,8 @@
 #pragma once
 // A progress bar for long jobs (many files, the frames of a long animation, a video), on
 // stderr only when stderr is a terminal, so that pipes, logs and tests never see it. It
-// appears once the job has run a second (shorter jobs finish before it would be worth seeing)
-// and is redrawn at most ten times a second. Output printed during the job goes through
+// appears once the job has run a second (shorter jobs finish before it would be worth seeing;
+// FAPKIT_PROGRESS_DELAY=SECONDS changes that) and is redrawn at most ten times a second. Output printed during the job goes through
 // clear() first.
 #include <chrono>
 #include <cstddef>
@@ -28,6 +28,7 @@ class ProgressBar {
   std::string unit_;
   bool enabled_;
   bool drawn_ = false;
+  Clock::duration quiet_start_;
   Clock::time_point start_, last_drawn_;
 };
 

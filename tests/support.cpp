@@ -96,7 +96,9 @@ CommandResult run_fapkit_on_terminal(const std::vector<std::string>& args) {
   std::string inner = shell_quote(FAPKIT_BIN);
   for (const auto& arg : args) inner.append(" ").append(shell_quote(arg));
   // -e: script exits with the command's status; -q: no banner; /dev/null: no typescript file.
-  std::string command = "script -qec ";
+  // The bar shows from the first frame, so that a fast machine finishing within the default
+  // second still draws it.
+  std::string command = "FAPKIT_PROGRESS_DELAY=0 script -qec ";
   command.append(shell_quote(inner)).append(" /dev/null >").append(shell_quote((scratch / "out").string()));
   command.append(" 2>&1 </dev/null");
   const int status = std::system(command.c_str());

@@ -206,7 +206,7 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
   CHECK(tracked.err.find("a face in 72 frames (100.0%)") != std::string::npos);
   CHECK(tracked.err.find("/72 frames") == std::string::npos);  // no bar: stderr is a file
-  // On a terminal the job (over a second) shows a progress bar, erases it before the summary,
+  // On a terminal the job shows a progress bar, erases it before the summary,
   // and writes the same track.
   const fs::path on_terminal = dir / "terminal.csv";
   const auto shown = run_fapkit_on_terminal({"track", (folder / "single_face.mp4").string(), "-o", on_terminal.string()});
