@@ -88,8 +88,8 @@ Vec2 nearest_in_hull(std::span<const Vec2> hull, Vec2 p) {
   if (hull.size() == 1) return hull[0];
   // Most points a table is applied to lie in their region's hull: the inside test alone first.
   if (hull.size() >= 3) {
-    bool inside = true;
-    for (std::size_t i = 0; i < hull.size() && inside; ++i) inside = cross(hull[i], hull[(i + 1) % hull.size()], p) >= 0;
+    bool inside = cross(hull.back(), hull.front(), p) >= 0;
+    for (std::size_t i = 1; i < hull.size() && inside; ++i) inside = cross(hull[i - 1], hull[i], p) >= 0;
     if (inside) return p;
   }
   double best = std::numeric_limits<double>::infinity();
@@ -133,6 +133,9 @@ RegionPlacement place_region(std::span<const ReferencePoint> reference, const st
   placement.hull = convex_hull(positions);
   const auto adopt = [&](const Fit& fit, RegionAlignment kind) {
     placement.linear = fit.linear, placement.offset = fit.offset, placement.alignment = kind;
+    const Matrix2& m = fit.linear;
+    const double det = m[0] * m[3] - m[1] * m[2];
+    placement.back = {m[3] / det, -m[1] / det, -m[2] / det, m[0] / det};
   };
   const auto pairs_of = [&](const std::vector<std::pair<Vec2, Vec2>>& borrowed, std::size_t count) {
     Pairs pairs;
@@ -221,6 +224,34 @@ TablePlacement place_table(const std::array<RegionReference, region_count>& refe
 RegionTransfer::RegionTransfer(const QuadraticMap& map, std::shared_ptr<const RegionPlacement> placement)
     : map_(map), placement_(std::move(placement)) {}
 
+namespace {
+
+// Where a region's placement puts a target point: unaligned (a table on its own face), the
+// identity, skipped, gives the same numbers.
+Vec2 aligned_point(const RegionPlacement& placed, Vec2 point) {
+  return placed.alignment == RegionAlignment::none ? point : times(placed.linear, point) + placed.offset;
+}
+
+Vec2 aligned_back(const RegionPlacement& placed, Vec2 moved) {
+  return placed.alignment == RegionAlignment::none ? moved : times(placed.back, moved);
+}
+
+}  // namespace
+
+bool RegionTransfer::within(Vec2 point) const {
+  if (!has_reference()) return true;
+  const Vec2 aligned = aligned_point(*placement_, point);
+  return nearest_in_hull(placement_->hull, aligned) == aligned;
+}
+
+Vec2 RegionTransfer::displacement_within(Vec2 point) const {
+  // Each case calls the map once on its own (no point chosen by a condition passes through
+  // memory first): this is the hot path of applying a table on its own face.
+  if (!has_reference() || placement_->alignment == RegionAlignment::none) return map_.displacement(point);
+  const RegionPlacement& placed = *placement_;
+  return times(placed.back, map_.displacement(times(placed.linear, point) + placed.offset));
+}
+
 Vec2 RegionTransfer::displacement(Vec2 point) const {
   if (!has_reference()) return map_.displacement(point);
   const RegionPlacement& placed = *placement_;
@@ -228,15 +259,13 @@ Vec2 RegionTransfer::displacement(Vec2 point) const {
   // any order there, the map's motion grows with the distance from the hull (a chin of two
   // points fitted as a similarity scaled the whole jaw line); held, a region moves nowhere more
   // than it does on its own points.
-  const Vec2 moved = map_.displacement(nearest_in_hull(placed.hull, times(placed.linear, point) + placed.offset));
-  const Matrix2& m = placed.linear;
-  const double det = m[0] * m[3] - m[1] * m[2];
-  return times(Matrix2{m[3] / det, -m[1] / det, -m[2] / det, m[0] / det}, moved);
+  return aligned_back(placed, map_.displacement(nearest_in_hull(placed.hull, aligned_point(placed, point))));
 }
 
-TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement) {
+TableTransfer transfer_table(const Fdt& table, TablePlacement placement) {
   TableTransfer transfer;
-  for (std::size_t k = 0; k < transfer.regions.size(); ++k) transfer.regions[k] = RegionTransfer(table.regions[k], placement[k]);
+  for (std::size_t k = 0; k < transfer.regions.size(); ++k)
+    transfer.regions[k] = RegionTransfer(table.regions[k], std::move(placement[k]));
   return transfer;
 }
 

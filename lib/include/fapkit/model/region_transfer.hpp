@@ -42,13 +42,13 @@ enum class RegionAlignment { none, translation, similarity, affine };
 std::string_view to_string(RegionAlignment alignment);
 
 // Where one region of a table is evaluated on a target: the alignment of the target onto the
-// reference (q = linear p + offset, row-major; its scales within 1.5 of one) and the reference's convex hull
-// (empty: the region has no reference). It depends on the reference and the target's points,
+// reference (q = linear p + offset, row-major, its scales within 1.5 of one; back = linear^-1)
+// and the reference's convex hull (empty: the region has no reference). It depends on the reference and the target's points,
 // not on the map, so tables that share a reference (the frames of one track, the frames of one
 // stream's mask) share it.
 struct RegionPlacement {
   RegionAlignment alignment = RegionAlignment::none;
-  std::array<double, 4> linear{1, 0, 0, 1};
+  std::array<double, 4> linear{1, 0, 0, 1}, back{1, 0, 0, 1};
   Vec2 offset;
   std::vector<Vec2> hull;
 };
@@ -70,6 +70,12 @@ class RegionTransfer {
 
   // The displacement of a target point, in the target's pupil frame.
   Vec2 displacement(Vec2 point) const;
+  // Whether the point, aligned, lies in the reference's hull (or the region has no reference):
+  // there the displacement is the map's own at the aligned point. A target's fixed points
+  // (a rig's) are tested once per placement, then moved by displacement_within.
+  bool within(Vec2 point) const;
+  // displacement(point) for a point that is within(): the same numbers without the hull test.
+  Vec2 displacement_within(Vec2 point) const;
 
   RegionAlignment alignment() const { return placement_ ? placement_->alignment : RegionAlignment::none; }
   bool has_reference() const { return placement_ && !placement_->hull.empty(); }
@@ -83,7 +89,7 @@ class RegionTransfer {
 struct TableTransfer {
   std::array<RegionTransfer, region_count> regions;
 };
-TableTransfer transfer_table(const Fdt& table, const TablePlacement& placement);
+TableTransfer transfer_table(const Fdt& table, TablePlacement placement);
 // place_table, then transfer_table.
 TableTransfer transfer_table(const Fdt& table, const std::array<std::vector<NamedPoint>, region_count>& points);
 
