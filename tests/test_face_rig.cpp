@@ -213,7 +213,9 @@ std::vector<Vec2> pinned_motions() {
 
 TEST_CASE("applying a table moves the points as it did before the placement was made faster") {
   // tests/data/rig_motions.txt: pinned_motions() as the reference path gave them before the
-  // own-face path and the hull test were sped up (issue 18), one "dx dy" per line.
+  // own-face path and the hull test were sped up (issue 18), one "dx dy" per line; recorded again
+  // when regions came to hold their hull's motion beyond it and alignments to stay within 1.5x
+  // (issue 19: 487 of the 1200 changed, 398 of them points pushed beyond their hull).
   std::ifstream pinned(test::test_data() / "rig_motions.txt");
   REQUIRE(pinned);
   std::vector<Vec2> expected;
