@@ -40,7 +40,7 @@ def test_warp_of_arrays_is_what_fapkit_warp_writes(tmp_path):
     from_files, _ = fapkit.warp(FACE, POINTS, SMILE, layout="fp", intensity=0.5)
     assert np.array_equal(from_files, picture)
     assert not check["folds"] and check["min_jacobian"] > 0
-    assert check["fold_free_intensity"] == pytest.approx(0.917, abs=0.001)
+    assert check["fold_free_intensity"] == pytest.approx(0.954, abs=0.001)
     wide, _ = fapkit.warp(FACE, POINTS, SMILE, layout="fp", intensity=0.5, side_by_side=True, grid=True)
     assert wide.shape == (512, 2 * 512 + 8, 3)
 
@@ -56,8 +56,8 @@ def test_the_identity_leaves_the_image_as_it_was():
 
 def test_folds_and_bad_input_are_refused():
     with pytest.raises(fapkit.InvalidArgument) as raised:
-        fapkit.warp(FACE, POINTS, SMILE, layout="fp")  # Table I folds this face beyond 0.917
-    assert "fold-free up to intensity 0.917" in str(raised.value)
+        fapkit.warp(FACE, POINTS, SMILE, layout="fp")  # Table I folds this face beyond 0.954
+    assert "fold-free up to intensity 0.954" in str(raised.value)
     _, check = fapkit.warp(FACE, POINTS, SMILE, layout="fp", allow_folds=True)
     assert check["folds"] and check["min_jacobian"] < 0
     with pytest.raises(fapkit.ParseError) as outside:

@@ -12,9 +12,17 @@
 namespace fapkit {
 namespace {
 
-constexpr double cutoff_reaches = 6;     // phi(6 s) = exp(-18) / 36 < 1e-9
+constexpr double cutoff_reaches = 6;     // phi(6 s) = exp(-18) / 6^1.75 < 1e-9
 constexpr double coincident = 1e-9;      // in reaches: closer than this is "at the anchor"
 constexpr double bone_clearance = 0.02;  // in reaches: bones of two regions closer than this meet
+constexpr double longest_bone = 2;       // in reaches: a longer span between anchors is not a bone
+// phi's power of s / r. The inverse square (2) turns from one region to the next within the
+// middle of their gap: the field's slope there is twice the mean, and two neighbours moving
+// against each other by half their gap fold it. Lower powers spread the turn over the gap but
+// let a region reach further behind its neighbour (a barely open mouth's upper lip pulls on the
+// inside of the lower lip, which moves the other way). 1.75: measured on the library's tables
+// on three faces (docs/warp.md).
+constexpr double kernel_power = 1.75;
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -84,6 +92,21 @@ void DeformationField::build_skeleton() {
       }
     }
   }
+  // A minimum spanning tree joins far anchors too (region 3's nose bridge to its hairline point,
+  // across the glabella between the brows, off the midline): along such a span the region's
+  // landmarks say nothing of its motion, and holding it there folds the skin its neighbours move
+  // onto it. Spans over longest_bone reaches are left out; their ends stay as points.
+  const double longest = longest_bone * options_.reach;
+  std::vector<Bone> joined;
+  for (const Bone& bone : bones) {
+    if (norm(bone.b - bone.a) <= longest) {
+      joined.push_back(bone);
+      continue;
+    }
+    joined.push_back({bone.a, bone.a, bone.region});
+    joined.push_back({bone.b, bone.b, bone.region});
+  }
+  bones = std::move(joined);
   // Where a bone meets or crosses another region's (a closed mouth's lip lines, which share
   // their points), the two regions' weights would both be infinite along one bone and not the
   // other: the field would jump. Such bones are left out; their ends stay as points.
@@ -111,23 +134,25 @@ void DeformationField::build_skeleton() {
 // Calls visit(weights) with the 17 weights at q (identity first), normalised.
 template <class Visit>
 void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
+  // Each region's distance: to the nearest of its bones.
+  std::array<double, region_count + 1> r2;
+  r2.fill(std::numeric_limits<double>::infinity());
+  for (const Bone& bone : skeleton_) {
+    double& nearest = r2[std::size_t(bone.region)];
+    nearest = std::min(nearest, squared_distance_to_segment(q, bone.a, bone.b));
+  }
   std::array<double, region_count + 1> w{};
   const double s2 = options_.reach * options_.reach, cut2 = cutoff_reaches * cutoff_reaches * s2;
   const double at2 = coincident * coincident * s2;
-  int at_anchor = 0;
-  for (const Bone& bone : skeleton_) {
-    const double r2 = squared_distance_to_segment(q, bone.a, bone.b);
-    if (r2 > cut2) continue;
-    if (r2 <= at2) {
-      // On the skeleton: its region alone (bones that coincide share equally). Earlier kernel
-      // sums are dropped.
-      if (at_anchor++ == 0) w.fill(0);
-      w[std::size_t(bone.region)] += 1;
-      continue;
-    }
-    if (at_anchor == 0) w[std::size_t(bone.region)] += s2 / r2 * std::exp(-0.5 * r2 / s2);
+  // On the skeleton: its region alone (regions whose bones coincide there share equally).
+  bool on_skeleton = false;
+  for (std::size_t k = 1; k < w.size(); ++k)
+    if (r2[k] <= at2) w[k] = 1, on_skeleton = true;
+  if (!on_skeleton) {
+    w[0] = 1;
+    for (std::size_t k = 1; k < w.size(); ++k)
+      if (r2[k] <= cut2) w[k] = std::pow(s2 / r2[k], 0.5 * kernel_power) * std::exp(-0.5 * r2[k] / s2);
   }
-  if (at_anchor == 0) w[0] = 1;
   double sum = 0;
   for (double v : w) sum += v;
   for (double& v : w) v /= sum;

@@ -6,13 +6,16 @@
 //   q -> q + d(q),   d(q) = sum_k w_k(q) (M_k(q) - q),   w_0(q) + w_1(q) + ... + w_16(q) = 1
 //
 // a partition of unity between the identity (w_0) and the regions' maps, so there are no seams.
-// Region k's raw weight is the sum over its anchors of phi(r) = (s^2 / r^2) exp(-r^2 / (2 s^2)),
-// r the distance to the anchor and s the reach; the identity's raw weight is 1; all are divided
-// by their sum. Near an anchor its region's weight tends to 1 (the inverse square dominates), so
-// every anchor moves exactly as its region's map moves it and the field agrees with the point
-// path (point_motion); between anchors of two regions the maps blend smoothly; far from the
-// anchors (a few reaches) the Gaussian window leaves only the identity. Anchors that coincide
-// share their place equally. Terms beyond 6 reaches (phi < 1e-9) are left out.
+// Each region's anchors are joined by the minimum spanning tree's segments of at most two reaches
+// (its bones). Region k's raw weight is phi(r) = (s / r)^1.75 exp(-r^2 / (2 s^2)), r the distance
+// to its nearest bone and s the reach; the identity's raw weight is 1; all are divided by their
+// sum. Near a bone its region's weight tends to 1, so every anchor moves exactly as its region's
+// map moves it and the field agrees with the point path (point_motion); between two regions the
+// maps blend smoothly, the turn midway between their nearest bones and spread over the gap (the
+// power below 2: with the inverse square, neighbours moving against each other by half their gap
+// fold the field); far from the anchors (a few reaches) the Gaussian window leaves only the
+// identity. Anchors that coincide share their place equally. Terms beyond 6 reaches (phi < 1e-9)
+// are left out.
 //
 // M_k(q) - q is region k's motion through RegionTransfer (region_transfer.hpp) with the anchors
 // of region k as the target's points: a table fitted on another face is evaluated where it was
