@@ -145,6 +145,14 @@ TEST_CASE("field: two regions turn into each other across their whole gap, by th
   }
   MESSAGE(fmt::format("a brow lowered by half its gap onto a still lid: least Jacobian determinant between them {:.3f}", least));
   CHECK(least > 0.05);
+  // A region's reach stops at its neighbour's landmarks: inside a lower lip of two rows of three,
+  // the upper lip's line 0.1 above weighs a fraction of what its distance alone gives (0.46).
+  std::vector<FieldAnchor> lips;
+  for (double x : {-0.4, 0.0, 0.4}) lips.push_back({{x, 0.0}, 13, ""}), lips.push_back({{x, -0.4}, 13, ""});
+  for (double x : {-0.4, 0.4}) lips.push_back({{x, 0.1}, 12, ""});
+  const auto inside = DeformationField(lips, Fdt{}).weights({0, -0.2});
+  MESSAGE(fmt::format("inside the lower lip, 0.2 deep: upper lip's weight {:.3f} of the lower lip's", inside[12] / inside[13]));
+  CHECK(inside[12] < 0.15 * inside[13]);
   // A span of over two reaches between a region's landmarks is not a bone: its middle is not the
   // region's alone.
   const auto middle_weight = [](double span) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/model/fold.hpp"
 #include "fapkit/model/intensity.hpp"
 
 namespace fapkit {
@@ -20,9 +21,13 @@ constexpr double longest_bone = 2;       // in reaches: a longer span between an
 // middle of their gap: the field's slope there is twice the mean, and two neighbours moving
 // against each other by half their gap fold it. Lower powers spread the turn over the gap but
 // let a region reach further behind its neighbour (a barely open mouth's upper lip pulls on the
-// inside of the lower lip, which moves the other way). 1.75: measured on the library's tables
-// on three faces (docs/warp.md).
+// inside of the lower lip, which moves the other way). 1.75: measured with the library's tables
+// on the default portrait (its feature points and dlib's landmarks) and a photograph (docs/warp.md).
 constexpr double kernel_power = 1.75;
+// Inside another region's hull a region's weight is damped by exp(-depth / damping), depth the
+// distance to that hull's edge and damping this many reaches: a region's reach stops at its
+// neighbour's landmarks (an opening mouth's upper lip stays out of the lower lip).
+constexpr double hull_damping = 0.25;
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -67,6 +72,12 @@ DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& 
 }
 
 void DeformationField::build_skeleton() {
+  for (int region = 1; region <= region_count; ++region) {
+    std::vector<Vec2> points;
+    for (const FieldAnchor& anchor : anchors_)
+      if (anchor.region == region) points.push_back(anchor.position);
+    hulls_[std::size_t(region - 1)] = convex_hull(points);
+  }
   // Per region, the minimum spanning tree of its anchors (Prim), as segments; a lone anchor is a
   // segment of no length.
   std::vector<Bone> bones;
@@ -141,8 +152,24 @@ void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
     double& nearest = r2[std::size_t(bone.region)];
     nearest = std::min(nearest, squared_distance_to_segment(q, bone.a, bone.b));
   }
+  // How deep q lies in each region's hull (0 outside it).
+  std::array<double, region_count + 1> depth{};
+  double total_depth = 0;
+  for (std::size_t k = 1; k < depth.size(); ++k) {
+    const std::vector<Vec2>& hull = hulls_[k - 1];
+    if (hull.size() < 3) continue;
+    bool inside = true;
+    double edge2 = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < hull.size() && inside; ++i) {
+      const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+      inside = cross(a, b, q) >= 0;
+      edge2 = std::min(edge2, squared_distance_to_segment(q, a, b));
+    }
+    if (inside) depth[k] = std::sqrt(edge2), total_depth += depth[k];
+  }
   std::array<double, region_count + 1> w{};
   const double s2 = options_.reach * options_.reach, cut2 = cutoff_reaches * cutoff_reaches * s2;
+  const double damping = hull_damping * options_.reach;
   const double at2 = coincident * coincident * s2;
   // On the skeleton: its region alone (regions whose bones coincide there share equally).
   bool on_skeleton = false;
@@ -151,7 +178,8 @@ void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
   if (!on_skeleton) {
     w[0] = 1;
     for (std::size_t k = 1; k < w.size(); ++k)
-      if (r2[k] <= cut2) w[k] = std::pow(s2 / r2[k], 0.5 * kernel_power) * std::exp(-0.5 * r2[k] / s2);
+      if (r2[k] <= cut2)
+        w[k] = std::pow(s2 / r2[k], 0.5 * kernel_power) * std::exp(-0.5 * r2[k] / s2 - (total_depth - depth[k]) / damping);
   }
   double sum = 0;
   for (double v : w) sum += v;

@@ -8,14 +8,16 @@
 // a partition of unity between the identity (w_0) and the regions' maps, so there are no seams.
 // Each region's anchors are joined by the minimum spanning tree's segments of at most two reaches
 // (its bones). Region k's raw weight is phi(r) = (s / r)^1.75 exp(-r^2 / (2 s^2)), r the distance
-// to its nearest bone and s the reach; the identity's raw weight is 1; all are divided by their
-// sum. Near a bone its region's weight tends to 1, so every anchor moves exactly as its region's
-// map moves it and the field agrees with the point path (point_motion); between two regions the
-// maps blend smoothly, the turn midway between their nearest bones and spread over the gap (the
-// power below 2: with the inverse square, neighbours moving against each other by half their gap
-// fold the field); far from the anchors (a few reaches) the Gaussian window leaves only the
-// identity. Anchors that coincide share their place equally. Terms beyond 6 reaches (phi < 1e-9)
-// are left out.
+// to its nearest bone and s the reach, damped inside other regions' anchor hulls by
+// exp(-depth / (s / 4)), depth the distance to the hull's edge; the identity's raw weight is 1;
+// all are divided by their sum. Near a bone its region's weight tends to 1, so every anchor moves
+// exactly as its region's map moves it and the field agrees with the point path (point_motion);
+// between two regions the maps blend smoothly, the turn midway between their nearest bones and
+// spread over the gap (the power below 2: with the inverse square, neighbours moving against
+// each other by half their gap fold the field); a region's reach stops at its neighbour's
+// landmarks (the damping: an opening mouth's upper lip stays out of the lower lip); far from the
+// anchors (a few reaches) the Gaussian window leaves only the identity. Anchors that coincide
+// share their place equally. Terms beyond 6 reaches (phi < 1e-9) are left out.
 //
 // M_k(q) - q is region k's motion through RegionTransfer (region_transfer.hpp) with the anchors
 // of region k as the target's points: a table fitted on another face is evaluated where it was
@@ -76,6 +78,7 @@ class DeformationField {
   void visit_weights(Vec2 q, Visit&& visit) const;
 
   std::vector<Bone> skeleton_;
+  std::array<std::vector<Vec2>, region_count> hulls_;  // each region's anchors' convex hull
 
   std::vector<FieldAnchor> anchors_;
   TableTransfer transfer_;
