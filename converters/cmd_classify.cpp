@@ -188,8 +188,8 @@ Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   auto* inputs = command.add_option("inputs", options->inputs, "FAP streams (their plateau) or FDTs");
   auto* pairs = command.add_option("--pair", options->pairs,
-                                   "A landmark pair: NEUTRAL EXPRESSIVE files (a sequence given twice: its least deformed "
-                                   "early frame and its apex); repeatable");
+                                   "A landmark pair: NEUTRAL EXPRESSIVE files (a sequence given twice: a frame of the rest "
+                                   "it opens with, and its apex); repeatable");
   command.callback([inputs, pairs] {
     if (inputs->count() == 0 && pairs->count() == 0) throw CLI::RequiredError("INPUT or --pair");
   });

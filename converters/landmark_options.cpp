@@ -97,10 +97,14 @@ void print_track(const std::string& track, const TrackInfo& info, bool fps_given
   const TrackNeutral& neutral = info.neutral;
   std::string which = neutral.file == track ? fmt::format("frame {}", neutral.index) : neutral.file;
   if (neutral.file != track && neutral.candidates > 1) which += fmt::format(", its frame {}", neutral.index);
-  which += fmt::format(" (number {}, line {})", neutral.frame.number, neutral.frame.where.line);
+  which += neutral.frame.where.line > 0
+               ? fmt::format(" (number {}, line {})", neutral.frame.number, neutral.frame.where.line)
+               : fmt::format(" (number {})", neutral.frame.number);
   if (neutral.chosen)
-    which += fmt::format(": the least deformed of the first {} frames, {:.3g} normalised units from their median shape",
-                         neutral.candidates, neutral.deformation);
+    which += fmt::format(
+        ": the track opens at rest for {} of the first {} frames; of them the least deformed, {:.3g} normalised units "
+        "from their median shape",
+        neutral.resting, neutral.candidates, neutral.deformation);
   fmt::print(stderr, "{}: {} frames ({} rows skipped), layout {}, {:.6g} fps{}\nneutral: {}\n", track, info.frames,
              info.skipped, info.layout, info.rate.fps, info.rate.from_timestamps ? " from the timestamps" : "", which);
   if (!fps_given && !info.rate.from_timestamps)

@@ -22,8 +22,8 @@ struct SyntheticTrack {
   const Face* face = &default_face();
   const Fdt* table = nullptr;  // required
   double fps = 30;
-  // Seconds at rest before the onset and after the offset. The neutral of a track is looked for in
-  // its first two seconds, so rest should fill most of them.
+  // Seconds at rest before the onset and after the offset. The neutral of a track is the rest it
+  // opens with (neutral_frame.hpp).
   double lead = 1.5, tail = 0.5;
   AnimationOptions envelope{.fps = 30, .onset = 0.5, .hold = 1.0, .offset = 0.5, .intensity = 1};
   double jitter = 0.2;          // mm, per coordinate (OpenFace on a still face: about 0.3)

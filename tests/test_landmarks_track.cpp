@@ -169,7 +169,7 @@ TEST_CASE("the track's FAP frames are one pipeline: sets in memory give what tra
     if (frame.has(fap)) CHECK(frame.value(fap) == std::round(frame.value(fap)));
 }
 
-TEST_CASE("the neutral is the least deformed frame of the first seconds; the rate comes from timestamps") {
+TEST_CASE("the neutral is the rest the track opens with, however short; the rate comes from timestamps") {
   SyntheticTrack track;
   track.table = &table_one();
   track.lead = 0.2;
@@ -177,18 +177,25 @@ TEST_CASE("the neutral is the least deformed frame of the first seconds; the rat
   const TrackRate rate = track_rate(frames);
   CHECK(rate.from_timestamps);
   CHECK(rate.fps == doctest::Approx(30).epsilon(1e-3));
-  // The first 2 s hold 0.2 s of rest, the onset and most of the hold: rest is the minority, so
-  // the median shape is the smile and the "neutral" found is in the hold. Only rest-first
-  // recordings work, which is why the search looks at the first seconds only.
+  // The first 2 s hold 0.2 s of rest (6 frames), the onset and most of the hold: the smile
+  // holds their median shape (the frame nearest it smiles), but the rest they open with is found.
   const auto first = std::span(frames).first(frames_in(neutral_search_seconds, rate.fps, frames.size()));
   CHECK(first.size() == 60);
   const NeutralChoice choice = choose_neutral(first, builtin_layout("ibug68"));
-  CHECK(choice.index > 15);
-  // With the usual second of rest at the start the neutral is found in it.
+  CHECK(choice.index < 6);
+  CHECK(choice.resting >= 5);
+  CHECK(choice.resting <= 8);  // the onset's first frames move less than the jitter
+  // With a second of rest the neutral is found in it, the rest ending at the onset.
   track.lead = 1.2;
   const auto resting = frames_of(synthetic_track_csv(track));
   const NeutralChoice rest = choose_neutral(std::span(resting).first(60), builtin_layout("ibug68"));
   CHECK(rest.index < 36);
+  CHECK(rest.resting >= 34);
+  CHECK(rest.resting <= 40);
+  // A track at rest throughout is all rest, and its neutral the frame nearest the median of all.
+  track.lead = 5;
+  const auto still = frames_of(synthetic_track_csv(track));
+  CHECK(choose_neutral(std::span(still).first(60), builtin_layout("ibug68")).resting == 60);
   TrackRate none = track_rate(std::span(resting).first(1));
   CHECK(!none.from_timestamps);
   CHECK(none.fps == default_track_fps);

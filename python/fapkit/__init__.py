@@ -510,7 +510,7 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
     gaze, values rounded and limited to each FAP's range.
 
     track: a file path (read as the command reads it: the same values; ``neutral_index`` None
-    lets fapkit choose the least deformed of the first seconds, ``fps`` None takes the
+    lets fapkit choose from the rest the track opens with, ``fps`` None takes the
     timestamps'), a :class:`LandmarkTrack` (its points and head rotations) or an array
     (frames, n, 2) in fapkit's frame (``neutral_index`` None: frame 0; ``fps`` None: the
     track's, else 30)."""

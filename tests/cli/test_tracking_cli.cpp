@@ -220,3 +220,36 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   fs::remove(out);
   check_command_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
 }
+
+TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and its mouth corners rise") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  // The clip opens at rest and smiles from its 18th frame to near its end (seen frame by frame),
+  // so the smile holds the median shape of its first two seconds. The neutral must come from
+  // the opening rest, and then both routes raise and stretch the mouth corners at the smile.
+  const std::string video = (corpus_dir() / "video" / "single_face.mp4").string();
+  for (const bool direct : {false, true}) {
+    CAPTURE(direct);
+    const fs::path fap = dir / "smile.fap";
+    std::vector<std::string> args{"track2fap", video, "-o", fap.string()};
+    if (direct) args.push_back("--direct");
+    const auto made = run_fapkit(args);
+    REQUIRE_MESSAGE(made.exit_code == 0, made.err);
+    const std::size_t at = made.err.find("neutral: frame ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stoul(made.err.substr(at + 15)) < 17);
+    CHECK(made.err.find("the track opens at rest for ") != std::string::npos);
+    CHECK(made.err.find("line 0") == std::string::npos);  // a video's frames have no lines
+    const FapStream stream = read_fap_file(fap.string());
+    REQUIRE(stream.frames.size() == 72);
+    // FAPs 12/13 raise the inner lip corners, 6/7 stretch them: over the smile's middle.
+    for (const int number : {12, 13, 6, 7}) {
+      double sum = 0;
+      for (std::size_t i = 30; i <= 60; ++i) sum += stream.frames[i].value(number);
+      const double mean = sum / 31;
+      MESSAGE(fmt::format("{}: FAP {} over frames 30-60: {:.0f}", direct ? "direct" : "transfer", number, mean));
+      CHECK(mean > (number >= 12 ? 200 : 50));
+    }
+  }
+}

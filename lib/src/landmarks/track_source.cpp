@@ -36,7 +36,7 @@ struct TrackSource::Impl {
     } else {
       const std::size_t candidates = frames_in(neutral_search_seconds, rate.fps, first.size());
       const NeutralChoice choice = choose_neutral(std::span(first).first(candidates), layout);
-      neutral = {first[choice.index], path, choice.index, true, choice.deformation, candidates};
+      neutral = {first[choice.index], path, choice.index, true, choice.deformation, candidates, choice.resting};
     }
     check_landmarks(neutral.frame, layout);
   }

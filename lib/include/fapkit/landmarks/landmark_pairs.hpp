@@ -1,8 +1,8 @@
 #pragma once
 // Landmark files to Facial Deformation Tables (fapkit landmarks2fdt): a subject's neutral and
 // expressive files, in any supported format, give one table; several subjects give the mean
-// +- std table. A file that holds a sequence gives one set: for the neutral, the least deformed
-// frame of its first seconds (read_neutral_set); for the expressive, a chosen frame or the apex
+// +- std table. A file that holds a sequence gives one set: for the neutral, a frame of the rest
+// it opens with (read_neutral_set); for the expressive, a chosen frame or the apex
 // (the frame of largest in-plane displacement from the neutral).
 #include <optional>
 #include <string>

@@ -22,9 +22,10 @@ struct TrackNeutral {
   LandmarkFrame frame;
   std::string file;        // the track, or the neutral file
   std::size_t index = 0;   // of that file's usable frames
-  bool chosen = false;     // picked as the least deformed frame of the first seconds
-  double deformation = 0;  // when chosen: its RMS distance from their median shape
+  bool chosen = false;     // picked from the rest the first seconds open with (neutral_frame.hpp)
+  double deformation = 0;  // when chosen: its RMS distance from the rest's median shape
   std::size_t candidates = 1;  // frames the choice looked at
+  std::size_t resting = 1;     // when chosen: the candidates at rest
 };
 
 // What a conversion read: the layout, the neutral, the rate, the frames given and the rows the
@@ -64,8 +65,7 @@ class TrackSource {
   std::unique_ptr<Impl> impl_;
 };
 
-// The neutral of a file: its only set, or the least deformed frame of a sequence's first seconds
-// (neutral_frame.hpp), as TrackSource chooses it.
+// The neutral of a file: its only set, or the rest a sequence opens with (neutral_frame.hpp), as TrackSource chooses it.
 LandmarkFileSet read_neutral_set(const std::string& path, const LandmarkInput& input);
 
 }  // namespace fapkit
