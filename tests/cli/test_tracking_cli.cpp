@@ -229,9 +229,10 @@ TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and 
   // so the smile holds the median shape of its first two seconds. The neutral must come from
   // the opening rest, and then both routes raise and stretch the mouth corners at the smile.
   const std::string video = (corpus_dir() / "video" / "single_face.mp4").string();
+  std::vector<FapStream> routes;
   for (const bool direct : {false, true}) {
     CAPTURE(direct);
-    const fs::path fap = dir / "smile.fap";
+    const fs::path fap = dir / (direct ? "direct.fap" : "transfer.fap");
     std::vector<std::string> args{"track2fap", video, "-o", fap.string()};
     if (direct) args.push_back("--direct");
     const auto made = run_fapkit(args);
@@ -251,5 +252,20 @@ TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and 
       MESSAGE(fmt::format("{}: FAP {} over frames 30-60: {:.0f}", direct ? "direct" : "transfer", number, mean));
       CHECK(mean > (number >= 12 ? 200 : 50));
     }
+    routes.push_back(stream);
   }
+  // Carried onto the default face, the motion stays near the subject's own, encoded in its own
+  // FAPU (0.48 when maps continued to first order beyond their hulls with alignments up to 3x).
+  double difference = 0, own = 0;
+  for (std::size_t i = 0; i < routes[1].frames.size(); ++i)
+    for (int number = 3; number <= fap_count; ++number) {
+      const FapFrame &transferred = routes[0].frames[i], &direct = routes[1].frames[i];
+      if (!direct.has(number) || !transferred.has(number) || (number >= 23 && number <= 26) || (number >= 48 && number <= 50))
+        continue;
+      difference += std::pow(transferred.value(number) - direct.value(number), 2);
+      own += std::pow(direct.value(number), 2);
+    }
+  const double ratio = std::sqrt(difference / own);
+  MESSAGE(fmt::format("RMS(transfer - direct) / RMS(direct) over the in-plane FAPs: {:.3f}", ratio));
+  CHECK(ratio < 0.3);
 }
