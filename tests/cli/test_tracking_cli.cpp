@@ -220,3 +220,52 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   fs::remove(out);
   check_command_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
 }
+
+TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and its mouth corners rise") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  // The clip opens at rest and smiles from its 18th frame to near its end (seen frame by frame),
+  // so the smile holds the median shape of its first two seconds. The neutral must come from
+  // the opening rest, and then both routes raise and stretch the mouth corners at the smile.
+  const std::string video = (corpus_dir() / "video" / "single_face.mp4").string();
+  std::vector<FapStream> routes;
+  for (const bool direct : {false, true}) {
+    CAPTURE(direct);
+    const fs::path fap = dir / (direct ? "direct.fap" : "transfer.fap");
+    std::vector<std::string> args{"track2fap", video, "-o", fap.string()};
+    if (direct) args.push_back("--direct");
+    const auto made = run_fapkit(args);
+    REQUIRE_MESSAGE(made.exit_code == 0, made.err);
+    const std::size_t at = made.err.find("neutral: frame ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stoul(made.err.substr(at + 15)) < 17);
+    CHECK(made.err.find("the track opens at rest for ") != std::string::npos);
+    CHECK(made.err.find("line 0") == std::string::npos);  // a video's frames have no lines
+    const FapStream stream = read_fap_file(fap.string());
+    REQUIRE(stream.frames.size() == 72);
+    // FAPs 12/13 raise the inner lip corners, 6/7 stretch them: over the smile's middle.
+    for (const int number : {12, 13, 6, 7}) {
+      double sum = 0;
+      for (std::size_t i = 30; i <= 60; ++i) sum += stream.frames[i].value(number);
+      const double mean = sum / 31;
+      MESSAGE(fmt::format("{}: FAP {} over frames 30-60: {:.0f}", direct ? "direct" : "transfer", number, mean));
+      CHECK(mean > (number >= 12 ? 200 : 50));
+    }
+    routes.push_back(stream);
+  }
+  // Carried onto the default face, the motion stays near the subject's own, encoded in its own
+  // FAPU (0.48 when maps continued to first order beyond their hulls with alignments up to 3x).
+  double difference = 0, own = 0;
+  for (std::size_t i = 0; i < routes[1].frames.size(); ++i)
+    for (int number = 3; number <= fap_count; ++number) {
+      const FapFrame &transferred = routes[0].frames[i], &direct = routes[1].frames[i];
+      if (!direct.has(number) || !transferred.has(number) || (number >= 23 && number <= 26) || (number >= 48 && number <= 50))
+        continue;
+      difference += std::pow(transferred.value(number) - direct.value(number), 2);
+      own += std::pow(direct.value(number), 2);
+    }
+  const double ratio = std::sqrt(difference / own);
+  MESSAGE(fmt::format("RMS(transfer - direct) / RMS(direct) over the in-plane FAPs: {:.3f}", ratio));
+  CHECK(ratio < 0.3);
+}
