@@ -411,7 +411,7 @@ TEST_CASE("bad AU CSVs: exit 1 at file:line:column and no output") {
   }
 }
 
-TEST_CASE("au2fap: a stream that validates strictly; rows without a face hold the last frame, with one warning") {
+TEST_CASE("au2fap: a stream that validates strictly, rows without a face hold the last frame, with one warning") {
   const TempDir dir;
   write_text(dir / "track.csv",
              "frame, timestamp, confidence, success, AU06_r, AU12_r, AU26_r\n"

@@ -136,7 +136,7 @@ TEST_CASE("malformed scripts: exit 1 with file:line:column, no output") {
   CHECK(run_fapkit({"animate", (dir / "s.anim").string()}).exit_code == 2);  // -o is required
 }
 
-TEST_CASE("fapkit animate: a strictly valid stream; FDT paths are relative to the script") {
+TEST_CASE("fapkit animate: a strictly valid stream, FDT paths are relative to the script") {
   const TempDir dir;
   fs::create_directories(dir / "tables");
   Fdt wink;

@@ -167,7 +167,7 @@ TEST_CASE("info on a folder: every readable file described in order, failures co
   CHECK(contains(r.err, "3 files, 1 failed\n"));
 }
 
-TEST_CASE("fap2fdt on a folder: the mean table; one failing stream writes nothing") {
+TEST_CASE("fap2fdt on a folder: the mean table, one failing stream writes nothing") {
   TempDir dir, out;
   const fs::path wave = test_data() / "wave.fap";
   fs::create_directories(dir / "joy");

@@ -60,7 +60,7 @@ TEST_CASE("Table I on the default face is a smile") {
   for (int fap : {14, 16, 17, 23, 24, 25, 26, 27, 28, 48, 49, 50}) CHECK_FALSE(apex.has(fap));
 }
 
-TEST_CASE("fdt2fap animates the smile: neutral, apex, neutral; validate --strict passes") {
+TEST_CASE("fdt2fap animates the smile: neutral, apex, neutral, validate --strict passes") {
   test::TempDir dir;
   auto out = (dir / "smile.fap").string();
   auto result = test::run_fapkit({"fdt2fap", (test::source_dir() / "samples" / "smile.fdt").string(), "-o", out});
@@ -185,7 +185,7 @@ TEST_CASE("the fast path agrees with applying the FAPs to the face and normalisi
   }
 }
 
-TEST_CASE("points no present FAP moves stay out of the fit; a FAP present with 0 counts") {
+TEST_CASE("points no present FAP moves stay out of the fit, a FAP present with 0 counts") {
   FapToFdtConverter converter(default_rig());
   FapFrame jaw;
   jaw.set(3, 300);  // open_jaw moves 2.1 only

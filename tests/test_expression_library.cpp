@@ -136,7 +136,7 @@ TEST_CASE("the shipped specs/expressions/*.fdt are what the build gives") {
   }
 }
 
-TEST_CASE("--library DIR: a folder of .fdt files; a table without a name takes its file's stem") {
+TEST_CASE("--library DIR: a folder of .fdt files, a table without a name takes its file's stem") {
   const TempDir dir;
   Fdt wink;
   wink.region(4).b[5] = -0.05;

@@ -5,7 +5,7 @@
 
 using namespace fapkit;
 
-TEST_CASE("an expression is named after its file's stem; a folder after itself; standard input gives none") {
+TEST_CASE("an expression is named after its file's stem, a folder after itself, standard input gives none") {
   CHECK(expression_from_file("joy.fap") == "joy");
   CHECK(expression_from_file("tables/smile.fdt") == "smile");
   CHECK(expression_from_file("a.b/surprise.table.csv") == "surprise.table");

@@ -79,7 +79,7 @@ TEST_CASE("a rig refuses faces that no FAP value can be measured on") {
   CHECK_THROWS_WITH_AS(FaceRig{flat}, doctest::Contains("MNS0 0"), InvalidArgument);
 }
 
-TEST_CASE("copies of a rig are the same preparation; round trips need one") {
+TEST_CASE("copies of a rig are the same preparation, round trips need one") {
   const FaceRig rig(default_face());
   const FaceRig copy = rig;
   CHECK(copy.same_as(rig));

@@ -116,7 +116,7 @@ TEST_CASE("records out of range, and expressions the library lacks, are errors a
                        doctest::Contains("FAP 2 selects expression 4 (fear), which"), InvalidArgument);
 }
 
-TEST_CASE("fapkit expand: a strictly valid stream; no FAP 2: copied byte for byte; bad records: exit 1, no output") {
+TEST_CASE("fapkit expand: a strictly valid stream, no FAP 2: copied byte for byte, bad records: exit 1, no output") {
   const TempDir dir;
   write_text(dir / "in.fap", stream_text("1 40 6 20 0 0"));
   const auto expanded = run_fapkit({"expand", (dir / "in.fap").string(), "-o", (dir / "out.fap").string()});

@@ -8,7 +8,7 @@
 using namespace fapkit;
 using fapkit::test::mask_line;
 
-TEST_CASE("the compact store gives back every corpus frame exactly; resampling from it, or from the reader, is the same") {
+TEST_CASE("the compact store gives back every corpus frame exactly, resampling from it, or from the reader, is the same") {
   FAPKIT_REQUIRE_CORPUS();
   for (const auto& path : fapkit::test::corpus_files(".fap")) {
     INFO(path.string());

@@ -7,7 +7,7 @@
 using namespace fapkit;
 using fapkit::test::mask_line;
 
-TEST_CASE("the resolver: hold keeps each FAP's last value (0 before any), zero sets it to 0; records stay") {
+TEST_CASE("the resolver: hold keeps each FAP's last value (0 before any), zero sets it to 0, records stay") {
   const FapStream s = read_fap_text(mask_line({1, 3}) + "\n0 3 7 40 1 12\n" + mask_line({4}) + "\n1 -6\n", "s");
   for (UnmaskedPolicy policy : {UnmaskedPolicy::hold, UnmaskedPolicy::zero}) {
     CAPTURE(to_string(policy));

@@ -43,7 +43,7 @@ TEST_CASE("Greta dialect: 69-entry masks, each token followed by a space") {
   CHECK(back.dialect.mask69);
 }
 
-TEST_CASE("FAP 1 / FAP 2 records written as records; Greta leaves them out with a warning") {
+TEST_CASE("FAP 1 / FAP 2 records written as records, Greta leaves them out with a warning") {
   FapStream s;
   FapFrame f;
   f.set(1, 0);
@@ -138,7 +138,7 @@ TEST_CASE("output dialects by name: mpeg4 and greta, nothing else") {
   CHECK_THROWS_AS(parse_enum_or_throw<FapOutputDialect>("xface", "dialect"), InvalidArgument);
 }
 
-TEST_CASE("streaming writer: the header counts what was written; no finish, no file") {
+TEST_CASE("streaming writer: the header counts what was written, no finish, no file") {
   fapkit::test::TempDir dir;
   auto path = (dir / "out.fap").string();
   {

@@ -171,7 +171,7 @@ TEST_CASE("xml, csv and table round trips keep every value") {
   }
 }
 
-TEST_CASE("provenance (version 2) round-trips through XML; tables without it stay version 1") {
+TEST_CASE("provenance (version 2) round-trips through XML, tables without it stay version 1") {
   Fdt table = random_table(2, true);
   CHECK(format_fdt(table, FdtFormat::xml).find(R"(<fdt version="1")") != std::string::npos);
   CHECK_FALSE(has_provenance(table));
@@ -198,7 +198,7 @@ TEST_CASE("provenance (version 2) round-trips through XML; tables without it sta
   CHECK_FALSE(parse_enum<FittedPoints>("sparse").has_value());
 }
 
-TEST_CASE("the reference neutral (version 3) round-trips through XML; versions 1 and 2 read without one") {
+TEST_CASE("the reference neutral (version 3) round-trips through XML, versions 1 and 2 read without one") {
   Fdt table = random_table(2, true);
   table.reference[11] = {{"8.1", {0.0, -1.9}}, {"8.5", {-0.31, -1.97}}, {"ibug68:50", {-0.1, -1.93}}};
   table.reference[0] = {{"4.2", {-0.25, 0.61}}};
@@ -289,7 +289,7 @@ TEST_CASE("mean and sample std of known tables") {
   CHECK_THROWS_WITH_AS(mean_fdt({a, b}), doctest::Contains("different expressions"), InvalidArgument);
 }
 
-TEST_CASE("mean_fdt weighs each table by its subjects and pools their std; points kept when all agree") {
+TEST_CASE("mean_fdt weighs each table by its subjects and pools their std, points kept when all agree") {
   // A 3-subject table (every parameter 1, std 0.5) and a 1-subject table (every parameter 5):
   // 4 subjects, mean (3 x 1 + 5) / 4 = 2; sum of squares (3 - 1) 0.25 + 3 (1 - 2)^2 + (5 - 2)^2 = 12.5.
   Fdt three, one;

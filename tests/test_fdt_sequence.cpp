@@ -98,7 +98,7 @@ TEST_CASE("npy: NPY 1.0 header with the shape, float64 little-endian in C order"
   CHECK_THROWS_AS(FdtSequenceWriter("-", options), InvalidArgument);
 }
 
-TEST_CASE("a writer that is not finished leaves nothing; formats by name") {
+TEST_CASE("a writer that is not finished leaves nothing, formats by name") {
   TempDir dir;
   {
     FdtSequenceWriter writer((dir / "gone.csv").string());

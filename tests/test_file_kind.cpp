@@ -26,7 +26,7 @@ TEST_CASE("the content tells the kind, whatever the extension") {
   CHECK(detect_file_kind("#START\nGROUP 2 14\n", "").name == "face_greta");
 }
 
-TEST_CASE("where the content says nothing, the extension does; otherwise the kind is unknown") {
+TEST_CASE("where the content says nothing, the extension does, otherwise the kind is unknown") {
   CHECK(detect_file_kind("", "empty.fap").name == "fap_stream");
   CHECK(detect_file_kind("garbage\n", "broken.fdt").name == "fdt_xml");
   CHECK(detect_file_kind("1.0\n2.1 0 0 0 0.1\n", "head.fdp").name == "face_visage");
@@ -63,7 +63,7 @@ TEST_CASE("every layer registers its kinds once: named, described, with its exte
   CHECK(&file_kind_named("spreadsheet") == &unknown_file_kind());
 }
 
-TEST_CASE("an extension several kinds claim decides nothing; a family picks its own format by it") {
+TEST_CASE("an extension several kinds claim decides nothing, a family picks its own format by it") {
   CHECK(detect_file_kind("garbage\n", "notes.csv").name == "unknown");  // FDT, face, landmark CSVs
   CHECK(detect_file_kind("garbage\n", "notes.xml").name == "unknown");  // FDT and face XML
   CHECK(detect_file_kind("garbage\n", "PHOTO.JPG").name == "image");
@@ -74,7 +74,7 @@ TEST_CASE("an extension several kinds claim decides nothing; a family picks its 
   CHECK(fdt_format_for_path("T.CSV") == FdtFormat::csv);
 }
 
-TEST_CASE("a file of the wrong kind is named for what it is; the command adds what takes it") {
+TEST_CASE("a file of the wrong kind is named for what it is, the command adds what takes it") {
   const std::string wave = (test::test_data() / "wave.fap").string();
   const std::string smile = (test::source_dir() / "samples" / "smile.fdt").string();
   // The library's message is the same for every caller (Python shows it as it is): no command names.

@@ -153,7 +153,7 @@ TEST_CASE("min_jacobian in a fit: a lip that folds between its rows is damped to
   CHECK(fitter.solve(moved) == damped.map);
 }
 
-TEST_CASE("min_jacobian in a fit: no change where the fit does not fold; points that turn over are unfolded") {
+TEST_CASE("min_jacobian in a fit: no change where the fit does not fold, points that turn over are unfolded") {
   FitOptions options = FitOptions{}.exact();
   options.min_jacobian = 0.25;
   // Points moved by a gentle quadratic map: recovered exactly, undamped.

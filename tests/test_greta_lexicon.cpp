@@ -49,7 +49,7 @@ const std::string expressions_xml = R"(<facelibrary>
 
 }  // namespace
 
-TEST_CASE("Greta's chaining: largest positive, most negative, their sum when both; trunc(value x intensity)") {
+TEST_CASE("Greta's chaining: largest positive, most negative, their sum when both, trunc(value x intensity)") {
   const AuLexicon units = parse_au_lexicon(units_xml, "aulibrary.xml");
   const FaceLexicon lexicon = parse_face_lexicon(expressions_xml, "facelibrary.xml");
   REQUIRE(units.units.size() == 4);
@@ -83,7 +83,7 @@ TEST_CASE("Greta's chaining: largest positive, most negative, their sum when bot
   CHECK(smile.missing_units == std::vector<std::string>{"AU9"});
 }
 
-TEST_CASE("lexicon errors name the file, line and element; elements Greta skips are warned about") {
+TEST_CASE("lexicon errors name the file, line and element, elements Greta skips are warned about") {
   struct Case {
     std::string text, where, message;
   };

@@ -17,7 +17,7 @@ std::size_t entries(const fs::path& dir) {
 }
 }  // namespace
 
-TEST_CASE("a file is written whole through a temporary; abandoned, nothing is left") {
+TEST_CASE("a file is written whole through a temporary, abandoned, nothing is left") {
   TempDir dir;
   write_file_atomic((dir / "a.txt").string(), "hello\n");
   CHECK(read_text(dir / "a.txt") == "hello\n");

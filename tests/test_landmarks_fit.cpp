@@ -175,7 +175,7 @@ TEST_CASE("transfer: the same expression on a face of other proportions gives th
   }
 }
 
-TEST_CASE("a set fitted against itself gives identity maps; bad sets are refused where they are") {
+TEST_CASE("a set fitted against itself gives identity maps, bad sets are refused where they are") {
   const LandmarkLayout& layout = builtin_layout("ibug68");
   LandmarkFrame neutral = ibug68_on(default_face());
   const FrameFdt same = fit_landmark_fdt(neutral, neutral, layout);

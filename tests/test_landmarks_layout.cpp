@@ -117,7 +117,7 @@ TEST_CASE("mediapipe478: 468 or 478 points, iris centres or eye corners as pupil
   CHECK(landmark_pupils(frame, layout)[1].x == (362 + 263) / 2.0);
 }
 
-TEST_CASE("layouts by point count; fp takes the regions' owners") {
+TEST_CASE("layouts by point count, fp takes the regions' owners") {
   CHECK(layout_for_count(68)->name == "ibug68");
   CHECK(layout_for_count(468)->name == "mediapipe478");
   CHECK(layout_for_count(478)->name == "mediapipe478");

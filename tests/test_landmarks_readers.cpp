@@ -105,7 +105,7 @@ TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up
   }
 }
 
-TEST_CASE("feature-point CSVs: a face file is a landmark set; sequences a frame at a time") {
+TEST_CASE("feature-point CSVs: a face file is a landmark set, sequences a frame at a time") {
   const auto sets = parse_landmarks(fp_csv_text(default_face()), "face.csv");
   REQUIRE(sets.size() == 1);
   REQUIRE(sets[0].points.size() == feature_point_count);
@@ -186,7 +186,7 @@ TEST_CASE("OpenFace gaze: eye rotations relative to the head") {
   CHECK(frame.right_eye->pitch == doctest::Approx(-0.05));
 }
 
-TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warning; separators as written") {
+TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warning, separators as written") {
   OpenFaceColumns columns;
   columns.every_block = false;
   OpenFaceRow row;

@@ -169,7 +169,7 @@ TEST_CASE("the track's FAP frames are one pipeline: sets in memory give what tra
     if (frame.has(fap)) CHECK(frame.value(fap) == std::round(frame.value(fap)));
 }
 
-TEST_CASE("the neutral is the rest the track opens with, however short; the rate comes from timestamps") {
+TEST_CASE("the neutral is the rest the track opens with, however short, the rate comes from timestamps") {
   SyntheticTrack track;
   track.table = &table_one();
   track.lead = 0.2;
@@ -183,15 +183,24 @@ TEST_CASE("the neutral is the rest the track opens with, however short; the rate
   CHECK(first.size() == 60);
   const NeutralChoice choice = choose_neutral(first, builtin_layout("ibug68"));
   CHECK(choice.index < 6);
-  CHECK(choice.resting >= 5);
-  CHECK(choice.resting <= 8);  // the onset's first frames move less than the jitter
-  // With a second of rest the neutral is found in it, the rest ending at the onset.
+  // The rest runs into the onset's first frames (within a quarter of the way to the smile), not
+  // past it (15 frames).
+  CHECK(choice.resting >= 6);
+  CHECK(choice.resting <= 6 + 15);
+  // With a second of rest the neutral is found in it.
   track.lead = 1.2;
   const auto resting = frames_of(synthetic_track_csv(track));
   const NeutralChoice rest = choose_neutral(std::span(resting).first(60), builtin_layout("ibug68"));
   CHECK(rest.index < 36);
-  CHECK(rest.resting >= 34);
-  CHECK(rest.resting <= 40);
+  CHECK(rest.resting >= 36);
+  CHECK(rest.resting <= 36 + 15);
+  // A first frame tracked badly (here: a frame of the hold in its place) opens no rest: the
+  // neutral is the one of the first three nearest their median, a frame at rest.
+  std::vector<LandmarkFrame> glitch(resting.begin(), resting.begin() + 60);
+  glitch.front().points = resting[60].points;
+  const NeutralChoice after_glitch = choose_neutral(glitch, builtin_layout("ibug68"));
+  CHECK(after_glitch.resting == 3);
+  CHECK((after_glitch.index == 1 || after_glitch.index == 2));
   // A track at rest throughout is all rest, and its neutral the frame nearest the median of all.
   track.lead = 5;
   const auto still = frames_of(synthetic_track_csv(track));

@@ -78,7 +78,7 @@ TEST_CASE("pair recognition: a motion no table explains is unknown, and no name 
             .verdict() == "sadness");
 }
 
-TEST_CASE("fapkit classify --pair: own neutral deformed by each table; unknown and ties in table and csv") {
+TEST_CASE("fapkit classify --pair: own neutral deformed by each table, unknown and ties in table and csv") {
   const TempDir dir;
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const LandmarkFrame neutral = ibug68_on(default_face());

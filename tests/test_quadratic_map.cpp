@@ -244,7 +244,7 @@ TEST_CASE("the model ladder: 0, 1, 2 points give identity, translation, similari
   }
 }
 
-TEST_CASE("three to five points fit an affine map; collinear ones the nearest quadratic") {
+TEST_CASE("three to five points fit an affine map, collinear ones the nearest quadratic") {
   std::mt19937 random(11);
   QuadraticMap affine;
   affine.a = {0, 0, 0, 1.1, 0.05, 0.02};

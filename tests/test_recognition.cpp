@@ -48,7 +48,7 @@ TEST_CASE("each library table is recognised as itself at any intensity, with tha
   }
 }
 
-TEST_CASE("a FAP frame of a table is recognised from its FAPs alone; the neutral face is neutral") {
+TEST_CASE("a FAP frame of a table is recognised from its FAPs alone, the neutral face is neutral") {
   const FdtToFapConverter to_fap(default_rig());
   const Fdt& surprise = builtin_expression_library().get("surprise");
   FapFrame frame = to_fap.convert(blended(surprise, 0.6));

@@ -54,7 +54,7 @@ TEST_CASE("the 68 landmarks of the default face: one marker each, feature points
   CHECK(text.find("face.pts") != std::string::npos);
 }
 
-TEST_CASE("without labels no label is written; a set whose pupils its layout cannot place is refused") {
+TEST_CASE("without labels no label is written, a set whose pupils its layout cannot place is refused") {
   const LandmarkLayout layout = builtin_layout("ibug68");
   LandmarkFrame set = ibug68_on(default_face());
   CHECK(count_class(parse_xml(render_landmarks_svg(set, layout, {}), "svg"), "label") == 0);

@@ -34,7 +34,7 @@ TEST_CASE("timestamps rounded to milliseconds at 30 fps give 30 exactly") {
   CHECK(rate.note.empty());
 }
 
-TEST_CASE("a rate off a whole number is kept as it is; one dropped frame in twenty does not spoil it") {
+TEST_CASE("a rate off a whole number is kept as it is, one dropped frame in twenty does not spoil it") {
   CHECK(track_rate(stamped(steps_of(1 / 12.5, 40))).fps == doctest::Approx(12.5));
   std::vector<double> dropped = steps_of(0.04, 40);
   for (std::size_t i = 20; i < dropped.size(); ++i) dropped[i] += 0.04;  // one step of 80 ms in 39

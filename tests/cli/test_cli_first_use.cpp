@@ -40,7 +40,7 @@ void write_wave_at(const fs::path& path, int fps) {
 
 }  // namespace
 
-TEST_CASE("render and player need -o like every command that writes a file; nothing appears beside the input") {
+TEST_CASE("render and player need -o like every command that writes a file, nothing appears beside the input") {
   const TempDir dir;
   write_text(dir / "copy.fap", read_text(wave()));
   for (const char* command : {"render", "player"}) {
@@ -158,7 +158,7 @@ TEST_CASE("an output name whose extension says another format is refused, and no
   CHECK(read_text(dir / "m.csv").starts_with("region,"));
 }
 
-TEST_CASE("compare of a 25 fps and a 50 fps stream warns W-FPS-MISMATCH; the same rates do not") {
+TEST_CASE("compare of a 25 fps and a 50 fps stream warns W-FPS-MISMATCH, the same rates do not") {
   const TempDir dir;
   write_wave_at(dir / "fast.fap", 50);
   CommandResult r = run_fapkit({"compare", wave(), (dir / "fast.fap").string()});
@@ -257,7 +257,7 @@ TEST_CASE("the 84-point .pts that portrait writes is read as layout fp without -
   CHECK(contains(unknown.err, "84 (fp)"));
 }
 
-TEST_CASE("no progress bar where stderr is not a terminal; animate -o - streams under an exact frame count") {
+TEST_CASE("no progress bar where stderr is not a terminal, animate -o - streams under an exact frame count") {
   const TempDir dir;
   write_text(dir / "long.anim", "0 joy intensity 0.5 onset 1 hold 100 offset 1\n");
   const CommandResult r = run_fapkit({"animate", (dir / "long.anim").string(), "-o", "-"});
@@ -320,7 +320,7 @@ TEST_CASE("fdt2fap writes a frame at a time: -o - gives the bytes of -o FILE, th
   CHECK(stream.frames == animate_fdt(read_fdt(smile()), default_to_fap(), {.hold = 2}).frames);
 }
 
-TEST_CASE("one error prefix; '1 file given'; fap2fdt names a stream from standard input by its header") {
+TEST_CASE("one error prefix, '1 file given', fap2fdt names a stream from standard input by its header") {
   CommandResult r = run_fapkit({"render", smile(), "-o", "-", "--frame", "0", "--apex"});
   CHECK(r.err.starts_with("fapkit: error: "));
   r = run_fapkit({"render", (source_dir() / "specs/neutral_face.xml").string(), "--field", "-o", "-"});

@@ -280,7 +280,7 @@ TEST_CASE("a file of another kind given as a stream is named for what it is") {
   CHECK(contains(run_fapkit({"validate", smile}).out, "(1 error, 0 warnings)"));
 }
 
-TEST_CASE("validate FOLDER: warnings summarised by code; --verbose lists them per file") {
+TEST_CASE("validate FOLDER: warnings summarised by code, --verbose lists them per file") {
   TempDir dir;
   write_text(dir / "a_crlf.fap", "2.1 x 25 1\r\n" + mask_line({3}) + "\r\n0 5\r\n");
   write_text(dir / "b_crlf.fap", "2.1 x 25 2\r\n" + mask_line({3}) + "\r\n0 -5\r\n" + mask_line({3}) + "\r\n1 -6\r\n");

@@ -107,7 +107,7 @@ TEST_CASE("landmarks2fdt: feature-point files, a sequence's frame, two subjects'
   CHECK((*mean.std_dev)[11][3] > 0);
 }
 
-TEST_CASE("track2fap: the sample track to a strictly valid stream, both routes; the player plays it") {
+TEST_CASE("track2fap: the sample track to a strictly valid stream, both routes, the player plays it") {
   TempDir dir;
   CommandResult r = run_fapkit({"track2fap", sample_track(), "-o", (dir / "smile.fap").string()});
   INFO(r.err);
@@ -162,7 +162,7 @@ TEST_CASE("track2fdt: every frame, the apex, the plateau") {
   }
 }
 
-TEST_CASE("track2fdt takes fap2fdt's frame options; the plateau of standard input in one pass") {
+TEST_CASE("track2fdt takes fap2fdt's frame options, the plateau of standard input in one pass") {
   TempDir dir;
   CommandResult r = run_fapkit({"track2fdt", sample_track(), "--frame", "75", "-o", (dir / "f.fdt").string()});
   INFO(r.err);

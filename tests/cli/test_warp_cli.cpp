@@ -59,7 +59,7 @@ TEST_CASE("portrait: a PNG and its 84 landmarks") {
   }
 }
 
-TEST_CASE("format_pts: what the .pts reader reads back; absent or infinite points refused") {
+TEST_CASE("format_pts: what the .pts reader reads back, absent or infinite points refused") {
   const std::vector<std::optional<Vec2>> points{Vec2{12.5, 7.25}, Vec2{0.1, 1e-3}, Vec2{300, 200.125}};
   const auto sets = parse_landmarks(format_pts(points), "written.pts");
   REQUIRE(sets.size() == 1);
@@ -90,7 +90,7 @@ TEST_CASE("samples/face.png and face.pts are the default face's portrait, as fap
   CHECK(different * 1000 < made.pixels.size());
 }
 
-TEST_CASE("warp: the picture, side by side, an animation; the check on stderr") {
+TEST_CASE("warp: the picture, side by side, an animation, the check on stderr") {
   Sample sample;
   const std::string out = (sample.dir / "smile.png").string();
   const auto result = run_fapkit(sample.warp({"-o", out, "--intensity", "0.8", "--grid"}));

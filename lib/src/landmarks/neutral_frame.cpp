@@ -76,8 +76,10 @@ NeutralChoice choose_neutral(std::span<const LandmarkFrame> candidates, const La
   const double limit = std::max({rest_steps * step, rest_share * farthest, least_rest_distance});
   std::size_t resting = 0;
   while (resting < shapes.size() && rms_distance(shapes[resting], opening) <= limit) ++resting;
-  // The first frames may all be a glitch's neighbours: then the opening shape alone is the rest.
-  const std::span<const Shape> rest = std::span(shapes).first(std::max<std::size_t>(resting, 1));
+  // The first frame itself far from the opening shape (tracked badly): the opening frames are
+  // the rest, and the neutral the one of them nearest their median.
+  const std::span<const Shape> rest =
+      std::span(shapes).first(resting > 0 ? resting : std::min(opening_frames, shapes.size()));
   const Shape median = median_shape(rest, landmarks.size());
   NeutralChoice best{0, INFINITY, rest.size()};
   for (std::size_t c = 0; c < rest.size(); ++c)

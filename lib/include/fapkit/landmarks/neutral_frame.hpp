@@ -22,8 +22,8 @@ struct NeutralChoice {
 // The opening shape is the per-coordinate median of the first three candidates; the rest is the
 // run of candidates from the first that stay near it: within three typical steps (the median
 // distance between consecutive candidates: a tracker's jitter) or a quarter of the distance to
-// the farthest candidate; the neutral is the frame of the rest nearest the rest's median shape
-// (the first of equals). A track at rest throughout gives
+// the farthest candidate (a first candidate already beyond that: the first three); the neutral is
+// the frame of the rest nearest the rest's median shape (the first of equals). A track at rest throughout gives
 // the candidate nearest the median of all. In-plane only: translation, roll and scale do not count.
 // Throws InvalidArgument for no candidates, ParseError for a candidate that does not fit the
 // layout (check_landmarks).
