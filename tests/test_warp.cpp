@@ -160,6 +160,54 @@ TEST_CASE("field: two regions turn into each other across their whole gap, by th
   };
   CHECK(middle_weight(1.1) == 1);
   CHECK(middle_weight(1.3) < 1);
+  // An anchor the table does not know is no bone and no hull corner: the region's weight there is
+  // not its alone.
+  const auto weight_at_second = [](bool known) {
+    return DeformationField({{{0, 0}, 1, ""}, {{0, 0.5}, 1, "", known}}, Fdt{}).weights({0, 0.5})[1];
+  };
+  CHECK(weight_at_second(true) == 1);
+  CHECK(weight_at_second(false) < 0.5);
+}
+
+TEST_CASE("field: a table fitted from FAP streams holds its maps only at the points its fit saw") {
+  // Sadness is fitted from FAP streams: its brow maps, fitted on the brows' three points, only
+  // extrapolate to the hairline's 11.2 and 11.3 that regions 1 and 2 own, carrying them out and
+  // down by about a pupil distance; held there, they folded the temple at intensity 0.69.
+  const ImageFace& face = portrait_face();
+  const Fdt* found = builtin_expression_library().find("sadness");
+  REQUIRE(found != nullptr);
+  const Fdt& sadness = *found;
+  REQUIRE(sadness.points == FittedPoints::fap);
+  const auto anchors = face.anchors(sadness);
+  const auto known = [&](const char* id) {
+    for (const FieldAnchor& a : anchors)
+      if (a.name == id) return a.known;
+    FAIL("no anchor " << id);
+    return false;
+  };
+  CHECK_FALSE(known("11.2"));
+  CHECK_FALSE(known("11.3"));
+  CHECK(known("4.2"));
+  CHECK(known("8.1"));
+  for (const FieldAnchor& a : face.anchors(smile())) CHECK(a.known);  // Table I: fitted on every point
+  const std::size_t hairline = std::size_t(feature_point_index("11.2"));
+  const Vec2 q = face.to_normalised(*face.pixels[hairline]);
+  const DeformationField field(anchors, sadness);
+  const Vec2 extrapolated = transfer_table(sadness, anchor_points(anchors)).regions[0].displacement(q);
+  const double moved_px = norm(*moved_landmarks(face, sadness)[hairline] - *face.pixels[hairline]);
+  MESSAGE(fmt::format("sadness at 11.2: region 1's map {:.3f}, the field {:.3f} normalised ({:.2f} px by "
+                      "moved_landmarks)",
+                      norm(extrapolated), norm(field.displacement(q)), moved_px));
+  CHECK(norm(extrapolated) > 0.8);
+  CHECK(norm(field.displacement(q)) < 0.1);
+  // The landmark moves as the field moves it.
+  CHECK(moved_px == doctest::Approx(norm(face.to_pixel_offset(field.displacement(q)))).epsilon(1e-9));
+  const double before = PixelField(DeformationField(face.anchors(), sadness), face).check().fold_free_scale;
+  const double after = PixelField(field, face).check().fold_free_scale;
+  MESSAGE(fmt::format("sadness on the default portrait: fold-free up to {:.3f} (every anchor held: {:.3f})", after,
+                      before));
+  CHECK(before < 0.75);
+  CHECK(after > 0.95);
 }
 
 TEST_CASE("field: intensity scales the displacement exactly; bad arguments refused") {
@@ -324,7 +372,7 @@ TEST_CASE("fold check on the expression library: each table's largest fold-free 
   std::string report;
   for (const Fdt& table : builtin_expression_library().tables()) {
     CAPTURE(table.expression);
-    const PixelField field(DeformationField(face.anchors(), table), face);
+    const PixelField field(DeformationField(face.anchors(table), table), face);
     const FieldCheck check = field.check();
     // Regions whose own map folds over its landmarks' hull: a fold of the table itself, which
     // any field that follows the table must show. The library keeps its maps from that.
@@ -392,7 +440,7 @@ TEST_CASE("the corpus photograph: each library table's largest fold-free intensi
   std::string report;
   for (const Fdt& table : builtin_expression_library().tables()) {
     CAPTURE(table.expression);
-    const PixelField field(DeformationField(face.anchors(), table), face);
+    const PixelField field(DeformationField(face.anchors(table), table), face);
     const FieldCheck check = field.check();
     report += fmt::format(" {} {:.3f} (at pixel {:.0f}, {:.0f});", table.expression, check.fold_free_scale, check.worst.x,
                           check.worst.y);

@@ -42,9 +42,13 @@ double PointMotion::rms(const std::bitset<feature_point_count>& on) const {
   return count > 0 ? std::sqrt(sum / double(count)) : 0.0;
 }
 
+PointSet known_points(const FaceRig& rig, const Fdt& table) {
+  return table.points == FittedPoints::fap ? fap_carried_points(rig) : owned_points(rig);
+}
+
 PointMotion table_motion(const FaceRig& rig, const Fdt& table) {
   PointMotion motion;
-  motion.known = table.points == FittedPoints::fap ? fap_carried_points(rig) : owned_points(rig);
+  motion.known = known_points(rig, table);
   const RigMotion moved(rig, table);
   for (std::size_t p = 0; p < motion.known.size(); ++p)
     if (motion.known[p]) motion.displacement[p] = moved(int(p));

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/core/error.hpp"
+#include "fapkit/expressions/recognition.hpp"
+#include "fapkit/faces/spec.hpp"
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
@@ -20,6 +23,17 @@ std::vector<FieldAnchor> ImageFace::anchors() const {
   std::vector<FieldAnchor> out;
   for (std::size_t i = 0; i < pixels.size(); ++i)
     if (pixels[i] && regions[i] > 0) out.push_back({to_normalised(*pixels[i]), regions[i], names[i]});
+  return out;
+}
+
+std::vector<FieldAnchor> ImageFace::anchors(const Fdt& table) const {
+  const FaceRig& rig = default_rig();
+  const auto known = known_points(rig, table);
+  std::vector<FieldAnchor> out = anchors();
+  for (FieldAnchor& anchor : out) {
+    const int point = feature_point_index(anchor.name);
+    anchor.known = point < 0 || rig.regions().owner(point) < 1 || known[std::size_t(point)];
+  }
   return out;
 }
 
@@ -63,13 +77,18 @@ ImageFace read_image_face(const std::string& path, int width, int height, const 
 }
 
 std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fdt& table, double intensity) {
-  const std::vector<FieldAnchor> anchors = face.anchors();
+  const std::vector<FieldAnchor> anchors = face.anchors(table);
   const TableTransfer transfer = transfer_table(table, anchor_points(anchors));
+  const DeformationField field(anchors, table, intensity);
   std::vector<std::optional<Vec2>> out = face.pixels;
+  std::size_t anchor = 0;  // anchors() lists the region landmarks in order
   for (std::size_t i = 0; i < out.size(); ++i)
     if (out[i] && face.regions[i] > 0) {
-      const Vec2 d = transfer.regions[std::size_t(face.regions[i] - 1)].displacement(face.to_normalised(*out[i]));
-      *out[i] = *out[i] + face.to_pixel_offset(intensity * d);
+      const Vec2 q = face.to_normalised(*out[i]);
+      const Vec2 d = anchors[anchor++].known
+                         ? intensity * transfer.regions[std::size_t(face.regions[i] - 1)].displacement(q)
+                         : field.displacement(q);
+      *out[i] = *out[i] + face.to_pixel_offset(d);
     }
   return out;
 }

@@ -9,6 +9,7 @@
 #include "fapkit/core/error.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
+#include "fapkit/expressions/recognition.hpp"
 #include "pictures/field_lines.hpp"
 #include "pictures/svg_drawing.hpp"
 #include "core/xml_text.hpp"
@@ -236,9 +237,11 @@ Scene fdt_scene(const FaceRig& rig, const Fdt& table) {
 Scene fdt_field_scene(const FaceRig& rig, const Fdt& table) {
   Scene scene = fdt_scene(rig, table);
   std::vector<FieldAnchor> anchors;
+  const auto known = known_points(rig, table);
   for (int region = 1; region <= region_count; ++region)
     for (int point : rig.owned(region))
-      anchors.push_back({rig.neutral(point), region, feature_point_table()[std::size_t(point)].id});
+      anchors.push_back(
+          {rig.neutral(point), region, feature_point_table()[std::size_t(point)].id, known[std::size_t(point)]});
   scene.field = DeformationField(std::move(anchors), table);
   return scene;
 }

@@ -48,7 +48,7 @@ FaceWarp::FaceWarp(Image image, ImageFace face, const Fdt& table, WarpOptions op
       face_(std::move(face)),
       table_(table),
       options_(options),
-      field_(DeformationField(face_.anchors(), table_, options_.intensity, options_.field), face_, options_.step),
+      field_(DeformationField(face_.anchors(table_), table_, options_.intensity, options_.field), face_, options_.step),
       check_(field_.check()) {
   if (image_.width != face_.width || image_.height != face_.height)
     throw InvalidArgument({}, fmt::format("the face was located in a {}x{} image, not in this {}x{} one", face_.width,
@@ -59,7 +59,7 @@ Image FaceWarp::picture(double fraction) const {
   Image warped = warp_image(image_, fraction == 1 ? field_ : field_.scaled(fraction));
   if (options_.grid)
     warped = draw_field_overlay(
-        warped, face_, DeformationField(face_.anchors(), table_, options_.intensity * fraction, options_.field));
+        warped, face_, DeformationField(face_.anchors(table_), table_, options_.intensity * fraction, options_.field));
   if (!options_.side_by_side) return warped;
   const Image neutral =
       options_.grid ? draw_field_overlay(image_, face_, DeformationField(face_.anchors(), Fdt{}, 1, options_.field)) : image_;

@@ -40,8 +40,10 @@ struct PointMotion {
 // The owned points of the rig that an in-plane FAP moves: the points a FAP stream can carry.
 std::bitset<feature_point_count> fap_carried_points(const FaceRig& rig);
 
-// A table's motion. It knows the owned points of the rig that its fit saw: with points="fap",
-// those an in-plane FAP moves (elsewhere its maps extrapolate); otherwise all of them.
+// The owned points of the rig that a table's fit saw: with points="fap", those an in-plane FAP
+// moves (elsewhere its maps extrapolate); otherwise all of them.
+std::bitset<feature_point_count> known_points(const FaceRig& rig, const Fdt& table);
+// A table's motion. It knows its known_points.
 PointMotion table_motion(const FaceRig& rig, const Fdt& table);
 // A frame's motion, exactly as its in-plane FAPs move the rig's points (no fit): it knows the
 // owned points that a FAP present in the frame moves (observable_points).

@@ -6,12 +6,12 @@
 //   q -> q + d(q),   d(q) = sum_k w_k(q) (M_k(q) - q),   w_0(q) + w_1(q) + ... + w_16(q) = 1
 //
 // a partition of unity between the identity (w_0) and the regions' maps, so there are no seams.
-// Each region's anchors are joined by the minimum spanning tree's segments of at most two reaches
+// Each region's known anchors are joined by the minimum spanning tree's segments of at most two reaches
 // (its bones). Region k's raw weight is phi(r) = (s / r)^1.75 exp(-r^2 / (2 s^2)), r the distance
 // to its nearest bone and s the reach, damped inside other regions' anchor hulls by
 // exp(-depth / (s / 4)), depth the distance to the hull's edge; the identity's raw weight is 1;
-// all are divided by their sum. Near a bone its region's weight tends to 1, so every anchor moves
-// exactly as its region's map moves it and the field agrees with the point path (point_motion);
+// all are divided by their sum. Near a bone its region's weight tends to 1, so every known anchor
+// moves exactly as its region's map moves it and the field agrees with the point path (point_motion);
 // between two regions the maps blend smoothly, the turn midway between their nearest bones and
 // spread over the gap (the power below 2: with the inverse square, neighbours moving against
 // each other by half their gap fold the field); a region's reach stops at its neighbour's
@@ -37,6 +37,11 @@ struct FieldAnchor {
   Vec2 position;     // in the pupil frame
   int region = 0;    // 1..16
   std::string name;  // the point it is, as the table's reference names points (region_transfer.hpp)
+  // Whether the table's fit saw the point. An unknown anchor places its region's map on the
+  // face (the transfer) but does not hold the map there: the map only extrapolates to it (a table
+  // fitted from FAP streams knows only the points FAPs move, not the hairline's 11.2 and 11.3
+  // that regions 1 and 2 own), so it is no bone and no corner of its region's hull.
+  bool known = true;
 };
 
 // The anchors of each region as a transfer's target points ([k - 1] is region k); the views

@@ -33,6 +33,10 @@ struct ImageFace {
   Vec2 to_pixel_offset(Vec2 displacement) const;
   // The landmarks that are in a region, in the pupil frame: what shapes the field.
   std::vector<FieldAnchor> anchors() const;
+  // The same for `table`'s field: the feature points its fit did not see (known_points on the
+  // default rig: a table fitted from FAP streams knows only the points FAPs move) are unknown
+  // anchors, which its maps reach only by extrapolation.
+  std::vector<FieldAnchor> anchors(const Fdt& table) const;
 };
 
 // The set's face in an image (the set as the landmark readers give it: check_landmarks passed).
@@ -48,9 +52,10 @@ ImageFace locate_face(const LandmarkFrame& frame, const LandmarkLayout& layout, 
 ImageFace read_image_face(const std::string& path, int width, int height, const std::optional<std::string>& layout = {},
                           const WarningSink& warnings = {}, const LandmarkDetector& detector = {});
 
-// Where a table moves the face's landmarks, in pixels: each region landmark by its region's
-// motion (region_transfer.hpp, with the face's anchors as the target; scaled by `intensity`), the
-// others not at all. The field moves them the same way.
+// Where a table moves the face's landmarks, in pixels: each region landmark the table knows by
+// its region's motion (region_transfer.hpp, with the face's anchors as the target; scaled by
+// `intensity`), the unknown ones as the field moves them, the others not at all. The field moves
+// them all the same way.
 std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fdt& table, double intensity = 1);
 
 }  // namespace fapkit
