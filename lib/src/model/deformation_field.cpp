@@ -72,19 +72,14 @@ DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& 
 }
 
 void DeformationField::build_skeleton() {
-  for (int region = 1; region <= region_count; ++region) {
-    std::vector<Vec2> points;
-    for (const FieldAnchor& anchor : anchors_)
-      if (anchor.region == region && anchor.known) points.push_back(anchor.position);
-    hulls_[std::size_t(region - 1)] = convex_hull(points);
-  }
-  // Per region, the minimum spanning tree of its known anchors (Prim), as segments; a lone anchor is a
-  // segment of no length.
+  // Per region, the convex hull of its known anchors and their minimum spanning tree (Prim), as
+  // segments; a lone anchor is a segment of no length.
   std::vector<Bone> bones;
   for (int region = 1; region <= region_count; ++region) {
     std::vector<Vec2> points;
     for (const FieldAnchor& anchor : anchors_)
       if (anchor.region == region && anchor.known) points.push_back(anchor.position);
+    hulls_[std::size_t(region - 1)] = convex_hull(points);
     if (points.size() == 1) bones.push_back({points[0], points[0], region});
     if (points.size() < 2) continue;
     std::vector<bool> in(points.size(), false);

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/recognition.hpp"
@@ -79,7 +82,10 @@ ImageFace read_image_face(const std::string& path, int width, int height, const 
 std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fdt& table, double intensity) {
   const std::vector<FieldAnchor> anchors = face.anchors(table);
   const TableTransfer transfer = transfer_table(table, anchor_points(anchors));
-  const DeformationField field(anchors, table, intensity);
+  // Only the unknown anchors need the field (a table fitted on every point has none).
+  std::optional<DeformationField> field;
+  if (std::any_of(anchors.begin(), anchors.end(), [](const FieldAnchor& a) { return !a.known; }))
+    field.emplace(anchors, table, intensity);
   std::vector<std::optional<Vec2>> out = face.pixels;
   std::size_t anchor = 0;  // anchors() lists the region landmarks in order
   for (std::size_t i = 0; i < out.size(); ++i)
@@ -87,7 +93,7 @@ std::vector<std::optional<Vec2>> moved_landmarks(const ImageFace& face, const Fd
       const Vec2 q = face.to_normalised(*out[i]);
       const Vec2 d = anchors[anchor++].known
                          ? intensity * transfer.regions[std::size_t(face.regions[i] - 1)].displacement(q)
-                         : field.displacement(q);
+                         : field->displacement(q);
       *out[i] = *out[i] + face.to_pixel_offset(d);
     }
   return out;
