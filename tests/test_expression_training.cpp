@@ -32,7 +32,7 @@ std::vector<Face> population_faces() {
       try {
         check_landmarks(ibug68_on(face), builtin_layout("ibug68"));
       } catch (const ParseError& e) {
-        MESSAGE("left out of the population: " << e.what());
+        MESSAGE("left out of the population: " << std::string(e.what()));
         continue;
       }
       faces.push_back(std::move(face));
@@ -293,7 +293,7 @@ TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly
   CHECK(discriminant_unexplained(back, pairs[0].layout, tables[0]) == discriminant_unexplained(discriminant, pairs[0].layout, tables[0]));
   for (double worst : discriminant.worst_unexplained) {
     CHECK(worst > 0);
-    CHECK(worst < 1);
+    CHECK(worst <= 1);  // 1: a pair that moves against its label's mean (noise over a faint display)
   }
   // Version 1 held the coefficients as the label's text and no means: read, with no unexplained share.
   std::string numbers;

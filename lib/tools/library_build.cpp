@@ -11,7 +11,10 @@
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/expressions/library.hpp"
+#include "fapkit/model/deformation_field.hpp"
 #include "fapkit/model/fold.hpp"
+#include "fapkit/pictures/pixel_field.hpp"
+#include "fapkit/pictures/portrait.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 
 namespace fapkit {
@@ -182,6 +185,9 @@ Fdt blended(const Fdt& table, double t) {
   return result;
 }
 
+constexpr std::string_view expressions_built_by =
+    "Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.";
+
 constexpr std::string_view derived_licence =
     "A derived numeric table: means and standard deviations of quadratic maps that fapkit fitted to "
     "the sources listed, on its built-in face. It holds no text, code or media of the sources, only "
@@ -200,12 +206,63 @@ FdtSource source_of(SourceKind kind, std::string id, std::string_view label, int
           .detail = {}};
 }
 
+// The least Jacobian determinant of an expression's warp field on the built-in face's portrait.
+// Above library_min_jacobian, which bounds each map alone: other faces place the maps otherwise
+// (a wider mouth, a turned head) and the field there needs room to fold less. 0.4 is the least
+// bound of 0.25, 0.4 and 0.5 at which every table is fold-free at intensity 1 on the built-in
+// face and the corpus photograph (docs/expressions.md).
+constexpr double field_min_jacobian = 0.4;
+
+// The warp field of a table on the built-in face's portrait (model/deformation_field.hpp) blends
+// its regions' maps between their landmarks: where neighbours move against each other (the inner
+// brows drawn together, a lip thinned), the turn from one map to the next can fold skin that no
+// map folds alone. Until the field keeps field_min_jacobian, the regions that weigh most at its
+// least determinant (a tenth or more) are blended toward identity, each round by what would lift
+// the field's Jacobian there to the bound were theirs all its motion (at least a twentieth, at
+// most half), so that each place costs only its own regions' motion. Says which regions kept how
+// much.
+std::string unfold_field(Fdt& table, const ImageFace& portrait) {
+  constexpr int most_rounds = 100;  // 0.95^100 < 0.01: no motion left to fold
+  // Half the warp's lattice density (pixel_field.hpp): a quarter of the cost, and the bound's
+  // margin over a fold covers what the coarser lattice does not see.
+  constexpr double lattice_nodes_per_unit = 16;
+  std::array<double, region_count> kept;
+  kept.fill(1);
+  for (int round = 0; round < most_rounds; ++round) {
+    const DeformationField field(portrait.anchors(table), table);
+    const FieldCheck check = PixelField(field, portrait, portrait.pupils.scale() / lattice_nodes_per_unit).check();
+    if (check.min_jacobian >= field_min_jacobian) break;
+    const Vec2 q = portrait.to_normalised(check.worst);
+    // det(I + t A) = 1 + t tr A + t^2 det A, A the field's derivative at q: the t where it meets the bound.
+    constexpr double h = 1e-4;
+    const Vec2 ax = (0.5 / h) * (field.displacement(q + Vec2{h, 0}) - field.displacement(q - Vec2{h, 0}));
+    const Vec2 ay = (0.5 / h) * (field.displacement(q + Vec2{0, h}) - field.displacement(q - Vec2{0, h}));
+    double t = 0.95;
+    while (t > 0.5 && 1 + t * (ax.x + ay.y) + t * t * (ax.x * ay.y - ay.x * ax.y) < field_min_jacobian) t -= 0.05;
+    const auto weights = field.weights(q);
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (weights[k + 1] >= 0.1) table.regions[k] = table.regions[k].blend(t), kept[k] *= t;
+  }
+  std::string said;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    if (kept[k] < 1)
+      said += fmt::format("; region {} blended to {:.3f} of its motion, so that the warp field on the built-in face's portrait "
+                          "does not fold",
+                          k + 1, kept[k]);
+  return said;
+}
+
 // The library's tables of `names` (in that order) from the samples of each name, as
-// build_library_tables says; `built_by` ends each table's note.
+// build_library_tables says; `built_by` ends each table's note. Tables `for_pictures` (the
+// expressions, not the action units, which au2fap adds up) also keep their warp field from
+// folding on the built-in face (unfold_field).
 std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
-                              std::span<const std::string> names, std::string_view left_out, std::string_view built_by) {
+                              std::span<const std::string> names, std::string_view left_out, std::string_view built_by,
+                              bool for_pictures) {
   const auto carried = fap_carried_points(rig);
   const RegionHulls hulls = region_hulls(rig);
+  const std::optional<ImageFace> portrait =
+      for_pictures ? std::optional(portrait_face(draw_portrait(rig.face(), 192))) : std::nullopt;
   std::vector<Fdt> tables;
   for (const std::string& expression : names) {
     std::vector<const LibrarySample*> members;
@@ -235,10 +292,11 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
       if (members[i]->table.points == FittedPoints::fap) table.points = FittedPoints::fap;
     }
     Fdt mean = mean_fdt(scaled);
-    const std::string unfolded = unfold(mean, hulls);
-    mean.reference = owned_reference(rig);
-    mean = rounded(mean);
     mean.points = table.points;
+    std::string unfolded = unfold(mean, hulls);
+    mean.reference = owned_reference(rig);
+    if (portrait) unfolded += unfold_field(mean, *portrait);
+    mean = rounded(mean);
     mean.sources = std::move(table.sources);
     mean.licence = derived_licence;
     mean.note = fmt::format(
@@ -333,7 +391,15 @@ std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, co
   std::vector<std::string> names;
   for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) names.emplace_back(expression);
   return build_tables(samples, rig, names, left_out,
-                      "Built by scripts/build-expressions; labels and left-out sources: docs/expressions.md.");
+                      expressions_built_by, true);
+}
+
+std::optional<Fdt> build_library_table(std::span<const LibrarySample> samples, const FaceRig& rig,
+                                       const std::string& expression, std::string_view left_out) {
+  std::vector<Fdt> tables = build_tables(samples, rig, std::span(&expression, 1), left_out,
+                                         expressions_built_by, true);
+  if (tables.empty()) return std::nullopt;
+  return std::move(tables.front());
 }
 
 std::vector<LibrarySample> load_action_unit_samples(const LibraryInputs& inputs, const FaceRig& rig,
@@ -387,7 +453,7 @@ std::vector<LibrarySample> load_action_unit_samples(const LibraryInputs& inputs,
 std::vector<Fdt> build_action_unit_tables(std::span<const LibrarySample> samples, const FaceRig& rig) {
   std::vector<std::string> names;
   for (const ActionUnitInfo& unit : library_action_units()) names.push_back(action_unit_code(unit.number));
-  return build_tables(samples, rig, names, {}, "Built by scripts/build-expressions; sources: docs/action-units.md.");
+  return build_tables(samples, rig, names, {}, "Built by scripts/build-expressions; sources: docs/action-units.md.", false);
 }
 
 std::vector<LibraryFile> library_files(std::span<const Fdt> tables) {

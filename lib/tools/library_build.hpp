@@ -9,6 +9,7 @@
 // `fapkit expressions build` and `build-aus`; tests check that the shipped files are what it gives.
 // A build tool of the project (target fapkit_tools), not part of the installed library.
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -55,12 +56,18 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 // blended toward identity so that its RMS motion over the FAP-carried points is the mean of
 // the samples' (every source gets one vote on the shape, the table keeps their typical
 // intensity); then mean_fdt gives the mean and the std (none from a single sample), kept from
-// folding as the samples are, rounded to 6 decimals so that rebuilding gives the same bytes,
-// and the provenance is filled in. Every table carries owned_reference(rig) as its reference
-// neutral (format version 3): on another face each region is placed onto the rig's points and
-// holds its motion beyond their hull (region_transfer.hpp) instead of extrapolating its map.
+// folding as the samples are, its warp field kept from folding on the rig's portrait (the
+// regions that weigh where it would are blended toward identity; docs/expressions.md), rounded
+// to 6 decimals so that rebuilding gives the same bytes, and the provenance is filled in. Every
+// table carries owned_reference(rig) as its reference neutral (format version 3): on another
+// face each region is placed onto the rig's points and holds its motion beyond their hull
+// (region_transfer.hpp) instead of extrapolating its map.
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out = {});
+// build_library_tables' table of one expression (none when it has no sample left): a source
+// left out changes only its own expression's table.
+std::optional<Fdt> build_library_table(std::span<const LibrarySample> samples, const FaceRig& rig,
+                                       const std::string& expression, std::string_view left_out);
 
 // The action-unit library's sources (docs/action-units.md), one per action unit of
 // library_action_units(): a unit Greta's AU lexicon declares is chained alone at full intensity

@@ -65,7 +65,13 @@ RecognitionEvaluation evaluate_recognition(std::span<const LibrarySample> sample
       evaluation.outside.push_back(classified(sample, whole, rig, options));
       continue;
     }
-    const HeldOutResult row = classified(sample, build_library_tables(samples, rig, sample.source.id), rig, options);
+    std::vector<Fdt> without = whole;
+    const auto own = std::find_if(without.begin(), without.end(), [&](const Fdt& t) { return t.expression == sample.expression; });
+    if (std::optional<Fdt> rebuilt = build_library_table(samples, rig, sample.expression, sample.source.id))
+      *own = std::move(*rebuilt);
+    else
+      without.erase(own);
+    const HeldOutResult row = classified(sample, without, rig, options);
     evaluation.confusion[std::size_t(expression_number(row.truth))][std::size_t(std::max(0, expression_number(row.predicted)))]++;
     evaluation.held_out.push_back(row);
   }

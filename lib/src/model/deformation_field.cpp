@@ -26,7 +26,8 @@ constexpr double longest_bone = 2;       // in reaches: a longer span between an
 constexpr double kernel_power = 1.75;
 // Inside another region's hull a region's weight is damped by exp(-depth / damping), depth the
 // distance to that hull's edge and damping this many reaches: a region's reach stops at its
-// neighbour's landmarks (an opening mouth's upper lip stays out of the lower lip).
+// neighbour's landmarks (an opening mouth's upper lip stays out of the lower lip). The identity's
+// weight is damped so inside every hull: the skin between a region's landmarks moves with them.
 constexpr double hull_damping = 0.25;
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
@@ -171,7 +172,7 @@ void DeformationField::visit_weights(Vec2 q, Visit&& visit) const {
   for (std::size_t k = 1; k < w.size(); ++k)
     if (r2[k] <= at2) w[k] = 1, on_skeleton = true;
   if (!on_skeleton) {
-    w[0] = 1;
+    w[0] = std::exp(-total_depth / damping);
     for (std::size_t k = 1; k < w.size(); ++k)
       if (r2[k] <= cut2)
         w[k] = std::pow(s2 / r2[k], 0.5 * kernel_power) * std::exp(-0.5 * r2[k] / s2 - (total_depth - depth[k]) / damping);

@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/landmarks/landmark_frame.hpp"
+#include "fapkit/landmarks/layout.hpp"
 
 namespace fapkit {
 namespace {
@@ -270,6 +272,13 @@ Portrait draw_portrait(const Face& face, int size) {
   for (const auto& point : face.points)
     portrait.landmarks.push_back(point ? std::optional<Vec2>(canvas.to_pixel(frontal(*point))) : std::nullopt);
   return portrait;
+}
+
+ImageFace portrait_face(const Portrait& portrait) {
+  LandmarkFrame frame;
+  frame.where = {"portrait"};
+  for (const auto& p : portrait.landmarks) frame.points.push_back(p ? std::optional<Vec2>(Vec2{p->x, -p->y}) : std::nullopt);
+  return locate_face(frame, feature_point_layout(), portrait.image.width, portrait.image.height);
 }
 
 }  // namespace fapkit

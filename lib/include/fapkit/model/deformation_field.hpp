@@ -9,8 +9,10 @@
 // Each region's known anchors are joined by the minimum spanning tree's segments of at most two reaches
 // (its bones). Region k's raw weight is phi(r) = (s / r)^1.75 exp(-r^2 / (2 s^2)), r the distance
 // to its nearest bone and s the reach, damped inside other regions' anchor hulls by
-// exp(-depth / (s / 4)), depth the distance to the hull's edge; the identity's raw weight is 1;
-// all are divided by their sum. Near a bone its region's weight tends to 1, so every known anchor
+// exp(-depth / (s / 4)), depth the distance to the hull's edge; the identity's raw weight is 1,
+// damped alike inside every region's hull (skin between a region's landmarks is the region's: a
+// lip whose rows move apart is not thinned in its middle by skin no landmark holds); all are
+// divided by their sum. Near a bone its region's weight tends to 1, so every known anchor
 // moves exactly as its region's map moves it and the field agrees with the point path (point_motion);
 // between two regions the maps blend smoothly, the turn midway between their nearest bones and
 // spread over the gap (the power below 2: with the inverse square, neighbours moving against

@@ -10,6 +10,7 @@
 #include "fapkit/core/geometry.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/pictures/image.hpp"
+#include "fapkit/pictures/image_face.hpp"
 
 namespace fapkit {
 
@@ -23,5 +24,7 @@ struct Portrait {
 // Throws InvalidArgument for a size below 64 or above 8192, or when the face lacks a point the
 // drawing is built from (the message lists them).
 Portrait draw_portrait(const Face& face, int size = 512);
+// The portrait's face as a warp sees it: its landmarks in the "fp" layout.
+ImageFace portrait_face(const Portrait& portrait);
 
 }  // namespace fapkit
