@@ -54,7 +54,7 @@ TEST_CASE("leave-one-source-out: the confusion matrix and accuracy that docs/rec
   // that moves them must update docs/recognition.md (scripts/build-expressions).
   CHECK(evaluation.correct(1) == 3);  // joy: all three sources
   CHECK(evaluation.total_correct() == 4);
-  CHECK(per_point.total_correct() == 3);
+  CHECK(per_point.total_correct() == 4);
 
   const fs::path doc = source_dir() / "docs" / "recognition.md";
   const std::string text = read_text(doc);

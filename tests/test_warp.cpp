@@ -167,6 +167,31 @@ TEST_CASE("field: two regions turn into each other across their whole gap, by th
   };
   CHECK(weight_at_second(true) == 1);
   CHECK(weight_at_second(false) < 0.5);
+  // Unless it lies within a quarter reach of the hull of the known ones: there it is held too.
+  const auto weight_off_known_line = [](double gap) {
+    return DeformationField({{{0, 0}, 1, ""}, {{0.4, 0}, 1, ""}, {{0.2, gap}, 1, "", false}}, Fdt{}).weights({0.2, gap})[1];
+  };
+  CHECK(weight_off_known_line(0.1) == 1);
+  CHECK(weight_off_known_line(0.3) < 1);
+}
+
+TEST_CASE("field: the upper lip's outline follows its known points, no zigzag") {
+  // The library's tables are fitted from FAP streams, which do not move the cupid's bow's 8.9
+  // and 8.10 between 8.1 and 8.5 / 8.6. Not held, they stayed behind their neighbours: on the
+  // portrait (384 px) fear's 8.9 went 2.7 px below the mean of 8.6 and 8.1, surprise's 2.8.
+  const ImageFace& face = portrait_face();
+  for (const char* expression : {"fear", "surprise", "disgust", "sadness"}) {
+    CAPTURE(expression);
+    const Fdt* table = builtin_expression_library().find(expression);
+    REQUIRE(table != nullptr);
+    const auto moved = moved_landmarks(face, *table);
+    const auto rise = [&](const char* id) {
+      const std::size_t i = std::size_t(feature_point_index(id));
+      return face.pixels[i]->y - moved[i]->y;
+    };
+    CHECK(std::abs(rise("8.9") - 0.5 * (rise("8.6") + rise("8.1"))) < 1);
+    CHECK(std::abs(rise("8.10") - 0.5 * (rise("8.5") + rise("8.1"))) < 1);
+  }
 }
 
 TEST_CASE("field: inside a region's hull the identity gives way, outside it does not") {

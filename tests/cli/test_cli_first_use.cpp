@@ -352,9 +352,9 @@ TEST_CASE("the README's tour transcript: animate samples/greeting.anim, then cla
   const CommandResult r = run_fapkit({"classify", "--all", "--format", "csv", stream});
   REQUIRE(r.exit_code == 0);
   CHECK(r.out == fmt::format("input,expression,distance,intensity,second,second_distance\n"
-                             "{0}[2..58],surprise,0.0018,0.700,fear,0.6015\n"
-                             "{0}[72..95],anger,0.0138,0.602,joy,0.9571\n"
-                             "{0}[108..141],joy,0.1923,0.576,anger,0.9570\n",
+                             "{0}[2..58],surprise,0.0014,0.700,fear,0.5904\n"
+                             "{0}[72..95],anger,0.0140,0.601,joy,0.9565\n"
+                             "{0}[108..141],joy,0.1907,0.577,anger,0.9565\n",
                              stream));
 }
 

@@ -29,6 +29,9 @@ constexpr double kernel_power = 1.75;
 // neighbour's landmarks (an opening mouth's upper lip stays out of the lower lip). The identity's
 // weight is damped so inside every hull: the skin between a region's landmarks moves with them.
 constexpr double hull_damping = 0.25;
+// In reaches: an anchor the table does not know, this near the hull of those it knows, is held
+// as they are (the damping's distance: where a neighbour's reach stops).
+constexpr double near_known = hull_damping;
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
@@ -73,13 +76,22 @@ DeformationField::DeformationField(std::vector<FieldAnchor> anchors, const Fdt& 
 }
 
 void DeformationField::build_skeleton() {
-  // Per region, the convex hull of its known anchors and their minimum spanning tree (Prim), as
-  // segments; a lone anchor is a segment of no length.
+  // Per region, the convex hull of its held anchors (known, or near those) and their minimum
+  // spanning tree (Prim), as segments; a lone anchor is a segment of no length.
   std::vector<Bone> bones;
   for (int region = 1; region <= region_count; ++region) {
     std::vector<Vec2> points;
     for (const FieldAnchor& anchor : anchors_)
       if (anchor.region == region && anchor.known) points.push_back(anchor.position);
+    // An unknown anchor within a quarter reach of the known ones' hull is held too: there the
+    // map barely extrapolates (the upper lip's 8.9 and 8.10 on its cupid's bow, between the
+    // known 8.1 and 8.5 / 8.6, which left unheld stayed behind them: the outline zigzagged).
+    const std::vector<Vec2> known_hull = convex_hull(points);
+    if (!known_hull.empty())
+      for (const FieldAnchor& anchor : anchors_)
+        if (anchor.region == region && !anchor.known &&
+            norm(anchor.position - nearest_in_hull(known_hull, anchor.position)) <= near_known * options_.reach)
+          points.push_back(anchor.position);
     hulls_[std::size_t(region - 1)] = convex_hull(points);
     if (points.size() == 1) bones.push_back({points[0], points[0], region});
     if (points.size() < 2) continue;

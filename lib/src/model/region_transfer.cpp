@@ -81,31 +81,6 @@ std::optional<Matrix2> similarity_part(const Pairs& pairs) {
   if (!(spread > 0)) return std::nullopt;
   return Matrix2{sr / spread, -si / spread, si / spread, sr / spread};
 }
-
-// The point of the convex polygon (counter-clockwise; 1 or 2 vertices: a point, a segment)
-// nearest to p: p itself inside.
-Vec2 nearest_in_hull(std::span<const Vec2> hull, Vec2 p) {
-  if (hull.size() == 1) return hull[0];
-  // Most points a table is applied to lie in their region's hull: the inside test alone first.
-  if (hull.size() >= 3) {
-    bool inside = cross(hull.back(), hull.front(), p) >= 0;
-    for (std::size_t i = 1; i < hull.size() && inside; ++i) inside = cross(hull[i - 1], hull[i], p) >= 0;
-    if (inside) return p;
-  }
-  double best = std::numeric_limits<double>::infinity();
-  Vec2 nearest = p;
-  const std::size_t edges = hull.size() == 2 ? 1 : hull.size();
-  for (std::size_t i = 0; i < edges; ++i) {
-    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
-    const Vec2 ab = b - a;
-    const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
-    const Vec2 on = a + t * ab;
-    const double d = dot(p - on, p - on);
-    if (d < best) best = d, nearest = on;
-  }
-  return nearest;
-}
-
 }  // namespace
 
 std::string_view to_string(RegionAlignment alignment) {

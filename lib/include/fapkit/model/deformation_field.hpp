@@ -42,7 +42,9 @@ struct FieldAnchor {
   // Whether the table's fit saw the point. An unknown anchor places its region's map on the
   // face (the transfer) but does not hold the map there: the map only extrapolates to it (a table
   // fitted from FAP streams knows only the points FAPs move, not the hairline's 11.2 and 11.3
-  // that regions 1 and 2 own), so it is no bone and no corner of its region's hull.
+  // that regions 1 and 2 own), so it is no bone and no corner of its region's hull, unless it
+  // lies within a quarter reach of the known anchors' hull (the upper lip's 8.9 and 8.10), where
+  // the map barely extrapolates.
   bool known = true;
 };
 

@@ -2,6 +2,8 @@
 // Where a quadratic map folds the plane: the determinant of its Jacobian, and its exact minimum
 // over a convex polygon (a region's hull). A map whose determinant reaches 0 inside its region
 // turns part of that region inside out; no muscle does that.
+#include <algorithm>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -15,6 +17,29 @@ double jacobian_determinant(const QuadraticMap& map, Vec2 point);
 // The convex hull, counter-clockwise (y up), without repeated or collinear vertices: one point
 // for coincident points, two for collinear ones, none for none.
 std::vector<Vec2> convex_hull(std::span<const Vec2> points);
+// The point of such a hull nearest to p: p itself inside (1 or 2 vertices: a point, a segment;
+// p for none). Inline: applying a table tests every point against its region's hull.
+inline Vec2 nearest_in_hull(std::span<const Vec2> hull, Vec2 p) {
+  if (hull.size() == 1) return hull[0];
+  // Most points a table is applied to lie in their region's hull: the inside test alone first.
+  if (hull.size() >= 3) {
+    bool inside = cross(hull.back(), hull.front(), p) >= 0;
+    for (std::size_t i = 1; i < hull.size() && inside; ++i) inside = cross(hull[i - 1], hull[i], p) >= 0;
+    if (inside) return p;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 nearest = p;
+  const std::size_t edges = hull.size() == 2 ? 1 : hull.size();
+  for (std::size_t i = 0; i < edges; ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Vec2 ab = b - a;
+    const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+    const Vec2 on = a + t * ab;
+    const double d = dot(p - on, p - on);
+    if (d < best) best = d, nearest = on;
+  }
+  return nearest;
+}
 
 struct JacobianMinimum {
   double value = 1;  // smallest determinant over the polygon (1 for an empty polygon)
