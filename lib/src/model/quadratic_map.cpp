@@ -178,12 +178,17 @@ void QuadraticMap::apply(std::span<const Vec2> points, std::span<Vec2> out) cons
 }
 
 Vec2 QuadraticMap::displacement(Vec2 point) const {
-  const auto m = monomials(point);
+  // The sums over monomials() term by term, in the same order, without the array: GCC built it
+  // in memory from the point's two halves and read it back in pairs, a store-to-load forwarding
+  // stall that cost more than the arithmetic (half of converting a table to FAPs).
+  const double x = point.x, y = point.y, xx = x * x, xy = x * y, yy = y * y;
   double dx = 0, dy = 0;
-  for (int k = 0; k < 6; ++k) {
-    dx += (a[k] - identity_a[k]) * m[k];
-    dy += (b[k] - identity_b[k]) * m[k];
-  }
+  dx += (a[0] - identity_a[0]) * xx, dy += (b[0] - identity_b[0]) * xx;
+  dx += (a[1] - identity_a[1]) * xy, dy += (b[1] - identity_b[1]) * xy;
+  dx += (a[2] - identity_a[2]) * yy, dy += (b[2] - identity_b[2]) * yy;
+  dx += (a[3] - identity_a[3]) * x, dy += (b[3] - identity_b[3]) * x;
+  dx += (a[4] - identity_a[4]) * y, dy += (b[4] - identity_b[4]) * y;
+  dx += (a[5] - identity_a[5]) * 1.0, dy += (b[5] - identity_b[5]) * 1.0;
   return {dx, dy};
 }
 
