@@ -390,14 +390,12 @@ std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, co
                                       std::string_view left_out) {
   std::vector<std::string> names;
   for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) names.emplace_back(expression);
-  return build_tables(samples, rig, names, left_out,
-                      expressions_built_by, true);
+  return build_tables(samples, rig, names, left_out, expressions_built_by, true);
 }
 
 std::optional<Fdt> build_library_table(std::span<const LibrarySample> samples, const FaceRig& rig,
                                        const std::string& expression, std::string_view left_out) {
-  std::vector<Fdt> tables = build_tables(samples, rig, std::span(&expression, 1), left_out,
-                                         expressions_built_by, true);
+  std::vector<Fdt> tables = build_tables(samples, rig, std::span(&expression, 1), left_out, expressions_built_by, true);
   if (tables.empty()) return std::nullopt;
   return std::move(tables.front());
 }
