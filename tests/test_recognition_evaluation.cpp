@@ -1,6 +1,7 @@
 // Leave-one-source-out recognition over the library's own sources, and the numbers that
 // docs/recognition.md shows.
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include "tools/library_build.hpp"
@@ -22,18 +23,25 @@ const std::vector<LibrarySample>& samples() {
 
 TEST_CASE("a held-out source is in no table it is classified by") {
   FAPKIT_REQUIRE_CORPUS();
+  // The evaluation rebuilds only the held-out source's own expression (a build checks each
+  // table's warp field, so the whole library per source would cost a second each).
   for (const LibrarySample& sample : samples()) {
     if (sample.expression.empty()) continue;
     CAPTURE(sample.source.id);
-    const std::vector<Fdt> tables = build_library_tables(samples(), default_rig(), sample.source.id);
-    for (const Fdt& table : tables)
-      for (const FdtSource& source : table.sources) CHECK(source.id != sample.source.id);
-    // The other expressions' tables are the whole library's.
-    const std::vector<Fdt> whole = build_library_tables(samples(), default_rig());
-    for (const Fdt& table : tables)
-      if (table.expression != sample.expression)
-        CHECK(table == *std::find_if(whole.begin(), whole.end(), [&](const Fdt& t) { return t.expression == table.expression; }));
+    const std::optional<Fdt> own = build_library_table(samples(), default_rig(), sample.expression, sample.source.id);
+    if (!own) continue;  // its expression's only source
+    CHECK(own->expression == sample.expression);
+    for (const FdtSource& source : own->sources) CHECK(source.id != sample.source.id);
   }
+  // That is all a source left out changes: the other expressions' tables are the whole library's.
+  const std::vector<Fdt> whole = build_library_tables(samples(), default_rig());
+  const LibrarySample& first = *std::find_if(samples().begin(), samples().end(),
+                                             [](const LibrarySample& s) { return !s.expression.empty(); });
+  const std::vector<Fdt> without = build_library_tables(samples(), default_rig(), first.source.id);
+  REQUIRE(without.size() + 1 >= whole.size());
+  for (const Fdt& table : without)
+    if (table.expression != first.expression)
+      CHECK(table == *std::find_if(whole.begin(), whole.end(), [&](const Fdt& t) { return t.expression == table.expression; }));
 }
 
 TEST_CASE("leave-one-source-out: the confusion matrix and accuracy that docs/recognition.md shows") {
