@@ -226,10 +226,11 @@ std::string unfold_field(Fdt& table, const ImageFace& portrait) {
   // Half the warp's lattice density (pixel_field.hpp): a quarter of the cost, and the bound's
   // margin over a fold covers what the coarser lattice does not see.
   constexpr double lattice_nodes_per_unit = 16;
+  const std::vector<FieldAnchor> anchors = portrait.anchors(table);  // blending keeps what the table knows
   std::array<double, region_count> kept;
   kept.fill(1);
   for (int round = 0; round < most_rounds; ++round) {
-    const DeformationField field(portrait.anchors(table), table);
+    const DeformationField field(anchors, table);
     const FieldCheck check = PixelField(field, portrait, portrait.pupils.scale() / lattice_nodes_per_unit).check();
     if (check.min_jacobian >= field_min_jacobian) break;
     const Vec2 q = portrait.to_normalised(check.worst);

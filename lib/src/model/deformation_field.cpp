@@ -86,13 +86,15 @@ void DeformationField::build_skeleton() {
     // An unknown anchor within a quarter reach of the known ones' hull is held too: there the
     // map barely extrapolates (the upper lip's 8.9 and 8.10 on its cupid's bow, between the
     // known 8.1 and 8.5 / 8.6, which left unheld stayed behind them: the outline zigzagged).
-    const std::vector<Vec2> known_hull = convex_hull(points);
-    if (!known_hull.empty())
+    std::vector<Vec2>& hull = hulls_[std::size_t(region - 1)];
+    hull = convex_hull(points);
+    const std::size_t known = points.size();
+    if (!hull.empty())
       for (const FieldAnchor& anchor : anchors_)
         if (anchor.region == region && !anchor.known &&
-            norm(anchor.position - nearest_in_hull(known_hull, anchor.position)) <= near_known * options_.reach)
+            norm(anchor.position - nearest_in_hull(hull, anchor.position)) <= near_known * options_.reach)
           points.push_back(anchor.position);
-    hulls_[std::size_t(region - 1)] = convex_hull(points);
+    if (points.size() > known) hull = convex_hull(points);
     if (points.size() == 1) bones.push_back({points[0], points[0], region});
     if (points.size() < 2) continue;
     std::vector<bool> in(points.size(), false);

@@ -87,7 +87,7 @@ class DeformationField {
   void visit_weights(Vec2 q, Visit&& visit) const;
 
   std::vector<Bone> skeleton_;
-  std::array<std::vector<Vec2>, region_count> hulls_;  // each region's anchors' convex hull
+  std::array<std::vector<Vec2>, region_count> hulls_;  // each region's held anchors' convex hull
 
   std::vector<FieldAnchor> anchors_;
   TableTransfer transfer_;
