@@ -53,11 +53,10 @@ std::string_view commands_taking(const FileKind& kind) {
 
 std::string error_text(const std::exception& error) {
   if (const auto* wrong = dynamic_cast<const WrongFileKind*>(&error))
-    return fmt::format("{}: {} take it", error.what(), commands_taking(wrong->kind()));
+    return fmt::format("{}; it is read by {}", error.what(), commands_taking(wrong->kind()));
   if (dynamic_cast<const UnknownLayout*>(&error)) return fmt::format("{}: give --layout FILE", error.what());
   if (dynamic_cast<const MissingShapeModel*>(&error))
-    return fmt::format("{}; or give another with --model FILE (--shape-model FILE where --model is a trained model)",
-                       error.what());
+    return fmt::format("{}; or give another with --shape-model FILE", error.what());
   return error.what();
 }
 

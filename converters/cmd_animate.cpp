@@ -6,7 +6,7 @@
 
 #include "command.hpp"
 #include "counted_stream.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "fapkit/expressions/animation_script.hpp"
 #include "fapkit/streams/fap_writer.hpp"
@@ -25,7 +25,7 @@ struct Options {
 };
 
 int run(const Options& options) {
-  check_fap_output_name(options.output);
+  check_fap_output_path(options.output);
   const AnimationScript script = read_animation_script(options.script);
   const ExpressionLibrary library = expression_library(options.library);
   const FdtToFapConverter converter(options.model.load_rig());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "fapkit/core/csv_field.hpp"
 #include "number_checks.hpp"
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "stream_options.hpp"
@@ -92,9 +93,8 @@ void print_csv(const Row& row) {
   const ExpressionMatch& best = r.ranking.front();
   // A neutral input has distance 0 and intensity 0; its second is the nearest table.
   const ExpressionMatch* second = r.neutral ? &best : r.ranking.size() > 1 ? &r.ranking[1] : nullptr;
-  const std::string input = row.input.find_first_of(",\"") == std::string::npos ? row.input : fmt::format("\"{}\"", row.input);
-  fmt::print("{},{},{:.4f},{:.3f},{},{}\n", input, r.verdict(), r.neutral ? 0.0 : best.distance,
-             r.neutral ? 0.0 : best.intensity, second ? second->expression : "",
+  fmt::print("{},{},{:.4f},{:.3f},{},{}\n", csv_field(row.input), csv_field(r.verdict()), r.neutral ? 0.0 : best.distance,
+             r.neutral ? 0.0 : best.intensity, second ? csv_field(second->expression) : "",
              second ? fmt::format("{:.4f}", second->distance) : "");
 }
 

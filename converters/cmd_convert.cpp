@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -24,7 +24,7 @@ struct ConvertOptions {
 };
 
 int convert(const ConvertOptions& o) {
-  check_fap_output_name(o.output);
+  check_fap_output_path(o.output);
   const ReadOptions read = StreamInputOptions{}.read_options();
   WriteOptions write = o.output_format.write_options();
   write.keep_frame_numbers = o.keep_frame_numbers;

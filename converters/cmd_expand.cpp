@@ -8,7 +8,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "enum_option.hpp"
 #include "stream_options.hpp"
 #include "library_option.hpp"
@@ -38,7 +38,7 @@ void copy_unchanged(const std::string& input, const std::string& output) {
 }
 
 int run(const Options& options) {
-  check_fap_output_name(options.output);
+  check_fap_output_path(options.output);
   const ExpressionLibrary library = expression_library(options.library);
   const FdtToFapConverter converter(options.model.load_rig());
   const Fap2Expander expander(library, converter, options.combine);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/core/io.hpp"
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/library.hpp"
@@ -40,6 +41,7 @@ std::vector<LabelledPair> labelled_pairs(const Options& options) {
 }
 
 int train(const Options& options) {
+  check_output_folder_target(options.output);
   const std::vector<LabelledPair> pairs = labelled_pairs(options);
   const std::vector<Fdt> tables = labelled_pair_tables(pairs, options.landmarks.fit());
   const ExpressionModel model = train_expression_model(pairs, tables, options.output, options.landmarks.fit());
@@ -77,7 +79,7 @@ std::vector<LibrarySample> samples(const Options& options, const FaceRig& rig) {
 }
 
 int write_tables(const Options& options, const std::vector<Fdt>& tables) {
-  std::filesystem::create_directories(options.output);
+  prepare_output_folder(options.output);
   for (const LibraryFile& file : library_files(tables)) {
     write_file_atomic((std::filesystem::path(options.output) / file.name).string(), file.text);
     fmt::print(stderr, "{}/{}\n", options.output, file.name);
@@ -86,11 +88,13 @@ int write_tables(const Options& options, const std::vector<Fdt>& tables) {
 }
 
 int build(const Options& options) {
+  check_output_folder_target(options.output);
   const FaceRig& rig = default_rig();
   return write_tables(options, build_library_tables(samples(options, rig), rig));
 }
 
 int build_aus(const Options& options) {
+  check_output_folder_target(options.output);
   const FaceRig& rig = default_rig();
   return write_tables(options, build_action_unit_tables(load_action_unit_samples({options.corpus, {}}, rig, print_warning), rig));
 }
@@ -148,21 +152,27 @@ Action setup(CLI::App& command) {
                              "Leave-one-source-out recognition over the library's sources, or leave-one-subject-out over "
                              "labelled pairs");
   auto* corpus = add_sources(evaluate_command);
+  corpus->description("The corpus folder holding xface/ and greta/ (the leave-one-source-out evaluation; required "
+                      "without --pairs or --ckplus)");
   add_table_i(evaluate_command);
   const auto [evaluate_pairs_option, evaluate_ckplus] = add_labelled(evaluate_command);
   auto* loso = evaluate_command->add_flag("--leave-one-subject-out", options->leave_one_subject_out,
-                                          "Over --pairs or --ckplus: each subject classified by tables trained on the others");
+                                          "Over --pairs or --ckplus: each subject classified by tables trained on the "
+                                          "others (implied by --pairs and --ckplus)");
   evaluate_command->add_flag("--nearest-table", options->nearest_table,
                              "Name each pair by the nearest table alone, not by the model's discriminant");
   evaluate_command->add_option("--format", options->format, "markdown or json (--leave-one-subject-out)")
       ->capture_default_str()
       ->check(CLI::IsMember({"markdown", "json"}));
   corpus->excludes(loso);
+  corpus->excludes(evaluate_pairs_option);
+  corpus->excludes(evaluate_ckplus);
+  // Labelled pairs are evaluated leave-one-subject-out whether or not the flag says so.
   evaluate_command->callback([=, pairs_option = evaluate_pairs_option, ckplus_option = evaluate_ckplus] {
     const bool labelled = pairs_option->count() + ckplus_option->count() > 0;
     if (loso->count() > 0 && !labelled) throw CLI::RequiredError("--pairs or --ckplus");
-    if (loso->count() == 0 && labelled) throw CLI::RequiredError("--leave-one-subject-out");
-    if (loso->count() == 0 && corpus->count() == 0) throw CLI::RequiredError("CORPUS");
+    if (!labelled && corpus->count() == 0) throw CLI::RequiredError("CORPUS (or --pairs or --ckplus)");
+    options->leave_one_subject_out = labelled;
   });
 
   CLI::App* train_command =

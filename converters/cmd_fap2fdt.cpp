@@ -63,6 +63,7 @@ int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
   const std::vector<std::string> inputs = fap_inputs(options.inputs);
   if (options.all) return convert_all(options, inputs, rig);
+  check_fdt_output_path(options.output);
 
   // One converter per worker thread, made on first use: a converter is not thread-safe.
   std::vector<std::optional<FapToFdtConverter>> converters(batch_workers(options.jobs, inputs.size()));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "enum_option.hpp"
 #include "fapkit/conversion/evaluation.hpp"
@@ -53,6 +54,7 @@ int show(const FdtOptions& options) {
 }
 
 int mean(const FdtOptions& options) {
+  check_fdt_output_path(options.output, options.mean_format);
   std::vector<Fdt> tables;
   for (const std::string& input : options.inputs) tables.push_back(read_fdt(input));
   write_fdt(mean_fdt(tables), options.output, options.mean_format);
@@ -79,6 +81,7 @@ int compare(const FdtOptions& options) {
 }
 
 int apply(const FdtOptions& options) {
+  check_output_folder(options.output);
   const Fdt table = read_fdt(options.file);
   LandmarkInput input;
   input.read.warnings = print_warning;
@@ -89,6 +92,8 @@ int apply(const FdtOptions& options) {
   tracker.model = options.shape_model;
   input.read.detector = face_tracker_detector(tracker);
   const LandmarkFileSet set = read_landmark_set(options.landmarks, input);
+  check_output_path(options.output, landmark_format_extensions(set.format),
+                    fmt::format("the landmark format it read ({})", to_string(set.format)));
   const LandmarkFrame moved = apply_fdt(table, set.frame, set.layout, options.intensity);
   write_file_atomic(options.output, format_landmarks(moved, set.format, {input.read.image_size}));
   return 0;
@@ -133,7 +138,7 @@ Action setup_fdt(CLI::App& command) {
       ->check(number());
   add_layout_option(*apply_command, options->layout);
   add_image_size_option(*apply_command, options->image_size);
-  add_model_option(*apply_command, options->shape_model, "--shape-model");
+  add_model_option(*apply_command, options->shape_model);
 
   return [=]() -> int {
     if (apply_command->parsed()) return apply(*options);

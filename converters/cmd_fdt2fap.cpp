@@ -1,7 +1,7 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
 #include "command.hpp"
 #include "counted_stream.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "model_options.hpp"
@@ -18,7 +18,7 @@ struct Options {
 };
 
 int run(const Options& options) {
-  check_fap_output_name(options.output);
+  check_fap_output_path(options.output);
   const Fdt table = read_fdt(options.input);
   FdtAnimation animation(table, FdtToFapConverter(options.model.load_rig()), options.animation);
   write_counted_stream(animation, options.output, animation.header(), options.output_format.write_options());

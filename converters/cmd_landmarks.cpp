@@ -1,12 +1,16 @@
-// fapkit landmarks IMAGE... [-o OUT] [--all-faces] [--model FILE]: the faces of photographs and
-// their 68 landmarks (dlib). One image gives a .pts file (its largest face); several images, or
-// --all-faces, a CSV "image,face,landmark,x,y" (pixels, faces largest first from 0).
+// fapkit landmarks IMAGE... [-o OUT] [--all-faces] [--shape-model FILE]: the faces of photographs
+// and their 68 landmarks (dlib). One image gives a .pts file (its largest face); several images,
+// --all-faces or an output named .csv, a CSV "image,face,landmark,x,y" (pixels, faces largest
+// first from 0).
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <memory>
 
 #include "command.hpp"
+#include "fapkit/core/csv_field.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/landmarks/pts_writer.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
@@ -23,8 +27,12 @@ struct Options {
 };
 
 int run(const Options& o) {
+  const bool csv = o.images.size() > 1 || o.all_faces || std::filesystem::path(o.output).extension() == ".csv";
+  if (csv)
+    check_output_path(o.output, {".csv"}, "a CSV image,face,landmark,x,y for several images or --all-faces");
+  else
+    check_output_path(o.output, {".pts", ".csv"}, "one image's landmarks as .pts, or as a CSV");
   const FaceDetector detector(o.model);
-  const bool csv = o.images.size() > 1 || o.all_faces;
   std::string out = csv ? "image,face,landmark,x,y\n" : "";
   for (const std::string& path : o.images) {
     const Image image = read_image(path);
@@ -39,7 +47,7 @@ int run(const Options& o) {
         break;
       }
       for (std::size_t i = 0; i < faces[f].points.size(); ++i)
-        out += fmt::format("{},{},{},{},{}\n", path, f, i, faces[f].points[i].x, faces[f].points[i].y);
+        out += fmt::format("{},{},{},{},{}\n", csv_field(path), f, i, faces[f].points[i].x, faces[f].points[i].y);
     }
   }
   write_file_atomic(o.output, out);
@@ -50,10 +58,10 @@ Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   command.add_option("IMAGE", options->images, "Photographs (PNG, JPEG)")->required();
   command.add_option("-o,--output", options->output,
-                     "One image: a .pts file of its largest face; several (or --all-faces): a CSV "
-                     "image,face,landmark,x,y (default: standard output)");
+                     "One image: a .pts file of its largest face; several (or --all-faces, or a name ending .csv): a "
+                     "CSV image,face,landmark,x,y (default: standard output)");
   command.add_flag("--all-faces", options->all_faces, "Every face found, largest first (CSV)");
-  add_model_option(command, options->model);
+  add_model_option(command, options->model, true);
   return [options] { return run(*options); };
 }
 

@@ -27,6 +27,7 @@ int run(const Options& options) {
   if (options.inputs.size() % 2 != 0)
     throw UsageError(fmt::format("the inputs are pairs NEUTRAL EXPRESSIVE; {} file{} given", options.inputs.size(),
                                  options.inputs.size() == 1 ? "" : "s"));
+  check_fdt_output_path(options.output);
   const RegionSet regions = options.regions.empty() ? default_regions() : load_regions(options.regions);
   LandmarkPairOptions pair_options{options.landmarks.input(regions), options.landmarks.fit(), options.frame};
   std::vector<Fdt> tables;

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "stream_options.hpp"
 #include "model_options.hpp"
 #include "fapkit/faces/face.hpp"
@@ -23,7 +23,7 @@ struct PlayerCommandOptions {
 };
 
 int player(const PlayerCommandOptions& o) {
-  check_output_name(o.output, {".html", ".htm"}, "an HTML page");
+  check_output_path(o.output, {".html", ".htm"}, "an HTML page");
   const FaceRig rig = o.model.load_rig();
   FapReader reader(o.input, StreamInputOptions{}.read_options());
   const PlayerTrack track = read_player_track(reader);

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "model_options.hpp"
 #include "fapkit/core/io.hpp"
@@ -31,9 +31,9 @@ std::string landmarks_path(const Options& o) {
 }
 
 int run(const Options& o) {
-  check_output_name(o.output, {".png"}, "a PNG image");
+  check_output_path(o.output, {".png"}, "a PNG image");
   const std::string landmarks = landmarks_path(o);
-  check_output_name(landmarks, {".pts"}, "landmarks as .pts");
+  check_output_path(landmarks, {".pts"}, "landmarks as .pts");
   if (landmarks == "-" && o.output == "-") throw UsageError("the PNG and the landmarks cannot both go to standard output");
   const Portrait portrait = draw_portrait(o.model.load_face(), o.size);
   const std::string pts = format_pts(portrait.landmarks);

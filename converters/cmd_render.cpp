@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
@@ -46,7 +46,7 @@ std::string render_landmarks(const RenderCommandOptions& o, Legend legend) {
 }
 
 int render(const RenderCommandOptions& o) {
-  check_output_name(o.output, {".svg"}, "an SVG picture");
+  check_output_path(o.output, {".svg"}, "an SVG picture");
   const FileKind& kind = o.input == default_face_path ? file_kind_named("face_xml") : detect_file_kind_of(o.input);
   const FileFamily family = kind.family;
   if (o.field && family != FileFamily::fdt) {

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "fapkit/tracking/video_track.hpp"
 #include "landmark_options.hpp"
@@ -21,6 +22,7 @@ struct Options {
 };
 
 int run(Options o) {
+  check_output_path(o.output, {".csv"}, "an OpenFace-compatible CSV track");
   o.tracker.smooth = !o.no_smooth;
   std::unique_ptr<ProgressBar> bar;
   const TrackSummary summary =
@@ -45,7 +47,7 @@ Action setup(CLI::App& command) {
                      "is lost; 1: every frame)")
       ->check(whole_number_from(0));
   command.add_flag("--no-smooth", options->no_smooth, "No temporal smoothing (the One Euro filter) of the landmarks");
-  add_model_option(command, options->tracker.model);
+  add_model_option(command, options->tracker.model, true);
   return [options] { return run(*options); };
 }
 

@@ -4,7 +4,7 @@
 #include <fmt/ranges.h>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
@@ -27,7 +27,7 @@ int run(const Options& o) {
   options.fit = o.landmarks.fit();
   options.route = o.direct ? TrackRoute::direct : TrackRoute::transfer;
   options.name = o.name;
-  check_fap_output_name(o.output);
+  check_fap_output_path(o.output);
   const TrackFapSummary summary = track_to_fap(o.track, o.output, target, options);
   print_track(o.track, summary.track, o.tracking.fps.has_value());
   std::vector<std::string> rigid;

@@ -24,6 +24,7 @@ struct Options {
 };
 
 int run(const Options& o) {
+  if (!o.all) check_fdt_output_path(o.output);
   const RegionSet regions = o.regions.empty() ? default_regions() : load_regions(o.regions);
   TrackFdtOptions options;
   options.source = o.tracking.source(o.landmarks.input(regions));

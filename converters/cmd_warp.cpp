@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "command.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
@@ -69,9 +69,9 @@ void write_clip(const FaceWarp& warp, const Options& o) {
 
 int run(const Options& o) {
   if (o.animate > 0)
-    check_output_name(o.output, {".gif", ".png"}, "a GIF, or numbered PNG images");
+    check_output_path(o.output, {".gif", ".png"}, "a GIF, or numbered PNG images");
   else
-    check_output_name(o.output, {".png"}, "a PNG image");
+    check_output_path(o.output, {".png"}, "a PNG image");
   const Fdt table = read_fdt(o.table);
   Image image = read_image(o.image);
   // Without --landmarks the face tracker finds them in the image.
@@ -118,7 +118,7 @@ Action setup(CLI::App& command) {
   command.add_option("--landmarks", options->landmarks,
                      "The image's landmarks in pixels (.pts, CK+ text, OpenFace CSV, MediaPipe; default: found in "
                      "the image by the face tracker)");
-  add_model_option(command, options->model, "--shape-model");
+  add_model_option(command, options->model);
   command.add_option("-o,--output", options->output,
                      "PNG to write (- = stdout); with --animate, a GIF (OUT.gif) or OUT-000.png, OUT-001.png, ... "
                      "beside it")

@@ -34,8 +34,8 @@ void add_layout_option(CLI::App& command, std::optional<std::string>& layout) {
                                  fmt::join(layout_names(), ", ")));
 }
 
-void add_model_option(CLI::App& command, std::string& model, const std::string& name) {
-  command.add_option(name, model, "For images and videos: dlib's 68-landmark shape predictor model (Debian: libdlib-data)")
+void add_model_option(CLI::App& command, std::string& model, bool also_as_model) {
+  command.add_option(also_as_model ? "--shape-model,--model" : "--shape-model", model, "For images and videos: dlib's 68-landmark shape predictor model (Debian: libdlib-data)")
       ->capture_default_str();
 }
 
@@ -50,7 +50,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
   command.add_flag("--2d", flat, "OpenFace: the 2D image landmarks, not the frontalised 3D ones");
   add_image_size_option(command, image_size);
   regularisation.add_to(command);
-  add_model_option(command, model, "--shape-model");
+  add_model_option(command, model);
 }
 
 LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {

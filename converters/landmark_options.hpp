@@ -20,10 +20,10 @@ void add_layout_option(CLI::App& command, std::optional<std::string>& layout);
 // --image-size WxH (MediaPipe's fractions), and its parse: nullopt when the text is no size.
 void add_image_size_option(CLI::App& command, std::string& image_size);
 std::optional<ImageSize> parse_image_size(const std::string& text);
-// --model (the tracker's own commands: landmarks, track) or --shape-model (the commands that
-// read landmarks among other inputs, where --model may mean something else, as classify's
-// trained model): the shape predictor's model file, for finding landmarks in images.
-void add_model_option(CLI::App& command, std::string& model, const std::string& name = "--model");
+// --shape-model, in every command: the shape predictor's model file, for finding landmarks in
+// images (--model is classify's trained model). The tracker's own commands (landmarks, track)
+// also take it as --model, the name they first had.
+void add_model_option(CLI::App& command, std::string& model, bool also_as_model = false);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;

@@ -200,11 +200,18 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   const auto markdown = run_fapkit({"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out"});
   REQUIRE(markdown.exit_code == 0);
   CHECK(markdown.out.starts_with("### Leave-one-subject-out: "));
-  CHECK(run_fapkit({"expressions", "evaluate", "--pairs", csv.string()}).exit_code == 2);
+  // --pairs implies --leave-one-subject-out (it was refused without it).
+  CHECK(run_fapkit({"expressions", "evaluate", "--pairs", csv.string()}).out == markdown.out);
   CHECK(run_fapkit({"expressions", "evaluate", "--leave-one-subject-out"}).exit_code == 2);
 
+  // Over an older model: its tables that this one lacks go (they were read back with it).
+  fs::create_directory(dir / "model");
+  write_text(dir / "model" / "contempt.fdt", "an older model's table");
+  write_text(dir / "model" / "notes.txt", "not the model's");
   const auto trained = run_fapkit({"expressions", "train", "--pairs", csv.string(), "-o", (dir / "model").string()});
   REQUIRE(trained.exit_code == 0);
+  CHECK_FALSE(fs::exists(dir / "model" / "contempt.fdt"));
+  CHECK(fs::exists(dir / "model" / "notes.txt"));
   CHECK(load_expression_library((dir / "model").string()).tables().size() == 6);
   const ExpressionModel model = load_expression_model((dir / "model").string());
   REQUIRE(model.discriminant.has_value());

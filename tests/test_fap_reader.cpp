@@ -254,6 +254,25 @@ TEST_CASE("numbers follow the one grammar of the readers: a sign once, then digi
   CHECK_THROWS_AS(read("2.1 x +-25 1\n" + mask_line({3}) + "\n0 1\n"), ParseError);
 }
 
+TEST_CASE("plain data lines, read without tokenising, keep that grammar at the edges of 32 bits and of signs") {
+  const std::string head = "2.1 x 25 1\n" + mask_line({3, 4}) + "\n";
+  Read r = read(head + "007 -0 2147483647\n");
+  CHECK(r.stream.frames.at(0).number == 7);
+  CHECK(r.stream.frames.at(0).value(3) == 0);
+  CHECK(r.stream.frames.at(0).value(4) == 2147483647);
+  r = read(head + "0 -2147483648  00000000012\n");
+  CHECK(r.stream.frames.at(0).value(3) == -2147483648.0);
+  CHECK(r.stream.frames.at(0).value(4) == 12);
+  ParseError e = parse_error(head + "0 2147483648 1\n");
+  CHECK(e.message() == "value '2147483648' does not fit a 32-bit integer");
+  e = parse_error(head + "0 --5 1\n");
+  CHECK(e.message() == "expected a number, found '--5'");
+  e = parse_error(head + "0 - 1\n");
+  CHECK(e.message() == "expected a number, found '-'");
+  e = parse_error(head + "-1 5 1\n");
+  CHECK(e.message() == "frame number -1 is negative");
+}
+
 TEST_CASE("streaming: one frame at a time, unmasked FAPs resolved on request") {
   std::istringstream in("2.1 x 25 3\n" + mask_line({3, 4}) + "\n0 10 20\n" + mask_line({3}) + "\n1 11\n" +
                         mask_line({}) + "\n2\n");

@@ -184,7 +184,7 @@ TEST_CASE("fapkit fap2fdt --all: csv that reads back, npy, --decimals") {
   }
   r = run_fapkit({"fap2fdt", stream, "--all", "-o", (dir / "all.fdt").string()});
   CHECK(r.exit_code == 1);
-  CHECK(r.err.find(".fdt is no extension of a table per frame: .csv or .npy") != std::string::npos);
+  CHECK(r.err.find("this command writes a table per frame (.csv or .npy); a .fdt name would say another format") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "all.fdt"));
   r = run_fapkit({"fap2fdt", stream, "--all", "--decimals", "2", "-o", (dir / "d.csv").string()});
   CHECK(r.exit_code == 0);

@@ -2,6 +2,7 @@
 // and its layer order is the one every include of the library keeps.
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -36,10 +37,10 @@ struct IncludeEdge {
 };
 
 // Every include of one layer by another in the library's headers and sources: "fapkit/<layer>/"
-// (public) or "<layer>/" (a source folder's private header).
+// or <fapkit/<layer>/> (public), or "<layer>/" (a source folder's private header).
 std::vector<IncludeEdge> include_edges(const std::vector<std::string>& layers) {
   const fs::path lib = source_dir() / "lib";
-  const std::regex include("#include \"(?:fapkit/)?([a-z_]+)/");
+  const std::regex include("#include [<\"](?:fapkit/)?([a-z_]+)/");
   std::vector<IncludeEdge> edges;
   for (const fs::path& root : {lib / "include" / "fapkit", lib / "src"})
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -92,5 +93,29 @@ TEST_CASE("docs/modules.md lists every public header, and no header that is gone
   for (const std::string& n : named) {
     CAPTURE(n);
     CHECK(headers.count(n) == 1);
+  }
+}
+
+TEST_CASE("every public header has its test file: tests/test_<name>.cpp or the one docs/modules.md names") {
+  const std::string map = file_text(source_dir() / "docs" / "modules.md");
+  std::map<std::string, std::string> tested_in;
+  const std::regex row("\\n\\| `([a-z_]+/[a-z0-9_]+\\.hpp)` \\| `(tests/[a-z0-9_/]+\\.cpp)` \\|");
+  for (auto m = std::sregex_iterator(map.begin(), map.end(), row); m != std::sregex_iterator(); ++m)
+    tested_in[(*m)[1]] = (*m)[2];
+  CHECK(tested_in.size() > 20);  // the scan sees the table
+
+  const fs::path include = source_dir() / "lib" / "include" / "fapkit";
+  for (const auto& entry : fs::recursive_directory_iterator(include)) {
+    if (entry.path().extension() != ".hpp") continue;
+    const std::string header = fs::relative(entry.path(), include).generic_string();
+    CAPTURE(header);
+    const fs::path own = source_dir() / "tests" / ("test_" + entry.path().stem().string() + ".cpp");
+    const auto named = tested_in.find(header);
+    if (named == tested_in.end()) {
+      CHECK(fs::exists(own));
+    } else {
+      CHECK_FALSE(fs::exists(own));  // a header with its own test file is not listed
+      CHECK(fs::exists(source_dir() / named->second));
+    }
   }
 }

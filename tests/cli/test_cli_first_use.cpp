@@ -139,7 +139,7 @@ TEST_CASE("an output name whose extension says another format is refused, and no
       {{"player", wave()}, "x.svg", "writes an HTML page (.html or .htm)"},
       {{"fdt2fap", smile()}, "x.json", "writes a FAP stream (.fap)"},
       {{"convert", wave()}, "x.txt", "writes a FAP stream (.fap)"},
-      {{"fdt", "mean", smile()}, "x.json", ".json is no table format's extension"},
+      {{"fdt", "mean", smile()}, "x.json", "a .json name would say another format"},
       {{"fdt", "mean", smile(), "--format", "csv"}, "x.fdt", "a table written as csv would be named .fdt"},
   };
   for (const Case& c : cases) {
@@ -224,7 +224,7 @@ TEST_CASE("a file of another kind is named for what it is, not parsed as the ask
   const std::vector<Case> cases{
       {{"animate", (dir / "x.fap").string(), "-o", (dir / "o.fap").string()}, "this is a FAP stream, not an animation script"},
       {{"animate", face_png(), "-o", (dir / "o.fap").string()}, "this is an image (PNG or JPEG), not an animation script"},
-      {{"info", (dir / "x.anim").string()}, "this is an animation script, not a FAP stream: fapkit animate take it"},
+      {{"info", (dir / "x.anim").string()}, "this is an animation script, not a FAP stream; it is read by fapkit animate"},
       {{"fdt2fap", face_png(), "-o", (dir / "o.fap").string()}, "this is an image (PNG or JPEG), not an FDT"},
   };
   for (const Case& c : cases) {

@@ -8,8 +8,10 @@ endif()
 
 set(FAPKIT_FUZZ_SANITIZERS address,undefined)
 set(sanitizer_flags -fsanitize=${FAPKIT_FUZZ_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_compile_options(fapkit PRIVATE -fsanitize=fuzzer-no-link ${sanitizer_flags})
-target_link_options(fapkit INTERFACE -fsanitize=${FAPKIT_FUZZ_SANITIZERS})
+foreach(layer IN LISTS FAPKIT_LAYERS)
+  target_compile_options(fapkit_${layer} PRIVATE -fsanitize=fuzzer-no-link ${sanitizer_flags})
+  target_link_options(fapkit_${layer} INTERFACE -fsanitize=${FAPKIT_FUZZ_SANITIZERS})
+endforeach()
 
 file(GLOB FAPKIT_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS FAPKIT_FUZZ_SOURCES)

@@ -6,8 +6,12 @@
 // a finding: another exception escapes (libFuzzer reports it as a crash, doctest as a
 // failure), and so does a broken promise of the API that an accepted input reveals
 // (violated() throws std::logic_error).
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <optional>
 #include <set>
@@ -21,6 +25,9 @@
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/animation_script.hpp"
+#include "fapkit/expressions/au_intensities.hpp"
+#include "fapkit/expressions/expression_discriminant.hpp"
+#include "fapkit/expressions/expression_training.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"
@@ -289,6 +296,63 @@ inline void greta_lexicon(std::string_view input) {
   }
 }
 
+// The readers that take a path, not text: the input goes to a scratch file of this process first.
+inline std::string scratch_file(std::string_view input, std::string_view name) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("fapkit-fuzz-" + std::to_string(::getpid()) + "-" + std::string(name));
+  std::ofstream(path, std::ios::binary).write(input.data(), std::streamsize(input.size()));
+  return path.string();
+}
+
+// Action-unit CSVs (OpenFace's AU columns, py-feat, plain): every row read has intensities in
+// 0..1 and frames that count up by one, and no more units than the library has tables.
+inline void au_csv(std::string_view input) {
+  const std::string path = scratch_file(input, "aus.csv");
+  accepted([&] {
+    AuIntensityReader reader(path, [](const Warning&) {});
+    if (reader.units().size() > library_action_unit_count) violated("more action units than the library has tables");
+    AuIntensityFrame frame;
+    std::optional<long long> previous;
+    for (int row = 0; row < 64 && reader.next(frame); ++row) {
+      for (double value : frame.intensity)
+        if (!(value >= 0 && value <= 1)) violated("an intensity outside 0..1 was accepted");
+      if (previous && frame.number != *previous + 1) violated("frames that do not count up by one were accepted");
+      previous = frame.number;
+    }
+  });
+  std::filesystem::remove(path);
+}
+
+// The pairs CSV of expressions train and evaluate: every row has its four fields, none empty.
+inline void labelled_pairs(std::string_view input) {
+  const std::string path = scratch_file(input, "pairs.csv");
+  accepted([&] {
+    for (const LabelledPairFiles& row : read_labelled_pairs(path))
+      if (row.subject.empty() || row.neutral.empty() || row.expressive.empty() || row.label.empty())
+        violated("a pair with an empty field was accepted");
+  });
+  std::filesystem::remove(path);
+}
+
+// A trained model's discriminant.xml: what parses has one offset, count and coefficient row per
+// label, two coefficients per weighted landmark, and reads back the same from its own text.
+inline void discriminant_xml(std::string_view input) {
+  ExpressionDiscriminant discriminant;
+  if (!accepted([&] { discriminant = parse_discriminant_xml(input, "discriminant.xml"); })) return;
+  const std::size_t labels = discriminant.labels.size();
+  if (discriminant.offsets.size() != labels || discriminant.label_pairs.size() != labels ||
+      discriminant.coefficients.size() != labels)
+    violated("a discriminant's labels, offsets, counts and coefficients disagree in number");
+  for (const std::vector<double>& row : discriminant.coefficients)
+    if (row.size() != 2 * discriminant.landmarks.size()) violated("a coefficient row of the wrong length was accepted");
+  ExpressionDiscriminant again;
+  if (!accepted([&] { again = parse_discriminant_xml(format_discriminant_xml(discriminant), "again.xml"); }))
+    violated("a parsed discriminant's own text does not parse");
+  if (again.labels != discriminant.labels || again.landmarks != discriminant.landmarks ||
+      again.coefficients.size() != discriminant.coefficients.size())
+    violated("a discriminant read back from its text differs");
+}
+
 struct Target {
   std::string_view name;  // also the folder of its reproducers under tests/data/fuzz/
   void (*run)(std::string_view input);
@@ -304,7 +368,8 @@ inline constexpr Target targets[] = {
     {"landmarks_openface", landmarks_openface}, {"landmarks_mediapipe_text", landmarks_mediapipe_text},
     {"landmarks_mediapipe_json", landmarks_mediapipe_json},
     {"animation_script", animation_script}, {"greta_lexicon", greta_lexicon}, {"image", image},
-    {"video", video},
+    {"video", video}, {"au_csv", au_csv}, {"labelled_pairs", labelled_pairs},
+    {"discriminant_xml", discriminant_xml},
 };
 
 inline const Target* find_target(std::string_view name) {

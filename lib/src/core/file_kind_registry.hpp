@@ -1,9 +1,9 @@
 #pragma once
 // How a layer registers its file kinds (fapkit/core/file_kind.hpp): a FileKind and a sniffer that
 // says how strongly the beginning of a file shows the kind. The registry is filled once, on first
-// use, by register_file_kinds (lib/src/file_kinds.cpp), which calls each layer's registration
-// function in turn: an explicit call rather than static initialisers, which a static library
-// would drop from a program that never names their object files.
+// use, by each layer's registration function in turn: explicit calls rather than static
+// initialisers, which a static library would drop from a program that never names their object
+// files.
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -52,17 +52,23 @@ class FileKindRegistry {
   std::vector<Entry> entries_;
 };
 
-// Fills the registry: each layer's registration, in layer order (lib/src/file_kinds.cpp). A layer
-// defines its function beside its parsers; a new format is added there, a new layer here.
-void register_file_kinds(FileKindRegistry& registry);
-void register_model_file_kinds(FileKindRegistry& registry);         // model/fdt.cpp
-void register_fdt_sequence_file_kinds(FileKindRegistry& registry);  // model/fdt_sequence.cpp
-void register_face_file_kinds(FileKindRegistry& registry);       // faces/face_formats.cpp
-void register_stream_file_kinds(FileKindRegistry& registry);     // streams/fap_reader.cpp
-void register_landmark_file_kinds(FileKindRegistry& registry);   // landmarks/landmark_reader.cpp
-void register_script_file_kinds(FileKindRegistry& registry);     // expressions/animation_script.cpp
-void register_image_file_kinds(FileKindRegistry& registry);      // pictures/image.cpp
-void register_video_file_kinds(FileKindRegistry& registry);      // tracking/video_reader.cpp
+// Each layer registers its kinds in one function beside its parsers (a new format is added
+// there). The registry is filled, in layer order, by every such function the program holds
+// (lib/src/file_kinds.cpp): core names them as weak symbols, and each layer's CMake target makes
+// a program that links it keep its function (-Wl,--undefined, fapkit_layer in lib/CMakeLists.txt),
+// so that a program linking only fapkit::streams knows the kinds of streams and the layers below,
+// and the whole library knows every kind. The names are unmangled (extern "C") for that option.
+void register_file_kinds(FileKindRegistry& registry);  // core/file_kinds.cpp
+extern "C" {
+void fapkit_register_model_file_kinds(FileKindRegistry& registry);      // model/fdt.cpp
+void fapkit_register_fdt_sequence_file_kinds(FileKindRegistry& registry);  // model/fdt_sequence.cpp
+void fapkit_register_face_file_kinds(FileKindRegistry& registry);       // faces/face_formats.cpp
+void fapkit_register_stream_file_kinds(FileKindRegistry& registry);     // streams/fap_reader.cpp
+void fapkit_register_landmark_file_kinds(FileKindRegistry& registry);   // landmarks/landmark_reader.cpp
+void fapkit_register_script_file_kinds(FileKindRegistry& registry);     // expressions/animation_script.cpp
+void fapkit_register_image_file_kinds(FileKindRegistry& registry);      // pictures/image.cpp
+void fapkit_register_video_file_kinds(FileKindRegistry& registry);      // tracking/video_reader.cpp
+}
 
 // For sniffers: the first line starts with one of the prefixes (lower case, no blanks).
 Sniffed first_line_starts_with(const FileHead& head, std::initializer_list<std::string_view> prefixes);

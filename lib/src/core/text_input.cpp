@@ -90,6 +90,14 @@ std::optional<Integer> parse_integer(std::string_view text) {
 }
 }  // namespace
 
+bool scan_long(const char*& p, const char* end, long long& value, bool sign) {
+  if (p == end || (*p == '-' ? !sign : static_cast<unsigned char>(*p - '0') > 9)) return false;
+  auto [stop, error] = std::from_chars(p, end, value);
+  if (error != std::errc()) return false;
+  p = stop;
+  return true;
+}
+
 std::optional<int> parse_int(std::string_view text) { return parse_integer<int>(text); }
 std::optional<long long> parse_long(std::string_view text) { return parse_integer<long long>(text); }
 

@@ -39,6 +39,10 @@ std::optional<double> parse_double(std::string_view text);
 // when it does not fit.
 std::optional<int> parse_int(std::string_view text);
 std::optional<long long> parse_long(std::string_view text);
+// The same grammar at the start of [p, end) for readers that scan a line without tokenising it
+// (fap_reader's data lines): the digits, after a '-' where `sign` allows one, become `value` and
+// p moves past them; false, p unmoved, when no digit starts there or the number does not fit.
+bool scan_long(const char*& p, const char* end, long long& value, bool sign);
 
 SourceLocation location_at(std::string_view text, std::size_t offset, const std::string& file);
 

@@ -119,7 +119,7 @@ constexpr FileKind script_kind{"animation_script", FileFamily::script, 0, "an an
 namespace detail {
 
 // A script's lines are free text to any other reader: only its extension names it.
-void register_script_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_script_file_kinds(FileKindRegistry& registry) {
   registry.add(script_kind, [](const FileHead&) { return Sniffed{}; });
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fapkit/conversion/fdt_to_fap.hpp"
+#include "fapkit/core/csv_field.hpp"
 
 namespace fapkit {
 
@@ -198,15 +199,8 @@ void append_au_csv_header(std::string& out, const std::vector<std::string>& unit
 }
 
 void append_au_csv_row(std::string& out, std::string_view input, std::string_view frame, const AuEstimate& estimate) {
-  const bool quote = input.find_first_of(",\"") != std::string_view::npos;
   auto at = std::back_inserter(out);
-  if (quote) {
-    out += '"';
-    for (char c : input) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    out += '"';
-  } else {
-    out += input;
-  }
+  out += csv_field(input);
   out += ',';
   out += frame;
   for (double value : estimate.intensity) fmt::format_to(at, ",{:.3f}", value + 0.0);

@@ -24,6 +24,15 @@ std::vector<std::string> write_expression_model(const ExpressionModel& model, co
     paths.push_back((fs::path(folder) / discriminant_file_name).string());
     write_file_atomic(paths.back(), format_discriminant_xml(*model.discriminant));
   }
+  // An older model's tables and discriminant that this one does not have would be read back
+  // with it: they go.
+  std::set<fs::path> written;
+  for (const std::string& path : paths) written.insert(fs::path(path).filename());
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const fs::path& file = entry.path();
+    const bool model_file = file.extension() == ".fdt" || file.filename() == discriminant_file_name;
+    if (model_file && entry.is_regular_file() && !written.count(file.filename())) fs::remove(file);
+  }
   return paths;
 }
 

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "fapkit/core/io.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
@@ -216,7 +217,7 @@ ExpressionLibrary train_expression_library(std::span<const LabelledPair> pairs, 
 }
 
 std::vector<std::string> write_expression_library(const ExpressionLibrary& library, const std::string& folder) {
-  fs::create_directories(folder);
+  prepare_output_folder(folder);
   std::set<std::string> taken;
   std::vector<std::string> paths;
   for (const Fdt& table : library.tables()) {

@@ -405,7 +405,7 @@ namespace detail {
 constexpr std::string_view csv_extensions[] = {".csv"};
 const FileKind face_csv_kind{"face_csv", FileFamily::face, 0, "a face (CSV)", csv_extensions};
 
-void register_face_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_face_file_kinds(FileKindRegistry& registry) {
   registry.add(face_xml_kind, [](const FileHead& head) { return xml_root_is(head, "face"); });
   registry.add(face_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"fp,"}); });
   // Greta's #START marks the point list wherever it stands.

@@ -59,7 +59,7 @@ detail::Sniffed sniff_xy(const detail::FileHead& head) {
 
 namespace detail {
 
-void register_landmark_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_landmark_file_kinds(FileKindRegistry& registry) {
   registry.add(pts_kind, [](const FileHead& head) {
     if (head.header == "{") return Sniffed{Evidence::first_line, 1};  // a .pts file without header lines
     return first_line_starts_with(head, {"version:", "n_points:", "npoints:"});  // npoints: OpenFace's

@@ -86,4 +86,20 @@ std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, 
   throw InvalidArgument({}, "unknown landmark format");
 }
 
+std::span<const std::string_view> landmark_format_extensions(LandmarkFormat format) {
+  static constexpr std::string_view pts[] = {".pts"}, csv[] = {".csv"}, txt[] = {".txt"}, json[] = {".json"},
+                                    protobuf_text[] = {".pbtxt", ".txt"};
+  switch (format) {
+    case LandmarkFormat::pts:
+    case LandmarkFormat::detected: return pts;
+    case LandmarkFormat::fp_csv:
+    case LandmarkFormat::fp_sequence:
+    case LandmarkFormat::openface: return csv;
+    case LandmarkFormat::xy: return txt;
+    case LandmarkFormat::mediapipe_text: return protobuf_text;
+    case LandmarkFormat::mediapipe_json: return json;
+  }
+  return pts;
+}
+
 }  // namespace fapkit

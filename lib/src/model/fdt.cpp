@@ -8,6 +8,7 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "model/fdt_formats.hpp"
 #include "core/text_input.hpp"
 #include "core/file_kind_registry.hpp"
@@ -143,7 +144,7 @@ std::optional<FdtFormat> fdt_format_for_path(std::string_view path) {
 
 namespace detail {
 
-void register_model_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_model_file_kinds(FileKindRegistry& registry) {
   registry.add(fdt_xml_kind, [](const FileHead& head) { return xml_root_is(head, "fdt"); });
   registry.add(fdt_csv_kind, [](const FileHead& head) { return first_line_starts_with(head, {"region,"}); });
   registry.add(fdt_table_kind, [](const FileHead& head) { return first_line_starts_with(head, {"expression:", "subjects:"}); });
@@ -190,17 +191,19 @@ std::string format_fdt(const Fdt& table, FdtFormat format, int decimals) {
   return format_fdt(shown, format);
 }
 
-void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format) {
+void check_fdt_output_path(const std::string& path, std::optional<FdtFormat> format) {
   const std::optional<FdtFormat> named = fdt_format_for_path(path);
   const std::string extension = std::filesystem::path(path).extension().string();
-  if (!named && path != "-" && !extension.empty())
-    throw InvalidArgument({path}, fmt::format("{} is no table format's extension: .fdt or .xml (XML), .csv (CSV), "
-                                              ".txt (the text table)",
-                                              extension));
+  if (!named) check_output_path(path, {".fdt", ".xml", ".csv", ".txt"}, "a table (XML, CSV or the text table)");
   if (format && named && *format != *named)
     throw InvalidArgument({path}, fmt::format("a table written as {} would be named {}, which is read as {}",
                                               to_string(*format), extension, to_string(*named)));
-  const FdtFormat chosen = format.value_or(named.value_or(FdtFormat::xml));
+  check_output_folder(path);
+}
+
+void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format) {
+  check_fdt_output_path(path, format);
+  const FdtFormat chosen = format.value_or(fdt_format_for_path(path).value_or(FdtFormat::xml));
   write_file_atomic(path, format_fdt(table, chosen));
 }
 

@@ -14,6 +14,7 @@
 #include "core/text_input.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/core/output_path.hpp"
 
 namespace fapkit {
 namespace {
@@ -57,8 +58,8 @@ void append_double_le(std::string& out, double value) {
 FdtSequenceFormat fdt_sequence_format_for_path(std::string_view path) {
   const std::string extension = std::filesystem::path(path).extension().string();
   if (extension == ".npy") return FdtSequenceFormat::npy;
-  if (extension == ".csv" || extension.empty() || path == "-") return FdtSequenceFormat::csv;
-  throw InvalidArgument({std::string(path)}, fmt::format("{} is no extension of a table per frame: .csv or .npy", extension));
+  check_output_path(std::string(path), {".csv", ".npy"}, "a table per frame");
+  return FdtSequenceFormat::csv;
 }
 
 FdtSequenceFormatter::FdtSequenceFormatter(FdtSequenceOptions options) : options_(options) {
@@ -101,6 +102,7 @@ struct FdtSequenceWriter::Impl {
       throw InvalidArgument({path}, fmt::format("{} frames would be named {}, the other format's extension",
                                                 to_string(options.format),
                                                 std::filesystem::path(path).extension().string()));
+    check_output_folder(path);
     out = std::make_unique<AtomicOutput>(std::move(path));
     block.reserve(block_size + 8192);
     block = options.format == FdtSequenceFormat::csv ? csv_header() : npy_header(0);
@@ -232,7 +234,7 @@ constexpr FileKind fdt_frames_kind{"fdt_frames_csv", FileFamily::fdt_frames, int
 
 namespace detail {
 
-void register_fdt_sequence_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_fdt_sequence_file_kinds(FileKindRegistry& registry) {
   registry.add(fdt_frames_kind, [](const FileHead& head) { return first_line_starts_with(head, {"frame,region,"}); });
 }
 

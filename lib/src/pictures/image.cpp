@@ -186,7 +186,7 @@ void write_png(const Image& image, const std::string& path) { write_file_atomic(
 
 namespace detail {
 
-void register_image_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_image_file_kinds(FileKindRegistry& registry) {
   registry.add(image_kind, [](const FileHead& head) {
     return std::max(signature_at(head, 0, png_signature), signature_at(head, 0, jpeg_signature),
                     [](const Sniffed& a, const Sniffed& b) { return a.evidence < b.evidence; });

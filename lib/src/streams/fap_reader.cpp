@@ -330,13 +330,8 @@ struct FapReader::Impl {
   bool parse_plain_data(FapFrame& frame) const {
     const char* p = line.data();
     const char* const end = p + line.size();
-    auto digit = [](char c) { return static_cast<unsigned char>(c - '0') <= 9; };
-    if (p == end || !digit(*p)) return false;
     long long number = 0;
-    for (int digits = 0; p != end && digit(*p); ++p) {
-      if (++digits > 18) return false;
-      number = number * 10 + (*p - '0');
-    }
+    if (!detail::scan_long(p, end, number, false)) return false;
     frame.values.fill(0);
     // The 69th slot's value, when set, is read and dropped.
     const int values = masked_faps + (mask.test(greta_mask_length) ? 1 : 0);
@@ -344,16 +339,8 @@ struct FapReader::Impl {
       if (p == end || *p != ' ') return false;
       do ++p;
       while (p != end && *p == ' ');
-      const bool negative = p != end && *p == '-';
-      p += negative;
-      if (p == end || !digit(*p)) return false;
       long long value = 0;
-      for (int digits = 0; p != end && digit(*p); ++p) {
-        if (++digits > 10) return false;
-        value = value * 10 + (*p - '0');
-      }
-      value = negative ? -value : value;
-      if (value < int32_min || value > int32_max) return false;
+      if (!detail::scan_long(p, end, value, true) || value < int32_min || value > int32_max) return false;
       if (i < masked_faps) frame.values[masked[static_cast<std::size_t>(i)]] = static_cast<double>(value);
     }
     while (p != end && *p == ' ') ++p;
@@ -630,7 +617,7 @@ detail::Sniffed sniff_stream(const detail::FileHead& head) {
 
 namespace detail {
 
-void register_stream_file_kinds(FileKindRegistry& registry) { registry.add(stream_kind, sniff_stream); }
+extern "C" void fapkit_register_stream_file_kinds(FileKindRegistry& registry) { registry.add(stream_kind, sniff_stream); }
 
 }  // namespace detail
 

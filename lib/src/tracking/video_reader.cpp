@@ -279,7 +279,7 @@ constexpr Signature video_signatures[] = {
 
 namespace detail {
 
-void register_video_file_kinds(FileKindRegistry& registry) {
+extern "C" void fapkit_register_video_file_kinds(FileKindRegistry& registry) {
   registry.add(video_kind, [](const FileHead& head) {
     for (const Signature& signature : video_signatures)
       if (const Sniffed found = signature_at(head, signature.offset, signature.bytes); found.evidence != Evidence::none)

@@ -3,7 +3,9 @@
 // file can be written back in the file's own format (fapkit fdt apply). Read back, the text
 // gives the same set (numbers in their shortest exact form).
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
@@ -25,5 +27,10 @@ struct LandmarkWriteOptions {
 // InvalidArgument when a format that holds every point (all but the fp ones) meets an absent
 // point, or a point is not finite.
 std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, const LandmarkWriteOptions& options = {});
+
+// The file name extensions that say `format` (".pts"; ".csv" for the CSV formats; ".txt" for
+// CK+ lines; ".pbtxt" or ".txt" for MediaPipe's text; ".json"), for the output-name check of a command that writes
+// a set in the format it read.
+std::span<const std::string_view> landmark_format_extensions(LandmarkFormat format);
 
 }  // namespace fapkit

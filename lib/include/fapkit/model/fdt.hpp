@@ -111,6 +111,9 @@ std::string format_fdt(const Fdt& table, FdtFormat format, int decimals);
 // that names no table format (x.json) or another format than the one asked for (format csv,
 // x.fdt): a file holds what its name says.
 void write_fdt(const Fdt& table, const std::string& path, std::optional<FdtFormat> format = {});
+// What write_fdt would refuse of `path` (and `format`), and a folder that does not exist
+// (core/output_path.hpp): the commands call it before any work.
+void check_fdt_output_path(const std::string& path, std::optional<FdtFormat> format = {});
 
 // True when the table carries provenance, which needs format version 2.
 bool has_provenance(const Fdt& table);
