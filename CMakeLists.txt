@@ -33,7 +33,7 @@ include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 
 # The library's layers, in the order in which each may use the ones before it (docs/modules.md).
-set(FAPKIT_LAYERS core model faces streams conversion landmarks expressions pictures tracking)
+set(FAPKIT_LAYERS core model faces streams conversion landmarks expressions pictures tracking operations)
 add_subdirectory(lib)
 if(FAPKIT_BUILD_CLI)
   add_subdirectory(converters)

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/operations/warp_image.hpp"
 #include "fapkit/tracking/face_detector.hpp"
 
 namespace fapkit::cli {
@@ -55,6 +56,7 @@ std::string error_text(const std::exception& error) {
   if (const auto* wrong = dynamic_cast<const WrongFileKind*>(&error))
     return fmt::format("{}; it is read by {}", error.what(), commands_taking(wrong->kind()));
   if (dynamic_cast<const UnknownLayout*>(&error)) return fmt::format("{}: give --layout FILE", error.what());
+  if (dynamic_cast<const FoldRefused*>(&error)) return fmt::format("{}: lower --intensity, or --allow-folds", error.what());
   if (dynamic_cast<const MissingShapeModel*>(&error))
     return fmt::format("{}; or give another with --shape-model FILE", error.what());
   return error.what();

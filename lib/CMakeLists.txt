@@ -76,7 +76,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/face_detect
 
 add_library(fapkit INTERFACE)
 add_library(fapkit::fapkit ALIAS fapkit)
-target_link_libraries(fapkit INTERFACE fapkit_tracking)
+target_link_libraries(fapkit INTERFACE fapkit_operations)
 
 # The project's build tools for the shipped libraries (lib/tools: how specs/expressions and
 # specs/aus are made, the library's leave-one-source-out evaluation), for `fapkit expressions
@@ -92,13 +92,13 @@ include(CMakePackageConfigHelpers)
 # Two export sets: the layers without the tracker, and the tracker with fapkit::fapkit, so that
 # fapkitConfig.cmake looks for dlib and FFmpeg only where the tracking component is asked for.
 set(untracked_layers ${FAPKIT_LAYERS})
-list(REMOVE_ITEM untracked_layers tracking)
+list(REMOVE_ITEM untracked_layers tracking operations)
 list(TRANSFORM untracked_layers PREPEND fapkit_ OUTPUT_VARIABLE untracked_targets)
 install(TARGETS ${untracked_targets} EXPORT fapkitTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS fapkit_tracking fapkit EXPORT fapkitTrackingTargets
+install(TARGETS fapkit_tracking fapkit_operations fapkit EXPORT fapkitTrackingTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -56,10 +56,10 @@ std::vector<IncludeEdge> include_edges(const std::vector<std::string>& layers) {
 
 }  // namespace
 
-TEST_CASE("the map's layer order is core, model, faces, streams, ... and every include keeps it") {
+TEST_CASE("the map's layer order is core, model, faces, streams, ..., operations and every include keeps it") {
   const std::vector<std::string> layers = documented_layers(file_text(source_dir() / "docs" / "modules.md"));
   CHECK(layers == std::vector<std::string>{"core", "model", "faces", "streams", "conversion", "landmarks",
-                                           "expressions", "pictures", "tracking"});
+                                           "expressions", "pictures", "tracking", "operations"});
   std::set<std::string> folders;
   for (const auto& entry : fs::directory_iterator(source_dir() / "lib" / "include" / "fapkit")) folders.insert(entry.path().filename());
   CHECK(folders == std::set<std::string>(layers.begin(), layers.end()));

@@ -729,16 +729,23 @@ def write_png(path: PathLike, image) -> None:
 
 
 def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6,
-         grid: bool = False, side_by_side: bool = False, allow_folds: bool = False) -> Tuple[np.ndarray, dict]:
+         grid: bool = False, side_by_side: bool = False, allow_folds: bool = False,
+         shape_model: Optional[PathLike] = None) -> Tuple[np.ndarray, dict]:
     """A face image deformed by a table through its dense field, as ``fapkit warp``.
 
     image: a (height, width[, channels]) uint8 array or a PNG/JPEG path; landmarks: (n, 2) pixel
-    positions (x right, y down; any layout of the landmark path, by default from n) or a landmark
-    file (.pts, CK+, OpenFace, MediaPipe); table: an :class:`Fdt`, a (16, 12) array or a path.
+    positions (x right, y down; any layout of the landmark path, by default from n), a landmark
+    file (.pts, CK+, OpenFace, MediaPipe), or None for an image path: the face tracker finds them
+    (dlib's ``shape_model``); table: an :class:`Fdt`, a (16, 12) array or a path.
     Returns the picture (the input's size; twice as wide with ``side_by_side``) and the fold
     check: min_jacobian, worst (x, y), fold_free_intensity, max_displacement (pixels), folds and
     fold_refusal (why a field that folds is refused, as ``fapkit warp`` says it; empty otherwise).
-    A field that folds the image raises InvalidArgument unless ``allow_folds``."""
+    A field that folds the image raises InvalidArgument unless ``allow_folds`` (then warning
+    W-WARP-FOLD), by the library's one rule (operations/warp_image.hpp)."""
+    if landmarks is None:
+        if not isinstance(image, (str, os.PathLike)):
+            raise InvalidArgument("landmarks=None finds them in the image: give the image as a path")
+        landmarks = image
     pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
     table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
     parameters = _parameters(table)
@@ -747,12 +754,21 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     else:
         points, landmark_file = np.asarray(landmarks, dtype=np.float64), None
     picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side,
-                                   _reference(table))
-    if check["folds"] and not allow_folds:
-        raise InvalidArgument(check["fold_refusal"] + ": lower intensity, or allow_folds=True")
+                                   _reference(table), allow_folds, _model(shape_model))
     if pixels.ndim == 2 and picture.shape[2] == 1:
         picture = picture[:, :, 0]
     return picture, check
+
+
+def warp_file(image: PathLike, table: PathLike, output: PathLike, landmarks: Optional[PathLike] = None,
+              layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6, grid: bool = False,
+              side_by_side: bool = False, animate: int = 0, fps: Optional[float] = None, allow_folds: bool = False,
+              shape_model: Optional[PathLike] = None) -> str:
+    """``fapkit warp`` itself: the picture (or with ``animate`` N, a looping GIF or numbered PNGs)
+    written to ``output``, whole or not at all; returns the fold check's line the command prints."""
+    return _fapkit._warp_image_file(_path(image), "" if landmarks is None else _path(landmarks), _path(table),
+                                    _path(output), layout, intensity, reach, grid, side_by_side, animate, fps,
+                                    allow_folds, _model(shape_model))
 
 
 def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default", field: bool = False,

@@ -9,6 +9,7 @@
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/player.hpp"
 #include "fapkit/pictures/render.hpp"
+#include "fapkit/operations/warp_image.hpp"
 #include "fapkit/pictures/warp.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
@@ -53,7 +54,7 @@ LandmarkFrame pixel_frame(const ValueArray& points) {
 py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmarks,
                const std::optional<std::string>& landmark_file, const std::optional<std::string>& layout,
                const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side,
-               const ReferenceList& reference) {
+               const ReferenceList& reference, bool allow_folds, const std::string& shape_model) {
   Image image = image_from_python(pixels);
   const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
   Warnings warnings;
@@ -62,7 +63,13 @@ py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmar
   {
     py::gil_scoped_release released;
     const auto located = [&] {
-      if (landmark_file) return read_image_face(*landmark_file, image.width, image.height, layout, warnings.sink());
+      if (landmark_file) {
+        // An image as its own landmark file: the face tracker finds them, as `fapkit warp` does.
+        FaceTrackerOptions tracker;
+        tracker.model = shape_model;
+        return read_image_face(*landmark_file, image.width, image.height, layout, warnings.sink(),
+                               face_tracker_detector(tracker));
+      }
       const LandmarkFrame frame = pixel_frame(*landmarks);
       const LandmarkLayout chosen = resolve_layout(layout, LandmarkFormat::xy, frame);
       check_landmarks(frame, chosen);
@@ -76,6 +83,11 @@ py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmar
     options.side_by_side = side_by_side;
     const FaceWarp prepared(std::move(image), std::move(face), table, options);
     check = prepared.check();
+    try {
+      check_warp_folds(check, intensity, allow_folds, {}, warnings.sink());
+    } catch (const FoldRefused& refused) {
+      throw FoldRefused(refused.where(), refused.message() + ": lower intensity, or allow_folds=True");
+    }
     picture = prepared.picture();
   }
   warnings.emit();
@@ -128,7 +140,30 @@ void bind_pictures(py::module_& module) {
   module.def("_detect_landmarks", &detect_landmarks, py::arg("image"), py::arg("all_faces"), py::arg("model"));
   module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
              py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"),
-             py::arg("reference") = py::none());
+             py::arg("reference") = py::none(), py::arg("allow_folds") = false,
+             py::arg("shape_model") = std::string(default_shape_model));
+  module.def(
+      "_warp_image_file",
+      [](const std::string& image, const std::string& landmarks, const std::string& table, const std::string& output,
+         const std::optional<std::string>& layout, double intensity, double reach, bool grid, bool side_by_side,
+         int animate, const std::optional<double>& fps, bool allow_folds, const std::string& shape_model) {
+        WarpImageRequest request;
+        request.image = image, request.landmarks = landmarks, request.table = table, request.output = output;
+        request.layout = layout, request.warp.intensity = intensity, request.warp.field.reach = reach;
+        request.warp.grid = grid, request.warp.side_by_side = side_by_side, request.animate = animate;
+        request.fps = fps, request.allow_folds = allow_folds, request.shape_model = shape_model;
+        Warnings warnings;
+        WarpImageReport report;
+        {
+          py::gil_scoped_release released;
+          report = warp_image_file(request, warnings.sink());
+        }
+        warnings.emit();
+        return report.summary();
+      },
+      py::arg("image"), py::arg("landmarks"), py::arg("table"), py::arg("output"), py::arg("layout"),
+      py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"), py::arg("animate"),
+      py::arg("fps"), py::arg("allow_folds"), py::arg("shape_model"));
 }
 
 }  // namespace fapkit::python

@@ -58,7 +58,8 @@ def test_folds_and_bad_input_are_refused():
     with pytest.raises(fapkit.InvalidArgument) as raised:
         fapkit.warp(FACE, POINTS, SMILE, layout="fp")  # Table I folds this face beyond 0.954
     assert "fold-free up to intensity 0.954" in str(raised.value)
-    _, check = fapkit.warp(FACE, POINTS, SMILE, layout="fp", allow_folds=True)
+    with pytest.warns(fapkit.FapWarning, match="W-WARP-FOLD"):
+        _, check = fapkit.warp(FACE, POINTS, SMILE, layout="fp", allow_folds=True)
     assert check["folds"] and check["min_jacobian"] < 0
     with pytest.raises(fapkit.ParseError) as outside:
         fapkit.warp(fapkit.read_image(FACE)[:200, :200], pts_points(POINTS), SMILE, layout="fp")
@@ -129,6 +130,24 @@ def test_the_fold_refusal_is_the_one_fapkit_warp_gives(tmp_path):
     reason = str(raised.value).split(": lower intensity")[0]
     assert reason.startswith("the field folds the image (Jacobian determinant")
     assert reason + ": lower --intensity, or --allow-folds" in cli.stderr
+
+
+def test_warp_file_is_the_command(tmp_path):
+    # One operation (operations/warp_image.hpp) behind both: the same bytes, the same report line.
+    for name, extra in (("one.png", ()), ("clip.gif", ("--animate", "3", "--fps", "10"))):
+        cli = run_fapkit("warp", FACE, "--landmarks", POINTS, "--layout", "fp", SMILE, "--intensity", "0.5", *extra,
+                         "-o", tmp_path / ("cli-" + name))
+        assert cli.returncode == 0, cli.stderr
+        animate = int(extra[1]) if extra else 0
+        line = fapkit.warp_file(FACE, SMILE, tmp_path / ("py-" + name), landmarks=POINTS, layout="fp", intensity=0.5,
+                                animate=animate, fps=10 if extra else None)
+        assert (tmp_path / ("py-" + name)).read_bytes() == (tmp_path / ("cli-" + name)).read_bytes()
+        assert line + "\n" == cli.stderr.splitlines(keepends=True)[0]
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.warp_file(FACE, SMILE, tmp_path / "out.jpg", landmarks=POINTS, layout="fp")
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.warp_file(FACE, SMILE, tmp_path / "x.png", landmarks=POINTS, layout="fp", fps=10)
+    assert not (tmp_path / "out.jpg").exists() and not (tmp_path / "x.png").exists()
 
 
 def test_the_built_in_face_is_labelled_as_fapkit_render_labels_it(tmp_path):

@@ -5,7 +5,6 @@
 #include <array>
 #include <charconv>
 
-#include "faces/embedded_specs.hpp"
 #include "fapkit/model/fdt.hpp"
 
 namespace fapkit {
@@ -47,12 +46,7 @@ std::optional<int> action_unit_number(std::string_view name) {
 }
 
 const ExpressionLibrary& builtin_action_unit_library() {
-  static const ExpressionLibrary library = [] {
-    std::vector<Fdt> tables;
-    for (std::string_view name : detail::embedded_spec_names("aus/"))
-      tables.push_back(parse_fdt(detail::embedded_spec(name), "specs/" + std::string(name)));
-    return ExpressionLibrary(std::move(tables), "the built-in action-unit library");
-  }();
+  static const ExpressionLibrary library = embedded_library("aus/", "the built-in action-unit library");
   return library;
 }
 

@@ -42,13 +42,15 @@ std::string ExpressionLibrary::names() const {
   return text;
 }
 
+ExpressionLibrary embedded_library(std::string_view folder, std::string origin) {
+  std::vector<Fdt> tables;
+  for (std::string_view name : detail::embedded_spec_names(folder))
+    tables.push_back(parse_fdt(detail::embedded_spec(name), "specs/" + std::string(name)));
+  return ExpressionLibrary(std::move(tables), std::move(origin));
+}
+
 const ExpressionLibrary& builtin_expression_library() {
-  static const ExpressionLibrary library = [] {
-    std::vector<Fdt> tables;
-    for (std::string_view name : detail::embedded_spec_names("expressions/"))
-      tables.push_back(parse_fdt(detail::embedded_spec(name), "specs/" + std::string(name)));
-    return ExpressionLibrary(std::move(tables), "the built-in expression library");
-  }();
+  static const ExpressionLibrary library = embedded_library("expressions/", "the built-in expression library");
   return library;
 }
 

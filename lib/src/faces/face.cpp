@@ -188,9 +188,7 @@ Face mirrored(const Face& face) {
 
 const Face& default_face() {
   static const Face face = [] {
-    std::string_view text = detail::embedded_spec("neutral_face.xml");
-    if (text.empty()) throw Error({"specs/neutral_face.xml"}, "not embedded in the library, or empty");
-    return parse_face_xml(text, "specs/neutral_face.xml");
+    return parse_face_xml(detail::required_embedded_spec("neutral_face.xml"), "specs/neutral_face.xml");
   }();
   return face;
 }

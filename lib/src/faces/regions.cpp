@@ -94,9 +94,7 @@ RegionSet load_regions(const std::string& path) { return parse_regions(read_file
 
 const RegionSet& default_regions() {
   static const RegionSet set = [] {
-    std::string_view text = detail::embedded_spec("regions.xml");
-    if (text.empty()) throw Error({"specs/regions.xml"}, "not embedded in the library, or empty");
-    return parse_regions(text, "specs/regions.xml");
+    return parse_regions(detail::required_embedded_spec("regions.xml"), "specs/regions.xml");
   }();
   return set;
 }

@@ -331,7 +331,7 @@ struct LoadedSpec {
 const LoadedSpec& loaded_spec() {
   static const LoadedSpec spec = [] {
     SpecTables tables =
-        parse_spec_tables(detail::embedded_spec("faps.xml"), detail::embedded_spec("feature_points.xml"));
+        parse_spec_tables(detail::required_embedded_spec("faps.xml"), detail::required_embedded_spec("feature_points.xml"));
     PointIndex index = index_of(tables.feature_points);
     return LoadedSpec{std::move(tables), std::move(index)};
   }();

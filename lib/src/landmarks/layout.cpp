@@ -156,9 +156,7 @@ const LandmarkLayout& builtin_layout(std::string_view name) {
     std::vector<LandmarkLayout> all;
     for (std::string_view builtin : builtin_names) {
       const std::string file = fmt::format("layouts/{}.xml", builtin);
-      const std::string_view text = detail::embedded_spec(file);
-      if (text.empty()) throw Error({"specs/" + file}, "not embedded in the library, or empty");
-      all.push_back(parse_layout(text, "specs/" + file));
+      all.push_back(parse_layout(detail::required_embedded_spec(file), "specs/" + file));
     }
     return all;
   }();

@@ -38,6 +38,9 @@ class ExpressionLibrary {
 
 // specs/expressions/*.fdt, embedded in the library; parsed once.
 const ExpressionLibrary& builtin_expression_library();
+// Every table embedded under specs/<folder> ("expressions/", "aus/"), in path order: the built-in
+// expression and action-unit libraries.
+ExpressionLibrary embedded_library(std::string_view folder, std::string origin);
 // Every *.fdt file directly in `folder` (sorted; other files are ignored). A table without an
 // expression name takes its file's stem. Throws IoError for a folder that cannot be read,
 // ParseError for a bad table, InvalidArgument as the constructor.
