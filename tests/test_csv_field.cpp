@@ -5,7 +5,7 @@
 
 using fapkit::csv_field;
 
-TEST_CASE("a plain field is written as it is; a comma, quote or line break quotes it, doubling inner quotes") {
+TEST_CASE("a plain field is written as it is, and a comma, quote or line break quotes it, doubling inner quotes") {
   CHECK(csv_field("joy.fap") == "joy.fap");
   CHECK(csv_field("") == "");
   CHECK(csv_field("a,b.fap") == "\"a,b.fap\"");

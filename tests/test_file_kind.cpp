@@ -90,12 +90,12 @@ TEST_CASE("a file of the wrong kind is named for what it is, the command adds wh
 
   auto shown = test::run_fapkit({"fdt", "show", wave});
   CHECK(shown.exit_code == 1);
-  CHECK(shown.err.find("wave.fap: this is a FAP stream, not an FDT: fapkit info, validate") != std::string::npos);
+  CHECK(shown.err.find("wave.fap: this is a FAP stream, not an FDT; it is read by fapkit info, validate") != std::string::npos);
   auto animated = test::run_fapkit({"fdt2fap", smile, "--face", smile, "-o", "-"});
   CHECK(animated.exit_code == 1);
-  CHECK(animated.err.find("smile.fdt: this is an FDT (XML), not a face: fapkit fdt show") != std::string::npos);
+  CHECK(animated.err.find("smile.fdt: this is an FDT (XML), not a face; it is read by fapkit fdt show") != std::string::npos);
   // In a batch too: each failing file gets the same advice.
   auto info = test::run_fapkit({"info", smile});
   CHECK(info.exit_code == 1);
-  CHECK(info.err.find("this is an FDT (XML), not a FAP stream: fapkit fdt show") != std::string::npos);
+  CHECK(info.err.find("this is an FDT (XML), not a FAP stream; it is read by fapkit fdt show") != std::string::npos);
 }

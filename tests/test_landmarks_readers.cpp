@@ -68,7 +68,7 @@ TEST_CASE("formats are told by content") {
   CHECK(file_kind_named("landmarks_openface").family == FileFamily::landmarks);
   const CommandResult r = run_fapkit({"fdt", "show", (source_dir() / "samples/smile-track.csv").string()});
   CHECK(r.exit_code == 1);
-  CHECK(contains(r.err, "this is an OpenFace landmark track (CSV), not an FDT: fapkit landmarks2fdt, track2fap, track2fdt, render"));
+  CHECK(contains(r.err, "this is an OpenFace landmark track (CSV), not an FDT; it is read by fapkit landmarks2fdt, track2fap, track2fdt, render"));
 }
 
 TEST_CASE(".pts, CK+ text and MediaPipe lists: image coordinates flipped to y up") {

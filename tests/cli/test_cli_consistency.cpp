@@ -93,7 +93,7 @@ TEST_CASE("expressions build and train make their folder but not its parent, and
   CHECK_FALSE(fs::exists(dir / "a"));
 }
 
-TEST_CASE("the shape predictor's model is --shape-model in every command; landmarks and track also take --model") {
+TEST_CASE("the shape predictor's model is --shape-model in every command, and landmarks and track also take --model") {
   for (const std::string command : {"landmarks", "track", "track2fap", "track2fdt", "landmarks2fdt", "warp", "classify", "aus"}) {
     CAPTURE(command);
     const CommandResult help = run_fapkit({command, "--help"});
