@@ -1,7 +1,5 @@
 // fapkit convert IN -o OUT [--dialect mpeg4|greta] [--fps N] [--keep-frame-numbers]: re-emit a
-// FAP stream canonically, frames numbered 0..n-1, frame by frame in constant memory. With --fps
-// a file is read twice (the first pass finds whether its frame numbers are milliseconds);
-// standard input, which cannot be read twice, is held compactly (fap_frame_store.hpp).
+// FAP stream canonically (fapkit/streams/fap_convert.hpp).
 #include <memory>
 #include <optional>
 
@@ -9,9 +7,7 @@
 #include "output_names.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
-#include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/streams/fap_resample.hpp"
-#include "fapkit/streams/fap_writer.hpp"
+#include "fapkit/streams/fap_convert.hpp"
 
 namespace fapkit::cli {
 namespace {
@@ -25,29 +21,10 @@ struct ConvertOptions {
 
 int convert(const ConvertOptions& o) {
   check_fap_output_name(o.output);
-  const ReadOptions read = StreamInputOptions{}.read_options();
-  WriteOptions write = o.output_format.write_options();
-  write.keep_frame_numbers = o.keep_frame_numbers;
-  if (o.fps && o.input == "-") {
-    const StoredFapStream stream = read_fap_store(o.input, read);
-    FapWriter writer(o.output, resampled_header(stream.header, *o.fps), write);
-    resample(stream, *o.fps, [&](const FapFrame& frame) { writer.write(frame); });
-    writer.finish();
-    return 0;
-  }
-  if (o.fps) {
-    std::optional<FapWriter> writer;
-    resample_file(
-        o.input, *o.fps, read, [&](const FapHeader& header) { writer.emplace(o.output, header, write); },
-        [&](const FapFrame& frame) { writer->write(frame); });
-    writer->finish();
-    return 0;
-  }
-  FapReader reader(o.input, read);
-  FapWriter writer(o.output, reader.header(), write);
-  FapFrame frame;
-  while (reader.next(frame)) writer.write(frame);
-  writer.finish();
+  FapConvertOptions options{
+      .read = StreamInputOptions{}.read_options(), .write = o.output_format.write_options(), .fps = o.fps};
+  options.write.keep_frame_numbers = o.keep_frame_numbers;
+  convert_fap_file(o.input, o.output, options);
   return 0;
 }
 

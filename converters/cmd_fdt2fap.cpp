@@ -1,6 +1,8 @@
 // fapkit fdt2fap IN.fdt -o OUT.fap: an animation of a Facial Deformation Table on a face.
+#include <memory>
+
 #include "command.hpp"
-#include "counted_stream.hpp"
+#include "progress.hpp"
 #include "output_names.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
@@ -19,9 +21,13 @@ struct Options {
 
 int run(const Options& options) {
   check_fap_output_name(options.output);
-  const Fdt table = read_fdt(options.input);
-  FdtAnimation animation(table, FdtToFapConverter(options.model.load_rig()), options.animation);
-  write_counted_stream(animation, options.output, animation.header(), options.output_format.write_options());
+  const FaceRig rig = options.model.load_rig();
+  std::unique_ptr<ProgressBar> bar;
+  animate_fdt_file(options.input, options.output, rig, options.animation, options.output_format.write_options(),
+                   [&](std::size_t done, std::size_t total) {
+                     if (!bar) bar = std::make_unique<ProgressBar>(total, "frames");
+                     bar->show(done);
+                   });
   return 0;
 }
 

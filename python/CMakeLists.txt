@@ -3,7 +3,7 @@
 # NO_EXTRAS: no link-time optimisation (its serial-compilation notes would break the warning-free build).
 pybind11_add_module(_fapkit MODULE NO_EXTRAS src/module.cpp src/streams.cpp src/faces.cpp src/tables.cpp src/conversion.cpp
   src/landmarks.cpp src/expressions.cpp src/action_units.cpp
-  src/pictures.cpp)
+  src/pictures.cpp src/file_commands.cpp)
 target_link_libraries(_fapkit PRIVATE fapkit::fapkit)
 fapkit_warnings(_fapkit)
 set(package_dir ${PROJECT_BINARY_DIR}/python/fapkit)

@@ -7,7 +7,8 @@ cd "$root"
 base_packages=(cmake g++ ninja-build libeigen3-dev libpugixml-dev libfmt-dev doctest-dev libcli11-dev libbenchmark-dev libstb-dev
   libgif-dev pkg-config libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev ffmpeg)
 # The Python module (built by the release preset where these are present) and its tests.
-python_packages=(python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib python3-venv)
+python_packages=(python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib python3-venv
+  python3-dask python3-distributed python3-tqdm)
 
 ensure_packages() {
   local missing=() package

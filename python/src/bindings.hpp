@@ -72,5 +72,6 @@ void bind_conversion(py::module_& module);
 void bind_landmarks(py::module_& module);
 void bind_expressions(py::module_& module);
 void bind_pictures(py::module_& module);
+void bind_file_commands(py::module_& module);
 
 }  // namespace fapkit::python

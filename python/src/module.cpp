@@ -47,4 +47,5 @@ PYBIND11_MODULE(_fapkit, module) {
   bind_landmarks(module);
   bind_expressions(module);
   bind_pictures(module);
+  bind_file_commands(module);
 }

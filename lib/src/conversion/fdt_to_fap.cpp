@@ -90,4 +90,11 @@ FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, cons
   return stream;
 }
 
+void animate_fdt_file(const std::string& input, const std::string& output, const FaceRig& rig,
+                      const AnimationOptions& options, const WriteOptions& write, const CountedProgress& progress) {
+  const Fdt table = read_fdt(input);
+  FdtAnimation animation(table, FdtToFapConverter(rig), options);
+  write_counted_frames(animation, output, animation.header(), write, progress);
+}
+
 }  // namespace fapkit

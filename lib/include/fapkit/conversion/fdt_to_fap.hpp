@@ -5,10 +5,12 @@
 // (point_motion); each representable FAP reads its point's displacement along its step.
 // FAPs a 2D model cannot give (depth, rotations) stay unmasked.
 #include <span>
+#include <string>
 #include <vector>
 
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/streams/counted_stream.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit {
@@ -93,5 +95,10 @@ class FdtAnimation {
 
 // The whole animation in memory.
 FapStream animate_fdt(const Fdt& table, const FdtToFapConverter& converter, const AnimationOptions& options);
+
+// The animation of the table file input (any FDT format) on the rig's face, written to the
+// FAP stream output frame by frame (fapkit fdt2fap): its header declares the exact frame count.
+void animate_fdt_file(const std::string& input, const std::string& output, const FaceRig& rig,
+                      const AnimationOptions& options, const WriteOptions& write, const CountedProgress& progress = {});
 
 }  // namespace fapkit

@@ -1,0 +1,210 @@
+// The commands that turn one file into another, as the fapkit command runs them (the same
+// library operation, the same bytes): fapkit.cluster runs them on a cluster's workers, one
+// file a task. Each writes its output whole or not at all and returns the warnings it met
+// (code, text) rather than emitting them, so that a batch can record them per input.
+#include "bindings.hpp"
+#include "enum_names.hpp"
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
+#include "fapkit/conversion/stream_to_fdt_sequence.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/faces/regions.hpp"
+#include "fapkit/landmarks/track_to_fap.hpp"
+#include "fapkit/landmarks/track_to_fdt.hpp"
+#include "fapkit/model/expression_name.hpp"
+#include "fapkit/model/fdt.hpp"
+#include "fapkit/model/fdt_sequence.hpp"
+#include "fapkit/streams/fap_convert.hpp"
+#include "fapkit/tracking/media_landmarks.hpp"
+#include "fapkit/tracking/video_track.hpp"
+
+namespace fapkit::python {
+namespace {
+
+// Warnings as (code, text) pairs.
+class WarningList {
+ public:
+  WarningSink sink() {
+    return [this](const Warning& warning) { collected_.emplace_back(warning.code, to_string(warning)); };
+  }
+  py::list to_python() const {
+    py::list list;
+    for (const auto& [code, text] : collected_) list.append(py::make_tuple(code, text));
+    return list;
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> collected_;
+};
+
+FaceRig rig_of(const std::string& face_path, const std::optional<std::string>& regions_path) {
+  Face face = load_face(face_path);
+  check_face(face);
+  return FaceRig(face, regions_path ? load_regions(*regions_path) : default_regions());
+}
+
+WriteOptions write_options(const std::string& dialect, WarningList& warnings) {
+  WriteOptions write;
+  write.dialect = parse_enum_or_throw<FapOutputDialect>(dialect, "dialect");
+  write.warnings = warnings.sink();
+  return write;
+}
+
+// How landmark tracks are read: their layout, neutral and rate, the tracker for videos and images.
+struct TrackReading {
+  std::optional<std::string> layout;
+  std::optional<std::size_t> neutral_frame;
+  std::optional<std::string> neutral_file;
+  std::optional<double> fps;
+
+  TrackSourceOptions source(const RegionSet& regions, WarningList& warnings) const {
+    TrackSourceOptions options;
+    options.input.read.warnings = warnings.sink();
+    options.input.layout = layout;
+    options.input.regions = regions;
+    options.input.read.detector = face_tracker_detector();
+    options.neutral_frame = neutral_frame;
+    options.neutral_file = neutral_file;
+    options.fps = fps;
+    return options;
+  }
+};
+
+py::list convert_file(const std::string& input, const std::string& output, const std::string& dialect,
+                      std::optional<double> fps, bool keep_frame_numbers) {
+  WarningList warnings;
+  {
+    py::gil_scoped_release released;
+    FapConvertOptions options{
+        .read = {warnings.sink(), std::nullopt}, .write = write_options(dialect, warnings), .fps = fps};
+    options.write.keep_frame_numbers = keep_frame_numbers;
+    convert_fap_file(input, output, options);
+  }
+  return warnings.to_python();
+}
+
+// A face prepared once per worker for the commands that convert on a face.
+class FileCommands {
+ public:
+  FileCommands(const std::string& face, const std::optional<std::string>& regions) : rig_(rig_of(face, regions)) {}
+
+  py::list animate_fdt(const std::string& input, const std::string& output, double fps, double onset, double hold,
+                       double offset, double intensity, const std::string& dialect) const {
+    WarningList warnings;
+    {
+      py::gil_scoped_release released;
+      animate_fdt_file(input, output, rig_, {fps, onset, hold, offset, intensity}, write_options(dialect, warnings));
+    }
+    return warnings.to_python();
+  }
+
+  py::list stream_to_fdt_sequence(const std::string& input, const std::string& output,
+                                  const std::optional<std::string>& format, std::optional<int> decimals,
+                                  bool shared_points, std::optional<double> min_jacobian, unsigned threads) const {
+    WarningList warnings;
+    {
+      py::gil_scoped_release released;
+      FapReader reader(input, {warnings.sink(), std::nullopt});
+      FdtSequenceOptions sequence;
+      sequence.format = format ? parse_enum_or_throw<FdtSequenceFormat>(*format, "format")
+                               : fdt_sequence_format_for_path(output);
+      sequence.decimals = decimals;
+      FdtSequenceWriter writer(output, sequence);
+      ConvertOptions convert;
+      convert.use_shared_points = shared_points;
+      if (min_jacobian) convert.fit.min_jacobian = *min_jacobian;
+      convert_stream_to_sequence(reader, rig_, writer, {.convert = convert, .threads = threads});
+      writer.finish();
+    }
+    return warnings.to_python();
+  }
+
+  py::list track_to_fap_file(const std::string& track, const std::string& output, const TrackReading& reading,
+                             bool direct, const std::string& name) const {
+    WarningList warnings;
+    {
+      py::gil_scoped_release released;
+      TrackFapOptions options;
+      options.source = reading.source(rig_.regions(), warnings);
+      options.route = direct ? TrackRoute::direct : TrackRoute::transfer;
+      options.name = name;
+      const TrackFapSummary summary = track_to_fap(track, output, rig_, options);
+      if (summary.beyond > 0)
+        warnings.sink()({"W-TRACK-RANGE", {output},
+                         std::to_string(summary.beyond) + " values beyond their FAP's coding range clamped to it"});
+    }
+    return warnings.to_python();
+  }
+
+  // choice: apex, plateau, index (with index) or all (every frame, a sequence).
+  py::list track_to_fdt_file(const std::string& track, const std::string& output, const TrackReading& reading,
+                             const std::string& choice, std::size_t index, const std::string& expression,
+                             unsigned threads) const {
+    WarningList warnings;
+    {
+      py::gil_scoped_release released;
+      TrackFdtOptions options;
+      options.source = reading.source(rig_.regions(), warnings);
+      options.threads = threads;
+      if (choice == "all") {
+        FdtSequenceWriter writer(output, {fdt_sequence_format_for_path(output), std::nullopt});
+        track_to_fdt_frames(track, writer, options);
+        writer.finish();
+      } else {
+        options.choice = parse_enum_or_throw<FrameChoice>(choice, "frame");
+        options.index = index;
+        TrackFdt result = track_to_fdt(track, options);
+        result.fdt.table.expression = expression.empty() ? expression_from_file(track) : expression;
+        write_fdt(result.fdt.table, output);
+      }
+    }
+    return warnings.to_python();
+  }
+
+ private:
+  FaceRig rig_;
+};
+
+py::dict track_video(const std::string& video, const std::string& output, int every, bool smooth,
+                     const std::optional<std::string>& model) {
+  TrackSummary summary;
+  {
+    py::gil_scoped_release released;
+    FaceTrackerOptions options;
+    options.detect_every = every;
+    options.smooth = smooth;
+    if (model) options.model = *model;
+    summary = track_video_to_csv(video, output, options);
+  }
+  py::dict result;
+  result["frames"] = summary.frames;
+  result["found"] = summary.found;
+  return result;
+}
+
+}  // namespace
+
+void bind_file_commands(py::module_& module) {
+  module.def("_convert_file", &convert_file, py::arg("input"), py::arg("output"), py::arg("dialect"), py::arg("fps"),
+             py::arg("keep_frame_numbers"));
+  module.def("_track_video", &track_video, py::arg("video"), py::arg("output"), py::arg("every"), py::arg("smooth"),
+             py::arg("model"));
+  py::class_<TrackReading>(module, "_TrackReading")
+      .def(py::init([](std::optional<std::string> layout, std::optional<std::size_t> neutral_frame,
+                       std::optional<std::string> neutral_file, std::optional<double> fps) {
+             return TrackReading{std::move(layout), neutral_frame, std::move(neutral_file), fps};
+           }),
+           py::arg("layout"), py::arg("neutral_frame"), py::arg("neutral_file"), py::arg("fps"));
+  py::class_<FileCommands>(module, "_FileCommands")
+      .def(py::init<const std::string&, const std::optional<std::string>&>(), py::arg("face"), py::arg("regions"))
+      .def("animate_fdt", &FileCommands::animate_fdt, py::arg("input"), py::arg("output"), py::arg("fps"),
+           py::arg("onset"), py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("dialect"))
+      .def("stream_to_fdt_sequence", &FileCommands::stream_to_fdt_sequence, py::arg("input"), py::arg("output"),
+           py::arg("format"), py::arg("decimals"), py::arg("shared_points"), py::arg("min_jacobian"), py::arg("threads"))
+      .def("track_to_fap", &FileCommands::track_to_fap_file, py::arg("track"), py::arg("output"), py::arg("reading"),
+           py::arg("direct"), py::arg("name"))
+      .def("track_to_fdt", &FileCommands::track_to_fdt_file, py::arg("track"), py::arg("output"), py::arg("reading"),
+           py::arg("choice"), py::arg("index"), py::arg("expression"), py::arg("threads"));
+}
+
+}  // namespace fapkit::python
