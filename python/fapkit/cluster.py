@@ -507,7 +507,7 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
                 client = Client(scheduler)
             else:
                 cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                       host="127.0.0.1", dashboard_address=None)
+                                       host="127.0.0.1", dashboard_address="127.0.0.1:0" if _has_dashboard() else None)
                 owned.append(cluster)
                 client = Client(cluster)
         owned.insert(0, client)
@@ -519,6 +519,12 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
     finally:
         for thing in owned:
             thing.close()
+
+
+def _has_dashboard() -> bool:
+    """Whether Dask can serve its dashboard here (it needs Bokeh)."""
+    import importlib.util
+    return importlib.util.find_spec("bokeh") is not None
 
 
 def _dashboard_link(client) -> Optional[str]:

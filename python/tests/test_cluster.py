@@ -171,7 +171,8 @@ def test_a_worker_killed_while_it_works_loses_nothing(tmp_path, inputs, client):
         assert time.monotonic() < deadline
         time.sleep(0.002)
     busy = [address for address, keys in client.processing().items() if keys]
-    pids = client.run(os.getpid, workers=busy[:1])
+    target = busy[0] if busy else next(iter(client.scheduler_info()["workers"]))
+    pids = client.run(os.getpid, workers=[target])
     os.kill(next(iter(pids.values())), signal.SIGKILL)
     killed_at = len(_manifest(out))
     running.join(120)
