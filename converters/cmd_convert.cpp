@@ -21,9 +21,11 @@ struct ConvertOptions {
 
 int convert(const ConvertOptions& o) {
   check_fap_output_name(o.output);
-  FapConvertOptions options{
-      .read = StreamInputOptions{}.read_options(), .write = o.output_format.write_options(), .fps = o.fps};
+  FapConvertOptions options;
+  options.read = StreamInputOptions{}.read_options();
+  options.write = o.output_format.write_options();
   options.write.keep_frame_numbers = o.keep_frame_numbers;
+  options.fps = o.fps;
   convert_fap_file(o.input, o.output, options);
   return 0;
 }

@@ -507,7 +507,7 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
                 client = Client(scheduler)
             else:
                 cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                       host="127.0.0.1", dashboard_address="127.0.0.1:0" if _has_dashboard() else None)
+                                       host="127.0.0.1", dashboard_address="127.0.0.1:0")
                 owned.append(cluster)
                 client = Client(cluster)
         owned.insert(0, client)
@@ -521,12 +521,6 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
             thing.close()
 
 
-def _has_dashboard() -> bool:
-    """Whether Dask can serve its dashboard here (it needs Bokeh)."""
-    import importlib.util
-    return importlib.util.find_spec("bokeh") is not None
-
-
 def _dashboard_link(client) -> Optional[str]:
     try:
         services = client.scheduler_info().get("services", {})
@@ -536,8 +530,8 @@ def _dashboard_link(client) -> Optional[str]:
 
 
 def _run_tasks(client, command, files, root, output_dir, extension, options, resume, progress, batch) -> Summary:
+    from concurrent.futures import CancelledError
     from distributed import as_completed
-    from distributed.client import FutureCancelledError
     from distributed.scheduler import KilledWorker
 
     manifest = Manifest(output_dir, resume)
@@ -580,7 +574,7 @@ def _run_tasks(client, command, files, root, output_dir, extension, options, res
             input, output = submitted.pop(future.key)
             try:
                 row = future.result()
-            except (KilledWorker, FutureCancelledError) as error:
+            except (KilledWorker, CancelledError) as error:
                 row = {"input": input, "output": output, "status": "failed", "error": str(error),
                        "error_code": type(error).__name__}
             future.release()

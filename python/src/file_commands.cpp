@@ -75,9 +75,11 @@ py::list convert_file(const std::string& input, const std::string& output, const
   WarningList warnings;
   {
     py::gil_scoped_release released;
-    FapConvertOptions options{
-        .read = {warnings.sink(), std::nullopt}, .write = write_options(dialect, warnings), .fps = fps};
+    FapConvertOptions options;
+    options.read.warnings = warnings.sink();
+    options.write = write_options(dialect, warnings);
     options.write.keep_frame_numbers = keep_frame_numbers;
+    options.fps = fps;
     convert_fap_file(input, output, options);
   }
   return warnings.to_python();
@@ -104,7 +106,9 @@ class FileCommands {
     WarningList warnings;
     {
       py::gil_scoped_release released;
-      FapReader reader(input, {warnings.sink(), std::nullopt});
+      ReadOptions read;
+      read.warnings = warnings.sink();
+      FapReader reader(input, read);
       FdtSequenceOptions sequence;
       sequence.format = format ? parse_enum_or_throw<FdtSequenceFormat>(*format, "format")
                                : fdt_sequence_format_for_path(output);
