@@ -242,12 +242,14 @@ def _listening(process):
 def test_a_real_scheduler_and_two_workers_on_127_0_0_1(tmp_path, inputs):
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
-    started = [subprocess.Popen(["dask", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+    # Dask's HTTP servers (the dashboard, health and metrics) listen on every address unless told.
+    local = ["--host", "127.0.0.1", "--dashboard-address", "127.0.0.1:0"]
+    started = [subprocess.Popen(["dask", "scheduler", "--port", str(port), *local],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     try:
         for _ in range(2):
             started.append(subprocess.Popen(
-                ["dask", "worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--no-dashboard"],
+                ["dask", "worker", address, "--nthreads", "1", *local],
                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         with distributed.Client(address, timeout=30) as watcher:
             watcher.wait_for_workers(2, timeout=60)
