@@ -18,7 +18,7 @@ import numpy as np
 
 import fapkit
 from fapkit import cluster
-from distributed import Client, LocalCluster
+from distributed import Client
 
 INPUTS = 200
 
@@ -54,8 +54,7 @@ def main():
         print(f"inputs: {INPUTS} streams of {frames} frames (9 FAPs), and {INPUTS} of 10 frames; fap2fdt (apex)")
         for workers in (1, 2):
             start = time.perf_counter()
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                              dashboard_address=None) as local, Client(local) as client:
+            with cluster.local_cluster(workers) as local, Client(local) as client:
                 started = time.perf_counter() - start
                 out = os.path.join(scratch, f"out{workers}")
                 seconds = best_of(3, lambda: cluster.run("fap2fdt", [corpus], out, client=client, progress=False))

@@ -39,6 +39,10 @@ MANIFEST_COLUMNS = ("input", "status", "output", "error", "size", "mtime_ns", "e
 # distributed.scheduler.allowed-failures); a task that outlives that many workers is recorded
 # as failed with the code KilledWorker.
 ALLOWED_FAILURES = 3
+# Tasks a worker thread may hold (Dask's worker-saturation, on a cluster made here): every file is
+# a task of its own with no dependencies, and a worker holding the next one needs no round trip
+# to the scheduler between two.
+WORKER_SATURATION = 4.0
 # Inputs handed to the scheduler at once: a million-file list is submitted as results come back.
 BATCH = 1000
 
@@ -497,19 +501,15 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
     os.makedirs(output_dir, exist_ok=True)
     extension = spec.output_extension(options)
 
-    import dask
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     owned = []
     if client is None:
-        with dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures}):
-            if scheduler:
-                client = Client(scheduler)
-            else:
-                cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                       host="127.0.0.1", dashboard_address="127.0.0.1:0")
-                owned.append(cluster)
-                client = Client(cluster)
+        if scheduler:
+            client = Client(scheduler)  # its retry limit and queueing are the scheduler's own configuration
+        else:
+            owned.append(local_cluster(workers, allowed_failures))
+            client = Client(owned[0])
         owned.insert(0, client)
     try:
         link = _dashboard_link(client)
@@ -521,6 +521,21 @@ def run(command: str, inputs: Sequence[str], output_dir: str, client=None, worke
             thing.close()
 
 
+def _scheduler_config(allowed_failures: int = ALLOWED_FAILURES):
+    import dask
+    return dask.config.set({"distributed.scheduler.allowed-failures": allowed_failures,
+                            "distributed.scheduler.worker-saturation": WORKER_SATURATION})
+
+
+def local_cluster(workers: Optional[int] = None, allowed_failures: int = ALLOWED_FAILURES):
+    """A LocalCluster as run() makes one: ``workers`` processes (default: one per core) of one
+    thread each, every port on 127.0.0.1, the retry limit and queueing above."""
+    from distributed import LocalCluster
+    with _scheduler_config(allowed_failures):
+        return LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                            host="127.0.0.1", dashboard_address="127.0.0.1:0")
+
+
 def _dashboard_link(client) -> Optional[str]:
     try:
         services = client.scheduler_info().get("services", {})
@@ -530,9 +545,7 @@ def _dashboard_link(client) -> Optional[str]:
 
 
 def _run_tasks(client, command, files, root, output_dir, extension, options, resume, progress, batch) -> Summary:
-    from concurrent.futures import CancelledError
     from distributed import as_completed
-    from distributed.scheduler import KilledWorker
 
     manifest = Manifest(output_dir, resume)
     summary = Summary(manifest=manifest.path)
@@ -557,7 +570,8 @@ def _run_tasks(client, command, files, root, output_dir, extension, options, res
             else:
                 yield index, input, output
 
-    pending = as_completed()
+    # The results come with the futures (no round trip each); a dead task's error as its result.
+    pending = as_completed(with_results=True, raise_errors=False)
     submitted = {}
     queue = tasks()
 
@@ -570,13 +584,11 @@ def _run_tasks(client, command, files, root, output_dir, extension, options, res
 
     try:
         submit(batch)
-        for future in pending:
+        for future, row in pending:
             input, output = submitted.pop(future.key)
-            try:
-                row = future.result()
-            except (KilledWorker, CancelledError) as error:
-                row = {"input": input, "output": output, "status": "failed", "error": str(error),
-                       "error_code": type(error).__name__}
+            if isinstance(row, BaseException):  # the task outlived its workers, or was cancelled
+                row = {"input": input, "output": output, "status": "failed", "error": str(row),
+                       "error_code": type(row).__name__}
             future.release()
             record(row)
             if len(submitted) < batch // 2:
@@ -612,7 +624,8 @@ def _parser(command: Optional[str] = None) -> argparse.ArgumentParser:
     parser.add_argument("--resume", action="store_true", help="skip the inputs the manifest says are done")
     parser.add_argument("--batch", type=int, default=BATCH, help="inputs handed to the scheduler at once")
     parser.add_argument("--allowed-failures", type=int, default=ALLOWED_FAILURES,
-                        help="times a task is run again after its worker died (a cluster made here or a new client)")
+                        help="times a task is run again after its worker died (a cluster made here; a running "
+                             "scheduler has its own distributed.scheduler.allowed-failures)")
     parser.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="the progress bar (default: when stderr is a terminal)")
     if command in COMMANDS:

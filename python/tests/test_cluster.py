@@ -20,7 +20,7 @@ psutil = pytest.importorskip("psutil")
 import fapkit  # noqa: E402
 from fapkit import cluster  # noqa: E402
 
-from conftest import run_fapkit  # noqa: E402
+from conftest import SOURCE_DIR, run_fapkit  # noqa: E402
 
 STREAMS = 160  # + 4 malformed + 36 tracks = 200 inputs
 TRACKS = 36
@@ -75,8 +75,7 @@ def inputs(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def client():
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as local, distributed.Client(local) as connected:
+    with cluster.local_cluster(2) as local, distributed.Client(local) as connected:
         yield connected
 
 
@@ -126,14 +125,15 @@ def test_outputs_are_the_command_lines_and_bad_inputs_fail_with_its_error(tmp_pa
     assert not _no_temporaries(streams_out) and not _no_temporaries(tracks_out)
 
 
-@pytest.mark.parametrize("command, arguments, options, extension", [
-    ("convert", ["--dialect", "greta"], {"dialect": "greta"}, ".fap"),
-    ("fap2fdt", ["--all"], {"all": True}, ".csv"),
-    ("validate", [], {}, ".txt"),
+@pytest.mark.parametrize("command, inputs_below, arguments, options, extension", [
+    ("convert", "streams/a/*.fap", ["--dialect", "greta"], {"dialect": "greta"}, ".fap"),
+    ("fap2fdt", "streams/a/*.fap", ["--all"], {"all": True}, ".csv"),
+    ("validate", "streams/a/*.fap", [], {}, ".txt"),
+    ("track2fdt", "tracks/*.csv", ["--plateau", "--neutral-frame", "0"], {"plateau": True, "neutral_frame": 0}, ".fdt"),
 ])
-def test_other_commands_write_what_the_command_line_writes(tmp_path, inputs, client, command, arguments, options,
-                                                           extension):
-    sources = sorted((inputs / "streams" / "a").glob("*.fap"))[:4]
+def test_other_commands_write_what_the_command_line_writes(tmp_path, inputs, client, command, inputs_below, arguments,
+                                                           options, extension):
+    sources = sorted(inputs.glob(inputs_below))[:4]
     summary = cluster.run(command, [str(path) for path in sources], tmp_path / "out", client=client, options=options)
     assert summary.ok == len(sources)
     for source in sources:
@@ -147,11 +147,18 @@ def test_other_commands_write_what_the_command_line_writes(tmp_path, inputs, cli
             assert produced.read_bytes() == reference.read_bytes()
 
 
+def test_track_writes_what_the_command_line_writes(tmp_path, client):
+    video = SOURCE_DIR / "tests" / "data" / "video" / "tiny.mp4"
+    summary = cluster.run("track", [video], tmp_path / "out", client=client)
+    assert summary.ok == 1
+    assert run_fapkit("track", video, "-o", tmp_path / "cli.csv").returncode == 0
+    assert (tmp_path / "out" / "tiny.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+
+
 def test_fdt2fap_writes_what_the_command_line_writes(tmp_path, client):
     tables = tmp_path / "tables"
     tables.mkdir()
-    smile = pathlib.Path(os.environ.get("FAPKIT_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2])) / \
-        "samples" / "smile.fdt"
+    smile = SOURCE_DIR / "samples" / "smile.fdt"
     (tables / "smile.fdt").write_bytes(smile.read_bytes())
     summary = cluster.run("fdt2fap", [tables], tmp_path / "out", client=client, options={"fps": 10, "hold": 0.3})
     assert summary.ok == 1
