@@ -148,11 +148,16 @@ def test_other_commands_write_what_the_command_line_writes(tmp_path, inputs, cli
 
 
 def test_track_writes_what_the_command_line_writes(tmp_path, client):
-    video = SOURCE_DIR / "tests" / "data" / "video" / "tiny.mp4"
-    summary = cluster.run("track", [video], tmp_path / "out", client=client)
-    assert summary.ok == 1
-    assert run_fapkit("track", video, "-o", tmp_path / "cli.csv").returncode == 0
-    assert (tmp_path / "out" / "tiny.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    videos = tmp_path / "videos"
+    videos.mkdir()
+    # Three frames of the sample portrait (one video: each worker that tracks loads the shape model).
+    made = subprocess.run(["ffmpeg", "-v", "error", "-loop", "1", "-i", SOURCE_DIR / "samples" / "face.png", "-frames:v",
+                           "3", "-vf", "scale=320:-2", "-r", "10", "-c:v", "mpeg4", videos / "face.mp4"])
+    assert made.returncode == 0
+    summary = cluster.run("track", [videos], tmp_path / "out", client=client)
+    assert (summary.ok, summary.failed) == (1, 0)
+    assert run_fapkit("track", videos / "face.mp4", "-o", tmp_path / "cli.csv").returncode == 0
+    assert (tmp_path / "out" / "face.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
 
 
 def test_fdt2fap_writes_what_the_command_line_writes(tmp_path, client):
