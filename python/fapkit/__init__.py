@@ -183,6 +183,7 @@ class Finding:
     column: int
     message: str
     occurrences: int = 1
+    text: str = ""  # the finding as ``fapkit validate`` prints it
 
 
 @dataclass
@@ -190,7 +191,8 @@ class ValidationReport:
     file: str
     frames: int
     findings: Tuple[Finding, ...]
-    summary: str
+    summary: str  # the line ``fapkit validate`` prints (``strict_summary``: with --strict)
+    strict_summary: str = ""
 
     @property
     def errors(self) -> Tuple[Finding, ...]:
@@ -210,7 +212,7 @@ def validate(path: PathLike) -> ValidationReport:
     data = _fapkit._validate(_path(path))
     return ValidationReport(file=data["file"], frames=data["frames"],
                             findings=tuple(Finding(**finding) for finding in data["findings"]),
-                            summary=data["summary"])
+                            summary=data["summary"], strict_summary=data["strict_summary"])
 
 
 # --- faces ---

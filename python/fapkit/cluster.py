@@ -150,11 +150,12 @@ def _fdt2fap(input: str, output: str, options: dict):
 
 
 def _fdt2fap_options(parser):
-    parser.add_argument("--fps", type=float, default=25.0)
-    parser.add_argument("--onset", type=float, default=0.5)
-    parser.add_argument("--hold", type=float, default=1.0)
-    parser.add_argument("--offset", type=float, default=0.5)
-    parser.add_argument("--intensity", type=float, default=1.0)
+    # Unset: the library's defaults, as fapkit fdt2fap --help shows them.
+    parser.add_argument("--fps", type=float, default=None, help="frames per second")
+    parser.add_argument("--onset", type=float, default=None, help="seconds from neutral to the apex")
+    parser.add_argument("--hold", type=float, default=None, help="seconds at the apex")
+    parser.add_argument("--offset", type=float, default=None, help="seconds back to neutral")
+    parser.add_argument("--intensity", type=float, default=None, help="how much of the table")
     _dialect_option(parser)
     _face_options(parser)
 
@@ -222,7 +223,7 @@ def _track(input: str, output: str, options: dict):
 
 
 def _track_video_options(parser):
-    parser.add_argument("--every", type=int, default=0, help="search the whole frame every N frames too")
+    parser.add_argument("--every", type=int, default=None, help="search the whole frame every N frames too")
     parser.add_argument("--no-smooth", action="store_true", help="no temporal smoothing of the landmarks")
     parser.add_argument("--model", default=None, help="the shape predictor's model (default: dlib's, from Debian)")
 
@@ -231,14 +232,14 @@ class _ValidationFailed(Exception):
     """A file that validate finds invalid: the first error (or, --strict, warning) as fapkit reports it."""
 
     def __init__(self, finding):
-        super().__init__(f"{finding.file}:{finding.line}:{finding.column}: {finding.code}: {finding.message}")
+        super().__init__(finding.text)
         self.code = finding.code
         self.file, self.line, self.column = finding.file, finding.line, finding.column
 
 
 def _validate(input: str, output: str, options: dict):
     report = fapkit.validate(input)
-    _write_text(output, report.summary + "\n")
+    _write_text(output, (report.strict_summary if options["strict"] else report.summary) + "\n")
     if not report.valid(options["strict"]):
         raise _ValidationFailed((report.errors or report.warnings)[0])
     return [(finding.code, finding.message) for finding in report.warnings]
@@ -268,13 +269,17 @@ def _aus_options(parser):
     _face_options(parser, regions=False)
 
 
+def _given(options: dict, *names: str) -> dict:
+    """The options among names that were given (the others take the called function's defaults)."""
+    return {name: options[name] for name in names if options.get(name) is not None}
+
+
 def _classify(input: str, output: str, options: dict):
     if options["all"]:
-        parts = fapkit.classify_segments(input, library=options.get("library"), face=_rig(options),
-                                         threshold=options["threshold"], min_frames=options["min_frames"])
+        parts = fapkit.classify_segments(input, face=_rig(options),
+                                         **_given(options, "library", "threshold", "min_frames"))
     else:
-        parts = [fapkit.classify(input, library=options.get("library"), face=_rig(options),
-                                 threshold=options["threshold"])]
+        parts = [fapkit.classify(input, face=_rig(options), **_given(options, "library", "threshold"))]
     rows = []
     for part in parts:
         first, last = part.frames if part.frames else ("", "")
@@ -287,8 +292,8 @@ def _classify(input: str, output: str, options: dict):
 def _classify_options(parser):
     parser.add_argument("--all", action="store_true", help="every segment of the stream")
     parser.add_argument("--library", default=None, help="an expression library folder (default: the built-in one)")
-    parser.add_argument("--threshold", type=float, default=0.02)
-    parser.add_argument("--min-frames", type=int, default=5)
+    parser.add_argument("--threshold", type=float, default=None, help="the least motion that is not neutral")
+    parser.add_argument("--min-frames", type=int, default=None, help="--all: the shortest segment")
     _face_options(parser, regions=False)
 
 

@@ -90,12 +90,20 @@ class FileCommands {
  public:
   FileCommands(const std::string& face, const std::optional<std::string>& regions) : rig_(rig_of(face, regions)) {}
 
-  py::list animate_fdt(const std::string& input, const std::string& output, double fps, double onset, double hold,
-                       double offset, double intensity, const std::string& dialect) const {
+  // Each of fps .. intensity: None takes AnimationOptions' default, as fdt2fap does.
+  py::list animate_fdt(const std::string& input, const std::string& output, std::optional<double> fps,
+                       std::optional<double> onset, std::optional<double> hold, std::optional<double> offset,
+                       std::optional<double> intensity, const std::string& dialect) const {
+    AnimationOptions animation;
+    animation.fps = fps.value_or(animation.fps);
+    animation.onset = onset.value_or(animation.onset);
+    animation.hold = hold.value_or(animation.hold);
+    animation.offset = offset.value_or(animation.offset);
+    animation.intensity = intensity.value_or(animation.intensity);
     WarningList warnings;
     {
       py::gil_scoped_release released;
-      animate_fdt_file(input, output, rig_, {fps, onset, hold, offset, intensity}, write_options(dialect, warnings));
+      animate_fdt_file(input, output, rig_, animation, write_options(dialect, warnings));
     }
     return warnings.to_python();
   }
@@ -169,13 +177,14 @@ class FileCommands {
   FaceRig rig_;
 };
 
-py::dict track_video(const std::string& video, const std::string& output, int every, bool smooth,
+// every, model: None takes FaceTrackerOptions' default, as fapkit track does.
+py::dict track_video(const std::string& video, const std::string& output, std::optional<int> every, bool smooth,
                      const std::optional<std::string>& model) {
   TrackSummary summary;
   {
     py::gil_scoped_release released;
     FaceTrackerOptions options;
-    options.detect_every = every;
+    if (every) options.detect_every = *every;
     options.smooth = smooth;
     if (model) options.model = *model;
     summary = track_video_to_csv(video, output, options);

@@ -206,6 +206,7 @@ py::dict validate(const std::string& path) {
     item["column"] = finding.where.column;
     item["message"] = finding.message;
     item["occurrences"] = finding.occurrences;
+    item["text"] = finding_line(finding);
     findings.append(item);
   }
   py::dict result;
@@ -213,6 +214,7 @@ py::dict validate(const std::string& path) {
   result["frames"] = report.frames;
   result["findings"] = findings;
   result["summary"] = summary_line(report);
+  result["strict_summary"] = summary_line(report, true);
   return result;
 }
 
