@@ -180,8 +180,8 @@ def _fap2fdt_options(parser):
     _frame_options(parser)
     parser.add_argument("--format", choices=("csv", "npy"), default=None, help="--all: the sequence's format")
     parser.add_argument("--decimals", type=int, default=None, help="--all, csv: fixed decimals")
-    parser.add_argument("--shared-points", action="store_true")
-    parser.add_argument("--min-jacobian", type=float, default=None)
+    parser.add_argument("--shared-points", action="store_true", help="fit on the shared points too")
+    parser.add_argument("--min-jacobian", type=float, default=None, help="keep each map from folding (the bound)")
     parser.add_argument("--expression", default=None, help="expression name (default: each input's name)")
     _face_options(parser)
 
@@ -541,12 +541,18 @@ def local_cluster(workers: Optional[int] = None, allowed_failures: int = ALLOWED
                             host="127.0.0.1", dashboard_address="127.0.0.1:0")
 
 
+def _serves_dashboard() -> bool:
+    """On the scheduler: whether its HTTP server has the dashboard's pages (they need Bokeh)."""
+    import importlib.util
+    return importlib.util.find_spec("bokeh") is not None
+
+
 def _dashboard_link(client) -> Optional[str]:
     try:
-        services = client.scheduler_info().get("services", {})
-    except Exception:  # the scheduler gone: nothing to point to
+        served = "dashboard" in client.scheduler_info().get("services", {}) and client.run_on_scheduler(_serves_dashboard)
+    except Exception:  # a scheduler that does not run functions: no address to give
         return None
-    return client.dashboard_link if "dashboard" in services else None
+    return client.dashboard_link if served else None
 
 
 def _run_tasks(client, command, files, root, output_dir, extension, options, resume, progress, batch) -> Summary:
@@ -663,7 +669,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print("fapkit.cluster: interrupted; --resume goes on from the manifest", file=sys.stderr)
         return 130
     for row in summary.failures[:20]:
-        print(f"fapkit.cluster: {row['input']}: {row['error']}", file=sys.stderr)
+        where = "" if row["input"] in row["error"] else f"{row['input']}: "
+        print(f"fapkit.cluster: {where}{row['error']}", file=sys.stderr)
     print(f"fapkit.cluster: {summary.ok} ok, {summary.failed} failed, {summary.skipped} skipped; {summary.manifest}",
           file=sys.stderr)
     return summary.exit_code

@@ -10,6 +10,7 @@ import subprocess
 import sys
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -100,17 +101,24 @@ def test_outputs_are_the_command_lines_and_bad_inputs_fail_with_its_error(tmp_pa
     assert len(rows) == 200 and len({row["input"] for row in rows}) == 200
     workers = {row["worker"] for row in rows}
     assert len(workers) == 2  # both worker processes took tasks
-    for row, out, root in [(row, streams_out, inputs / "streams") for row in _manifest(streams_out)] + \
-                          [(row, tracks_out, inputs / "tracks") for row in _manifest(tracks_out)]:
-        source = pathlib.Path(row["input"])
-        # The tree below the inputs' common folder, kept under the output folder.
-        assert row["output"] == str(source.relative_to(root).with_suffix(".fdt" if source.suffix == ".fap" else ".fap"))
-        reference = tmp_path / "cli" / row["output"]
+    checks = [(row, streams_out, inputs / "streams") for row in _manifest(streams_out)] + \
+             [(row, tracks_out, inputs / "tracks") for row in _manifest(tracks_out)]
+
+    def command_line(check):
+        row, _, _ = check
+        source, reference = pathlib.Path(row["input"]), tmp_path / "cli" / row["output"]
         reference.parent.mkdir(parents=True, exist_ok=True)
         if source.suffix == ".fap":
-            done = run_fapkit("fap2fdt", source, "-o", reference)
-        else:
-            done = run_fapkit("track2fap", source, "-o", reference, "--neutral-frame", "0", "--fps", "25")
+            return run_fapkit("fap2fdt", source, "-o", reference)
+        return run_fapkit("track2fap", source, "-o", reference, "--neutral-frame", "0", "--fps", "25")
+
+    # The command line on every input, as many at once as there are cores (a process each).
+    with ThreadPoolExecutor(os.cpu_count()) as pool:
+        runs = list(pool.map(command_line, checks))
+    for (row, out, root), done in zip(checks, runs):
+        source, reference = pathlib.Path(row["input"]), tmp_path / "cli" / row["output"]
+        # The tree below the inputs' common folder, kept under the output folder.
+        assert row["output"] == str(source.relative_to(root).with_suffix(".fdt" if source.suffix == ".fap" else ".fap"))
         if row["status"] == "ok":
             assert done.returncode == 0, done.stderr
             assert (out / row["output"]).read_bytes() == reference.read_bytes(), row["input"]
