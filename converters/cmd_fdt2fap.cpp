@@ -3,7 +3,7 @@
 
 #include "command.hpp"
 #include "progress.hpp"
-#include "output_names.hpp"
+#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "model_options.hpp"
@@ -20,7 +20,7 @@ struct Options {
 };
 
 int run(const Options& options) {
-  check_fap_output_name(options.output);
+  check_fap_output_path(options.output);
   const FaceRig rig = options.model.load_rig();
   std::unique_ptr<ProgressBar> bar;
   animate_fdt_file(options.input, options.output, rig, options.animation, options.output_format.write_options(),
