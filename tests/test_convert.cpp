@@ -94,6 +94,29 @@ TEST_CASE("the envelope rises, holds and falls smoothly") {
   CHECK_THROWS_AS(animate_fdt(smile(), FdtToFapConverter(default_rig()), {.onset = -1}), InvalidArgument);
 }
 
+TEST_CASE("animate_fdt_file writes the animation animate_fdt holds, its count declared, with progress") {
+  test::TempDir dir;
+  const std::string out = (dir / "smile.fap").string();
+  const AnimationOptions options{.fps = 10, .onset = 0.3, .hold = 0.2, .offset = 0.3};
+  std::vector<std::size_t> done;
+  std::size_t total = 0;
+  animate_fdt_file((test::source_dir() / "samples" / "smile.fdt").string(), out, default_rig(), options, {},
+                   [&](std::size_t frames, std::size_t count) {
+                     done.push_back(frames);
+                     total = count;
+                   });
+  const FapStream expected = animate_fdt(smile(), FdtToFapConverter(default_rig()), options);
+  const FapStream written = read_fap_file(out);
+  REQUIRE(written.frames.size() == expected.frames.size());
+  CHECK(written.header.declared_frames == std::optional<long long>(9));
+  for (std::size_t i = 0; i < expected.frames.size(); ++i) CHECK(written.frames[i].value(59) == expected.frames[i].value(59));
+  CHECK(total == 9);
+  CHECK(done == std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7, 8, 9});
+  CHECK_THROWS_AS(animate_fdt_file((dir / "none.fdt").string(), (dir / "x.fap").string(), default_rig(), options, {}),
+                  IoError);
+  CHECK_FALSE(test::fs::exists(dir / "x.fap"));
+}
+
 TEST_CASE("intensity is exactly linear: blending the table scales every FAP value") {
   Fdt table = smile();
   FapFrame full = fdt_to_faps(table);
