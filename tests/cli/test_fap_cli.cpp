@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "fap_text.hpp"
+#include "fapkit/streams/fap_convert.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_validate.hpp"
 #include "support.hpp"
@@ -77,12 +78,33 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
   CHECK(all.exit_code == 0);
   CHECK(count_lines(all.out) == files.size());
 
-  std::size_t renumbered = 0;
+  // Every file through the library's convert (the command's one call), in this process; the
+  // command itself on the first file of each of the corpus's folders (a process a file made this
+  // case take minutes under the sanitizers).
+  std::set<fs::path> folders_run;
+  std::size_t renumbered = 0, through_command = 0;
   for (const auto& path : files) {
     INFO(path.string());
-    auto out = (dir / "out.fap").string();
-    CommandResult r = run_fapkit({"convert", path.string(), "-o", out});
-    REQUIRE(r.exit_code == 0);
+    const auto out = (dir / "out.fap").string();
+    const bool by_command = folders_run.insert(path.parent_path()).second;
+    std::vector<std::string> warned;
+    const auto convert = [&](bool keep) {
+      if (by_command) {
+        std::vector<std::string> command{"convert", path.string(), "-o", out};
+        if (keep) command.push_back("--keep-frame-numbers");
+        const CommandResult r = run_fapkit(command);
+        REQUIRE(r.exit_code == 0);
+        if (contains(r.err, "[W-RENUMBERED]")) warned.push_back("W-RENUMBERED");
+        return;
+      }
+      FapConvertOptions options;
+      options.write.keep_frame_numbers = keep;
+      options.read.warnings = [](const Warning&) {};
+      options.write.warnings = [&](const Warning& w) { warned.push_back(w.code); };
+      convert_fap_file(path.string(), out, options);
+    };
+    through_command += by_command;
+    convert(false);
     FapStream before = read_fap_file(path.string());
     FapStream after = read_fap_file(out);
     CHECK(after.dialect.mask68);
@@ -97,13 +119,16 @@ TEST_CASE("every corpus file validates and round-trips exactly through convert")
       before.frames[i].number = after.frames[i].number;
     }
     CHECK(after.frames == before.frames);
-    CHECK(contains(r.err, "[W-RENUMBERED]") == changed);
+    CHECK((std::count(warned.begin(), warned.end(), "W-RENUMBERED") == 1) == changed);
     renumbered += changed;
 
     // Kept on request: the same frames, numbers and all.
-    CHECK(run_fapkit({"convert", path.string(), "-o", out, "--keep-frame-numbers"}).exit_code == 0);
+    warned.clear();
+    convert(true);
     CHECK(read_fap_file(out).frames == read_fap_file(path.string()).frames);
+    CHECK(std::count(warned.begin(), warned.end(), "W-RENUMBERED") == 0);
   }
+  CHECK(through_command >= 3);  // xface, greta, semaine at least
   // The SEMAINE streams with millisecond numbers and the ones numbered from 1 or 65120.
   CHECK(renumbered > 0);
   MESSAGE(renumbered << " of " << files.size() << " corpus streams renumbered");
