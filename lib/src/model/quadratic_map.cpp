@@ -146,6 +146,29 @@ int numerical_rank(const Eigen::MatrixXd& design, double tolerance) {
 
 }  // namespace
 
+struct QuadraticFitter::Shared {
+  using Normal = Eigen::Matrix<double, 6, 6>;
+  // The scaled monomials' normal matrix with the tiny ridge on every term, and the expansion
+  // from the scaled frame to the pupil frame.
+  Normal normal = Normal::Zero(), expansion = Normal::Identity();
+  // A step of the ladder of ridges cross-validation tries (the first: none).
+  struct Step {
+    double lambda = 0;
+    bool defined = true;                          // every point's leverage stays below 1
+    std::vector<double> free_squared;             // (1 - h_i)^2
+    std::vector<std::array<double, 3>> shrunk_u;  // U_ik f_k
+    Eigen::LDLT<Normal> factorised;               // the damped normal matrix at this ridge
+  };
+  std::vector<Step> steps;
+  // The damped normal matrix [A + d I, B; B^T C] (A the second-order block) solved by
+  // eliminating the affine block: (S + d I) x2 = r2 - B C^-1 r1 with S = A - B C^-1 B^T = Q L Q^T,
+  // x1 = C^-1 r1 - C^-1 B^T x2. A damping then costs a few 3 x 3 products instead of a
+  // factorisation; its rounding differs from the factorisation's, so it only decides
+  // comparisons that are clear by far (lift_by_damping).
+  Eigen::Matrix3d schur_vectors, affine_inverse, affine_from_second, second_from_affine;
+  Eigen::Vector3d schur_values;
+};
+
 QuadraticMap QuadraticMap::from_parameters(const std::array<double, quadratic_parameter_count>& parameters) {
   QuadraticMap map;
   std::copy_n(parameters.begin(), 6, map.a.begin());
@@ -338,6 +361,26 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
   scaled_monomials_.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 6; ++k) scaled_monomials_[i][k] = design(static_cast<Eigen::Index>(i), k);
+  auto shared = std::make_shared<Shared>();
+  for (const auto& monomial : scaled_monomials_) {
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> m(monomial.data());
+    shared->normal += m * m.transpose();
+  }
+  // The tiny ridge on every term keeps the system solvable where the points leave directions
+  // undetermined.
+  shared->normal.diagonal().array() += 1e-12 * mean_square_;
+  shared->expansion = expansion(frame);
+  {
+    const Eigen::Matrix3d second = shared->normal.topLeftCorner<3, 3>(), mixed = shared->normal.topRightCorner<3, 3>();
+    shared->affine_inverse = shared->normal.bottomRightCorner<3, 3>().inverse();
+    shared->second_from_affine = mixed * shared->affine_inverse;
+    shared->affine_from_second = shared->affine_inverse * mixed.transpose();
+    const Eigen::Matrix3d schur = second - shared->second_from_affine * mixed.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (schur + schur.transpose()));
+    shared->schur_vectors = eigen.eigenvectors();
+    shared->schur_values = eigen.eigenvalues();
+  }
+  shared_ = shared;
   // Leaving a point out of six leaves the quadratic undetermined: the points must leave a
   // residual to judge the ridge by.
   if (!options.cross_validate || affine_rank < 3 || n <= 6) return;
@@ -364,13 +407,45 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
     // in the plain least squares.
     second_order_sigma_[std::size_t(k)] = sigma > options.rank_tolerance * svd.singularValues()(0) ? sigma : 0;
   }
+  // Leverages depend on the sources and the ridge alone: each step's are computed here once.
+  // At ridge lambda, f_k = s_k^2 / (s_k^2 + lambda) and h_i = sum_k B_ik^2 + sum_k U_ik^2 f_k.
+  const double top = second_order_sigma_[0] * second_order_sigma_[0];
+  if (!(top > 0)) return;
+  // lambda = 0, then 10^-8 .. 10^4 times the largest s^2, four steps a decade.
+  constexpr int steps = 49;
+  for (int index = -1; index < steps; ++index) {
+    Shared::Step step;
+    step.lambda = index < 0 ? 0 : top * std::pow(10.0, -8.0 + 0.25 * index);
+    std::array<double, 3> f{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double s2 = second_order_sigma_[k] * second_order_sigma_[k];
+      f[k] = s2 > 0 ? s2 / (s2 + step.lambda) : 0;
+    }
+    step.free_squared.resize(n);
+    step.shrunk_u.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      double leverage = 0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        step.shrunk_u[i][k] = second_order_u_[i][k] * f[k];
+        leverage += affine_basis_[i][k] * affine_basis_[i][k] + second_order_u_[i][k] * second_order_u_[i][k] * f[k];
+      }
+      const double free = 1 - leverage;
+      step.defined = step.defined && free > 1e-9;
+      step.free_squared[i] = free * free;
+    }
+    if (index >= 0) {
+      Shared::Normal normal = shared->normal;
+      normal.diagonal().head<3>().array() += step.lambda / mean_square_ * mean_square_;
+      step.factorised.compute(normal);
+    }
+    shared->steps.push_back(std::move(step));
+  }
 }
 
-double QuadraticFitter::cross_validated_ridge(std::span<const Vec2> targets) const {
+QuadraticFitter::Ridge QuadraticFitter::cross_validated_ridge(std::span<const Vec2> targets) const {
   // Per point i: D_i, its affine fit's residual e_i = D_i - sum_k B_ik w_k (w = B^T D), and
-  // z = U^T D. At ridge lambda, f_k = s_k^2 / (s_k^2 + lambda); the fit's residual is
-  // e_i - sum_k U_ik f_k z_k and its leverage h_i = sum_k B_ik^2 + sum_k U_ik^2 f_k, so the
-  // left-out residual is the residual over 1 - h_i.
+  // z = U^T D. At each ridge the fit's residual is e_i - sum_k U_ik f_k z_k, and the left-out
+  // residual is the residual over 1 - h_i (the leverages: see the constructor).
   std::array<Vec2, 3> w{}, z{};
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const Vec2 d = targets[i] - sources_[i];
@@ -379,53 +454,46 @@ double QuadraticFitter::cross_validated_ridge(std::span<const Vec2> targets) con
       z[k] = z[k] + second_order_u_[i][k] * d;
     }
   }
-  const double top = second_order_sigma_[0] * second_order_sigma_[0];
-  if (!(top > 0)) return 0;
-  // lambda = 0, then 10^-8 .. 10^4 times the largest s^2, four steps a decade.
-  constexpr int steps = 49;
+  Ridge best;
   double best_lambda = 0, best_press = std::numeric_limits<double>::infinity();
-  for (int step = -1; step < steps; ++step) {
-    const double lambda = step < 0 ? 0 : top * std::pow(10.0, -8.0 + 0.25 * step);
-    std::array<double, 3> f{};
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double s2 = second_order_sigma_[k] * second_order_sigma_[k];
-      f[k] = s2 > 0 ? s2 / (s2 + lambda) : 0;
-    }
-    double press = 0;
-    bool defined = true;
-    for (std::size_t i = 0; i < targets.size() && defined; ++i) {
-      Vec2 r = targets[i] - sources_[i];
-      double leverage = 0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        r = r - affine_basis_[i][k] * w[k] - (second_order_u_[i][k] * f[k]) * z[k];
-        leverage += affine_basis_[i][k] * affine_basis_[i][k] + second_order_u_[i][k] * second_order_u_[i][k] * f[k];
-      }
-      const double free = 1 - leverage;
-      defined = free > 1e-9;
-      press += dot(r, r) / (free * free);
-    }
+  for (std::size_t index = 0; index < shared_->steps.size(); ++index) {
+    const Shared::Step& step = shared_->steps[index];
+    if (!step.defined) continue;
     // Ties (noise-free points) go to the smaller ridge: the plain fit where it predicts as well.
-    if (defined && press < best_press * (1 - 1e-9)) best_press = press, best_lambda = lambda;
+    const double to_beat = best_press * (1 - 1e-9);
+    double press = 0;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      Vec2 r = targets[i] - sources_[i];
+      for (std::size_t k = 0; k < 3; ++k) r = r - affine_basis_[i][k] * w[k] - step.shrunk_u[i][k] * z[k];
+      press += dot(r, r) / step.free_squared[i];
+      // The sum only grows: once it reaches the best so far, this ridge cannot win.
+      if (!(press < to_beat)) break;
+    }
+    if (press < to_beat) best_press = press, best_lambda = step.lambda, best.step = int(index) - 1;
   }
-  return best_lambda / mean_square_;
+  best.value = best_lambda / mean_square_;
+  return best;
 }
 
-QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double damping) const {
-  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+QuadraticFitter::RightSide QuadraticFitter::right_side(std::span<const Vec2> targets) const {
   Eigen::Matrix<double, 6, 2> right = Eigen::Matrix<double, 6, 2>::Zero();
   for (std::size_t i = 0; i < scaled_monomials_.size(); ++i) {
     const Eigen::Map<const Eigen::Matrix<double, 6, 1>> m(scaled_monomials_[i].data());
     const Vec2 d = targets[i] - sources_[i];
-    normal += m * m.transpose();
     right.col(0) += d.x * m;
     right.col(1) += d.y * m;
   }
-  // The tiny ridge on every term keeps the system solvable where the points leave directions
-  // undetermined; the rest of the damping falls on x², xy, y² alone, so that strong damping
-  // tends to the affine least-squares fit, not to the identity.
-  normal.diagonal().array() += 1e-12 * mean_square_;
-  normal.diagonal().head<3>().array() += damping * mean_square_;
-  const Eigen::Matrix<double, 6, 2> coefficients = expansion({centre_, scale_}) * normal.ldlt().solve(right);
+  RightSide out;
+  Eigen::Map<Eigen::Matrix<double, 6, 2>>(out.data()) = right;
+  return out;
+}
+
+namespace {
+
+QuadraticMap damped_map(const Eigen::Matrix<double, 6, 6>& expansion, const Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& normal,
+                        const std::array<double, 12>& right) {
+  const Eigen::Matrix<double, 6, 2> rhs = Eigen::Map<const Eigen::Matrix<double, 6, 2>>(right.data());
+  const Eigen::Matrix<double, 6, 2> coefficients = expansion * normal.solve(rhs);
   QuadraticMap map;
   for (int k = 0; k < 6; ++k) {
     map.a[k] = identity_a[k] + coefficients(k, 0);
@@ -434,10 +502,25 @@ QuadraticMap QuadraticFitter::damped(std::span<const Vec2> targets, double dampi
   return map;
 }
 
+}  // namespace
+
+QuadraticMap QuadraticFitter::damped(const RightSide& right, double damping) const {
+  // The damping falls on x², xy, y² alone, so that strong damping tends to the affine
+  // least-squares fit, not to the identity.
+  Shared::Normal normal = shared_->normal;
+  normal.diagonal().head<3>().array() += damping * mean_square_;
+  return damped_map(shared_->expansion, normal.ldlt(), right);
+}
+
+QuadraticMap QuadraticFitter::damped(const RightSide& right, const Ridge& ridge) const {
+  return damped_map(shared_->expansion, shared_->steps[std::size_t(ridge.step + 1)].factorised, right);
+}
+
 QuadraticFitter::Solution QuadraticFitter::solve_regularised(std::span<const Vec2> targets) const {
   Solution solution;
-  if (cross_validate_) solution.ridge = cross_validated_ridge(targets);
-  solution.map = solution.ridge > 0 ? damped(targets, solution.ridge) : least_squares(targets);
+  const Ridge ridge = cross_validate_ && !shared_->steps.empty() ? cross_validated_ridge(targets) : Ridge{};
+  solution.ridge = ridge.value;
+  solution.map = solution.ridge > 0 ? damped(right_side(targets), ridge) : least_squares(targets);
   if (!min_jacobian_ || sources_.size() < 2 || min_jacobian(solution.map, hull_).value >= *min_jacobian_)
     return solution;
   if (model_ == FitModel::line || !scaled_monomials_.empty()) {
@@ -453,20 +536,41 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
   // the points themselves turn over: start comes back undamped.
   const double bound = *min_jacobian_;
   constexpr double least = 1e-6, most = 1e8;
+  const RightSide right = right_side(targets);
+  // Whether a damping keeps the bound: by the elimination (Shared) where its determinant is
+  // clear of the bound by far more than the two solves' rounding differs, otherwise (and for
+  // the map returned) by the factorisation, so that the answer is the factorisation's.
+  const Shared& shared = *shared_;
+  const Eigen::Map<const Eigen::Matrix<double, 6, 2>> rhs(right.data());
+  const Eigen::Matrix<double, 3, 2> affine_part = shared.affine_inverse * rhs.bottomRows<3>();
+  const Eigen::Matrix<double, 3, 2> rotated =
+      shared.schur_vectors.transpose() * (rhs.topRows<3>() - shared.second_from_affine * rhs.bottomRows<3>());
+  constexpr double clear_by = 1e-6;
+  const auto holds = [&](double damping) {
+    Eigen::Matrix<double, 6, 2> solution;
+    const Eigen::Vector3d shrink = (shared.schur_values.array() + damping * mean_square_).inverse();
+    solution.topRows<3>() = shared.schur_vectors * (shrink.asDiagonal() * rotated);
+    solution.bottomRows<3>() = affine_part - shared.affine_from_second * solution.topRows<3>();
+    const Eigen::Matrix<double, 6, 2> coefficients = shared.expansion * solution;
+    QuadraticMap map;
+    for (int k = 0; k < 6; ++k) {
+      map.a[k] = identity_a[k] + coefficients(k, 0);
+      map.b[k] = identity_b[k] + coefficients(k, 1);
+    }
+    const double fast = min_jacobian(map, hull_).value;
+    if (std::abs(fast - bound) > clear_by) return fast > bound;
+    return min_jacobian(damped(right, damping), hull_).value >= bound;
+  };
   double low = start.ridge, high = std::max(least, 10 * start.ridge);
-  QuadraticMap lifted = damped(targets, high);
-  while (min_jacobian(lifted, hull_).value < bound) {
+  while (!holds(high)) {
     if (high >= most) return start;
     low = high, high *= 10;
-    lifted = damped(targets, high);
   }
   while (low > 0 && high > 1.001 * low) {
     const double middle = std::sqrt(low * high);
-    const QuadraticMap candidate = damped(targets, middle);
-    if (min_jacobian(candidate, hull_).value >= bound) high = middle, lifted = candidate;
-    else low = middle;
+    (holds(middle) ? high : low) = middle;
   }
-  start.map = lifted;
+  start.map = damped(right, high);
   start.damping = high - start.ridge;
   return start;
 }
@@ -477,7 +581,7 @@ QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Ve
   // determinant is constant.
   QuadraticMap affine = model_ == FitModel::line          ? line_fit(targets, line_linear_weights_)
                         : scaled_monomials_.empty() ? start.map
-                                                    : damped(targets, 1e8);
+                                                    : damped(right_side(targets), 1e8);
   affine.a[0] = affine.a[1] = affine.a[2] = affine.b[0] = affine.b[1] = affine.b[2] = 0;
   // The points' least-squares similarity z' = s z + h (complex numbers), about their centroid.
   const double n = static_cast<double>(sources_.size());

@@ -5,6 +5,7 @@
 //   y' = b1 x² + b2 xy + b3 y² + b4 x + b5 y + b6
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -153,10 +154,21 @@ class QuadraticFitter {
  private:
   // The map of the factorisation, min_jacobian aside.
   QuadraticMap least_squares(std::span<const Vec2> targets) const;
-  // The least-squares map with the second-order terms damped by `damping`.
-  QuadraticMap damped(std::span<const Vec2> targets, double damping) const;
-  // The ridge leave-one-point-out cross-validation chooses for these targets (0: none).
-  double cross_validated_ridge(std::span<const Vec2> targets) const;
+  // The ridge leave-one-point-out cross-validation chooses for these targets: its step on the
+  // ladder of ridges tried (-1: none) and its value.
+  struct Ridge {
+    int step = -1;
+    double value = 0;
+  };
+  Ridge cross_validated_ridge(std::span<const Vec2> targets) const;
+  // The damped solves' right-hand side (6 x 2, column-major): the scaled monomials times the
+  // displacements; the same for every damping of one target set.
+  using RightSide = std::array<double, 12>;
+  RightSide right_side(std::span<const Vec2> targets) const;
+  // The least-squares map with the second-order terms damped by `damping`; by a ridge of the
+  // ladder, with the factorisation the constructor made.
+  QuadraticMap damped(const RightSide& right, double damping) const;
+  QuadraticMap damped(const RightSide& right, const Ridge& ridge) const;
   struct Solution {
     QuadraticMap map;
     double ridge = 0, damping = 0, unfolding = 0;
@@ -186,6 +198,11 @@ class QuadraticFitter {
   bool cross_validate_ = false;
   std::vector<std::array<double, 3>> affine_basis_, second_order_u_;
   std::array<double, 3> second_order_sigma_{};
+  // What the fits of every target set share and depend on the sources alone (the damped
+  // solves' normal matrix, each ridge's leverages and factorisation), made once here; shared
+  // by copies, never changed. Defined in the source file: it holds Eigen's types.
+  struct Shared;
+  std::shared_ptr<const Shared> shared_;
   // The line model: the line's direction, the sources' spread along it, and each source's share
   // in the coefficients of d = c0 + c1 s + c2 s^2.
   Vec2 line_direction_;
