@@ -162,11 +162,13 @@ struct QuadraticFitter::Shared {
   std::vector<Step> steps;
   // The damped normal matrix [A + d I, B; B^T C] (A the second-order block) solved by
   // eliminating the affine block: (S + d I) x2 = r2 - B C^-1 r1 with S = A - B C^-1 B^T = Q L Q^T,
-  // x1 = C^-1 r1 - C^-1 B^T x2. A damping then costs a few 3 x 3 products instead of a
-  // factorisation; its rounding differs from the factorisation's, so it only decides
-  // comparisons that are clear by far (lift_by_damping).
-  Eigen::Matrix3d schur_vectors, affine_inverse, affine_from_second, second_from_affine;
+  // x1 = C^-1 r1 - C^-1 B^T x2, so that the coefficients are E [0; C^-1 r1] + W g with
+  // W = E [Q; -C^-1 B^T Q] (E the expansion) and g_k = (Q^T (r2 - B C^-1 r1))_k / (L_k + d):
+  // a damping costs a few products instead of a factorisation. Its rounding differs from the
+  // factorisation's, so it only decides comparisons that are clear by far (lift_by_damping).
+  Eigen::Matrix3d affine_inverse, second_from_affine, schur_vectors;
   Eigen::Vector3d schur_values;
+  Eigen::Matrix<double, 6, 3> weights;
 };
 
 QuadraticMap QuadraticMap::from_parameters(const std::array<double, quadratic_parameter_count>& parameters) {
@@ -374,11 +376,14 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
     const Eigen::Matrix3d second = shared->normal.topLeftCorner<3, 3>(), mixed = shared->normal.topRightCorner<3, 3>();
     shared->affine_inverse = shared->normal.bottomRightCorner<3, 3>().inverse();
     shared->second_from_affine = mixed * shared->affine_inverse;
-    shared->affine_from_second = shared->affine_inverse * mixed.transpose();
     const Eigen::Matrix3d schur = second - shared->second_from_affine * mixed.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (schur + schur.transpose()));
     shared->schur_vectors = eigen.eigenvectors();
     shared->schur_values = eigen.eigenvalues();
+    Eigen::Matrix<double, 6, 3> stacked;
+    stacked.topRows<3>() = eigen.eigenvectors();
+    stacked.bottomRows<3>() = -(shared->affine_inverse * mixed.transpose()) * eigen.eigenvectors();
+    shared->weights = shared->expansion * stacked;
   }
   shared_ = shared;
   // Leaving a point out of six leaves the quadratic undetermined: the points must leave a
@@ -542,20 +547,24 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
   // the map returned) by the factorisation, so that the answer is the factorisation's.
   const Shared& shared = *shared_;
   const Eigen::Map<const Eigen::Matrix<double, 6, 2>> rhs(right.data());
-  const Eigen::Matrix<double, 3, 2> affine_part = shared.affine_inverse * rhs.bottomRows<3>();
+  Eigen::Matrix<double, 6, 2> undamped = Eigen::Matrix<double, 6, 2>::Zero();
+  undamped.bottomRows<3>() = shared.affine_inverse * rhs.bottomRows<3>();
+  undamped = shared.expansion * undamped;
   const Eigen::Matrix<double, 3, 2> rotated =
       shared.schur_vectors.transpose() * (rhs.topRows<3>() - shared.second_from_affine * rhs.bottomRows<3>());
   constexpr double clear_by = 1e-6;
   const auto holds = [&](double damping) {
-    Eigen::Matrix<double, 6, 2> solution;
-    const Eigen::Vector3d shrink = (shared.schur_values.array() + damping * mean_square_).inverse();
-    solution.topRows<3>() = shared.schur_vectors * (shrink.asDiagonal() * rotated);
-    solution.bottomRows<3>() = affine_part - shared.affine_from_second * solution.topRows<3>();
-    const Eigen::Matrix<double, 6, 2> coefficients = shared.expansion * solution;
+    std::array<double, 3> shrink;
+    for (int k = 0; k < 3; ++k) shrink[std::size_t(k)] = 1 / (shared.schur_values(k) + damping * mean_square_);
     QuadraticMap map;
-    for (int k = 0; k < 6; ++k) {
-      map.a[k] = identity_a[k] + coefficients(k, 0);
-      map.b[k] = identity_b[k] + coefficients(k, 1);
+    for (int row = 0; row < 6; ++row) {
+      double x = undamped(row, 0), y = undamped(row, 1);
+      for (int k = 0; k < 3; ++k) {
+        const double w = shared.weights(row, k) * shrink[std::size_t(k)];
+        x += w * rotated(k, 0), y += w * rotated(k, 1);
+      }
+      map.a[std::size_t(row)] = identity_a[std::size_t(row)] + x;
+      map.b[std::size_t(row)] = identity_b[std::size_t(row)] + y;
     }
     const double fast = min_jacobian(map, hull_).value;
     if (std::abs(fast - bound) > clear_by) return fast > bound;
