@@ -24,6 +24,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
+#include "fapkit/core/io.hpp"
 #include "fapkit/expressions/action_units.hpp"
 #include "fapkit/expressions/au_estimation.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
@@ -148,7 +149,9 @@ const std::vector<NamedCore>& cores() {
       {"player", 1,
        [](auto& in) {
          FapReader reader(in[0]);
-         benchmark::DoNotOptimize(player_html(default_rig(), read_player_track(reader)).size());
+         AtomicOutput output(output_file("html"));
+         write_player_page(reader, default_rig(), output.stream());
+         output.commit();
        }},
       {"fap2fdt --all (npy)", 1,
        [](auto& in) {
@@ -194,7 +197,7 @@ double time_runs(benchmark::State& state, const std::string& command, const std:
   for (auto _ : state) {
     // Every run writes a new file, as a first run would: replacing the last run's output would
     // add the freeing of its pages to the time.
-    for (const char* extension : {"fap", "csv", "npy"}) fs::remove(output_file(extension));
+    for (const char* extension : {"fap", "csv", "npy", "html"}) fs::remove(output_file(extension));
     const double seconds = timed_child(command, peak_kib);
     if (seconds < 0) state.SkipWithError(("failed: " + command).c_str());
     state.SetIterationTime(seconds);
@@ -213,6 +216,13 @@ void wc_words(benchmark::State& state) {
   wc_seconds()[state.range(0)] = time_runs(state, fmt::format("wc -w '{}' >/dev/null", path), {path}, ignored);
 }
 
+// Rows whose peak resident memory must stay under a bound at any length (MiB): above it the row
+// fails.
+const std::map<std::string, double>& peak_bounds() {
+  static const std::map<std::string, double> bounds = {{"player", 64}};
+  return bounds;
+}
+
 void run_core(benchmark::State& state, const NamedCore* core) {
   const long long frames = state.range(0);
   const std::string command =
@@ -221,6 +231,8 @@ void run_core(benchmark::State& state, const NamedCore* core) {
   const double mean = time_runs(state, command, inputs_for(core->inputs, frames), peak_kib);
   if (wc_seconds().count(frames)) state.counters["x_wc"] = mean / wc_seconds()[frames];
   state.counters["peak_RSS_MiB"] = peak_kib / 1024;
+  if (const auto bound = peak_bounds().find(core->name); bound != peak_bounds().end() && peak_kib / 1024 > bound->second)
+    state.SkipWithError(fmt::format("peak RSS {:.1f} MiB above its bound of {} MiB", peak_kib / 1024, bound->second).c_str());
 }
 
 // In the child: one core on the generated inputs, then its peak RSS (KiB) and frames on stdout.

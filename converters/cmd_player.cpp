@@ -26,10 +26,11 @@ int player(const PlayerCommandOptions& o) {
   check_output_name(o.output, {".html", ".htm"}, "an HTML page");
   const FaceRig rig = o.model.load_rig();
   FapReader reader(o.input, StreamInputOptions{}.read_options());
-  const PlayerTrack track = read_player_track(reader);
   PlayerOptions options;
-  options.title = track.header().name.empty() ? fs::path(o.input).filename().string() : track.header().name;
-  write_file_atomic(o.output, player_html(rig, track, options));
+  options.title = reader.header().name.empty() ? fs::path(o.input).filename().string() : reader.header().name;
+  AtomicOutput output(o.output);
+  write_player_page(reader, rig, output.stream(), options);
+  output.commit();
   return 0;
 }
 

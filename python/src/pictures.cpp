@@ -2,6 +2,7 @@
 // written as PNG/JPEG, warped by a table as `fapkit warp` does; SVG renders and the player.
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "picture_data.hpp"
 
@@ -159,8 +160,11 @@ std::string player_of_file(const FaceRig& rig, const std::string& path, const st
   {
     py::gil_scoped_release released;
     FapReader reader(path, {warnings.sink(), {}});
-    const PlayerTrack track = read_player_track(reader);
-    page = player_html(rig, track, {title.empty() ? track.header().name : title, true});
+    std::ostringstream out;
+    PlayerOptions options;
+    options.title = title;
+    write_player_page(reader, rig, out, options);
+    page = std::move(out).str();
   }
   warnings.emit();
   return page;
@@ -179,14 +183,18 @@ std::string player_of_arrays(const FaceRig& rig, const ValueArray& values, const
   FapHeader header;
   header.fps = fps;
   header.name = title;
-  PlayerTrack track(header);
   const double* value = values.data();
   const bool* masked = mask ? mask->data() : nullptr;
   const std::int64_t* number = numbers.data();
   py::gil_scoped_release released;
+  std::ostringstream out;
+  PlayerOptions options;
+  options.title = title;
+  PlayerPageWriter writer(out, rig, header, options);
   for (py::ssize_t i = 0; i < frames; ++i)
-    track.add(frame_of_row(value + i * fap_count, masked ? masked + i * fap_count : nullptr, number[i]));
-  return player_html(rig, track, {title, true});
+    writer.add(frame_of_row(value + i * fap_count, masked ? masked + i * fap_count : nullptr, number[i]));
+  writer.finish();
+  return std::move(out).str();
 }
 
 }  // namespace fapkit::python

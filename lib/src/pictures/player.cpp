@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <ostream>
+#include <sstream>
 #include <string_view>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/conversion/fap_geometry.hpp"
-#include "fapkit/streams/fap_unmasked.hpp"
 #include "fapkit/pictures/render.hpp"
 #include "core/json_text.hpp"
 #include "pictures/embedded_assets.hpp"
@@ -45,7 +49,8 @@ std::string fap_moves(const FaceRig& rig, int fap, const std::vector<int>& shown
   return json_array(moves, [](const std::string& s) { return s; });
 }
 
-std::string player_data(const FaceRig& rig, const PlayerTrack& track, const std::string& title) {
+std::string player_data(const FaceRig& rig, const std::bitset<fap_count + 1>& set, double fps, long long frames,
+                        std::size_t chunk_frames, const std::string& title) {
   const Face& face = rig.face();
   std::vector<int> shown_index(feature_point_count, -1);
   std::vector<std::string> points;
@@ -64,60 +69,105 @@ std::string player_data(const FaceRig& rig, const PlayerTrack& track, const std:
     if (indices.size() >= 2) contours.push_back(json_array(indices, [](int i) { return std::to_string(i); }));
   }
 
-  std::vector<std::string> fap_entries, value_columns;
+  std::vector<std::string> fap_entries;
   for (int n = 3; n <= fap_count; ++n) {
-    if (!track.sets(n)) continue;
+    if (!set.test(std::size_t(n))) continue;
     const FapInfo& fap = fap_info(n);
     fap_entries.push_back(fmt::format("{{\"n\":{},\"name\":{},\"unit\":{},\"moves\":{}}}", n, json_string(fap.name),
                                       json_string(to_string(fap.unit)), fap_moves(rig, n, shown_index)));
-    value_columns.push_back(json_array(track.values(n), [](double value) { return json_number(value); }));
   }
 
   auto verbatim = [](const std::string& s) { return s; };
   return fmt::format(
-      "{{\"title\":{},\"face\":{},\"fps\":{},\"points\":{},\"contours\":{},\"faps\":{},\"numbers\":{},\"values\":{}}}",
-      json_string(title), json_string(face.name), json_number(track.header().fps), json_array(points, verbatim),
-      json_array(contours, verbatim), json_array(fap_entries, verbatim),
-      json_array(track.numbers(), [](long long number) { return std::to_string(number); }),
-      json_array(value_columns, verbatim));
+      "{{\"title\":{},\"face\":{},\"fps\":{},\"points\":{},\"contours\":{},\"faps\":{},\"frames\":{},\"chunk\":{}}}",
+      json_string(title), json_string(face.name), json_number(fps), json_array(points, verbatim),
+      json_array(contours, verbatim), json_array(fap_entries, verbatim), frames, chunk_frames);
+}
+
+constexpr std::string_view base64_alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+void append_base64(std::string& out, const std::vector<std::uint8_t>& bytes) {
+  const std::size_t start = out.size();
+  out.resize(start + (bytes.size() + 2) / 3 * 4);
+  char* to = out.data() + start;
+  std::size_t i = 0;
+  for (; i + 3 <= bytes.size(); i += 3, to += 4) {
+    const std::uint32_t v = std::uint32_t(bytes[i]) << 16 | std::uint32_t(bytes[i + 1]) << 8 | bytes[i + 2];
+    to[0] = base64_alphabet[v >> 18], to[1] = base64_alphabet[(v >> 12) & 63];
+    to[2] = base64_alphabet[(v >> 6) & 63], to[3] = base64_alphabet[v & 63];
+  }
+  if (const std::size_t rest = bytes.size() - i; rest > 0) {
+    const std::uint32_t v = std::uint32_t(bytes[i]) << 16 | (rest == 2 ? std::uint32_t(bytes[i + 1]) << 8 : 0);
+    to[0] = base64_alphabet[v >> 18], to[1] = base64_alphabet[(v >> 12) & 63];
+    to[2] = rest == 2 ? base64_alphabet[(v >> 6) & 63] : '=';
+    to[3] = '=';
+  }
+}
+
+// Integers up to this magnitude go as deltas: their zigzag codes stay exact in the page's
+// doubles (below 2^53).
+constexpr double largest_delta_coded = 0x1p50;
+
+// One column: "i" and zigzag LEB128 deltas when every value is an integer of moderate size
+// (FAP values, frame numbers), "f" and the float64s otherwise.
+void append_column(std::string& out, const std::vector<double>& values, std::vector<std::uint8_t>& bytes) {
+  bytes.clear();
+  const bool integers = std::all_of(values.begin(), values.end(), [](double v) {
+    return std::abs(v) <= largest_delta_coded && v == std::trunc(v);
+  });
+  if (integers) {
+    std::int64_t previous = 0;
+    for (double value : values) {
+      const auto v = static_cast<std::int64_t>(value);
+      const std::int64_t delta = v - previous;
+      previous = v;
+      auto zigzag = static_cast<std::uint64_t>(delta < 0 ? -2 * delta - 1 : 2 * delta);
+      for (; zigzag >= 0x80; zigzag >>= 7) bytes.push_back(std::uint8_t(zigzag | 0x80));
+      bytes.push_back(std::uint8_t(zigzag));
+    }
+  } else {
+    for (double value : values) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &value, sizeof bits);
+      for (int k = 0; k < 8; ++k) bytes.push_back(std::uint8_t(bits >> (8 * k)));
+    }
+  }
+  out += integers ? 'i' : 'f';
+  append_base64(out, bytes);
+}
+
+// The title as the page shows it.
+std::string shown_title(const std::string& title) {
+  return detail::xml_escape(title.empty() ? std::string("FAP stream") : title);
 }
 
 }  // namespace
 
-void PlayerTrack::add(const FapFrame& frame) {
+PlayerPageWriter::PlayerPageWriter(std::ostream& out, const FaceRig& rig, FapHeader header, PlayerOptions options)
+    : out_(out), rig_(rig), header_(std::move(header)), options_(std::move(options)) {
+  if (options_.chunk_frames == 0) throw InvalidArgument({}, "the player's chunks need at least one frame");
+  if (options_.title.empty()) options_.title = header_.name;
+  numbers_.reserve(options_.chunk_frames);
+}
+
+void PlayerPageWriter::add(const FapFrame& frame) {
   FapFrame resolved = frame;
   resolver_.resolve(resolved);
   for (int n = 3; n <= fap_count; ++n) {
-    auto& column = columns_[std::size_t(n)];
-    if (frame.has(n) && !set_.test(std::size_t(n))) {
-      // Before a FAP is first set, both policies resolve it to 0.
-      set_.set(std::size_t(n));
-      column.assign(numbers_.size(), 0.0);
-    }
-    if (set_.test(std::size_t(n))) column.push_back(resolved.value(n));
+    const double value = resolved.value(n);
+    if (!std::isfinite(value))
+      throw InvalidArgument({}, fmt::format("FAP {} of frame {}: {} cannot be written to the player", n, frame.number, value));
+    // Before a FAP is first set, both policies resolve it to 0.
+    if (frame.has(n)) set_.set(std::size_t(n));
+    columns_[std::size_t(n)].push_back(value);
   }
-  numbers_.push_back(frame.number);
+  numbers_.push_back(static_cast<double>(frame.number));
+  ++frames_;
+  if (numbers_.size() == options_.chunk_frames) flush_chunk();
 }
 
-PlayerTrack read_player_track(FapReader& reader) {
-  PlayerTrack track(reader.header());
-  FapFrame frame;
-  while (reader.next(frame)) track.add(frame);
-  return track;
-}
-
-std::string player_html(const FaceRig& rig, const FapStream& stream, const PlayerOptions& options) {
-  PlayerTrack track(stream.header);
-  for (const FapFrame& frame : stream.frames) track.add(frame);
-  return player_html(rig, track, options);
-}
-
-std::string player_html(const FaceRig& rig, const PlayerTrack& track, const PlayerOptions& options) {
-  if (track.size() == 0) throw InvalidArgument({}, "the stream has no frames: nothing to play");
-  const std::string title = options.title.empty() ? track.header().name : options.title;
-  const std::string shown_title = detail::xml_escape(title.empty() ? std::string("FAP stream") : title);
-  return fmt::format(
-      R"html(<!DOCTYPE html>
+void PlayerPageWriter::write_head() {
+  out_ << fmt::format(R"html(<!DOCTYPE html>
 <html xmlns="http://www.w3.org/1999/xhtml" lang="en">
 <head>
 <meta charset="utf-8"/>
@@ -125,7 +175,43 @@ std::string player_html(const FaceRig& rig, const PlayerTrack& track, const Play
 <title>{title} - fapkit player</title>
 <style>
 {style}</style>
-</head>
+)html",
+                      fmt::arg("title", shown_title(options_.title)), fmt::arg("style", detail::embedded_asset("player.css")));
+  head_written_ = true;
+}
+
+void PlayerPageWriter::flush_chunk() {
+  if (!head_written_) write_head();
+  const long long first = frames_ - static_cast<long long>(numbers_.size());
+  std::string faps, low, high;
+  for (int n = 3; n <= fap_count; ++n) {
+    if (!set_.test(std::size_t(n))) continue;
+    const auto [smallest, largest] = std::minmax_element(columns_[std::size_t(n)].begin(), columns_[std::size_t(n)].end());
+    const char* separator = faps.empty() ? "" : " ";
+    faps += fmt::format("{}{}", separator, n);
+    low += fmt::format("{}{}", separator, *smallest);
+    high += fmt::format("{}{}", separator, *largest);
+  }
+  text_.clear();
+  fmt::format_to(std::back_inserter(text_),
+                 R"(<script type="application/octet-stream" class="fap-chunk" data-first="{}" data-frames="{}" )"
+                 R"(data-faps="{}" data-low="{}" data-high="{}">)",
+                 first, numbers_.size(), faps, low, high);
+  std::vector<std::uint8_t> bytes;
+  append_column(text_, numbers_, bytes);
+  for (int n = 3; n <= fap_count; ++n)
+    if (set_.test(std::size_t(n))) text_ += ' ', append_column(text_, columns_[std::size_t(n)], bytes);
+  text_ += "</script>\n";
+  out_.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+  numbers_.clear();
+  for (auto& column : columns_) column.clear();
+}
+
+void PlayerPageWriter::finish() {
+  if (frames_ == 0) throw InvalidArgument({}, "the stream has no frames: nothing to play");
+  if (!numbers_.empty()) flush_chunk();
+  out_ << fmt::format(
+      R"html(</head>
 <body data-autoplay="{autoplay}">
 <h1>{title} <span class="hint">on {face}, {fps} fps, {frames} frames</span></h1>
 <pre id="errors" hidden="hidden"></pre>
@@ -157,10 +243,27 @@ std::string player_html(const FaceRig& rig, const PlayerTrack& track, const Play
 </body>
 </html>
 )html",
-      fmt::arg("title", shown_title), fmt::arg("style", detail::embedded_asset("player.css")), fmt::arg("autoplay", options.autoplay ? 1 : 0),
-      fmt::arg("face", detail::xml_escape(rig.face().name)), fmt::arg("fps", track.header().fps),
-      fmt::arg("frames", track.size()), fmt::arg("data", player_data(rig, track, title)),
+      fmt::arg("title", shown_title(options_.title)),
+      fmt::arg("autoplay", options_.autoplay ? 1 : 0), fmt::arg("face", detail::xml_escape(rig_.face().name)),
+      fmt::arg("fps", header_.fps), fmt::arg("frames", frames_),
+      fmt::arg("data", player_data(rig_, set_, header_.fps, frames_, options_.chunk_frames, options_.title)),
       fmt::arg("script", detail::embedded_asset("player.js")));
+  out_.flush();
+}
+
+void write_player_page(FapReader& reader, const FaceRig& rig, std::ostream& out, const PlayerOptions& options) {
+  PlayerPageWriter writer(out, rig, reader.header(), options);
+  FapFrame frame;
+  while (reader.next(frame)) writer.add(frame);
+  writer.finish();
+}
+
+std::string player_html(const FaceRig& rig, const FapStream& stream, const PlayerOptions& options) {
+  std::ostringstream page;
+  PlayerPageWriter writer(page, rig, stream.header, options);
+  for (const FapFrame& frame : stream.frames) writer.add(frame);
+  writer.finish();
+  return std::move(page).str();
 }
 
 }  // namespace fapkit

@@ -6,10 +6,59 @@ window.addEventListener("unhandledrejection", (event) => { report("unhandled rej
 
 const data = JSON.parse(document.getElementById("fap-data").textContent);
 const svgNS = "http://www.w3.org/2000/svg";
-const frameCount = data.numbers.length;
+const frameCount = data.frames;
 const fps = data.fps > 0 ? data.fps : 25;
 const radiansPerAU = 1e-5;
 const palette = ["#c0182a", "#1c4fa0", "#198038", "#b28600", "#8a3ffc", "#007d79", "#ee5396", "#6f6f6f"];
+
+// --- the frames: chunks in the head, decoded when one of their frames is shown ---
+const columnOf = new Map(data.faps.map((fap, column) => [fap.n, column]));
+const numberList = (text) => (text ? text.split(" ").map(Number) : []);
+const chunks = Array.from(document.querySelectorAll("script.fap-chunk"), (node) => {
+  const faps = numberList(node.dataset.faps).map((n) => columnOf.get(n));
+  const low = numberList(node.dataset.low), high = numberList(node.dataset.high);
+  const peak = new Float64Array(data.faps.length);
+  faps.forEach((column, k) => { peak[column] = Math.max(Math.abs(low[k]), Math.abs(high[k])); });
+  return {node, first: Number(node.dataset.first), frames: Number(node.dataset.frames), faps, low, high, peak};
+});
+// A column: "i" and zigzag LEB128 deltas of integers, or "f" and little-endian float64s.
+function decodeColumn(text, count) {
+  const bytes = atob(text.slice(1));
+  const values = new Float64Array(count);
+  if (text[0] === "f") {
+    const view = new DataView(Uint8Array.from(bytes, (c) => c.charCodeAt(0)).buffer);
+    for (let i = 0; i < count; i++) values[i] = view.getFloat64(8 * i, true);
+    return values;
+  }
+  let at = 0, value = 0;
+  for (let i = 0; i < count; i++) {
+    let code = 0, scale = 1, byte;
+    do { byte = bytes.charCodeAt(at++); code += (byte & 127) * scale; scale *= 128; } while (byte & 128);
+    value += code % 2 === 1 ? -(code + 1) / 2 : code / 2;
+    values[i] = value;
+  }
+  return values;
+}
+const decoded = new Map();  // the last few chunks decoded, oldest first
+const keptChunks = 8;
+function chunk(index) {
+  let found = decoded.get(index);
+  if (found) return found;
+  const {node, frames, faps} = chunks[index];
+  const parts = node.textContent.split(" ");
+  const columns = new Array(data.faps.length).fill(null);  // null: 0 in every frame of the chunk
+  faps.forEach((column, k) => { columns[column] = decodeColumn(parts[k + 1], frames); });
+  found = {numbers: decodeColumn(parts[0], frames), columns};
+  if (decoded.size >= keptChunks) decoded.delete(decoded.keys().next().value);
+  decoded.set(index, found);
+  return found;
+}
+// The frame's number and a value per column of data.faps.
+function frameAt(frame) {
+  const index = Math.min(Math.floor(frame / data.chunk), chunks.length - 1);
+  const {numbers, columns} = chunk(index), offset = frame - chunks[index].first;
+  return {number: numbers[offset], values: columns.map((values) => (values ? values[offset] : 0))};
+}
 
 function element(name, attributes, parent) {
   const node = document.createElementNS(svgNS, name);
@@ -43,23 +92,23 @@ const markers = data.points.map(([id]) => {
 });
 
 const rollColumn = data.faps.findIndex((fap) => fap.n === 50);
-function pose(frame) {
+function pose(values) {
   const at = data.points.map(([, x, y]) => [x, y]);
   data.faps.forEach((fap, column) => {
-    const value = data.values[column][frame];
+    const value = values[column];
     if (value === 0) return;
     for (const [point, dx, dy] of fap.moves) { at[point][0] += value * dx; at[point][1] += value * dy; }
   });
   return at;
 }
-function drawFace(frame) {
-  const at = pose(frame);
+function drawFace(values) {
+  const at = pose(values);
   at.forEach(([x, y], i) => { markers[i].setAttribute("cx", x); markers[i].setAttribute("cy", -y); });
   data.contours.forEach((contour, c) => {
     contours[c].setAttribute("points", contour.map((i) => at[i][0] + "," + -at[i][1]).join(" "));
   });
   // Positive roll tilts the top of the head toward the subject's right, the image's left.
-  const roll = rollColumn >= 0 ? data.values[rollColumn][frame] * radiansPerAU * 180 / Math.PI : 0;
+  const roll = rollColumn >= 0 ? values[rollColumn] * radiansPerAU * 180 / Math.PI : 0;
   head.setAttribute("transform", "rotate(" + -roll + " " + pivot[0] + " " + -pivot[1] + ")");
 }
 
@@ -81,7 +130,7 @@ const valueCells = data.faps.map((fap, column) => {
   return cell;
 });
 // Chosen at first: the three moving FAPs of largest magnitude.
-const peakOf = (column) => data.values[column].reduce((peak, v) => Math.max(peak, Math.abs(v)), 0);
+const peakOf = (column) => chunks.reduce((peak, part) => Math.max(peak, part.peak[column]), 0);
 data.faps.map((fap, column) => [peakOf(column), column, fap.moves.length])
   .filter(([peak, , moves]) => peak > 0 && moves > 0)
   .sort((a, b) => b[0] - a[0]).slice(0, 3).forEach(([, column]) => chosen.add(column));
@@ -94,6 +143,18 @@ plot.setAttribute("preserveAspectRatio", "none");
 const plotLayer = element("g", {}, plot);
 const cursor = element("line", {y1: plotTop, y2: plotBottom, stroke: "#000000", "stroke-width": 1.2, id: "cursor"}, plot);
 const frameX = (frame) => plotLeft + (plotRight - plotLeft) * (frameCount > 1 ? frame / (frameCount - 1) : 0);
+// Every frame of a short stream; of a long one, each chunk's smallest and largest value.
+const exactPlotFrames = 8192;
+function series(column) {
+  if (frameCount <= exactPlotFrames)
+    return chunks.flatMap((part, index) =>
+      Array.from(chunk(index).columns[column] || new Float64Array(part.frames), (v, k) => [part.first + k, v]));
+  return chunks.flatMap((part) => {
+    const k = part.faps.indexOf(column);
+    const low = k >= 0 ? part.low[k] : 0, high = k >= 0 ? part.high[k] : 0;
+    return [[part.first, low], [part.first + (part.frames - 1) / 2, high]];
+  });
+}
 function drawPlot() {
   plotLayer.textContent = "";
   Array.from(tableRows.rows).forEach((row, column) => row.classList.toggle("chosen", chosen.has(column)));
@@ -107,7 +168,7 @@ function drawPlot() {
   }
   columns.forEach((column, k) => {
     const colour = palette[k % palette.length];
-    const points = data.values[column].map((v, frame) => frameX(frame) + "," + valueY(v)).join(" ");
+    const points = series(column).map(([frame, v]) => frameX(frame) + "," + valueY(v)).join(" ");
     element("polyline", {points, fill: "none", stroke: colour, "stroke-width": 1.5, class: "series"}, plotLayer);
     const name = element("text", {x: plotLeft + 8 + 170 * k, y: plotHeight - 4, "font-size": 12, fill: colour}, plotLayer);
     name.textContent = data.faps[column].n + " " + data.faps[column].name;
@@ -131,10 +192,11 @@ let current = 0, playing = false, timer = 0, startTime = 0, startFrame = 0;
 function show(frame) {
   current = Math.min(Math.max(frame, 0), Math.max(frameCount - 1, 0));
   if (frameCount === 0) { counter.textContent = "no frames"; return; }
-  drawFace(current);
-  valueCells.forEach((cell, column) => { cell.textContent = data.values[column][current]; });
+  const {number, values} = frameAt(current);
+  drawFace(values);
+  valueCells.forEach((cell, column) => { cell.textContent = values[column]; });
   slider.value = current;
-  counter.textContent = "frame " + current + " of " + frameCount + " (number " + data.numbers[current] +
+  counter.textContent = "frame " + current + " of " + frameCount + " (number " + number +
     ", " + (current / fps).toFixed(2) + " s)";
   cursor.setAttribute("x1", frameX(current));
   cursor.setAttribute("x2", frameX(current));
