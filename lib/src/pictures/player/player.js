@@ -143,17 +143,21 @@ plot.setAttribute("preserveAspectRatio", "none");
 const plotLayer = element("g", {}, plot);
 const cursor = element("line", {y1: plotTop, y2: plotBottom, stroke: "#000000", "stroke-width": 1.2, id: "cursor"}, plot);
 const frameX = (frame) => plotLeft + (plotRight - plotLeft) * (frameCount > 1 ? frame / (frameCount - 1) : 0);
-// Every frame of a short stream; of a long one, each chunk's smallest and largest value.
+// Every frame of a short stream; a long one as the band between each chunk's smallest and
+// largest value (its highs left to right, then its lows back).
 const exactPlotFrames = 8192;
 function series(column) {
   if (frameCount <= exactPlotFrames)
     return chunks.flatMap((part, index) =>
       Array.from(chunk(index).columns[column] || new Float64Array(part.frames), (v, k) => [part.first + k, v]));
-  return chunks.flatMap((part) => {
+  const range = (part) => {
     const k = part.faps.indexOf(column);
-    const low = k >= 0 ? part.low[k] : 0, high = k >= 0 ? part.high[k] : 0;
-    return [[part.first, low], [part.first + (part.frames - 1) / 2, high]];
-  });
+    return k >= 0 ? [part.low[k], part.high[k]] : [0, 0];
+  };
+  const ends = (part) => [part.first, part.first + part.frames - 1];
+  const highs = chunks.flatMap((part) => ends(part).map((frame) => [frame, range(part)[1]]));
+  const lows = chunks.flatMap((part) => ends(part).map((frame) => [frame, range(part)[0]]));
+  return highs.concat(lows.reverse());
 }
 function drawPlot() {
   plotLayer.textContent = "";
@@ -169,7 +173,11 @@ function drawPlot() {
   columns.forEach((column, k) => {
     const colour = palette[k % palette.length];
     const points = series(column).map(([frame, v]) => frameX(frame) + "," + valueY(v)).join(" ");
-    element("polyline", {points, fill: "none", stroke: colour, "stroke-width": 1.5, class: "series"}, plotLayer);
+    if (frameCount <= exactPlotFrames)
+      element("polyline", {points, fill: "none", stroke: colour, "stroke-width": 1.5, class: "series"}, plotLayer);
+    else
+      element("polygon", {points, fill: colour, "fill-opacity": 0.25, stroke: colour, "stroke-width": 1, class: "series"},
+        plotLayer);
     const name = element("text", {x: plotLeft + 8 + 170 * k, y: plotHeight - 4, "font-size": 12, fill: colour}, plotLayer);
     name.textContent = data.faps[column].n + " " + data.faps[column].name;
   });
