@@ -52,7 +52,7 @@ TEST_CASE("an honest header still reserves what it declares") {
   CHECK(largest_request < (1u << 20));
 }
 
-// Where a whole stream must be in memory (the player, resampling): a frame masking FAPs
+// Where a whole stream must be in memory (resampling standard input): a frame masking FAPs
 // 3-68 takes under 300 bytes in the compact store (a FapFrame in a FapStream: over 600).
 TEST_CASE("a fully masked frame takes under 300 bytes in the compact store") {
   constexpr int frames = 20000;
