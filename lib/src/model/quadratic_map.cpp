@@ -7,7 +7,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
+#include <mutex>
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/model/fold.hpp"
@@ -157,9 +159,12 @@ struct QuadraticFitter::Shared {
     bool defined = true;                          // every point's leverage stays below 1
     std::vector<double> free_squared;             // (1 - h_i)^2
     std::vector<std::array<double, 3>> shrunk_u;  // U_ik f_k
-    Eigen::LDLT<Normal> factorised;               // the damped normal matrix at this ridge
+    // The damped normal matrix at this ridge, factorised when a fit first chooses it: most
+    // fitters use a few of the ridges, and one-shot fits none twice.
+    mutable std::once_flag factorised_once;
+    mutable Eigen::LDLT<Normal> factorised;
   };
-  std::vector<Step> steps;
+  std::deque<Step> steps;  // a deque: the once_flag does not move
   // The damped normal matrix [A + d I, B; B^T C] (A the second-order block) solved by
   // eliminating the affine block: (S + d I) x2 = r2 - B C^-1 r1 with S = A - B C^-1 B^T = Q L Q^T,
   // x1 = C^-1 r1 - C^-1 B^T x2, so that the coefficients are E [0; C^-1 r1] + W g with
@@ -419,7 +424,7 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
   // lambda = 0, then 10^-8 .. 10^4 times the largest s^2, four steps a decade.
   constexpr int steps = 49;
   for (int index = -1; index < steps; ++index) {
-    Shared::Step step;
+    Shared::Step& step = shared->steps.emplace_back();
     step.lambda = index < 0 ? 0 : top * std::pow(10.0, -8.0 + 0.25 * index);
     std::array<double, 3> f{};
     for (std::size_t k = 0; k < 3; ++k) {
@@ -438,12 +443,6 @@ QuadraticFitter::QuadraticFitter(std::span<const Vec2> sources, const FitOptions
       step.defined = step.defined && free > 1e-9;
       step.free_squared[i] = free * free;
     }
-    if (index >= 0) {
-      Shared::Normal normal = shared->normal;
-      normal.diagonal().head<3>().array() += step.lambda / mean_square_ * mean_square_;
-      step.factorised.compute(normal);
-    }
-    shared->steps.push_back(std::move(step));
   }
 }
 
@@ -518,7 +517,14 @@ QuadraticMap QuadraticFitter::damped(const RightSide& right, double damping) con
 }
 
 QuadraticMap QuadraticFitter::damped(const RightSide& right, const Ridge& ridge) const {
-  return damped_map(shared_->expansion, shared_->steps[std::size_t(ridge.step + 1)].factorised, right);
+  const Shared::Step& step = shared_->steps[std::size_t(ridge.step + 1)];
+  std::call_once(step.factorised_once, [&] {
+    // As damped(right, ridge.value) makes it.
+    Shared::Normal normal = shared_->normal;
+    normal.diagonal().head<3>().array() += step.lambda / mean_square_ * mean_square_;
+    step.factorised.compute(normal);
+  });
+  return damped_map(shared_->expansion, step.factorised, right);
 }
 
 QuadraticFitter::Solution QuadraticFitter::solve_regularised(std::span<const Vec2> targets) const {

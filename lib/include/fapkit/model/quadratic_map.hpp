@@ -166,7 +166,7 @@ class QuadraticFitter {
   using RightSide = std::array<double, 12>;
   RightSide right_side(std::span<const Vec2> targets) const;
   // The least-squares map with the second-order terms damped by `damping`; by a ridge of the
-  // ladder, with the factorisation the constructor made.
+  // ladder, with that ridge's factorisation, made once.
   QuadraticMap damped(const RightSide& right, double damping) const;
   QuadraticMap damped(const RightSide& right, const Ridge& ridge) const;
   struct Solution {
