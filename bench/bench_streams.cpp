@@ -139,7 +139,8 @@ const std::vector<NamedCore>& cores() {
          append_au_csv_header(line, estimator.units());
          FapFrame frame;
          while (reader.next(frame)) {
-           append_au_csv_row(line, in[0], std::to_string(frame.number), estimator.estimate(frame));
+           append_au_csv_row(line, in[0], std::to_string(frame.number),
+                             estimator.estimate_sides(frame_motion(estimator.rig(), frame)), estimator.units());
            std::fwrite(line.data(), 1, line.size(), out);
            line.clear();
          }

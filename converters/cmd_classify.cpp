@@ -2,7 +2,8 @@
 // [--format table|csv] [--face FACE] [--all] [--by expressions|aus] [--unknown-above X]: which
 // expression of the library a FAP stream (its plateau, or each segment with --all), an FDT or a
 // landmark pair (the subject's own neutral deformed by each table; a model's discriminant) shows;
-// --by aus: which EMFACS emotion its estimated action units show (au_emotions.hpp).
+// --by aus: which emotion prototype (EMFACS, CK+'s criteria where they differ) its estimated
+// action units show (au_emotions.hpp).
 #include <fmt/core.h>
 
 #include <array>
@@ -43,10 +44,9 @@ struct Options {
 struct Row {
   std::string input, what;  // what: which frames or table
   Classification result;
-  bool emotions = false;    // EMFACS prototypes rather than library tables
 };
 
-// The two ways to classify: the library's tables, or EMFACS prototypes over estimated AUs.
+// The two ways to classify: the library's tables, or emotion prototypes over estimated AUs.
 struct Classifier {
   FaceRig rig;
   std::optional<ExpressionClassifier> tables;
@@ -81,7 +81,7 @@ void print_table(const Row& row, const ClassifyOptions& options) {
     fmt::print("{}: tie between {}; {}\n", row.input, r.verdict(), row.what);
   else
     fmt::print("{}: {}; {}\n", row.input, r.verdict(), row.what);
-  fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", row.emotions ? "emotion" : "expression", "distance", "intensity", "points");
+  fmt::print("  {:<12} {:>8} {:>9} {:>6}\n", "expression", "distance", "intensity", "points");
   for (const ExpressionMatch& match : r.ranking)
     fmt::print("  {:<12} {:>8.4f} {:>9.3f} {:>6}\n", match.expression, match.distance, match.intensity, match.points);
   if (!r.neutral && r.ranking.size() > 1) fmt::print("  margin to the second: {:.4f}\n", r.margin());
@@ -149,17 +149,15 @@ int run(const Options& options) {
     const LandmarkPair pair = fit_landmark_pair(neutral, expressive, {options.landmarks.input(rig.regions()), options.landmarks.fit(), {}});
     Classification result;
     if (classifier.units) {
-      // Action units from the pair's table, read only where the layout has landmarks (layout_table_motion).
-      Fdt table = pair.fdt.table;
-      table.points = FittedPoints::dense;
-      result = classifier.units->classify(layout_table_motion(rig, table, pair.neutral.layout));
+      // Action units read from the pair's landmarks directly.
+      result = classifier.units->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
     } else {
       // The follow-up's procedure: the subject's own neutral deformed by each table (and a
       // model's discriminant over the pair's table).
       result = pairs->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
     }
     const Row row{expressive, fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
-                  result, options.by == "aus"};
+                  result};
     options.format == "csv" ? print_csv(row) : print_table(row, classify_options);
   }
   for (const std::string& input : options.inputs) {
@@ -168,7 +166,7 @@ int run(const Options& options) {
     if (kind.family == FileFamily::fdt) {
       const Fdt table = read_fdt(input);
       rows.push_back({input, fmt::format("table, fitted on {} points", table.points ? to_string(*table.points) : "all"),
-                      classifier.classify(table), options.by == "aus"});
+                      classifier.classify(table)});
     } else {
       // Landmarks alone show no motion: they are classified against their own neutral.
       const FileFamily family = kind.family;
@@ -178,7 +176,6 @@ int run(const Options& options) {
       require_family(kind, FileFamily::stream, input);
       classify_stream(options, input, classifier, rows);
     }
-    for (Row& row : rows) row.emotions = options.by == "aus";
     for (const Row& row : rows) options.format == "csv" ? print_csv(row) : print_table(row, classify_options);
   }
   return 0;
@@ -190,20 +187,24 @@ Action setup(CLI::App& command) {
   auto* pairs = command.add_option("--pair", options->pairs,
                                    "A landmark pair: NEUTRAL EXPRESSIVE files (a sequence given twice: a frame of the rest "
                                    "it opens with, and its apex); repeatable");
-  command.callback([inputs, pairs] {
-    if (inputs->count() == 0 && pairs->count() == 0) throw CLI::RequiredError("INPUT or --pair");
-  });
   options->landmarks.add_to(command);
   auto* library = command.add_option("--library", options->library,
                                      "A folder of .fdt expression tables (default: the built-in library)");
-  command.add_option("--model", options->model_folder,
+  auto* model = command.add_option("--model", options->model_folder,
                      "A model folder that `fapkit expressions train` wrote: its discriminant ranks pairs, tables and streams; "
                      "its tables give the intensities")
       ->excludes(library);
   command.add_option("--by", options->by,
-                     "expressions: the library's tables; aus: the EMFACS emotion prototypes over estimated action units")
+                     "expressions: the library's tables; aus: emotion prototypes (EMFACS, CK+'s criteria where they differ) "
+                     "over estimated action units (not with --library or --model)")
       ->capture_default_str()
       ->check(CLI::IsMember({"expressions", "aus"}));
+  command.callback([options, inputs, pairs, library, model] {
+    if (inputs->count() == 0 && pairs->count() == 0) throw CLI::RequiredError("INPUT or --pair");
+    if (options->by == "aus" && (library->count() > 0 || model->count() > 0))
+      throw CLI::ValidationError(library->count() > 0 ? "--library" : "--model",
+                                 "--by aus reads action units against fixed prototypes: it takes no library or model");
+  });
   command.add_option("--format", options->format, "table or csv")
       ->capture_default_str()
       ->check(CLI::IsMember({"table", "csv"}));

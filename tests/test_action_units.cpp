@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <set>
 #include <random>
 #include <string>
 
+#include "fapkit/conversion/fap_geometry.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
@@ -18,11 +21,15 @@
 #include "fapkit/expressions/au_intensities.hpp"
 #include "tools/library_build.hpp"
 #include "fapkit/faces/spec.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_source.hpp"
 #include "fapkit/model/fold.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "support.hpp"
+#include "landmark_faces.hpp"
 #include "table_faps.hpp"
 
 using namespace fapkit;
@@ -96,10 +103,12 @@ TEST_CASE("each action-unit table moves the built-in face as FACS describes the 
     auto v = values("AU05");
     for (int fap : {19, 20}) CHECK(v[fap] == -450);
   }
-  SUBCASE("AU6 cheek raiser: cheeks up (400), lower lids up (100)") {
+  SUBCASE("AU6 cheek raiser: cheeks up (400), lower lids up (300), outer brows down (-80)") {
     auto v = values("AU06");
     for (int fap : {41, 42}) CHECK(v[fap] == 400);
-    for (int fap : {21, 22}) CHECK(v[fap] == 100);
+    for (int fap : {21, 22}) CHECK(v[fap] == 300);
+    for (int fap : {35, 36}) CHECK(v[fap] == -80);
+    for (int fap : {19, 20}) CHECK(v[fap] == 0);  // the upper lid stays: the eye narrows from below (AU7 lowers it)
   }
   SUBCASE("AU7 lid tightener: lower lids up (650) more than the upper down (130)") {
     auto v = values("AU07");
@@ -271,11 +280,13 @@ TEST_CASE("random combinations of up to four separable units come back within 0.
   std::string pairs;
   for (const UnitPair& pair : inseparable) pairs += pair.first + "/" + pair.second + " " + std::to_string(pair.cosine) + "; ";
   MESSAGE("not separable (|cosine| >= 0.9): " << pairs);
-  // AU5 opens the upper lid that AU43 closes; AU16 and AU25 both lower the lower lip; AU23 and
-  // AU24 both close the lips' outer contours; AU26 and AU27 both drop the jaw.
-  REQUIRE(inseparable.size() == 4);
+  // On the measures 68 landmarks give: AU5 opens the upper lid that AU43 closes; AU16, AU25, AU26
+  // and AU27 all lower the lower lip (the jaw's drop shows only as more of it); AU17, AU23 and
+  // AU24 all raise the lower lip onto the upper (the chin boss 2.10 is no landmark).
   const std::vector<std::pair<std::string, std::string>> expected{
-      {"AU05", "AU43"}, {"AU16", "AU25"}, {"AU23", "AU24"}, {"AU26", "AU27"}};
+      {"AU05", "AU43"}, {"AU16", "AU25"}, {"AU16", "AU26"}, {"AU16", "AU27"}, {"AU17", "AU23"},
+      {"AU23", "AU24"}, {"AU25", "AU26"}, {"AU25", "AU27"}, {"AU26", "AU27"}};
+  REQUIRE(inseparable.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     CHECK(inseparable[i].first == expected[i].first);
     CHECK(inseparable[i].second == expected[i].second);
@@ -323,22 +334,26 @@ TEST_CASE("random combinations of up to four separable units come back within 0.
   CHECK(worst <= 0.05);
 }
 
-TEST_CASE("the EMFACS prototypes, blended from their units, are classified as their emotions") {
+TEST_CASE("the emotion prototypes, blended from their units, are classified as their emotions") {
   const ActionUnitBlender blender(builtin_action_unit_library(), default_rig());
   const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
-  for (const EmotionPrototype& prototype : emfacs_prototypes()) {
-    CAPTURE(prototype.emotion);
-    std::vector<double> w(library_action_unit_count, 0.0);
-    for (int unit : prototype.units) w[index_of(unit)] = 0.6;
-    FapFrame frame = blender.frame(w).faps;
-    if (prototype.one_side)  // contempt: the subject's left side only (midline FAPs stay)
-      for (int fap = 3; fap <= fap_count; ++fap)
-        if (fap_info(fap).side == Side::right) frame.set(fap, 0);
-    const Classification result = classifier.classify(frame);
-    MESSAGE(prototype.emotion << ": " << result.ranking[0].expression << " " << result.ranking[0].distance << ", second "
-                              << result.ranking[1].expression << " " << result.ranking[1].distance);
-    CHECK_FALSE(result.neutral);
-    CHECK(result.ranking[0].expression == prototype.emotion);
+  for (const EmotionPrototype& prototype : emotion_prototypes()) {
+    for (const auto& alternative : prototype.alternatives) {
+      std::vector<double> w(library_action_unit_count, 0.0);
+      std::string units;
+      for (const auto& [unit, intensity] : alternative) w[index_of(unit)] = 0.6 * intensity, units += action_unit_code(unit) + " ";
+      CAPTURE(prototype.emotion);
+      CAPTURE(units);
+      FapFrame frame = blender.frame(w).faps;
+      if (prototype.one_side)  // contempt: the subject's left side only (midline FAPs stay)
+        for (int fap = 3; fap <= fap_count; ++fap)
+          if (fap_info(fap).side == Side::right) frame.set(fap, 0);
+      const Classification result = classifier.classify(frame);
+      MESSAGE(prototype.emotion << " (" << units << "): " << result.ranking[0].expression << " " << result.ranking[0].distance
+                                << ", second " << result.ranking[1].expression << " " << result.ranking[1].distance);
+      CHECK_FALSE(result.neutral);
+      CHECK(result.verdict() == prototype.emotion);
+    }
   }
   const Classification still = classifier.classify(FapFrame{});
   CHECK(still.neutral);
@@ -437,7 +452,8 @@ TEST_CASE("au2fap: a stream that validates strictly, rows without a face hold th
   const auto table = run_fapkit({"aus", (dir / "out.fap").string(), "--all", "--format", "csv"});
   REQUIRE(table.exit_code == 0);
   CHECK(table.out.starts_with("input,frame,AU01,AU02,AU04,AU05,AU06,AU07,AU09,AU10,AU12,AU14,AU15,AU16,AU17,AU20,AU23,AU24,"
-                              "AU25,AU26,AU27,AU43,residual\n"));
+                              "AU25,AU26,AU27,AU43,AU01L,AU01R,AU02L,AU02R,AU04L,AU04R,AU05L,AU05R,AU06L,AU06R,AU07L,"
+                              "AU07R,AU12L,AU12R,AU14L,AU14R,AU15L,AU15R,AU20L,AU20R,AU43L,AU43R,residual\n"));
   CHECK(std::count(table.out.begin(), table.out.end(), '\n') == 6);
 }
 
@@ -454,9 +470,7 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
   std::vector<std::size_t> rows;  // the OpenFace row of each landmark frame
   LandmarkFrame frame;
   while (track.next(frame)) {
-    Fdt table = fitter.fit_table(frame);
-    table.points = FittedPoints::dense;
-    ours.push_back(estimator.estimate(layout_table_motion(default_rig(), table, track.layout())));
+    ours.push_back(estimator.estimate_pair(track.neutral().frame, frame, track.layout()).both);
     rows.push_back(std::size_t(frame.number - theirs.front().number));
   }
   REQUIRE(ours.size() >= 90);
@@ -492,29 +506,6 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
   CHECK(sxy / std::sqrt(sxx * syy) >= 0.7);
 }
 
-TEST_CASE("the expression library's tables through aus: the units present and their EMFACS emotion") {
-  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
-  const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
-  const std::map<std::string, std::string> present{
-      {"joy", "AU06+AU12"},                                // EMFACS happiness 6+12
-      {"sadness", "AU01+AU04+AU15"},                       // EMFACS 1+4+15
-      {"surprise", "AU01+AU02+AU05+AU26"},                 // EMFACS 1+2+5+26
-      {"anger", "AU04+AU05+AU20+AU25"},                    // EMFACS 4+5+7+23: Xface's speech opens the lips
-      {"fear", "AU01+AU02+AU04+AU05+AU15+AU16+AU27"},      // EMFACS 1+2+4+5+7+20+26
-      {"disgust", "AU10+AU15+AU17+AU25"},             // EMFACS 9+15+16; FACS 1978's 10+17 variant
-  };
-  const std::map<std::string, std::string> emotion{{"joy", "happiness"}, {"sadness", "sadness"}, {"surprise", "surprise"},
-                                                   {"anger", "anger"}};
-  for (const Fdt& table : builtin_expression_library().tables()) {
-    CAPTURE(table.expression);
-    const AuEstimate estimate = estimator.estimate(table);
-    MESSAGE(table.expression << ": " << present_units(estimate, estimator.units()) << ", residual " << estimate.residual
-                             << ", EMFACS " << classifier.classify(table).ranking[0].expression);
-    CHECK(present_units(estimate, estimator.units()) == present.at(table.expression));
-    if (emotion.count(table.expression)) CHECK(classifier.classify(table).ranking[0].expression == emotion.at(table.expression));
-  }
-}
-
 TEST_CASE("aus and classify --by aus on the command line: tables, streams, tracks and pairs") {
   const TempDir dir;
   write_text(dir / "smile.csv", "frame,AU06,AU12\n0,0,0\n1,0.3,0.5\n2,0.6,1\n3,0.6,1\n4,0.3,0.5\n");
@@ -524,7 +515,7 @@ TEST_CASE("aus and classify --by aus on the command line: tables, streams, track
   CHECK(table.out.find("present (intensity 0.2 or more): AU06+AU12\n") != std::string::npos);
   const auto emotion = run_fapkit({"classify", "--by", "aus", (dir / "smile.fap").string(), "--format", "csv"});
   REQUIRE(emotion.exit_code == 0);
-  CHECK(emotion.out.find(",happiness,") != std::string::npos);
+  CHECK(emotion.out.find(",joy,") != std::string::npos);
   const auto twelve = run_fapkit({"aus", (source_dir() / "specs" / "aus" / "AU12.fdt").string(), "--format", "csv"});
   REQUIRE(twelve.exit_code == 0);
   CHECK(twelve.out.find("AU12.fdt,,0.000,") != std::string::npos);
@@ -543,4 +534,157 @@ TEST_CASE("aus and classify --by aus on the command line: tables, streams, track
   const auto pair_emotion = run_fapkit({"classify", "--by", "aus", "--pair", track, track, "--format", "csv"});
   REQUIRE(pair_emotion.exit_code == 0);
   CHECK(std::count(pair_emotion.out.begin(), pair_emotion.out.end(), '\n') == 2);
+}
+
+namespace {
+
+// The built-in face and those of the corpus's Greta heads whose 68 landmarks the layout accepts
+// (as test_expression_training's population takes them).
+std::vector<Face> faces_in_68_landmarks() {
+  std::vector<Face> faces{default_face()};
+  const fs::path corpus = corpus_dir();
+  if (corpus.empty()) return faces;
+  for (const char* head : {"girl", "greta"}) {
+    const fs::path path = corpus / "semaine/c++/src/Greta/Greta/bin/characters/heads/vertices" / fmt::format("{}_FDPs.txt", head);
+    if (!fs::exists(path)) continue;
+    Face face = load_face(path.string(), [](const Warning&) {});
+    face.name = head;
+    try {
+      check_landmarks(ibug68_on(face), builtin_layout("ibug68"));
+    } catch (const ParseError&) {
+      continue;
+    }
+    faces.push_back(std::move(face));
+  }
+  return faces;
+}
+
+// A unit's appearance on a face's 68 landmarks at intensity w: its table's FAPs (on the built-in
+// face, scaled by w) move the face's feature points and the landmarks follow them (ibug68_on);
+// the nose base (31-35), which no FAP moves, follows the table's map of the nose (apply_fdt).
+LandmarkFrame appearance(const Face& face, const Fdt& table, double w) {
+  const FapFrame full = FdtToFapConverter(default_rig()).convert(table);
+  FapFrame frame;
+  for (int fap = 3; fap <= fap_count; ++fap)
+    if (full.has(fap)) frame.set(fap, w * full.value(fap));
+  LandmarkFrame shown = ibug68_on(apply_faps(FaceRig(face), frame).face);
+  const LandmarkFrame mapped = apply_fdt(table, ibug68_on(face), builtin_layout("ibug68"), w);
+  for (std::size_t i = 31; i <= 35; ++i) shown.points[i] = mapped.points[i];
+  return shown;
+}
+
+// Each unit with the units it cannot be told apart from (pointing the same way).
+std::map<std::string, std::set<std::string>> inseparable_groups(const ActionUnitEstimator& estimator) {
+  std::map<std::string, std::set<std::string>> group;
+  for (const std::string& unit : estimator.units()) group[unit] = {unit};
+  for (const UnitPair& pair : estimator.inseparable())
+    if (pair.cosine > 0) group[pair.first].insert(pair.second), group[pair.second].insert(pair.first);
+  return group;
+}
+
+}  // namespace
+
+TEST_CASE("each unit's appearance on a face's 68 landmarks is read back at its intensity, the others at 0.1 or less") {
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  // Units whose measures lie on one line cannot be told apart (docs/action-units.md): their sum
+  // is what is read.
+  const auto groups = inseparable_groups(estimator);
+  std::string pairs;
+  for (const UnitPair& pair : estimator.inseparable()) pairs += pair.first + "/" + pair.second + " " + std::to_string(pair.cosine) + "; ";
+  MESSAGE("not separable: " << pairs);
+  double worst_own = 0, worst_other = 0;
+  for (const Face& face : faces_in_68_landmarks()) {
+    const LandmarkFrame neutral = ibug68_on(face);
+    for (const Fdt& table : builtin_action_unit_library().tables()) {
+      for (double w : {0.5, 1.0}) {
+        CAPTURE(face.name);
+        CAPTURE(table.expression);
+        CAPTURE(w);
+        const AuEstimate estimate = estimator.estimate_pair(neutral, appearance(face, table, w), layout).both;
+        std::string read;
+        for (std::size_t i = 0; i < estimate.intensity.size(); ++i)
+          if (estimate.intensity[i] > 0.02) read += fmt::format("{} {:.2f} ", estimator.units()[i], estimate.intensity[i]);
+        MESSAGE(face.name << " " << table.expression << " at " << w << ": " << read);
+        const std::set<std::string>& own = groups.at(table.expression);
+        double own_value = 0;
+        for (std::size_t i = 0; i < estimate.intensity.size(); ++i)
+          if (own.count(estimator.units()[i])) own_value += estimate.intensity[i];
+        worst_own = std::max(worst_own, std::abs(own_value - w));
+        CHECK(std::abs(own_value - w) <= 0.1);
+        for (std::size_t i = 0; i < estimate.intensity.size(); ++i) {
+          if (own.count(estimator.units()[i])) continue;
+          CAPTURE(estimator.units()[i]);
+          worst_other = std::max(worst_other, estimate.intensity[i]);
+          CHECK(estimate.intensity[i] <= 0.1);
+        }
+      }
+    }
+  }
+  MESSAGE("largest error of the shown unit " << worst_own << ", largest other unit " << worst_other);
+}
+
+namespace {
+
+// The prototype AUs of each expression of the library: EMFACS's and what CK+'s published criteria
+// require (docs/action-units.md; the reference notes' table of prototypes).
+struct ExpressionUnits {
+  std::vector<int> emfacs, ckplus;
+};
+const std::map<std::string, ExpressionUnits>& expression_units() {
+  static const std::map<std::string, ExpressionUnits> units{
+      {"joy", {{6, 12}, {12}}},
+      {"sadness", {{1, 4, 15}, {1, 4, 15}}},
+      {"surprise", {{1, 2, 5, 26}, {1, 2}}},
+      {"fear", {{1, 2, 4, 5, 7, 20, 26}, {1, 2, 4}}},
+      {"anger", {{4, 5, 7, 23}, {23, 24}}},
+      {"disgust", {{9, 15, 16}, {9}}},  // CK+: 9 or 10; 10 is checked as 9's alternative below
+  };
+  return units;
+}
+
+// The shipped expression tables that do not yet show their prototypes (the library is being
+// rebuilt from FACS's descriptions): the check below fails when one of these starts to pass, so
+// that it is taken off this list, and when a table not on it fails.
+const std::set<std::string> tables_not_yet_facs{"anger", "disgust", "fear"};
+
+}  // namespace
+
+TEST_CASE("each shipped expression table through aus shows its prototype units and no other emotion's above 0.3") {
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
+  const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
+  std::map<std::string, std::set<std::string>> twins = inseparable_groups(estimator);
+  const auto intensity_of = [&](const AuEstimate& estimate, int unit) {  // the unit, or the most of an inseparable twin
+    double most = 0;
+    for (std::size_t i = 0; i < estimate.intensity.size(); ++i)
+      if (twins.at(action_unit_code(unit)).count(estimator.units()[i])) most = std::max(most, estimate.intensity[i]);
+    return most;
+  };
+  std::set<std::string> failing;
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const AuEstimate estimate = estimator.estimate(table);
+    const ExpressionUnits& own = expression_units().at(table.expression);
+    std::string problems;
+    for (int unit : own.emfacs)
+      if (intensity_of(estimate, unit) < au_presence_threshold) problems += fmt::format("EMFACS's AU{} absent; ", unit);
+    for (int unit : own.ckplus) {
+      const bool alternative = table.expression == "disgust" && intensity_of(estimate, 10) >= au_presence_threshold;
+      if (intensity_of(estimate, unit) < au_presence_threshold && !alternative) problems += fmt::format("CK+'s AU{} absent; ", unit);
+    }
+    std::set<std::string> allowed;
+    for (int unit : own.emfacs) allowed.insert(twins.at(action_unit_code(unit)).begin(), twins.at(action_unit_code(unit)).end());
+    for (int unit : own.ckplus) allowed.insert(twins.at(action_unit_code(unit)).begin(), twins.at(action_unit_code(unit)).end());
+    if (table.expression == "disgust") allowed.insert("AU10");
+    for (const auto& [other, units] : expression_units())
+      for (int unit : units.emfacs) {
+        const std::size_t i = *library_action_unit_index(unit);
+        if (!allowed.count(action_unit_code(unit)) && estimate.intensity[i] > 0.3)
+          problems += fmt::format("{}'s AU{} at {:.2f}; ", other, unit, estimate.intensity[i]);
+      }
+    MESSAGE(table.expression << ": " << present_units(estimate, estimator.units()) << ", residual " << estimate.residual
+                             << ", prototype " << classifier.classify(table).verdict() << std::string(problems.empty() ? "" : "; ") + problems);
+    if (!problems.empty()) failing.insert(table.expression);
+  }
+  CHECK(failing == tables_not_yet_facs);
 }

@@ -121,7 +121,11 @@ const std::vector<ActionUnitSource>& action_unit_sources() {
       {2, SourceKind::greta_lexicon, {}, "Greta's AU2"},
       {4, SourceKind::greta_lexicon, {}, "Greta's AU4"},
       {5, SourceKind::greta_lexicon, {}, "Greta's AU5"},
-      {6, SourceKind::greta_lexicon, {}, "Greta's AU6"},
+      {6, SourceKind::greta_lexicon, {{21, 300}, {22, 300}, {35, -80}, {36, -80}},
+       "Greta's AU6 with the lower lids pushed up by 300 IRISD for its 100 and the outer brow ends lowered by 80 ENS "
+       "(FACS: the cheek raiser narrows the eye from below and draws the skin around the eye in, the lateral brow "
+       "with it; the lexicon's lid motion is a seventh of its lid tightener's and leaves the eye as it was on the "
+       "points a tracker sees)"},
       {7, SourceKind::greta_lexicon, {}, "Greta's AU7"},
       {9, SourceKind::facs_description,
        {{63, 211}, {61, 60}, {62, 60}, {31, -150}, {32, -150}, {21, 217}, {22, 217}, {4, -150}, {8, -200}, {9, -200},

@@ -9,68 +9,72 @@
 
 namespace fapkit {
 
-std::span<const EmotionPrototype> emfacs_prototypes() {
+std::span<const EmotionPrototype> emotion_prototypes() {
   static const std::vector<EmotionPrototype> prototypes{
-      {"happiness", {6, 12}, false},
-      {"sadness", {1, 4, 15}, false},
-      {"surprise", {1, 2, 5, 26}, false},
-      {"fear", {1, 2, 4, 5, 7, 20, 26}, false},
-      {"anger", {4, 5, 7, 23}, false},
-      {"disgust", {9, 15, 16}, false},
-      {"contempt", {12, 14}, true},
+      {"joy", {{{6, 1}, {12, 1}}, {{12, 1}}}, false},
+      {"sadness", {{{1, 1}, {4, 1}, {15, 1}}, {{6, 1}, {15, 1}}}, false},
+      {"surprise", {{{1, 1}, {2, 1}, {5, 0.4}, {26, 1}}, {{1, 1}, {2, 1}, {5, 0.4}, {27, 1}}}, false},
+      {"fear", {{{1, 1}, {2, 1}, {4, 1}, {5, 1}, {7, 1}, {20, 1}, {26, 1}}, {{1, 1}, {2, 1}, {4, 1}, {5, 1}, {20, 1}, {25, 1}}}, false},
+      {"anger", {{{4, 1}, {5, 1}, {7, 1}, {23, 1}, {24, 1}}}, false},
+      {"disgust", {{{9, 1}}, {{10, 1}}, {{9, 1}, {10, 1}}}, false},
+      {"contempt", {{{12, 1}}, {{14, 1}}, {{12, 1}, {14, 1}}}, true},
   };
   return prototypes;
 }
 
-ActionUnitEmotionClassifier::ActionUnitEmotionClassifier(const ExpressionLibrary& units, FaceRig rig, ClassifyOptions options)
-    : estimator_(units, std::move(rig), options.weights), options_(options) {
+ActionUnitEmotionClassifier::ActionUnitEmotionClassifier(const ExpressionLibrary& units, FaceRig rig, ClassifyOptions options,
+                                                         AuOptions au_options)
+    : estimator_(units, std::move(rig), au_options), options_(options) {
   const std::vector<std::string>& names = estimator_.units();
-  for (const EmotionPrototype& prototype : emfacs_prototypes()) {
-    auto& indices = prototype_units_.emplace_back();
-    for (int unit : prototype.units) {
-      const auto at = std::find(names.begin(), names.end(), action_unit_code(unit));
-      if (at == names.end())
-        throw InvalidArgument({units.origin()}, fmt::format("{} needs {}, which the action-unit library lacks",
-                                                            prototype.emotion, action_unit_code(unit)));
-      indices.push_back(std::size_t(at - names.begin()));
+  for (const EmotionPrototype& prototype : emotion_prototypes()) {
+    auto& alternatives = prototype_units_.emplace_back();
+    for (const auto& alternative : prototype.alternatives) {
+      auto& indices = alternatives.emplace_back();
+      for (const auto& [unit, intensity] : alternative) {
+        const auto at = std::find(names.begin(), names.end(), action_unit_code(unit));
+        if (at == names.end())
+          throw InvalidArgument({units.origin()}, fmt::format("{} needs {}, which the action-unit library lacks",
+                                                              prototype.emotion, action_unit_code(unit)));
+        indices.emplace_back(std::size_t(at - names.begin()), intensity);
+      }
     }
   }
 }
 
-Classification ActionUnitEmotionClassifier::classify(const PointMotion& input) const {
-  const AuEstimate left = estimator_.estimate(input, FaceSide::left);
-  const AuEstimate right = estimator_.estimate(input, FaceSide::right);
-  const std::size_t n = left.intensity.size();
+Classification ActionUnitEmotionClassifier::classify(const SidedAuEstimate& units) const {
+  const std::vector<double>& left = units.left.intensity;
+  const std::vector<double>& right = units.right.intensity;
+  const std::size_t n = left.size();
+  // a = (left, right); p = an alternative's units on the sides it is shown on.
+  std::vector<double> a(2 * n, 0.0);
+  std::copy(left.begin(), left.end(), a.begin());
+  std::copy(right.begin(), right.end(), a.begin() + std::ptrdiff_t(n));
   double aa = 0;
-  for (std::size_t i = 0; i < n; ++i) aa += left.intensity[i] * left.intensity[i] + right.intensity[i] * right.intensity[i];
-  Classification result;
-  result.motion = input.largest();
-  result.neutral = result.motion < options_.neutral_threshold;
-  const auto prototypes = emfacs_prototypes();
+  for (double v : a) aa += v * v;
+  std::vector<ExpressionMatch> matches;
+  const auto prototypes = emotion_prototypes();
   for (std::size_t k = 0; k < prototypes.size(); ++k) {
-    const std::vector<std::size_t>& units = prototype_units_[k];
-    // One side's sum over the prototype's units; a prototype on both sides sums both.
-    const auto on = [&](const AuEstimate& side) {
-      double sum = 0;
-      for (std::size_t i : units) sum += side.intensity[i];
-      return sum;
-    };
-    std::vector<std::pair<double, double>> candidates;  // (a . p, p . p)
-    const double count = double(units.size());
-    if (prototypes[k].one_side) candidates = {{on(left), count}, {on(right), count}};
-    else candidates = {{on(left) + on(right), 2 * count}};
-    ExpressionMatch best{std::string(prototypes[k].emotion), 1, 0, left.points + right.points};
-    for (const auto& [ap, pp] : candidates) {
-      const double s = std::max(0.0, ap / pp);
-      // |a - s p|^2 = aa - 2 s a.p + s^2 p.p
-      const double distance = aa > 0 ? std::sqrt(std::max(0.0, aa - 2 * s * ap + s * s * pp) / aa) : 1.0;
-      if (distance < best.distance) best.distance = distance, best.intensity = s;
+    ExpressionMatch best{std::string(prototypes[k].emotion), 1, 0, units.left.points + units.right.points};
+    for (const auto& alternative : prototype_units_[k]) {
+      const std::vector<std::vector<std::size_t>> sides =
+          prototypes[k].one_side ? std::vector<std::vector<std::size_t>>{{0}, {n}} : std::vector<std::vector<std::size_t>>{{0, n}};
+      for (const std::vector<std::size_t>& offsets : sides) {
+        std::vector<double> p(2 * n, 0.0);
+        for (std::size_t offset : offsets)
+          for (const auto& [unit, intensity] : alternative) p[offset + unit] = intensity;
+        double ap = 0, pp = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) ap += a[i] * p[i], pp += p[i] * p[i];
+        const double s = pp > 0 ? std::max(0.0, ap / pp) : 0.0;
+        if (aa == 0) continue;
+        double left_over = 0;  // summed term by term, as fit_intensity does
+        for (std::size_t i = 0; i < p.size(); ++i) left_over += (a[i] - s * p[i]) * (a[i] - s * p[i]);
+        const double distance = std::sqrt(left_over / aa);
+        if (distance < best.distance) best.distance = distance, best.intensity = s;
+      }
     }
-    result.ranking.push_back(best);
+    matches.push_back(std::move(best));
   }
-  std::stable_sort(result.ranking.begin(), result.ranking.end(),
-                   [](const ExpressionMatch& a, const ExpressionMatch& b) { return a.distance < b.distance; });
-  return result;
+  return ranked_classification(std::move(matches), units.both.motion, options_);
 }
 
 }  // namespace fapkit

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/line_source.hpp"
@@ -74,7 +75,8 @@ struct AuIntensityReader::Impl {
       if (field.text == "FaceScore" || field.text == "FaceRectX") pyfeat = true;
     }
     kind = openface ? AuCsvKind::openface : pyfeat ? AuCsvKind::pyfeat : AuCsvKind::plain;
-    if (kind == AuCsvKind::plain && (fields.empty() || fields.front().text != "frame"))
+    const bool has_frame = std::any_of(fields.begin(), fields.end(), [](const Field& f) { return f.text == "frame"; });
+    if (kind == AuCsvKind::plain && !has_frame)
       throw ParseError({name, 1, 1},
                        "not an action-unit CSV: expected OpenFace's AU01_r.. columns, py-feat's (FaceScore, AU01..) "
                        "or frame,AU01,AU02,...");
@@ -87,9 +89,13 @@ struct AuIntensityReader::Impl {
       if (field.text == "success") { success = column; continue; }
       if (field.text == "FaceScore") { face_score = column; continue; }
       if (field.text == "face_id") { face_id = column; continue; }
+      // fapkit aus's own CSV: its input and residual, and the per-side columns (AU12L, AU12R) of the
+      // units whose bilateral column is read.
+      if (kind == AuCsvKind::plain && (field.text == "input" || field.text == "residual")) continue;
       const std::optional<int> au = action_unit_number(field.text);
       const std::size_t digits_end = std::min(field.text.find_first_not_of("0123456789", 2), field.text.size());
       const std::string_view suffix = au ? field.text.substr(digits_end) : std::string_view{};
+      if (kind == AuCsvKind::plain && au && (suffix == "L" || suffix == "R")) continue;
       const bool is_unit = au && (kind == AuCsvKind::openface ? suffix == "_r" : suffix.empty());
       if (!is_unit) {
         if (kind == AuCsvKind::plain)

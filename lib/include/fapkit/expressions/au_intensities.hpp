@@ -7,8 +7,9 @@
 //   pyfeat    py-feat's detector output (a FaceRectX or FaceScore column): columns AU01 .. AU43
 //             holding probabilities 0..1, used as intensities (py-feat gives no intensity).
 //             A row without a face (empty or NaN FaceScore) is a row without a face.
-//   plain     frame,AU01,AU02,...: every column after frame an action unit, 0..1 of the
-//             table's full intensity.
+//   plain     frame,AU01,AU02,...: a frame column and action units, 0..1 of the table's full
+//             intensity; fapkit aus's CSV is one (its input and residual columns and its per-side
+//             AU12L/AU12R columns are skipped: the bilateral column is blended).
 // One pass, a row at a time, in constant memory. AU45 (blink) goes to AU43's table
 // (library_action_unit_index). Errors are ParseError at file:line:column: a header of none of
 // these forms, a plain column that is no action unit of the library, a value that is no number
