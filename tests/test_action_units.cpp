@@ -28,6 +28,7 @@
 #include "fapkit/landmarks/track_source.hpp"
 #include "fapkit/model/fold.hpp"
 #include "fapkit/streams/fap_reader.hpp"
+#include "fapkit/streams/fap_writer.hpp"
 #include "support.hpp"
 #include "landmark_faces.hpp"
 #include "table_faps.hpp"
@@ -534,6 +535,58 @@ TEST_CASE("aus and classify --by aus on the command line: tables, streams, track
   const auto pair_emotion = run_fapkit({"classify", "--by", "aus", "--pair", track, track, "--format", "csv"});
   REQUIRE(pair_emotion.exit_code == 0);
   CHECK(std::count(pair_emotion.out.begin(), pair_emotion.out.end(), '\n') == 2);
+}
+
+TEST_CASE("aus on the command line: au2fap reads its CSV, the scale is stated, clipped and FACS's letters, refused pairs") {
+  const TempDir dir;
+  write_text(dir / "smile.csv", "frame,AU06,AU12\n0,0,0\n1,0.3,0.5\n2,0.6,1\n3,0.6,1\n4,0.3,0.5\n");
+  REQUIRE(run_fapkit({"au2fap", (dir / "smile.csv").string(), "-o", (dir / "smile.fap").string()}).exit_code == 0);
+  // aus --all --format csv is a plain AU CSV: au2fap takes it back, every value within 0..1.
+  const auto frames = run_fapkit({"aus", (dir / "smile.fap").string(), "--all", "--format", "csv"});
+  REQUIRE(frames.exit_code == 0);
+  write_text(dir / "aus.csv", frames.out);
+  const auto back = run_fapkit({"au2fap", (dir / "aus.csv").string(), "-o", (dir / "back.fap").string()});
+  CAPTURE(back.err);
+  REQUIRE(back.exit_code == 0);
+  const FapStream original = read_fap_file((dir / "smile.fap").string()), again = read_fap_file((dir / "back.fap").string());
+  REQUIRE(again.frames.size() == original.frames.size());
+  CHECK(std::abs(again.frames[2].value(59) - original.frames[2].value(59)) <= 10);  // AU12's corner, 300 at 1
+  // The help states the scale.
+  const auto help = run_fapkit({"aus", "--help"});
+  CHECK(help.out.find("0..1 of each unit's table at full intensity") != std::string::npos);
+  CHECK(help.out.find("A (trace, 0.2) .. E (maximum, 1)") != std::string::npos);
+  // FACS's letters: AU12's own table at E, AU6 at C (0.6) in the stream's plateau.
+  const auto letters = run_fapkit({"aus", (source_dir() / "specs" / "aus" / "AU12.fdt").string(), "--scale", "facs"});
+  REQUIRE(letters.exit_code == 0);
+  CHECK(letters.out.find("  AU12           E      E      E  Lip corner puller\n") != std::string::npos);
+  CHECK(facs_letter(0.1).empty());
+  CHECK(facs_letter(0.2) == "A");
+  CHECK(facs_letter(0.6) == "C");
+  CHECK(facs_letter(1.4) == "E");
+  // Twice a unit's full intensity is held at 1, with a warning.
+  FapStream doubled = original;
+  for (FapFrame& frame : doubled.frames)
+    for (int fap = 3; fap <= fap_count; ++fap)
+      if (frame.has(fap)) frame.set(fap, 2 * frame.value(fap));
+  write_fap_file((dir / "doubled.fap").string(), doubled);
+  const auto clipped = run_fapkit({"aus", (dir / "doubled.fap").string(), "--format", "csv"});
+  REQUIRE(clipped.exit_code == 0);
+  CHECK(clipped.err.find("W-AU-CLIPPED") != std::string::npos);
+  CHECK(clipped.out.find(",1.000,") != std::string::npos);
+  CHECK(clipped.out.find(",2.") == std::string::npos);
+  // Options that would be ignored are refused as usage.
+  const std::string fdt = (source_dir() / "samples" / "smile.fdt").string();
+  CHECK(run_fapkit({"aus", "--all", "--pair", fdt, fdt}).exit_code == 2);
+  CHECK(run_fapkit({"classify", "--by", "aus", "--model", dir.path().string(), fdt}).exit_code == 2);
+  CHECK(run_fapkit({"classify", "--by", "aus", "--library", dir.path().string(), fdt}).exit_code == 2);
+  // --by aus through ranked_classification: the library's names, its column, its unknown rule.
+  const auto joy = run_fapkit({"classify", "--by", "aus", (dir / "smile.fap").string()});
+  REQUIRE(joy.exit_code == 0);
+  CHECK(joy.out.find(": joy;") != std::string::npos);
+  CHECK(joy.out.find("  expression ") != std::string::npos);
+  const auto unknown = run_fapkit({"classify", "--by", "aus", "--unknown-above", "0.000001", (dir / "smile.fap").string()});
+  REQUIRE(unknown.exit_code == 0);
+  CHECK(unknown.out.find(": unknown") != std::string::npos);
 }
 
 namespace {
