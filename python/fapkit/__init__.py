@@ -63,6 +63,9 @@ REGION_COUNT: int = _fapkit.region_count
 PARAMETER_NAMES: Tuple[str, ...] = tuple(_fapkit.parameter_names)
 _TABLE_SHAPE = (REGION_COUNT, len(PARAMETER_NAMES))
 FEATURE_POINT_IDS: Tuple[str, ...] = tuple(_fapkit._feature_point_ids())
+# The defaults of aus and classify --by aus, read from the library's option structs (AuOptions,
+# ClassifyOptions): dead_band, scale, presence, threshold, unknown_above.
+_AU_DEFAULTS: dict = _fapkit._action_unit_defaults()
 FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
 
 PathLike = Union[str, os.PathLike]
@@ -581,7 +584,8 @@ def _classification_of(data: dict, **where) -> Classification:
 
 
 def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
-             threshold: float = 0.02, weights: str = "per_region", model: Optional[PathLike] = None):
+             threshold: Optional[float] = None, weights: str = "per_region", model: Optional[PathLike] = None,
+             by: str = "expressions", unknown_above: Optional[float] = None):
     """Which expression of the library ``what`` shows, as ``fapkit classify`` finds it:
 
     - an :class:`Fdt` (its ``points`` say where it was fitted) or a (16, 12) array;
@@ -593,7 +597,20 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     ``model``: a folder :func:`train_expressions` wrote, instead of ``library``: a pair is named
     by its discriminant, tables and streams by its tables.
     Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`.
-    weights: "per_region" (every region counts once) or "per_point"."""
+    weights: "per_region" (every region counts once) or "per_point".
+
+    ``by="aus"``: the emotion prototypes over the action units ``what`` shows, as ``fapkit
+    classify --by aus`` (no library or model; ``unknown_above`` as its --unknown-above).
+    ``threshold`` and ``unknown_above`` default to the library's ClassifyOptions."""
+    if threshold is None:
+        threshold = _AU_DEFAULTS["threshold"]
+    if by == "aus":
+        return _classify_by_aus(what, mask, library, model, face, threshold,
+                                _AU_DEFAULTS["unknown_above"] if unknown_above is None else unknown_above)
+    if by != "expressions":
+        raise InvalidArgument(f"by must be 'expressions' or 'aus', not {by!r}")
+    if unknown_above is not None:
+        raise InvalidArgument("unknown_above is taken with by='aus'")
     if model is not None and library is not None:
         raise InvalidArgument("give library or model, not both")
     if model is not None:
@@ -614,6 +631,30 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     values = np.asarray(what, dtype=np.float64)
     data = rig.classify_frame(values, None if mask is None else np.asarray(mask, dtype=bool), folder, threshold, weights)
     return _classification_of(data, part="frame")
+
+
+def _is_pair(what) -> bool:
+    return isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, os.PathLike)) for p in what)
+
+
+def _classify_by_aus(what, mask, library, model, face, threshold: float, unknown_above: float) -> Classification:
+    if library is not None or model is not None:
+        raise InvalidArgument("by='aus' reads action units against fixed prototypes: it takes no library or model")
+    rig = _rig_for(face)._rig
+    if _is_pair(what):
+        return _classification_of(rig.classify_aus_pair(_path(what[0]), _path(what[1]), threshold, unknown_above,
+                                                        _AU_DEFAULTS["dead_band"]), part="pair")
+    if isinstance(what, (str, os.PathLike)):
+        data = rig.classify_aus_stream(_path(what), threshold, unknown_above)
+        frames = (data.pop("first"), data.pop("last"))
+        return _classification_of(data, part="plateau", frames=frames)
+    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
+        points = what.points if isinstance(what, Fdt) else None
+        return _classification_of(rig.classify_aus_table(_parameters(what), points, _reference(what), threshold,
+                                                         unknown_above))
+    values = np.asarray(what, dtype=np.float64)
+    return _classification_of(rig.classify_aus_frame(values, None if mask is None else np.asarray(mask, dtype=bool),
+                                                     threshold, unknown_above), part="frame")
 
 
 def train_expressions(pairs: PathLike, output: Optional[PathLike] = None) -> dict:
@@ -672,24 +713,35 @@ def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> np.ndarray:
 
 @dataclass
 class AuEstimate:
-    """Action-unit intensities (in :data:`ACTION_UNITS` order; (20,) or (frames, 20)) and the
-    residual each leaves, relative to the input's motion (float or (frames,))."""
+    """Action-unit intensities (in :data:`ACTION_UNITS` order; (20,) or (frames, 20); 0..1 of
+    each unit's table, estimates above 1 held at 1 and counted in ``clipped``), the same read on
+    the subject's left and right side alone (``fapkit aus``'s L and R columns), and the residual
+    each leaves, relative to the input's measures (float or (frames,))."""
     intensity: np.ndarray
     residual: Any
+    left: Optional[np.ndarray] = None
+    right: Optional[np.ndarray] = None
+    clipped: int = 0
 
     def as_dict(self) -> dict:
         """One estimate as {"AU01": ..., ...}."""
         return dict(zip(ACTION_UNITS, (float(v) for v in self.intensity)))
 
 
-def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", all_frames: bool = False) -> AuEstimate:
+def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", all_frames: bool = False,
+                 dead_band: Optional[float] = None) -> AuEstimate:
     """Action-unit intensities that ``what`` shows, as ``fapkit aus`` estimates them (the
-    non-negative combination of the units' point motions nearest its motion, region-weighted):
+    non-negative combination of the units' appearance measures nearest its own):
 
     - FAP values (68,) or (frames, 68), with ``mask`` of the same shape (default: FAPs 3..68 set);
     - an :class:`Fdt` or a (16, 12) array;
-    - the path of a .fap stream: its plateau, or every frame with ``all_frames``."""
+    - the path of a .fap stream: its plateau, or every frame with ``all_frames``;
+    - a (neutral, expressive) pair of landmark file paths (``fapkit aus --pair``), read with
+      ``dead_band`` (default: the library's AuOptions)."""
     rig = _rig_for(face)._rig
+    if _is_pair(what):
+        band = _AU_DEFAULTS["dead_band"] if dead_band is None else dead_band
+        return AuEstimate(**rig.estimate_aus_pair(_path(what[0]), _path(what[1]), band))
     if isinstance(what, (str, os.PathLike)):
         return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
     if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:

@@ -1,30 +1,52 @@
-// Action units from Python: intensities to FAP values (au2fap's blend), and intensities
-// estimated from FAP values, tables and streams (aus), on a prepared face.
+// Action units from Python: intensities to FAP values (au2fap's blend), intensities estimated
+// from FAP values, tables, streams and landmark pairs (aus), and the emotion they show
+// (classify --by aus), on a prepared face, with the library's option structs' defaults.
 #include <pybind11/numpy.h>
 
 #include "expression_data.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
+#include "fapkit/core/enum_names.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
 #include "fapkit/expressions/action_units.hpp"
+#include "fapkit/expressions/au_emotions.hpp"
 #include "fapkit/expressions/au_estimation.hpp"
+#include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 
 namespace fapkit::python {
 
 namespace {
 
-py::dict estimates_to_python(const std::vector<AuEstimate>& estimates, bool one) {
+py::dict estimates_to_python(const std::vector<SidedAuEstimate>& estimates, bool one) {
   const std::size_t n = library_action_unit_count;
-  std::vector<double> intensity(estimates.size() * n), residual(estimates.size());
+  std::vector<double> both(estimates.size() * n), left(both.size()), right(both.size()), residual(estimates.size());
+  long long clipped = 0;
   for (std::size_t i = 0; i < estimates.size(); ++i) {
-    std::copy(estimates[i].intensity.begin(), estimates[i].intensity.end(), intensity.begin() + std::ptrdiff_t(i * n));
-    residual[i] = estimates[i].residual;
+    const auto at = std::ptrdiff_t(i * n);
+    std::copy(estimates[i].both.intensity.begin(), estimates[i].both.intensity.end(), both.begin() + at);
+    std::copy(estimates[i].left.intensity.begin(), estimates[i].left.intensity.end(), left.begin() + at);
+    std::copy(estimates[i].right.intensity.begin(), estimates[i].right.intensity.end(), right.begin() + at);
+    residual[i] = estimates[i].both.residual;
+    clipped += estimates[i].both.clipped + estimates[i].left.clipped + estimates[i].right.clipped > 0;
   }
   std::vector<py::ssize_t> shape{py::ssize_t(estimates.size()), py::ssize_t(n)};
   if (one) shape.erase(shape.begin());
   py::object residuals = one ? py::object(py::float_(residual.front()))
                              : py::object(owned_array(std::move(residual), {py::ssize_t(estimates.size())}));
-  return py::dict(py::arg("intensity") = owned_array(std::move(intensity), shape), py::arg("residual") = residuals);
+  return py::dict(py::arg("intensity") = owned_array(std::move(both), shape), py::arg("left") = owned_array(std::move(left), shape),
+                  py::arg("right") = owned_array(std::move(right), shape), py::arg("residual") = residuals,
+                  py::arg("clipped") = clipped);
+}
+
+// The pair as aus --pair reads it: the files' sets (the apex of a sequence), the layout they give.
+LandmarkPair read_pair(const std::string& neutral, const std::string& expressive) {
+  return fit_landmark_pair(neutral, expressive, LandmarkPairOptions());
+}
+
+AuOptions au_options(double dead_band) {
+  AuOptions options;
+  options.landmark_dead_band = dead_band;
+  return options;
 }
 
 }  // namespace
@@ -33,6 +55,14 @@ py::list action_unit_codes() {
   py::list codes;
   for (const ActionUnitInfo& unit : library_action_units()) codes.append(action_unit_code(int(unit.number)));
   return codes;
+}
+
+py::dict action_unit_defaults() {
+  const AuOptions au;
+  const ClassifyOptions classify;
+  return py::dict(py::arg("dead_band") = au.landmark_dead_band, py::arg("scale") = std::string(to_string(au.scale)),
+                  py::arg("presence") = au_presence_threshold, py::arg("threshold") = classify.neutral_threshold,
+                  py::arg("unknown_above") = classify.unknown_above);
 }
 
 py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& intensities) {
@@ -65,44 +95,113 @@ py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::a
   if (mask && (mask->size() != values.size() || mask->ndim() != values.ndim()))
     throw InvalidArgument({}, "mask must have the shape of values");
   const py::ssize_t frames = one ? 1 : values.shape(0);
-  std::vector<AuEstimate> estimates;
+  std::vector<SidedAuEstimate> estimates;
   {
     const double* value = values.data();
     const bool* masked = mask ? mask->data() : nullptr;
     py::gil_scoped_release released;
     const ActionUnitEstimator estimator(builtin_action_unit_library(), rig);
-    for (py::ssize_t i = 0; i < frames; ++i)
-      estimates.push_back(estimator.estimate(frame_of_row(value + i * fap_count, masked ? masked + i * fap_count : nullptr, i)));
+    for (py::ssize_t i = 0; i < frames; ++i) {
+      const FapFrame frame = frame_of_row(value + i * fap_count, masked ? masked + i * fap_count : nullptr, i);
+      estimates.push_back(estimator.estimate_sides(frame_motion(rig, frame)));
+    }
   }
   return estimates_to_python(estimates, one);
 }
 
 py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table) {
-  std::vector<AuEstimate> estimates;
+  std::vector<SidedAuEstimate> estimates;
   {
     py::gil_scoped_release released;
-    estimates.push_back(ActionUnitEstimator(builtin_action_unit_library(), rig).estimate(table));
+    estimates.push_back(ActionUnitEstimator(builtin_action_unit_library(), rig).estimate_sides(table_motion(rig, table)));
   }
   return estimates_to_python(estimates, true);
 }
 
 py::dict estimate_aus_stream(const FaceRig& rig, const std::string& path, bool all) {
   Warnings warnings;
-  std::vector<AuEstimate> estimates;
+  std::vector<SidedAuEstimate> estimates;
   {
     py::gil_scoped_release released;
     const ActionUnitEstimator estimator(builtin_action_unit_library(), rig);
     FapReader reader(path, {warnings.sink(), std::nullopt});
     if (all) {
       FapFrame frame;
-      while (reader.next(frame)) estimates.push_back(estimator.estimate(frame));
+      while (reader.next(frame)) estimates.push_back(estimator.estimate_sides(frame_motion(rig, frame)));
     } else {
       const FapToFdtConverter converter(rig);
-      estimates.push_back(estimator.estimate(choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau).frame));
+      const FapFrame plateau = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau).frame;
+      estimates.push_back(estimator.estimate_sides(frame_motion(rig, plateau)));
     }
   }
   warnings.emit();
   return estimates_to_python(estimates, !all);
+}
+
+py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive, double dead_band) {
+  std::vector<SidedAuEstimate> estimates;
+  {
+    py::gil_scoped_release released;
+    const LandmarkPair pair = read_pair(neutral, expressive);
+    const ActionUnitEstimator estimator(builtin_action_unit_library(), rig, au_options(dead_band));
+    estimates.push_back(estimator.estimate_pair(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout));
+  }
+  return estimates_to_python(estimates, true);
+}
+
+ClassifyOptions aus_classify_options(double threshold, double unknown_above) {
+  if (!(threshold > 0)) throw InvalidArgument({}, "threshold must be above 0");
+  if (!(unknown_above > 0)) throw InvalidArgument({}, "unknown_above must be above 0");
+  ClassifyOptions options;
+  options.neutral_threshold = threshold;
+  options.unknown_above = unknown_above;
+  return options;
+}
+
+py::dict classify_aus_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyOptions& options) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = ActionUnitEmotionClassifier(builtin_action_unit_library(), rig, options).classify(frame);
+  }
+  return classification_to_python(result);
+}
+
+py::dict classify_aus_table(const FaceRig& rig, const Fdt& table, const ClassifyOptions& options) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = ActionUnitEmotionClassifier(builtin_action_unit_library(), rig, options).classify(table);
+  }
+  return classification_to_python(result);
+}
+
+py::dict classify_aus_stream(const FaceRig& rig, const std::string& path, const ClassifyOptions& options) {
+  Warnings warnings;
+  StreamMatch match;
+  {
+    py::gil_scoped_release released;
+    const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), rig, options);
+    FapReader reader(path, {warnings.sink(), std::nullopt});
+    match = classify_plateau(reader, rig, [&](const FapFrame& frame) { return classifier.classify(frame); });
+  }
+  warnings.emit();
+  py::dict result = classification_to_python(match.result);
+  result["first"] = match.first;
+  result["last"] = match.last;
+  return result;
+}
+
+py::dict classify_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive,
+                           const ClassifyOptions& options, double dead_band) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    const LandmarkPair pair = read_pair(neutral, expressive);
+    const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), rig, options, au_options(dead_band));
+    result = classifier.classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
+  }
+  return classification_to_python(result);
 }
 
 }  // namespace fapkit::python

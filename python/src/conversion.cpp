@@ -360,6 +360,47 @@ void bind_conversion(py::module_& module) {
           [](const Rig& rig, const std::string& path, bool all) { return estimate_aus_stream(rig.face_rig(), path, all); },
           py::arg("path"), py::arg("all"))
       .def(
+          "estimate_aus_pair",
+          [](const Rig& rig, const std::string& neutral, const std::string& expressive, double dead_band) {
+            return estimate_aus_pair(rig.face_rig(), neutral, expressive, dead_band);
+          },
+          py::arg("neutral"), py::arg("expressive"), py::arg("dead_band"))
+      .def(
+          "classify_aus_frame",
+          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, double threshold,
+             double unknown_above) {
+            if (values.ndim() != 1 || values.shape(0) != fap_count)
+              throw InvalidArgument({}, "values must be an array of 68 FAP values");
+            if (mask && (mask->ndim() != 1 || mask->shape(0) != fap_count))
+              throw InvalidArgument({}, "mask must have the shape of values");
+            const FapFrame frame = frame_of_row(values.data(), mask ? mask->data() : nullptr, 0);
+            return classify_aus_frame(rig.face_rig(), frame, aus_classify_options(threshold, unknown_above));
+          },
+          py::arg("values"), py::arg("mask"), py::arg("threshold"), py::arg("unknown_above"))
+      .def(
+          "classify_aus_table",
+          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
+             const ReferenceList& reference, double threshold, double unknown_above) {
+            return classify_aus_table(rig.face_rig(),
+                                      fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference),
+                                      aus_classify_options(threshold, unknown_above));
+          },
+          py::arg("parameters"), py::arg("points"), py::arg("reference"), py::arg("threshold"), py::arg("unknown_above"))
+      .def(
+          "classify_aus_stream",
+          [](const Rig& rig, const std::string& path, double threshold, double unknown_above) {
+            return classify_aus_stream(rig.face_rig(), path, aus_classify_options(threshold, unknown_above));
+          },
+          py::arg("path"), py::arg("threshold"), py::arg("unknown_above"))
+      .def(
+          "classify_aus_pair",
+          [](const Rig& rig, const std::string& neutral, const std::string& expressive, double threshold,
+             double unknown_above, double dead_band) {
+            return classify_aus_pair(rig.face_rig(), neutral, expressive, aus_classify_options(threshold, unknown_above),
+                                     dead_band);
+          },
+          py::arg("neutral"), py::arg("expressive"), py::arg("threshold"), py::arg("unknown_above"), py::arg("dead_band"))
+      .def(
           "expand_fap2",
           [](const Rig& rig, const std::string& path, const std::optional<std::string>& library,
              const std::string& combine) { return expand_fap2(rig.face_rig(), path, library, combine); },

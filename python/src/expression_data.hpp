@@ -22,6 +22,7 @@ struct ExpressionRequest {
 
 // A classification as a dict: neutral, motion, margin, ranking (expression, distance,
 // intensity, points; nearest first).
+py::dict classification_to_python(const Classification& result);
 py::dict classify_table(const FaceRig& rig, const Fdt& table, const ExpressionRequest& request);
 py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ExpressionRequest& request);
 // The stream's plateau, or with `segments` each segment: dicts of part ("plateau", "segment",
@@ -37,9 +38,20 @@ py::dict animate_script(const FaceRig& rig, const std::string& path, const std::
 
 // Action units (action_units.cpp): the library's unit codes; intensities (20,) or (frames, 20)
 // to FAP values (68,) or (frames, 68) as au2fap blends them; intensities estimated as aus does,
-// as a dict of intensity and residual, from FAP values, a table, or a stream's plateau (every
-// frame with `all`).
+// as a dict of intensity, left, right, residual and clipped, from FAP values, a table, a
+// stream's plateau (every frame with `all`) or a landmark pair; and the emotion they show, as
+// classify --by aus does (a classification dict as above).
 py::list action_unit_codes();
+// The defaults of the options aus and classify --by aus take (AuOptions, ClassifyOptions).
+py::dict action_unit_defaults();
+py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive, double dead_band);
+// threshold and unknown_above as ClassifyOptions's neutral_threshold and unknown_above.
+ClassifyOptions aus_classify_options(double threshold, double unknown_above);
+py::dict classify_aus_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyOptions& options);
+py::dict classify_aus_table(const FaceRig& rig, const Fdt& table, const ClassifyOptions& options);
+py::dict classify_aus_stream(const FaceRig& rig, const std::string& path, const ClassifyOptions& options);
+py::dict classify_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive,
+                           const ClassifyOptions& options, double dead_band);
 py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& intensities);
 py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                              const std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>>& mask);

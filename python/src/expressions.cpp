@@ -24,6 +24,8 @@ std::string_view part_name(StreamMatch::Part part) {
   return "";
 }
 
+}  // namespace
+
 py::dict classification_to_python(const Classification& result) {
   py::list ranking;
   for (const ExpressionMatch& match : result.ranking)
@@ -33,8 +35,6 @@ py::dict classification_to_python(const Classification& result) {
                   py::arg("tied") = result.tied(), py::arg("motion") = result.motion, py::arg("margin") = result.margin(),
                   py::arg("ranking") = ranking);
 }
-
-}  // namespace
 
 ExpressionRequest::ExpressionRequest(const std::optional<std::string>& folder, double neutral_threshold,
                                      const std::string& weights)
@@ -194,6 +194,7 @@ void bind_expressions(py::module_& module) {
       },
       py::arg("neutral"), py::arg("expressive"), py::arg("folder"), py::arg("model"), py::arg("threshold"));
   module.def("_action_units", &action_unit_codes);
+  module.def("_action_unit_defaults", &action_unit_defaults);
   // The six basic expressions in FAP 2's numbering, neutral left out.
   module.attr("expressions") = std::vector<std::string>(mpeg4_expressions.begin() + 1, mpeg4_expressions.end());
   module.def("_expression_library", [](const std::optional<std::string>& folder) {

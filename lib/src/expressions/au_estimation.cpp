@@ -18,6 +18,10 @@ namespace {
 
 using PointSet = std::bitset<feature_point_count>;
 
+// Above 1 by less than this is the table's own motion read back (its fold-bound blend against
+// its FAPs), not a stronger display: held at 1 without counting.
+constexpr double clip_tolerance = 0.005;
+
 }  // namespace
 
 std::vector<double> nonnegative_least_squares(const std::vector<double>& gram, const std::vector<double>& rhs) {
@@ -273,8 +277,9 @@ AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side
       result.intensity = nonnegative_least_squares(gram, rhs);
     }
   }
+  // A table read back through its FAPs' motion can come out a rounding above 1: held silently.
   for (double& a : result.intensity)
-    if (a > 1) a = 1, ++result.clipped;
+    if (a > 1) result.clipped += a > 1 + clip_tolerance, a = 1;
   double left = 0;
   for (std::size_t m : normal_equations.used) {
     double r = value[m];

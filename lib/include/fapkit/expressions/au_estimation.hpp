@@ -39,7 +39,7 @@ struct AuEstimate {
   double residual = 1;            // |M - A a| / |M|; 0 when nothing moves
   double motion = 0;              // PointMotion::largest of the input
   std::size_t points = 0;         // measures the estimate used
-  int clipped = 0;                // units whose estimate came out above 1 and is held at 1
+  int clipped = 0;                // units whose estimate came out above 1 (by more than 0.005) and is held at 1
 };
 
 // An estimate of the whole face and of each side (the L and R columns of fapkit aus).
