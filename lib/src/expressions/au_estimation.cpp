@@ -218,7 +218,8 @@ ActionUnitEstimator::ActionUnitEstimator(const ExpressionLibrary& units, FaceRig
 }
 
 const ActionUnitEstimator::Normal& ActionUnitEstimator::normal(std::uint64_t rows) const {
-  if (cached_ && cached_->rows == rows) return *cached_;
+  for (const auto& kept : cached_)
+    if (kept->rows == rows) return *kept;
   auto made = std::make_shared<Normal>();
   made->rows = rows;
   for (std::size_t m = 0; m < measures().size(); ++m)
@@ -231,8 +232,10 @@ const ActionUnitEstimator::Normal& ActionUnitEstimator::normal(std::uint64_t row
       for (std::size_t m : made->used) sum += columns_[i][m] * columns_[j][m];
       made->gram[i * n + j] = made->gram[j * n + i] = sum;
     }
-  cached_ = std::move(made);
-  return *cached_;
+  // Both sides and each side alternate frame by frame: keep a few sets of measures.
+  if (cached_.size() >= 4) cached_.erase(cached_.begin());
+  cached_.push_back(std::move(made));
+  return *cached_.back();
 }
 
 AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side, double dead_band) const {

@@ -89,8 +89,8 @@ struct UnitPair {
   double cosine = 0;  // of their measure columns (< 0: opposed)
 };
 
-// Prepares the units' measures on the rig once. estimate() keeps the normal matrix of the last
-// set of measures: not thread-safe (one estimator per thread).
+// Prepares the units' measures on the rig once. estimate() keeps the normal matrices of the last
+// few sets of measures: not thread-safe (one estimator per thread).
 class ActionUnitEstimator {
  public:
   ActionUnitEstimator(const ExpressionLibrary& units, FaceRig rig, AuOptions options = {});
@@ -125,7 +125,7 @@ class ActionUnitEstimator {
   double eye_corners_ = 1;               // the rig's eye-corner distance, normalised units
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;  // per unit, its measures at full intensity
-  mutable std::shared_ptr<Normal> cached_;
+  mutable std::vector<std::shared_ptr<Normal>> cached_;  // the last few sets of measures' normal equations
 };
 
 // A landmark pair as point motion, read directly (no fit): each landmark that is a feature point,
@@ -134,13 +134,6 @@ class ActionUnitEstimator {
 // so that a head turned in the picture plane or a face nearer the camera moves nothing. Knows
 // the feature points the layout gives. Throws ParseError as landmark_pair_motion.
 PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout);
-
-// A table fitted on landmarks of `layout`, as motion that knows only the points the layout
-// gives (its landmarks' and derived feature points): elsewhere the table's maps extrapolate
-// (a 68-point set has no cheek points 5.x, no nostril wings 9.1/9.2, no chin boss 2.10), and an
-// estimate should not read AU6 or AU9 out of an extrapolation. The "fp" layout gives every
-// point: the table's own motion.
-PointMotion layout_table_motion(const FaceRig& rig, const Fdt& table, const LandmarkLayout& layout);
 
 // The units FACS scores per side (R/L prefixes) and fapkit aus gives L and R columns for: the
 // brow, lid and lip-corner units 1, 2, 4, 5, 6, 7, 12, 14, 15, 20 and 43.
