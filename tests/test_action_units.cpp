@@ -677,6 +677,67 @@ TEST_CASE("each unit's appearance on a face's 68 landmarks is read back at its i
   MESSAGE("largest error of the shown unit " << worst_own << ", largest other unit " << worst_other);
 }
 
+TEST_CASE("a one-sided unit on 68 landmarks: its side's column, the other side's empty, and contempt") {
+  const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
+  const ActionUnitEstimator& estimator = classifier.estimator();
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const Face face = default_face();
+  const LandmarkFrame neutral = ibug68_on(face);
+  // AU12 on the subject's left only: its FAPs on the right side zeroed (the midline stays).
+  FapFrame left_only = FdtToFapConverter(default_rig()).convert(builtin_action_unit_library().get("AU12"));
+  for (int fap = 3; fap <= fap_count; ++fap)
+    if (left_only.has(fap) && fap_info(fap).side == Side::right) left_only.set(fap, 0);
+  for (int fap = 3; fap <= fap_count; ++fap)
+    if (left_only.has(fap)) left_only.set(fap, 0.6 * left_only.value(fap));
+  const LandmarkFrame smirk = ibug68_on(apply_faps(FaceRig(face), left_only).face);
+  const SidedAuEstimate sides = estimator.estimate_pair(neutral, smirk, layout);
+  const std::size_t twelve = index_of(12);
+  CHECK(sides.left.intensity[twelve] == doctest::Approx(0.6).epsilon(0.1 / 0.6));
+  CHECK(sides.right.intensity[twelve] <= 0.05);
+  CHECK(sides.both.intensity[twelve] == doctest::Approx(0.3).epsilon(0.1 / 0.3));  // half the face shows it
+  CHECK(classifier.classify(neutral, smirk, layout).verdict() == "contempt");
+  // On both sides it is joy.
+  const Fdt& twelve_table = builtin_action_unit_library().get("AU12");
+  CHECK(classifier.classify(neutral, appearance(face, twelve_table, 0.6), layout).verdict() == "joy");
+  // A pair that does not move is neutral, and shows no unit.
+  CHECK(classifier.classify(neutral, neutral, layout).neutral);
+  CHECK(present_units(estimator.estimate_pair(neutral, neutral, layout).both, estimator.units()).empty());
+}
+
+TEST_CASE("a still face's tracker jitter on 68 landmarks: few pairs show a unit; a unit over the jitter still shows") {
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const Face face = default_face();
+  const LandmarkFrame neutral = ibug68_on(face);
+  const double eye_corners = norm(*neutral.points[45] - *neutral.points[36]);
+  // OpenFace on a still face: 0.2-0.3 px of frame-to-frame jitter at 67 px between the outer eye
+  // corners; each set of a pair gets 1 / sqrt(2) of 0.3 px, so their difference has it.
+  std::mt19937 random(5);
+  std::normal_distribution<double> jitter(0, 0.3 / 67 / std::sqrt(2.0) * eye_corners);
+  const auto jittered = [&](LandmarkFrame set) {
+    for (auto& p : set.points) *p = *p + Vec2{jitter(random), jitter(random)};
+    return set;
+  };
+  int shown = 0, missed = 0;
+  std::map<std::string, int> shown_as;
+  for (int trial = 0; trial < 50; ++trial) {
+    const AuEstimate still = estimator.estimate_pair(jittered(neutral), jittered(neutral), layout).both;
+    shown += !present_units(still, estimator.units()).empty();
+    if (!present_units(still, estimator.units()).empty()) ++shown_as[present_units(still, estimator.units())];
+    const AuEstimate smile = estimator.estimate_pair(
+        jittered(neutral), jittered(appearance(face, builtin_action_unit_library().get("AU12"), 0.5)), layout).both;
+    missed += smile.intensity[index_of(12)] < au_presence_threshold;
+  }
+  std::string as;
+  for (const auto& [units, count] : shown_as) as += fmt::format("{} {}x; ", units, count);
+  MESSAGE("of 50 jittered still pairs " << shown << " show a unit (" << as << "); of 50 jittered AU12 at 0.5, " << missed
+                                        << " miss it");
+  // AU17 is the unit jitter reaches: its column (the lower lip raised; the chin boss is no
+  // landmark) is among the shortest, so 0.2 of it is little motion. 11 of 50 when this was written.
+  CHECK(shown <= 12);
+  CHECK(missed == 0);
+}
+
 namespace {
 
 // The prototype AUs of each expression of the library: EMFACS's and what CK+'s published criteria

@@ -262,17 +262,17 @@ AuEstimate ActionUnitEstimator::estimate(const PointMotion& input, FaceSide side
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t m : normal_equations.used) b[i] += columns_[i][m] * value[m];
   result.intensity = nonnegative_least_squares(normal_equations.gram, b);
-  // A unit whose largest measure at its estimate stays inside the dead band is noise: it is
-  // left out and the rest solved again, until every unit kept moves its points beyond the band.
+  // A unit whose motion at its estimate (the length of its measures) stays inside the dead band
+  // is noise: it is left out and the rest solved again, until every unit kept moves beyond it.
+  // The length, not the largest measure: jitter projected on any one unit has the same size,
+  // while a unit that moves several points shows on all of them.
   if (dead_band > 0) {
     std::vector<double> gram = normal_equations.gram, rhs = b;
     for (int round = 0; round < 4; ++round) {
       bool dropped = false;
       for (std::size_t i = 0; i < n; ++i) {
         if (result.intensity[i] <= 0 || gram[i * n + i] == 0) continue;
-        double peak = 0;
-        for (std::size_t m : normal_equations.used) peak = std::max(peak, std::abs(columns_[i][m]));
-        if (result.intensity[i] * peak >= dead_band) continue;
+        if (result.intensity[i] * std::sqrt(normal_equations.gram[i * n + i]) >= dead_band) continue;
         for (std::size_t j = 0; j < n; ++j) gram[i * n + j] = gram[j * n + i] = 0;
         rhs[i] = 0, dropped = true;
       }

@@ -12,7 +12,7 @@
 //   minimise sum_m |M_m - sum_i a_i A_mi|^2 over a_i >= 0,
 // over the measures whose points the input knows, each in units of the face's eye-corner
 // distance (so every measure counts alike). For landmark inputs a unit that moves no point
-// beyond a dead band (0.003 of the eye-corner distance: tracker jitter) is absent. An intensity above 1 is held
+// beyond a dead band (0.005 of the eye-corner distance: tracker jitter) is absent. An intensity above 1 is held
 // at 1 (AuEstimate::clipped says how many were), so the result is on au2fap's 0..1 scale.
 // The residual is |M - A a| / |M| over the measures used.
 #include <bitset>
@@ -64,13 +64,13 @@ inline constexpr EnumName<AuScale> au_scale_names[] = {{AuScale::unit, "unit"}, 
 constexpr std::span<const EnumName<AuScale>> enum_names(AuScale) { return au_scale_names; }
 
 struct AuOptions {
-  // A unit of a landmark input whose largest measure at its estimate is smaller than this share
-  // of the eye-corner distance (the outer corners, 3.12 to 3.7) is absent, and the others are
-  // solved without it: 0.003 (0.3 mm on a 90 mm face) is the
+  // A unit of a landmark input whose motion at its estimate (the length of its measures) is
+  // shorter than this share of the eye-corner distance (the outer corners, 3.12 to 3.7) is
+  // absent, and the others are solved without it: 0.005 (0.45 mm on a 90 mm face) is about the
   // frame-to-frame jitter of a still face tracked by OpenFace (0.2-0.3 px at 67 px between the
-  // outer eye corners, 0.003-0.0045); a wider band also silences the half-closed blinks of
-  // such a clip. FAP streams and tables are not banded.
-  double landmark_dead_band = 0.003;
+  // outer eye corners, 0.003-0.0045); 0.008 already silences the half-closed blinks of such a
+  // clip. FAP streams and tables are not banded.
+  double landmark_dead_band = 0.005;
   AuScale scale = AuScale::unit;
 };
 
