@@ -156,24 +156,38 @@ std::uint64_t side_rows(FaceSide side) {
   return rows;
 }
 
-// Feature points of a landmark set in its own pupil frame, where the layout gives them.
+// Values by landmark index as values by feature point: each landmark that is one, and each derived
+// point (the mean of its landmarks), where the layout gives them and every landmark has a value.
+PointMotion by_feature_point(const std::vector<std::optional<Vec2>>& values, const LandmarkLayout& layout) {
+  PointMotion points;
+  for (std::size_t i = 0; i < values.size() && i < layout.landmarks.size(); ++i) {
+    const int point = layout.landmarks[i].feature_point;
+    if (point < 0 || !values[i]) continue;
+    points.displacement[std::size_t(point)] = *values[i];
+    points.known.set(std::size_t(point));
+  }
+  for (const DerivedPoint& derived : layout.derived) {
+    if (derived.feature_point < 0 || derived.from.empty()) continue;
+    Vec2 sum{};
+    bool all = true;
+    for (int from : derived.from) {
+      if (std::size_t(from) >= values.size() || !values[std::size_t(from)]) all = false;
+      else sum = sum + *values[std::size_t(from)];
+    }
+    if (!all) continue;
+    points.displacement[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
+    points.known.set(std::size_t(derived.feature_point));
+  }
+  return points;
+}
+
+// The feature points of a landmark set in its own pupil frame.
 RigPoints neutral_positions(const LandmarkFrame& set, const LandmarkLayout& layout) {
   const PupilFrame pupils = landmark_pupil_frame(set, layout);
-  RigPoints at{};
-  std::bitset<feature_point_count> known;
-  for (std::size_t i = 0; i < layout.landmarks.size() && i < set.points.size(); ++i)
-    if (const int point = layout.landmarks[i].feature_point; point >= 0 && set.points[i])
-      at[std::size_t(point)] = pupils.forward(*set.points[i]), known.set(std::size_t(point));
-  for (const DerivedPoint& derived : layout.derived) {
-    if (derived.feature_point < 0) continue;
-    Vec2 sum{};
-    bool all = !derived.from.empty();
-    for (int from : derived.from)
-      if (std::size_t(from) < set.points.size() && set.points[std::size_t(from)]) sum = sum + pupils.forward(*set.points[std::size_t(from)]);
-      else all = false;
-    if (all) at[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
-  }
-  return at;
+  std::vector<std::optional<Vec2>> normalised(set.points.size());
+  for (std::size_t i = 0; i < set.points.size(); ++i)
+    if (set.points[i]) normalised[i] = pupils.forward(*set.points[i]);
+  return by_feature_point(normalised, layout).displacement;
 }
 
 }  // namespace
@@ -320,27 +334,7 @@ SidedAuEstimate ActionUnitEstimator::estimate_pair(const LandmarkFrame& neutral,
 }
 
 PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) {
-  const std::vector<std::optional<Vec2>> moved = landmark_pair_motion(neutral, expressive, layout);
-  PointMotion motion;
-  for (std::size_t i = 0; i < moved.size() && i < layout.landmarks.size(); ++i) {
-    const int point = layout.landmarks[i].feature_point;
-    if (point < 0 || !moved[i]) continue;
-    motion.displacement[std::size_t(point)] = *moved[i];
-    motion.known.set(std::size_t(point));
-  }
-  for (const DerivedPoint& derived : layout.derived) {
-    if (derived.feature_point < 0 || derived.from.empty()) continue;
-    Vec2 sum{};
-    bool all = true;
-    for (int from : derived.from) {
-      if (std::size_t(from) >= moved.size() || !moved[std::size_t(from)]) all = false;
-      else sum = sum + *moved[std::size_t(from)];
-    }
-    if (!all) continue;
-    motion.displacement[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
-    motion.known.set(std::size_t(derived.feature_point));
-  }
-  return motion;
+  return by_feature_point(landmark_pair_motion(neutral, expressive, layout), layout);
 }
 
 std::string present_units(const AuEstimate& estimate, const std::vector<std::string>& units) {
