@@ -704,7 +704,7 @@ TEST_CASE("a one-sided unit on 68 landmarks: its side's column, the other side's
   CHECK(present_units(estimator.estimate_pair(neutral, neutral, layout).both, estimator.units()).empty());
 }
 
-TEST_CASE("a still face's tracker jitter on 68 landmarks: few pairs show a unit; a unit over the jitter still shows") {
+TEST_CASE("a still face's tracker jitter on 68 landmarks: few pairs show a unit, a unit over the jitter still shows") {
   const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const Face face = default_face();
