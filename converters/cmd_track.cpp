@@ -1,4 +1,5 @@
-// fapkit track VIDEO -o TRACK.csv [--every N] [--no-smooth] [--model FILE]: a video's face
+// fapkit track VIDEO -o TRACK.csv [--min-face PX] [--every N] [--follow N] [--no-smooth]
+// [--model FILE]: a video's face
 // tracked a frame at a time into an OpenFace-compatible CSV (fapkit/tracking/video_track.hpp),
 // which track2fap, track2fdt and other tools read. A progress bar on stderr when it is a terminal.
 #include <fmt/core.h>
@@ -6,7 +7,6 @@
 #include <memory>
 
 #include "command.hpp"
-#include "number_checks.hpp"
 #include "fapkit/tracking/video_track.hpp"
 #include "landmark_options.hpp"
 #include "progress.hpp"
@@ -17,11 +17,9 @@ namespace {
 struct Options {
   std::string video, output;
   FaceTrackerOptions tracker;
-  bool no_smooth = false;
 };
 
-int run(Options o) {
-  o.tracker.smooth = !o.no_smooth;
+int run(const Options& o) {
   std::unique_ptr<ProgressBar> bar;
   const TrackSummary summary =
       track_video_to_csv(o.video, o.output, o.tracker, [&](long long done, std::optional<long long> total) {
@@ -40,11 +38,7 @@ Action setup(CLI::App& command) {
   auto options = std::make_shared<Options>();
   command.add_option("VIDEO", options->video, "A video file (any container and codec FFmpeg reads)")->required();
   command.add_option("-o,--output", options->output, "The track: an OpenFace-compatible CSV (- = stdout)")->required();
-  command.add_option("--every", options->tracker.detect_every,
-                     "Search the whole frame every N frames too (default 0: only on the first frame and when the face "
-                     "is lost; 1: every frame)")
-      ->check(whole_number_from(0));
-  command.add_flag("--no-smooth", options->no_smooth, "No temporal smoothing (the One Euro filter) of the landmarks");
+  add_tracker_options(command, options->tracker);
   add_model_option(command, options->tracker.model);
   return [options] { return run(*options); };
 }

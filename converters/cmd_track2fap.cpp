@@ -55,6 +55,7 @@ Action setup(CLI::App& command) {
   options->model.add_to(command);
   options->landmarks.add_to(command);
   options->tracking.add_to(command);
+  add_tracker_options(command, options->landmarks.tracker);
   return [options] { return run(*options); };
 }
 

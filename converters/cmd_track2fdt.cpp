@@ -61,6 +61,7 @@ Action setup(CLI::App& command) {
   command.add_flag("-q,--quiet", options->quiet, "No report on stderr");
   options->landmarks.add_to(command);
   options->tracking.add_to(command);
+  add_tracker_options(command, options->landmarks.tracker);
   return [options] { return run(*options); };
 }
 

@@ -39,6 +39,23 @@ void add_model_option(CLI::App& command, std::string& model, const std::string& 
       ->capture_default_str();
 }
 
+void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker) {
+  command.add_option("--min-face", tracker.min_face,
+                     "For videos: the smallest face found, as the face box's width in pixels (about 2.3 pupil "
+                     "distances); smaller costs time")
+      ->check(CLI::Range(8.0, 1e6))
+      ->capture_default_str();
+  command.add_option("--every", tracker.detect_every,
+                     "For videos: search the whole frame every N frames too (default 0: only on the first frame and "
+                     "when the face is lost; 1: every frame)")
+      ->check(whole_number_from(0));
+  command.add_option("--follow", tracker.follow,
+                     "For videos: frames a face the detector misses is followed from its landmarks before it is lost")
+      ->check(whole_number_from(0))
+      ->capture_default_str();
+  command.add_flag("--no-smooth{false}", tracker.smooth, "For videos: no temporal smoothing (One Euro filter) of the landmarks");
+}
+
 void LandmarkOptions::add_to(CLI::App& command) {
   add_layout_option(command, layout);
   add_enum_option(command, "--pupils", pupils,
@@ -50,7 +67,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
   command.add_flag("--2d", flat, "OpenFace: the 2D image landmarks, not the frontalised 3D ones");
   add_image_size_option(command, image_size);
   regularisation.add_to(command);
-  add_model_option(command, model, "--shape-model");
+  add_model_option(command, tracker.model, "--shape-model");
 }
 
 LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
@@ -61,8 +78,6 @@ LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
   input.layout = layout;
   input.regions = regions;
   if (!image_size.empty()) input.read.image_size = parse_image_size(image_size);
-  FaceTrackerOptions tracker;
-  tracker.model = model;
   input.read.detector = face_tracker_detector(tracker);
   return input;
 }

@@ -11,6 +11,7 @@
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
 #include "fapkit/tracking/face_detector.hpp"
+#include "fapkit/tracking/face_tracker.hpp"
 #include "fit_options.hpp"
 
 namespace fapkit::cli {
@@ -24,6 +25,8 @@ std::optional<ImageSize> parse_image_size(const std::string& text);
 // read landmarks among other inputs, where --model may mean something else, as classify's
 // trained model): the shape predictor's model file, for finding landmarks in images.
 void add_model_option(CLI::App& command, std::string& model, const std::string& name = "--model");
+// --min-face, --every, --follow, --no-smooth: how a video's face is tracked.
+void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
@@ -32,7 +35,9 @@ struct LandmarkOptions {
   bool flat = false;
   std::string image_size;
   FitRegularisationOptions regularisation;
-  std::string model = default_shape_model;
+  // Images and videos given for landmark files: --shape-model; the commands that read tracks add
+  // add_tracker_options.
+  FaceTrackerOptions tracker;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.

@@ -70,6 +70,7 @@ Image to_grey(const Image& image) {
 struct FaceDetector::Impl {
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
   dlib::shape_predictor predictor;
+  std::vector<Vec2> mean_shape;
 };
 
 FaceDetector::FaceDetector(const std::string& model) : impl_(std::make_unique<Impl>()) {
@@ -90,7 +91,17 @@ FaceDetector::FaceDetector(const std::string& model) : impl_(std::make_unique<Im
   if (impl_->predictor.num_parts() != 68)
     throw ParseError({model}, fmt::format("a shape predictor of {} landmarks, not the 68 of the iBUG layout",
                                           impl_->predictor.num_parts()));
+  // dlib keeps the mean shape private; its serialisation starts with a version and that shape.
+  in.clear();
+  in.seekg(0);
+  int version = 0;
+  dlib::matrix<float, 0, 1> initial;
+  dlib::deserialize(version, in);
+  dlib::deserialize(initial, in);
+  for (long i = 0; i + 1 < initial.size(); i += 2) impl_->mean_shape.push_back({initial(i), initial(i + 1)});
 }
+
+const std::vector<Vec2>& FaceDetector::mean_shape() const { return impl_->mean_shape; }
 
 FaceDetector::~FaceDetector() = default;
 FaceDetector::FaceDetector(FaceDetector&&) noexcept = default;

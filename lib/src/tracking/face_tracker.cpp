@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/tracking/face_shape.hpp"
 
 namespace fapkit {
 namespace {
@@ -13,13 +15,16 @@ namespace {
 // The width a tracked face is resampled to for the search around its previous box: above the
 // detector's 80-pixel window with room for the face to shrink between two frames.
 constexpr double search_face_width = 110;
-// The margin a tracked face may have and still be followed (confidence 0.5); a face searched in
-// the whole frame needs the detector's own threshold, 0.
+// The margin a tracked face may have and still be followed; a face searched in the whole frame
+// needs the detector's own threshold, 0.
 constexpr double tracking_threshold = -0.5;
 
 // How far (in face widths) a new box may be from the previous one and still be taken for the
 // same, steady place of the face.
 constexpr double box_steadiness = 0.05;
+
+// A detection at least this confident is taken without following the face from its landmarks too.
+constexpr double sure_confidence = 0.9;
 
 bool steady(const FaceBox& box, const FaceBox& previous) {
   const double w = previous.width();
@@ -32,34 +37,62 @@ FaceBox grown(const FaceBox& box, double factor) {
   return {c.x - half_w, c.y - half_h, c.x + half_w, c.y + half_h};
 }
 
+// The nearest detection to `box` whose centre is within a box width of it.
+std::optional<FaceDetection> nearest(const std::vector<FaceDetection>& faces, const FaceBox& box) {
+  const auto best = std::min_element(faces.begin(), faces.end(), [&](const FaceDetection& a, const FaceDetection& b) {
+    return norm(a.box.centre() - box.centre()) < norm(b.box.centre() - box.centre());
+  });
+  if (best == faces.end() || norm(best->box.centre() - box.centre()) > box.width()) return std::nullopt;
+  return *best;
+}
+
 }  // namespace
 
 FaceTracker::FaceTracker(const FaceTrackerOptions& options) : options_(options), detector_(options.model) {
   if (options.detect_every < 0)
     throw InvalidArgument({}, fmt::format("detection every {} frames", options.detect_every));
-  if (options.search_width < 80)
-    throw InvalidArgument({}, fmt::format("a search width of {} pixels is below the detector's window", options.search_width));
+  if (!(options.min_face >= 8) || !std::isfinite(options.min_face))
+    throw InvalidArgument({}, fmt::format("a smallest face of {} pixels (8 at least)", options.min_face));
+  if (options.follow < 0) throw InvalidArgument({}, fmt::format("following a missed face for {} frames", options.follow));
 }
 
-std::optional<FaceDetection> FaceTracker::search_whole(const Image& frame) const {
+std::vector<FaceTracker::Placed> FaceTracker::search_whole(const Image& frame) const {
   DetectOptions search;
-  search.scale = std::min(1.0, double(options_.search_width) / frame.width);
-  const std::vector<FaceDetection> faces = detector_.find(frame, search);
-  if (faces.empty()) return std::nullopt;
-  return faces.front();
+  search.scale = detector_window / options_.min_face;
+  // A looser threshold than the detector's own finds faces it barely sees; the confidence's shape
+  // checks reject the false ones.
+  search.threshold = tracking_threshold;
+  std::vector<Placed> faces;
+  for (const FaceDetection& found : detector_.find(frame, search)) {
+    const FaceDetection refined = search_near(frame, found.box).value_or(found);
+    Placed placed = place(frame, {refined.box, refined.score});
+    if (placed.confidence >= face_confidence_floor) faces.push_back(std::move(placed));
+  }
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const Placed& a, const Placed& b) { return a.candidate.box.area() > b.candidate.box.area(); });
+  return faces;
 }
 
 std::optional<FaceDetection> FaceTracker::search_near(const Image& frame, const FaceBox& previous) const {
   DetectOptions search;
   search.region = grown(previous, 2);
-  search.scale = std::clamp(search_face_width / previous.width(), 0.05, 2.0);
+  search.scale = std::clamp(search_face_width / previous.width(), 0.02, 16.0);
   search.threshold = tracking_threshold;
-  const std::vector<FaceDetection> faces = detector_.find(frame, search);
-  const auto nearest = std::min_element(faces.begin(), faces.end(), [&](const FaceDetection& a, const FaceDetection& b) {
-    return norm(a.box.centre() - previous.centre()) < norm(b.box.centre() - previous.centre());
-  });
-  if (nearest == faces.end() || norm(nearest->box.centre() - previous.centre()) > previous.width()) return std::nullopt;
-  return *nearest;
+  return nearest(detector_.find(frame, search), previous);
+}
+
+FaceTracker::Placed FaceTracker::place(const Image& frame, const Candidate& candidate, const Followed* previous) const {
+  Placed placed{candidate, detector_.landmarks(frame, candidate.box), 0};
+  const std::vector<Vec2>& mean = detector_.mean_shape();
+  const std::vector<Vec2> again = detector_.landmarks(frame, box_of_shape(placed.points, mean));
+  ConfidenceEvidence evidence{candidate.margin, std::nullopt, std::nullopt, shape_difference(placed.points, again),
+                              shape_residual(placed.points, mean)};
+  if (previous) {
+    evidence.motion = shape_motion(previous->points, placed.points, previous->box.width());
+    if (!candidate.margin) evidence.likeness = patch_likeness(face_patch(frame, placed.points, mean), previous->look);
+  }
+  placed.confidence = track_confidence(evidence);
+  return placed;
 }
 
 void FaceTracker::smooth(TrackedFace& face, bool restart) {
@@ -73,39 +106,88 @@ void FaceTracker::smooth(TrackedFace& face, bool restart) {
   }
 }
 
-TrackedFace FaceTracker::track(const Image& frame, long long index, double time) {
+TrackedFace FaceTracker::track(const Image& picture, long long index, double time) {
+  Image converted;
+  const Image& frame = picture.channels == 1 ? picture : (converted = to_grey(picture));
   TrackedFace face;
   face.frame = index;
   face.time = time;
-  std::optional<FaceDetection> found;
-  const bool scheduled = options_.detect_every > 0 && index % options_.detect_every == 0;
-  if (previous_ && !scheduled) found = search_near(frame, *previous_);
-  if (!found) {
-    // A face found in the whole frame is searched again around its box, at the scale tracking
-    // searches at, so that its box is of the same kind as those of the next frames.
-    found = search_whole(frame);
-    if (found)
-      if (const std::optional<FaceDetection> refined = search_near(frame, found->box)) found = refined;
-    face.detected = true;
+  std::optional<Placed> placed;
+  const auto usable = [](const std::optional<Placed>& p) { return p && p->confidence >= face_confidence_floor; };
+  // The detector saw the face near its previous box (if only at a margin that leaves the
+  // confidence low): following it from its landmarks then is no miss.
+  bool seen = false;
+  const auto near = [&](const FaceBox& box) {
+    const std::optional<FaceDetection> found = search_near(frame, box);
+    if (!found) return;
+    seen = true;
+    // The detector's boxes step by its feature cells from frame to frame even on a still face,
+    // and the landmarks follow the box they start from: a box that moved less than that keeps
+    // its place.
+    placed = place(frame, {steady(found->box, face_->box) ? face_->box : found->box, found->score}, &*face_);
+  };
+  if (face_) {
+    // The face being tracked keeps its identity: a scheduled search takes the face nearest its
+    // box, and falls back on the search around it.
+    if (options_.detect_every > 0 && index % options_.detect_every == 0) {
+      face.detected = true;
+      const std::vector<Placed> found = search_whole(frame);
+      const auto distance = [&](const Placed& p) { return norm(p.candidate.box.centre() - face_->box.centre()); };
+      const auto nearest = std::min_element(found.begin(), found.end(),
+                                            [&](const Placed& a, const Placed& b) { return distance(a) < distance(b); });
+      if (nearest != found.end() && distance(*nearest) < face_->box.width()) near(nearest->candidate.box);
+    }
+    if (!usable(placed)) near(face_->box);
+    // Where the detector is unsure (or missed the face), the face is also followed from its
+    // landmarks, and the surer of the two taken.
+    if ((!placed || placed->confidence < sure_confidence) && (seen || face_->misses < options_.follow)) {
+      Placed followed = place(frame, {box_of_shape(face_->points, detector_.mean_shape()), std::nullopt}, &*face_);
+      if (!placed || followed.confidence > placed->confidence) {
+        placed = std::move(followed);
+        face.followed = usable(placed);
+      }
+    }
   }
-  if (!found) {
-    previous_.reset();
+  if (!usable(placed)) {
+    face_.reset();
+    face.detected = true;
+    face.followed = false;
+    // A face starts a track only where the confidence is sure: a false face, once tracked, would
+    // be followed.
+    std::vector<Placed> found = search_whole(frame);
+    const auto sure = std::find_if(found.begin(), found.end(), [](const Placed& p) { return p.confidence >= sure_confidence; });
+    placed = sure == found.end() ? std::nullopt : std::optional<Placed>(std::move(*sure));
+  }
+  if (!usable(placed)) {
     filters_.clear();
     return face;
   }
+  // A face found anew starts its filters afresh; one found again where it was keeps them.
+  const FaceBox& box = placed->candidate.box;
+  const bool same_face = face_ && norm(box.centre() - face_->box.centre()) < face_->box.width() / 2;
+  const int misses = face.followed && !seen ? face_->misses + 1 : 0;
+  // The appearance a followed face is compared with is that of the last frame the detector saw.
+  std::vector<double> look = face.followed ? std::move(face_->look) : face_patch(frame, placed->points, detector_.mean_shape());
+  face_ = Followed{box, placed->points, misses, std::move(look)};
   face.success = true;
-  face.confidence = detection_confidence(found->score);
-  // The detector's boxes step by its feature cells from frame to frame even on a still face, and
-  // the landmarks follow the box they start from: a box that moved less than that keeps its place.
-  if (previous_ && steady(found->box, *previous_)) found->box = *previous_;
-  face.box = found->box;
-  face.points = detector_.landmarks(frame, found->box);
-  // A face found anew starts its filters afresh; a scheduled search that finds the same face
-  // keeps them.
-  const bool same_face = previous_ && norm(found->box.centre() - previous_->centre()) < previous_->width() / 2;
+  face.confidence = placed->confidence;
+  face.box = box;
+  face.points = std::move(placed->points);
   if (options_.smooth) smooth(face, !same_face);
-  previous_ = found->box;
   return face;
+}
+
+double track_confidence(const ConfidenceEvidence& evidence) {
+  // 1 up to `sure`, 0 from `none`, a half cosine between.
+  const auto factor = [](double value, double sure, double none) {
+    const double t = std::clamp((value - sure) / (none - sure), 0.0, 1.0);
+    return 0.5 + 0.5 * std::cos(std::numbers::pi * t);
+  };
+  double confidence = factor(evidence.restart, 0.06, 0.16) * factor(evidence.residual, 0.15, 0.3);
+  if (evidence.margin) confidence *= factor(*evidence.margin, -0.25, -0.6);
+  if (evidence.likeness) confidence *= factor(1 - *evidence.likeness, 0.3, 0.6);
+  if (evidence.motion) confidence *= factor(*evidence.motion, 1, 2);
+  return confidence;
 }
 
 }  // namespace fapkit

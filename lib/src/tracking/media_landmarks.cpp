@@ -1,6 +1,7 @@
 #include "fapkit/tracking/media_landmarks.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <memory>
@@ -49,23 +50,26 @@ class VideoLandmarks final : public DetectedLandmarks {
         ++given_;
         return true;
       }
-      ++skipped_;
+      ++(face.success ? unsure_ : faceless_);
     }
     if (given_ == 0)
       throw ParseError({track_.name()}, fmt::format("no face found in any of its {} frames{}", track_.frames_read(),
                                                     track_.faces_found() > 0 ? " with the confidence asked for" : ""));
-    if (skipped_ > 0 && read_.warnings)
+    if (skipped() > 0 && read_.warnings) {
+      std::vector<std::string> why;
+      if (faceless_ > 0) why.push_back(fmt::format("{} without a face", faceless_));
+      if (unsure_ > 0) why.push_back(fmt::format("{} below confidence {:g}", unsure_, read_.min_confidence));
       read_.warnings({"W-LANDMARKS-SKIPPED", {track_.name()},
-                      fmt::format("{} of {} frames without a face (or below confidence {:g}) left out", skipped_,
-                                  track_.frames_read(), read_.min_confidence)});
+                      fmt::format("{} of {} frames left out: {}", skipped(), track_.frames_read(), fmt::join(why, ", "))});
+    }
     return false;
   }
-  long long skipped() const override { return skipped_; }
+  long long skipped() const override { return faceless_ + unsure_; }
 
  private:
   VideoTrack track_;
   LandmarkReadOptions read_;
-  long long skipped_ = 0, given_ = 0;
+  long long faceless_ = 0, unsure_ = 0, given_ = 0;
 };
 
 }  // namespace

@@ -31,7 +31,8 @@ std::string track_csv_header() {
 }
 
 std::string track_csv_row(const TrackedFace& face) {
-  std::string row = fmt::format("{}, 0, {:.6g}, {:.3f}, {}", face.frame + 1, face.time, face.confidence, face.success ? 1 : 0);
+  const int success = face.success ? (face.followed ? followed_success : 1) : 0;
+  std::string row = fmt::format("{}, 0, {:.6g}, {:.3f}, {}", face.frame + 1, face.time, face.confidence, success);
   for (int axis = 0; axis < 2; ++axis)
     for (std::size_t i = 0; i < tracked_landmarks; ++i) {
       const double value = i < face.points.size() ? (axis == 0 ? face.points[i].x : face.points[i].y) : 0.0;

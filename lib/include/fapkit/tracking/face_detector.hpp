@@ -40,9 +40,13 @@ struct DetectedFace {
 // the OpenFace convention (below 0.7: a failed detection) lands near that threshold.
 double detection_confidence(double score);
 
+// The side of the detector's scanning window in pixels: the smallest face box it finds in a
+// picture searched at its own size.
+inline constexpr double detector_window = 80;
+
 struct DetectOptions {
-  // Faces smaller than the detector's 80-pixel window are found on the picture enlarged this many
-  // times by two; each doubling costs about four times the time.
+  // Faces smaller than the detector's window are found on the picture enlarged this many times
+  // by two (dlib's pyramid); each doubling costs about four times the time.
   int upsample = 0;
   double threshold = 0;  // the margin a detection needs
   std::optional<FaceBox> region;  // set: only this part of the image is searched
@@ -72,6 +76,9 @@ class FaceDetector {
   std::vector<Vec2> landmarks(const Image& image, const FaceBox& box) const;
   // Both: every face with its landmarks, largest first.
   std::vector<DetectedFace> detect(const Image& image, const DetectOptions& options = {}) const;
+  // The model's mean shape, where its regression starts: the 68 points in units of the
+  // detector's box (0, 0 its top left, 1, 1 its bottom right).
+  const std::vector<Vec2>& mean_shape() const;
 
  private:
   struct Impl;

@@ -1,10 +1,13 @@
 #pragma once
-// One face followed through the frames of a video. The face is searched in the whole frame on
-// the first frame, after it was lost, and every `detect_every` frames; on the other frames only
-// around its previous box (the box doubled, resampled so that the face is about 110 pixels wide),
-// which is fast and gives each frame the detector's margin as its confidence. The 68 landmarks
-// are then placed by the shape predictor in the box found, and smoothed over time with a One
-// Euro filter per coordinate (scale-free: coordinates in face widths).
+// One face followed through the frames of a video. The whole frame is searched on the first
+// frame, after the face was lost, and every `detect_every` frames, at the scale that finds faces
+// down to `min_face` pixels; on the other frames the face is searched only around its previous
+// box (the box doubled, resampled so that the face is about 110 pixels wide). Where the detector
+// misses it there (blur, a hand, a turn) the face is followed from its previous landmarks for up
+// to `follow` frames. The 68 landmarks are placed by the shape predictor, checked (face_shape.hpp:
+// the predictor's agreement with itself from a second start, the shape's plausibility as a face)
+// into the frame's confidence, and smoothed over time with a One Euro filter per coordinate
+// (scale-free: coordinates in face widths).
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,43 +19,93 @@ namespace fapkit {
 
 struct FaceTrackerOptions {
   std::string model = default_shape_model;
+  // The smallest face the whole-frame search finds, as the width of the detector's box in pixels
+  // (about 2.3 times the pupils' distance): the frame is searched resampled by
+  // detector_window / min_face. Halving it quadruples the time of a whole-frame search.
+  double min_face = 36;
   // 0: the whole frame is searched only on the first frame and when the face is lost; N: also
-  // every N frames (1: every frame, no tracking).
+  // every N frames (1: every frame). A scheduled search that misses the face falls back on the
+  // search around its box, so it never finds less.
   int detect_every = 0;
+  // Frames in a row the face is followed from its previous landmarks where the detector misses
+  // it, before it is called lost.
+  int follow = 12;
   bool smooth = true;
   // In face widths and hertz: still points settle at 1.5 Hz, a point moving at one face width a
   // second is followed at 1.5 + 8 Hz.
   OneEuroParameters smoothing{1.5, 8.0, 1.0};
-  // Frames wider than this are searched downscaled to it (the detector finds faces of 80 pixels
-  // and more at that scale); the landmarks are placed at full resolution.
-  int search_width = 640;
 };
+
+// Below this confidence a detection or a followed face is taken for no face.
+inline constexpr double face_confidence_floor = 0.5;
+
+// What a frame's confidence is made of, each a factor that is 1 where the landmarks are surely
+// right and falls smoothly to 0 (face_tracker.cpp gives the bounds):
+struct ConfidenceEvidence {
+  // The detector's margin at the face's own scale; none for a face followed from its landmarks.
+  std::optional<double> margin;
+  // A followed face: the likeness of its appearance to the last frame the detector saw it in
+  // (patch_likeness); other texture under the shape is not alike.
+  std::optional<double> likeness;
+  // A face tracked from the previous frame: how far its shape moved (shape_motion); a detection
+  // that jumps in size or place is another thing than the face.
+  std::optional<double> motion;
+  // How far the shape predictor moves when started again from the box its own shape stands in
+  // (shape_difference): a face's shape is a fixed point.
+  double restart = 0;
+  // The shape's distance from the predictor's mean face (shape_residual).
+  double residual = 0;
+};
+double track_confidence(const ConfidenceEvidence& evidence);
 
 struct TrackedFace {
   long long frame = 0;  // 0-based
   double time = 0;      // seconds
   bool success = false;
-  double confidence = 0;  // detection_confidence of the frame's margin; 0 without a face
+  // 0..1, how sure the landmarks are right (face_tracker.cpp, track_confidence); 0 without a face
+  double confidence = 0;
   bool detected = false;  // the whole frame was searched on this frame
+  bool followed = false;  // the detector missed the face: followed from its previous landmarks
   FaceBox box;
   std::vector<Vec2> points;  // 68 pixels when success, else empty
 };
 
 class FaceTracker {
  public:
-  // Loads the model (FaceDetector's errors).
+  // Loads the model (FaceDetector's errors). Throws InvalidArgument for options out of range.
   explicit FaceTracker(const FaceTrackerOptions& options = {});
   // The face in the next frame (grey or colour); frames come in order with rising times.
   TrackedFace track(const Image& frame, long long index, double time);
 
  private:
-  std::optional<FaceDetection> search_whole(const Image& frame) const;
+  struct Candidate {
+    FaceBox box;
+    std::optional<double> margin;  // the detector's, at the face's own scale; none when followed
+  };
+  struct Followed;
+  struct Placed {
+    Candidate candidate;
+    std::vector<Vec2> points;
+    double confidence = 0;
+  };
+  // The faces of the whole frame (each searched again around its box, at the scale tracking
+  // searches at, so that every box is of one kind), placed, above the floor, largest first.
+  std::vector<Placed> search_whole(const Image& frame) const;
   std::optional<FaceDetection> search_near(const Image& frame, const FaceBox& previous) const;
+  // The landmarks in the candidate's box and their confidence; `previous` is the face tracked
+  // up to this frame.
+  Placed place(const Image& frame, const Candidate& candidate, const Followed* previous = nullptr) const;
   void smooth(TrackedFace& face, bool restart);
 
   FaceTrackerOptions options_;
   FaceDetector detector_;
-  std::optional<FaceBox> previous_;
+  struct Followed {
+    FaceBox box;
+    std::vector<Vec2> points;  // as the predictor placed them, unsmoothed
+    int misses = 0;            // frames in a row the detector missed it
+    std::vector<double> look;  // face_patch on the last frame the detector saw it in
+  };
+  std::optional<Followed> face_;
   std::vector<OneEuroFilter> filters_;  // x and y of each landmark
   double unit_ = 1;                     // the face's width in pixels when its filters started
 };

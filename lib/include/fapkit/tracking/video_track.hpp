@@ -2,8 +2,9 @@
 // A video tracked a frame at a time (VideoReader and FaceTracker), and the track written as an
 // OpenFace-compatible CSV: "frame, face_id, timestamp, confidence, success, x_0, ..., x_67, y_0,
 // ..., y_67" (frames from 1 as OpenFace counts them, timestamps in seconds from the container,
-// pixels; a frame without a face has success 0 and zeros), which fapkit's OpenFace reader and
-// other tools read. Memory stays constant whatever the video's length.
+// pixels; a frame without a face has success 0 and zeros, a face the detector missed and the
+// tracker followed from its landmarks success 2), which fapkit's OpenFace reader and other
+// tools read. Memory stays constant whatever the video's length.
 #include <functional>
 #include <optional>
 #include <string>
@@ -33,6 +34,9 @@ class VideoTrack {
   VideoFrame frame_;
   long long found_ = 0;
 };
+
+// The success column of a frame whose face was followed from its landmarks (1: detected).
+inline constexpr int followed_success = 2;
 
 std::string track_csv_header();
 std::string track_csv_row(const TrackedFace& face);
