@@ -1,11 +1,12 @@
-// The face tracker on a 640x480 video: the default face's portrait (400 pixels, on a grey
-// 640x480 canvas) smiling through Table I (samples/smile.fdt at up to 0.9) and back, 2 s a
-// cycle at 30 fps, encoded as H.264 by the ffmpeg command (skipped without it) into 10 s and
-// 60 s videos. Frames per second of: decoding alone, tracking with the whole frame searched
-// on every frame (--every 1), and tracking as `fapkit track` does by default (the face searched
-// near its previous box), each writing the CSV to /dev/null; and the peak resident memory of
-// tracking the 10 s and the 60 s video, each in a fresh process, which must not grow with the
-// length. FAPKIT_BENCH_DIR chooses where the generated videos go (default: the temp folder).
+// The face tracker on videos of the default face's portrait smiling through Table I
+// (samples/smile.fdt at up to 0.9) and back, 2 s a cycle at 30 fps, on a grey canvas, encoded as
+// H.264 by the ffmpeg command (skipped without it): 640x480 with a face box of about 120 pixels
+// (10 s and 60 s) and 1920x1080 with a face box of about 100 pixels (10 s). Frames per second of:
+// decoding alone, tracking as `fapkit track` does by default (the face searched near its
+// previous box), and with the whole frame searched on every frame (--every 1), with the frames
+// that had a face (found) and its mean box width (face_px); and the peak resident
+// memory of tracking the 10 s and the 60 s video, each in a fresh process, which must not grow
+// with the length. FAPKIT_BENCH_DIR chooses where the generated videos go (default: the temp folder).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -30,15 +31,23 @@ using bench::bench_dir;
 
 namespace {
 
-constexpr int fps = 30, cycle_frames = 60, width = 640, height = 480, face_size = 400;
+constexpr int fps = 30, cycle_frames = 60;
 
-// One smile cycle as PNG frames, then the 10 s and 60 s videos; empty when ffmpeg is missing.
-std::string video(int seconds) {
-  const fs::path folder = bench_dir() / "tracking";
-  const fs::path path = folder / fmt::format("smile-640x480-{}s.mp4", seconds);
+struct Footage {
+  int width, height;
+  int portrait;  // pixels: the portrait's size, which sets the face's
+};
+// A face box of about 120 pixels in 640x480, of about 100 in 1920x1080 (face_px measures it).
+constexpr Footage vga{640, 480, 230}, full_hd{1920, 1080, 190};
+
+// One smile cycle as PNG frames, then the video; empty when ffmpeg is missing.
+std::string video(int seconds, const Footage& footage = vga) {
+  const fs::path folder = bench_dir() / fmt::format("tracking-{}", footage.portrait);
+  const fs::path path = folder / fmt::format("smile-{}x{}-{}s.mp4", footage.width, footage.height, seconds);
   if (fs::exists(path)) return path.string();
   if (std::system("ffmpeg -version >/dev/null 2>&1") != 0) return {};
   fs::create_directories(folder);
+  const int face_size = footage.portrait;
   if (!fs::exists(folder / "cycle-0000.png")) {
     Portrait drawn = draw_portrait(default_face(), face_size);
     LandmarkFrame frame;
@@ -54,7 +63,7 @@ std::string video(int seconds) {
   const std::string command = fmt::format(
       "ffmpeg -v error -y -stream_loop {} -framerate {} -i '{}/cycle-%04d.png' -vf 'pad={}:{}:(ow-iw)/2:(oh-ih)/2:gray' "
       "-c:v libx264 -pix_fmt yuv420p -movflags +faststart '{}'",
-      seconds * fps / cycle_frames - 1, fps, folder.string(), width, height, path.string());
+      seconds * fps / cycle_frames - 1, fps, folder.string(), footage.width, footage.height, path.string());
   if (std::system(command.c_str()) != 0) return {};
   return path.string();
 }
@@ -80,16 +89,27 @@ void decode_only(benchmark::State& state) {
   report(state, frames, std::clock() - start);
 }
 
-// range(0): FaceTrackerOptions::detect_every (1: the whole frame every frame; 0: tracking).
+// range(0): FaceTrackerOptions::detect_every (1: the whole frame every frame; 0: tracking);
+// range(1): 0 the 640x480 video, 1 the 1920x1080 one.
 void track(benchmark::State& state) {
-  const std::string path = video(10);
+  const std::string path = video(10, state.range(1) ? full_hd : vga);
   if (path.empty()) return state.SkipWithError("the ffmpeg command is not installed");
   FaceTrackerOptions options;
   options.detect_every = int(state.range(0));
-  long long frames = 0;
+  long long frames = 0, found = 0;
+  double widths = 0;
   const std::clock_t start = std::clock();
-  for (auto _ : state) frames += track_video_to_csv(path, "/dev/null", options).frames;
+  for (auto _ : state) {
+    VideoTrack track(path, options);
+    TrackedFace face;
+    while (track.next(face)) {
+      ++frames;
+      if (face.success) ++found, widths += face.box.width();
+    }
+  }
   report(state, frames, std::clock() - start);
+  state.counters["found"] = double(found);
+  state.counters["face_px"] = found > 0 ? widths / double(found) : 0;
 }
 
 // The peak resident memory of tracking a video, in a fresh process (--track-rss FILE).
@@ -108,7 +128,14 @@ int measure_track_rss(const char* path) { return bench::print_peak(track_video_t
 }  // namespace
 
 BENCHMARK(decode_only)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(track)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(track)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 BENCHMARK(track_peak_memory)->Arg(10)->Arg(60)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {

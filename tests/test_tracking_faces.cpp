@@ -27,6 +27,19 @@ namespace {
   } while (false)
 
 constexpr double right_error = 0.1;
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n = double(a.size());
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) ma += a[i] / n, mb += b[i] / n;
+  double ab = 0, aa = 0, bb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ab += (a[i] - ma) * (b[i] - mb);
+    aa += (a[i] - ma) * (a[i] - ma);
+    bb += (b[i] - mb) * (b[i] - mb);
+  }
+  return ab / std::sqrt(aa * bb);
+}
 const double default_minimum = LandmarkReadOptions{}.min_confidence;
 
 // Right frames and those of them whose confidence passes the default minimum.
@@ -107,6 +120,7 @@ TEST_CASE("tracker: a head that turns, rolls and comes twice as close stays trac
   FaceTracker tracker;
   Scores scores;
   constexpr int frames = 30;
+  std::vector<double> rolls, yaws, roll_found, yaw_found;
   for (int i = 0; i < frames; ++i) {
     const double t = double(i) / (frames - 1);
     // Over 1.2 s: closer by a factor of 2, turned to 30 degrees and back, rolled +-15 degrees.
@@ -115,11 +129,21 @@ TEST_CASE("tracker: a head that turns, rolls and comes twice as close stays trac
         shift({crop_width / 2.0, crop_height / 2.0}));
     const TrackedFace face = tracker.track(project(picture, map, crop_width, crop_height), i, i / 25.0);
     CAPTURE(i);
-    CHECK(face.success);
+    REQUIRE(face.success);
+    REQUIRE(face.pose);
     scores.add(face, project(truth, map));
+    // Clockwise on the screen is the top of the head toward the subject's left: a negative roll.
+    rolls.push_back(-tilt);
+    yaws.push_back(turn);
+    roll_found.push_back(face.pose->rotation.roll);
+    yaw_found.push_back(face.pose->rotation.yaw);
   }
   CHECK(scores.tracked == frames);
   scores.report("the turning, rolling, closer photograph");
+  const double roll_r = correlation(roll_found, rolls), yaw_r = std::abs(correlation(yaw_found, yaws));
+  MESSAGE(fmt::format("head pose: roll correlates {:.3f} with the picture's, yaw {:.3f} (in size) with the turn", roll_r,
+                      yaw_r));
+  CHECK(roll_r >= 0.9);
 }
 
 TEST_CASE("tracker: a face that leaves is marked absent, and tracked again when it returns") {

@@ -474,21 +474,36 @@ def read_landmark_track(path: PathLike, frontalise: bool = True, model: Optional
     track. OpenFace rows that failed tracking are skipped (counted in ``skipped``); with
     frontalise, OpenFace's 3D landmarks are turned frontal by undoing the head pose. A video or
     a photograph is tracked on the way (:func:`track_video`)."""
-    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), frontalise, _model(model), 0, True))
+    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), frontalise, _tracker_options(model=model)))
 
 
 def _model(model: Optional[PathLike]) -> str:
     return _fapkit.default_shape_model if model is None else _path(model)
 
 
-def track_video(path: PathLike, every: int = 0, smooth: bool = True, model: Optional[PathLike] = None) -> LandmarkTrack:
-    """A video's face tracked a frame at a time (as ``fapkit track``: dlib's detector and 68-point
-    shape predictor, FFmpeg to decode, One Euro smoothing unless ``smooth`` is false, the whole
-    frame searched every ``every`` frames too), as the arrays the track readers give: frames
-    without a face are left out (counted in ``skipped``), points in fapkit's frame (y up) of the
-    ibug68 layout, times from the container. ``model``: dlib's shape predictor (default: where
-    Debian's libdlib-data installs it)."""
-    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, _model(model), every, smooth))
+def _tracker_options(model: Optional[PathLike] = None, **given) -> "_fapkit.TrackerOptions":
+    """The library's tracker options (its defaults), with those given that are not None."""
+    options = _fapkit.TrackerOptions()
+    options.model = _model(model)
+    for name, value in given.items():
+        if value is not None:
+            setattr(options, name, value)
+    return options
+
+
+def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bool] = None,
+                model: Optional[PathLike] = None, min_face: Optional[float] = None,
+                follow: Optional[int] = None) -> LandmarkTrack:
+    """A video's face tracked a frame at a time (as ``fapkit track``, with its options and
+    defaults: ``min_face`` the smallest face box found in pixels, the whole frame searched
+    every ``every`` frames too, a missed face followed from its landmarks for up to ``follow``
+    frames, One Euro smoothing unless ``smooth`` is false), as the arrays the track readers give:
+    frames without a face or below the default minimum confidence are left out (counted in
+    ``skipped``), points in fapkit's frame (y up) of the ibug68 layout, times from the
+    container, the head rotation of each frame. ``model``: dlib's shape predictor (default:
+    where Debian's libdlib-data installs it)."""
+    options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow)
+    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
 
 
 def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = None) -> np.ndarray:

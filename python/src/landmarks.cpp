@@ -105,7 +105,7 @@ py::array_t<double> apply_table(const ParameterArray& parameters, const Referenc
 
 // Every usable set of a landmark file (a track), as (frames, n, 2) with the frame numbers, the
 // times where the file has them (NaN otherwise) and the head rotations (NaN where absent).
-py::dict read_track(const std::string& path, bool frontalise, const std::string& model, int detect_every, bool smooth) {
+py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerOptions& tracker) {
   Warnings warnings;
   std::vector<LandmarkFrame> frames;
   std::string format;
@@ -115,11 +115,7 @@ py::dict read_track(const std::string& path, bool frontalise, const std::string&
     LandmarkReadOptions options;
     options.warnings = warnings.sink();
     options.frontalise = frontalise;
-    FaceTrackerOptions tracker;  // images and videos: the built-in face tracker finds the landmarks
-    tracker.model = model;
-    tracker.detect_every = detect_every;
-    tracker.smooth = smooth;
-    options.detector = face_tracker_detector(tracker);
+    options.detector = face_tracker_detector(tracker);  // images and videos: the built-in face tracker
     LandmarkReader reader(path, options);
     format = std::string(to_string(reader.format()));
     LandmarkFrame frame;
@@ -162,8 +158,15 @@ py::dict read_track(const std::string& path, bool frontalise, const std::string&
 }  // namespace
 
 void bind_landmarks(py::module_& module) {
-  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("model"),
-             py::arg("detect_every"), py::arg("smooth"));
+  // The tracker's options as the library defines them (defaults included), for track_video.
+  py::class_<FaceTrackerOptions>(module, "TrackerOptions")
+      .def(py::init<>())
+      .def_readwrite("model", &FaceTrackerOptions::model)
+      .def_readwrite("min_face", &FaceTrackerOptions::min_face)
+      .def_readwrite("every", &FaceTrackerOptions::detect_every)
+      .def_readwrite("follow", &FaceTrackerOptions::follow)
+      .def_readwrite("smooth", &FaceTrackerOptions::smooth);
+  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("tracker"));
   module.attr("default_shape_model") = default_shape_model;
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),

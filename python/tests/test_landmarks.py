@@ -124,6 +124,21 @@ def test_track_video_gives_the_track_readers_arrays(corpus):
     raw = fapkit.track_video(corpus / "video" / "single_face.mp4", smooth=False, every=1)
     assert raw.points.shape == track.points.shape
     assert not np.allclose(raw.points, track.points)
+    assert np.isfinite(track.head_rotation).all()
+
+
+def test_track_video_takes_the_commands_options_and_gives_its_rows(corpus, tmp_path):
+    _tracker_or_skip()
+    video = corpus / "video" / "single_face.mp4"
+    defaults = fapkit._fapkit.TrackerOptions()
+    assert defaults.min_face == 36 and defaults.every == 0 and defaults.follow == 12 and defaults.smooth
+    csv = tmp_path / "track.csv"
+    cli = run_fapkit("track", video, "-o", csv, "--min-face", "60", "--follow", "3")
+    assert cli.returncode == 0, cli.stderr
+    from_cli = fapkit.read_landmark_track(csv, frontalise=False)
+    tracked = fapkit.track_video(video, min_face=60, follow=3)
+    np.testing.assert_allclose(tracked.points, from_cli.points, atol=1e-3)
+    np.testing.assert_array_equal(tracked.frame_numbers, from_cli.frame_numbers)
 
 
 def _track2fap(tmp_path, track, *args):

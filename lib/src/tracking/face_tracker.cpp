@@ -174,6 +174,7 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
   face.box = box;
   face.points = std::move(placed->points);
   if (options_.smooth) smooth(face, !same_face);
+  face.pose = estimate_head_pose(face.points);
   return face;
 }
 

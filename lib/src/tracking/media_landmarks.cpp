@@ -47,6 +47,14 @@ class VideoLandmarks final : public DetectedLandmarks {
       if (face.success && face.confidence >= read_.min_confidence) {
         frame = landmark_frame_of(face.points, track_.name(), face.frame + 1);
         frame.time = face.time;
+        // As for OpenFace's 3D landmarks: the head's rotation undone before the expression is
+        // read, and given as the frame's head pose.
+        if (face.pose) {
+          frame.head = face.pose->rotation;
+          if (read_.frontalise)
+            for (std::size_t i = 0; i < frame.points.size(); ++i)
+              frame.points[i] = Vec2{face.pose->frontal[i].x, face.pose->frontal[i].y};
+        }
         ++given_;
         return true;
       }

@@ -7,12 +7,13 @@
 // to `follow` frames. The 68 landmarks are placed by the shape predictor, checked (face_shape.hpp:
 // the predictor's agreement with itself from a second start, the shape's plausibility as a face)
 // into the frame's confidence, and smoothed over time with a One Euro filter per coordinate
-// (scale-free: coordinates in face widths).
+// (scale-free: coordinates in face widths); the head's pose is estimated from them (head_pose.hpp).
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "fapkit/tracking/face_detector.hpp"
+#include "fapkit/tracking/head_pose.hpp"
 #include "fapkit/tracking/one_euro.hpp"
 
 namespace fapkit {
@@ -68,6 +69,7 @@ struct TrackedFace {
   bool followed = false;  // the detector missed the face: followed from its previous landmarks
   FaceBox box;
   std::vector<Vec2> points;  // 68 pixels when success, else empty
+  std::optional<HeadPose> pose;  // of the points, when success
 };
 
 class FaceTracker {
