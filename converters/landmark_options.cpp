@@ -53,6 +53,10 @@ void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker) {
                      "For videos: frames a face the detector misses is followed from its landmarks before it is lost")
       ->check(whole_number_from(0))
       ->capture_default_str();
+  command.add_option("--face-index", tracker.face_index,
+                     "For videos: the face a track starts on, 0 the largest (then kept, never swapped for another)")
+      ->check(whole_number_from(0))
+      ->capture_default_str();
   command.add_flag("--no-smooth{false}", tracker.smooth, "For videos: no temporal smoothing (One Euro filter) of the landmarks");
 }
 

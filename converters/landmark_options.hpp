@@ -25,7 +25,7 @@ std::optional<ImageSize> parse_image_size(const std::string& text);
 // read landmarks among other inputs, where --model may mean something else, as classify's
 // trained model): the shape predictor's model file, for finding landmarks in images.
 void add_model_option(CLI::App& command, std::string& model, const std::string& name = "--model");
-// --min-face, --every, --follow, --no-smooth: how a video's face is tracked.
+// --min-face, --every, --follow, --face-index, --no-smooth: how a video's face is tracked.
 void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker);
 
 struct LandmarkOptions {

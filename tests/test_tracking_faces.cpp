@@ -185,4 +185,10 @@ TEST_CASE("tracker: a pan across a group keeps the face it started on, the large
   // The largest face of the group (dlib's box about 117 pixels wide at (681, 307)).
   CHECK(start->x > 681);
   CHECK(start->x < 681 + 117);
+  // --face-index 1: another person, the next largest.
+  FaceTrackerOptions second;
+  second.face_index = 1;
+  const TrackedFace other = FaceTracker(second).track(project(group, shift({-330, -150}), 480, 360), 0, 0);
+  REQUIRE(other.success);
+  CHECK(norm(other.box.centre() + Vec2{330, 150} - *start) > other.box.width());
 }

@@ -493,16 +493,18 @@ def _tracker_options(model: Optional[PathLike] = None, **given) -> "_fapkit.Trac
 
 def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bool] = None,
                 model: Optional[PathLike] = None, min_face: Optional[float] = None,
-                follow: Optional[int] = None) -> LandmarkTrack:
+                follow: Optional[int] = None, face_index: Optional[int] = None) -> LandmarkTrack:
     """A video's face tracked a frame at a time (as ``fapkit track``, with its options and
     defaults: ``min_face`` the smallest face box found in pixels, the whole frame searched
     every ``every`` frames too, a missed face followed from its landmarks for up to ``follow``
-    frames, One Euro smoothing unless ``smooth`` is false), as the arrays the track readers give:
+    frames, the track started on the ``face_index``-th largest face, One Euro smoothing unless
+    ``smooth`` is false), as the arrays the track readers give:
     frames without a face or below the default minimum confidence are left out (counted in
     ``skipped``), points in fapkit's frame (y up) of the ibug68 layout, times from the
     container, the head rotation of each frame. ``model``: dlib's shape predictor (default:
     where Debian's libdlib-data installs it)."""
-    options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow)
+    options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow,
+                               face_index=face_index)
     return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
 
 

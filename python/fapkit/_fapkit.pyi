@@ -38,6 +38,7 @@ class TrackerOptions:
     min_face: float
     every: int
     follow: int
+    face_index: int
     smooth: bool
     def __init__(self) -> None: ...
 def _read_landmark_track(path: str, frontalise: bool, tracker: TrackerOptions) -> Dict[str, Any]: ...

@@ -54,6 +54,7 @@ FaceTracker::FaceTracker(const FaceTrackerOptions& options) : options_(options),
   if (!(options.min_face >= 8) || !std::isfinite(options.min_face))
     throw InvalidArgument({}, fmt::format("a smallest face of {} pixels (8 at least)", options.min_face));
   if (options.follow < 0) throw InvalidArgument({}, fmt::format("following a missed face for {} frames", options.follow));
+  if (options.face_index < 0) throw InvalidArgument({}, fmt::format("a face index of {}", options.face_index));
 }
 
 std::vector<FaceTracker::Placed> FaceTracker::search_whole(const Image& frame) const {
@@ -155,8 +156,8 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     // A face starts a track only where the confidence is sure: a false face, once tracked, would
     // be followed.
     std::vector<Placed> found = search_whole(frame);
-    const auto sure = std::find_if(found.begin(), found.end(), [](const Placed& p) { return p.confidence >= sure_confidence; });
-    placed = sure == found.end() ? std::nullopt : std::optional<Placed>(std::move(*sure));
+    std::erase_if(found, [](const Placed& p) { return p.confidence < sure_confidence; });
+    if (std::size_t(options_.face_index) < found.size()) placed = std::move(found[std::size_t(options_.face_index)]);
   }
   if (!usable(placed)) {
     filters_.clear();

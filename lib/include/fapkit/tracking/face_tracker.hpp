@@ -31,6 +31,9 @@ struct FaceTrackerOptions {
   // Frames in a row the face is followed from its previous landmarks where the detector misses
   // it, before it is called lost.
   int follow = 12;
+  // The face a track starts on (at the start and after the face was lost): the Nth largest of
+  // those the whole-frame search is sure of, from 0. Once tracked, a face keeps its identity.
+  int face_index = 0;
   bool smooth = true;
   // In face widths and hertz: still points settle at 1.5 Hz, a point moving at one face width a
   // second is followed at 1.5 + 8 Hz.
