@@ -1,7 +1,7 @@
 // The face tracker on videos of the default face's portrait smiling through Table I
 // (samples/smile.fdt at up to 0.9) and back, 2 s a cycle at 30 fps, on a grey canvas, encoded as
-// H.264 by the ffmpeg command (skipped without it): 640x480 with a face box of about 120 pixels
-// (10 s and 60 s) and 1920x1080 with a face box of about 100 pixels (10 s). Frames per second of:
+// H.264 by the ffmpeg command (skipped without it): 640x480 with a face box of about 110 pixels
+// (10 s and 60 s) and 1920x1080 with a face box of about 90 pixels (10 s). Frames per second of:
 // decoding alone, tracking as `fapkit track` does by default (the face searched near its
 // previous box), and with the whole frame searched on every frame (--every 1), with the frames
 // that had a face (found) and its mean box width (face_px); and the peak resident
@@ -37,7 +37,7 @@ struct Footage {
   int width, height;
   int portrait;  // pixels: the portrait's size, which sets the face's
 };
-// A face box of about 120 pixels in 640x480, of about 100 in 1920x1080 (face_px measures it).
+// A face box of about 110 pixels in 640x480, of about 90 in 1920x1080 (face_px measures it).
 constexpr Footage vga{640, 480, 230}, full_hd{1920, 1080, 190};
 
 // One smile cycle as PNG frames, then the video; empty when ffmpeg is missing.
