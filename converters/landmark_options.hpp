@@ -11,6 +11,7 @@
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
 #include "fapkit/tracking/face_detector.hpp"
+#include "fapkit/tracking/face_tracker.hpp"
 #include "fit_options.hpp"
 
 namespace fapkit::cli {
@@ -24,6 +25,8 @@ std::optional<ImageSize> parse_image_size(const std::string& text);
 // images (--model is classify's trained model). The tracker's own commands (landmarks, track)
 // also take it as --model, the name they first had.
 void add_model_option(CLI::App& command, std::string& model, bool also_as_model = false);
+// --min-face, --every, --follow, --face-index, --no-smooth: how a video's face is tracked.
+void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
@@ -32,7 +35,9 @@ struct LandmarkOptions {
   bool flat = false;
   std::string image_size;
   FitRegularisationOptions regularisation;
-  std::string model = default_shape_model;
+  // Images and videos given for landmark files: --shape-model; the commands that read tracks add
+  // add_tracker_options.
+  FaceTrackerOptions tracker;
 
   void add_to(CLI::App& command);
   // Warnings go to stderr.
