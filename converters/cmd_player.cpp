@@ -1,6 +1,5 @@
 // fapkit player IN.fap -o OUT.html [--face FACE]: a self-contained HTML page that plays the
 // stream on a face.
-#include <filesystem>
 #include <memory>
 
 #include "command.hpp"
@@ -15,7 +14,6 @@
 namespace fapkit::cli {
 namespace {
 
-namespace fs = std::filesystem;
 
 struct PlayerCommandOptions {
   std::string input, output;
@@ -26,10 +24,8 @@ int player(const PlayerCommandOptions& o) {
   check_output_path(o.output, {".html", ".htm"}, "an HTML page");
   const FaceRig rig = o.model.load_rig();
   FapReader reader(o.input, StreamInputOptions{}.read_options());
-  PlayerOptions options;
-  options.title = reader.header().name.empty() ? fs::path(o.input).filename().string() : reader.header().name;
   AtomicOutput output(o.output);
-  write_player_page(reader, rig, output.stream(), options);
+  write_player_page(reader, rig, output.stream());
   output.commit();
   return 0;
 }

@@ -97,6 +97,14 @@ def test_player_html_is_what_fapkit_player_writes(tmp_path):
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.player_html(fapkit.FapStream(values=np.zeros((0, 68)), mask=np.zeros((0, 68), dtype=bool),
                                             frame_numbers=np.zeros(0, dtype=np.int64)))
+    # A stream whose header names nothing: both call it by its file's name (Python used the
+    # empty header name, the command the file name).
+    unnamed = tmp_path / "unnamed-wave.fap"
+    fapkit.write_fap(unnamed, np.zeros((3, 68)), name="")
+    assert run_fapkit("player", unnamed, "-o", tmp_path / "unnamed.html").returncode == 0
+    page = fapkit.player_html(unnamed)
+    assert page == (tmp_path / "unnamed.html").read_text()
+    assert "<title>unnamed-wave.fap - fapkit player</title>" in page
 
 
 @pytest.mark.parametrize("photo", ["sample", "corpus"])

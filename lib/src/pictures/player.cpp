@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <ostream>
+#include <filesystem>
 #include <sstream>
 #include <string_view>
 
@@ -252,7 +253,11 @@ void PlayerPageWriter::finish() {
 }
 
 void write_player_page(FapReader& reader, const FaceRig& rig, std::ostream& out, const PlayerOptions& options) {
-  PlayerPageWriter writer(out, rig, reader.header(), options);
+  PlayerOptions titled = options;
+  // A stream whose header names nothing is called by its file's name.
+  if (titled.title.empty() && reader.header().name.empty())
+    titled.title = std::filesystem::path(reader.name()).filename().string();
+  PlayerPageWriter writer(out, rig, reader.header(), titled);
   FapFrame frame;
   while (reader.next(frame)) writer.add(frame);
   writer.finish();

@@ -71,6 +71,8 @@ class PlayerPageWriter {
 };
 
 // Reads the reader to its end into a page on `out`.
+// Its title, unless given: the stream's header name, or else its file's name (the one rule of
+// the command and the Python module).
 void write_player_page(FapReader& reader, const FaceRig& rig, std::ostream& out, const PlayerOptions& options = {});
 
 // The page of a stream in memory. Throws InvalidArgument when it has no frames.
