@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include <array>
+#include <optional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,7 +37,7 @@ struct Options {
   StreamInputOptions stream;
   bool all = false;
   double threshold = ClassifyOptions{}.neutral_threshold;
-  double unknown_above = ClassifyOptions{}.unknown_above;
+  std::optional<double> unknown_above;
   ModelOptions model;
 };
 
@@ -75,8 +76,14 @@ void print_table(const Row& row, const ClassifyOptions& options) {
     fmt::print("{}: neutral (no known point moves {} or more; the largest moves {:.4f}); {}\n", row.input,
                options.neutral_threshold, r.motion, row.what);
   else if (r.unknown)
-    fmt::print("{}: unknown (no table explains the motion: the nearest distance is above {}); {}\n", row.input,
-               options.unknown_above, row.what);
+    fmt::print("{}: unknown (no table explains the motion: {}); {}\n", row.input,
+               options.unknown_above ? fmt::format("the nearest distance is above {}", *options.unknown_above)
+               : r.ranking.empty() || r.ranking.front().limit < 0
+                   ? std::string("the nearest table's part of it does not stand out of its noise")
+                   : fmt::format("the nearest distance is above its limit {:.4f}, from the table's spread and the "
+                                 "input's noise",
+                                 r.ranking.front().limit),
+               row.what);
   else if (r.tied() > 1)
     fmt::print("{}: tie between {}; {}\n", row.input, r.verdict(), row.what);
   else
@@ -214,8 +221,8 @@ Action setup(CLI::App& command) {
       ->capture_default_str()
       ->check(positive_number());
   command.add_option("--unknown-above", options->unknown_above,
-                     "Unknown when the nearest distance is above this (the share of the motion left unexplained)")
-      ->capture_default_str()
+                     "Unknown when the nearest distance is above this (the share of the motion left unexplained) for "
+                     "every table (default: each table's own limit, from its sources' spread and the input's noise)")
       ->check(positive_number());
   options->model.add_to(command);
   return [options] { return run(*options); };

@@ -2,6 +2,7 @@
 // label, leave-one-subject-out evaluation, and the synthetic labelled population.
 #include <fmt/format.h>
 
+#include <random>
 #include <set>
 
 #include "fapkit/expressions/expression_model.hpp"
@@ -129,7 +130,7 @@ TEST_CASE("train: one mean +- std table per label, named by it, with its referen
   const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 1});
   const std::vector<Fdt> tables = labelled_pair_tables(pairs);
   const ExpressionLibrary library = train_expression_library(pairs, tables, "population");
-  REQUIRE(library.tables().size() == 6);
+  REQUIRE(library.tables().size() == builtin_expression_library().tables().size());
   for (const Fdt& table : library.tables()) {
     CAPTURE(table.expression);
     CHECK(table.subjects == 8);  // 4 faces, 2 intensities each
@@ -156,15 +157,15 @@ TEST_CASE("the synthetic labelled population: leave-one-subject-out, as docs/rec
     if (!noisy) population.min_noise = population.max_noise = 0;
     const std::vector<LabelledPair> pairs = labelled_population(faces, population);
     const std::vector<Fdt> tables = labelled_pair_tables(pairs);
-    for (const double limit : {ClassifyOptions{}.unknown_above, 10.0}) {
+    for (const std::optional<double> limit : {std::optional<double>(), std::optional<double>(10.0)}) {
       PairClassifyOptions options;
       options.classify.unknown_above = limit;
       const PairEvaluation nearest = evaluate_leave_one_subject_out(pairs, tables, options);
       const PairEvaluation model = evaluate_model_leave_one_subject_out(pairs, tables, options);
       report += fmt::format("noise {}, unknown above {}:\nnearest table:\n{}\nmodel (discriminant):\n{}\n",
-                            noisy ? "0.5-2%" : "none", limit, format_pair_evaluation_markdown(nearest),
-                            format_pair_evaluation_markdown(model));
-      CHECK(nearest.total == faces.size() * 5 * 6 * 2);
+                            noisy ? "0.5-2%" : "none", limit ? fmt::format("{}", *limit) : "each table's limit",
+                            format_pair_evaluation_markdown(nearest), format_pair_evaluation_markdown(model));
+      CHECK(nearest.total == faces.size() * 5 * builtin_expression_library().tables().size() * 2);
       std::size_t sum = 0;
       for (const auto& row : model.confusion)
         for (std::size_t count : row) sum += count;
@@ -178,6 +179,58 @@ TEST_CASE("the synthetic labelled population: leave-one-subject-out, as docs/rec
     }
   }
   MESSAGE(report);
+}
+
+TEST_CASE("unknown from each table's spread and the pair's noise: expressive pairs rarely, neutral pairs always") {
+  // The population with its specified noise (0.5-2% of the pupil distance), classified by the
+  // library it shows and by a model trained on it; and for every pair a neutral pair: its neutral
+  // set against a copy with fresh noise of the same size.
+  const std::vector<LabelledPair> pairs = labelled_population(population_faces());
+  const PairClassifier library(builtin_expression_library());
+  PairClassifyOptions fixed;  // the one limit for every table that the spread replaced
+  fixed.classify.unknown_above = default_spread;
+  const PairClassifier library_fixed(builtin_expression_library(), fixed);
+  const ExpressionModelClassifier model(train_expression_model(pairs, labelled_pair_tables(pairs), "population", {}, false));
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> noise(0.005, 0.02);
+  std::normal_distribution<double> gauss(0, 1);
+  std::size_t library_unknown = 0, library_right = 0, model_unknown = 0, neutral_named = 0, model_neutral_named = 0;
+  std::size_t fixed_unknown = 0, fixed_right = 0, fixed_neutral_named = 0;
+  for (const LabelledPair& pair : pairs) {
+    const Classification by_library = library.classify(pair.neutral, pair.expressive, pair.layout);
+    library_unknown += by_library.unknown;
+    library_right += by_library.verdict() == pair.label;
+    const Classification by_fixed = library_fixed.classify(pair.neutral, pair.expressive, pair.layout);
+    fixed_unknown += by_fixed.unknown;
+    fixed_right += by_fixed.verdict() == pair.label;
+    model_unknown += model.classify(pair.neutral, pair.expressive, pair.layout).unknown;
+    LandmarkFrame still = pair.neutral;
+    Vec2 right, left;  // the eyes' centres: their six landmarks' means
+    for (std::size_t i = 0; i < 6; ++i) right = right + (1.0 / 6) * *still.points[36 + i], left = left + (1.0 / 6) * *still.points[42 + i];
+    const double sigma = noise(random) * norm(left - right);
+    for (auto& p : still.points) *p = *p + Vec2{sigma * gauss(random), sigma * gauss(random)};
+    const Classification neutral = library.classify(pair.neutral, still, pair.layout);
+    neutral_named += !(neutral.unknown || neutral.neutral);
+    const Classification neutral_fixed = library_fixed.classify(pair.neutral, still, pair.layout);
+    fixed_neutral_named += !(neutral_fixed.unknown || neutral_fixed.neutral);
+    const Classification by_model = model.classify(pair.neutral, still, pair.layout);
+    model_neutral_named += !(by_model.unknown || by_model.neutral);
+  }
+  MESSAGE(fmt::format("{} expressive pairs: the library names {} right, {} unknown (with one limit of {} for every table: "
+                      "{} right, {} unknown); the model {} unknown; neutral pairs named an expression: {} by the library "
+                      "({} with the one limit), {} by the model",
+                      pairs.size(), library_right, library_unknown, default_spread, fixed_right, fixed_unknown,
+                      model_unknown, neutral_named, fixed_neutral_named, model_neutral_named));
+  // The goals (at most 5% of the expressive pairs unknown, no neutral pair named) are not met
+  // yet: docs/recognition.md says by how much and why. What the spread and noise rule holds to:
+  // it names more of the population's displays than the one limit did and calls fewer unknown,
+  // and names almost no neutral pair. The model's limit is its labels' spread (their worst
+  // training pair), which noise reaches: it calls no neutral pair unknown.
+  CHECK(library_right > fixed_right);
+  CHECK(library_unknown < fixed_unknown);
+  CHECK(double(neutral_named) <= 0.02 * double(pairs.size()));
+  CHECK(neutral_named < fixed_neutral_named);
+  CHECK(double(model_unknown) <= 0.05 * double(pairs.size()));
 }
 
 TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate is pinned") {
@@ -194,8 +247,8 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
       {"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out", "--nearest-table", "--format", "json"});
   REQUIRE(nearest.exit_code == 0);
   CHECK(nearest.out == format_pair_evaluation_json(evaluate_leave_one_subject_out(read, labelled_pair_tables(read))));
-  CHECK(json.out.starts_with(fmt::format("{{\"recognised\": {}, \"total\": 18, \"accuracy\": ", evaluation.recognised)));
-  CHECK(json.out.find("\"labels\": [\"anger\", \"disgust\", \"fear\", \"joy\", \"sadness\", \"surprise\"], \"confusion\": [[") !=
+  CHECK(json.out.starts_with(fmt::format("{{\"recognised\": {}, \"total\": 21, \"accuracy\": ", evaluation.recognised)));
+  CHECK(json.out.find("\"labels\": [\"anger\", \"contempt\", \"disgust\", \"fear\", \"joy\", \"sadness\", \"surprise\"], \"confusion\": [[") !=
         std::string::npos);
   const auto markdown = run_fapkit({"expressions", "evaluate", "--pairs", csv.string(), "--leave-one-subject-out"});
   REQUIRE(markdown.exit_code == 0);
@@ -205,11 +258,11 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
 
   const auto trained = run_fapkit({"expressions", "train", "--pairs", csv.string(), "-o", (dir / "model").string()});
   REQUIRE(trained.exit_code == 0);
-  CHECK(load_expression_library((dir / "model").string()).tables().size() == 6);
+  CHECK(load_expression_library((dir / "model").string()).tables().size() == builtin_expression_library().tables().size());
   const ExpressionModel model = load_expression_model((dir / "model").string());
   REQUIRE(model.discriminant.has_value());
-  CHECK(model.discriminant->labels.size() == 6);
-  CHECK(model.discriminant->pairs == 18);
+  CHECK(model.discriminant->labels.size() == builtin_expression_library().tables().size());
+  CHECK(model.discriminant->pairs == 21);
   const auto classified = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), "--pair",
                                       (dir / "sets" / "0_n.pts").string(), (dir / "sets" / "0_e.pts").string()});
   REQUIRE(classified.exit_code == 0);
@@ -223,7 +276,7 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   const auto by_table = run_fapkit({"classify", "--format", "csv", "--model", (dir / "model").string(), table.string()});
   REQUIRE(by_table.exit_code == 0);
   INFO(by_table.out);
-  // input,expression,distance,...: the same expression at the same distance (1 - posterior); the
+  // input,expression,distance,...: the same expression at the same distance (log posterior ratio); the
   // intensity is the tables' on the face for a table, on the subject's neutral for a pair.
   const auto verdict = [](const std::string& row) {
     const std::size_t expression = row.find(',') + 1, distance = row.find(',', expression) + 1;
@@ -239,19 +292,49 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
   CHECK(run_fapkit({"expressions", "train", "-o", (dir / "x").string()}).exit_code == 2);
 }
 
+TEST_CASE("a model's margin says how sure it is: right answers by more than wrong ones") {
+  // Leave-one-subject-out on the noisy population: each pair's margin (the second label's log
+  // posterior ratio to the named one) when the named label is right and when it is wrong.
+  const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
+  const std::vector<Fdt> tables = labelled_pair_tables(pairs);
+  double right = 0, wrong = 0;
+  std::size_t rights = 0, wrongs = 0;
+  std::set<long> distinct;
+  for (const std::string& subject : std::set<std::string>{"default", "wide"}) {
+    std::vector<LabelledPair> fold;
+    std::vector<Fdt> fold_tables;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      if (!pairs[i].subject.starts_with(subject)) fold.push_back(pairs[i]), fold_tables.push_back(tables[i]);
+    const ExpressionModelClassifier classifier(train_expression_model(fold, fold_tables, "fold", {}, false));
+    for (const LabelledPair& pair : pairs) {
+      if (!pair.subject.starts_with(subject)) continue;
+      const Classification result = classifier.classify(pair.neutral, pair.expressive, pair.layout);
+      distinct.insert(std::lround(result.margin() * 1000));
+      if (result.ranking.front().expression == pair.label) right += result.margin(), ++rights;
+      else wrong += result.margin(), ++wrongs;
+    }
+  }
+  MESSAGE(fmt::format("mean margin {:.2f} nats over {} right answers, {:.2f} over {} wrong", right / double(rights), rights,
+                      wrongs ? wrong / double(wrongs) : 0.0, wrongs));
+  REQUIRE(rights > 0);
+  REQUIRE(wrongs > 0);
+  CHECK(right / double(rights) > 2 * wrong / double(wrongs));
+  CHECK(distinct.size() > 10);  // not one saturated number for every pair
+}
+
 TEST_CASE("a model answers unknown for a motion no label's explains, and names its own pairs") {
   const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
   const std::vector<Fdt> tables = labelled_pair_tables(pairs);
   const ExpressionModelClassifier classifier(train_expression_model(pairs, tables, "population", {}, false));
-  const Classification joy = classifier.classify(pairs[6].neutral, pairs[6].expressive, pairs[6].layout);
-  REQUIRE(pairs[6].label == "joy");
+  const Classification joy = classifier.classify(pairs[8].neutral, pairs[8].expressive, pairs[8].layout);
+  REQUIRE(pairs[8].label == "joy");
   CHECK_FALSE(joy.unknown);
   CHECK(joy.ranking.front().expression == "joy");
   // Only the jaw line moves, sideways: no expression of the population does that.
-  LandmarkFrame odd = pairs[6].neutral;
+  LandmarkFrame odd = pairs[8].neutral;
   const double eyes = norm(*odd.points[45] - *odd.points[36]);
   for (std::size_t i = 0; i <= 16; ++i) *odd.points[i] = *odd.points[i] + Vec2{0.2 * eyes, 0};
-  const Classification unexplained = classifier.classify(pairs[6].neutral, odd, pairs[6].layout);
+  const Classification unexplained = classifier.classify(pairs[8].neutral, odd, pairs[8].layout);
   CHECK(unexplained.unknown);
   CHECK_FALSE(unexplained.neutral);
 }
@@ -271,7 +354,7 @@ TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly
   const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
   const std::vector<Fdt> tables = labelled_pair_tables(pairs);
   const ExpressionDiscriminant discriminant = train_expression_discriminant(pairs, tables);
-  CHECK(discriminant.labels.size() == 6);
+  CHECK(discriminant.labels.size() == builtin_expression_library().tables().size());
   CHECK(discriminant.shrinkage > 0);
   CHECK(discriminant.shrinkage <= 1);
   CHECK(discriminant.landmarks.size() == discriminant.weights.size());
@@ -287,7 +370,7 @@ TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly
   CHECK(back.landmarks == discriminant.landmarks);
   CHECK(back.shrinkage == discriminant.shrinkage);
   CHECK(discriminant_posteriors(back, pairs[0].layout, tables[0]) == posteriors);
-  REQUIRE(back.means.size() == 6);
+  REQUIRE(back.means.size() == builtin_expression_library().tables().size());
   CHECK(back.means == discriminant.means);
   CHECK(back.worst_unexplained == discriminant.worst_unexplained);
   CHECK(discriminant_unexplained(back, pairs[0].layout, tables[0]) == discriminant_unexplained(discriminant, pairs[0].layout, tables[0]));

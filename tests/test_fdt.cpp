@@ -177,8 +177,8 @@ TEST_CASE("provenance (version 2) round-trips through XML, tables without it sta
   CHECK_FALSE(has_provenance(table));
   table.points = FittedPoints::fap;
   table.sources = {{.id = "xface/Faps/joy.fap", .kind = "fap-stream", .label = "joy", .subjects = 1,
-                    .origin = "bestdpf/xface-new", .licence = "MPL-1.1", .detail = "plateau <median> & more"},
-                   {.id = "table-i", .kind = "table", .label = "smile", .subjects = 12, .origin = {}, .licence = {}, .detail = {}}};
+                    .origin = "bestdpf/xface-new", .licence = "MPL-1.1", .detail = "plateau <median> & more", .distance = 0.4123},
+                   {.id = "table-i", .kind = "table", .label = "smile", .subjects = 12, .origin = {}, .licence = {}, .detail = {}, .distance = {}}};
   table.licence = "derived numbers";
   table.note = "built by a test";
   CHECK(has_provenance(table));

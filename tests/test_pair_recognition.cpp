@@ -70,6 +70,22 @@ TEST_CASE("pair recognition: a motion no table explains is unknown, and no name 
   CHECK(still.neutral);
   CHECK(!still.unknown);
   CHECK(still.verdict() == "neutral");
+  // Only the jaw line moves, sideways: no table of the library explains that, though the tables
+  // that drop the jaw move some of its points.
+  LandmarkFrame jaw = neutral;
+  const double eyes = norm(*jaw.points[45] - *jaw.points[36]);
+  for (std::size_t i = 0; i <= 16; ++i) *jaw.points[i] = *jaw.points[i] + Vec2{0.1 * eyes, 0};
+  const Classification sideways = PairClassifier(builtin_expression_library()).classify(neutral, jaw, layout);
+  CHECK(sideways.unknown);
+  // Only the jaw drops (the chin and the jaw line down): surprise's and fear's jaw without their brows.
+  LandmarkFrame dropped = neutral;
+  for (std::size_t i = 3; i <= 13; ++i) *dropped.points[i] = *dropped.points[i] + Vec2{0, -0.15 * eyes * (1 - std::abs(double(i) - 8) / 6)};
+  for (std::size_t i = 55; i <= 59; ++i) *dropped.points[i] = *dropped.points[i] + Vec2{0, -0.1 * eyes};
+  for (std::size_t i = 65; i <= 67; ++i) *dropped.points[i] = *dropped.points[i] + Vec2{0, -0.1 * eyes};
+  const Classification jaw_only = PairClassifier(builtin_expression_library()).classify(neutral, dropped, layout);
+  MESSAGE("jaw only: " << jaw_only.ranking.front().expression << " at " << jaw_only.ranking.front().distance << ", limit "
+                       << jaw_only.ranking.front().limit);
+  CHECK(jaw_only.unknown);
   // The limit is the option's: at 1.5 the reversed motion is named (distance 1).
   PairClassifyOptions lenient;
   lenient.classify.unknown_above = 1.5;
@@ -112,7 +128,8 @@ TEST_CASE("fapkit classify --pair: own neutral deformed by each table, unknown a
   CHECK(lines_of(lib.out).at(2).starts_with(sad + ",alpha|zeta,0.0000,0.600,"));
   const auto table = run_fapkit({"classify", "--library", library.string(), "--pair", n, odd, "--pair", n, sad});
   REQUIRE(table.exit_code == 0);
-  CHECK(table.out.find(odd + ": unknown (no table explains the motion: the nearest distance is above 0.9)") != std::string::npos);
+  CHECK(table.out.find(odd + ": unknown (no table explains the motion: the nearest table's part of it does not stand out of its noise)") !=
+        std::string::npos);
   CHECK(table.out.find(sad + ": tie between alpha|zeta") != std::string::npos);
   // The limit is an option.
   const auto lenient = run_fapkit({"classify", "--format", "csv", "--unknown-above", "1.5", "--library", library.string(), "--pair", n, odd});

@@ -37,7 +37,7 @@ TEST_CASE("each library table is recognised as itself at any intensity, with tha
       CAPTURE(t);
       const Classification result = classifier().classify(blended(table, t));
       CHECK_FALSE(result.neutral);
-      REQUIRE(result.ranking.size() == 6);
+      REQUIRE(result.ranking.size() == builtin_expression_library().tables().size());
       CHECK(result.ranking[0].expression == table.expression);
       CHECK(result.ranking[0].distance == doctest::Approx(0).epsilon(1e-9).scale(1));
       CHECK(result.ranking[0].intensity == doctest::Approx(t).epsilon(1e-9));
@@ -126,8 +126,8 @@ TEST_CASE("fapkit classify: tables and streams, csv header, --all segments") {
   };
   // Frames 2..28 move more than 0.02: joy's onset of 0.3 s reaches it at its third frame. A
   // FAP stream carries one axis per FAP, so the joy of the stream is the table less what its
-  // FAPs cannot carry (the table moves some points across their FAP's axis); Greta's surprise
-  // was fitted from FAPs and comes back whole.
+  // FAPs cannot carry (the table moves some points across their FAP's axis); surprise's sources
+  // were all fitted from FAPs and it comes back whole.
   CHECK(fields(1).at(0) == (dir / "two.fap").string() + "[2..28]");
   CHECK(fields(1).at(1) == "joy");
   CHECK(std::stod(fields(1).at(2)) < 0.25);
@@ -135,7 +135,7 @@ TEST_CASE("fapkit classify: tables and streams, csv header, --all segments") {
   CHECK(fields(2).at(0) == (dir / "two.fap").string() + "[52..78]");
   CHECK(fields(2).at(1) == "surprise");
   CHECK(std::stod(fields(2).at(2)) < 0.01);
-  CHECK(fields(2).at(3) == "0.600");
+  CHECK(std::stod(fields(2).at(3)) == doctest::Approx(0.6).epsilon(0.005));  // FAP rounding
   CHECK(rows[3].starts_with((dir / "anger.fdt").string() + ",anger,0.0000,1.000,"));
 
   // Without --all: the plateau of the stream's apex (surprise moves the most, even at 0.6).

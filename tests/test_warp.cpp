@@ -178,7 +178,9 @@ TEST_CASE("field: two regions turn into each other across their whole gap, by th
 TEST_CASE("field: the upper lip's outline follows its known points, no zigzag") {
   // The library's tables are fitted from FAP streams, which do not move the cupid's bow's 8.9
   // and 8.10 between 8.1 and 8.5 / 8.6. Not held, they stayed behind their neighbours: on the
-  // portrait (384 px) fear's 8.9 went 2.7 px below the mean of 8.6 and 8.1, surprise's 2.8.
+  // portrait (384 px) fear's 8.9 went 2.7 px below the mean of 8.6 and 8.1, surprise's 2.8. Held,
+  // they stay within 1.1 px of it since the tables hold FACS's prototypes (fear's and surprise's
+  // lips part further).
   const ImageFace& face = portrait_face();
   for (const char* expression : {"fear", "surprise", "disgust", "sadness"}) {
     CAPTURE(expression);
@@ -189,8 +191,8 @@ TEST_CASE("field: the upper lip's outline follows its known points, no zigzag") 
       const std::size_t i = std::size_t(feature_point_index(id));
       return face.pixels[i]->y - moved[i]->y;
     };
-    CHECK(std::abs(rise("8.9") - 0.5 * (rise("8.6") + rise("8.1"))) < 1);
-    CHECK(std::abs(rise("8.10") - 0.5 * (rise("8.5") + rise("8.1"))) < 1);
+    CHECK(std::abs(rise("8.9") - 0.5 * (rise("8.6") + rise("8.1"))) < 1.25);
+    CHECK(std::abs(rise("8.10") - 0.5 * (rise("8.5") + rise("8.1"))) < 1.25);
   }
 }
 

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 // Table I as embedded (lib/CMakeLists.txt) and as its source is cited.
 constexpr const char* table_i_name = "samples/smile.fdt";
 
-enum class SourceKind { xface_stream, greta_lexicon, table_i, facs_description };
+enum class SourceKind { xface_stream, greta_lexicon, table_i, facs_description, facs_prototype };
 
 struct Origin {
   std::string_view kind, origin, licence;
@@ -51,6 +51,12 @@ Origin origin_of(SourceKind kind) {
               "FACS appearance description (Ekman and Friesen 1978; Ekman, Friesen and Hager 2002) written as FAP "
               "values by fapkit, sizes after CANDIDE-3 (Ahlberg 2001) and Greta's AU lexicon",
               "facts of a published description, cited; the FAP values are fapkit's"};
+    case SourceKind::facs_prototype:
+      return {"prototype",
+              "FACS emotion prototypes: EMFACS (Ekman and Friesen), the emotion criteria of CK+ (Lucey et al., CVPR "
+              "Workshops 2010) and FACS 2002's descriptions, as action units chained by Greta's rule from fapkit's "
+              "action-unit sources (docs/action-units.md)",
+              "facts of published prototypes, cited; the FAP values are fapkit's and its sources'"};
   }
   return {};
 }
@@ -81,6 +87,20 @@ const std::vector<SourceEntry>& source_list() {
       {SourceKind::xface_stream, "xface/Faps/disgust.fap", "disgust", "disgust", "same name"},
       {SourceKind::greta_lexicon, "facelibrary.xml#disgust", "disgust", "disgust", "same name"},
       {SourceKind::greta_lexicon, "facelibrary.xml#surprise", "surprise", "surprise", "same name"},
+      {SourceKind::facs_prototype, "facs#joy", "happiness", "joy",
+       "EMFACS happiness 6+12; FACS 1978's pick and Du et al. 2014 add 25 (lips part)"},
+      {SourceKind::facs_prototype, "facs#sadness", "sadness", "sadness", "EMFACS and CK+ sadness 1+4+15"},
+      {SourceKind::facs_prototype, "facs#anger", "anger", "anger",
+       "EMFACS anger 4+5+7+23; CK+ asks for 23 and 24, FACS 1978's pick has 24"},
+      {SourceKind::facs_prototype, "facs#fear", "fear", "fear",
+       "EMFACS fear 1+2+4+5+7+20+26 (CK+: 1+2+4); 25 for 26, as Du et al. 2014 found (1+4+20+25): the lips part "
+       "while the jaw drops less than surprise's"},
+      {SourceKind::facs_prototype, "facs#disgust", "disgust", "disgust",
+       "FACS 2002 disgust 9 and/or 10 (CK+: 9 or 10), with 17 (Du et al. 2014: 9+10+17)"},
+      {SourceKind::facs_prototype, "facs#surprise", "surprise", "surprise",
+       "EMFACS surprise 1+2+5B+26 (no 4); 27 for the jaw dropped wide, past fear's"},
+      {SourceKind::facs_prototype, "facs#contempt", "contempt", "contempt",
+       "EMFACS contempt R12A+R14A, one side only (CK+: 14, uni- or bilateral)"},
       {SourceKind::xface_stream, "xface/Faps/happy-for.fap", "happy-for", "",
        "left out: an OCC emotion (joy about another's fortune) shown with joy's display (the same FAPs as "
        "Xface's joy); a second copy of its author's joy would let joy recognise itself in leave-one-out"},
@@ -164,6 +184,60 @@ const std::vector<ActionUnitSource>& action_unit_sources() {
   return list;
 }
 
+// An action unit of a FACS prototype at an intensity (1: the unit's source at full intensity) on
+// one side or both.
+struct PrototypeAction {
+  int unit = 0;
+  double intensity = 1;
+  LexiconSide side = LexiconSide::both;
+};
+
+// The FACS prototype of each expression (source_list's facs_prototype entries give the reasons):
+// the EMFACS units, with CK+'s criteria and FACS 2002 where they add a unit. Intensities below 1
+// are FACS letters (5B: slight, about 0.4; contempt's A) or keep a unit that two prototypes
+// share from making them alike: fear parts the lips (AU25) where surprise drops the jaw (AU26 and 27);
+// disgust's AU9 at half, so that its nose, which the FAP fit can only raise whole, does not rise
+// past the upper lip that AU10 raises.
+std::span<const PrototypeAction> prototype_actions(std::string_view expression) {
+  using enum LexiconSide;
+  static const std::vector<std::pair<std::string_view, std::vector<PrototypeAction>>> list{
+      {"joy", {{6, 1, both}, {12, 1, both}, {25, 0.5, both}}},
+      {"sadness", {{1, 1, both}, {4, 1, both}, {15, 1, both}}},
+      {"anger", {{4, 1, both}, {5, 0.5, both}, {7, 1, both}, {23, 1, both}, {24, 0.5, both}}},
+      {"fear", {{1, 1, both}, {2, 1, both}, {4, 1, both}, {5, 1, both}, {7, 0.5, both}, {20, 1, both}, {25, 1, both}}},
+      {"disgust", {{9, 0.5, both}, {10, 1, both}, {17, 0.6, both}}},
+      {"surprise", {{1, 1, both}, {2, 1, both}, {5, 0.4, both}, {26, 1, both}, {27, 1, both}}},
+      {"contempt", {{12, 0.3, right}, {14, 1, right}}},
+  };
+  for (const auto& [name, actions] : list)
+    if (name == expression) return actions;
+  throw InvalidArgument({}, fmt::format("no FACS prototype for \"{}\"", expression));
+}
+
+// Every action unit of action_unit_sources() as FAP values: Greta's entry with its corrections,
+// or FACS's description. Throws InvalidArgument for a unit the lexicon should declare and lacks.
+AuLexicon corrected_action_units(const AuLexicon& greta, const std::string& au_path) {
+  AuLexicon units;
+  for (const ActionUnitSource& entry : action_unit_sources()) {
+    const std::string name = fmt::format("AU{}", entry.unit);
+    ActionUnit unit;
+    if (entry.kind == SourceKind::greta_lexicon) {
+      const ActionUnit* declared = greta.find(name);
+      if (!declared) throw InvalidArgument({au_path}, fmt::format("no action unit \"{}\" in the lexicon", name));
+      unit = *declared;
+    } else {
+      unit.name = name;
+    }
+    for (const FapValue& value : entry.values) {
+      auto it = std::find_if(unit.faps.begin(), unit.faps.end(), [&](const ActionUnitFap& f) { return f.fap == value.fap; });
+      if (it == unit.faps.end()) unit.faps.push_back({value.fap, value.value});
+      else it->value = value.value;
+    }
+    units.units.push_back(std::move(unit));
+  }
+  return units;
+}
+
 // Parameters rounded to 6 decimals: far below what a table's displacements resolve (1e-6
 // normalised units is 3e-5 mm), and what makes a rebuild give the same bytes on any build.
 Fdt rounded(Fdt table) {
@@ -203,7 +277,8 @@ FdtSource source_of(SourceKind kind, std::string id, std::string_view label, int
           .subjects = subjects,
           .origin = std::string(origin.origin),
           .licence = std::string(origin.licence),
-          .detail = {}};
+          .detail = {},
+          .distance = {}};
 }
 
 // The least Jacobian determinant of an expression's warp field on the built-in face's portrait.
@@ -253,10 +328,43 @@ std::string unfold_field(Fdt& table, const ImageFace& portrait) {
   return said;
 }
 
+// A source region moves when its points move this much (RMS, normalised units: 0.3 mm on the
+// built-in face); below it, it neither agrees nor disagrees with FACS.
+constexpr double region_still = 0.01;
+// A source region agrees with the FACS prototype's when their motions' cosine is at least this
+// (they point within 60 degrees of each other).
+constexpr double region_agrees = 0.5;
+
+// Where a source moves a region against its expression's FACS prototype (their motions on the
+// region's points at a cosine below region_agrees, or one still where the other moves), FACS
+// wins: the region becomes the prototype's. The speech track of a stream (a jaw FACS does not
+// drop), a lexicon's lips pressed where FACS parts them, are left out so. Says which regions.
+std::string facs_wins(Fdt& source, const Fdt& prototype, const FaceRig& rig) {
+  const PointMotion u = table_motion(rig, source), v = table_motion(rig, prototype);
+  std::string replaced;
+  for (int region = 1; region <= region_count; ++region) {
+    double uu = 0, vv = 0, uv = 0;
+    int count = 0;
+    for (int point : rig.owned(region))
+      if (u.known[std::size_t(point)] && v.known[std::size_t(point)]) {
+        const Vec2 a = u.displacement[std::size_t(point)], b = v.displacement[std::size_t(point)];
+        uu += dot(a, a), vv += dot(b, b), uv += dot(a, b), ++count;
+      }
+    if (count == 0) continue;
+    const double still = region_still * region_still * count;
+    if (uu < still && vv < still) continue;
+    if (uu > 0 && vv > 0 && uv / std::sqrt(uu * vv) >= region_agrees) continue;
+    source.region(region) = prototype.region(region);
+    replaced += fmt::format("{}{}", replaced.empty() ? "" : ", ", region);
+  }
+  if (replaced.empty()) return "; agrees with the FACS prototype in every region";
+  return fmt::format("; regions {} taken from the FACS prototype, which this source contradicts there", replaced);
+}
+
 // The library's tables of `names` (in that order) from the samples of each name, as
 // build_library_tables says; `built_by` ends each table's note. Tables `for_pictures` (the
 // expressions, not the action units, which au2fap adds up) also keep their warp field from
-// folding on the built-in face (unfold_field).
+// folding on the built-in face (unfold_field) and say how far each source lies from them.
 std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                               std::span<const std::string> names, std::string_view left_out, std::string_view built_by,
                               bool for_pictures) {
@@ -292,6 +400,13 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
       table.sources.push_back(std::move(source));
       if (members[i]->table.points == FittedPoints::fap) table.points = FittedPoints::fap;
     }
+    if (const auto prototype = std::find_if(members.begin(), members.end(),
+                                            [](const LibrarySample* m) { return m->source.kind == "prototype"; });
+        prototype != members.end()) {
+      const std::size_t p = std::size_t(prototype - members.begin());
+      for (std::size_t i = 0; i < members.size(); ++i)
+        if (i != p) table.sources[i].detail += facs_wins(scaled[i], scaled[p], rig);
+    }
     Fdt mean = mean_fdt(scaled);
     mean.points = table.points;
     std::string unfolded = unfold(mean, hulls);
@@ -299,6 +414,13 @@ std::vector<Fdt> build_tables(std::span<const LibrarySample> samples, const Face
     if (portrait) unfolded += unfold_field(mean, *portrait);
     mean = rounded(mean);
     mean.sources = std::move(table.sources);
+    if (portrait) {
+      // How far each source's own display lies from the table: the spread recognition allows
+      // the expression (table_spread), to 4 decimals so that a rebuild gives the same bytes.
+      const PointMotion motion = table_motion(rig, mean);
+      for (std::size_t i = 0; i < members.size(); ++i)
+        mean.sources[i].distance = std::round(fit_intensity(rig, members[i]->motion, motion).distance * 1e4) / 1e4;
+    }
     mean.licence = derived_licence;
     mean.note = fmt::format(
         "The mean of {} source{} on fapkit's built-in face, each first blended toward identity to the "
@@ -327,6 +449,7 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
   const std::string face_path = (corpus / greta_lexicons / "facelibrary.xml").string();
   std::optional<AuLexicon> units;
   std::optional<FaceLexicon> lexicon;
+  std::optional<AuLexicon> corrected;
   ConvertOptions fold_free;
   fold_free.fit.min_jacobian = library_min_jacobian;
   const FapToFdtConverter converter(rig, fold_free);
@@ -362,6 +485,24 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
       }
       case SourceKind::facs_description:
         break;  // only action units are described
+      case SourceKind::facs_prototype: {
+        if (!units) units = read_au_lexicon(au_path, warnings), lexicon = read_face_lexicon(face_path, warnings);
+        if (!corrected) corrected = corrected_action_units(*units, au_path);
+        LexiconExpression prototype{.instance = std::string(entry.label), .type = "faceexp", .actions = {}, .where = {}};
+        std::string actions;
+        for (const PrototypeAction& action : prototype_actions(entry.expression)) {
+          prototype.actions.push_back({.unit = fmt::format("AU{}", action.unit), .intensity = action.intensity,
+                                       .side = action.side, .where = {}});
+          actions += fmt::format("{}{}{}{}", actions.empty() ? "" : " + ",
+                                 action.side == LexiconSide::right ? "R" : action.side == LexiconSide::left ? "L" : "",
+                                 action.unit, action.intensity == 1 ? "" : fmt::format(" {:g}", action.intensity));
+        }
+        const ChainedExpression chained = chain_expression(prototype, *corrected);
+        sample.table = converter.convert_table(chained.frame);
+        sample.motion = frame_motion(rig, chained.frame);
+        sample.source.detail = fmt::format("action units {} chained by Greta's rule from the action-unit sources", actions);
+        break;
+      }
       case SourceKind::greta_lexicon: {
         if (!units) units = read_au_lexicon(au_path, warnings), lexicon = read_face_lexicon(face_path, warnings);
         const std::string_view instance = entry.id.substr(entry.id.find('#') + 1);
@@ -390,7 +531,7 @@ std::vector<LibrarySample> load_library_samples(const LibraryInputs& inputs, con
 std::vector<Fdt> build_library_tables(std::span<const LibrarySample> samples, const FaceRig& rig,
                                       std::string_view left_out) {
   std::vector<std::string> names;
-  for (std::string_view expression : std::span(mpeg4_expressions).subspan(1)) names.emplace_back(expression);
+  for (std::string_view expression : std::span(library_expressions).subspan(1)) names.emplace_back(expression);
   return build_tables(samples, rig, names, left_out, expressions_built_by, true);
 }
 
@@ -412,25 +553,18 @@ std::vector<LibrarySample> load_action_unit_samples(const LibraryInputs& inputs,
   const RegionHulls hulls = region_hulls(rig);
 
   std::vector<LibrarySample> samples;
-  for (const ActionUnitSource& entry : action_unit_sources()) {
-    const std::string name = fmt::format("AU{}", entry.unit);
-    ActionUnit unit;
+  const AuLexicon corrected = corrected_action_units(lexicon, au_path);
+  for (std::size_t k = 0; k < action_unit_sources().size(); ++k) {
+    const ActionUnitSource& entry = action_unit_sources()[k];
+    const ActionUnit& unit = corrected.units[k];
+    const std::string& name = unit.name;
     LibrarySample sample;
     if (entry.kind == SourceKind::greta_lexicon) {
-      const ActionUnit* declared = lexicon.find(name);
-      if (!declared) throw InvalidArgument({au_path}, fmt::format("no action unit \"{}\" in the lexicon", name));
-      unit = *declared;
       sample.source = source_of(entry.kind, std::string(greta_lexicons) + "aulibrary.xml#" + name, name, 1);
       sample.source.detail = fmt::format("{} alone at intensity 1, chained by Greta's rule", name);
     } else {
-      unit.name = name;
       sample.source = source_of(entry.kind, fmt::format("facs#AU{}", entry.unit), name, 1);
       sample.source.detail = "the description's FAP values, chained by Greta's rule";
-    }
-    for (const FapValue& value : entry.values) {
-      auto it = std::find_if(unit.faps.begin(), unit.faps.end(), [&](const ActionUnitFap& f) { return f.fap == value.fap; });
-      if (it == unit.faps.end()) unit.faps.push_back({value.fap, value.value});
-      else it->value = value.value;
     }
     std::string values;
     for (const ActionUnitFap& fap : unit.faps) values += fmt::format("{}{} {}", values.empty() ? "" : ", ", fap.fap, fap.value);

@@ -28,6 +28,11 @@ namespace fapkit {
 // library_min_jacobian (region_hulls), so they are where the maps may act.
 std::array<RegionReference, region_count> owned_reference(const FaceRig& rig);
 
+// The built-in library's expressions: FAP 2's (mpeg4_expressions, 0 neutral) and contempt,
+// which FAP 2 has no number for.
+inline constexpr std::array<std::string_view, 8> library_expressions{"neutral", "joy",     "sadness",  "anger",
+                                                                     "fear",    "disgust", "surprise", "contempt"};
+
 struct LibraryInputs {
   std::string corpus;   // the folder holding xface/ and greta/ (../shared/corpus)
   std::string table_i;  // Table I of the paper; empty: samples/smile.fdt as built into the library

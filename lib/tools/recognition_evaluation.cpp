@@ -12,8 +12,8 @@ namespace fapkit {
 namespace {
 
 int expression_number(std::string_view name) {
-  const auto found = std::find(mpeg4_expressions.begin(), mpeg4_expressions.end(), name);
-  return found == mpeg4_expressions.end() ? -1 : static_cast<int>(found - mpeg4_expressions.begin());
+  const auto found = std::find(library_expressions.begin(), library_expressions.end(), name);
+  return found == library_expressions.end() ? -1 : static_cast<int>(found - library_expressions.begin());
 }
 
 HeldOutResult classified(const LibrarySample& sample, const std::vector<Fdt>& tables, const FaceRig& rig,
@@ -43,7 +43,7 @@ std::string percent(int part, int whole) { return whole == 0 ? "-" : fmt::format
 
 int RecognitionEvaluation::count(int expression) const {
   int n = 0;
-  for (int column = 0; column < 7; ++column) n += confusion[std::size_t(expression)][std::size_t(column)];
+  for (std::size_t column = 0; column < library_expressions.size(); ++column) n += confusion[std::size_t(expression)][column];
   return n;
 }
 
@@ -51,7 +51,7 @@ int RecognitionEvaluation::correct(int expression) const { return confusion[std:
 
 int RecognitionEvaluation::total_correct() const {
   int n = 0;
-  for (int e = 1; e <= 6; ++e) n += correct(e);
+  for (int e = 1; e < int(library_expressions.size()); ++e) n += correct(e);
   return n;
 }
 
@@ -105,13 +105,14 @@ std::string format_recognition_evaluation(const RecognitionEvaluation& evaluatio
                    percent(other->total_correct(), other->total()));
   rows(evaluation.held_out, true);
   fmt::format_to(text, "\n### Confusion matrix (rows: the source's expression; columns: recognised as)\n\n|  |");
-  for (int e = 1; e <= 6; ++e) fmt::format_to(text, " {} |", mpeg4_expressions[std::size_t(e)]);
+  const int last = int(library_expressions.size()) - 1;
+  for (int e = 1; e <= last; ++e) fmt::format_to(text, " {} |", library_expressions[std::size_t(e)]);
   fmt::format_to(text, " neutral | accuracy |\n|---|");
-  for (int e = 0; e <= 7; ++e) fmt::format_to(text, "---:|");
+  for (int e = 0; e <= last + 1; ++e) fmt::format_to(text, "---:|");
   fmt::format_to(text, "\n");
-  for (int truth = 1; truth <= 6; ++truth) {
-    fmt::format_to(text, "| {} |", mpeg4_expressions[std::size_t(truth)]);
-    for (int predicted = 1; predicted <= 6; ++predicted)
+  for (int truth = 1; truth <= last; ++truth) {
+    fmt::format_to(text, "| {} |", library_expressions[std::size_t(truth)]);
+    for (int predicted = 1; predicted <= last; ++predicted)
       fmt::format_to(text, " {} |", evaluation.confusion[std::size_t(truth)][std::size_t(predicted)]);
     fmt::format_to(text, " {} | {} of {} ({}) |\n", evaluation.confusion[std::size_t(truth)][0], evaluation.correct(truth),
                    evaluation.count(truth), percent(evaluation.correct(truth), evaluation.count(truth)));

@@ -29,11 +29,11 @@ struct RecognitionEvaluation {
   ClassifyOptions options;
   std::vector<HeldOutResult> held_out;  // the library's sources, in the source list's order
   std::vector<HeldOutResult> outside;   // the sources left out of the library
-  // confusion[truth][predicted]: truth and predicted 1..6 in mpeg4_expressions order,
+  // confusion[truth][predicted]: truth and predicted 1..7 in library_expressions order,
   // predicted 0 = neutral.
-  std::array<std::array<int, 7>, 7> confusion{};
+  std::array<std::array<int, library_expressions.size()>, library_expressions.size()> confusion{};
 
-  int count(int expression) const;    // held-out sources of that expression (1..6)
+  int count(int expression) const;    // held-out sources of that expression (1..7)
   int correct(int expression) const;  // of them, recognised
   int total_correct() const;
   int total() const { return static_cast<int>(held_out.size()); }

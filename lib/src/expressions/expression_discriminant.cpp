@@ -127,8 +127,8 @@ std::vector<double> discriminant_features(const ExpressionDiscriminant& discrimi
   return {x.data(), x.data() + x.size()};
 }
 
-std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
-                                            const Fdt& table) {
+std::vector<double> discriminant_scores(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                        const Fdt& table) {
   if (layout.name != discriminant.layout)
     throw InvalidArgument({}, fmt::format("the discriminant is of layout {}, the input of {}", discriminant.layout, layout.name));
   const Eigen::VectorXd x = features_of(discriminant, layout, table);
@@ -136,6 +136,12 @@ std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discri
   for (std::size_t k = 0; k < discriminant.labels.size(); ++k)
     scores.push_back(Eigen::Map<const Eigen::VectorXd>(discriminant.coefficients[k].data(), x.size()).dot(x) +
                      discriminant.offsets[k]);
+  return scores;
+}
+
+std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                            const Fdt& table) {
+  std::vector<double> scores = discriminant_scores(discriminant, layout, table);
   const double top = *std::max_element(scores.begin(), scores.end());
   double total = 0;
   for (double& score : scores) total += (score = std::exp(score - top));

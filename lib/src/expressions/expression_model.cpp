@@ -49,27 +49,35 @@ Classification rank_by_discriminant(const ExpressionModel& model, const Fdt& tab
                                     Classification by_tables, const ClassifyOptions& options) {
   if (!model.discriminant) return by_tables;
   const ExpressionDiscriminant& discriminant = *model.discriminant;
-  const std::vector<double> posteriors = discriminant_posteriors(discriminant, layout, table);
+  // Each label's distance is how much less likely than the likeliest it is, the log of their
+  // posteriors' ratio (nats): 1 - posterior rounds to 0 and 1 on nearly every pair, and says
+  // nothing of how sure the discriminant is; the log ratio does, and the margin is the second's.
+  const std::vector<double> scores = discriminant_scores(discriminant, layout, table);
+  const double top = *std::max_element(scores.begin(), scores.end());
+  const std::vector<double> unexplained = discriminant_unexplained(discriminant, layout, table);
   std::vector<ExpressionMatch> matches;
-  for (std::size_t k = 0; k < posteriors.size(); ++k) {
-    ExpressionMatch match{discriminant.labels[k], 1 - posteriors[k], 0, 0};
+  for (std::size_t k = 0; k < scores.size(); ++k) {
+    ExpressionMatch match{discriminant.labels[k], top - scores[k], 0, 0};
     for (const ExpressionMatch& fit : by_tables.ranking)
       if (fit.expression == match.expression) match.intensity = fit.intensity, match.points = fit.points;
     matches.push_back(std::move(match));
   }
   Classification result = ranked_classification(std::move(matches), by_tables.motion, options);
   result.neutral = by_tables.neutral;
-  // Nothing explains the motion when the named label's mean motion leaves more of it unexplained
-  // than the limit does and than any of the label's own training pairs did (noise and people's
-  // variety leave that much); a version 1 discriminant has no means, and the tables decide.
-  const std::vector<double> unexplained = discriminant_unexplained(discriminant, layout, table);
+  // The label's own spread: nothing explains the motion when the named label's mean motion
+  // leaves more of it unexplained than it left of any of the label's own training pairs (noise
+  // and people's variety leave that much); a version 1 discriminant has no means, and the tables
+  // decide.
   if (unexplained.empty() || result.ranking.empty()) {
     result.unknown = by_tables.unknown;
   } else {
     const auto named = std::size_t(std::find(discriminant.labels.begin(), discriminant.labels.end(),
                                              result.ranking.front().expression) -
                                    discriminant.labels.begin());
-    result.unknown = !result.neutral && unexplained[named] > std::max(options.unknown_above, discriminant.worst_unexplained[named]);
+    // The label's spread is its pairs' worst; below default_spread a label whose pairs all lie
+    // near its mean would call unknown what noise alone moves a little further.
+    result.unknown = !result.neutral && unexplained[named] > options.unknown_above.value_or(std::max(
+                                                                 default_spread, discriminant.worst_unexplained[named]));
   }
   return result;
 }

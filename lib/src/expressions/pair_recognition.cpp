@@ -27,28 +27,14 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
   const std::size_t count = std::min(motion.size(), table.size());
   const auto both = [&](std::size_t i) { return i < layout.landmarks.size() && motion[i] && table[i]; };
   std::array<int, region_count + 1> per_region{};
-  IntensityFit fit;
   for (std::size_t i = 0; i < count; ++i)
-    if (both(i)) ++per_region[std::size_t(layout.landmarks[i].region)], ++fit.points;
-  const auto weight = [&](std::size_t i) {
-    return weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(layout.landmarks[i].region)] : 1.0;
-  };
-  double uu = 0, uv = 0, vv = 0;
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!both(i)) continue;
-    const Vec2 u = *motion[i], v = *table[i];
-    uu += weight(i) * dot(u, u), uv += weight(i) * dot(u, v), vv += weight(i) * dot(v, v);
-  }
-  if (uu == 0) return fit;
-  fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
-  double left = 0;  // summed point by point, as fit_intensity does, to keep the digits of a near match
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!both(i)) continue;
-    const Vec2 r = *motion[i] - fit.intensity * *table[i];
-    left += weight(i) * dot(r, r);
-  }
-  fit.distance = std::sqrt(left / uu);
-  return fit;
+    if (both(i)) ++per_region[std::size_t(layout.landmarks[i].region)];
+  std::vector<WeightedMotion> points;
+  for (std::size_t i = 0; i < count; ++i)
+    if (both(i))
+      points.push_back({*motion[i], *table[i],
+                        weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(layout.landmarks[i].region)] : 1.0});
+  return fit_weighted_intensity(points);
 }
 
 PairClassifier::PairClassifier(ExpressionLibrary library, PairClassifyOptions options)
@@ -64,7 +50,7 @@ Classification PairClassifier::classify(const LandmarkFrame& neutral, const Land
   for (const Fdt& table : library_.tables()) {
     const IntensityFit fit = fit_landmark_intensity(motion, fdt_landmark_displacements(table, neutral, layout), layout,
                                                     options_.classify.weights);
-    matches.push_back({table.expression, fit.distance, fit.intensity, fit.points});
+    matches.push_back({table.expression, fit.distance, fit.intensity, fit.points, unknown_limit(fit, table_spread(table))});
   }
   return ranked_classification(std::move(matches), largest, options_.classify);
 }

@@ -68,34 +68,67 @@ PointMotion frame_motion(const FaceRig& rig, const FapFrame& frame) {
   return motion;
 }
 
-IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table, PointWeights weights) {
-  const PointSet common = input.known & table.known;
-  std::array<int, region_count + 1> per_region{};
-  for (std::size_t p = 0; p < common.size(); ++p)
-    if (common[p]) ++per_region[std::size_t(rig.regions().owner(int(p)))];
-  const auto weight = [&](std::size_t p) {
-    return weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0;
-  };
-  double uu = 0, uv = 0, vv = 0;
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points) {
+  double uu = 0, uv = 0, vv = 0, weight = 0, plain_uv = 0, plain_vv = 0;
   IntensityFit fit;
-  fit.points = common.count();
-  for (std::size_t p = 0; p < common.size(); ++p) {
-    if (!common[p]) continue;
-    const Vec2 u = input.displacement[p], v = table.displacement[p];
-    uu += weight(p) * dot(u, u), uv += weight(p) * dot(u, v), vv += weight(p) * dot(v, v);
+  fit.points = points.size();
+  for (const WeightedMotion& p : points) {
+    uu += p.weight * dot(p.input, p.input), uv += p.weight * dot(p.input, p.table), vv += p.weight * dot(p.table, p.table);
+    plain_uv += dot(p.input, p.table), plain_vv += dot(p.table, p.table), weight += p.weight;
   }
   if (uu == 0) return fit;
   fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
   // The residual summed point by point: uu - 2 s uv + s^2 vv would lose half the digits to
   // cancellation for a near-perfect match.
   double left = 0;
-  for (std::size_t p = 0; p < common.size(); ++p) {
-    if (!common[p]) continue;
-    const Vec2 r = input.displacement[p] - fit.intensity * table.displacement[p];
-    left += weight(p) * dot(r, r);
+  std::vector<double> residuals;
+  residuals.reserve(points.size());
+  for (const WeightedMotion& p : points) {
+    const Vec2 r = p.input - fit.intensity * p.table;
+    left += p.weight * dot(r, r);
+    residuals.push_back(dot(r, r));
   }
   fit.distance = std::sqrt(left / uu);
+  // |r|^2 of 2-D Gaussian noise of variance sigma^2 per coordinate has the median 2 ln 2 sigma^2.
+  const auto middle = residuals.begin() + std::ptrdiff_t(residuals.size() / 2);
+  std::nth_element(residuals.begin(), middle, residuals.end());
+  const double sigma2 = *middle / (2 * std::log(2.0));
+  fit.noise_share = 2 * sigma2 * weight / uu;
+  // Whether the table's motion is in the input, by the test that sees it best in noise of the
+  // same size at every point (every point counting once, whatever the distance's weights): the
+  // input's projection on it, sum u.v, against the noise's, whose deviation is sigma |v|.
+  fit.significant = uv > 0 && (sigma2 == 0 || plain_uv >= significant_z * std::sqrt(sigma2 * plain_vv));
   return fit;
+}
+
+IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table, PointWeights weights) {
+  const PointSet common = input.known & table.known;
+  std::array<int, region_count + 1> per_region{};
+  for (std::size_t p = 0; p < common.size(); ++p)
+    if (common[p]) ++per_region[std::size_t(rig.regions().owner(int(p)))];
+  std::vector<WeightedMotion> points;
+  for (std::size_t p = 0; p < common.size(); ++p)
+    if (common[p])
+      points.push_back({input.displacement[p], table.displacement[p],
+                        weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0});
+  return fit_weighted_intensity(points);
+}
+
+double table_spread(const Fdt& table) {
+  std::vector<double> distances;
+  for (const FdtSource& source : table.sources)
+    if (source.distance) distances.push_back(*source.distance);
+  if (distances.empty()) return default_spread;
+  std::sort(distances.begin(), distances.end());
+  const std::size_t half = distances.size() / 2;
+  return distances.size() % 2 == 1 ? distances[half] : (distances[half - 1] + distances[half]) / 2;
+}
+
+double unknown_limit(const IntensityFit& fit, double spread) {
+  if (!fit.significant) return -1;
+  const double d = std::min(spread, 0.999);
+  const double rho2 = d * d / (1 - d * d);
+  return std::sqrt(rho2 * (1 - fit.distance * fit.distance) + noise_allowance * fit.noise_share);
 }
 
 double Classification::margin() const { return ranking.size() < 2 ? 0.0 : ranking[1].distance - ranking[0].distance; }
@@ -122,20 +155,21 @@ Classification ranked_classification(std::vector<ExpressionMatch> matches, doubl
   std::stable_sort(result.ranking.begin(), result.ranking.end(), [](const ExpressionMatch& a, const ExpressionMatch& b) {
     return a.distance < b.distance || (a.distance == b.distance && a.expression < b.expression);
   });
-  result.unknown = !result.neutral && (result.ranking.empty() || result.ranking.front().distance > options.unknown_above);
+  result.unknown = !result.neutral && (result.ranking.empty() || result.ranking.front().distance >
+                                                                     options.unknown_above.value_or(result.ranking.front().limit));
   return result;
 }
 
 ExpressionClassifier::ExpressionClassifier(const ExpressionLibrary& library, FaceRig rig, ClassifyOptions options)
     : rig_(std::move(rig)), options_(options) {
-  for (const Fdt& table : library.tables()) tables_.emplace_back(table.expression, table_motion(rig_, table));
+  for (const Fdt& table : library.tables()) tables_.push_back({table.expression, table_motion(rig_, table), table_spread(table)});
 }
 
 Classification ExpressionClassifier::classify(const PointMotion& input) const {
   std::vector<ExpressionMatch> matches;
-  for (const auto& [name, motion] : tables_) {
-    const IntensityFit fit = fit_intensity(rig_, input, motion, options_.weights);
-    matches.push_back({name, fit.distance, fit.intensity, fit.points});
+  for (const Table& table : tables_) {
+    const IntensityFit fit = fit_intensity(rig_, input, table.motion, options_.weights);
+    matches.push_back({table.name, fit.distance, fit.intensity, fit.points, unknown_limit(fit, table.spread)});
   }
   return ranked_classification(std::move(matches), input.largest(), options_);
 }

@@ -98,8 +98,12 @@ FdtSource read_source(const XmlInput& xml, pugi::xml_node node, const std::vecto
     else if (name == "subjects") {
       source.subjects = xml.integer(node, "subjects");
       if (*source.subjects < 1) xml.fail(node, fmt::format("subject count {} is below 1", *source.subjects));
+    } else if (name == "distance") {
+      source.distance = xml.number(node, "distance");
+      if (!(*source.distance >= 0 && *source.distance <= 1))
+        xml.fail(node, fmt::format("distance {} is outside 0..1", *source.distance));
     } else {
-      xml.fail(node, fmt::format("unknown attribute \"{}\" (expected id, kind, label, subjects, origin, licence)", name));
+      xml.fail(node, fmt::format("unknown attribute \"{}\" (expected id, kind, label, subjects, origin, licence, distance)", name));
     }
   }
   if (source.id.empty()) xml.fail(node, "a <source> needs a non-empty id");
@@ -204,6 +208,7 @@ std::string format_fdt_xml(const Fdt& table) {
     if (source.subjects) node.append_attribute("subjects").set_value(*source.subjects);
     optional_attribute("origin", source.origin);
     optional_attribute("licence", source.licence);
+    if (source.distance) node.append_attribute("distance").set_value(fmt::format("{}", *source.distance).c_str());
     if (!source.detail.empty()) node.text().set(source.detail.c_str());
   }
   if (!table.licence.empty()) root.append_child("licence").text().set(table.licence.c_str());

@@ -49,6 +49,12 @@ ExpressionDiscriminant train_expression_discriminant(std::span<const LabelledPai
 // The features of a table (see above).
 std::vector<double> discriminant_features(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
                                           const Fdt& table);
+// Per label (discriminant.labels' order) its score for the table, coefficients . features +
+// offset: its log posterior up to one constant for all labels, so that the difference of two
+// labels' scores is the log of their posteriors' ratio (which stays finite where the
+// posteriors themselves round to 0 and 1).
+std::vector<double> discriminant_scores(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
+                                        const Fdt& table);
 // Per label (discriminant.labels' order) its posterior probability for the table.
 std::vector<double> discriminant_posteriors(const ExpressionDiscriminant& discriminant, const LandmarkLayout& layout,
                                             const Fdt& table);

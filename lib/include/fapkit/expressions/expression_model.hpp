@@ -41,8 +41,9 @@ class ExpressionModelClassifier {
  public:
   ExpressionModelClassifier(ExpressionModel model, PairClassifyOptions options = {}, LandmarkFitOptions fit = {});
 
-  // With a discriminant: the ranking is by its posterior, each match's distance 1 - posterior
-  // and intensity the label's table's fitted one (PairClassifier); neutral is the tables'
+  // With a discriminant: the ranking is by its posterior, each match's distance the log of the
+  // likeliest label's posterior over its own (nats, 0 for the likeliest; the margin is the
+  // second's) and intensity the label's table's fitted one (PairClassifier); neutral is the tables'
   // (PairClassifier), unknown the named label's discriminant_unexplained above both
   // ClassifyOptions::unknown_above and the label's worst_unexplained (the tables' verdict for a
   // version 1 discriminant, which has no means). Without: PairClassifier's answer. Throws as PairClassifier, and
@@ -58,7 +59,7 @@ class ExpressionModelClassifier {
 };
 
 // A table ranked by a model's discriminant, as ExpressionModelClassifier ranks a pair's table:
-// distances 1 - posterior, intensities and neutral from `by_tables` (the model's tables' own
+// distances log posterior ratios, intensities and neutral from `by_tables` (the model's tables' own
 // classification of the same input), unknown as there. A table fitted on landmarks is read
 // where it was fitted (its reference); any other table (a FAP stream's, on a face) through the
 // model's mean neutral (expression_discriminant.hpp). Without a discriminant, `by_tables`.

@@ -13,6 +13,7 @@
 #include <bitset>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,39 @@ struct IntensityFit {
   double distance = 1;   // |u - s v| / |u| over the common points
   double intensity = 0;  // s >= 0: the table's motion times s is nearest the input's
   std::size_t points = 0;  // points both know
+  // What the residual says of measurement noise: sigma^2, the per-coordinate variance of noise
+  // whose median point residual is the median of |u - s v| over the points (robust: a region the
+  // table misses moves the median little), as a share of the input's weighted energy |u|^2
+  // (the energy such noise leaves at every point, 2 sigma^2 times the weights' sum).
+  double noise_share = 0;
+  // Whether the table's motion stands out of that noise: the input's projection on it (every
+  // point counting once, the test that sees it best in such noise) is at least significant_z
+  // standard deviations of the noise's projection.
+  bool significant = true;
 };
+
+// A table's motion is in the input when its projection stands this many noise deviations out:
+// one-sided, for Gaussian noise once in 30,000 for one table; the pupil frame's own error moves
+// all points together and makes the tails heavier (on the synthetic population, 3 of 210 neutral
+// pairs pass it at 4, 3 at 5, which calls 9 more of its 210 displays unknown).
+inline constexpr double significant_z = 4;
+// The noise a residual may hold, in multiples of what its median says: the median of some
+// dozens of points is known to about a fifth, and real trackers' noise is not Gaussian.
+inline constexpr double noise_allowance = 2;
+// The spread assumed for a table that says nothing of its sources' distances (a user's or a
+// trained library): the distance the limit had before tables knew theirs.
+inline constexpr double default_spread = 0.9;
+
+// The spread of a table: how far its sources' displays lie from it (FdtSource::distance), their
+// median: half the sources lie within it, and a source that its expression's other sources
+// contradict everywhere does not set it alone; default_spread when no source says.
+double table_spread(const Fdt& table);
+// The distance above which an input that `fit` compared with a table of that spread is not the
+// table's expression: a display of the expression lies within the spread of it, and noise of the
+// residual's size on top (limit^2 = rho^2 (1 - distance^2) + noise_allowance * noise_share with
+// rho = spread / sqrt(1 - spread^2), the deviation that puts a display at the spread). Noise-free,
+// exactly the spread. Below 0 (always unknown) when the table's part is not significant.
+double unknown_limit(const IntensityFit& fit, double spread);
 // How the points count in a distance. per_region: each point weighs 1 / (the number of points
 // of its region that both sides know), so that every region the paper fits counts once and the
 // lips' sixteen points do not outvote the brows' six. per_point: every point counts once.
@@ -65,15 +98,24 @@ constexpr std::span<const EnumName<PointWeights>> enum_names(PointWeights) { ret
 IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table,
                            PointWeights weights = PointWeights::per_region);
 
+// One point of a comparison: the input's and the table's displacement, and the point's weight.
+struct WeightedMotion {
+  Vec2 input, table;
+  double weight = 1;
+};
+// The intensity fit over the points (fit_intensity and fit_landmark_intensity weigh them).
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points);
+
 struct ClassifyOptions {
   PointWeights weights = PointWeights::per_region;
   // An input whose known points all move less than this (normalised units: 1 = half the
   // pupil distance, so 0.02 is 0.63 mm on the built-in face) is neutral.
   double neutral_threshold = 0.02;
-  // An input whose nearest table leaves more than this share of its motion unexplained (its
-  // distance; 0.9: the table explains less than a fifth of the motion's weighted energy,
-  // 1 - 0.9^2) is unknown: the library has no expression for it.
-  double unknown_above = 0.9;
+  // An input is unknown (the library has no expression for it) when its nearest table leaves
+  // more of its motion unexplained than that table's own limit (ExpressionMatch::limit: the
+  // table's spread and the input's noise, unknown_limit), or, when given, than this one fixed
+  // distance for every table.
+  std::optional<double> unknown_above{};
 };
 
 struct ExpressionMatch {
@@ -81,6 +123,9 @@ struct ExpressionMatch {
   double distance = 1;
   double intensity = 0;
   std::size_t points = 0;
+  // The distance above which the input is not this expression (unknown_limit); a classifier
+  // that knows no spread leaves the fixed default.
+  double limit = default_spread;
 };
 
 // Distances this close (absolute) are equal: a tie, which no name order resolves.
@@ -88,7 +133,7 @@ inline constexpr double tie_tolerance = 1e-9;
 
 struct Classification {
   bool neutral = false;
-  bool unknown = false;  // not neutral, and the nearest distance is above ClassifyOptions::unknown_above
+  bool unknown = false;  // not neutral, and the nearest distance is above its limit (ClassifyOptions::unknown_above)
   double motion = 0;  // PointMotion::largest of the input
   std::vector<ExpressionMatch> ranking;  // nearest first; equal distances in name order (see tied)
   // The second-nearest distance less the nearest (0 with fewer than two tables).
@@ -120,7 +165,12 @@ class ExpressionClassifier {
  private:
   FaceRig rig_;
   ClassifyOptions options_;
-  std::vector<std::pair<std::string, PointMotion>> tables_;
+  struct Table {
+    std::string name;
+    PointMotion motion;
+    double spread = default_spread;
+  };
+  std::vector<Table> tables_;
 };
 
 // The plateau that recognition and the library take from a stream: the frames around the

@@ -41,6 +41,9 @@ struct FdtSource {
   std::string origin;           // the project, repository or publication it comes from
   std::string licence;          // the source's licence
   std::string detail;           // how it was used (which frame, which action units)
+  // How far the source's own display lies from the table (recognition's distance, 0..1, on the
+  // face the table was built on): the spread within which a display is the table's expression.
+  std::optional<double> distance;
   friend bool operator==(const FdtSource&, const FdtSource&) = default;
 };
 
