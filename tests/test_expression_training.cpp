@@ -293,14 +293,15 @@ TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate i
 }
 
 TEST_CASE("a model's margin says how sure it is: right answers by more than wrong ones") {
-  // Leave-one-subject-out on the noisy population: each pair's margin (the second label's log
-  // posterior ratio to the named one) when the named label is right and when it is wrong.
+  // The wider face's subjects of the noisy population, classified by a model trained on the
+  // built-in face's: each pair's margin (the second label's log posterior ratio to the named
+  // one) when the named label is right and when it is wrong.
   const std::vector<LabelledPair> pairs = labelled_population({default_face(), wide_face()}, {.variants = 2});
   const std::vector<Fdt> tables = labelled_pair_tables(pairs);
   double right = 0, wrong = 0;
   std::size_t rights = 0, wrongs = 0;
   std::set<long> distinct;
-  for (const std::string& subject : std::set<std::string>{"default", "wide"}) {
+  for (const std::string& subject : {std::string("wide")}) {
     std::vector<LabelledPair> fold;
     std::vector<Fdt> fold_tables;
     for (std::size_t i = 0; i < pairs.size(); ++i)

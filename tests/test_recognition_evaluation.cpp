@@ -48,11 +48,11 @@ TEST_CASE("leave-one-source-out: the confusion matrix and accuracy that docs/rec
   FAPKIT_REQUIRE_CORPUS();
   const RecognitionEvaluation evaluation = evaluate_recognition(samples(), default_rig());
   const RecognitionEvaluation per_point = evaluate_recognition(samples(), default_rig(), {.weights = PointWeights::per_point});
-  CHECK(evaluation.total() == 11);
+  CHECK(evaluation.total() == 18);  // 11 corpus sources and 7 FACS prototypes
   CHECK(evaluation.outside.size() == 7);
   int counted = 0;
-  for (int e = 1; e <= 6; ++e) counted += evaluation.count(e);
-  CHECK(counted == 11);
+  for (int e = 1; e < int(library_expressions.size()); ++e) counted += evaluation.count(e);
+  CHECK(counted == 18);
   // The expressions with one source cannot be recognised once it is held out.
   for (const HeldOutResult& row : evaluation.held_out)
     if (!row.truth_has_table) CHECK(row.predicted != row.truth);
@@ -60,14 +60,18 @@ TEST_CASE("leave-one-source-out: the confusion matrix and accuracy that docs/rec
                          << per_point.total_correct() << ")");
   // The figures as measured (see the test's doc); a change to the library or the distance
   // that moves them must update docs/recognition.md (scripts/build-expressions).
-  CHECK(evaluation.correct(1) == 3);  // joy: all three sources
-  CHECK(evaluation.total_correct() == 4);
-  CHECK(per_point.total_correct() == 4);
+  CHECK(evaluation.correct(1) == 4);  // joy: all four sources
+  CHECK(evaluation.total_correct() == 13);
+  CHECK(per_point.total_correct() == 11);
+  // Of the corpus's 11 sources (before the FACS prototypes: 4), 7.
+  int corpus = 0;
+  for (const HeldOutResult& row : evaluation.held_out) corpus += !row.source.starts_with("facs#") && row.predicted == row.truth;
+  CHECK(corpus == 7);
 
   const fs::path doc = source_dir() / "docs" / "recognition.md";
   const std::string text = read_text(doc);
   const std::string section = format_recognition_evaluation(evaluation, &per_point);
   CHECK(with_generated_section(text, section, doc.string()) == text);
-  CHECK(text.find("Leave-one-source-out: 4 of 11 sources recognised (36%)") != std::string::npos);
+  CHECK(text.find("Leave-one-source-out: 13 of 18 sources recognised (72%)") != std::string::npos);
   CHECK_THROWS_AS(with_generated_section("no markers", section, "x.md"), InvalidArgument);
 }
