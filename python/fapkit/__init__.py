@@ -531,7 +531,7 @@ EXPRESSIONS: Tuple[str, ...] = tuple(_fapkit.expressions)
 
 
 def expression_library(folder: Optional[PathLike] = None) -> dict:
-    """The expression tables by name: the built-in library (the six basic expressions), or every
+    """The expression tables by name: the built-in library (the six basic expressions and contempt), or every
     ``*.fdt`` directly in ``folder``."""
     tables, _origin = _fapkit._expression_library(None if folder is None else _path(folder))
     return {table.expression: table for table in map(_fdt_of, tables)}
@@ -557,7 +557,7 @@ class Classification:
     motion: float
     margin: float
     ranking: Tuple[ExpressionMatch, ...]
-    unknown: bool = False  # the nearest table leaves more than 0.9 of the motion unexplained
+    unknown: bool = False  # the nearest table leaves more of the motion unexplained than its limit
     tied: int = 1  # tables sharing the nearest distance
     part: str = "table"  # "table", "frame", "plateau", "segment" or "no_segment"
     frames: Optional[Tuple[int, int]] = None  # the stream frames (from 0) of a plateau or segment

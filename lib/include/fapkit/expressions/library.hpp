@@ -1,6 +1,6 @@
 #pragma once
 // A library of expression tables: one Facial Deformation Table per expression name. The
-// built-in library is specs/expressions/*.fdt (the six basic expressions, built by
+// built-in library is specs/expressions/*.fdt (the six basic expressions and contempt, built by
 // scripts/build-expressions; docs/expressions.md says from what); a user's own library is a
 // folder of .fdt files.
 #include <array>
