@@ -495,16 +495,19 @@ TEST_CASE("the corpus OpenFace track: AUs estimated from its landmarks against O
 TEST_CASE("the expression library's tables through aus: the units present and their EMFACS emotion") {
   const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
   const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), default_rig());
+  // The tables hold their FACS prototypes (docs/expressions.md), and read back as them.
   const std::map<std::string, std::string> present{
-      {"joy", "AU06+AU12"},                                // EMFACS happiness 6+12
-      {"sadness", "AU01+AU04+AU15"},                       // EMFACS 1+4+15
-      {"surprise", "AU01+AU02+AU05+AU26"},                 // EMFACS 1+2+5+26
-      {"anger", "AU04+AU05+AU20+AU25"},                    // EMFACS 4+5+7+23: Xface's speech opens the lips
-      {"fear", "AU01+AU02+AU04+AU05+AU15+AU16+AU27"},      // EMFACS 1+2+4+5+7+20+26
-      {"disgust", "AU10+AU15+AU17+AU25"},             // EMFACS 9+15+16; FACS 1978's 10+17 variant
+      {"joy", "AU06+AU12+AU25"},                             // EMFACS happiness 6+12, with 25
+      {"sadness", "AU01+AU04+AU15"},                         // EMFACS 1+4+15
+      {"surprise", "AU01+AU02+AU05+AU17+AU23+AU27"},         // EMFACS 1+2+5+26, the jaw wide (27); 17 and 23 of the lips' fold bound
+      {"anger", "AU04+AU05+AU07+AU23"},                      // EMFACS 4+5+7+23
+      {"fear", "AU01+AU02+AU04+AU05+AU07+AU20+AU25"},        // EMFACS 1+2+4+5+7+20+26, 25 for 26
+      {"disgust", "AU09+AU10+AU17"},                         // FACS 2002's 9 and 10, with 17
+      {"contempt", "AU14"},                                  // EMFACS R12A+R14A
   };
   const std::map<std::string, std::string> emotion{{"joy", "happiness"}, {"sadness", "sadness"}, {"surprise", "surprise"},
-                                                   {"anger", "anger"}};
+                                                   {"anger", "anger"},   {"fear", "fear"},       {"disgust", "disgust"},
+                                                   {"contempt", "contempt"}};
   for (const Fdt& table : builtin_expression_library().tables()) {
     CAPTURE(table.expression);
     const AuEstimate estimate = estimator.estimate(table);

@@ -117,7 +117,7 @@ TEST_CASE("malformed scripts: exit 1 with file:line:column, no output") {
       {"0 joy offset -0.5\n", ":1:14:", "offset: -0.5 is below 0"},
       {"0 joy intensity nan\n", ":1:17:", "intensity: \"nan\" is not a number"},
       {"# nothing\n\n", "s.anim:", "the script has no event"},
-      {"0 joy\n1 contempt\n", ":2:3:", "no expression \"contempt\" in the library"},
+      {"0 joy\n1 pride\n", ":2:3:", "no expression \"pride\" in the library"},
       {"0 missing/table.fdt\n", ":1:3:", "cannot read the table: "},
       {"0 joy hold 1e9\n", "s.anim:", "longer than 10^8 frames"},
   };

@@ -17,11 +17,11 @@ def blended(table, t):
     return identity + t * (table.parameters - identity)
 
 
-def test_the_builtin_library_holds_the_six_expressions_fitted_on_fap_points():
+def test_the_builtin_library_holds_the_six_expressions_and_contempt_fitted_on_fap_points():
     library = fapkit.expression_library()
-    assert tuple(sorted(library)) == tuple(sorted(fapkit.EXPRESSIONS))
-    assert library["joy"].points == "fap" and library["joy"].subjects == 3
-    assert library["sadness"].std is None  # one source
+    assert tuple(sorted(library)) == tuple(sorted(fapkit.EXPRESSIONS + ("contempt",)))
+    assert library["joy"].points == "fap" and library["joy"].subjects == 4
+    assert library["contempt"].std is None  # one source, its FACS prototype
     assert library["joy"].std.shape == (16, 12)
 
 
@@ -43,7 +43,7 @@ def test_each_table_is_recognised_as_itself_with_its_intensity():
             assert result.expression == name and not result.neutral
             assert result.ranking[0].distance == pytest.approx(0, abs=1e-9)
             assert result.ranking[0].intensity == pytest.approx(t, rel=1e-9)
-            assert len(result.ranking) == 6 and result.margin > 0
+            assert len(result.ranking) == 7 and result.margin > 0
     identity = fapkit.classify(fapkit.Fdt.identity())
     assert identity.neutral and identity.expression == "neutral" and identity.motion == 0
 

@@ -112,11 +112,11 @@ def test_the_gallery_example_warps_a_photograph_by_every_expression(tmp_path, ph
                            *layout], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
-    assert [line.split(":")[0] for line in lines[:6]] == sorted(fapkit.EXPRESSIONS)
-    intensities = [float(line.split("intensity ")[1].split()[0]) for line in lines[:6]]
+    assert [line.split(":")[0] for line in lines[:7]] == sorted(fapkit.EXPRESSIONS + ("contempt",))
+    intensities = [float(line.split("intensity ")[1].split()[0]) for line in lines[:7]]
     assert all(0 < t <= 1 for t in intensities)
     sheet = fapkit.read_image(out)
-    panel = (sheet.shape[1] - 6 * 8) / 7
+    panel = (sheet.shape[1] - 7 * 8) / 8  # neutral and the seven tables
     assert panel == int(panel) and sheet.shape[0] > 0
 
 

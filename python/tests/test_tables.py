@@ -139,9 +139,9 @@ def test_min_jacobian_damps_a_lip_that_folds_as_fap2fdt_does(tmp_path):
 def test_the_constants_are_the_library_s():
     assert fapkit.FAP_COUNT == 68 and fapkit.REGION_COUNT == 16
     assert fapkit.PARAMETER_NAMES == ("a1", "a2", "a3", "a4", "a5", "a6", "b1", "b2", "b3", "b4", "b5", "b6")
-    # The built-in library holds exactly the expressions named, in FAP 2's order.
+    # FAP 2's expressions, in its order; the built-in library holds them and contempt.
     assert fapkit.EXPRESSIONS == ("joy", "sadness", "anger", "fear", "disgust", "surprise")
-    assert set(fapkit.expression_library()) == set(fapkit.EXPRESSIONS)
+    assert set(fapkit.expression_library()) == set(fapkit.EXPRESSIONS) | {"contempt"}
     # The identity moves nothing: x' = x (a4), y' = y (b5).
     identity = fapkit.Fdt.identity()
     assert identity.parameters.shape == (16, 12)

@@ -352,9 +352,9 @@ TEST_CASE("the README's tour transcript: animate samples/greeting.anim, then cla
   const CommandResult r = run_fapkit({"classify", "--all", "--format", "csv", stream});
   REQUIRE(r.exit_code == 0);
   CHECK(r.out == fmt::format("input,expression,distance,intensity,second,second_distance\n"
-                             "{0}[2..58],surprise,0.0014,0.700,fear,0.5904\n"
-                             "{0}[72..95],anger,0.0140,0.601,joy,0.9565\n"
-                             "{0}[108..141],joy,0.1907,0.577,anger,0.9565\n",
+                             "{0}[3..58],surprise,0.0032,0.700,fear,0.9113\n"
+                             "{0}[73..95],anger,0.0195,0.601,fear,0.9414\n"
+                             "{0}[109..140],joy,0.0538,0.597,fear,0.9293\n",
                              stream));
 }
 
