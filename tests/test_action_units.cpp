@@ -753,6 +753,7 @@ const std::map<std::string, ExpressionUnits>& expression_units() {
       {"fear", {{1, 2, 4, 5, 7, 20, 26}, {1, 2, 4}}},
       {"anger", {{4, 5, 7, 23}, {23, 24}}},
       {"disgust", {{9, 15, 16}, {9}}},  // CK+: 9 or 10; 10 is checked as 9's alternative below
+      {"contempt", {{14}, {14}}},        // EMFACS R12A+R14A, CK+ a one-sided 14 (12 allowed below)
   };
   return units;
 }
@@ -790,6 +791,7 @@ TEST_CASE("each shipped expression table through aus shows its prototype units a
     for (int unit : own.emfacs) allowed.insert(twins.at(action_unit_code(unit)).begin(), twins.at(action_unit_code(unit)).end());
     for (int unit : own.ckplus) allowed.insert(twins.at(action_unit_code(unit)).begin(), twins.at(action_unit_code(unit)).end());
     if (table.expression == "disgust") allowed.insert("AU10");
+    if (table.expression == "contempt") allowed.insert("AU12");
     for (const auto& [other, units] : expression_units())
       for (int unit : units.emfacs) {
         const std::size_t i = *library_action_unit_index(unit);

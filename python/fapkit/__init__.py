@@ -16,11 +16,14 @@ tolerated quirks of a file are :class:`FapWarning` warnings with their ``code``.
 """
 from __future__ import annotations
 
-import os
-from dataclasses import dataclass, field
-from typing import Iterator, Optional, Sequence, Tuple, Union
+import os as _os
+from dataclasses import dataclass as _dataclass, field as _field
+from typing import TYPE_CHECKING as _TYPE_CHECKING, Union as _Union
 
-import numpy as np
+if _TYPE_CHECKING:  # annotations only: nothing of typing becomes a name of fapkit
+    from typing import Any, Iterator, Optional, Sequence, Tuple, Union
+
+import numpy as _np
 
 class FapkitError(Exception):
     """An error of the fapkit library, with where it happened (file, line and column; 0 = unknown)."""
@@ -68,59 +71,59 @@ FEATURE_POINT_IDS: Tuple[str, ...] = tuple(_fapkit._feature_point_ids())
 _AU_DEFAULTS: dict = _fapkit._action_unit_defaults()
 FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
 
-PathLike = Union[str, os.PathLike]
+PathLike = _Union[str, _os.PathLike]
 
 
 def _path(path: PathLike) -> str:
-    return os.fspath(path)
+    return _os.fspath(path)
 
 
 # --- streams ---
 
 
-@dataclass
+@_dataclass
 class FapStream:
     """A FAP stream in memory. ``visemes`` rows: (frame index, select1, select2, blend, def);
     ``expressions`` rows: (frame index, select1, intensity1, select2, intensity2, init_face, def)."""
 
-    values: np.ndarray
-    mask: np.ndarray
-    frame_numbers: np.ndarray
+    values: _np.ndarray
+    mask: _np.ndarray
+    frame_numbers: _np.ndarray
     fps: float = 25.0
     name: str = ""
     version: str = "2.1"
     dialect: str = ""
     quirks: Tuple[str, ...] = ()
-    visemes: np.ndarray = field(default_factory=lambda: np.zeros((0, 5), dtype=np.int64))
-    expressions: np.ndarray = field(default_factory=lambda: np.zeros((0, 7), dtype=np.int64))
+    visemes: _np.ndarray = _field(default_factory=lambda: _np.zeros((0, 5), dtype=_np.int64))
+    expressions: _np.ndarray = _field(default_factory=lambda: _np.zeros((0, 7), dtype=_np.int64))
     has_header: bool = True
     declared_frames: Optional[int] = None
 
     def __len__(self) -> int:
         return int(self.values.shape[0])
 
-    def fap(self, number: int) -> np.ndarray:
+    def fap(self, number: int) -> _np.ndarray:
         """The values of FAP ``number`` (1..68) in every frame."""
         if not 1 <= number <= FAP_COUNT:
             raise InvalidArgument(f"FAP {number} is outside 1..68")
         return self.values[:, number - 1]
 
 
-@dataclass
+@_dataclass
 class FapChunk:
     """Consecutive frames of a stream read by :func:`iter_fap`; ``first_index`` is the index
     of its first frame in the stream, and record rows count frames within the chunk."""
 
-    values: np.ndarray
-    mask: np.ndarray
-    frame_numbers: np.ndarray
+    values: _np.ndarray
+    mask: _np.ndarray
+    frame_numbers: _np.ndarray
     first_index: int
-    visemes: np.ndarray
-    expressions: np.ndarray
+    visemes: _np.ndarray
+    expressions: _np.ndarray
 
 
-def _records(rows: Sequence[Sequence[int]], width: int) -> np.ndarray:
-    return np.asarray(rows, dtype=np.int64).reshape(-1, width)
+def _records(rows: Sequence[Sequence[int]], width: int) -> _np.ndarray:
+    return _np.asarray(rows, dtype=_np.int64).reshape(-1, width)
 
 
 def read_fap(path: PathLike, unmasked: Optional[str] = None) -> FapStream:
@@ -163,19 +166,19 @@ def write_fap(path: PathLike, values, mask=None, fps: float = 25, dialect: str =
     """Writes frames x 68 values (integers, as every peer reads them; decimals are rounded with
     a warning) as a .fap file, whole or not at all. Without a mask every low-level FAP 3..68 is
     set (FAP 1 and 2 only where a mask sets them). dialect: ``"mpeg4"`` (canonical 2.1) or ``"greta"``."""
-    values = np.asarray(values, dtype=np.float64)
+    values = _np.asarray(values, dtype=_np.float64)
     if values.ndim == 1:
         values = values.reshape(1, -1)
     if mask is not None:
-        mask = np.asarray(mask, dtype=bool)
+        mask = _np.asarray(mask, dtype=bool)
         if mask.ndim == 1:
             mask = mask.reshape(1, -1)
     if frame_numbers is not None:
-        frame_numbers = np.asarray(frame_numbers, dtype=np.int64)
+        frame_numbers = _np.asarray(frame_numbers, dtype=_np.int64)
     _fapkit._write_fap(_path(path), values, mask, float(fps), dialect, name, frame_numbers)
 
 
-@dataclass
+@_dataclass
 class Finding:
     """One finding of :func:`validate`: its stable code, severity and first place."""
 
@@ -189,7 +192,7 @@ class Finding:
     text: str = ""  # the finding as ``fapkit validate`` prints it
 
 
-@dataclass
+@_dataclass
 class ValidationReport:
     file: str
     frames: int
@@ -221,25 +224,25 @@ def validate(path: PathLike) -> ValidationReport:
 # --- faces ---
 
 
-@dataclass
+@_dataclass
 class Face:
     """A neutral face: ``points`` is (84, 3), rows in FEATURE_POINT_IDS order, NaN where absent;
     MPEG-4 axes (+x the subject's left, +y up, +z forward)."""
 
     name: str
-    points: np.ndarray
+    points: _np.ndarray
     fapu: Optional[dict] = None
     problems: Tuple[str, ...] = ()
     source: str = ""
 
-    def point(self, point_id: str) -> Optional[np.ndarray]:
+    def point(self, point_id: str) -> Optional[_np.ndarray]:
         """The position of a feature point ("3.5"), or None when the face lacks it."""
         row = self.points[FEATURE_POINT_IDS.index(point_id)]
-        return None if np.isnan(row[0]) else row
+        return None if _np.isnan(row[0]) else row
 
     def as_dict(self) -> dict:
         """The points the face has, by id."""
-        return {pid: row.copy() for pid, row in zip(FEATURE_POINT_IDS, self.points) if not np.isnan(row[0])}
+        return {pid: row.copy() for pid, row in zip(FEATURE_POINT_IDS, self.points) if not _np.isnan(row[0])}
 
 
 def _face_of(data: dict) -> Face:
@@ -254,18 +257,18 @@ def load_face(path: PathLike = "default") -> Face:
 
 def face_from_points(points, name: str = "face") -> Face:
     """A face from an (84, 3) or (84, 2) array in FEATURE_POINT_IDS order (NaN where absent)."""
-    return _face_of(_fapkit._check_face_points(name, np.asarray(points, dtype=np.float64)))
+    return _face_of(_fapkit._check_face_points(name, _np.asarray(points, dtype=_np.float64)))
 
 
 # --- tables ---
 
 
-@dataclass
+@_dataclass
 class Fdt:
     """A Facial Deformation Table: ``parameters`` (16, 12), row k - 1 for region k, columns a1..a6, b1..b6."""
 
-    parameters: np.ndarray
-    std: Optional[np.ndarray] = None
+    parameters: _np.ndarray
+    std: Optional[_np.ndarray] = None
     expression: str = ""
     subjects: Optional[int] = None
     points: Optional[str] = None  # what it was fitted on: "fap" (FAP-carried points), "dense", or unknown
@@ -275,7 +278,7 @@ class Fdt:
 
     @staticmethod
     def identity(expression: str = "neutral") -> "Fdt":
-        return Fdt(np.tile(np.asarray(_fapkit._identity_map()), (REGION_COUNT, 1)), expression=expression)
+        return Fdt(_np.tile(_np.asarray(_fapkit._identity_map()), (REGION_COUNT, 1)), expression=expression)
 
     def save(self, path: PathLike, format: Optional[str] = None) -> None:
         save_fdt(self, path, format)
@@ -296,8 +299,8 @@ def _reference(table):
     return table.reference if isinstance(table, Fdt) else None
 
 
-def _parameters(table) -> np.ndarray:
-    return np.asarray(table.parameters if isinstance(table, Fdt) else table, dtype=np.float64)
+def _parameters(table) -> _np.ndarray:
+    return _np.asarray(table.parameters if isinstance(table, Fdt) else table, dtype=_np.float64)
 
 
 def load_fdt(path: PathLike) -> Fdt:
@@ -326,20 +329,20 @@ class Rig:
             self._rig = _fapkit._Rig(_path(face), regions_path)
         info = self._rig.info()
         self.face = _face_of(info["face"])
-        self.neutral: np.ndarray = info["neutral"]  # (84, 2) pupil-normalised frontal points, NaN where absent
+        self.neutral: _np.ndarray = info["neutral"]  # (84, 2) pupil-normalised frontal points, NaN where absent
         self.representable_faps: Tuple[int, ...] = tuple(info["representable_faps"])
 
-    def fap_to_fdt(self, values, mask=None, shared_points: bool = False, out: Optional[np.ndarray] = None,
-                   min_jacobian: Optional[float] = None) -> np.ndarray:
+    def fap_to_fdt(self, values, mask=None, shared_points: bool = False, out: Optional[_np.ndarray] = None,
+                   min_jacobian: Optional[float] = None) -> _np.ndarray:
         """FAP values of one frame (68,) -> (16, 12), or of frames (n, 68) -> (n, 16, 12).
         mask: which FAPs each frame sets (default: all of 3..68); only set in-plane FAPs enter the fit.
         out: an array of the result's shape (float64, C-contiguous) to write into and return.
         min_jacobian: keep each map from folding between its points (``fap2fdt --min-jacobian``)."""
-        values = np.asarray(values, dtype=np.float64)
-        return self._rig.fap_to_fdt(values, None if mask is None else np.asarray(mask, dtype=bool), shared_points, out,
+        values = _np.asarray(values, dtype=_np.float64)
+        return self._rig.fap_to_fdt(values, None if mask is None else _np.asarray(mask, dtype=bool), shared_points, out,
                                     min_jacobian)
 
-    def fdt_to_fap(self, table) -> Tuple[np.ndarray, np.ndarray]:
+    def fdt_to_fap(self, table) -> Tuple[_np.ndarray, _np.ndarray]:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
         return self._rig.fdt_to_fap(_parameters(table), _reference(table))
 
@@ -383,12 +386,12 @@ def _rig_for(face) -> Rig:
 
 
 def fap_to_fdt(values, mask=None, face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False,
-               out: Optional[np.ndarray] = None, min_jacobian: Optional[float] = None) -> np.ndarray:
+               out: Optional[_np.ndarray] = None, min_jacobian: Optional[float] = None) -> _np.ndarray:
     """FAP values to FDT parameters on a face: (68,) -> (16, 12), (n, 68) -> (n, 16, 12); see Rig.fap_to_fdt."""
     return _rig_for(face).fap_to_fdt(values, mask, shared_points, out, min_jacobian)
 
 
-def fdt_to_fap(table, face: Union[PathLike, Face, Rig] = "default") -> Tuple[np.ndarray, np.ndarray]:
+def fdt_to_fap(table, face: Union[PathLike, Face, Rig] = "default") -> Tuple[_np.ndarray, _np.ndarray]:
     """An FDT (an Fdt or a (16, 12) array) to FAP values (68,) and their mask on a face."""
     return _rig_for(face).fdt_to_fap(table)
 
@@ -409,12 +412,12 @@ def stream_to_fdt(path: PathLike, frame: Union[str, int] = "apex", face: Union[P
 LAYOUTS: Tuple[str, ...] = tuple(_fapkit._layout_names())
 
 
-@dataclass
+@_dataclass
 class LandmarkSet:
     """One set of landmarks: ``points`` (n, 2) in fapkit's frame (+x the image's right, +y up;
     image files are flipped on reading), NaN where the set lacks a point."""
 
-    points: np.ndarray
+    points: _np.ndarray
     layout: str
     format: str
     frame_number: int = 0
@@ -438,25 +441,25 @@ def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
     or "fapkit" (y up). z is not used: frontalise 3D points first."""
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
-    data = _fapkit._landmarks_to_fdt(np.asarray(neutral, dtype=np.float64), np.asarray(expressive, dtype=np.float64),
+    data = _fapkit._landmarks_to_fdt(_np.asarray(neutral, dtype=_np.float64), _np.asarray(expressive, dtype=_np.float64),
                                      layout, coordinates == "image", min_jacobian)
     return _fdt_of(data["table"]), data["report"]
 
 
 def apply_fdt(table, points, layout: Optional[str] = None, intensity: float = 1.0,
-              coordinates: str = "image") -> np.ndarray:
+              coordinates: str = "image") -> _np.ndarray:
     """A person's landmark set (n, 2) deformed by a table (an :class:`Fdt`, a (16, 12) array or a
     path), as ``fapkit fdt apply`` does: each region's map evaluated where the table was fitted
     (its reference neutral; docs/fitting.md), scaled by ``intensity``. Returns the moved set in
     the same coordinates ("image": y down, or "fapkit": y up)."""
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
-    table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
-    return _fapkit._apply_fdt(_parameters(table), _reference(table), np.asarray(points, dtype=np.float64), layout,
+    table = load_fdt(table) if isinstance(table, (str, _os.PathLike)) else table
+    return _fapkit._apply_fdt(_parameters(table), _reference(table), _np.asarray(points, dtype=_np.float64), layout,
                               intensity, coordinates == "image")
 
 
-@dataclass
+@_dataclass
 class LandmarkTrack:
     """Every usable set of a landmark file: ``points`` (frames, n, 2) in fapkit's frame,
     ``times`` in seconds (NaN where the file has none), ``head_rotation`` (frames, 3) as
@@ -464,10 +467,10 @@ class LandmarkTrack:
     the timestamps give where they are regular and a video's (1..240), else 30 and ``fps_note``
     says why."""
 
-    points: np.ndarray
-    frame_numbers: np.ndarray
-    times: np.ndarray
-    head_rotation: np.ndarray
+    points: _np.ndarray
+    frame_numbers: _np.ndarray
+    times: _np.ndarray
+    head_rotation: _np.ndarray
     fps: float
     fps_note: str
     format: str
@@ -513,11 +516,11 @@ def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bo
     return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
 
 
-def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = None) -> np.ndarray:
+def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = None) -> _np.ndarray:
     """The faces of an image (a (height, width[, channels]) uint8 array or a PNG/JPEG path) and
     their 68 landmarks, largest face first, as (faces, 68, 2) pixels (x right, y down);
     (0, 68, 2) when there is no face. Only the largest face unless ``all_faces``."""
-    pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
+    pixels = read_image(image) if isinstance(image, (str, _os.PathLike)) else _np.asarray(image, dtype=_np.uint8)
     return _fapkit._detect_landmarks(pixels, all_faces, _model(model))
 
 
@@ -537,13 +540,13 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
     (frames, n, 2) in fapkit's frame (``neutral_index`` None: frame 0; ``fps`` None: the
     track's, else 30)."""
     rig = _rig_for(face)._rig
-    if isinstance(track, (str, os.PathLike)):
+    if isinstance(track, (str, _os.PathLike)):
         return _stream_of(rig.track_file_to_fap(_path(track), neutral_index, layout, direct, fps, _model(model)))
     head = track.head_rotation if isinstance(track, LandmarkTrack) else None
     rate = fps if fps is not None else (track.fps if isinstance(track, LandmarkTrack) else 30.0)
     points = track.points if isinstance(track, LandmarkTrack) else track
-    return _stream_of(rig.track_to_fap(np.asarray(points, dtype=np.float64),
-                                       None if head is None else np.asarray(head, dtype=np.float64),
+    return _stream_of(rig.track_to_fap(_np.asarray(points, dtype=_np.float64),
+                                       None if head is None else _np.asarray(head, dtype=_np.float64),
                                        neutral_index or 0, layout, direct, rate))
 
 
@@ -553,13 +556,13 @@ EXPRESSIONS: Tuple[str, ...] = tuple(_fapkit.expressions)
 
 
 def expression_library(folder: Optional[PathLike] = None) -> dict:
-    """The expression tables by name: the built-in library (the six basic expressions), or every
+    """The expression tables by name: the built-in library (the six basic expressions and contempt), or every
     ``*.fdt`` directly in ``folder``."""
     tables, _origin = _fapkit._expression_library(None if folder is None else _path(folder))
     return {table.expression: table for table in map(_fdt_of, tables)}
 
 
-@dataclass
+@_dataclass
 class ExpressionMatch:
     """How near one library table comes to an input: ``distance`` |u - s v| / |u| (0 a perfect
     match, 1 nothing explained) at the best ``intensity`` s >= 0, over ``points`` points."""
@@ -570,7 +573,7 @@ class ExpressionMatch:
     points: int
 
 
-@dataclass
+@_dataclass
 class Classification:
     """Which expression an input shows. ``ranking`` is nearest first; ``neutral`` when no known
     point moves ``threshold`` or more (``motion`` is the largest move, normalised units)."""
@@ -579,7 +582,7 @@ class Classification:
     motion: float
     margin: float
     ranking: Tuple[ExpressionMatch, ...]
-    unknown: bool = False  # the nearest table leaves more than 0.9 of the motion unexplained
+    unknown: bool = False  # the nearest table leaves more of the motion unexplained than its limit
     tied: int = 1  # tables sharing the nearest distance
     part: str = "table"  # "table", "frame", "plateau", "segment" or "no_segment"
     frames: Optional[Tuple[int, int]] = None  # the stream frames (from 0) of a plateau or segment
@@ -635,25 +638,25 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     if model is not None:
         library = model
     folder = None if library is None else _path(library)
-    if isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, os.PathLike)) for p in what):
+    if isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, _os.PathLike)) for p in what):
         return _classification_of(_fapkit._classify_pair(_path(what[0]), _path(what[1]), folder, model is not None,
                                                          threshold), part="pair")
     rig = _rig_for(face)._rig
-    if isinstance(what, (str, os.PathLike)):
+    if isinstance(what, (str, _os.PathLike)):
         (part,) = rig.classify_stream(_path(what), False, folder, threshold, weights, 0)
         return _classification_of(part["classification"], part="plateau", frames=(part["first"], part["last"]),
                                   plateau=part["plateau"])
-    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
+    if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights,
                                                      _reference(what)))
-    values = np.asarray(what, dtype=np.float64)
-    data = rig.classify_frame(values, None if mask is None else np.asarray(mask, dtype=bool), folder, threshold, weights)
+    values = _np.asarray(what, dtype=_np.float64)
+    data = rig.classify_frame(values, None if mask is None else _np.asarray(mask, dtype=bool), folder, threshold, weights)
     return _classification_of(data, part="frame")
 
 
 def _is_pair(what) -> bool:
-    return isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, os.PathLike)) for p in what)
+    return isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, _os.PathLike)) for p in what)
 
 
 def _classify_by_aus(what, mask, library, model, face, threshold: float, unknown_above: float) -> Classification:
@@ -663,16 +666,16 @@ def _classify_by_aus(what, mask, library, model, face, threshold: float, unknown
     if _is_pair(what):
         return _classification_of(rig.classify_aus_pair(_path(what[0]), _path(what[1]), threshold, unknown_above,
                                                         _AU_DEFAULTS["dead_band"]), part="pair")
-    if isinstance(what, (str, os.PathLike)):
+    if isinstance(what, (str, _os.PathLike)):
         data = rig.classify_aus_stream(_path(what), threshold, unknown_above)
         frames = (data.pop("first"), data.pop("last"))
         return _classification_of(data, part="plateau", frames=frames)
-    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
+    if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return _classification_of(rig.classify_aus_table(_parameters(what), points, _reference(what), threshold,
                                                          unknown_above))
-    values = np.asarray(what, dtype=np.float64)
-    return _classification_of(rig.classify_aus_frame(values, None if mask is None else np.asarray(mask, dtype=bool),
+    values = _np.asarray(what, dtype=_np.float64)
+    return _classification_of(rig.classify_aus_frame(values, None if mask is None else _np.asarray(mask, dtype=bool),
                                                      threshold, unknown_above), part="frame")
 
 
@@ -712,16 +715,16 @@ def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: 
 ACTION_UNITS: Tuple[str, ...] = tuple(_fapkit._action_units())
 
 
-def _au_intensities(aus) -> np.ndarray:
+def _au_intensities(aus) -> _np.ndarray:
     if isinstance(aus, dict):
         unknown = [name for name in aus if name not in ACTION_UNITS]
         if unknown:
             raise InvalidArgument(f"no action unit {unknown[0]!r} in the library (it has {', '.join(ACTION_UNITS)})")
-        return np.array([float(aus.get(name, 0.0)) for name in ACTION_UNITS])
-    return np.asarray(aus, dtype=np.float64)
+        return _np.array([float(aus.get(name, 0.0)) for name in ACTION_UNITS])
+    return _np.asarray(aus, dtype=_np.float64)
 
 
-def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> np.ndarray:
+def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> _np.ndarray:
     """FAP values of action-unit intensities, as ``fapkit au2fap`` blends them (displacements
     add, the fold bound and the FAP ranges hold, values rounded): ``aus`` is a dict
     ``{"AU12": 1.0}``, an array (20,) in :data:`ACTION_UNITS` order, or (frames, 20); 1 is a
@@ -730,16 +733,16 @@ def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> np.ndarray:
     return _rig_for(face)._rig.au_to_fap(_au_intensities(aus))
 
 
-@dataclass
+@_dataclass
 class AuEstimate:
     """Action-unit intensities (in :data:`ACTION_UNITS` order; (20,) or (frames, 20); 0..1 of
     each unit's table, estimates above 1 held at 1 and counted in ``clipped``), the same read on
     the subject's left and right side alone (``fapkit aus``'s L and R columns), and the residual
     each leaves, relative to the input's measures (float or (frames,))."""
-    intensity: np.ndarray
+    intensity: _np.ndarray
     residual: Any
-    left: Optional[np.ndarray] = None
-    right: Optional[np.ndarray] = None
+    left: Optional[_np.ndarray] = None
+    right: Optional[_np.ndarray] = None
     clipped: int = 0
 
     def as_dict(self) -> dict:
@@ -761,13 +764,13 @@ def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", 
     if _is_pair(what):
         band = _AU_DEFAULTS["dead_band"] if dead_band is None else dead_band
         return AuEstimate(**rig.estimate_aus_pair(_path(what[0]), _path(what[1]), band))
-    if isinstance(what, (str, os.PathLike)):
+    if isinstance(what, (str, _os.PathLike)):
         return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
-    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
+    if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return AuEstimate(**rig.estimate_aus_table(_parameters(what), points, _reference(what)))
-    values = np.asarray(what, dtype=np.float64)
-    return AuEstimate(**rig.estimate_aus_frames(values, None if mask is None else np.asarray(mask, dtype=bool)))
+    values = _np.asarray(what, dtype=_np.float64)
+    return AuEstimate(**rig.estimate_aus_frames(values, None if mask is None else _np.asarray(mask, dtype=bool)))
 
 
 def expand_fap2(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
@@ -789,19 +792,19 @@ def animate_script(path: PathLike, library: Optional[PathLike] = None, face: Uni
 # --- pictures ---
 
 
-def read_image(path: PathLike) -> np.ndarray:
+def read_image(path: PathLike) -> _np.ndarray:
     """A PNG or JPEG as a (height, width, channels) uint8 array (channels 1-4)."""
     return _fapkit._read_image(_path(path))
 
 
 def write_png(path: PathLike, image) -> None:
     """Writes a (height, width) or (height, width, 1-4) uint8 array as a PNG, whole or not at all."""
-    _fapkit._write_png(np.asarray(image, dtype=np.uint8), _path(path))
+    _fapkit._write_png(_np.asarray(image, dtype=_np.uint8), _path(path))
 
 
 def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6,
          grid: bool = False, side_by_side: bool = False, allow_folds: bool = False,
-         shape_model: Optional[PathLike] = None) -> Tuple[np.ndarray, dict]:
+         shape_model: Optional[PathLike] = None) -> Tuple[_np.ndarray, dict]:
     """A face image deformed by a table through its dense field, as ``fapkit warp``.
 
     image: a (height, width[, channels]) uint8 array or a PNG/JPEG path; landmarks: (n, 2) pixel
@@ -814,16 +817,16 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
     A field that folds the image raises InvalidArgument unless ``allow_folds`` (then warning
     W-WARP-FOLD), by the library's one rule (operations/warp_image.hpp)."""
     if landmarks is None:
-        if not isinstance(image, (str, os.PathLike)):
+        if not isinstance(image, (str, _os.PathLike)):
             raise InvalidArgument("landmarks=None finds them in the image: give the image as a path")
         landmarks = image
-    pixels = read_image(image) if isinstance(image, (str, os.PathLike)) else np.asarray(image, dtype=np.uint8)
-    table = load_fdt(table) if isinstance(table, (str, os.PathLike)) else table
+    pixels = read_image(image) if isinstance(image, (str, _os.PathLike)) else _np.asarray(image, dtype=_np.uint8)
+    table = load_fdt(table) if isinstance(table, (str, _os.PathLike)) else table
     parameters = _parameters(table)
-    if isinstance(landmarks, (str, os.PathLike)):
+    if isinstance(landmarks, (str, _os.PathLike)):
         points, landmark_file = None, _path(landmarks)
     else:
-        points, landmark_file = np.asarray(landmarks, dtype=np.float64), None
+        points, landmark_file = _np.asarray(landmarks, dtype=_np.float64), None
     picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side,
                                    _reference(table), allow_folds, _model(shape_model))
     if pixels.ndim == 2 and picture.shape[2] == 1:
@@ -850,16 +853,16 @@ def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default
     prepared = _rig_for(face)
     rig = prepared._rig
     # A face from a file is labelled as fapkit render labels it.
-    label = _fapkit._face_label(prepared.face.name, _path(face)) if isinstance(face, (str, os.PathLike)) else ""
-    if isinstance(what, (str, os.PathLike)):
+    label = _fapkit._face_label(prepared.face.name, _path(face)) if isinstance(face, (str, _os.PathLike)) else ""
+    if isinstance(what, (str, _os.PathLike)):
         what = load_fdt(what)
     if what is None:
         return rig.render(None, "", None, None, field, labels, title, label)
-    if isinstance(what, Fdt) or np.shape(what) == _TABLE_SHAPE:
+    if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         expression = what.expression if isinstance(what, Fdt) else ""
         return rig.render(_parameters(what), expression, None, None, field, labels, title, label, _reference(what))
-    values = np.asarray(what, dtype=np.float64)
-    return rig.render(None, "", values, None if mask is None else np.asarray(mask, dtype=bool), field, labels, title,
+    values = _np.asarray(what, dtype=_np.float64)
+    return rig.render(None, "", values, None if mask is None else _np.asarray(mask, dtype=bool), field, labels, title,
                       label)
 
 
@@ -867,8 +870,25 @@ def player_html(stream, face: Union[PathLike, Face, Rig] = "default", title: Opt
     """The player page of a stream (a :class:`FapStream` or the path of a .fap file, read in one
     pass), as ``fapkit player`` writes it: one self-contained HTML file."""
     rig = _rig_for(face)._rig
-    if isinstance(stream, (str, os.PathLike)):
+    if isinstance(stream, (str, _os.PathLike)):
         return rig.player_of_file(_path(stream), title or "")
-    return rig.player_of_arrays(np.asarray(stream.values, dtype=np.float64), np.asarray(stream.mask, dtype=bool),
-                                np.asarray(stream.frame_numbers, dtype=np.int64), stream.fps,
+    return rig.player_of_arrays(_np.asarray(stream.values, dtype=_np.float64), _np.asarray(stream.mask, dtype=bool),
+                                _np.asarray(stream.frame_numbers, dtype=_np.int64), stream.fps,
                                 stream.name if title is None else title)
+
+
+# The API: what `from fapkit import *` gives and what a reader of `dir(fapkit)` sees; the modules
+# fapkit uses for itself are imported under private names (test_namespace.py).
+__all__ = [
+    "ACTION_UNITS", "AuEstimate", "Classification", "EXPRESSIONS", "ExpressionMatch", "FAP_COUNT",
+    "FDT_FORMATS", "FEATURE_POINT_IDS", "Face", "FapChunk", "FapIOError", "FapStream", "FapWarning",
+    "FapkitError", "Fdt", "Finding", "InvalidArgument", "LAYOUTS", "LandmarkSet", "LandmarkTrack",
+    "PARAMETER_NAMES", "ParseError", "PathLike", "REGION_COUNT", "Rig", "ValidationReport", "animate",
+    "animate_script", "apply_fdt", "au_to_fap", "classify", "classify_segments", "default_rig",
+    "detect_landmarks", "estimate_aus", "evaluate_expressions", "expand_fap2", "expression_library",
+    "face_from_points", "fap_to_fdt", "fdt_to_fap", "iter_fap", "landmarks_to_fdt", "load_face", "load_fdt",
+    "player_html", "read_fap", "read_image", "read_landmark_track", "read_landmarks", "render_svg",
+    "save_fdt", "stream_to_fdt", "track_to_fap", "track_video", "train_expressions", "validate", "warp",
+    "warp_file", "write_fap", "write_png",
+]
+del annotations  # the name of the __future__ import above, not the API
