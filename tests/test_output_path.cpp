@@ -23,7 +23,7 @@ std::string refusal(const std::string& path, std::initializer_list<std::string_v
 
 }  // namespace
 
-TEST_CASE("an output named for another format is refused; its own extension in any case, no extension and - pass") {
+TEST_CASE("an output named for another format is refused, and its own extension in any case, no extension and - pass") {
   CHECK(refusal("out.jpg", {".png"}) == "this command writes a PNG image (.png); a .jpg name would say another format");
   CHECK(refusal("OUT.PNG", {".png"}).empty());
   CHECK(refusal("out", {".png"}).empty());

@@ -149,9 +149,9 @@ py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const
   return estimates_to_python(estimates, true);
 }
 
-ClassifyOptions aus_classify_options(double threshold, double unknown_above) {
+ClassifyOptions aus_classify_options(double threshold, std::optional<double> unknown_above) {
   if (!(threshold > 0)) throw InvalidArgument({}, "threshold must be above 0");
-  if (!(unknown_above > 0)) throw InvalidArgument({}, "unknown_above must be above 0");
+  if (unknown_above && !(*unknown_above > 0)) throw InvalidArgument({}, "unknown_above must be above 0");
   ClassifyOptions options;
   options.neutral_threshold = threshold;
   options.unknown_above = unknown_above;

@@ -368,7 +368,7 @@ void bind_conversion(py::module_& module) {
       .def(
           "classify_aus_frame",
           [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, double threshold,
-             double unknown_above) {
+             std::optional<double> unknown_above) {
             if (values.ndim() != 1 || values.shape(0) != fap_count)
               throw InvalidArgument({}, "values must be an array of 68 FAP values");
             if (mask && (mask->ndim() != 1 || mask->shape(0) != fap_count))
@@ -380,7 +380,7 @@ void bind_conversion(py::module_& module) {
       .def(
           "classify_aus_table",
           [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const ReferenceList& reference, double threshold, double unknown_above) {
+             const ReferenceList& reference, double threshold, std::optional<double> unknown_above) {
             return classify_aus_table(rig.face_rig(),
                                       fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference),
                                       aus_classify_options(threshold, unknown_above));
@@ -388,14 +388,14 @@ void bind_conversion(py::module_& module) {
           py::arg("parameters"), py::arg("points"), py::arg("reference"), py::arg("threshold"), py::arg("unknown_above"))
       .def(
           "classify_aus_stream",
-          [](const Rig& rig, const std::string& path, double threshold, double unknown_above) {
+          [](const Rig& rig, const std::string& path, double threshold, std::optional<double> unknown_above) {
             return classify_aus_stream(rig.face_rig(), path, aus_classify_options(threshold, unknown_above));
           },
           py::arg("path"), py::arg("threshold"), py::arg("unknown_above"))
       .def(
           "classify_aus_pair",
           [](const Rig& rig, const std::string& neutral, const std::string& expressive, double threshold,
-             double unknown_above, double dead_band) {
+             std::optional<double> unknown_above, double dead_band) {
             return classify_aus_pair(rig.face_rig(), neutral, expressive, aus_classify_options(threshold, unknown_above),
                                      dead_band);
           },

@@ -46,7 +46,7 @@ py::list action_unit_codes();
 py::dict action_unit_defaults();
 py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive, double dead_band);
 // threshold and unknown_above as ClassifyOptions's neutral_threshold and unknown_above.
-ClassifyOptions aus_classify_options(double threshold, double unknown_above);
+ClassifyOptions aus_classify_options(double threshold, std::optional<double> unknown_above);
 py::dict classify_aus_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyOptions& options);
 py::dict classify_aus_table(const FaceRig& rig, const Fdt& table, const ClassifyOptions& options);
 py::dict classify_aus_stream(const FaceRig& rig, const std::string& path, const ClassifyOptions& options);

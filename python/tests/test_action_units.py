@@ -125,7 +125,9 @@ def test_aus_and_classify_by_aus_give_what_the_command_gives(tmp_path):
     # The defaults come from the library: the command's --threshold and --unknown-above.
     help_text = run_fapkit("classify", "--help").stdout
     assert f"above 0={fapkit._AU_DEFAULTS['threshold']:g}\n                              Neutral below" in help_text
-    assert f"above 0={fapkit._AU_DEFAULTS['unknown_above']:g}\n                              Unknown when" in help_text
+    # No one limit by default: each table's own, in the command and here alike.
+    assert fapkit._AU_DEFAULTS["unknown_above"] is None
+    assert "(default: each table's own limit" in help_text
     # by="aus" takes no library, as the command refuses --by aus --model.
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.classify(tmp_path / "smile.fap", by="aus", library=source_dir / "specs" / "expressions")

@@ -100,9 +100,12 @@ def test_player_html_is_what_fapkit_player_writes(tmp_path):
     # A stream whose header names nothing: both call it by its file's name (Python used the
     # empty header name, the command the file name).
     unnamed = tmp_path / "unnamed-wave.fap"
-    fapkit.write_fap(unnamed, np.zeros((3, 68)), name="")
+    fapkit.write_fap(unnamed, np.zeros((3, 68)))
+    lines = unnamed.read_text().splitlines(keepends=True)
+    unnamed.write_text("2.1 25 3\n" + "".join(lines[1:]))  # a header without a name (W-NO-NAME)
     assert run_fapkit("player", unnamed, "-o", tmp_path / "unnamed.html").returncode == 0
-    page = fapkit.player_html(unnamed)
+    with pytest.warns(fapkit.FapWarning, match="W-NO-NAME"):
+        page = fapkit.player_html(unnamed)
     assert page == (tmp_path / "unnamed.html").read_text()
     assert "<title>unnamed-wave.fap - fapkit player</title>" in page
 
