@@ -758,10 +758,11 @@ const std::map<std::string, ExpressionUnits>& expression_units() {
   return units;
 }
 
-// The shipped expression tables that do not yet show their prototypes (the library is being
-// rebuilt from FACS's descriptions): the check below fails when one of these starts to pass, so
-// that it is taken off this list, and when a table not on it fails.
-const std::set<std::string> tables_not_yet_facs{"anger", "disgust", "fear"};
+// The shipped expression tables that do not yet show every prototype unit (the library built on
+// FACS prototypes, docs/expressions.md): disgust is built as 9+10+17, without EMFACS's 15+16;
+// surprise's lips, held by their fold bound, read as AU23 at 0.36. The check below fails when one
+// of these starts to pass, so that it is taken off this list, and when a table not on it fails.
+const std::set<std::string> tables_not_yet_facs{"disgust", "surprise"};
 
 }  // namespace
 
