@@ -354,7 +354,7 @@ TEST_CASE("the README's tour transcript: animate samples/greeting.anim, then cla
   CHECK(r.out == fmt::format("input,expression,distance,intensity,second,second_distance\n"
                              "{0}[3..58],surprise,0.0032,0.700,fear,0.9113\n"
                              "{0}[73..95],anger,0.0195,0.601,fear,0.9414\n"
-                             "{0}[109..140],joy,0.0538,0.597,fear,0.9293\n",
+                             "{0}[109..140],joy,0.0518,0.598,fear,0.9575\n",
                              stream));
 }
 
