@@ -595,20 +595,7 @@ namespace {
 // (as test_expression_training's population takes them).
 std::vector<Face> faces_in_68_landmarks() {
   std::vector<Face> faces{default_face()};
-  const fs::path corpus = corpus_dir();
-  if (corpus.empty()) return faces;
-  for (const char* head : {"girl", "greta"}) {
-    const fs::path path = corpus / "semaine/c++/src/Greta/Greta/bin/characters/heads/vertices" / fmt::format("{}_FDPs.txt", head);
-    if (!fs::exists(path)) continue;
-    Face face = load_face(path.string(), [](const Warning&) {});
-    face.name = head;
-    try {
-      check_landmarks(ibug68_on(face), builtin_layout("ibug68"));
-    } catch (const ParseError&) {
-      continue;
-    }
-    faces.push_back(std::move(face));
-  }
+  for (Face& head : corpus_heads_in_68_landmarks()) faces.push_back(std::move(head));
   return faces;
 }
 

@@ -24,20 +24,8 @@ namespace {
 // come out upside down after pupil normalisation, its eye points mirrored, and it is left out).
 std::vector<Face> population_faces() {
   std::vector<Face> faces{default_face(), wide_face()};
-  if (const fs::path corpus = corpus_dir(); !corpus.empty())
-    for (const char* head : {"girl", "greta"}) {
-      const fs::path path = corpus / "semaine/c++/src/Greta/Greta/bin/characters/heads/vertices" / fmt::format("{}_FDPs.txt", head);
-      if (!fs::exists(path)) continue;
-      Face face = load_face(path.string(), [](const Warning&) {});
-      face.name = head;
-      try {
-        check_landmarks(ibug68_on(face), builtin_layout("ibug68"));
-      } catch (const ParseError& e) {
-        MESSAGE("left out of the population: " << std::string(e.what()));
-        continue;
-      }
-      faces.push_back(std::move(face));
-    }
+  for (Face& head : corpus_heads_in_68_landmarks([](const std::string& why) { MESSAGE("left out of the population: " << why); }))
+    faces.push_back(std::move(head));
   return faces;
 }
 
