@@ -21,10 +21,6 @@ using namespace fapkit::test;
 
 namespace {
 
-#define FAPKIT_REQUIRE_MODEL()                                                                     \
-  do {                                                                                             \
-    if (!fs::exists(default_shape_model)) skip_test(std::string(default_shape_model) + " is absent (Debian: libdlib-data)"); \
-  } while (false)
 
 constexpr double right_error = 0.1;
 
@@ -74,7 +70,7 @@ constexpr int crop_width = 320, crop_height = 280;
 
 TEST_CASE("tracker: the corpus photograph smiling, at its size and at half: every frame, the right ones confident") {
   FAPKIT_REQUIRE_CORPUS();
-  FAPKIT_REQUIRE_MODEL();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
   const SmilingPhoto photo = smiling_photo();
   const std::vector<double> smile = smile_fractions(4, 5, 3, 3);
   for (const double size : {1.0, 0.5}) {
@@ -95,7 +91,7 @@ TEST_CASE("tracker: the corpus photograph smiling, at its size and at half: ever
 
 TEST_CASE("tracker: the whole frame searched on every frame finds the face wherever the default does") {
   FAPKIT_REQUIRE_CORPUS();
-  FAPKIT_REQUIRE_MODEL();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
   const SmilingPhoto photo = smiling_photo();
   const Projective map = photo_crop.then(zoom(0.5));
   FaceTrackerOptions every;
@@ -112,7 +108,7 @@ TEST_CASE("tracker: the whole frame searched on every frame finds the face where
 
 TEST_CASE("tracker: a head that turns, rolls and comes twice as close stays tracked") {
   FAPKIT_REQUIRE_CORPUS();
-  FAPKIT_REQUIRE_MODEL();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
   const SmilingPhoto photo = smiling_photo();
   const Image picture = photo.picture(0);
   const std::vector<Vec2> truth = photo.truth(0);
@@ -148,7 +144,7 @@ TEST_CASE("tracker: a head that turns, rolls and comes twice as close stays trac
 
 TEST_CASE("tracker: a face that leaves is marked absent, and tracked again when it returns") {
   FAPKIT_REQUIRE_CORPUS();
-  FAPKIT_REQUIRE_MODEL();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
   const SmilingPhoto photo = smiling_photo();
   const Image picture = photo.picture(0);
   FaceTracker tracker;
@@ -167,7 +163,7 @@ TEST_CASE("tracker: a face that leaves is marked absent, and tracked again when 
 
 TEST_CASE("tracker: a pan across a group keeps the face it started on, the largest") {
   FAPKIT_REQUIRE_CORPUS();
-  FAPKIT_REQUIRE_MODEL();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
   const Image group = read_image((corpus_dir() / "video/multi_face.jpg").string());
   FaceTracker tracker;
   std::optional<Vec2> start;

@@ -8,11 +8,20 @@
 #include <vector>
 
 #include "fapkit/core/io.hpp"
+#include "fapkit/tracking/face_detector.hpp"
+#include "support.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/pictures/image_face.hpp"
 #include "fapkit/pictures/warp.hpp"
+
+// Skips a test that runs the face tracker where dlib's shape predictor model is not installed.
+#define FAPKIT_REQUIRE_SHAPE_MODEL()                                                                        \
+  do {                                                                                                      \
+    if (!std::filesystem::exists(::fapkit::default_shape_model))                                            \
+      ::fapkit::test::skip_test(std::string(::fapkit::default_shape_model) + " is absent (Debian: libdlib-data)"); \
+  } while (false)
 #include "support.hpp"
 
 namespace fapkit::test {

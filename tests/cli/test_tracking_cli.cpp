@@ -22,7 +22,7 @@ namespace {
 
 #define FAPKIT_REQUIRE_TRACKER()                                                                            \
   do {                                                                                                      \
-    if (!fs::exists(default_shape_model)) skip_test(std::string(default_shape_model) + " is absent (libdlib-data)"); \
+    FAPKIT_REQUIRE_SHAPE_MODEL();                                                                           \
     if (!have_ffmpeg()) skip_test("the ffmpeg command is not installed");                                   \
   } while (false)
 
