@@ -388,6 +388,21 @@ TEST_CASE("the discriminant: posteriors that sum to 1, its XML read back exactly
   CHECK(old.means.empty());
   CHECK(discriminant_unexplained(old, pairs[0].layout, tables[0]).empty());
   CHECK_THROWS_AS(parse_discriminant_xml("<discriminant layout=\"ibug68\" pairs=\"1\" shrinkage=\"0\"/>", "d.xml"), ParseError);
+  // Found by fuzzing: a negative count wrapped to a huge one, and a landmark given twice was
+  // written once, so neither read back from its own text.
+  const auto one_label = [](std::string_view root_pairs, std::string_view label_pairs, std::string_view second_landmark) {
+    return fmt::format("<discriminant layout=\"a&amp;b\" pairs=\"{}\" shrinkage=\"0\">"
+                       "<landmark index=\"0\" x=\"0\" y=\"0\" weight=\"1\"/>{}"
+                       "<label name=\"a\" pairs=\"{}\" offset=\"0\"><coefficients>{}</coefficients></label></discriminant>",
+                       root_pairs, second_landmark, label_pairs, second_landmark.empty() ? "1 2" : "1 2 3 4");
+  };
+  CHECK_THROWS_WITH_AS(parse_discriminant_xml(one_label("-1", "1", ""), "d.xml"), doctest::Contains("pairs must not be negative"), ParseError);
+  CHECK_THROWS_WITH_AS(parse_discriminant_xml(one_label("1", "-2", ""), "d.xml"), doctest::Contains("pairs must not be negative"), ParseError);
+  CHECK_THROWS_WITH_AS(parse_discriminant_xml(one_label("1", "1", "<landmark index=\"0\" x=\"1\" y=\"0\" weight=\"1\"/>"), "d.xml"),
+                       doctest::Contains("landmark 0 is given twice"), ParseError);
+  const ExpressionDiscriminant escaped = parse_discriminant_xml(one_label("1", "1", ""), "d.xml");
+  CHECK(escaped.layout == "a&b");
+  CHECK(parse_discriminant_xml(format_discriminant_xml(escaped), "again.xml").layout == "a&b");
   CHECK_THROWS_AS(train_expression_discriminant(std::span(pairs).first(1), std::span(tables).first(1)), InvalidArgument);
 }
 

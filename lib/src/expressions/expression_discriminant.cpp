@@ -169,7 +169,7 @@ std::string format_discriminant_xml(const ExpressionDiscriminant& discriminant) 
       "     times the landmark's weight. Score of a label: coefficients . features + offset; mean: its pairs'\n"
       "     mean features, worst_unexplained: the most of one of its pairs' motion the mean leaves unexplained. -->\n"
       "<discriminant version=\"2\" layout=\"{}\" pairs=\"{}\" shrinkage=\"{}\">\n",
-      discriminant.layout, discriminant.pairs, discriminant.shrinkage);
+      detail::xml_escape(discriminant.layout), discriminant.pairs, discriminant.shrinkage);
   for (std::size_t i = 0; i < discriminant.neutral.points.size(); ++i)
     if (const auto& p = discriminant.neutral.points[i]) {
       const auto used = std::find(discriminant.landmarks.begin(), discriminant.landmarks.end(), i);
@@ -200,14 +200,20 @@ ExpressionDiscriminant parse_discriminant_xml(std::string_view text, const std::
   const detail::XmlInput xml(text, source);
   const pugi::xml_node root = xml.root();
   if (std::string_view(root.name()) != "discriminant") xml.fail(root, "the root element must be <discriminant>");
+  const auto count = [&](pugi::xml_node node, const char* attribute) {
+    const int value = xml.integer(node, attribute);
+    if (value < 0) xml.fail(node, fmt::format("{} must not be negative", attribute));
+    return std::size_t(value);
+  };
   ExpressionDiscriminant discriminant;
   discriminant.layout = std::string(xml.text(root, "layout"));
-  discriminant.pairs = std::size_t(xml.integer(root, "pairs"));
+  discriminant.pairs = count(root, "pairs");
   discriminant.shrinkage = xml.number(root, "shrinkage");
   for (pugi::xml_node node : root.children("landmark")) {
     const int index = xml.integer(node, "index");
     if (index < 0 || index > 100000) xml.fail(node, "index out of range");
     if (discriminant.neutral.points.size() <= std::size_t(index)) discriminant.neutral.points.resize(std::size_t(index) + 1);
+    if (discriminant.neutral.points[std::size_t(index)]) xml.fail(node, fmt::format("landmark {} is given twice", index));
     discriminant.neutral.points[std::size_t(index)] = Vec2{xml.number(node, "x"), xml.number(node, "y")};
     if (node.attribute("weight")) {
       discriminant.landmarks.push_back(std::size_t(index));
@@ -228,7 +234,7 @@ ExpressionDiscriminant parse_discriminant_xml(std::string_view text, const std::
   };
   for (pugi::xml_node node : root.children("label")) {
     discriminant.labels.emplace_back(xml.text(node, "name"));
-    discriminant.label_pairs.push_back(std::size_t(xml.integer(node, "pairs")));
+    discriminant.label_pairs.push_back(count(node, "pairs"));
     discriminant.offsets.push_back(xml.number(node, "offset"));
     // Version 1 holds the coefficients as the label's text; version 2 in <coefficients>, beside <mean>.
     const pugi::xml_node coefficients = node.child("coefficients");
