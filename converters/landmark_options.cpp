@@ -74,24 +74,21 @@ void LandmarkOptions::add_to(CLI::App& command) {
   add_model_option(command, tracker.model);
 }
 
-LandmarkInput LandmarkOptions::input(const RegionSet& regions) const {
-  LandmarkInput input;
-  input.read.warnings = print_warning;
-  input.read.min_confidence = min_confidence;
-  input.read.frontalise = !flat;
-  input.layout = layout;
-  input.regions = regions;
-  if (!image_size.empty()) input.read.image_size = parse_image_size(image_size);
-  input.read.detector = face_tracker_detector(tracker);
-  return input;
+LandmarkRequest LandmarkOptions::request() const {
+  LandmarkRequest request;
+  request.layout = layout;
+  request.read.min_confidence = min_confidence;
+  request.read.frontalise = !flat;
+  if (!image_size.empty()) request.read.image_size = parse_image_size(image_size);
+  request.fit.pupils = pupils;
+  request.fit.fit = regularisation.apply(request.fit.fit);
+  request.tracker = tracker;
+  return request;
 }
 
-LandmarkFitOptions LandmarkOptions::fit() const {
-  LandmarkFitOptions options;
-  options.pupils = pupils;
-  options.fit = regularisation.apply(options.fit);
-  return options;
-}
+LandmarkInput LandmarkOptions::input(const RegionSet& regions) const { return request().input(regions, print_warning); }
+
+LandmarkFitOptions LandmarkOptions::fit() const { return request().fit; }
 
 void TrackOptions::add_to(CLI::App& command) {
   auto* index = command.add_option("--neutral-frame", neutral_frame,

@@ -10,6 +10,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_input.hpp"
 #include "fapkit/landmarks/track_source.hpp"
+#include "fapkit/operations/landmark_request.hpp"
 #include "fapkit/tracking/face_detector.hpp"
 #include "fapkit/tracking/face_tracker.hpp"
 #include "fit_options.hpp"
@@ -40,6 +41,7 @@ struct LandmarkOptions {
   FaceTrackerOptions tracker;
 
   void add_to(CLI::App& command);
+  LandmarkRequest request() const;
   // Warnings go to stderr.
   LandmarkInput input(const RegionSet& regions) const;
   LandmarkFitOptions fit() const;

@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
   } catch (const cli::UsageError& error) {
     fmt::print(stderr, "{}{}\n", cli::error_prefix, error.what());
     return 2;
+  } catch (const InvalidRequest& error) {
+    fmt::print(stderr, "{}{}\n", cli::error_prefix, cli::error_text(error));
+    return 2;
   } catch (const std::exception& error) {
     fmt::print(stderr, "{}{}\n", cli::error_prefix, cli::error_text(error));
     return 1;

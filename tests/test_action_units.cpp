@@ -30,6 +30,7 @@
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_writer.hpp"
 #include "support.hpp"
+#include "corpus_heads.hpp"
 #include "landmark_faces.hpp"
 #include "table_faps.hpp"
 

@@ -10,6 +10,7 @@
 #include "fapkit/faces/face.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "corpus_heads.hpp"
 #include "labelled_population.hpp"
 #include "landmark_files.hpp"
 #include "support.hpp"

@@ -584,99 +584,70 @@ class Classification:
     ranking: Tuple[ExpressionMatch, ...]
     unknown: bool = False  # the nearest table leaves more of the motion unexplained than its limit
     tied: int = 1  # tables sharing the nearest distance
-    part: str = "table"  # "table", "frame", "plateau", "segment" or "no_segment"
+    part: str = "table"  # "table", "frame", "pair", "plateau", "segment" or "no_segment"
     frames: Optional[Tuple[int, int]] = None  # the stream frames (from 0) of a plateau or segment
     plateau: Optional[Tuple[int, int]] = None  # the frames whose per-FAP median was classified
+    verdict: str = ""  # the library's verdict (see expression)
 
     @property
     def expression(self) -> str:
         """The verdict: the nearest table's expression, "neutral", "unknown", or tied names joined
         by "|" (docs/recognition.md)."""
-        if self.neutral:
-            return "neutral"
-        if self.unknown or not self.ranking:
-            return "unknown"
-        return "|".join(match.expression for match in self.ranking[:max(1, self.tied)])
+        return self.verdict
 
 
 def _classification_of(data: dict, **where) -> Classification:
-    ranking = tuple(ExpressionMatch(**match) for match in data["ranking"])
+    ranking = tuple(ExpressionMatch(**{key: match[key] for key in ("expression", "distance", "intensity", "points")})
+                    for match in data["ranking"])
     return Classification(neutral=data["neutral"], motion=data["motion"], margin=data["margin"], ranking=ranking,
-                          unknown=data["unknown"], tied=data["tied"], **where)
+                          unknown=data["unknown"], tied=data["tied"], verdict=data["verdict"], **where)
 
 
-def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
-             threshold: Optional[float] = None, weights: str = "per_region", model: Optional[PathLike] = None,
-             by: str = "expressions", unknown_above: Optional[float] = None):
-    """Which expression of the library ``what`` shows, as ``fapkit classify`` finds it:
-
-    - an :class:`Fdt` (its ``points`` say where it was fitted) or a (16, 12) array;
-    - FAP values of one frame (68,), with ``mask`` (default: every FAP 3..68 set);
-    - the path of a .fap stream: its plateau around the apex;
-    - a (neutral, expressive) pair of landmark file paths: the subject's own neutral deformed by
-      each table (``fapkit classify --pair``).
-
-    ``model``: a folder :func:`train_expressions` wrote, instead of ``library``: a pair is named
-    by its discriminant, tables and streams by its tables.
-    Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`.
-    weights: "per_region" (every region counts once) or "per_point".
-
-    ``by="aus"``: the emotion prototypes over the action units ``what`` shows, as ``fapkit
-    classify --by aus`` (no library or model; ``unknown_above`` as its --unknown-above).
-    ``threshold`` and ``unknown_above`` default to the library's ClassifyOptions."""
-    if threshold is None:
-        threshold = _AU_DEFAULTS["threshold"]
-    if by == "aus":
-        return _classify_by_aus(what, mask, library, model, face, threshold,
-                                _AU_DEFAULTS["unknown_above"] if unknown_above is None else unknown_above)
-    if by != "expressions":
-        raise InvalidArgument(f"by must be 'expressions' or 'aus', not {by!r}")
-    if unknown_above is not None:
-        raise InvalidArgument("unknown_above is taken with by='aus'")
-    if model is not None and library is not None:
-        raise InvalidArgument("give library or model, not both")
-    if model is not None:
-        library = model
-    folder = None if library is None else _path(library)
-    if isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, _os.PathLike)) for p in what):
-        return _classification_of(_fapkit._classify_pair(_path(what[0]), _path(what[1]), folder, model is not None,
-                                                         threshold), part="pair")
-    rig = _rig_for(face)._rig
-    if isinstance(what, (str, _os.PathLike)):
-        (part,) = rig.classify_stream(_path(what), False, folder, threshold, weights, 0)
-        return _classification_of(part["classification"], part="plateau", frames=(part["first"], part["last"]),
-                                  plateau=part["plateau"])
-    if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
-        points = what.points if isinstance(what, Fdt) else None
-        return _classification_of(rig.classify_table(_parameters(what), points, folder, threshold, weights,
-                                                     _reference(what)))
-    values = _np.asarray(what, dtype=_np.float64)
-    data = rig.classify_frame(values, None if mask is None else _np.asarray(mask, dtype=bool), folder, threshold, weights)
-    return _classification_of(data, part="frame")
+def _classified_row(row: dict) -> Classification:
+    frames = None if row["part"] in ("pair", "table") else (row["first"], row["last"])
+    return _classification_of(row["classification"], part=row["part"], frames=frames, plateau=row["plateau"])
 
 
 def _is_pair(what) -> bool:
     return isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, _os.PathLike)) for p in what)
 
 
-def _classify_by_aus(what, mask, library, model, face, threshold: float, unknown_above: float) -> Classification:
-    if library is not None or model is not None:
-        raise InvalidArgument("by='aus' reads action units against fixed prototypes: it takes no library or model")
+def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
+             threshold: Optional[float] = None, weights: Optional[str] = None, model: Optional[PathLike] = None,
+             by: Optional[str] = None, unknown_above: Optional[float] = None, layout: Optional[str] = None,
+             shape_model: Optional[PathLike] = None):
+    """Which expression ``what`` shows, as ``fapkit classify`` finds it (one library operation
+    answers both):
+
+    - the path of a .fap stream (its plateau around the apex) or of an .fdt table;
+    - a (neutral, expressive) pair of landmark file paths (images and videos through the face
+      tracker; ``layout``, ``shape_model`` as the command's --layout, --shape-model): the
+      subject's own neutral deformed by each table (``fapkit classify --pair``);
+    - an :class:`Fdt` (its ``points`` say where it was fitted) or a (16, 12) array;
+    - FAP values of one frame (68,), with ``mask`` (default: every FAP 3..68 set).
+
+    ``model``: a folder :func:`train_expressions` wrote, instead of ``library``: its discriminant
+    ranks pairs, tables and streams, its tables give the intensities.
+    ``by="aus"``: the emotion prototypes over the action units ``what`` shows (no library or
+    model). ``threshold``, ``unknown_above`` (default: each table's own limit) and ``weights``
+    ("per_region" or "per_point") default as the command's options.
+    Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`."""
+    options = dict(library=None if library is None else _path(library), model=None if model is None else _path(model),
+                   by=by, threshold=threshold, unknown_above=unknown_above, weights=weights, layout=layout,
+                   shape_model=None if shape_model is None else _path(shape_model))
     rig = _rig_for(face)._rig
     if _is_pair(what):
-        return _classification_of(rig.classify_aus_pair(_path(what[0]), _path(what[1]), threshold, unknown_above,
-                                                        _AU_DEFAULTS["dead_band"]), part="pair")
+        (row,) = rig.classify_inputs([], [(_path(what[0]), _path(what[1]))], options)
+        return _classified_row(row)
     if isinstance(what, (str, _os.PathLike)):
-        data = rig.classify_aus_stream(_path(what), threshold, unknown_above)
-        frames = (data.pop("first"), data.pop("last"))
-        return _classification_of(data, part="plateau", frames=frames)
+        (row,) = rig.classify_inputs([_path(what)], [], options)
+        return _classified_row(row)
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
-        return _classification_of(rig.classify_aus_table(_parameters(what), points, _reference(what), threshold,
-                                                         unknown_above))
+        return _classification_of(rig.classify_table(_parameters(what), points, _reference(what), options))
     values = _np.asarray(what, dtype=_np.float64)
-    return _classification_of(rig.classify_aus_frame(values, None if mask is None else _np.asarray(mask, dtype=bool),
-                                                     threshold, unknown_above), part="frame")
+    mask = None if mask is None else _np.asarray(mask, dtype=bool)
+    return _classification_of(rig.classify_frame(values, mask, options), part="frame")
 
 
 def train_expressions(pairs: PathLike, output: Optional[PathLike] = None) -> dict:
@@ -699,14 +670,16 @@ def evaluate_expressions(pairs: PathLike, leave_one_subject_out: bool = True, ne
 
 
 def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
-                      threshold: float = 0.02, min_frames: int = 5, weights: str = "per_region") -> list:
+                      threshold: Optional[float] = None, min_frames: Optional[int] = None, weights: Optional[str] = None,
+                      model: Optional[PathLike] = None, by: Optional[str] = None,
+                      unknown_above: Optional[float] = None) -> list:
     """Each segment of a stream (a run of at least ``min_frames`` frames moving ``threshold`` or
     more), classified by its plateau, as ``fapkit classify --all``. A stream without a segment
-    gives one neutral classification of its apex (part "no_segment")."""
-    folder = None if library is None else _path(library)
-    parts = _rig_for(face)._rig.classify_stream(_path(path), True, folder, threshold, weights, min_frames)
-    return [_classification_of(part["classification"], part=part["part"], frames=(part["first"], part["last"]),
-                               plateau=part["plateau"]) for part in parts]
+    gives one neutral classification of its apex (part "no_segment"). Options as :func:`classify`."""
+    options = dict(library=None if library is None else _path(library), model=None if model is None else _path(model),
+                   by=by, threshold=threshold, unknown_above=unknown_above, weights=weights, min_frames=min_frames,
+                   all=True)
+    return [_classified_row(row) for row in _rig_for(face)._rig.classify_inputs([_path(path)], [], options)]
 
 
 # --- action units ---
@@ -751,21 +724,26 @@ class AuEstimate:
 
 
 def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", all_frames: bool = False,
-                 dead_band: Optional[float] = None) -> AuEstimate:
-    """Action-unit intensities that ``what`` shows, as ``fapkit aus`` estimates them (the
-    non-negative combination of the units' appearance measures nearest its own):
+                 dead_band: Optional[float] = None, layout: Optional[str] = None,
+                 shape_model: Optional[PathLike] = None) -> AuEstimate:
+    """Action-unit intensities that ``what`` shows, as ``fapkit aus`` estimates them (one library
+    operation answers both; the non-negative combination of the units' appearance measures
+    nearest the input's own):
 
-    - FAP values (68,) or (frames, 68), with ``mask`` of the same shape (default: FAPs 3..68 set);
-    - an :class:`Fdt` or a (16, 12) array;
-    - the path of a .fap stream: its plateau, or every frame with ``all_frames``;
+    - the path of a .fap stream or a landmark track (a video among them): its plateau, or every
+      frame with ``all_frames``; of an .fdt table;
     - a (neutral, expressive) pair of landmark file paths (``fapkit aus --pair``), read with
-      ``dead_band`` (default: the library's AuOptions)."""
+      ``dead_band`` (default: the library's AuOptions), ``layout`` and ``shape_model`` as the
+      command's --layout and --shape-model;
+    - FAP values (68,) or (frames, 68), with ``mask`` of the same shape (default: FAPs 3..68 set);
+    - an :class:`Fdt` or a (16, 12) array."""
     rig = _rig_for(face)._rig
+    options = dict(all=all_frames, dead_band=dead_band, layout=layout,
+                   shape_model=None if shape_model is None else _path(shape_model))
     if _is_pair(what):
-        band = _AU_DEFAULTS["dead_band"] if dead_band is None else dead_band
-        return AuEstimate(**rig.estimate_aus_pair(_path(what[0]), _path(what[1]), band))
+        return AuEstimate(**rig.estimate_aus_inputs([], [(_path(what[0]), _path(what[1]))], options))
     if isinstance(what, (str, _os.PathLike)):
-        return AuEstimate(**rig.estimate_aus_stream(_path(what), all_frames))
+        return AuEstimate(**rig.estimate_aus_inputs([_path(what)], [], options))
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
         points = what.points if isinstance(what, Fdt) else None
         return AuEstimate(**rig.estimate_aus_table(_parameters(what), points, _reference(what)))

@@ -1,6 +1,7 @@
 // Action units from Python: intensities to FAP values (au2fap's blend), intensities estimated
 // from FAP values, tables, streams and landmark pairs (aus), and the emotion they show
 // (classify --by aus), on a prepared face, with the library's option structs' defaults.
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 
 #include "expression_data.hpp"
@@ -38,22 +39,11 @@ py::dict estimates_to_python(const std::vector<SidedAuEstimate>& estimates, bool
                   py::arg("clipped") = clipped);
 }
 
-// The pair as aus --pair reads it: the files' sets (the apex of a sequence), the layout they give.
-LandmarkPair read_pair(const std::string& neutral, const std::string& expressive) {
-  return fit_landmark_pair(neutral, expressive, LandmarkPairOptions());
-}
-
-AuOptions au_options(double dead_band) {
-  AuOptions options;
-  options.landmark_dead_band = dead_band;
-  return options;
-}
-
 }  // namespace
 
 py::list action_unit_codes() {
   py::list codes;
-  for (const ActionUnitInfo& unit : library_action_units()) codes.append(action_unit_code(int(unit.number)));
+  for (const std::string& code : library_action_unit_codes()) codes.append(code);
   return codes;
 }
 
@@ -118,90 +108,32 @@ py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table) {
   return estimates_to_python(estimates, true);
 }
 
-py::dict estimate_aus_stream(const FaceRig& rig, const std::string& path, bool all) {
+AusRequest aus_request(const py::dict& options) {
+  AusRequest request;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "all") request.all = py::cast<bool>(value);
+    else if (name == "dead_band") request.au.landmark_dead_band = py::cast<double>(value);
+    else if (name == "layout") request.landmarks.layout = py::cast<std::string>(value);
+    else if (name == "shape_model") request.landmarks.tracker.model = py::cast<std::string>(value);
+    else if (name == "neutral_frame") request.neutral_frame = py::cast<std::size_t>(value);
+    else if (name == "neutral_file") request.neutral_file = py::cast<std::string>(value);
+    else if (name == "fps") request.fps = py::cast<double>(value);
+    else throw InvalidArgument({}, fmt::format("estimate_aus takes no option {}", name));
+  }
+  return request;
+}
+
+py::dict estimate_aus_inputs(const FaceRig& rig, const AusRequest& request) {
   Warnings warnings;
   std::vector<SidedAuEstimate> estimates;
   {
     py::gil_scoped_release released;
-    const ActionUnitEstimator estimator(builtin_action_unit_library(), rig);
-    FapReader reader(path, {warnings.sink(), std::nullopt});
-    if (all) {
-      FapFrame frame;
-      while (reader.next(frame)) estimates.push_back(estimator.estimate_sides(frame_motion(rig, frame)));
-    } else {
-      const FapToFdtConverter converter(rig);
-      const FapFrame plateau = choose_frame(reader, converter, FrameChoice::plateau, 0, expression_plateau).frame;
-      estimates.push_back(estimator.estimate_sides(frame_motion(rig, plateau)));
-    }
+    estimate_aus_inputs(request, rig, [&](const AuRow& row) { estimates.push_back(row.estimate); }, warnings.sink());
   }
   warnings.emit();
-  return estimates_to_python(estimates, !all);
-}
-
-py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive, double dead_band) {
-  std::vector<SidedAuEstimate> estimates;
-  {
-    py::gil_scoped_release released;
-    const LandmarkPair pair = read_pair(neutral, expressive);
-    const ActionUnitEstimator estimator(builtin_action_unit_library(), rig, au_options(dead_band));
-    estimates.push_back(estimator.estimate_pair(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout));
-  }
-  return estimates_to_python(estimates, true);
-}
-
-ClassifyOptions aus_classify_options(double threshold, std::optional<double> unknown_above) {
-  if (!(threshold > 0)) throw InvalidArgument({}, "threshold must be above 0");
-  if (unknown_above && !(*unknown_above > 0)) throw InvalidArgument({}, "unknown_above must be above 0");
-  ClassifyOptions options;
-  options.neutral_threshold = threshold;
-  options.unknown_above = unknown_above;
-  return options;
-}
-
-py::dict classify_aus_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyOptions& options) {
-  Classification result;
-  {
-    py::gil_scoped_release released;
-    result = ActionUnitEmotionClassifier(builtin_action_unit_library(), rig, options).classify(frame);
-  }
-  return classification_to_python(result);
-}
-
-py::dict classify_aus_table(const FaceRig& rig, const Fdt& table, const ClassifyOptions& options) {
-  Classification result;
-  {
-    py::gil_scoped_release released;
-    result = ActionUnitEmotionClassifier(builtin_action_unit_library(), rig, options).classify(table);
-  }
-  return classification_to_python(result);
-}
-
-py::dict classify_aus_stream(const FaceRig& rig, const std::string& path, const ClassifyOptions& options) {
-  Warnings warnings;
-  StreamMatch match;
-  {
-    py::gil_scoped_release released;
-    const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), rig, options);
-    FapReader reader(path, {warnings.sink(), std::nullopt});
-    match = classify_plateau(reader, rig, [&](const FapFrame& frame) { return classifier.classify(frame); });
-  }
-  warnings.emit();
-  py::dict result = classification_to_python(match.result);
-  result["first"] = match.first;
-  result["last"] = match.last;
-  return result;
-}
-
-py::dict classify_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive,
-                           const ClassifyOptions& options, double dead_band) {
-  Classification result;
-  {
-    py::gil_scoped_release released;
-    const LandmarkPair pair = read_pair(neutral, expressive);
-    const ActionUnitEmotionClassifier classifier(builtin_action_unit_library(), rig, options, au_options(dead_band));
-    result = classifier.classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
-  }
-  return classification_to_python(result);
+  return estimates_to_python(estimates, !request.all && estimates.size() == 1);
 }
 
 }  // namespace fapkit::python

@@ -313,31 +313,28 @@ void bind_conversion(py::module_& module) {
       .def(
           "classify_table",
           [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const std::optional<std::string>& library, double threshold, const std::string& weights,
-             const ReferenceList& reference) {
-            const ExpressionRequest request(library, threshold, weights);
+             const ReferenceList& reference, const py::dict& options) {
             return classify_table(rig.face_rig(),
-                                  fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference), request);
+                                  fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference),
+                                  classify_request(options));
           },
-          py::arg("parameters"), py::arg("points"), py::arg("library"), py::arg("threshold"), py::arg("weights"),
-          py::arg("reference") = py::none())
+          py::arg("parameters"), py::arg("points"), py::arg("reference"), py::arg("options"))
       .def(
           "classify_frame",
-          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask,
-             const std::optional<std::string>& library, double threshold, const std::string& weights) {
-            const ExpressionRequest request(library, threshold, weights);
-            return classify_frame(rig.face_rig(), Rig::frame_of(values, mask), request);
+          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, const py::dict& options) {
+            return classify_frame(rig.face_rig(), Rig::frame_of(values, mask), classify_request(options));
           },
-          py::arg("values"), py::arg("mask"), py::arg("library"), py::arg("threshold"), py::arg("weights"))
+          py::arg("values"), py::arg("mask"), py::arg("options"))
       .def(
-          "classify_stream",
-          [](const Rig& rig, const std::string& path, bool segments, const std::optional<std::string>& library,
-             double threshold, const std::string& weights, std::size_t min_frames) {
-            const ExpressionRequest request(library, threshold, weights);
-            return classify_stream(rig.face_rig(), path, segments, request, min_frames);
+          "classify_inputs",
+          [](const Rig& rig, const std::vector<std::string>& inputs, const std::vector<std::array<std::string, 2>>& pairs,
+             const py::dict& options) {
+            ClassifyRequest request = classify_request(options);
+            request.inputs = inputs;
+            request.pairs = pairs;
+            return classify_inputs(rig.face_rig(), request);
           },
-          py::arg("path"), py::arg("segments"), py::arg("library"), py::arg("threshold"), py::arg("weights"),
-          py::arg("min_frames"))
+          py::arg("inputs"), py::arg("pairs"), py::arg("options"))
       .def(
           "au_to_fap", [](const Rig& rig, const ValueArray& intensities) { return au_to_fap(rig.face_rig(), intensities); },
           py::arg("intensities"))
@@ -356,50 +353,15 @@ void bind_conversion(py::module_& module) {
           },
           py::arg("parameters"), py::arg("points"), py::arg("reference") = py::none())
       .def(
-          "estimate_aus_stream",
-          [](const Rig& rig, const std::string& path, bool all) { return estimate_aus_stream(rig.face_rig(), path, all); },
-          py::arg("path"), py::arg("all"))
-      .def(
-          "estimate_aus_pair",
-          [](const Rig& rig, const std::string& neutral, const std::string& expressive, double dead_band) {
-            return estimate_aus_pair(rig.face_rig(), neutral, expressive, dead_band);
+          "estimate_aus_inputs",
+          [](const Rig& rig, const std::vector<std::string>& inputs, const std::vector<std::array<std::string, 2>>& pairs,
+             const py::dict& options) {
+            AusRequest request = aus_request(options);
+            request.inputs = inputs;
+            request.pairs = pairs;
+            return estimate_aus_inputs(rig.face_rig(), request);
           },
-          py::arg("neutral"), py::arg("expressive"), py::arg("dead_band"))
-      .def(
-          "classify_aus_frame",
-          [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, double threshold,
-             std::optional<double> unknown_above) {
-            if (values.ndim() != 1 || values.shape(0) != fap_count)
-              throw InvalidArgument({}, "values must be an array of 68 FAP values");
-            if (mask && (mask->ndim() != 1 || mask->shape(0) != fap_count))
-              throw InvalidArgument({}, "mask must have the shape of values");
-            const FapFrame frame = frame_of_row(values.data(), mask ? mask->data() : nullptr, 0);
-            return classify_aus_frame(rig.face_rig(), frame, aus_classify_options(threshold, unknown_above));
-          },
-          py::arg("values"), py::arg("mask"), py::arg("threshold"), py::arg("unknown_above"))
-      .def(
-          "classify_aus_table",
-          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const ReferenceList& reference, double threshold, std::optional<double> unknown_above) {
-            return classify_aus_table(rig.face_rig(),
-                                      fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference),
-                                      aus_classify_options(threshold, unknown_above));
-          },
-          py::arg("parameters"), py::arg("points"), py::arg("reference"), py::arg("threshold"), py::arg("unknown_above"))
-      .def(
-          "classify_aus_stream",
-          [](const Rig& rig, const std::string& path, double threshold, std::optional<double> unknown_above) {
-            return classify_aus_stream(rig.face_rig(), path, aus_classify_options(threshold, unknown_above));
-          },
-          py::arg("path"), py::arg("threshold"), py::arg("unknown_above"))
-      .def(
-          "classify_aus_pair",
-          [](const Rig& rig, const std::string& neutral, const std::string& expressive, double threshold,
-             std::optional<double> unknown_above, double dead_band) {
-            return classify_aus_pair(rig.face_rig(), neutral, expressive, aus_classify_options(threshold, unknown_above),
-                                     dead_band);
-          },
-          py::arg("neutral"), py::arg("expressive"), py::arg("threshold"), py::arg("unknown_above"), py::arg("dead_band"))
+          py::arg("inputs"), py::arg("pairs"), py::arg("options"))
       .def(
           "expand_fap2",
           [](const Rig& rig, const std::string& path, const std::optional<std::string>& library,

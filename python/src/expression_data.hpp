@@ -9,26 +9,24 @@
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/recognition.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/operations/classify_inputs.hpp"
+#include "fapkit/operations/estimate_aus.hpp"
 
 namespace fapkit::python {
 
-// The library (a folder of .fdt files, or the built-in one) and how to classify against it.
-// weights: "per_region" or "per_point"; anything else, or a threshold <= 0, is InvalidArgument.
-struct ExpressionRequest {
-  ExpressionRequest(const std::optional<std::string>& folder, double neutral_threshold, const std::string& weights);
-  ExpressionLibrary library;
-  ClassifyOptions options;
-};
-
-// A classification as a dict: neutral, motion, margin, ranking (expression, distance,
-// intensity, points; nearest first).
+// A classification as a dict: neutral, unknown, tied, verdict, motion, margin, ranking
+// (expression, distance, intensity, points, limit; nearest first).
 py::dict classification_to_python(const Classification& result);
-py::dict classify_table(const FaceRig& rig, const Fdt& table, const ExpressionRequest& request);
-py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ExpressionRequest& request);
-// The stream's plateau, or with `segments` each segment: dicts of part ("plateau", "segment",
-// "no_segment"), first, last, plateau (first, last) or None, apex_number, classification.
-py::list classify_stream(const FaceRig& rig, const std::string& path, bool segments, const ExpressionRequest& request,
-                         std::size_t min_frames);
+// `fapkit classify`'s request from keyword options (library, model, by, all, threshold,
+// unknown_above, weights, min_frames, unmasked, layout, pupils, shape_model); a key left out, or
+// None, keeps ClassifyRequest's default. An unknown key is InvalidArgument.
+ClassifyRequest classify_request(const py::dict& options);
+// classify_inputs' rows: dicts of input, what, part, first, last, plateau (first, last) or None,
+// classification.
+py::list classify_inputs(const FaceRig& rig, const ClassifyRequest& request);
+// One table or frame in memory, by the request's classifier.
+py::dict classify_table(const FaceRig& rig, const Fdt& table, const ClassifyRequest& request);
+py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyRequest& request);
 // FAP 2 records of a stream file replaced by the library's low-level FAPs (fapkit expand).
 py::dict expand_fap2(const FaceRig& rig, const std::string& path, const std::optional<std::string>& folder,
                      const std::string& combine);
@@ -39,23 +37,18 @@ py::dict animate_script(const FaceRig& rig, const std::string& path, const std::
 // Action units (action_units.cpp): the library's unit codes; intensities (20,) or (frames, 20)
 // to FAP values (68,) or (frames, 68) as au2fap blends them; intensities estimated as aus does,
 // as a dict of intensity, left, right, residual and clipped, from FAP values, a table, a
-// stream's plateau (every frame with `all`) or a landmark pair; and the emotion they show, as
-// classify --by aus does (a classification dict as above).
+// stream's plateau (every frame with `all`) or a landmark pair.
 py::list action_unit_codes();
 // The defaults of the options aus and classify --by aus take (AuOptions, ClassifyOptions).
 py::dict action_unit_defaults();
-py::dict estimate_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive, double dead_band);
-// threshold and unknown_above as ClassifyOptions's neutral_threshold and unknown_above.
-ClassifyOptions aus_classify_options(double threshold, std::optional<double> unknown_above);
-py::dict classify_aus_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyOptions& options);
-py::dict classify_aus_table(const FaceRig& rig, const Fdt& table, const ClassifyOptions& options);
-py::dict classify_aus_stream(const FaceRig& rig, const std::string& path, const ClassifyOptions& options);
-py::dict classify_aus_pair(const FaceRig& rig, const std::string& neutral, const std::string& expressive,
-                           const ClassifyOptions& options, double dead_band);
 py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& intensities);
 py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                              const std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>>& mask);
 py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table);
-py::dict estimate_aus_stream(const FaceRig& rig, const std::string& path, bool all);
+// `fapkit aus`'s request from keyword options (all, dead_band, layout, shape_model,
+// neutral_frame, neutral_file, fps); None keeps AusRequest's default, an unknown key is
+// InvalidArgument. The estimates of its inputs: one (intensity (20,)) unless `all`.
+AusRequest aus_request(const py::dict& options);
+py::dict estimate_aus_inputs(const FaceRig& rig, const AusRequest& request);
 
 }  // namespace fapkit::python

@@ -2,6 +2,8 @@
 // FAP 2 expansion and animation scripts, on a prepared face.
 #include "expression_data.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "fapkit/expressions/animation_script.hpp"
@@ -15,80 +17,76 @@
 namespace fapkit::python {
 namespace {
 
-std::string_view part_name(StreamMatch::Part part) {
-  switch (part) {
-    case StreamMatch::Part::plateau: return "plateau";
-    case StreamMatch::Part::segment: return "segment";
-    case StreamMatch::Part::no_segment: return "no_segment";
-  }
-  return "";
-}
-
 }  // namespace
 
 py::dict classification_to_python(const Classification& result) {
   py::list ranking;
   for (const ExpressionMatch& match : result.ranking)
     ranking.append(py::dict(py::arg("expression") = match.expression, py::arg("distance") = match.distance,
-                            py::arg("intensity") = match.intensity, py::arg("points") = match.points));
+                            py::arg("intensity") = match.intensity, py::arg("points") = match.points,
+                            py::arg("limit") = match.limit));
   return py::dict(py::arg("neutral") = result.neutral, py::arg("unknown") = result.unknown,
-                  py::arg("tied") = result.tied(), py::arg("motion") = result.motion, py::arg("margin") = result.margin(),
-                  py::arg("ranking") = ranking);
+                  py::arg("tied") = result.tied(), py::arg("verdict") = result.verdict(), py::arg("motion") = result.motion,
+                  py::arg("margin") = result.margin(), py::arg("ranking") = ranking);
 }
 
-ExpressionRequest::ExpressionRequest(const std::optional<std::string>& folder, double neutral_threshold,
-                                     const std::string& weights)
-    : library(folder ? load_expression_library(*folder) : builtin_expression_library()),
-      options{.weights = parse_enum_or_throw<PointWeights>(weights, "weights"), .neutral_threshold = neutral_threshold} {
-  if (!(neutral_threshold > 0)) throw InvalidArgument({}, "neutral_threshold must be above 0");
-}
-
-py::dict classify_table(const FaceRig& rig, const Fdt& table, const ExpressionRequest& request) {
-  Classification result;
-  {
-    py::gil_scoped_release released;
-    result = ExpressionClassifier(request.library, rig, request.options).classify(table);
+ClassifyRequest classify_request(const py::dict& options) {
+  ClassifyRequest request;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "library") request.library = py::cast<std::string>(value);
+    else if (name == "model") request.model = py::cast<std::string>(value);
+    else if (name == "by") request.by = parse_enum_or_throw<ClassifyBy>(py::cast<std::string>(value), "by");
+    else if (name == "all") request.all = py::cast<bool>(value);
+    else if (name == "threshold") request.threshold = py::cast<double>(value);
+    else if (name == "unknown_above") request.unknown_above = py::cast<double>(value);
+    else if (name == "weights") request.weights = parse_enum_or_throw<PointWeights>(py::cast<std::string>(value), "weights");
+    else if (name == "min_frames") request.min_frames = py::cast<std::size_t>(value);
+    else if (name == "unmasked") request.unmasked = parse_enum_or_throw<UnmaskedPolicy>(py::cast<std::string>(value), "unmasked");
+    else if (name == "layout") request.landmarks.layout = py::cast<std::string>(value);
+    else if (name == "pupils") request.landmarks.fit.pupils = parse_enum_or_throw<PupilSource>(py::cast<std::string>(value), "pupils");
+    else if (name == "shape_model") request.landmarks.tracker.model = py::cast<std::string>(value);
+    else throw InvalidArgument({}, fmt::format("classify takes no option {}", name));
   }
-  return classification_to_python(result);
+  return request;
 }
 
-py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ExpressionRequest& request) {
-  Classification result;
-  {
-    py::gil_scoped_release released;
-    result = ExpressionClassifier(request.library, rig, request.options).classify(frame);
-  }
-  return classification_to_python(result);
-}
-
-py::list classify_stream(const FaceRig& rig, const std::string& path, bool segments, const ExpressionRequest& request,
-                         std::size_t min_frames) {
-  if (segments && min_frames == 0) throw InvalidArgument({}, "min_frames must be at least 1");
+py::list classify_inputs(const FaceRig& rig, const ClassifyRequest& request) {
   Warnings warnings;
-  std::vector<StreamMatch> matches;
+  std::vector<ClassifiedInput> rows;
   {
     py::gil_scoped_release released;
-    const ExpressionClassifier classifier(request.library, rig, request.options);
-    FapReader reader(path, {warnings.sink(), std::nullopt});
-    if (segments)
-      matches = classify_segments(reader, classifier,
-                                  {.threshold = request.options.neutral_threshold, .min_frames = min_frames,
-                                   .plateau = expression_plateau});
-    else
-      matches.push_back(classify_plateau(reader, classifier));
+    rows = classify_inputs(request, rig, warnings.sink());
   }
   warnings.emit();
   py::list parts;
-  for (const StreamMatch& match : matches) {
-    const bool has_plateau = match.part != StreamMatch::Part::no_segment;
-    parts.append(py::dict(py::arg("part") = std::string(part_name(match.part)), py::arg("first") = match.first,
-                          py::arg("last") = match.last,
-                          py::arg("plateau") = has_plateau ? py::object(py::make_tuple(match.plateau.first, match.plateau.last))
+  for (const ClassifiedInput& row : rows)
+    parts.append(py::dict(py::arg("input") = row.input, py::arg("what") = row.what,
+                          py::arg("part") = std::string(part_name(row.part)), py::arg("first") = row.first,
+                          py::arg("last") = row.last,
+                          py::arg("plateau") = row.plateau ? py::object(py::make_tuple((*row.plateau)[0], (*row.plateau)[1]))
                                                            : py::object(py::none()),
-                          py::arg("apex_number") = match.apex_number,
-                          py::arg("classification") = classification_to_python(match.result)));
-  }
+                          py::arg("classification") = classification_to_python(row.result)));
   return parts;
+}
+
+py::dict classify_table(const FaceRig& rig, const Fdt& table, const ClassifyRequest& request) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = InputClassifier(request, rig).classify(table);
+  }
+  return classification_to_python(result);
+}
+
+py::dict classify_frame(const FaceRig& rig, const FapFrame& frame, const ClassifyRequest& request) {
+  Classification result;
+  {
+    py::gil_scoped_release released;
+    result = InputClassifier(request, rig).classify(frame);
+  }
+  return classification_to_python(result);
 }
 
 py::dict expand_fap2(const FaceRig& rig, const std::string& path, const std::optional<std::string>& folder,
@@ -175,24 +173,6 @@ void bind_expressions(py::module_& module) {
         return evaluation_to_python(evaluation);
       },
       py::arg("pairs"), py::arg("nearest_table"));
-  module.def(
-      "_classify_pair",
-      [](const std::string& neutral, const std::string& expressive, const std::optional<std::string>& folder,
-         bool model, double threshold) {
-        if (!(threshold > 0)) throw InvalidArgument({}, "neutral_threshold must be above 0");
-        Classification result;
-        {
-          py::gil_scoped_release released;
-          const LandmarkPairOptions options = LandmarkPairOptions();
-          const LandmarkPair pair = fit_landmark_pair(neutral, expressive, options);
-          ExpressionModel chosen = model ? load_expression_model(*folder)
-                                         : ExpressionModel{expression_library(folder.value_or("")), {}};
-          const ExpressionModelClassifier classifier(std::move(chosen), {.classify = {.neutral_threshold = threshold}});
-          result = classifier.classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
-        }
-        return classification_to_python(result);
-      },
-      py::arg("neutral"), py::arg("expressive"), py::arg("folder"), py::arg("model"), py::arg("threshold"));
   module.def("_action_units", &action_unit_codes);
   module.def("_action_unit_defaults", &action_unit_defaults);
   // The six basic expressions in FAP 2's numbering, neutral left out.

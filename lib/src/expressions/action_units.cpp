@@ -26,6 +26,12 @@ std::span<const ActionUnitInfo> library_action_units() { return units; }
 
 std::string action_unit_code(int number) { return fmt::format("AU{:02}", number); }
 
+std::vector<std::string> library_action_unit_codes() {
+  std::vector<std::string> codes;
+  for (const ActionUnitInfo& unit : units) codes.push_back(action_unit_code(unit.number));
+  return codes;
+}
+
 std::optional<std::size_t> library_action_unit_index(int number) {
   if (number == 45) number = 43;
   for (std::size_t i = 0; i < units.size(); ++i)

@@ -54,6 +54,13 @@ class InvalidArgument : public Error {
   using Error::Error;
 };
 
+// A request whose options or inputs do not go together (a library with a classifier that takes
+// none, a landmark file where pairs are asked for): the command line's usage error, exit 2.
+class InvalidRequest : public InvalidArgument {
+ public:
+  using InvalidArgument::InvalidArgument;
+};
+
 struct Warning {
   std::string code;  // stable identifier, e.g. "W-CRLF"
   SourceLocation where;

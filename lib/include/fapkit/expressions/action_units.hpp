@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "fapkit/expressions/library.hpp"
@@ -23,6 +24,8 @@ std::span<const ActionUnitInfo> library_action_units();
 
 // "AU01", "AU12", "AU43": two digits at least, as OpenFace and py-feat write them.
 std::string action_unit_code(int number);
+// The codes of library_action_units(), in that order: the order of every estimate's intensities.
+std::vector<std::string> library_action_unit_codes();
 
 // The library unit (an index into library_action_units()) that carries FACS unit `number`:
 // itself, or AU43 for AU45 (a blink is AU43's closure held for a few frames; one frame cannot

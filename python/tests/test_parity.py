@@ -1,0 +1,132 @@
+"""The command line and the Python module answer alike: one table of cases, each run through
+`fapkit classify --format csv` and through fapkit.classify / classify_segments, compared value
+for value (verdict, distance, intensity, the second and its distance), and one table of
+refusals, each an exit code and the exception Python raises for it."""
+import pytest
+
+import fapkit
+from conftest import SOURCE_DIR, run_fapkit
+from test_expressions import _labelled_pairs
+
+SMILE = SOURCE_DIR / "samples" / "smile.fdt"
+WAVE = SOURCE_DIR / "tests" / "data" / "wave.fap"
+NEUTRAL_68 = SOURCE_DIR / "tests" / "data" / "landmarks" / "default68.pts"
+SMILE_68 = SOURCE_DIR / "tests" / "data" / "landmarks" / "smile68.pts"
+FACE_PTS = SOURCE_DIR / "samples" / "face.pts"
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("model")
+    pairs = _labelled_pairs(folder)
+    trained = run_fapkit("expressions", "train", "--pairs", pairs, "-o", folder / "model")
+    assert trained.returncode == 0, trained.stderr
+    return folder / "model"
+
+
+# (case, the command's arguments after `classify --format csv`, the Python call's input and
+# options); "MODEL" stands for the trained model's folder.
+CASES = [
+    ("a table", [SMILE], SMILE, {}),
+    ("a stream's plateau", [WAVE], WAVE, {}),
+    ("a stream's segments", ["--all", WAVE], WAVE, {"all": True}),
+    ("a landmark pair", ["--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {}),
+    ("a table by action units", ["--by", "aus", SMILE], SMILE, {"by": "aus"}),
+    ("a stream by action units", ["--by", "aus", WAVE], WAVE, {"by": "aus"}),
+    ("a pair by action units", ["--by", "aus", "--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {"by": "aus"}),
+    ("a fixed unknown distance", ["--unknown-above", "0.05", SMILE], SMILE, {"unknown_above": 0.05}),
+    ("a neutral threshold", ["--threshold", "0.5", WAVE], WAVE, {"threshold": 0.5}),
+    ("per-point weights", ["--weights", "per_point", SMILE], SMILE, {"weights": "per_point"}),
+    # A model trained on feature-point pairs once failed on tables and streams ("no built-in layout fp").
+    ("a table by a model", ["--model", "MODEL", SMILE], SMILE, {"model": "MODEL"}),
+    ("a stream by a model", ["--model", "MODEL", WAVE], WAVE, {"model": "MODEL"}),
+]
+
+
+def _csv_fields(result: fapkit.Classification):
+    best = result.ranking[0]
+    second = best if result.neutral else result.ranking[1] if len(result.ranking) > 1 else None
+    return [result.expression, f"{0.0 if result.neutral else best.distance:.4f}",
+            f"{0.0 if result.neutral else best.intensity:.3f}", second.expression if second else "",
+            f"{second.distance:.4f}" if second else ""]
+
+
+def _python(what, options):
+    options = dict(options)
+    if options.pop("all", False):
+        return fapkit.classify_segments(what, **options)
+    return [fapkit.classify(what, **options)]
+
+
+@pytest.mark.parametrize("case, args, what, options", CASES, ids=[case[0] for case in CASES])
+def test_classify_answers_alike(case, args, what, options, model):
+    args = [model if a == "MODEL" else a for a in args]
+    options = {k: model if v == "MODEL" else v for k, v in options.items()}
+    cli = run_fapkit("classify", "--format", "csv", *args)
+    assert cli.returncode == 0, cli.stderr
+    rows = [line.split(",")[1:] for line in cli.stdout.splitlines()[1:]]
+    assert rows, cli.stdout
+    assert [_csv_fields(result) for result in _python(what, options)] == rows
+
+
+def test_a_table_file_is_classified_as_the_command_classifies_it():
+    # Before one operation answered both, Python read every path as a stream.
+    result = fapkit.classify(str(SMILE))
+    assert result.expression == "joy" and result.part == "table"
+
+
+# (case, the command's arguments after `classify`, its exit code, the Python call, the exception).
+REFUSALS = [
+    ("landmarks given as an input", [FACE_PTS], 2, lambda m: fapkit.classify(FACE_PTS), fapkit.InvalidArgument),
+    ("action units with a library", ["--by", "aus", "--library", "MODEL", SMILE], 2,
+     lambda m: fapkit.classify(SMILE, by="aus", library=m), fapkit.InvalidArgument),
+    ("action units with a model", ["--by", "aus", "--model", "MODEL", SMILE], 2,
+     lambda m: fapkit.classify(SMILE, by="aus", model=m), fapkit.InvalidArgument),
+    ("a library and a model", ["--library", "MODEL", "--model", "MODEL", SMILE], 2,
+     lambda m: fapkit.classify(SMILE, library=m, model=m), fapkit.InvalidArgument),
+    ("a file that is not there", [SOURCE_DIR / "no-such.fap"], 1,
+     lambda m: fapkit.classify(SOURCE_DIR / "no-such.fap"), fapkit.FapkitError),
+    ("a threshold of 0", ["--threshold", "0", SMILE], 2, lambda m: fapkit.classify(SMILE, threshold=0), fapkit.InvalidArgument),
+]
+
+
+@pytest.mark.parametrize("case, args, code, call, raised", REFUSALS, ids=[case[0] for case in REFUSALS])
+def test_classify_refuses_alike(case, args, code, call, raised, model):
+    cli = run_fapkit("classify", *[model if a == "MODEL" else a for a in args])
+    assert cli.returncode == code, cli.stderr
+    with pytest.raises(raised):
+        call(model)
+
+
+# (case, the command's arguments after `aus --format csv`, the Python call's input and options).
+AUS_CASES = [
+    ("a table", [SMILE], SMILE, {}),
+    ("a stream's plateau", [WAVE], WAVE, {}),
+    ("a stream's every frame", ["--all", WAVE], WAVE, {"all_frames": True}),
+    ("a landmark pair", ["--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {}),
+    ("a track", [SOURCE_DIR / "samples" / "smile-track.csv"], SOURCE_DIR / "samples" / "smile-track.csv", {}),
+]
+
+
+@pytest.mark.parametrize("case, args, what, options", AUS_CASES, ids=[case[0] for case in AUS_CASES])
+def test_aus_answer_alike(case, args, what, options):
+    cli = run_fapkit("aus", "--format", "csv", *args)
+    assert cli.returncode == 0, cli.stderr
+    header, *lines = cli.stdout.splitlines()
+    assert header.split(",")[2:2 + len(fapkit.ACTION_UNITS)] == list(fapkit.ACTION_UNITS)
+    estimate = fapkit.estimate_aus(what, **options)
+    rows = estimate.intensity.reshape(-1, len(fapkit.ACTION_UNITS))
+    assert len(rows) == len(lines)
+    for line, row in zip(lines, rows):
+        fields = line.split(",")
+        assert fields[2:2 + len(row)] == [f"{value + 0.0:.3f}" for value in row]
+
+
+def test_aus_refuse_alike():
+    cli = run_fapkit("aus", "--all", "--pair", NEUTRAL_68, SMILE_68)
+    assert cli.returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.estimate_aus((NEUTRAL_68, SMILE_68), all_frames=True)
+    assert run_fapkit("aus", SOURCE_DIR / "samples" / "face.png").returncode == 1
+    with pytest.raises(fapkit.FapkitError):
+        fapkit.estimate_aus(SOURCE_DIR / "samples" / "face.png")

@@ -1,0 +1,85 @@
+// `fapkit aus` as one operation (operations/estimate_aus.hpp): each input's kind told once, its
+// frames chosen once, the rows handed on as they are made and the report the command prints.
+// python/tests/test_parity.py runs the same cases through the command and the Python module.
+#include <string>
+#include <vector>
+
+#include "fapkit/core/error.hpp"
+#include "fapkit/expressions/action_units.hpp"
+#include "fapkit/faces/face.hpp"
+#include "fapkit/operations/estimate_aus.hpp"
+#include "support.hpp"
+
+using namespace fapkit;
+using namespace fapkit::test;
+
+namespace {
+
+const FaceRig& rig() {
+  static const FaceRig built_in(default_face());
+  return built_in;
+}
+
+std::string smile() { return (source_dir() / "samples" / "smile.fdt").string(); }
+std::string wave() { return (test_data() / "wave.fap").string(); }
+std::string landmarks(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
+
+std::vector<AuRow> rows_of(const AusRequest& request, std::vector<Warning>* warnings = nullptr) {
+  std::vector<AuRow> rows;
+  estimate_aus_inputs(request, rig(), [&](const AuRow& row) { rows.push_back(row); },
+                      [&](const Warning& warning) { if (warnings) warnings->push_back(warning); });
+  return rows;
+}
+
+double intensity_of(const AuRow& row, const std::string& code) {
+  const std::vector<std::string> codes = library_action_unit_codes();
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    if (codes[i] == code) return row.estimate.both.intensity[i];
+  FAIL("no unit " << code);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("the estimator's units are the library's codes in order") {
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), rig());
+  CHECK(estimator.units() == library_action_unit_codes());
+}
+
+TEST_CASE("estimate_aus_inputs shows the lip corner puller in the smile, a table and a pair alike") {
+  AusRequest request;
+  request.inputs = {smile()};
+  request.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
+  const std::vector<AuRow> rows = rows_of(request);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].input == landmarks("smile68.pts"));  // the pairs first
+  CHECK(rows[0].frame.empty());
+  CHECK(rows[1].what == "table, fitted on all points");
+  for (const AuRow& row : rows) CHECK(intensity_of(row, "AU12") > 0.3);
+  const std::string report = au_report(rows[1], library_action_unit_codes(), AuScale::unit);
+  CHECK(report.starts_with(smile() + ": table, fitted on all points\n"));
+  CHECK(report.find("AU12") != std::string::npos);
+  CHECK(au_report(rows[1], library_action_unit_codes(), AuScale::facs).find("  AU12 ") != std::string::npos);
+}
+
+TEST_CASE("estimate_aus_inputs gives a stream's plateau once, or every frame") {
+  AusRequest request;
+  request.inputs = {wave()};
+  CHECK(rows_of(request).size() == 1);
+  request.all = true;
+  const std::vector<AuRow> every = rows_of(request);
+  CHECK(every.size() > 1);
+  CHECK(every.front().what == "frame " + every.front().frame);
+}
+
+TEST_CASE("estimate_aus_inputs refuses every frame of a pair and a picture, before any work") {
+  AusRequest pair_frames;
+  pair_frames.all = true;
+  pair_frames.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
+  CHECK_THROWS_AS(rows_of(pair_frames), InvalidRequest);
+  AusRequest picture;
+  picture.inputs = {smile(), (source_dir() / "samples" / "face.png").string()};
+  std::size_t seen = 0;
+  CHECK_THROWS_AS(estimate_aus_inputs(picture, rig(), [&](const AuRow&) { ++seen; }), Error);
+  CHECK(seen == 0);
+}
