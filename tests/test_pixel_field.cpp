@@ -15,12 +15,22 @@ TEST_CASE("the fold-free range is said at the warp's intensity, or \"at any inte
   CHECK(fold_free_range(check, 0.5) == "up to intensity 0.459");
 }
 
-TEST_CASE("the fold refusal says where the field folds and how far it is fold-free") {
+TEST_CASE("the fold refusal says where the field folds, why, and how far it is fold-free") {
   FieldCheck check;
   check.min_jacobian = -0.25;
   check.worst = {120.4, 301.6};
+  check.resolution = 1.26;
+  check.jump = 1.313;
+  check.lattice_jacobian = -0.25;
   check.fold_free_scale = 0.917;
   CHECK(fold_refusal(check, 1) ==
-        "the field folds the image (Jacobian determinant -0.250 at pixel 120, 302); this table on this face is "
-        "fold-free up to intensity 0.917");
+        "the field folds the image (Jacobian determinant -0.250 at pixel 120, 302: the displacement changes by 1.31 px "
+        "between samples 1.26 px apart); this table on this face is fold-free up to intensity 0.917");
+  // Found between pixels where the lattice saw a squeeze, not a fold: the refusal says what it saw.
+  check.resolution = 0.63;
+  check.lattice_jacobian = 0.175;
+  CHECK(fold_refusal(check, 1) ==
+        "the field folds the image (Jacobian determinant -0.250 at pixel 120, 302: the displacement changes by 1.31 px "
+        "between samples 0.63 px apart, a step the warp's lattice smooths to a determinant of 0.175); this table on "
+        "this face is fold-free up to intensity 0.917");
 }

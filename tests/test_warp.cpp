@@ -17,6 +17,7 @@
 #include "fapkit/model/deformation_field.hpp"
 #include "fapkit/model/fold.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/operations/warp_image.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/portrait.hpp"
 #include "fapkit/pictures/warp.hpp"
@@ -408,6 +409,62 @@ TEST_CASE("fold check: Table I on the default portrait folds at intensity 1, is 
   CHECK(PixelField(DeformationField(face.anchors(), crossing), face).check().fold_free_scale < 1);
 }
 
+TEST_CASE("fold check: a step that folds between pixels, which the lattice spreads over a cell, is refused there") {
+  // Two rows of five landmarks 3 px apart across the forehead; the upper row (region 1) comes down
+  // by 0.9 of the gap onto the lower one (region 4), which holds: the skin between is squeezed
+  // within about a pixel. On a lattice of 4 px (a photograph with half its pupil distance 128 px
+  // wide has that step) the rows lie within one cell row and the lattice spreads the squeeze.
+  const ImageFace& face = portrait_face();
+  const double unit = face.pupils.scale(), gap = 3;  // pixels
+  const Vec2 centre = face.to_normalised({192, 100.5});
+  std::vector<FieldAnchor> rows;
+  for (double x : {-0.4, -0.2, 0.0, 0.2, 0.4})
+    rows.push_back({centre + Vec2{x, 0.5 * gap / unit}, 1, ""}), rows.push_back({centre + Vec2{x, -0.5 * gap / unit}, 4, ""});
+  Fdt lowered;
+  lowered.region(1).b[5] = -0.9 * gap / unit;
+  const PixelField field(DeformationField(rows, lowered), face, 4);
+  const FieldCheck lattice = field.lattice_check(), check = field.check();
+  const std::string refusal = fold_refusal(check, 1);
+  MESSAGE(fmt::format("a row lowered onto another 3 px below: lattice of 4 px: determinant >= {:.3f}, fold-free up to "
+                      "{:.3f}; at pixel resolution: {}",
+                      lattice.min_jacobian, lattice.fold_free_scale, refusal));
+  CHECK(lattice.min_jacobian > 0.55);
+  CHECK_FALSE(lattice.folds());
+  CHECK(check.folds());
+  CHECK(check.min_jacobian < -0.4);
+  CHECK(check.fold_free_scale < 0.7);
+  CHECK(check.resolution == 1);
+  CHECK(check.jump > 1.4);  // pixels between neighbouring samples: a step
+  CHECK(check.lattice_jacobian == doctest::Approx(lattice.min_jacobian));
+  // Between the rows, within their span.
+  CHECK(check.worst.y >= 99);
+  CHECK(check.worst.y <= 102);
+  CHECK(check.worst.x >= 192 - 0.4 * unit - 1);
+  CHECK(check.worst.x <= 192 + 0.4 * unit + 1);
+  CHECK(refusal.find(fmt::format("at pixel {:.0f}, {:.0f}: the displacement changes by {:.2f} px between samples 1.00 px "
+                                 "apart, a step the warp's lattice smooths to a determinant of {:.3f}",
+                                 check.worst.x, check.worst.y, check.jump, lattice.min_jacobian)) != std::string::npos);
+  CHECK_THROWS_AS(check_warp_folds(check, 1, false, "lowered.fdt", {}), FoldRefused);
+  // The fold-free bound is exact for what the check samples: zero at the bound, no fold below it.
+  CHECK(std::abs(field.scaled(check.fold_free_scale).check().min_jacobian) < 1e-9);
+  CHECK_FALSE(field.scaled(0.95 * check.fold_free_scale).check().folds());
+}
+
+TEST_CASE("fold check: sampled again where the field changes fast, it finds what a lattice of a pixel everywhere finds") {
+  // The library's tables on the portrait through a lattice of 4 px, against the dense field on a
+  // lattice of 1 px over the whole image (whose nodes the finer samples are).
+  const ImageFace& face = portrait_face();
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const DeformationField dense(face.anchors(table), table);
+    const PixelField field(dense, face, 4);
+    const FieldCheck check = field.check(), everywhere = PixelField(dense, face, 1).lattice_check();
+    CHECK(check.min_jacobian <= everywhere.min_jacobian + 1e-9);
+    CHECK(check.fold_free_scale <= everywhere.fold_free_scale + 1e-9);
+    CHECK(check.min_jacobian <= field.lattice_check().min_jacobian);
+  }
+}
+
 TEST_CASE("fold check on the expression library: each table's largest fold-free intensity on the default face, above 1") {
   // Reported, not pinned: the library is rebuilt from its sources. What holds for any table: at
   // the bound the smallest determinant is zero, below it the field does not fold.
@@ -430,13 +487,52 @@ TEST_CASE("fold check on the expression library: each table's largest fold-free 
                           table.expression, check.fold_free_scale, check.max_displacement,
                           folding.empty() ? "none" : folding);
     CHECK(folding.empty());
-    // By construction: the library keeps each table's field from folding on this face (lib/tools/library_build).
-    CHECK(check.fold_free_scale > 1);
+    // By construction: the library keeps each table's field from folding on this face's lattice
+    // (lib/tools/library_build checks a lattice of twice this one's step).
+    CHECK(field.lattice_check().fold_free_scale > 1);
+    // At pixel resolution contempt does not hold: under the upper lip's midpoint its field squeezes
+    // a band about 1.5 px high (on this portrait) to nothing, which the lattices spread over their cells.
+    if (table.expression == "contempt") {
+      CHECK(check.fold_free_scale > 0.999);
+      CHECK(check.fold_free_scale < 1);
+    } else {
+      CHECK(check.fold_free_scale > 1);
+    }
     REQUIRE(std::isfinite(check.fold_free_scale));
     CHECK(std::abs(field.scaled(check.fold_free_scale).check().min_jacobian) < 1e-9);
     CHECK_FALSE(field.scaled(0.95 * check.fold_free_scale).check().folds());
   }
   MESSAGE("fold-free up to intensity, on the default portrait (" << size << " px):" << report);
+}
+
+TEST_CASE("fold check on samples/face.png with its feature points: every library table at intensity 1 but contempt") {
+  // As fapkit warp checks them. Contempt's field squeezes a band under the upper lip's midpoint
+  // to nothing (fold-free up to 0.9998 at the last measure): refused, at that place.
+  const fs::path samples = source_dir() / "samples";
+  const Image image = read_image((samples / "face.png").string());
+  const ImageFace face = read_image_face((samples / "face.pts").string(), image.width, image.height, "fp");
+  std::string report;
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const FieldCheck check = FaceWarp(image, face, table).check();
+    report += fmt::format(" {} {:.4f} (determinant {:.3f} at pixel {:.1f}, {:.1f}; samples {:.2f} px apart);",
+                          table.expression, check.fold_free_scale, check.min_jacobian, check.worst.x, check.worst.y,
+                          check.resolution);
+    if (table.expression != "contempt") {
+      CHECK_FALSE(check.folds());
+      continue;
+    }
+    CHECK(check.folds());
+    CHECK(check.fold_free_scale > 0.999);
+    CHECK(check.resolution < 1);
+    CHECK(check.lattice_jacobian > 0.15);  // the lattice alone passed it
+    CHECK(std::abs(check.worst.x - pixel_of(face, "8.1").x) < 1);
+    CHECK(check.worst.y > pixel_of(face, "8.1").y);
+    CHECK(check.worst.y < pixel_of(face, "2.2").y);
+    CHECK_THROWS_WITH_AS(check_warp_folds(check, 1, false, "contempt.fdt", {}),
+                         doctest::Contains("at pixel 256, 335: the displacement changes by"), FoldRefused);
+  }
+  MESSAGE("fold-free up to intensity, on samples/face.png:" << report);
 }
 
 TEST_CASE("locating a face: landmarks outside the image are refused") {

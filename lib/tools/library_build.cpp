@@ -310,7 +310,8 @@ std::string unfold_field(Fdt& table, const ImageFace& portrait) {
   kept.fill(1);
   for (int round = 0; round < most_rounds; ++round) {
     const DeformationField field(anchors, table);
-    const FieldCheck check = PixelField(field, portrait, portrait.pupils.scale() / lattice_nodes_per_unit).check();
+    const FieldCheck check =
+        PixelField(field, portrait, portrait.pupils.scale() / lattice_nodes_per_unit).lattice_check();
     if (check.min_jacobian >= field_min_jacobian) break;
     const Vec2 q = portrait.to_normalised(check.worst);
     // det(I + t A) = 1 + t tr A + t^2 det A, A the field's derivative at q: the t where it meets the bound.

@@ -15,6 +15,12 @@ constexpr int lattice_margin = 2;           // nodes beyond each edge of the ima
 constexpr double default_nodes_per_unit = 32;  // lattice nodes per half pupil distance
 constexpr int newton_iterations = 24;
 constexpr double newton_tolerance = 1e-4;  // pixels
+// A lattice cell is sampled again at pixel resolution where the field bends there (a second
+// difference of the displacement between nodes of this share of the finer spacing: a step the
+// lattice spreads over the cell may fold between the pixels in it) or where the lattice squeezes
+// the picture to this determinant or less (a little bend there folds it).
+constexpr double bend_share = 0.25;
+constexpr double squeezed = 0.5;
 
 // The smallest s > 0 with det(I + s A) = 1 + s tr(A) + s^2 det(A) = 0; infinity when none.
 double first_fold(double a, double b, double c, double d) {
@@ -29,6 +35,36 @@ double first_fold(double a, double b, double c, double d) {
   for (double root : {q / det, q != 0 ? 1 / q : inf})
     if (root > 0) best = std::min(best, root);
   return best;
+}
+
+// The bilinear field over a square cell of side h, from its corners' displacements: its least
+// Jacobian determinant (exact: within the cell it is affine in the cell's coordinates, the uv
+// terms cancel, so least at a corner), that corner, the smallest factor that folds the cell, and
+// the displacement's largest change along an edge.
+struct CellMinimum {
+  double jacobian = std::numeric_limits<double>::infinity();
+  Vec2 where;
+  double fold_free_scale = std::numeric_limits<double>::infinity();
+  double jump = 0;
+};
+
+CellMinimum cell_minimum(Vec2 d00, Vec2 d10, Vec2 d01, Vec2 d11, Vec2 low, double h) {
+  const Vec2 along_x[2] = {d10 - d00, d11 - d01};  // at v = 0, 1
+  const Vec2 along_y[2] = {d01 - d00, d11 - d10};  // at u = 0, 1
+  CellMinimum m;
+  for (int v = 0; v < 2; ++v)
+    for (int u = 0; u < 2; ++u) {
+      const Vec2 ddx = (1 / h) * along_x[v], ddy = (1 / h) * along_y[u];
+      const double det = (1 + ddx.x) * (1 + ddy.y) - ddy.x * ddx.y;
+      if (det < m.jacobian) m.jacobian = det, m.where = low + Vec2{u * h, v * h};
+      m.fold_free_scale = std::min(m.fold_free_scale, first_fold(ddx.x, ddy.x, ddx.y, ddy.y));
+    }
+  for (const Vec2& change : {along_x[0], along_x[1], along_y[0], along_y[1]}) m.jump = std::max(m.jump, norm(change));
+  return m;
+}
+
+Vec2 pixel_displacement(const DeformationField& field, const ImageFace& face, Vec2 pixel) {
+  return face.to_pixel_offset(field.displacement(face.to_normalised(pixel)));
 }
 
 }  // namespace
@@ -48,7 +84,7 @@ PixelField::PixelField(const DeformationField& field, const ImageFace& face, dou
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i) {
       const Vec2 pixel{x0_ + i * step_, y0_ + j * step_};
-      const Vec2 d = face.to_pixel_offset(field.displacement(face.to_normalised(pixel)));
+      const Vec2 d = pixel_displacement(field, face, pixel);
       d_[std::size_t(j) * std::size_t(nx_) + std::size_t(i)] = d;
       if (d.x == 0 && d.y == 0) continue;
       largest = std::max(largest, norm(d));
@@ -58,6 +94,37 @@ PixelField::PixelField(const DeformationField& field, const ImageFace& face, dou
   // A pixel further than the largest displacement (and a cell) from every moving node keeps its place.
   const double pad = largest + step_;
   moving_low_ = moving_low_ - Vec2{pad, pad}, moving_high_ = moving_high_ + Vec2{pad, pad};
+  // Divided into whole parts of a pixel or less; a lattice of a pixel or finer is the picture's resolution.
+  const int subdivision = int(std::ceil(step_));
+  if (subdivision > 1 && largest > 0) choose_fast_cells(subdivision);
+  if (!fast_cells_.empty()) dense_ = std::make_shared<const Dense>(Dense{field, face});
+}
+
+bool PixelField::meets_image(Vec2 low, double size) const {
+  return low.x + size >= 0 && low.y + size >= 0 && low.x <= width_ - 1 && low.y <= height_ - 1;
+}
+
+void PixelField::choose_fast_cells(int subdivision) {
+  subdivision_ = subdivision;
+  const double bent = bend_share * step_ / subdivision;
+  // Each node's largest second difference, along x or y (0 on the lattice's border).
+  std::vector<double> bend(d_.size(), 0);
+  for (int j = 1; j + 1 < ny_; ++j)
+    for (int i = 1; i + 1 < nx_; ++i) {
+      const Vec2 twice = 2 * node(i, j);
+      bend[std::size_t(j) * std::size_t(nx_) + std::size_t(i)] =
+          std::max(norm(node(i + 1, j) - twice + node(i - 1, j)), norm(node(i, j + 1) - twice + node(i, j - 1)));
+    }
+  const auto bend_at = [&](int i, int j) { return bend[std::size_t(j) * std::size_t(nx_) + std::size_t(i)]; };
+  for (int j = 0; j + 1 < ny_; ++j)
+    for (int i = 0; i + 1 < nx_; ++i) {
+      const Vec2 low{x0_ + i * step_, y0_ + j * step_};
+      if (!meets_image(low, step_)) continue;
+      const bool bends = std::max({bend_at(i, j), bend_at(i + 1, j), bend_at(i, j + 1), bend_at(i + 1, j + 1)}) >= bent;
+      if (bends ||
+          cell_minimum(node(i, j), node(i + 1, j), node(i, j + 1), node(i + 1, j + 1), low, step_).jacobian <= squeezed)
+        fast_cells_.push_back(std::size_t(j) * std::size_t(nx_ - 1) + std::size_t(i));
+    }
 }
 
 void PixelField::sample(Vec2 pixel, Vec2& d, Vec2& ddx, Vec2& ddy) const {
@@ -96,34 +163,64 @@ Vec2 PixelField::source(Vec2 pixel, std::optional<Vec2> guess) const {
   return p;
 }
 
-FieldCheck PixelField::check() const {
+FieldCheck PixelField::lattice_check() const {
   FieldCheck result;
   result.fold_free_scale = std::numeric_limits<double>::infinity();
+  result.resolution = step_;
   for (const Vec2& d : d_) result.max_displacement = std::max(result.max_displacement, norm(d));
-  // Within a cell the bilinear field's Jacobian determinant is affine in the cell's coordinates
-  // (the uv terms cancel), so its least value is at a corner: each corner's Jacobian, from the
-  // cell's differences, is checked, over the cells that meet the image.
   for (int j = 0; j + 1 < ny_; ++j)
     for (int i = 0; i + 1 < nx_; ++i) {
       const Vec2 low{x0_ + i * step_, y0_ + j * step_};
-      if (low.x + step_ < 0 || low.y + step_ < 0 || low.x > width_ - 1 || low.y > height_ - 1) continue;
-      const Vec2 d00 = node(i, j), d10 = node(i + 1, j), d01 = node(i, j + 1), d11 = node(i + 1, j + 1);
-      const Vec2 along_x[2] = {(1 / step_) * (d10 - d00), (1 / step_) * (d11 - d01)};  // at v = 0, 1
-      const Vec2 along_y[2] = {(1 / step_) * (d01 - d00), (1 / step_) * (d11 - d10)};  // at u = 0, 1
-      for (int v = 0; v < 2; ++v)
-        for (int u = 0; u < 2; ++u) {
-          const Vec2 ddx = along_x[v], ddy = along_y[u];
-          const double det = (1 + ddx.x) * (1 + ddy.y) - ddy.x * ddx.y;
-          if (det < result.min_jacobian) result.min_jacobian = det, result.worst = low + Vec2{u * step_, v * step_};
-          result.fold_free_scale = std::min(result.fold_free_scale, first_fold(ddx.x, ddy.x, ddx.y, ddy.y));
-        }
+      if (!meets_image(low, step_)) continue;
+      const CellMinimum cell = cell_minimum(node(i, j), node(i + 1, j), node(i, j + 1), node(i + 1, j + 1), low, step_);
+      if (cell.jacobian < result.min_jacobian) result.min_jacobian = cell.jacobian, result.worst = cell.where, result.jump = cell.jump;
+      result.fold_free_scale = std::min(result.fold_free_scale, cell.fold_free_scale);
     }
+  result.lattice_jacobian = result.min_jacobian;
+  return result;
+}
+
+FieldCheck PixelField::check() const {
+  FieldCheck result = lattice_check();
+  if (!dense_) return result;
+  const int n = subdivision_;
+  const double fine = step_ / n;
+  const auto at = [n](int a, int b) { return std::size_t(b) * std::size_t(n + 1) + std::size_t(a); };
+  std::vector<Vec2> samples(std::size_t(n + 1) * std::size_t(n + 1));
+  for (const std::size_t cell : fast_cells_) {
+    const int i = int(cell % std::size_t(nx_ - 1)), j = int(cell / std::size_t(nx_ - 1));
+    const Vec2 low{x0_ + i * step_, y0_ + j * step_};
+    const double lattice =
+        cell_minimum(node(i, j), node(i + 1, j), node(i, j + 1), node(i + 1, j + 1), low, step_).jacobian;
+    // The cell's corners are its nodes; between them, the dense field.
+    for (int b = 0; b <= n; ++b)
+      for (int a = 0; a <= n; ++a) {
+        if ((a == 0 || a == n) && (b == 0 || b == n)) {
+          samples[at(a, b)] = node(i + a / n, j + b / n);
+          continue;
+        }
+        const Vec2 pixel = low + Vec2{a * fine, b * fine};
+        samples[at(a, b)] = dense_scale_ * pixel_displacement(dense_->field, dense_->face, pixel);
+      }
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a < n; ++a) {
+        const Vec2 part_low = low + Vec2{a * fine, b * fine};
+        if (!meets_image(part_low, fine)) continue;
+        const CellMinimum part = cell_minimum(samples[at(a, b)], samples[at(a + 1, b)], samples[at(a, b + 1)],
+                                              samples[at(a + 1, b + 1)], part_low, fine);
+        result.fold_free_scale = std::min(result.fold_free_scale, part.fold_free_scale);
+        if (part.jacobian < result.min_jacobian)
+          result.min_jacobian = part.jacobian, result.worst = part.where, result.resolution = fine,
+          result.jump = part.jump, result.lattice_jacobian = lattice;
+      }
+  }
   return result;
 }
 
 PixelField PixelField::scaled(double t) const {
   PixelField out = *this;
   for (Vec2& d : out.d_) d = t * d;
+  out.dense_scale_ = t * dense_scale_;
   const double grow = std::max(0.0, std::abs(t) - 1);
   if (grow > 0) {
     // The box was padded by the largest displacement, which grows with t.
@@ -141,8 +238,15 @@ std::string fold_free_range(const FieldCheck& check, double intensity) {
 }
 
 std::string fold_refusal(const FieldCheck& check, double intensity) {
-  return fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}); this table on "
-                     "this face is fold-free {}",
-                     check.min_jacobian, check.worst.x, check.worst.y, fold_free_range(check, intensity));
+  // Where the lattice smooths a step, its own determinant there stays positive: the picture shows
+  // the step that folds between pixels as a crease.
+  const std::string smoothed =
+      check.lattice_jacobian > check.min_jacobian
+          ? fmt::format(", a step the warp's lattice smooths to a determinant of {:.3f}", check.lattice_jacobian)
+          : std::string();
+  return fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}: the displacement "
+                     "changes by {:.2f} px between samples {:.2f} px apart{}); this table on this face is fold-free {}",
+                     check.min_jacobian, check.worst.x, check.worst.y, check.jump, check.resolution, smoothed,
+                     fold_free_range(check, intensity));
 }
 }  // namespace fapkit
