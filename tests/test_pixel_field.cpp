@@ -13,6 +13,12 @@ TEST_CASE("the fold-free range is said at the warp's intensity, or \"at any inte
   check.fold_free_scale = 0.917;
   CHECK(fold_free_range(check, 1) == "up to intensity 0.917");
   CHECK(fold_free_range(check, 0.5) == "up to intensity 0.459");
+  // Just below the intensity the bound keeps the digits that show it below.
+  check.fold_free_scale = 0.99977;
+  CHECK(fold_free_range(check, 1) == "up to intensity 0.9998");
+  CHECK(fold_free_range(check, 2) == "up to intensity 1.9995");
+  check.fold_free_scale = 0.9999999;
+  CHECK(fold_free_range(check, 1) == "up to intensity 0.9999999");
 }
 
 TEST_CASE("the fold refusal says where the field folds, why, and how far it is fold-free") {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "fapkit/core/error.hpp"
 
@@ -234,14 +235,20 @@ PixelField PixelField::scaled(double t) const {
 
 std::string fold_free_range(const FieldCheck& check, double intensity) {
   if (std::isinf(check.fold_free_scale)) return "at any intensity";
-  return fmt::format("up to intensity {:.3g}", check.fold_free_scale * intensity);
+  const double bound = check.fold_free_scale * intensity;
+  std::string said = fmt::format("{:.3g}", bound);
+  // A bound just below the intensity is said with the digits that keep it below: a field refused
+  // as folding is not "fold-free up to" the intensity it was refused at.
+  for (int digits = 4; bound < intensity && std::stod(said) >= intensity && digits <= 17; ++digits)
+    said = fmt::format("{:.{}g}", bound, digits);
+  return "up to intensity " + said;
 }
 
 std::string fold_refusal(const FieldCheck& check, double intensity) {
   // Where the lattice smooths a step, its own determinant there stays positive: the picture shows
   // the step that folds between pixels as a crease.
   const std::string smoothed =
-      check.lattice_jacobian > check.min_jacobian
+      check.lattice_jacobian > 0
           ? fmt::format(", a step the warp's lattice smooths to a determinant of {:.3f}", check.lattice_jacobian)
           : std::string();
   return fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}: the displacement "
