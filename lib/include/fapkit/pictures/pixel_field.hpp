@@ -20,8 +20,8 @@ struct FieldCheck {
   Vec2 worst;               // where, in pixels
   double resolution = 0;    // pixels between the samples whose cell gave min_jacobian
   double jump = 0;          // pixels: the displacement's largest change between two of those samples
-  // The lattice's least determinant in the cell of worst: above min_jacobian where the lattice
-  // smooths a step of the field that folds between pixels.
+  // The lattice's least determinant in the cell of worst: positive where the field folds only
+  // between pixels, a step that the lattice smooths into a crease.
   double lattice_jacobian = 1;
   // The field scaled by any factor below this stays free of folds (every determinant stays
   // positive); infinity when no factor folds it. The field folds when it is 1 or less.
@@ -91,8 +91,8 @@ class PixelField {
 // How far the check lets the field go at `intensity`: "up to intensity X", or "at any intensity".
 std::string fold_free_range(const FieldCheck& check, double intensity);
 // Why a field that folds is refused: where it folds, how much the displacement changes there
-// between neighbouring samples (and what the lattice smooths it to), and fold_free_range. The caller adds the
-// remedy in its own words (an option, an argument).
+// between neighbouring samples (and what the lattice smooths it to), and fold_free_range. The
+// caller adds the remedy in its own words (an option, an argument).
 std::string fold_refusal(const FieldCheck& check, double intensity);
 
 }  // namespace fapkit
