@@ -19,6 +19,12 @@ option(FAPKIT_BUILD_PYTHON "Build the Python module where Python, numpy and pybi
 set(FAPKIT_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE PATH
   "Where `cmake --install` puts the fapkit Python package, relative to the prefix")
 set(FAPKIT_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
+# The code around the library can be compiled at a lower optimisation than the library it
+# exercises, which keeps the build type's: the dev preset compiles the command's thin files and
+# the tests at -O0 (half their compile time under the sanitizers), the release preset the tests at
+# -O1 (the shipped command stays at -O3).
+set(FAPKIT_CLI_CODE_FLAGS "" CACHE STRING "Extra compile flags for the command's own files, e.g. -O0")
+set(FAPKIT_TEST_CODE_FLAGS "" CACHE STRING "Extra compile flags for the tests, e.g. -O1")
 
 if(FAPKIT_SANITIZE)
   add_compile_options(-fsanitize=${FAPKIT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -3,6 +3,7 @@ file(GLOB FAPKIT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(fapkit_cli ${FAPKIT_CLI_SOURCES})
 set_target_properties(fapkit_cli PROPERTIES OUTPUT_NAME fapkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 fapkit_warnings(fapkit_cli)
+target_compile_options(fapkit_cli PRIVATE ${FAPKIT_CLI_CODE_FLAGS})
 target_link_libraries(fapkit_cli PRIVATE fapkit::fapkit fapkit_tools CLI11::CLI11 fmt::fmt)
 target_precompile_headers(fapkit_cli PRIVATE <CLI/CLI.hpp> <fmt/core.h>)
 install(TARGETS fapkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,8 @@ add_library(fapkit_test_support STATIC main.cpp support.cpp)
 target_link_libraries(fapkit_test_support PUBLIC fapkit::fapkit fapkit_tools doctest::doctest pugixml::pugixml fmt::fmt)
 target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 fapkit_warnings(fapkit_test_support TEST_CODE)
+# PUBLIC: the tests reuse this target's precompiled header, which needs the same flags.
+target_compile_options(fapkit_test_support PUBLIC ${FAPKIT_TEST_CODE_FLAGS})
 target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
 # main.cpp defines DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before including doctest: the
 # precompiled header would include it first and leave the test runner out.

@@ -7,6 +7,7 @@
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
+#include "fapkit/landmarks/landmark_writer.hpp"
 #include "fapkit/landmarks/track_source.hpp"
 #include "landmark_faces.hpp"
 #include "landmark_files.hpp"
@@ -300,4 +301,18 @@ TEST_CASE("a file's set by index and its neutral, with the layout its first set 
   const LandmarkFileSet neutral = read_neutral_set(fixture, input);
   CHECK(neutral.layout.name == "fp");
   CHECK(neutral.frames == 3);
+}
+
+TEST_CASE("an OpenFace row's confidence is kept with its set and written back, 1 for a set without one") {
+  // fapkit wrote every OpenFace-style set with a made-up confidence of 0.98.
+  const LandmarkInput input;
+  const LandmarkFileSet tracked = read_landmark_set((test_data() / "landmarks/smile68-openface1.csv").string(), input);
+  REQUIRE(tracked.frame.confidence);
+  CHECK(*tracked.frame.confidence == doctest::Approx(0.98));
+  LandmarkFrame moved = tracked.frame;
+  moved.confidence = 0.875;
+  CHECK(format_landmarks(moved, LandmarkFormat::openface).find("\n1, 0, 0, 0.875, 1, ") != std::string::npos);
+  const LandmarkFileSet given = read_landmark_set((test_data() / "landmarks/default68.pts").string(), input);
+  CHECK_FALSE(given.frame.confidence);
+  CHECK(format_landmarks(given.frame, LandmarkFormat::openface).find("\n0, 0, 0, 1, 1, ") != std::string::npos);
 }

@@ -40,3 +40,17 @@ TEST_CASE("the fold refusal says where the field folds, why, and how far it is f
         "between samples 0.63 px apart, a step the warp's lattice smooths to a determinant of 0.175); this table on "
         "this face is fold-free up to intensity 0.917");
 }
+
+TEST_CASE("a determinant just below 0 is said with its digits, never as -0.000") {
+  // Seen on contempt on samples/face.png: "Jacobian determinant -0.000" for a field that folds.
+  CHECK(determinant_text(0.41) == "0.410");
+  CHECK(determinant_text(-0.25) == "-0.250");
+  CHECK(determinant_text(0) == "0.000");
+  CHECK(determinant_text(-0.000231) == "-0.00023");
+  CHECK(determinant_text(0.0004) == "0.0004");
+  FieldCheck check;
+  check.min_jacobian = -0.000231;
+  check.lattice_jacobian = 0.175;
+  check.fold_free_scale = 0.99977;
+  CHECK(fold_refusal(check, 1).starts_with("the field folds the image (Jacobian determinant -0.00023 at pixel"));
+}

@@ -69,6 +69,8 @@ FEATURE_POINT_IDS: Tuple[str, ...] = tuple(_fapkit._feature_point_ids())
 # The defaults of aus and classify --by aus, read from the library's option structs (AuOptions,
 # ClassifyOptions): dead_band, scale, presence, threshold, unknown_above.
 _AU_DEFAULTS: dict = _fapkit._action_unit_defaults()
+# The library's option structs' defaults (fps, animation timings, the field's reach).
+_DEFAULTS: dict = _fapkit._defaults()
 FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
 
 PathLike = _Union[str, _os.PathLike]
@@ -89,7 +91,7 @@ class FapStream:
     values: _np.ndarray
     mask: _np.ndarray
     frame_numbers: _np.ndarray
-    fps: float = 25.0
+    fps: float = _DEFAULTS["fps"]
     name: str = ""
     version: str = "2.1"
     dialect: str = ""
@@ -161,7 +163,7 @@ def iter_fap(path: PathLike, chunk_frames: int = 65536, unmasked: Optional[str] 
                        expressions=_records(data["expressions"], 7))
 
 
-def write_fap(path: PathLike, values, mask=None, fps: float = 25, dialect: str = "mpeg4", name: str = "",
+def write_fap(path: PathLike, values, mask=None, fps: float = _DEFAULTS["fps"], dialect: str = "mpeg4", name: str = "",
               frame_numbers=None) -> None:
     """Writes frames x 68 values (integers, as every peer reads them; decimals are rounded with
     a warning) as a .fap file, whole or not at all. Without a mask every low-level FAP 3..68 is
@@ -346,8 +348,9 @@ class Rig:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
         return self._rig.fdt_to_fap(_parameters(table), _reference(table))
 
-    def animate(self, table: Fdt, fps: float = 25, onset: float = 0.5, hold: float = 1.0, offset: float = 0.5,
-                intensity: float = 1.0) -> FapStream:
+    def animate(self, table: Fdt, fps: float = _DEFAULTS["fps"], onset: float = _DEFAULTS["onset"],
+                hold: float = _DEFAULTS["hold"], offset: float = _DEFAULTS["offset"],
+                intensity: float = _DEFAULTS["intensity"]) -> FapStream:
         """The table as an animation: raised-cosine onset, hold, offset; integer FAP values."""
         expression = table.expression if isinstance(table, Fdt) else ""
         return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity,
@@ -760,7 +763,7 @@ def expand_fap2(path: PathLike, library: Optional[PathLike] = None, face: Union[
 
 
 def animate_script(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
-                   fps: float = 25) -> FapStream:
+                   fps: float = _DEFAULTS["fps"]) -> FapStream:
     """The FAP stream of an animation script (docs/animation-scripts.md), as ``fapkit animate``."""
     folder = None if library is None else _path(library)
     return _stream_of(_rig_for(face)._rig.animate_script(_path(path), folder, fps))
@@ -780,7 +783,7 @@ def write_png(path: PathLike, image) -> None:
     _fapkit._write_png(_np.asarray(image, dtype=_np.uint8), _path(path))
 
 
-def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6,
+def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float = 1.0, reach: float = _DEFAULTS["reach"],
          grid: bool = False, side_by_side: bool = False, allow_folds: bool = False,
          shape_model: Optional[PathLike] = None) -> Tuple[_np.ndarray, dict]:
     """A face image deformed by a table through its dense field, as ``fapkit warp``.
@@ -813,7 +816,7 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
 
 
 def warp_file(image: PathLike, table: PathLike, output: PathLike, landmarks: Optional[PathLike] = None,
-              layout: Optional[str] = None, intensity: float = 1.0, reach: float = 0.6, grid: bool = False,
+              layout: Optional[str] = None, intensity: float = 1.0, reach: float = _DEFAULTS["reach"], grid: bool = False,
               side_by_side: bool = False, animate: int = 0, fps: Optional[float] = None, allow_folds: bool = False,
               shape_model: Optional[PathLike] = None) -> str:
     """``fapkit warp`` itself: the picture (or with ``animate`` N, a looping GIF or numbered PNGs)

@@ -1,4 +1,7 @@
 #include "bindings.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
+#include "fapkit/model/deformation_field.hpp"
+#include "fapkit/streams/fap_stream.hpp"
 
 namespace fapkit::python {
 
@@ -48,4 +51,12 @@ PYBIND11_MODULE(_fapkit, module) {
   bind_expressions(module);
   bind_pictures(module);
   bind_file_commands(module);
+  // The library's option structs' defaults, which the Python signatures take rather than
+  // writing the numbers again.
+  const fapkit::AnimationOptions animation;
+  module.def("_defaults", [animation] {
+    return py::dict(py::arg("fps") = fapkit::FapHeader{}.fps, py::arg("onset") = animation.onset,
+                    py::arg("hold") = animation.hold, py::arg("offset") = animation.offset,
+                    py::arg("intensity") = animation.intensity, py::arg("reach") = fapkit::FieldOptions{}.reach);
+  });
 }

@@ -130,3 +130,19 @@ def test_aus_refuse_alike():
     assert run_fapkit("aus", SOURCE_DIR / "samples" / "face.png").returncode == 1
     with pytest.raises(fapkit.FapkitError):
         fapkit.estimate_aus(SOURCE_DIR / "samples" / "face.png")
+
+
+def test_python_defaults_are_the_library_s():
+    # The signatures take the library's option structs' defaults, never numbers written again.
+    import inspect
+    defaults = fapkit._DEFAULTS
+    assert defaults == {"fps": 25, "onset": 0.5, "hold": 1.0, "offset": 0.5, "intensity": 1, "reach": 0.6}
+    assert inspect.signature(fapkit.write_fap).parameters["fps"].default == defaults["fps"]
+    assert inspect.signature(fapkit.animate_script).parameters["fps"].default == defaults["fps"]
+    animate = inspect.signature(fapkit.Rig.animate).parameters
+    assert [animate[name].default for name in ("fps", "onset", "hold", "offset")] == \
+        [defaults[name] for name in ("fps", "onset", "hold", "offset")]
+    assert inspect.signature(fapkit.warp).parameters["reach"].default == defaults["reach"]
+    for function in (fapkit.classify, fapkit.classify_segments):
+        # None: the library's ClassifyRequest default.
+        assert inspect.signature(function).parameters["threshold"].default is None

@@ -44,7 +44,8 @@ std::string openface_row(const LandmarkFrame& frame) {
   std::string text = "frame, face_id, timestamp, confidence, success";
   for (std::size_t i = 0; i < points.size(); ++i) text += fmt::format(", x_{}", i);
   for (std::size_t i = 0; i < points.size(); ++i) text += fmt::format(", y_{}", i);
-  text += fmt::format("\n{}, 0, {}, 0.98, 1", frame.number, frame.time.value_or(0.0));
+  // A set that was given or computed (fdt apply's) is as sure as its source: 1.
+  text += fmt::format("\n{}, 0, {}, {}, 1", frame.number, frame.time.value_or(0.0), frame.confidence.value_or(1.0));
   for (Vec2 p : points) text += fmt::format(", {}", p.x);
   for (Vec2 p : points) text += fmt::format(", {}", p.y);
   return text + "\n";

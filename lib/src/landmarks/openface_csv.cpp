@@ -122,14 +122,16 @@ void OpenFaceRows::skip(int line, long long& counter) {
 
 bool OpenFaceRows::decode(const std::vector<Field>& row, int line, LandmarkFrame& frame) {
   if (success_ != none && number(row, success_, line) == 0) return skip(line, skipped_failed_), false;
-  if (confidence_ != none && number(row, confidence_, line) < options_.min_confidence)
-    return skip(line, skipped_confidence_), false;
+  const std::optional<double> confidence =
+      confidence_ != none ? std::optional<double>(number(row, confidence_, line)) : std::nullopt;
+  if (confidence && *confidence < options_.min_confidence) return skip(line, skipped_confidence_), false;
   if (face_id_ != none) {
     const long long face = count_field(row[std::size_t(face_id_)], file_, line, names_[std::size_t(face_id_)]);
     if (face_ && *face_ != face) return skip(line, skipped_faces_), false;
     face_ = face;
   }
   frame.where = {file_, line, 0};
+  frame.confidence = confidence;
   frame.number = frame_ != none ? count_field(row[std::size_t(frame_)], file_, line, names_[std::size_t(frame_)]) : 0;
   frame.time = timestamp_ != none ? std::optional<double>(number(row, timestamp_, line)) : std::nullopt;
   auto vector = [&](const std::array<int, 3>& columns) {

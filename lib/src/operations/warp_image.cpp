@@ -51,9 +51,9 @@ void check_request(const WarpImageRequest& r) {
 
 std::string WarpImageReport::summary() const {
   return fmt::format(
-      "{}: {} at intensity {:g}: largest displacement {:.2f} px; Jacobian determinant >= {:.3f} (at pixel {:.0f}, "
+      "{}: {} at intensity {:g}: largest displacement {:.2f} px; Jacobian determinant >= {} (at pixel {:.0f}, "
       "{:.0f}); fold-free {}",
-      image, expression, intensity, check.max_displacement, check.min_jacobian, check.worst.x, check.worst.y,
+      image, expression, intensity, check.max_displacement, determinant_text(check.min_jacobian), check.worst.x, check.worst.y,
       fold_free_range(check, intensity));
 }
 

@@ -233,6 +233,11 @@ PixelField PixelField::scaled(double t) const {
   return out;
 }
 
+std::string determinant_text(double determinant) {
+  if (determinant != 0 && std::abs(determinant) < 0.0005) return fmt::format("{:.2g}", determinant);
+  return fmt::format("{:.3f}", determinant);
+}
+
 std::string fold_free_range(const FieldCheck& check, double intensity) {
   if (std::isinf(check.fold_free_scale)) return "at any intensity";
   const double bound = check.fold_free_scale * intensity;
@@ -249,11 +254,11 @@ std::string fold_refusal(const FieldCheck& check, double intensity) {
   // the step that folds between pixels as a crease.
   const std::string smoothed =
       check.lattice_jacobian > 0
-          ? fmt::format(", a step the warp's lattice smooths to a determinant of {:.3f}", check.lattice_jacobian)
+          ? fmt::format(", a step the warp's lattice smooths to a determinant of {}", determinant_text(check.lattice_jacobian))
           : std::string();
-  return fmt::format("the field folds the image (Jacobian determinant {:.3f} at pixel {:.0f}, {:.0f}: the displacement "
+  return fmt::format("the field folds the image (Jacobian determinant {} at pixel {:.0f}, {:.0f}: the displacement "
                      "changes by {:.2f} px between samples {:.2f} px apart{}); this table on this face is fold-free {}",
-                     check.min_jacobian, check.worst.x, check.worst.y, check.jump, check.resolution, smoothed,
+                     determinant_text(check.min_jacobian), check.worst.x, check.worst.y, check.jump, check.resolution, smoothed,
                      fold_free_range(check, intensity));
 }
 }  // namespace fapkit

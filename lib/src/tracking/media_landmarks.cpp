@@ -27,6 +27,7 @@ class ImageLandmarks final : public DetectedLandmarks {
     done_ = true;
     const std::vector<DetectedFace> faces = detect_image_faces(*detector_, read_image(path_), path_);
     frame = landmark_frame_of(faces.front().points, path_);
+    frame.confidence = detection_confidence(faces.front().detection.score);
     return true;
   }
   long long skipped() const override { return 0; }
@@ -47,6 +48,7 @@ class VideoLandmarks final : public DetectedLandmarks {
       if (face.success && face.confidence >= read_.min_confidence) {
         frame = landmark_frame_of(face.points, track_.name(), face.frame + 1);
         frame.time = face.time;
+        frame.confidence = face.confidence;
         // As for OpenFace's 3D landmarks: the head's rotation undone before the expression is
         // read, and given as the frame's head pose.
         if (face.pose) {

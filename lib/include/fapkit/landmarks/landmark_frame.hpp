@@ -26,6 +26,9 @@ struct LandmarkFrame {
   // subset; the other formats give every point).
   std::vector<std::optional<Vec2>> points;
   std::optional<HeadRotation> head;
+  // How sure the source was of the set (0..1): OpenFace's confidence column, the face tracker's;
+  // none for a set that was given or computed.
+  std::optional<double> confidence;
   // Eye rotations relative to the head (FAPs 23-26), where the file has gaze.
   std::optional<EyeAngles> left_eye, right_eye;
   SourceLocation where;  // the set's line (a row of a sequence), for messages

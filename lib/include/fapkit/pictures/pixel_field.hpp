@@ -88,6 +88,9 @@ class PixelField {
   std::vector<std::size_t> fast_cells_;
 };
 
+// A determinant as the reports print it: three decimals, or two significant digits for one that
+// three decimals would show as 0.000 or -0.000 (a field that folds just barely).
+std::string determinant_text(double determinant);
 // How far the check lets the field go at `intensity`: "up to intensity X", or "at any intensity".
 std::string fold_free_range(const FieldCheck& check, double intensity);
 // Why a field that folds is refused: where it folds, how much the displacement changes there
