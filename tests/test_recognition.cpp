@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
@@ -104,6 +105,34 @@ TEST_CASE("the intensity fit: s >= 0 by least squares, distance relative to the 
   elsewhere.known.set(std::size_t(feature_point_index("2.1")));
   CHECK(fit_intensity(rig, input, elsewhere).points == 0);
   CHECK(fit_intensity(rig, input, elsewhere).distance == 1);
+}
+
+TEST_CASE("scaled_match: the feature vectors' distance at the best s >= 0, the one every classifier uses") {
+  const std::vector<double> x{2, 4, 0}, m{1, 2, 0};
+  ScaledMatch match = scaled_match(x, m);
+  CHECK(match.scale == doctest::Approx(2));
+  CHECK(match.distance == doctest::Approx(0).epsilon(1e-12));
+  // x = (4, 0, 3) against m = (4, 0, 0): s = 1, and (0, 0, 3) of |x| = 5 is left.
+  match = scaled_match(std::vector<double>{4, 0, 3}, std::vector<double>{4, 0, 0});
+  CHECK(match.scale == doctest::Approx(1));
+  CHECK(match.distance == doctest::Approx(0.6));
+  // Opposite: no s >= 0 helps. Nothing to explain: distance 1, scale 0.
+  match = scaled_match(x, std::vector<double>{-1, -2, 0});
+  CHECK(match.scale == 0);
+  CHECK(match.distance == 1);
+  match = scaled_match(std::vector<double>{0, 0, 0}, m);
+  CHECK(match.scale == 0);
+  CHECK(match.distance == 1);
+  // A near-perfect match keeps its digits (the residual is summed term by term).
+  CHECK(scaled_match(std::vector<double>{1, 1e-9}, std::vector<double>{1, 0}).distance == doctest::Approx(1e-9).epsilon(1e-6));
+  CHECK_THROWS_AS(scaled_match(x, std::vector<double>{1, 2}), InvalidArgument);
+}
+
+TEST_CASE("region_weights: every region counts once") {
+  const std::vector<double> weights = region_weights(std::vector<int>{2, 2, 15, 2, 4, 4});
+  CHECK(weights == std::vector<double>{1.0 / 3, 1.0 / 3, 1, 1.0 / 3, 0.5, 0.5});
+  CHECK(region_weights(std::vector<int>{}).empty());
+  CHECK_THROWS(region_weights(std::vector<int>{region_count + 1}));
 }
 
 TEST_CASE("fapkit classify: tables and streams, csv header, --all segments") {

@@ -12,6 +12,7 @@
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/model/deformation_field.hpp"
+#include "fapkit/model/fit_limits.hpp"
 #include "fapkit/model/fold.hpp"
 #include "fapkit/pictures/pixel_field.hpp"
 #include "fapkit/pictures/portrait.hpp"
@@ -284,13 +285,6 @@ FdtSource source_of(SourceKind kind, std::string id, std::string_view label, int
           .detail = {},
           .distance = {}};
 }
-
-// The least Jacobian determinant of an expression's warp field on the built-in face's portrait.
-// Above library_min_jacobian, which bounds each map alone: other faces place the maps otherwise
-// (a wider mouth, a turned head) and the field there needs room to fold less. 0.4 is the least
-// bound of 0.25, 0.4 and 0.5 at which every table is fold-free at intensity 1 on the built-in
-// face and the corpus photograph (docs/expressions.md).
-constexpr double field_min_jacobian = 0.4;
 
 // The warp field of a table on the built-in face's portrait (model/deformation_field.hpp) blends
 // its regions' maps between their landmarks: where neighbours move against each other (the inner

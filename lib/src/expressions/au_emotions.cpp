@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "fapkit/expressions/action_units.hpp"
 
@@ -49,8 +48,6 @@ Classification ActionUnitEmotionClassifier::classify(const SidedAuEstimate& unit
   std::vector<double> a(2 * n, 0.0);
   std::copy(left.begin(), left.end(), a.begin());
   std::copy(right.begin(), right.end(), a.begin() + std::ptrdiff_t(n));
-  double aa = 0;
-  for (double v : a) aa += v * v;
   std::vector<ExpressionMatch> matches;
   const auto prototypes = emotion_prototypes();
   for (std::size_t k = 0; k < prototypes.size(); ++k) {
@@ -62,14 +59,8 @@ Classification ActionUnitEmotionClassifier::classify(const SidedAuEstimate& unit
         std::vector<double> p(2 * n, 0.0);
         for (std::size_t offset : offsets)
           for (const auto& [unit, intensity] : alternative) p[offset + unit] = intensity;
-        double ap = 0, pp = 0;
-        for (std::size_t i = 0; i < p.size(); ++i) ap += a[i] * p[i], pp += p[i] * p[i];
-        const double s = pp > 0 ? std::max(0.0, ap / pp) : 0.0;
-        if (aa == 0) continue;
-        double left_over = 0;  // summed term by term, as fit_intensity does
-        for (std::size_t i = 0; i < p.size(); ++i) left_over += (a[i] - s * p[i]) * (a[i] - s * p[i]);
-        const double distance = std::sqrt(left_over / aa);
-        if (distance < best.distance) best.distance = distance, best.intensity = s;
+        const ScaledMatch match = scaled_match(a, p);
+        if (match.distance < best.distance) best.distance = match.distance, best.intensity = match.scale;
       }
     }
     matches.push_back(std::move(best));

@@ -10,6 +10,7 @@
 
 #include "core/text_input.hpp"
 #include "core/xml_text.hpp"
+#include "fapkit/expressions/recognition.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 
@@ -43,12 +44,9 @@ Eigen::VectorXd features_of(const ExpressionDiscriminant& discriminant, const La
   return x;
 }
 
-// |x - s m| / |x| at the best s >= 0; 1 for x = 0.
+// recognition.hpp's distance of the features x from a label's mean m.
 double unexplained_share(const Eigen::VectorXd& x, const Eigen::Ref<const Eigen::VectorXd>& mean) {
-  const double xx = x.squaredNorm(), mm = mean.squaredNorm();
-  if (!(xx > 0)) return 1;
-  const double scale = mm > 0 ? std::max(0.0, x.dot(mean) / mm) : 0.0;
-  return (x - scale * mean).norm() / std::sqrt(xx);
+  return scaled_match({x.data(), std::size_t(x.size())}, {mean.data(), std::size_t(mean.size())}).distance;
 }
 
 }  // namespace
@@ -62,16 +60,14 @@ ExpressionDiscriminant train_expression_discriminant(std::span<const LabelledPai
   discriminant.pairs = pairs.size();
   discriminant.neutral = mean_neutral(pairs);
   const std::size_t count = discriminant.neutral.points.size();
-  std::array<int, region_count + 1> per_region{};
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!discriminant.neutral.points[i]) continue;
-    if (i < layout.landmarks.size() && layout.landmarks[i].region > 0) {
+  std::vector<int> regions;
+  for (std::size_t i = 0; i < count; ++i)
+    if (discriminant.neutral.points[i] && i < layout.landmarks.size() && layout.landmarks[i].region > 0) {
       discriminant.landmarks.push_back(i);
-      ++per_region[std::size_t(layout.landmarks[i].region)];
+      regions.push_back(layout.landmarks[i].region);
     }
-  }
-  for (std::size_t i : discriminant.landmarks)
-    discriminant.weights.push_back(std::sqrt(1.0 / per_region[std::size_t(layout.landmarks[i].region)]));
+  // Square roots: the features are weighted, and their squares are what the distances sum.
+  for (double weight : region_weights(regions)) discriminant.weights.push_back(std::sqrt(weight));
 
   std::map<std::string, std::vector<std::size_t>> by_label;
   for (std::size_t p = 0; p < pairs.size(); ++p) by_label[tables[p].expression].push_back(p);

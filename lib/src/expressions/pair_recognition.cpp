@@ -26,14 +26,17 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
                                     PointWeights weights) {
   const std::size_t count = std::min(motion.size(), table.size());
   const auto both = [&](std::size_t i) { return i < layout.landmarks.size() && motion[i] && table[i]; };
-  std::array<int, region_count + 1> per_region{};
-  for (std::size_t i = 0; i < count; ++i)
-    if (both(i)) ++per_region[std::size_t(layout.landmarks[i].region)];
   std::vector<WeightedMotion> points;
+  std::vector<int> regions;
   for (std::size_t i = 0; i < count; ++i)
-    if (both(i))
-      points.push_back({*motion[i], *table[i],
-                        weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(layout.landmarks[i].region)] : 1.0});
+    if (both(i)) {
+      points.push_back({*motion[i], *table[i]});
+      regions.push_back(layout.landmarks[i].region);
+    }
+  if (weights == PointWeights::per_region) {
+    const std::vector<double> shares = region_weights(regions);
+    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
+  }
   return fit_weighted_intensity(points);
 }
 

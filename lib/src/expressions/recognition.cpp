@@ -1,9 +1,12 @@
 #include "fapkit/expressions/recognition.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "fapkit/conversion/fap_geometry.hpp"
+#include "fapkit/core/error.hpp"
 
 namespace fapkit {
 
@@ -101,16 +104,46 @@ IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points) {
   return fit;
 }
 
+ScaledMatch scaled_match(std::span<const double> input, std::span<const double> reference) {
+  if (input.size() != reference.size())
+    throw InvalidArgument({}, fmt::format("{} input values but {} reference values", input.size(), reference.size()));
+  double xx = 0, xm = 0, mm = 0;
+  for (std::size_t i = 0; i < input.size(); ++i)
+    xx += input[i] * input[i], xm += input[i] * reference[i], mm += reference[i] * reference[i];
+  ScaledMatch match;
+  if (!(xx > 0)) return match;
+  match.scale = mm > 0 ? std::max(0.0, xm / mm) : 0.0;
+  double left = 0;
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    const double r = input[i] - match.scale * reference[i];
+    left += r * r;
+  }
+  match.distance = std::sqrt(left / xx);
+  return match;
+}
+
+std::vector<double> region_weights(std::span<const int> point_regions) {
+  std::array<int, region_count + 1> per_region{};
+  for (int region : point_regions) ++per_region.at(std::size_t(region));
+  std::vector<double> weights;
+  weights.reserve(point_regions.size());
+  for (int region : point_regions) weights.push_back(1.0 / per_region[std::size_t(region)]);
+  return weights;
+}
+
 IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table, PointWeights weights) {
   const PointSet common = input.known & table.known;
-  std::array<int, region_count + 1> per_region{};
-  for (std::size_t p = 0; p < common.size(); ++p)
-    if (common[p]) ++per_region[std::size_t(rig.regions().owner(int(p)))];
   std::vector<WeightedMotion> points;
+  std::vector<int> regions;
   for (std::size_t p = 0; p < common.size(); ++p)
-    if (common[p])
-      points.push_back({input.displacement[p], table.displacement[p],
-                        weights == PointWeights::per_region ? 1.0 / per_region[std::size_t(rig.regions().owner(int(p)))] : 1.0});
+    if (common[p]) {
+      points.push_back({input.displacement[p], table.displacement[p]});
+      regions.push_back(rig.regions().owner(int(p)));
+    }
+  if (weights == PointWeights::per_region) {
+    const std::vector<double> shares = region_weights(regions);
+    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
+  }
   return fit_weighted_intensity(points);
 }
 

@@ -13,6 +13,7 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/model/fold.hpp"
+#include "fapkit/model/point_alignment.hpp"
 
 namespace fapkit {
 
@@ -65,24 +66,6 @@ Frame centre_and_scale(std::span<const Vec2> points) {
 
 bool all_coincide(const Frame& frame) {
   return frame.scale == 0 || frame.scale <= coincidence_tolerance * norm(frame.centre);
-}
-
-struct PrincipalAxis {
-  Vec2 direction;            // unit vector of the largest spread
-  double along = 0, across = 0;  // RMS spread along and across it
-};
-
-PrincipalAxis principal_axis(std::span<const Vec2> points, Vec2 centre) {
-  double xx = 0, xy = 0, yy = 0;
-  for (Vec2 p : points) {
-    const Vec2 d = p - centre;
-    xx += d.x * d.x, xy += d.x * d.y, yy += d.y * d.y;
-  }
-  const double n = static_cast<double>(points.size());
-  xx /= n, xy /= n, yy /= n;
-  const double half = 0.5 * (xx + yy), gap = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy);
-  const double angle = 0.5 * std::atan2(2 * xy, xx - yy);
-  return {{std::cos(angle), std::sin(angle)}, std::sqrt(half + gap), std::sqrt(std::max(0.0, half - gap))};
 }
 
 // Coefficients in the pupil frame from coefficients in the frame u = (x - cx) / s,
@@ -603,21 +586,17 @@ QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Ve
   Vec2 centroid, moved;
   for (std::size_t i = 0; i < sources_.size(); ++i) centroid = centroid + sources_[i], moved = moved + targets[i];
   centroid = (1 / n) * centroid, moved = (1 / n) * moved;
-  double sr = 0, si = 0, spread = 0;
-  for (std::size_t i = 0; i < sources_.size(); ++i) {
-    const Vec2 p = sources_[i] - centroid, q = targets[i] - moved;
-    sr += p.x * q.x + p.y * q.y, si += p.x * q.y - p.y * q.x, spread += dot(p, p);
-  }
+  const auto determinant = [](const std::array<double, 4>& m) { return m[0] * m[3] - m[1] * m[2]; };
   std::array<double, 4> goal{1, 0, 0, 1};  // the identity's linear part, row-major
-  if (spread > 0 && (sr * sr + si * si) / (spread * spread) >= bound)
-    goal = {sr / spread, -si / spread, si / spread, sr / spread};
+  if (const auto similarity = least_squares_similarity(sources_, centroid, targets, moved);
+      similarity && determinant(*similarity) >= bound)
+    goal = *similarity;
   const std::array<double, 4> linear{affine.a[3], affine.a[4], affine.b[3], affine.b[4]};
   const auto blended = [&](double share) {
     std::array<double, 4> m;
     for (std::size_t k = 0; k < 4; ++k) m[k] = linear[k] + share * (goal[k] - linear[k]);
     return m;
   };
-  const auto determinant = [](const std::array<double, 4>& m) { return m[0] * m[3] - m[1] * m[2]; };
   double low = 0, high = 1;
   if (determinant(blended(0)) < bound)
     for (int iteration = 0; iteration < 60; ++iteration) {

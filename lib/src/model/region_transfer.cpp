@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fapkit/model/fit_limits.hpp"
 #include "fapkit/model/fold.hpp"
+#include "fapkit/model/point_alignment.hpp"
 
 namespace fapkit {
 namespace {
@@ -25,9 +27,6 @@ std::pair<double, double> singular_values(const Matrix2& m) {
 // points with borrowed neighbours gave a real photograph's brow a scale of 0.4 across, which the
 // displacement's way back doubled, folding the field).
 constexpr double largest_scale = 1.5;
-// Matched points whose RMS spread across their principal axis is below this share of the spread
-// along it do not fix an affine alignment.
-constexpr double least_affine_spread = 0.2;
 // The most matched points an alignment takes, own and borrowed.
 constexpr std::size_t most_aligned = 8;
 
@@ -62,9 +61,8 @@ std::optional<Matrix2> affine_part(const Pairs& pairs) {
     xx += p.x * p.x, xy += p.x * p.y, yy += p.y * p.y;
     cross[0] += q.x * p.x, cross[1] += q.x * p.y, cross[2] += q.y * p.x, cross[3] += q.y * p.y;
   }
-  const double n = static_cast<double>(pairs.from.size());
-  const double half = 0.5 * (xx + yy) / n, gap = std::sqrt(0.25 * (xx - yy) * (xx - yy) + xy * xy) / n;
-  if (!(half - gap > least_affine_spread * least_affine_spread * (half + gap))) return std::nullopt;
+  const PrincipalAxis axis = principal_axis(pairs.from, pairs.from_centre);
+  if (!(axis.across > least_affine_spread * axis.along)) return std::nullopt;
   // linear = cross * inverse([xx xy; xy yy]).
   const double det = xx * yy - xy * xy;
   const Matrix2 inverse{yy / det, -xy / det, -xy / det, xx / det};
@@ -73,13 +71,7 @@ std::optional<Matrix2> affine_part(const Pairs& pairs) {
 }
 
 std::optional<Matrix2> similarity_part(const Pairs& pairs) {
-  double sr = 0, si = 0, spread = 0;
-  for (std::size_t i = 0; i < pairs.from.size(); ++i) {
-    const Vec2 p = pairs.from[i] - pairs.from_centre, q = pairs.to[i] - pairs.to_centre;
-    sr += p.x * q.x + p.y * q.y, si += p.x * q.y - p.y * q.x, spread += dot(p, p);
-  }
-  if (!(spread > 0)) return std::nullopt;
-  return Matrix2{sr / spread, -si / spread, si / spread, sr / spread};
+  return least_squares_similarity(pairs.from, pairs.from_centre, pairs.to, pairs.to_centre);
 }
 }  // namespace
 

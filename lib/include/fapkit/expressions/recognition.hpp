@@ -98,6 +98,10 @@ constexpr std::span<const EnumName<PointWeights>> enum_names(PointWeights) { ret
 IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table,
                            PointWeights weights = PointWeights::per_region);
 
+// Each point's weight when every region counts once (PointWeights::per_region): one over the
+// number of the points in its region; `point_regions` holds each point's region.
+std::vector<double> region_weights(std::span<const int> point_regions);
+
 // One point of a comparison: the input's and the table's displacement, and the point's weight.
 struct WeightedMotion {
   Vec2 input, table;
@@ -105,6 +109,15 @@ struct WeightedMotion {
 };
 // The intensity fit over the points (fit_intensity and fit_landmark_intensity weigh them).
 IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points);
+
+// The same distance between feature vectors (a discriminant's features, action units): for the
+// input x and the reference m, |x - s m| / |x| at the best s >= 0, summed term by term as
+// fit_weighted_intensity does; distance 1 and scale 0 for x = 0.
+struct ScaledMatch {
+  double distance = 1;
+  double scale = 0;
+};
+ScaledMatch scaled_match(std::span<const double> input, std::span<const double> reference);
 
 struct ClassifyOptions {
   PointWeights weights = PointWeights::per_region;

@@ -8,20 +8,15 @@
 
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/model/fdt.hpp"
+#include "fapkit/model/fit_limits.hpp"
 
 namespace fapkit {
-
-// The library's tables do not fold: each region's map keeps its Jacobian determinant at or
-// above this over the hull of the region's points on the built-in face. Fits are damped to it
-// (FitOptions::min_jacobian); a region whose source points themselves turn over is blended
-// toward identity until it holds.
-inline constexpr double library_min_jacobian = 0.25;
 
 using RegionHulls = std::array<std::vector<Vec2>, region_count>;
 // Per region, the hull of its owned points on the rig: where its map acts.
 RegionHulls region_hulls(const FaceRig& rig);
-// Blends each region that folds toward identity until it keeps library_min_jacobian over its
-// hull; says which regions kept how much ("" when none had to).
+// Blends each region that folds toward identity until it keeps library_min_jacobian
+// (model/fit_limits.hpp) over its hull; says which regions kept how much ("" when none had to).
 std::string unfold(Fdt& table, const RegionHulls& hulls);
 
 }  // namespace fapkit

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fapkit/core/geometry.hpp"
+#include "fapkit/model/fit_limits.hpp"
 
 namespace fapkit {
 
@@ -58,15 +59,6 @@ struct QuadraticMap {
 // grows across the line.
 enum class FitModel { identity, translation, similarity, line, affine, quadratic, minimum_norm };
 std::string_view to_string(FitModel model);
-
-// The fold bound every fit keeps unless told otherwise: det J stays at or above it over the
-// region's hull, so no region is turned inside out (a tenth keeps strong compressions, such as
-// pressed lips, while refusing folds).
-inline constexpr double default_min_jacobian = 0.1;
-// Points whose RMS spread across their principal axis is below this fraction of their spread
-// along it are a line (the 68 layout's jaw-line cheeks): across the line they say nothing about
-// how motion varies.
-inline constexpr double default_line_spread = 0.12;
 
 struct FitOptions {
   // Singular values below rank_tolerance * largest count as zero (centred, scaled frame).
