@@ -9,17 +9,9 @@
 #include "command.hpp"
 #include "fapkit/core/error.hpp"
 #include "number_checks.hpp"
-#include "fapkit/core/file_kind.hpp"
 #include "progress.hpp"
 
 namespace fapkit::cli {
-
-std::vector<std::string> fap_inputs(const std::vector<std::string>& paths) {
-  // A folder's streams: the files with the FAP stream's extension.
-  std::vector<std::string> files = expand_paths(paths, std::string(file_kind_named("fap_stream").extensions.front()));
-  if (files.empty()) throw InvalidArgument({paths.front()}, "no .fap files found");
-  return files;
-}
 
 CLI::Option* add_jobs_option(CLI::App& command, unsigned& jobs) {
   return command.add_option("-j,--jobs", jobs, "Worker threads: files at once, or the frames of --all (0: one per core)")

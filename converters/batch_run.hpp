@@ -27,10 +27,6 @@ struct FileOutput {
 // item: the index into the files; worker: as for run_batch (one per thread).
 using FileJob = std::function<void(std::size_t item, FileOutput& output, unsigned worker)>;
 
-// The .fap files the command line names (folders: every *.fap below them). Throws
-// InvalidArgument when that is none at all (an empty folder).
-std::vector<std::string> fap_inputs(const std::vector<std::string>& paths);
-
 // -j, --jobs N: the threads a command works on (0: one per core), the one meaning of -j in
 // every command: several files at once, or the frames of --all.
 CLI::Option* add_jobs_option(CLI::App& command, unsigned& jobs);

@@ -1,10 +1,12 @@
-// fapkit fap2fdt IN.fap|FOLDER... -o OUT.fdt: FAP frames to Facial Deformation Tables. Several
-// streams (a folder: every *.fap below it) are read and converted in parallel; when any fails,
-// the others are still reported and no table is written.
+// fapkit fap2fdt IN.fap|FOLDER... -o OUT.fdt: FAP frames to Facial Deformation Tables
+// (operations/streams_to_fdt.hpp). Several streams (a folder: every *.fap below it) are read and
+// converted in parallel; when any fails, the others are still reported and no table is written.
 #include <fmt/core.h>
 
+#include <memory>
 #include <optional>
 
+#include "advice.hpp"
 #include "batch_run.hpp"
 #include "command.hpp"
 #include "number_checks.hpp"
@@ -13,8 +15,9 @@
 #include "fit_options.hpp"
 #include "frame_options.hpp"
 #include "model_options.hpp"
+#include "progress.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
-#include "fapkit/model/expression_name.hpp"
+#include "fapkit/operations/streams_to_fdt.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 
@@ -34,17 +37,6 @@ struct Options {
   unsigned jobs = 0;
 };
 
-// The expression's name: --expression, else the first input's name; standard input has none,
-// so the stream's own name (its header's) stands for it.
-std::string default_expression(const Options& options, const FapHeader& first_header) {
-  if (!options.expression.empty()) return options.expression;
-  if (options.inputs.front() == "-") {
-    if (first_header.name.empty()) throw UsageError("a stream on standard input has no name: give --expression");
-    return expression_from_file(first_header.name);
-  }
-  return expression_from_file(options.inputs.front());
-}
-
 // Every frame of one stream as an FDT sequence (fdt_sequence.hpp), in constant memory, fitted
 // and formatted on --jobs threads.
 int convert_all(const Options& options, const std::vector<std::string>& inputs, const FaceRig& rig) {
@@ -61,31 +53,42 @@ int convert_all(const Options& options, const std::vector<std::string>& inputs, 
 
 int run(const Options& options) {
   const FaceRig rig = options.model.load_rig();
-  const std::vector<std::string> inputs = fap_inputs(options.inputs);
-  if (options.all) return convert_all(options, inputs, rig);
+  if (options.all) return convert_all(options, fap_stream_paths(options.inputs), rig);
   check_fdt_output_path(options.output);
-
-  // One converter per worker thread, made on first use: a converter is not thread-safe.
-  std::vector<std::optional<FapToFdtConverter>> converters(batch_workers(options.jobs, inputs.size()));
-  std::vector<Fdt> tables(inputs.size());
-  auto convert_one = [&](std::size_t item, FileOutput& output, unsigned worker) {
-    if (!converters[worker]) converters[worker].emplace(rig, options.fit.convert_options());
-    const FapToFdtConverter& converter = *converters[worker];
-    FapReader reader(inputs[item], StreamInputOptions{}.read_options(output.warning_sink()));
-    const ChosenFrame chosen = choose_frame(reader, converter, options.which.choice(), options.which.index());
-    FrameFdt fdt = converter.convert(chosen.frame);
-    if (!options.quiet) output.err += fit_report(inputs[item], options.which.describe(chosen), fdt);
-    fdt.table.expression = default_expression(options, reader.header());
-    tables[item] = std::move(fdt.table);
+  StreamsToFdtRequest request{.inputs = options.inputs,
+                              .choice = options.which.choice(),
+                              .index = options.which.index(),
+                              .convert = options.fit.convert_options(),
+                              .expression = options.expression,
+                              .jobs = options.jobs};
+  std::unique_ptr<ProgressBar> bar;
+  StreamsToFdtProgress progress;
+  progress.completed = [&](const StreamFit& fit) {
+    if (bar) bar->clear();
+    for (const Warning& warning : fit.warnings) fmt::print(stderr, "{}\n", warning_text(warning));
+    if (fit.error) {
+      try {
+        std::rethrow_exception(fit.error);
+      } catch (const std::exception& error) {
+        fmt::print(stderr, "{}{}\n", error_prefix, error_text(error));
+      }
+    } else if (!options.quiet) {
+      fmt::print(stderr, "{}", fit_report(fit.input, options.which.describe(fit.chosen), fit.fdt));
+    }
   };
-  std::size_t failed = count_failed(run_files(inputs, convert_one, options.jobs));
-  if (failed > 0) {
-    if (inputs.size() > 1)
-      fmt::print(stderr, "{}{} of {} inputs failed; {} not written\n", error_prefix, failed, inputs.size(), options.output);
+  progress.progress = [&](std::size_t done, std::size_t total) {
+    if (!bar) bar = std::make_unique<ProgressBar>(total);
+    bar->show(done);
+  };
+  const StreamsToFdtResult result = streams_to_fdt(rig, request, progress);
+  bar.reset();
+  if (result.failed > 0) {
+    if (result.fits.size() > 1)
+      fmt::print(stderr, "{}{} of {} inputs failed; {} not written\n", error_prefix, result.failed, result.fits.size(),
+                 options.output);
     return 1;
   }
-  Fdt result = tables.size() == 1 ? tables.front() : mean_fdt(tables);
-  write_fdt(result, options.output);
+  write_fdt(*result.table, options.output);
   return 0;
 }
 

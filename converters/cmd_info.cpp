@@ -56,7 +56,7 @@ struct Options {
 };
 
 int run(const Options& options) {
-  const std::vector<std::string> files = fap_inputs(options.inputs);
+  const std::vector<std::string> files = fap_stream_paths(options.inputs);
   auto results = run_files(
       files, [&](std::size_t item, FileOutput& output, unsigned) { describe(files[item], output); }, options.jobs,
       "\n");

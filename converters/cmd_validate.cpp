@@ -9,6 +9,7 @@
 
 #include "batch_run.hpp"
 #include "command.hpp"
+#include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_validate.hpp"
 
 namespace fapkit::cli {
@@ -24,7 +25,7 @@ struct Options {
 };
 
 int run(const Options& options) {
-  const std::vector<std::string> files = fap_inputs(options.inputs);
+  const std::vector<std::string> files = fap_stream_paths(options.inputs);
   const bool json = options.format == "json";
   const bool every_finding = !json && (files.size() == 1 || options.verbose);
   std::vector<ValidationReport> reports(files.size());

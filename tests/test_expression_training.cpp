@@ -7,6 +7,7 @@
 
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/expressions/pair_evaluation.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"

@@ -21,7 +21,7 @@ from dataclasses import dataclass as _dataclass, field as _field
 from typing import TYPE_CHECKING as _TYPE_CHECKING, Union as _Union
 
 if _TYPE_CHECKING:  # annotations only: nothing of typing becomes a name of fapkit
-    from typing import Any, Iterator, Optional, Sequence, Tuple, Union
+    from typing import Any, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as _np
 
@@ -356,13 +356,20 @@ class Rig:
         return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity,
                                             _reference(table)))
 
-    def stream_to_fdt(self, path: PathLike, frame: Union[str, int] = "apex",
-                      shared_points: bool = False, min_jacobian: Optional[float] = None) -> Tuple[Fdt, dict]:
+    def stream_to_fdt(self, path: Union[PathLike, Sequence[PathLike]], frame: Union[str, int] = "apex",
+                      shared_points: bool = False, min_jacobian: Optional[float] = None,
+                      expression: Optional[str] = None, jobs: int = 0) -> Tuple[Fdt, Union[dict, List[dict]]]:
         """The FDT of one frame of a .fap file, read in one streaming pass: frame is "apex",
-        "plateau" or a frame index. Returns the table and how it was chosen and fitted."""
+        "plateau" or a frame index. Returns the table and how its frame was chosen and fitted.
+        Several files or a folder, as ``fapkit fap2fdt`` takes them: the mean table of theirs
+        (read on ``jobs`` threads, 0 one per core) and a list of those, one per stream; the table
+        is named ``expression``, else after the first file."""
         choice, index = ("index", int(frame)) if isinstance(frame, int) else (frame, 0)
-        data = self._rig.stream_to_fdt(_path(path), choice, index, shared_points, min_jacobian)
-        return _fdt_of(data.pop("table")), data
+        several = not isinstance(path, (str, _os.PathLike))
+        paths = [_path(p) for p in path] if several else [_path(path)]
+        data = self._rig.streams_to_fdt(paths, choice, index, shared_points, min_jacobian, expression or "", jobs)
+        fits = data["fits"]
+        return _fdt_of(data["table"]), fits if several or len(fits) > 1 else fits[0]
 
     def compare(self, a, b, fap_points_only: bool = False) -> dict:
         """How far apart two tables move this face's owned points (RMS, normalised units), per region."""
@@ -404,10 +411,13 @@ def animate(table: Fdt, face: Union[PathLike, Face, Rig] = "default", **timing) 
     return _rig_for(face).animate(table, **timing)
 
 
-def stream_to_fdt(path: PathLike, frame: Union[str, int] = "apex", face: Union[PathLike, Face, Rig] = "default",
-                  shared_points: bool = False, min_jacobian: Optional[float] = None) -> Tuple[Fdt, dict]:
-    """The FDT of a stream's apex, plateau or indexed frame, as ``fapkit fap2fdt``."""
-    return _rig_for(face).stream_to_fdt(path, frame, shared_points, min_jacobian)
+def stream_to_fdt(path: Union[PathLike, Sequence[PathLike]], frame: Union[str, int] = "apex",
+                  face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False,
+                  min_jacobian: Optional[float] = None, expression: Optional[str] = None,
+                  jobs: int = 0) -> Tuple[Fdt, Union[dict, List[dict]]]:
+    """The FDT of a stream's apex, plateau or indexed frame, or the mean of several streams' (a
+    list, or a folder), as ``fapkit fap2fdt``."""
+    return _rig_for(face).stream_to_fdt(path, frame, shared_points, min_jacobian, expression, jobs)
 
 
 # --- landmarks ---

@@ -18,7 +18,7 @@
 #include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
-#include "fapkit/model/expression_name.hpp"
+#include "fapkit/operations/streams_to_fdt.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
 #include "table_data.hpp"
 
@@ -104,32 +104,46 @@ class Rig {
     return stream_to_python(stream);
   }
 
-  py::dict stream_to_fdt(const std::string& path, const std::string& choice, std::size_t index, bool shared_points,
-                         std::optional<double> min_jacobian) {
-    const FrameChoice chosen_by = parse_enum_or_throw<FrameChoice>(choice, "frame");
-    Warnings warnings;
-    FrameFdt fdt;
-    ChosenFrame chosen;
+  // fapkit fap2fdt's operation: the table of one frame of each stream (their mean for several),
+  // and per stream how its frame was chosen and fitted.
+  py::dict streams_to_fdt(const std::vector<std::string>& paths, const std::string& choice, std::size_t index,
+                          bool shared_points, std::optional<double> min_jacobian, const std::string& expression,
+                          unsigned jobs) const {
+    StreamsToFdtRequest request{.inputs = paths,
+                                .choice = parse_enum_or_throw<FrameChoice>(choice, "frame"),
+                                .index = index,
+                                .convert = {},
+                                .expression = expression,
+                                .jobs = jobs};
+    request.convert.use_shared_points = shared_points;
+    if (min_jacobian) request.convert.fit.min_jacobian = *min_jacobian;
+    StreamsToFdtResult result;
     {
       py::gil_scoped_release released;
-      const std::lock_guard<std::mutex> lock(mutex_);
-      const FapToFdtConverter& converter = converter_for(shared_points, min_jacobian);
-      FapReader reader(path, {warnings.sink(), std::nullopt});
-      chosen = choose_frame(reader, converter, chosen_by, index);
-      fdt = converter.convert(chosen.frame);
+      result = fapkit::streams_to_fdt(rig_, request);
     }
+    Warnings warnings;
+    for (const StreamFit& fit : result.fits)
+      for (const Warning& warning : fit.warnings) warnings.sink()(warning);
     warnings.emit();
-    const py::list report = fit_report_to_python(fdt.report);
-    py::dict result;
-    fdt.table.expression = expression_from_file(path);
-    result["table"] = fdt_to_python(fdt.table);
-    result["frame_index"] = chosen.index;
-    result["frame_number"] = chosen.frame.number;
-    result["stream_frames"] = chosen.stream_frames;
-    result["report"] = report;
-    if (chosen.plateau)
-      result["plateau"] = py::make_tuple(chosen.plateau->first, chosen.plateau->last, chosen.plateau->cut);
-    return result;
+    for (const StreamFit& fit : result.fits)
+      if (fit.error) std::rethrow_exception(fit.error);
+    py::list fits;
+    for (const StreamFit& fit : result.fits) {
+      py::dict one;
+      one["input"] = fit.input;
+      one["frame_index"] = fit.chosen.index;
+      one["frame_number"] = fit.chosen.frame.number;
+      one["stream_frames"] = fit.chosen.stream_frames;
+      one["report"] = fit_report_to_python(fit.fdt.report);
+      if (fit.chosen.plateau)
+        one["plateau"] = py::make_tuple(fit.chosen.plateau->first, fit.chosen.plateau->last, fit.chosen.plateau->cut);
+      fits.append(one);
+    }
+    py::dict data;
+    data["table"] = fdt_to_python(*result.table);
+    data["fits"] = fits;
+    return data;
   }
 
   // A track file through the library's track -> FAP pipeline (TrackFapSource), as fapkit
@@ -301,8 +315,8 @@ void bind_conversion(py::module_& module) {
       .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"), py::arg("reference") = py::none())
       .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
            py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("reference") = py::none())
-      .def("stream_to_fdt", &Rig::stream_to_fdt, py::arg("path"), py::arg("choice"), py::arg("index"),
-           py::arg("shared_points"), py::arg("min_jacobian") = py::none())
+      .def("streams_to_fdt", &Rig::streams_to_fdt, py::arg("paths"), py::arg("choice"), py::arg("index"),
+           py::arg("shared_points"), py::arg("min_jacobian"), py::arg("expression"), py::arg("jobs"))
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("head"), py::arg("neutral_index"),
            py::arg("layout"), py::arg("direct"), py::arg("fps"))
       .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("neutral_frame"), py::arg("layout"),

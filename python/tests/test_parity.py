@@ -1,7 +1,8 @@
-"""The command line and the Python module answer alike: one table of cases, each run through
-`fapkit classify --format csv` and through fapkit.classify / classify_segments, compared value
-for value (verdict, distance, intensity, the second and its distance), and one table of
-refusals, each an exit code and the exception Python raises for it."""
+"""The command line and the Python module answer alike: tables of cases, each run through the
+command (`fapkit classify --format csv`, `aus`, `fap2fdt`) and through the Python call of the same
+operation, compared value for value (verdict, distance, intensity, the second and its distance;
+units; the table's text), and tables of refusals, each an exit code and the exception Python
+raises for it."""
 import pytest
 
 import fapkit
@@ -130,6 +131,66 @@ def test_aus_refuse_alike():
     assert run_fapkit("aus", SOURCE_DIR / "samples" / "face.png").returncode == 1
     with pytest.raises(fapkit.FapkitError):
         fapkit.estimate_aus(SOURCE_DIR / "samples" / "face.png")
+
+
+@pytest.fixture(scope="module")
+def streams(tmp_path_factory):
+    """A folder of two streams: the smile animated on the default face, and the wave."""
+    folder = tmp_path_factory.mktemp("streams")
+    made = run_fapkit("fdt2fap", SMILE, "-o", folder / "smile.fap")
+    assert made.returncode == 0, made.stderr
+    (folder / "wave.fap").write_bytes(WAVE.read_bytes())
+    return folder
+
+
+# (case, the command's arguments after `fap2fdt -q`, the Python call's streams and options);
+# "SMILE", "FOLDER" stand for the fixture's smile stream and folder.
+FAP2FDT_CASES = [
+    ("a stream's apex", [WAVE], WAVE, {}),
+    ("a stream's plateau, named", ["--plateau", "--expression", "hello", WAVE], WAVE,
+     {"frame": "plateau", "expression": "hello"}),
+    ("a frame with shared points", ["--frame", "12", "--shared-points", WAVE], WAVE, {"frame": 12, "shared_points": True}),
+    ("a fold bound", ["--min-jacobian", "0.25", "SMILE"], "SMILE", {"min_jacobian": 0.25}),
+    ("two streams' mean", ["SMILE", WAVE], ["SMILE", WAVE], {}),
+    ("a folder's mean on one thread", ["-j", "1", "FOLDER"], "FOLDER", {"jobs": 1}),
+]
+
+
+def _stream_path(value, streams):
+    return {"SMILE": streams / "smile.fap", "FOLDER": streams}.get(value, value) if isinstance(value, str) else value
+
+
+@pytest.mark.parametrize("case, args, what, options", FAP2FDT_CASES, ids=[case[0] for case in FAP2FDT_CASES])
+def test_fap2fdt_answers_alike(case, args, what, options, streams, tmp_path):
+    out = tmp_path / "table.fdt"
+    cli = run_fapkit("fap2fdt", "-q", *[_stream_path(a, streams) for a in args], "-o", out)
+    assert cli.returncode == 0, cli.stderr
+    what = [_stream_path(p, streams) for p in what] if isinstance(what, list) else _stream_path(what, streams)
+    table, fits = fapkit.stream_to_fdt(what, **options)
+    assert table.text("xml") == out.read_text()
+    several = isinstance(fits, list)
+    assert several == (table.subjects is not None and table.subjects > 1)
+    for fit in fits if several else [fits]:
+        assert len(fit["report"]) == 16
+
+
+def test_fap2fdt_refuses_alike(streams, tmp_path):
+    out = tmp_path / "table.fdt"
+    # A frame past the stream's end; one of two streams failing (nothing written); no stream at all.
+    assert run_fapkit("fap2fdt", "--frame", "10000", WAVE, "-o", out).returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.stream_to_fdt(WAVE, 10_000)
+    broken = tmp_path / "broken.fap"
+    broken.write_text("2.1\n")
+    assert run_fapkit("fap2fdt", WAVE, broken, "-o", out).returncode == 1
+    assert not out.exists()
+    with pytest.raises(fapkit.ParseError):
+        fapkit.stream_to_fdt([WAVE, broken])
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert run_fapkit("fap2fdt", empty, "-o", out).returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.stream_to_fdt(empty)
 
 
 def test_python_defaults_are_the_library_s():

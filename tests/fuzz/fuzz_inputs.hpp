@@ -27,7 +27,7 @@
 #include "fapkit/expressions/animation_script.hpp"
 #include "fapkit/expressions/au_intensities.hpp"
 #include "fapkit/expressions/expression_discriminant.hpp"
-#include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/expressions/labelled_pairs.hpp"
 #include "fapkit/expressions/greta_lexicon.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/streams/fap_reader.hpp"

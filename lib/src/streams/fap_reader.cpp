@@ -20,6 +20,7 @@
 #include "core/file_kind_registry.hpp"
 #include "core/line_source.hpp"
 #include "core/text_input.hpp"
+#include "fapkit/core/batch.hpp"
 #include "fapkit/core/file_kind.hpp"
 #include "fapkit/streams/stream_codes.hpp"
 #include "streams/frame_checks.hpp"
@@ -576,6 +577,12 @@ FapStream read_all(FapReader& reader, std::uintmax_t input_bytes) {
   return stream;
 }
 }  // namespace
+
+std::vector<std::string> fap_stream_paths(const std::vector<std::string>& paths) {
+  std::vector<std::string> files = expand_paths(paths, std::string(file_kind_named("fap_stream").extensions.front()));
+  if (files.empty()) throw InvalidArgument({paths.empty() ? std::string() : paths.front()}, "no .fap files found");
+  return files;
+}
 
 FapStream read_fap_file(const std::string& path, const ReadOptions& options) {
   FapReader reader(path, options);

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/expressions/labelled_pairs.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/fdt.hpp"

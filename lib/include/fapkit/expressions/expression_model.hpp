@@ -12,6 +12,7 @@
 
 #include "fapkit/expressions/expression_discriminant.hpp"
 #include "fapkit/expressions/expression_training.hpp"
+#include "fapkit/expressions/pair_evaluation.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/pair_recognition.hpp"
 #include "fapkit/landmarks/landmark_fdt.hpp"

@@ -77,6 +77,10 @@ class FapReader {
 
 // The whole stream in memory. "-" reads standard input.
 FapStream read_fap_file(const std::string& path, const ReadOptions& options = {});
+
+// The streams a list of paths names: each folder stands for every .fap file below it (sorted),
+// other paths ("-" among them) are kept as given. Throws InvalidArgument when that is none.
+std::vector<std::string> fap_stream_paths(const std::vector<std::string>& paths);
 FapStream read_fap_text(const std::string& text, const std::string& name, const ReadOptions& options = {});
 
 }  // namespace fapkit
