@@ -14,11 +14,6 @@ using namespace fapkit::test;
 
 namespace {
 
-const FaceRig& rig() {
-  static const FaceRig built_in(default_face());
-  return built_in;
-}
-
 std::string smile() { return (source_dir() / "samples" / "smile.fdt").string(); }
 std::string wave() { return (test_data() / "wave.fap").string(); }
 std::string landmarks(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
@@ -28,7 +23,7 @@ std::string landmarks(const std::string& name) { return (test_data() / "landmark
 TEST_CASE("classify_inputs tells a table from a stream and names the smile joy") {
   ClassifyRequest request;
   request.inputs = {smile(), wave()};
-  const std::vector<ClassifiedInput> rows = classify_inputs(request, rig());
+  const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].part == ClassifiedInput::Part::table);
   CHECK(rows[0].result.verdict() == "joy");
@@ -43,7 +38,7 @@ TEST_CASE("classify_inputs classifies the pairs first, each against its own neut
   ClassifyRequest request;
   request.inputs = {smile()};
   request.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
-  const std::vector<ClassifiedInput> rows = classify_inputs(request, rig());
+  const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].part == ClassifiedInput::Part::pair);
   CHECK(rows[0].input == landmarks("smile68.pts"));
@@ -55,7 +50,7 @@ TEST_CASE("classify_inputs by action units names the smile joy through the same 
   ClassifyRequest request;
   request.inputs = {smile()};
   request.by = ClassifyBy::aus;
-  const std::vector<ClassifiedInput> rows = classify_inputs(request, rig());
+  const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 1);
   CHECK(rows[0].result.verdict() == "joy");
   const std::string row = classification_csv_row(rows[0]);
@@ -66,32 +61,32 @@ TEST_CASE("classify_inputs segments a stream with --all and refuses a segment of
   ClassifyRequest request;
   request.inputs = {wave()};
   request.all = true;
-  const std::vector<ClassifiedInput> rows = classify_inputs(request, rig());
+  const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE_FALSE(rows.empty());
   for (const ClassifiedInput& row : rows)
     CHECK((row.part == ClassifiedInput::Part::segment || row.part == ClassifiedInput::Part::no_segment));
   request.min_frames = 0;
-  CHECK_THROWS_AS(classify_inputs(request, rig()), InvalidArgument);
+  CHECK_THROWS_AS(classify_inputs(request, default_rig()), InvalidArgument);
 }
 
 TEST_CASE("classify_inputs refuses what does not go together as a request, before any work") {
   ClassifyRequest landmarks_as_input;
   landmarks_as_input.inputs = {(source_dir() / "samples" / "face.pts").string()};
-  CHECK_THROWS_WITH_AS(classify_inputs(landmarks_as_input, rig()),
+  CHECK_THROWS_WITH_AS(classify_inputs(landmarks_as_input, default_rig()),
                        doctest::Contains("classify takes landmarks as pairs, --pair NEUTRAL"), InvalidRequest);
   ClassifyRequest aus_with_library;
   aus_with_library.inputs = {smile()};
   aus_with_library.by = ClassifyBy::aus;
   aus_with_library.library = (source_dir() / "specs").string();
-  CHECK_THROWS_AS(classify_inputs(aus_with_library, rig()), InvalidRequest);
+  CHECK_THROWS_AS(classify_inputs(aus_with_library, default_rig()), InvalidRequest);
   ClassifyRequest both;
   both.inputs = {smile()};
   both.library = both.model = (source_dir() / "specs").string();
-  CHECK_THROWS_AS(classify_inputs(both, rig()), InvalidRequest);
+  CHECK_THROWS_AS(classify_inputs(both, default_rig()), InvalidRequest);
   ClassifyRequest no_threshold;
   no_threshold.inputs = {smile()};
   no_threshold.threshold = 0;
-  CHECK_THROWS_AS(classify_inputs(no_threshold, rig()), InvalidArgument);
+  CHECK_THROWS_AS(classify_inputs(no_threshold, default_rig()), InvalidArgument);
 }
 
 TEST_CASE("a CSV row quotes an input name that holds a comma or a quote") {

@@ -15,18 +15,13 @@ using namespace fapkit::test;
 
 namespace {
 
-const FaceRig& rig() {
-  static const FaceRig built_in(default_face());
-  return built_in;
-}
-
 std::string smile() { return (source_dir() / "samples" / "smile.fdt").string(); }
 std::string wave() { return (test_data() / "wave.fap").string(); }
 std::string landmarks(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
 
 std::vector<AuRow> rows_of(const AusRequest& request, std::vector<Warning>* warnings = nullptr) {
   std::vector<AuRow> rows;
-  estimate_aus_inputs(request, rig(), [&](const AuRow& row) { rows.push_back(row); },
+  estimate_aus_inputs(request, default_rig(), [&](const AuRow& row) { rows.push_back(row); },
                       [&](const Warning& warning) { if (warnings) warnings->push_back(warning); });
   return rows;
 }
@@ -42,7 +37,7 @@ double intensity_of(const AuRow& row, const std::string& code) {
 }  // namespace
 
 TEST_CASE("the estimator's units are the library's codes in order") {
-  const ActionUnitEstimator estimator(builtin_action_unit_library(), rig());
+  const ActionUnitEstimator estimator(builtin_action_unit_library(), default_rig());
   CHECK(estimator.units() == library_action_unit_codes());
 }
 
@@ -80,6 +75,6 @@ TEST_CASE("estimate_aus_inputs refuses every frame of a pair and a picture, befo
   AusRequest picture;
   picture.inputs = {smile(), (source_dir() / "samples" / "face.png").string()};
   std::size_t seen = 0;
-  CHECK_THROWS_AS(estimate_aus_inputs(picture, rig(), [&](const AuRow&) { ++seen; }), Error);
+  CHECK_THROWS_AS(estimate_aus_inputs(picture, default_rig(), [&](const AuRow&) { ++seen; }), Error);
   CHECK(seen == 0);
 }

@@ -15,11 +15,6 @@ using namespace fapkit::test;
 
 namespace {
 
-const FaceRig& rig() {
-  static const FaceRig built_in(default_face());
-  return built_in;
-}
-
 std::string wave() { return (test_data() / "wave.fap").string(); }
 
 }  // namespace
@@ -27,18 +22,18 @@ std::string wave() { return (test_data() / "wave.fap").string(); }
 TEST_CASE("streams_to_fdt: one stream's apex, named after its file, as the converter fits it") {
   StreamsToFdtRequest request;
   request.inputs = {wave()};
-  const StreamsToFdtResult result = streams_to_fdt(rig(), request);
+  const StreamsToFdtResult result = streams_to_fdt(default_rig(), request);
   REQUIRE(result.table);
   CHECK(result.failed == 0);
   CHECK(result.table->expression == "wave");
   REQUIRE(result.fits.size() == 1);
-  const FapToFdtConverter converter(rig(), request.convert);
+  const FapToFdtConverter converter(default_rig(), request.convert);
   CHECK(result.table->regions == converter.convert(result.fits.front().chosen.frame).table.regions);
   CHECK(result.fits.front().fdt.report.size() == region_count);
   request.choice = FrameChoice::index;
   request.index = 3;
   request.expression = "hello";
-  const StreamsToFdtResult third = streams_to_fdt(rig(), request);
+  const StreamsToFdtResult third = streams_to_fdt(default_rig(), request);
   CHECK(third.fits.front().chosen.index == 3);
   CHECK(third.table->expression == "hello");
   CHECK(third.table->regions != result.table->regions);
@@ -53,7 +48,7 @@ TEST_CASE("streams_to_fdt: a folder's streams give their mean, each reported in 
   request.jobs = 2;
   std::vector<std::string> completed;
   const StreamsToFdtResult result =
-      streams_to_fdt(rig(), request, {.completed = [&](const StreamFit& fit) { completed.push_back(fit.input); }, .progress = {}});
+      streams_to_fdt(default_rig(), request, {.completed = [&](const StreamFit& fit) { completed.push_back(fit.input); }, .progress = {}});
   CHECK(completed == std::vector<std::string>{(folder / "a.fap").string(), (folder / "b.fap").string()});
   REQUIRE(result.table);
   CHECK(result.table->subjects == 2);
@@ -62,7 +57,7 @@ TEST_CASE("streams_to_fdt: a folder's streams give their mean, each reported in 
   // Two copies of one stream: their mean is that stream's table, with no spread.
   StreamsToFdtRequest one;
   one.inputs = {wave()};
-  const Fdt single = *streams_to_fdt(rig(), one).table;
+  const Fdt single = *streams_to_fdt(default_rig(), one).table;
   for (std::size_t r = 0; r < region_count; ++r)
     for (std::size_t k = 0; k < 6; ++k) CHECK(result.table->regions[r].a[k] == doctest::Approx(single.regions[r].a[k]));
   REQUIRE(result.table->std_dev);
@@ -75,7 +70,7 @@ TEST_CASE("streams_to_fdt: a failing stream leaves no table, the others are stil
   write_text(folder / "broken.fap", "2.1\n");
   StreamsToFdtRequest request;
   request.inputs = {wave(), (folder / "broken.fap").string()};
-  const StreamsToFdtResult result = streams_to_fdt(rig(), request);
+  const StreamsToFdtResult result = streams_to_fdt(default_rig(), request);
   CHECK(result.failed == 1);
   CHECK_FALSE(result.table);
   REQUIRE(result.fits.size() == 2);
@@ -87,8 +82,8 @@ TEST_CASE("streams_to_fdt: a failing stream leaves no table, the others are stil
   request.inputs = {wave()};
   request.choice = FrameChoice::index;
   request.index = 100000;
-  CHECK(streams_to_fdt(rig(), request).failed == 1);
+  CHECK(streams_to_fdt(default_rig(), request).failed == 1);
   TempDir empty;
   request.inputs = {empty.path().string()};
-  CHECK_THROWS_AS(streams_to_fdt(rig(), request), InvalidArgument);
+  CHECK_THROWS_AS(streams_to_fdt(default_rig(), request), InvalidArgument);
 }
