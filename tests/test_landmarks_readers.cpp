@@ -133,6 +133,37 @@ TEST_CASE("feature-point CSVs: a face file is a landmark set, sequences a frame 
                        ParseError);
 }
 
+TEST_CASE("the OpenFace CSV writer: its rows read back, in 2D or with pose and 3D, the time exact") {
+  OpenFaceCsvRow row;
+  row.frame = 250001;
+  row.time = 10000.04;  // a frame of a video three hours long
+  row.confidence = 0.875;
+  row.points = {{10.5, 20.25}, {30, 40}, {50.125, 60}};
+  std::string text = openface_csv_header(3, false) + openface_csv_row(row, false);
+  CHECK(lines_of(text)[0] == "frame, face_id, timestamp, confidence, success, x_0, x_1, x_2, y_0, y_1, y_2");
+  LandmarkReadOptions flat;
+  flat.frontalise = false;
+  std::vector<LandmarkFrame> sets = parse_landmarks(text, "row.csv", flat);
+  REQUIRE(sets.size() == 1);
+  CHECK(sets[0].number == 250001);
+  CHECK(sets[0].time == 10000.04);
+  CHECK(sets[0].confidence == 0.875);
+  CHECK(*sets[0].points[2] == Vec2{50.125, -60});  // y up in fapkit's frame
+  // With pose and 3D columns, at fixed decimals: the landmarks rounded, the time still exact.
+  row.pose = std::array<double, 6>{1, 2, 0, 0.1, -0.2, 0.3};
+  row.points_3d = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  text = openface_csv_header(3, true) + openface_csv_row(row, true, 1);
+  CHECK(lines_of(text)[0].find(", pose_Rz, x_0,") != std::string::npos);
+  CHECK(lines_of(text)[0].ends_with(", Z_0, Z_1, Z_2"));
+  CHECK(lines_of(text)[1].starts_with("250001, 0, 10000.04, 0.9, 1, 1.0, 2.0, 0.0, 0.1, -0.2, 0.3, 10.5, 30.0, 50.1,"));
+  sets = parse_landmarks(text, "row.csv", flat);
+  REQUIRE(sets.size() == 1);
+  CHECK(sets[0].time == 10000.04);
+  CHECK(sets[0].points[1]->x == 30);
+  row.points_3d.pop_back();
+  CHECK_THROWS_AS(openface_csv_row(row, true), InvalidArgument);
+}
+
 TEST_CASE("OpenFace 2.x, every block, 3D under a head pose: frontalised back to the face") {
   OpenFaceRow row;
   row.model = ibug68_model(default_face());

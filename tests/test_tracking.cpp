@@ -3,6 +3,7 @@
 // and the tracker on the project's own video.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -66,6 +67,24 @@ TEST_CASE("One Euro filter: the first sample passes, a still signal stays, a ste
   CHECK(quick(1.0, 0.1) > slow(1.0, 0.1));
   // A time that does not advance restarts the filter at the sample.
   CHECK(slow(3.0, 0.1) == 3.0);
+}
+
+TEST_CASE("a track row: OpenFace's columns, the time exact, a frame without a face zero") {
+  TrackedFace face;
+  face.frame = 250000;
+  face.time = 10000.04;  // .6g once wrote 10000: every frame of a long video's last hours at one time
+  face.success = true;
+  face.confidence = 0.9;
+  face.points.assign(68, Vec2{100.25, 200.5});
+  const std::string header = track_csv_header();
+  CHECK(std::count(header.begin(), header.end(), ',') + 1 == 5 + 6 + 5 * 68);
+  // No pose: zeros, never -0.0000 (a flipped zero yaw once printed so).
+  const std::string row = track_csv_row(face);
+  CHECK(row.starts_with("250001, 0, 10000.04, 0.9000, 1, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 0.0000, 100.2500, "));
+  CHECK(std::count(row.begin(), row.end(), ',') == std::count(header.begin(), header.end(), ','));
+  face.success = false;
+  face.confidence = 0;
+  CHECK(track_csv_row(face).starts_with("250001, 0, 10000.04, 0.0000, 0, "));
 }
 
 TEST_CASE("file kinds: images and videos by their first bytes, else by their extension") {

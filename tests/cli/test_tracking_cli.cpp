@@ -119,7 +119,7 @@ TEST_CASE("a video without a face in its first seconds: those frames fail, the t
   REQUIRE(run_fapkit({"track", video, "-o", csv}).exit_code == 0);
   const std::vector<std::string> lines = lines_of(read_text(csv));
   REQUIRE(lines.size() == curve.size() + 1);
-  CHECK(lines[1].find(", 0.000, 0, ") != std::string::npos);   // frame 1: no face
+  CHECK(lines[1].find(", 0.0000, 0, ") != std::string::npos);  // frame 1: no face
   CHECK(lines.back().find(", 0, ") != std::string::npos);
   const auto fap = run_fapkit({"track2fap", video, "-o", (dir / "late.fap").string()});
   CAPTURE(fap.err);

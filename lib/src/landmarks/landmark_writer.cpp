@@ -40,15 +40,13 @@ std::string feature_point_rows(const LandmarkFrame& frame, bool with_frame) {
 }
 
 std::string openface_row(const LandmarkFrame& frame) {
-  const std::vector<Vec2> points = image_points(frame, "OpenFace");
-  std::string text = "frame, face_id, timestamp, confidence, success";
-  for (std::size_t i = 0; i < points.size(); ++i) text += fmt::format(", x_{}", i);
-  for (std::size_t i = 0; i < points.size(); ++i) text += fmt::format(", y_{}", i);
-  // A set that was given or computed (fdt apply's) is as sure as its source: 1.
-  text += fmt::format("\n{}, 0, {}, {}, 1", frame.number, frame.time.value_or(0.0), frame.confidence.value_or(1.0));
-  for (Vec2 p : points) text += fmt::format(", {}", p.x);
-  for (Vec2 p : points) text += fmt::format(", {}", p.y);
-  return text + "\n";
+  OpenFaceCsvRow row;
+  row.frame = frame.number;
+  row.time = frame.time.value_or(0.0);
+  // A set that was given or computed (fdt apply's) is as sure as its source: 1 unless it says.
+  row.confidence = frame.confidence.value_or(1.0);
+  row.points = image_points(frame, "OpenFace");
+  return openface_csv_header(row.points.size(), false) + openface_csv_row(row, false);
 }
 
 std::string mediapipe(const LandmarkFrame& frame, const LandmarkWriteOptions& options, bool json) {
@@ -65,6 +63,36 @@ std::string mediapipe(const LandmarkFrame& frame, const LandmarkWriteOptions& op
 }
 
 }  // namespace
+
+std::string openface_csv_header(std::size_t points, bool with_pose) {
+  std::string text = "frame, face_id, timestamp, confidence, success";
+  if (with_pose) text += ", pose_Tx, pose_Ty, pose_Tz, pose_Rx, pose_Ry, pose_Rz";
+  for (const char axis : with_pose ? std::string_view("xyXYZ") : std::string_view("xy"))
+    for (std::size_t i = 0; i < points; ++i) text += fmt::format(", {}_{}", axis, i);
+  return text + '\n';
+}
+
+std::string openface_csv_row(const OpenFaceCsvRow& row, bool with_pose, std::optional<int> decimals) {
+  if (!row.points_3d.empty() && row.points_3d.size() != row.points.size())
+    throw InvalidArgument({}, fmt::format("{} 3D points for {} landmarks", row.points_3d.size(), row.points.size()));
+  const auto number = [&](double value) {
+    value += 0.0;  // -0 (a yaw of 0 flipped into OpenFace's axes) as 0
+    return decimals ? fmt::format("{:.{}f}", value, *decimals) : fmt::format("{}", value);
+  };
+  std::string text = fmt::format("{}, 0, {}, {}, {}", row.frame, row.time, number(row.confidence), row.success);
+  if (with_pose)
+    for (double value : row.pose.value_or(std::array<double, 6>{})) text += ", " + number(value);
+  for (Vec2 p : row.points) text += ", " + number(p.x);
+  for (Vec2 p : row.points) text += ", " + number(p.y);
+  if (with_pose) {
+    const auto column = [&](double Vec3::*axis) {
+      for (std::size_t i = 0; i < row.points.size(); ++i)
+        text += ", " + number(row.points_3d.empty() ? 0.0 : row.points_3d[i].*axis);
+    };
+    column(&Vec3::x), column(&Vec3::y), column(&Vec3::z);
+  }
+  return text + '\n';
+}
 
 std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, const LandmarkWriteOptions& options) {
   switch (format) {

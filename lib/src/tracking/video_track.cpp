@@ -9,6 +9,7 @@
 
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
+#include "fapkit/landmarks/landmark_writer.hpp"
 
 namespace fapkit {
 namespace {
@@ -38,39 +39,30 @@ bool VideoTrack::next(TrackedFace& face) {
   return true;
 }
 
-std::string track_csv_header() {
-  std::string header = "frame, face_id, timestamp, confidence, success, pose_Tx, pose_Ty, pose_Tz, pose_Rx, pose_Ry, pose_Rz";
-  for (const char axis : {'x', 'y', 'X', 'Y', 'Z'})
-    for (std::size_t i = 0; i < tracked_landmarks; ++i) header += fmt::format(", {}_{}", axis, i);
-  return header + '\n';
-}
+std::string track_csv_header() { return openface_csv_header(tracked_landmarks, true); }
 
 std::string track_csv_row(const TrackedFace& face) {
-  const int success = face.success ? (face.followed ? followed_success : 1) : 0;
-  std::string row = fmt::format("{}, 0, {:.6g}, {:.3f}, {}", face.frame + 1, face.time, face.confidence, success);
+  OpenFaceCsvRow row;
+  row.frame = face.frame + 1;
+  row.time = face.time;
+  row.confidence = face.confidence;
+  row.success = face.success ? (face.followed ? followed_success : 1) : 0;
   // OpenFace's camera frame: x right, y down, z away from the camera; R = Rx(pitch) Ry(yaw)
   // Rz(roll) in it, whose yaw and roll are the negatives of fapkit's (landmark_frame.hpp). The
   // 3D points are the frontal ones turned by the pose about its centre: R^T (P - T) gives them
-  // back. Units are pixels, not OpenFace's millimetres.
+  // back. Units are pixels, not OpenFace's millimetres. A frame without a face has zeros.
   const HeadPose* pose = face.success && face.pose ? &*face.pose : nullptr;
   const HeadRotation r = pose ? pose->rotation : HeadRotation{};
   const Vec2 centre = pose ? pose->centre : Vec2{};
-  row += fmt::format(", {:.3f}, {:.3f}, 0, {:.4f}, {:.4f}, {:.4f}", centre.x, centre.y, r.pitch, -r.yaw, -r.roll);
-  std::array<std::vector<double>, 5> columns;
-  for (auto& column : columns) column.assign(tracked_landmarks, 0.0);
+  row.pose = std::array<double, 6>{centre.x, centre.y, 0, r.pitch, -r.yaw, -r.roll};
+  row.points.assign(tracked_landmarks, Vec2{});
+  if (pose) row.points_3d.assign(tracked_landmarks, Vec3{});
   if (face.success)
     for (std::size_t i = 0; i < tracked_landmarks && i < face.points.size(); ++i) {
-      columns[0][i] = face.points[i].x;
-      columns[1][i] = face.points[i].y;
-      if (!pose) continue;
-      const Vec3 p = camera_point(pose->frontal[i], r);
-      columns[2][i] = p.x + centre.x;
-      columns[3][i] = p.y + centre.y;
-      columns[4][i] = p.z;
+      row.points[i] = face.points[i];
+      if (pose) row.points_3d[i] = camera_point(pose->frontal[i], r) + Vec3{centre.x, centre.y, 0};
     }
-  for (const auto& column : columns)
-    for (const double value : column) row += fmt::format(", {:.3f}", value);
-  return row + '\n';
+  return openface_csv_row(row, true, 4);
 }
 
 TrackSummary track_video_to_csv(const std::string& video, const std::string& output, const FaceTrackerOptions& options,

@@ -2,10 +2,12 @@
 // A landmark set written in each format the landmark readers read, so that a set read from a
 // file can be written back in the file's own format (fapkit fdt apply). Read back, the text
 // gives the same set (numbers in their shortest exact form).
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
@@ -27,6 +29,25 @@ struct LandmarkWriteOptions {
 // InvalidArgument when a format that holds every point (all but the fp ones) meets an absent
 // point, or a point is not finite.
 std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, const LandmarkWriteOptions& options = {});
+
+// One frame of an OpenFace-compatible CSV, under FeatureExtraction's column names (those the
+// OpenFace reader takes): what fdt apply writes for an OpenFace set and fapkit track for each
+// frame of a video.
+struct OpenFaceCsvRow {
+  long long frame = 1;  // OpenFace counts frames from 1
+  double time = 0;      // seconds
+  double confidence = 1;
+  int success = 1;
+  std::optional<std::array<double, 6>> pose;  // pose_Tx, _Ty, _Tz, _Rx, _Ry, _Rz (OpenFace's camera frame)
+  std::vector<Vec2> points;     // x_i, y_i: image pixels, y down
+  std::vector<Vec3> points_3d;  // X_i, Y_i, Z_i when the header has them (one per point)
+};
+// The header of a file of rows with `points` landmarks; with_pose: the pose and 3D columns too.
+std::string openface_csv_header(std::size_t points, bool with_pose);
+// One row under that header (its pose and 3D columns zero where the row has none). decimals:
+// the landmarks, pose and confidence with that many digits after the point; unset, every number
+// in its shortest exact form. The time is always exact: a long video's seconds keep their frames.
+std::string openface_csv_row(const OpenFaceCsvRow& row, bool with_pose, std::optional<int> decimals = std::nullopt);
 
 // The file name extensions that say `format` (".pts"; ".csv" for the CSV formats; ".txt" for
 // CK+ lines; ".pbtxt" or ".txt" for MediaPipe's text; ".json"), for the output-name check of a command that writes
