@@ -195,3 +195,19 @@ TEST_CASE("a min_jacobian below 0, from 1 up, or not a number is refused") {
   options.min_jacobian = std::nan("");
   CHECK_THROWS_AS(QuadraticFitter(lip, options), InvalidArgument);
 }
+
+TEST_CASE("blend_boundary: the one bisection of how much of a blend keeps a bound") {
+  // Holds below 0.3: the last share found that holds, within the tolerance.
+  const double below = blend_boundary([](double t) { return t < 0.3; }, true, 1e-6);
+  CHECK(below < 0.3);
+  CHECK(below > 0.3 - 1e-6);
+  // Holds from 0.7 up: the first share found that holds.
+  const double above = blend_boundary([](double t) { return t >= 0.7; }, false, 1e-3);
+  CHECK(above >= 0.7);
+  CHECK(above < 0.7 + 1e-3);
+  // No tolerance: to the last bit within the halvings given.
+  CHECK(blend_boundary([](double t) { return t >= 0.7; }, false, 0, 60) == doctest::Approx(0.7).epsilon(1e-15));
+  // One halving: the midpoint decides.
+  CHECK(blend_boundary([](double t) { return t < 0.3; }, true, 0, 1) == 0);
+  CHECK(blend_boundary([](double t) { return t >= 0.3; }, false, 0, 1) == 0.5);
+}

@@ -101,13 +101,8 @@ JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull
 double fold_free_intensity(const QuadraticMap& map, std::span<const Vec2> hull, double bound) {
   const auto holds = [&](double t) { return min_jacobian(map.blend(t), hull).value >= bound; };
   if (holds(1)) return 1;
-  // The identity's determinant is 1: bisect for where the blend first drops to the bound.
-  double low = 0, high = 1;
-  while (high - low > 1e-6) {
-    const double middle = 0.5 * (low + high);
-    (holds(middle) ? low : high) = middle;
-  }
-  return low;
+  // The identity's determinant is 1: where the blend first drops to the bound.
+  return blend_boundary(holds, true, 1e-6);
 }
 
 }  // namespace fapkit

@@ -597,14 +597,12 @@ QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Ve
     for (std::size_t k = 0; k < 4; ++k) m[k] = linear[k] + share * (goal[k] - linear[k]);
     return m;
   };
-  double low = 0, high = 1;
-  if (determinant(blended(0)) < bound)
-    for (int iteration = 0; iteration < 60; ++iteration) {
-      const double middle = 0.5 * (low + high);
-      (determinant(blended(middle)) >= bound ? high : low) = middle;
-    }
-  else high = 0;
-  const auto m = blended(high);
+  // To the last bit: 60 halvings, as far as a double's bracket narrows.
+  const double share =
+      determinant(blended(0)) < bound
+          ? blend_boundary([&](double middle) { return determinant(blended(middle)) >= bound; }, false, 0, 60)
+          : 0;
+  const auto m = blended(share);
   // The centroid keeps its least-squares motion.
   QuadraticMap map;
   map.a[3] = m[0], map.a[4] = m[1], map.b[3] = m[2], map.b[4] = m[3];
@@ -612,7 +610,7 @@ QuadraticFitter::Solution QuadraticFitter::unfold_linear_part(std::span<const Ve
   map.b[5] = moved.y - (m[2] * centroid.x + m[3] * centroid.y);
   start.map = map;
   start.damping = 0;
-  start.unfolding = high;
+  start.unfolding = share;
   return start;
 }
 
@@ -649,13 +647,10 @@ QuadraticFitter::Solution QuadraticFitter::lift_line(std::span<const Vec2> targe
     return QuadraticMap::from_parameters(blended);
   };
   if (min_jacobian(straight, hull_).value < bound) return start;
-  double low = 0, high = 1;
-  while (high - low > 1e-3) {
-    const double middle = 0.5 * (low + high);
-    (min_jacobian(at(middle), hull_).value >= bound ? high : low) = middle;
-  }
-  start.map = at(high);
-  start.damping = high;
+  const double share =
+      blend_boundary([&](double middle) { return min_jacobian(at(middle), hull_).value >= bound; }, false, 1e-3);
+  start.map = at(share);
+  start.damping = share;
   return start;
 }
 

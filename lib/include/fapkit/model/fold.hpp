@@ -51,6 +51,20 @@ struct JacobianMinimum {
 // exact, no sampling. `hull` as convex_hull gives it (1 or 2 vertices: a point or a segment).
 JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull);
 
+// The one search for how much of a blend keeps a fold bound: the boundary in [0, 1] of `keeps`,
+// which holds on one side of it (at 0 when keeps_at_zero, else at 1) and fails on the other,
+// bisected at midpoints until the bracket is at most `tolerance` wide or after `most_halvings`.
+// Returns the bracket's end on the side where `keeps` holds.
+template <class Keeps>
+double blend_boundary(Keeps keeps, bool keeps_at_zero, double tolerance, int most_halvings = 64) {
+  double low = 0, high = 1;
+  for (int halving = 0; halving < most_halvings && high - low > tolerance; ++halving) {
+    const double middle = 0.5 * (low + high);
+    (keeps(middle) == keeps_at_zero ? low : high) = middle;
+  }
+  return keeps_at_zero ? low : high;
+}
+
 // The largest t in [0, 1] for which map.blend(t) keeps its determinant at or above `bound`
 // over the hull (1 when the map already does; to 1e-6). Where a table's own points turn over
 // (no fit can unfold that), this is how much of its motion stays fold-free.
