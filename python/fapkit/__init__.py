@@ -539,7 +539,7 @@ def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = 
 
 def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[str] = None,
                  face: Union[PathLike, Face, Rig] = "default", direct: bool = False, fps: Optional[float] = None,
-                 model: Optional[PathLike] = None) -> FapStream:
+                 model: Optional[PathLike] = None, **options) -> FapStream:
     """A tracked landmark sequence to a FAP stream on a face, by the library's one track -> FAP
     pipeline (``fapkit track2fap``): per frame the FDT of neutral -> frame on the tracked subject
     applied to the target face (the paper's expression transfer; ``direct``: straight from the
@@ -551,10 +551,18 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
     lets fapkit choose from the rest the track opens with, ``fps`` None takes the
     timestamps'), a :class:`LandmarkTrack` (its points and head rotations) or an array
     (frames, n, 2) in fapkit's frame (``neutral_index`` None: frame 0; ``fps`` None: the
-    track's, else 30)."""
+    track's, else 30). A path also takes the command's other options by their names:
+    ``neutral_file``, ``name``, ``min_confidence``, ``flat``, ``pupils``, ``min_jacobian``, and
+    for a video the tracker's ``min_face``, ``every``, ``follow``, ``face_index``, ``smooth``
+    (None or left out: the command's default)."""
     rig = _rig_for(face)._rig
     if isinstance(track, (str, _os.PathLike)):
-        return _stream_of(rig.track_file_to_fap(_path(track), neutral_index, layout, direct, fps, _model(model)))
+        if options.get("neutral_file") is not None:
+            options["neutral_file"] = _path(options["neutral_file"])
+        return _stream_of(rig.track_file_to_fap(_path(track), dict(
+            options, neutral_frame=neutral_index, layout=layout, direct=direct, fps=fps, shape_model=_model(model))))
+    if options:
+        raise InvalidArgument(f"options for a track file only: {', '.join(sorted(options))}")
     head = track.head_rotation if isinstance(track, LandmarkTrack) else None
     rate = fps if fps is not None else (track.fps if isinstance(track, LandmarkTrack) else 30.0)
     points = track.points if isinstance(track, LandmarkTrack) else track

@@ -115,12 +115,11 @@ AusRequest aus_request(const py::dict& options) {
     if (value.is_none()) continue;
     if (name == "all") request.all = py::cast<bool>(value);
     else if (name == "dead_band") request.au.landmark_dead_band = py::cast<double>(value);
-    else if (name == "layout") request.landmarks.layout = py::cast<std::string>(value);
-    else if (name == "shape_model") request.landmarks.tracker.model = py::cast<std::string>(value);
     else if (name == "neutral_frame") request.neutral_frame = py::cast<std::size_t>(value);
     else if (name == "neutral_file") request.neutral_file = py::cast<std::string>(value);
     else if (name == "fps") request.fps = py::cast<double>(value);
-    else throw InvalidArgument({}, fmt::format("estimate_aus takes no option {}", name));
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("estimate_aus takes no option {}", name));
   }
   return request;
 }

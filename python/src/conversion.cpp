@@ -1,5 +1,7 @@
 // A prepared face (FaceRig) and the conversions on it: FAP values to FDTs for one frame or
 // many, FDTs to FAP values, animations, frame choice in a stream file, table comparison.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -147,25 +149,29 @@ class Rig {
   }
 
   // A track file through the library's track -> FAP pipeline (TrackFapSource), as fapkit
-  // track2fap reads it: the same neutral choice, layout, rate and frames.
-  py::dict track_file_to_fap(const std::string& path, std::optional<std::size_t> neutral_frame,
-                             const std::optional<std::string>& layout, bool direct, std::optional<double> fps,
-                             const std::string& model) const {
+  // track2fap reads it: the same options (landmark_request_option's, and neutral_frame,
+  // neutral_file, fps, direct, name), the same neutral choice, layout, rate and frames.
+  py::dict track_file_to_fap(const std::string& path, const py::dict& options) const {
+    LandmarkRequest landmarks;
+    TrackFapOptions track;
+    for (const auto& [key, value] : options) {
+      const std::string name = py::cast<std::string>(key);
+      if (value.is_none()) continue;
+      if (name == "neutral_frame") track.source.neutral_frame = py::cast<std::size_t>(value);
+      else if (name == "neutral_file") track.source.neutral_file = py::cast<std::string>(value);
+      else if (name == "fps") track.source.fps = py::cast<double>(value);
+      else if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
+      else if (name == "name") track.name = py::cast<std::string>(value);
+      else if (!landmark_request_option(landmarks, name, value))
+        throw InvalidArgument({}, fmt::format("track_to_fap takes no option {}", name));
+    }
     Warnings warnings;
     FapStream stream;
     {
       py::gil_scoped_release released;
-      TrackFapOptions options;
-      options.source.input.read.warnings = warnings.sink();
-      options.source.input.layout = layout;
-      options.source.input.regions = rig_.regions();
-      FaceTrackerOptions tracker;  // images and videos: the built-in face tracker finds the landmarks
-      tracker.model = model;
-      options.source.input.read.detector = face_tracker_detector(tracker);
-      options.source.neutral_frame = neutral_frame;
-      options.source.fps = fps;
-      options.route = direct ? TrackRoute::direct : TrackRoute::transfer;
-      TrackFapSource source(path, rig_, options);
+      track.source.input = landmarks.input(rig_.regions(), warnings.sink());
+      track.fit = landmarks.fit;
+      TrackFapSource source(path, rig_, track);
       stream = drained(source, source.header());
     }
     warnings.emit();
@@ -319,8 +325,7 @@ void bind_conversion(py::module_& module) {
            py::arg("shared_points"), py::arg("min_jacobian"), py::arg("expression"), py::arg("jobs"))
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("head"), py::arg("neutral_index"),
            py::arg("layout"), py::arg("direct"), py::arg("fps"))
-      .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("neutral_frame"), py::arg("layout"),
-           py::arg("direct"), py::arg("fps"), py::arg("model"))
+      .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("options"))
       .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"),
            py::arg("reference_a") = py::none(), py::arg("reference_b") = py::none())
       .def("info", &Rig::info)

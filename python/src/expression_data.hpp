@@ -11,12 +11,17 @@
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/operations/classify_inputs.hpp"
 #include "fapkit/operations/estimate_aus.hpp"
+#include "fapkit/operations/landmark_request.hpp"
 
 namespace fapkit::python {
 
 // A classification as a dict: neutral, unknown, tied, verdict, motion, margin, ranking
 // (expression, distance, intensity, points, limit; nearest first).
 py::dict classification_to_python(const Classification& result);
+// One keyword option of how landmark files, images and videos are read (layout, pupils,
+// shape_model, min_confidence, flat, min_jacobian, and the tracker's min_face, every, follow,
+// face_index, smooth), set on `request`; false for a key that is none of these.
+bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value);
 // `fapkit classify`'s request from keyword options (library, model, by, all, threshold,
 // unknown_above, weights, min_frames, unmasked, layout, pupils, shape_model); a key left out, or
 // None, keeps ClassifyRequest's default. An unknown key is InvalidArgument.

@@ -30,6 +30,22 @@ py::dict classification_to_python(const Classification& result) {
                   py::arg("margin") = result.margin(), py::arg("ranking") = ranking);
 }
 
+bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value) {
+  if (name == "layout") request.layout = py::cast<std::string>(value);
+  else if (name == "pupils") request.fit.pupils = parse_enum_or_throw<PupilSource>(py::cast<std::string>(value), "pupils");
+  else if (name == "shape_model") request.tracker.model = py::cast<std::string>(value);
+  else if (name == "min_confidence") request.read.min_confidence = py::cast<double>(value);
+  else if (name == "flat") request.read.frontalise = !py::cast<bool>(value);
+  else if (name == "min_jacobian") request.fit.fit.min_jacobian = py::cast<double>(value);
+  else if (name == "min_face") request.tracker.min_face = py::cast<double>(value);
+  else if (name == "every") request.tracker.detect_every = py::cast<int>(value);
+  else if (name == "follow") request.tracker.follow = py::cast<int>(value);
+  else if (name == "face_index") request.tracker.face_index = py::cast<int>(value);
+  else if (name == "smooth") request.tracker.smooth = py::cast<bool>(value);
+  else return false;
+  return true;
+}
+
 ClassifyRequest classify_request(const py::dict& options) {
   ClassifyRequest request;
   for (const auto& [key, value] : options) {
@@ -44,10 +60,8 @@ ClassifyRequest classify_request(const py::dict& options) {
     else if (name == "weights") request.weights = parse_enum_or_throw<PointWeights>(py::cast<std::string>(value), "weights");
     else if (name == "min_frames") request.min_frames = py::cast<std::size_t>(value);
     else if (name == "unmasked") request.unmasked = parse_enum_or_throw<UnmaskedPolicy>(py::cast<std::string>(value), "unmasked");
-    else if (name == "layout") request.landmarks.layout = py::cast<std::string>(value);
-    else if (name == "pupils") request.landmarks.fit.pupils = parse_enum_or_throw<PupilSource>(py::cast<std::string>(value), "pupils");
-    else if (name == "shape_model") request.landmarks.tracker.model = py::cast<std::string>(value);
-    else throw InvalidArgument({}, fmt::format("classify takes no option {}", name));
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("classify takes no option {}", name));
   }
   return request;
 }

@@ -3,6 +3,7 @@ command (`fapkit classify --format csv`, `aus`, `fap2fdt`) and through the Pytho
 operation, compared value for value (verdict, distance, intensity, the second and its distance;
 units; the table's text), and tables of refusals, each an exit code and the exception Python
 raises for it."""
+import numpy as np
 import pytest
 
 import fapkit
@@ -207,3 +208,43 @@ def test_python_defaults_are_the_library_s():
     for function in (fapkit.classify, fapkit.classify_segments):
         # None: the library's ClassifyRequest default.
         assert inspect.signature(function).parameters["threshold"].default is None
+
+
+# (case, the arguments after `track2fap TRACK -o OUT`, the keyword options of fapkit.track_to_fap).
+TRACK2FAP_CASES = [
+    ("the defaults", [], {}),
+    ("a neutral frame and a rate", ["--neutral-frame", "2", "--fps", "25"], {"neutral_index": 2, "fps": 25}),
+    ("a confidence floor", ["--min-confidence", "0.5"], {"min_confidence": 0.5}),
+    ("a fold bound and the shared pupils", ["--min-jacobian", "0.25", "--pupils", "neutral"],
+     {"min_jacobian": 0.25, "pupils": "neutral"}),
+    ("a neutral file", ["--neutral", NEUTRAL_68], {"neutral_file": NEUTRAL_68}),
+    ("direct, named", ["--direct", "--name", "hello"], {"direct": True, "name": "hello"}),
+]
+
+
+@pytest.mark.parametrize("case, args, options", TRACK2FAP_CASES, ids=[case[0] for case in TRACK2FAP_CASES])
+def test_track2fap_answers_alike(case, args, options, tmp_path):
+    track = SOURCE_DIR / "samples" / "smile-track.csv"
+    out = tmp_path / "cli.fap"
+    cli = run_fapkit("track2fap", track, "-o", out, *args)
+    assert cli.returncode == 0, cli.stderr
+    written, python = fapkit.read_fap(out), fapkit.track_to_fap(track, **options)
+    np.testing.assert_array_equal(python.mask, written.mask)
+    np.testing.assert_array_equal(python.values, written.values)
+    np.testing.assert_array_equal(python.frame_numbers, written.frame_numbers)
+    assert (python.fps, python.name) == (written.fps, written.name)
+
+
+def test_track2fap_refuses_alike(tmp_path):
+    track = SOURCE_DIR / "samples" / "smile-track.csv"
+    assert run_fapkit("track2fap", track, "--min-jacobian", "1.5", "-o", tmp_path / "x.fap").returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.track_to_fap(track, min_jacobian=1.5)
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.track_to_fap(track, loudness=3)
+    # Every row of the sample track is at 0.98: a floor above it leaves nothing.
+    assert run_fapkit("track2fap", track, "--min-confidence", "0.99", "-o", tmp_path / "x.fap").returncode == 1
+    with pytest.raises(fapkit.FapkitError):
+        fapkit.track_to_fap(track, min_confidence=0.99)
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.track_to_fap(np.zeros((3, 68, 2)), min_face=20)
