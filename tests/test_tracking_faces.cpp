@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/tracking/face_shape.hpp"
 #include "fapkit/tracking/face_tracker.hpp"
+#include "fapkit/tracking/multi_face_tracker.hpp"
 #include "support.hpp"
 #include "tracking_frames.hpp"
 #include "tracking_photo.hpp"
@@ -187,4 +189,42 @@ TEST_CASE("tracker: a pan across a group keeps the face it started on, the large
   const TrackedFace other = FaceTracker(second).track(project(group, shift({-330, -150}), 480, 360), 0, 0);
   REQUIRE(other.success);
   CHECK(norm(other.box.centre() + Vec2{330, 150} - *start) > other.box.width());
+}
+
+TEST_CASE("all faces: a pan across a group keeps each person under one identity, never two on one") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_SHAPE_MODEL();
+  const Image group = read_image((corpus_dir() / "video/multi_face.jpg").string());
+  FaceTrackerOptions options;
+  options.detect_every = 5;
+  MultiFaceTracker tracker(options);
+  std::map<int, Vec2> start;  // each identity's first centre in the photograph
+  std::map<int, int> frames_of;
+  constexpr int frames = 12;
+  std::size_t first_frame_faces = 0;
+  for (int i = 0; i < frames; ++i) {
+    // The window slides 110 pixels right across the group.
+    const Vec2 origin{150 + 10.0 * i, 100};
+    const std::vector<IdentifiedFace> faces = tracker.track(project(group, shift(-1.0 * origin), 720, 480), i, i / 25.0);
+    CAPTURE(i);
+    if (i == 0) first_frame_faces = faces.size();
+    for (std::size_t a = 0; a < faces.size(); ++a) {
+      const IdentifiedFace& face = faces[a];
+      REQUIRE(face.face.success);
+      const Vec2 centre = face.face.box.centre() + origin;
+      if (!start.count(face.id)) start[face.id] = centre;
+      ++frames_of[face.id];
+      // An identity stays on its person: never more than a quarter face width from where it began.
+      CHECK(norm(centre - start[face.id]) < 0.25 * face.face.box.width());
+      // Two identities are never on one person.
+      for (std::size_t b = 0; b < a; ++b) CHECK(norm(faces[b].face.box.centre() - face.face.box.centre()) > 0.5 * face.face.box.width());
+    }
+  }
+  MESSAGE(fmt::format("{} faces on the first frame, {} identities in all", first_frame_faces, start.size()));
+  CHECK(first_frame_faces >= 3);
+  // The faces that stay in the window keep their identity throughout: no person gets a second one.
+  CHECK(start.size() <= first_frame_faces + 1);
+  int throughout = 0;
+  for (const auto& [id, count] : frames_of) throughout += count == frames;
+  CHECK(throughout >= 3);
 }

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <sstream>
 
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/pictures/image.hpp"
@@ -221,6 +223,52 @@ TEST_CASE("track: the corpus videos, one face in every frame and none") {
   CHECK(read_text(on_terminal) == read_text(out));
   fs::remove(out);
   check_command_refused(run_fapkit({"track", (folder / "no_face.mp4").string(), "-o", out.string()}), "no face found", out);
+}
+
+TEST_CASE("track --all-faces: a pan across the corpus group, each person one face_id throughout") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  TempDir dir;
+  // The group photograph seen through a 720x480 window sliding 10 pixels right a frame.
+  const std::string video = (dir / "pan.mp4").string();
+  const std::string command = fmt::format(
+      "ffmpeg -v error -y -loop 1 -framerate 25 -i '{}' -vf \"crop=720:480:150+10*n:100\" -frames:v 15 -c:v libx264 "
+      "-pix_fmt yuv420p '{}'",
+      (corpus_dir() / "video/multi_face.jpg").string(), video);
+  REQUIRE_MESSAGE(std::system(command.c_str()) == 0, command);
+  const fs::path out = dir / "faces.csv";
+  const auto tracked = run_fapkit({"track", video, "--all-faces", "-o", out.string()});
+  REQUIRE_MESSAGE(tracked.exit_code == 0, tracked.err);
+  CAPTURE(tracked.err);
+  // Per face_id, the frames it is on and its landmarks' mean x on each.
+  std::map<int, std::vector<std::pair<int, double>>> faces;
+  const std::vector<std::string> lines = lines_of(read_text(out));
+  REQUIRE(lines.size() > 1);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<double> fields;
+    std::stringstream row(lines[k]);
+    for (std::string field; std::getline(row, field, ',');) fields.push_back(std::stod(field));
+    REQUIRE(fields.size() == 5 + 6 + 5 * 68);
+    const double mean_x = std::accumulate(fields.begin() + 11, fields.begin() + 11 + 68, 0.0) / 68;
+    faces[int(fields[1])].emplace_back(int(fields[0]), mean_x);
+  }
+  MESSAGE(fmt::format("{} face_ids", faces.size()));
+  CHECK(faces.size() >= 3);
+  CHECK(tracked.err.find(fmt::format(", {} faces (face_id 0..{})", faces.size(), faces.size() - 1)) != std::string::npos);
+  int throughout = 0;
+  for (const auto& [id, seen] : faces) {
+    CAPTURE(id);
+    throughout += seen.size() == 15;
+    // Frame after frame, moving with the pan (10 pixels left a frame in the window; the smoothing
+    // lags a few pixels behind while it starts), never jumping to a neighbour.
+    for (std::size_t k = 1; k < seen.size(); ++k) {
+      CHECK(seen[k].first == seen[k - 1].first + 1);
+      CHECK(std::abs(seen[k].second - seen[k - 1].second + 10) < 20);
+    }
+    CHECK(std::abs(seen.back().second - seen.front().second + 10.0 * double(seen.size() - 1)) < 20);
+  }
+  CHECK(throughout >= 3);
+  CHECK(run_fapkit({"track", video, "--all-faces", "--face-index", "1", "-o", (dir / "x.csv").string()}).exit_code == 2);
 }
 
 TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and its mouth corners rise") {

@@ -79,7 +79,7 @@ std::string openface_csv_row(const OpenFaceCsvRow& row, bool with_pose, std::opt
     value += 0.0;  // -0 (a yaw of 0 flipped into OpenFace's axes) as 0
     return decimals ? fmt::format("{:.{}f}", value, *decimals) : fmt::format("{}", value);
   };
-  std::string text = fmt::format("{}, 0, {}, {}, {}", row.frame, row.time, number(row.confidence), row.success);
+  std::string text = fmt::format("{}, {}, {}, {}, {}", row.frame, row.face_id, row.time, number(row.confidence), row.success);
   if (with_pose)
     for (double value : row.pose.value_or(std::array<double, 6>{})) text += ", " + number(value);
   for (Vec2 p : row.points) text += ", " + number(p.x);

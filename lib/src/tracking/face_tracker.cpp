@@ -46,9 +46,20 @@ std::optional<FaceDetection> nearest(const std::vector<FaceDetection>& faces, co
   return *best;
 }
 
+// Whether a box is centred in one of the others' boxes: that face is theirs.
+bool elsewhere(const FaceBox& box, std::span<const FaceBox> others) {
+  const Vec2 c = box.centre();
+  return std::any_of(others.begin(), others.end(),
+                     [&](const FaceBox& o) { return c.x >= o.left && c.x <= o.right && c.y >= o.top && c.y <= o.bottom; });
+}
+
 }  // namespace
 
-FaceTracker::FaceTracker(const FaceTrackerOptions& options) : options_(options), detector_(options.model) {
+FaceTracker::FaceTracker(const FaceTrackerOptions& options)
+    : FaceTracker(options, std::make_shared<const FaceDetector>(options.model)) {}
+
+FaceTracker::FaceTracker(const FaceTrackerOptions& options, std::shared_ptr<const FaceDetector> detector)
+    : options_(options), detector_(std::move(detector)) {
   if (options.detect_every < 0)
     throw InvalidArgument({}, fmt::format("detection every {} frames", options.detect_every));
   if (!(options.min_face >= 8) || !std::isfinite(options.min_face))
@@ -64,7 +75,7 @@ std::vector<FaceTracker::Placed> FaceTracker::search_whole(const Image& frame) c
   // checks reject the false ones.
   search.threshold = tracking_threshold;
   std::vector<Placed> faces;
-  for (const FaceDetection& found : detector_.find(frame, search)) {
+  for (const FaceDetection& found : detector_->find(frame, search)) {
     const FaceDetection refined = search_near(frame, found.box).value_or(found);
     Placed placed = place(frame, {refined.box, refined.score});
     if (placed.confidence >= face_confidence_floor) faces.push_back(std::move(placed));
@@ -79,13 +90,13 @@ std::optional<FaceDetection> FaceTracker::search_near(const Image& frame, const 
   search.region = grown(previous, 2);
   search.scale = std::clamp(search_face_width / previous.width(), 0.02, 16.0);
   search.threshold = tracking_threshold;
-  return nearest(detector_.find(frame, search), previous);
+  return nearest(detector_->find(frame, search), previous);
 }
 
 FaceTracker::Placed FaceTracker::place(const Image& frame, const Candidate& candidate, const Followed* previous) const {
-  Placed placed{candidate, detector_.landmarks(frame, candidate.box), 0};
-  const std::vector<Vec2>& mean = detector_.mean_shape();
-  const std::vector<Vec2> again = detector_.landmarks(frame, box_of_shape(placed.points, mean));
+  Placed placed{candidate, detector_->landmarks(frame, candidate.box), 0};
+  const std::vector<Vec2>& mean = detector_->mean_shape();
+  const std::vector<Vec2> again = detector_->landmarks(frame, box_of_shape(placed.points, mean));
   ConfidenceEvidence evidence{candidate.margin, std::nullopt, std::nullopt, shape_difference(placed.points, again),
                               shape_residual(placed.points, mean)};
   if (previous) {
@@ -107,7 +118,14 @@ void FaceTracker::smooth(TrackedFace& face, bool restart) {
   }
 }
 
-TrackedFace FaceTracker::track(const Image& picture, long long index, double time) {
+std::vector<FaceBox> FaceTracker::sure_faces(const Image& frame) const {
+  std::vector<FaceBox> boxes;
+  for (const Placed& placed : search_whole(frame))
+    if (placed.confidence >= sure_confidence) boxes.push_back(placed.candidate.box);
+  return boxes;
+}
+
+TrackedFace FaceTracker::track(const Image& picture, long long index, double time, const TrackingContext& context) {
   Image converted;
   const Image& frame = picture.channels == 1 ? picture : (converted = to_grey(picture));
   TrackedFace face;
@@ -120,7 +138,7 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
   bool seen = false;
   const auto near = [&](const FaceBox& box) {
     const std::optional<FaceDetection> found = search_near(frame, box);
-    if (!found) return;
+    if (!found || elsewhere(found->box, context.elsewhere)) return;
     seen = true;
     // The detector's boxes step by its feature cells from frame to frame even on a still face,
     // and the landmarks follow the box they start from: a box that moved less than that keeps
@@ -142,7 +160,7 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     // Where the detector is unsure (or missed the face), the face is also followed from its
     // landmarks, and the surer of the two taken.
     if ((!placed || placed->confidence < sure_confidence) && (seen || face_->misses < options_.follow)) {
-      Placed followed = place(frame, {box_of_shape(face_->points, detector_.mean_shape()), std::nullopt}, &*face_);
+      Placed followed = place(frame, {box_of_shape(face_->points, detector_->mean_shape()), std::nullopt}, &*face_);
       if (!placed || followed.confidence > placed->confidence) {
         placed = std::move(followed);
         face.followed = usable(placed);
@@ -150,14 +168,25 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     }
   }
   if (!usable(placed)) {
+    const bool was_tracking = face_.has_value();
     face_.reset();
-    face.detected = true;
     face.followed = false;
+    placed.reset();
     // A face starts a track only where the confidence is sure: a false face, once tracked, would
     // be followed.
-    std::vector<Placed> found = search_whole(frame);
-    std::erase_if(found, [](const Placed& p) { return p.confidence < sure_confidence; });
-    if (std::size_t(options_.face_index) < found.size()) placed = std::move(found[std::size_t(options_.face_index)]);
+    if (context.start && !was_tracking) {
+      if (const std::optional<FaceDetection> found = search_near(frame, *context.start)) {
+        Placed started = place(frame, {found->box, found->score});
+        if (started.confidence >= sure_confidence) placed = std::move(started);
+      }
+    } else if (context.restart || !was_tracking) {
+      face.detected = true;
+      std::vector<Placed> found = search_whole(frame);
+      std::erase_if(found, [&](const Placed& p) {
+        return p.confidence < sure_confidence || elsewhere(p.candidate.box, context.elsewhere);
+      });
+      if (std::size_t(options_.face_index) < found.size()) placed = std::move(found[std::size_t(options_.face_index)]);
+    }
   }
   if (!usable(placed)) {
     filters_.clear();
@@ -168,7 +197,7 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
   const bool same_face = face_ && norm(box.centre() - face_->box.centre()) < face_->box.width() / 2;
   const int misses = face.followed && !seen ? face_->misses + 1 : 0;
   // The appearance a followed face is compared with is that of the last frame the detector saw.
-  std::vector<double> look = face.followed ? std::move(face_->look) : face_patch(frame, placed->points, detector_.mean_shape());
+  std::vector<double> look = face.followed ? std::move(face_->look) : face_patch(frame, placed->points, detector_->mean_shape());
   face_ = Followed{box, placed->points, misses, std::move(look)};
   face.success = true;
   face.confidence = placed->confidence;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <ostream>
@@ -41,9 +42,10 @@ bool VideoTrack::next(TrackedFace& face) {
 
 std::string track_csv_header() { return openface_csv_header(tracked_landmarks, true); }
 
-std::string track_csv_row(const TrackedFace& face) {
+std::string track_csv_row(const TrackedFace& face, int face_id) {
   OpenFaceCsvRow row;
   row.frame = face.frame + 1;
+  row.face_id = face_id;
   row.time = face.time;
   row.confidence = face.confidence;
   row.success = face.success ? (face.followed ? followed_success : 1) : 0;
@@ -79,7 +81,33 @@ TrackSummary track_video_to_csv(const std::string& video, const std::string& out
     throw ParseError({video}, fmt::format("no face found in any of its {} frames", track.frames_read()));
   if (!out.stream()) throw IoError({output}, "cannot write the track");
   out.commit();
-  return {track.frames_read(), track.faces_found(), track.info()};
+  return {track.frames_read(), track.faces_found(), 1, track.info()};
+}
+
+TrackSummary track_video_faces_to_csv(const std::string& video, const std::string& output,
+                                      const FaceTrackerOptions& options, const TrackProgress& progress) {
+  VideoReader reader(video);
+  MultiFaceTracker tracker(options);
+  AtomicOutput out(output);
+  out.stream() << track_csv_header();
+  TrackSummary summary;
+  int most = -1;
+  for (VideoFrame frame; reader.next(frame);) {
+    const std::vector<IdentifiedFace> faces = tracker.track(frame.image, frame.index, frame.time);
+    for (const IdentifiedFace& face : faces) {
+      out.stream() << track_csv_row(face.face, face.id);
+      most = std::max(most, face.id);
+    }
+    if (!faces.empty()) ++summary.found;
+    if (progress) progress(reader.frames_read(), reader.info().frames);
+  }
+  summary.frames = reader.frames_read();
+  summary.faces = most + 1;
+  summary.video = reader.info();
+  if (summary.found == 0) throw ParseError({video}, fmt::format("no face found in any of its {} frames", summary.frames));
+  if (!out.stream()) throw IoError({output}, "cannot write the track");
+  out.commit();
+  return summary;
 }
 
 }  // namespace fapkit

@@ -35,6 +35,7 @@ std::string format_landmarks(const LandmarkFrame& frame, LandmarkFormat format, 
 // frame of a video.
 struct OpenFaceCsvRow {
   long long frame = 1;  // OpenFace counts frames from 1
+  int face_id = 0;
   double time = 0;      // seconds
   double confidence = 1;
   int success = 1;

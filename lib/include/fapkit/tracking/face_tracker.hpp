@@ -8,7 +8,9 @@
 // the predictor's agreement with itself from a second start, the shape's plausibility as a face)
 // into the frame's confidence, and smoothed over time with a One Euro filter per coordinate
 // (scale-free: coordinates in face widths); the head's pose is estimated from them (head_pose.hpp).
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -75,12 +77,27 @@ struct TrackedFace {
   std::optional<HeadPose> pose;  // of the points, when success
 };
 
+// What the tracker of one of several faces is told (MultiFaceTracker): where the others are, so
+// that it never takes theirs, and where its own face starts.
+struct TrackingContext {
+  std::span<const FaceBox> elsewhere;  // the other faces' boxes: a detection centred in one is theirs
+  // A face not yet tracked starts in this box (searched around it), not by a whole-frame search.
+  std::optional<FaceBox> start;
+  bool restart = true;  // false: a face once lost is not searched for again (its track ends)
+};
+
 class FaceTracker {
  public:
   // Loads the model (FaceDetector's errors). Throws InvalidArgument for options out of range.
   explicit FaceTracker(const FaceTrackerOptions& options = {});
+  // With a detector of its own already loaded (several trackers share one; the options' model is
+  // not read).
+  FaceTracker(const FaceTrackerOptions& options, std::shared_ptr<const FaceDetector> detector);
   // The face in the next frame (grey or colour); frames come in order with rising times.
-  TrackedFace track(const Image& frame, long long index, double time);
+  TrackedFace track(const Image& frame, long long index, double time, const TrackingContext& context = {});
+  // The boxes of the faces a whole-frame search is sure enough of to start a track on, largest
+  // first.
+  std::vector<FaceBox> sure_faces(const Image& frame) const;
 
  private:
   struct Candidate {
@@ -103,7 +120,7 @@ class FaceTracker {
   void smooth(TrackedFace& face, bool restart);
 
   FaceTrackerOptions options_;
-  FaceDetector detector_;
+  std::shared_ptr<const FaceDetector> detector_;
   struct Followed {
     FaceBox box;
     std::vector<Vec2> points;  // as the predictor placed them, unsmoothed

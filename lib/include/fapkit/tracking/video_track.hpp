@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "fapkit/tracking/face_tracker.hpp"
+#include "fapkit/tracking/multi_face_tracker.hpp"
 #include "fapkit/tracking/video_reader.hpp"
 
 namespace fapkit {
@@ -39,10 +40,11 @@ class VideoTrack {
 inline constexpr int followed_success = 2;
 
 std::string track_csv_header();
-std::string track_csv_row(const TrackedFace& face);
+std::string track_csv_row(const TrackedFace& face, int face_id = 0);
 
 struct TrackSummary {
-  long long frames = 0, found = 0;
+  long long frames = 0, found = 0;  // frames read, frames with a face
+  int faces = 0;                    // identities (track_video_faces_to_csv; 1 otherwise)
   VideoInfo video;
 };
 
@@ -54,5 +56,10 @@ using TrackProgress = std::function<void(long long done, std::optional<long long
 // output is then left untouched.
 TrackSummary track_video_to_csv(const std::string& video, const std::string& output, const FaceTrackerOptions& options = {},
                                 const TrackProgress& progress = {});
+// Every face of the video (MultiFaceTracker): a row per tracked face and frame, under its
+// face_id; a frame without a face has no row, as OpenFace's multi-face tools write it. The same
+// errors, and the file whole or not at all.
+TrackSummary track_video_faces_to_csv(const std::string& video, const std::string& output,
+                                      const FaceTrackerOptions& options = {}, const TrackProgress& progress = {});
 
 }  // namespace fapkit
