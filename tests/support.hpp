@@ -16,6 +16,10 @@ namespace fs = std::filesystem;
 
 inline fs::path source_dir() { return FAPKIT_SOURCE_DIR; }
 inline fs::path test_data() { return FAPKIT_TEST_DATA; }
+// The files the operation tests take: the shipped smile table, the test wave stream, a landmark file.
+inline std::string smile_table_path() { return (source_dir() / "samples" / "smile.fdt").string(); }
+inline std::string wave_stream_path() { return (test_data() / "wave.fap").string(); }
+inline std::string landmark_data_path(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
 
 // The corpus folder beside the checkout, or empty when this clone has none.
 fs::path corpus_dir();

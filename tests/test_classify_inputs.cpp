@@ -12,17 +12,9 @@
 using namespace fapkit;
 using namespace fapkit::test;
 
-namespace {
-
-std::string smile() { return (source_dir() / "samples" / "smile.fdt").string(); }
-std::string wave() { return (test_data() / "wave.fap").string(); }
-std::string landmarks(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
-
-}  // namespace
-
 TEST_CASE("classify_inputs tells a table from a stream and names the smile joy") {
   ClassifyRequest request;
-  request.inputs = {smile(), wave()};
+  request.inputs = {smile_table_path(), wave_stream_path()};
   const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].part == ClassifiedInput::Part::table);
@@ -31,35 +23,35 @@ TEST_CASE("classify_inputs tells a table from a stream and names the smile joy")
   CHECK(rows[1].part == ClassifiedInput::Part::plateau);
   REQUIRE(rows[1].plateau);
   CHECK((*rows[1].plateau)[0] <= (*rows[1].plateau)[1]);
-  CHECK(classification_report(rows[0], request.classify_options()).starts_with(smile() + ": joy; table"));
+  CHECK(classification_report(rows[0], request.classify_options()).starts_with(smile_table_path() + ": joy; table"));
 }
 
 TEST_CASE("classify_inputs classifies the pairs first, each against its own neutral") {
   ClassifyRequest request;
-  request.inputs = {smile()};
-  request.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
+  request.inputs = {smile_table_path()};
+  request.pairs = {{landmark_data_path("default68.pts"), landmark_data_path("smile68.pts")}};
   const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].part == ClassifiedInput::Part::pair);
-  CHECK(rows[0].input == landmarks("smile68.pts"));
+  CHECK(rows[0].input == landmark_data_path("smile68.pts"));
   CHECK(rows[0].result.verdict() == "joy");
   CHECK(rows[1].part == ClassifiedInput::Part::table);
 }
 
 TEST_CASE("classify_inputs by action units names the smile joy through the same report") {
   ClassifyRequest request;
-  request.inputs = {smile()};
+  request.inputs = {smile_table_path()};
   request.by = ClassifyBy::aus;
   const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE(rows.size() == 1);
   CHECK(rows[0].result.verdict() == "joy");
   const std::string row = classification_csv_row(rows[0]);
-  CHECK(row.starts_with(smile() + ",joy,"));
+  CHECK(row.starts_with(smile_table_path() + ",joy,"));
 }
 
 TEST_CASE("classify_inputs segments a stream with --all and refuses a segment of no frames") {
   ClassifyRequest request;
-  request.inputs = {wave()};
+  request.inputs = {wave_stream_path()};
   request.all = true;
   const std::vector<ClassifiedInput> rows = classify_inputs(request, default_rig());
   REQUIRE_FALSE(rows.empty());
@@ -75,16 +67,16 @@ TEST_CASE("classify_inputs refuses what does not go together as a request, befor
   CHECK_THROWS_WITH_AS(classify_inputs(landmarks_as_input, default_rig()),
                        doctest::Contains("classify takes landmarks as pairs, --pair NEUTRAL"), InvalidRequest);
   ClassifyRequest aus_with_library;
-  aus_with_library.inputs = {smile()};
+  aus_with_library.inputs = {smile_table_path()};
   aus_with_library.by = ClassifyBy::aus;
   aus_with_library.library = (source_dir() / "specs").string();
   CHECK_THROWS_AS(classify_inputs(aus_with_library, default_rig()), InvalidRequest);
   ClassifyRequest both;
-  both.inputs = {smile()};
+  both.inputs = {smile_table_path()};
   both.library = both.model = (source_dir() / "specs").string();
   CHECK_THROWS_AS(classify_inputs(both, default_rig()), InvalidRequest);
   ClassifyRequest no_threshold;
-  no_threshold.inputs = {smile()};
+  no_threshold.inputs = {smile_table_path()};
   no_threshold.threshold = 0;
   CHECK_THROWS_AS(classify_inputs(no_threshold, default_rig()), InvalidArgument);
 }

@@ -15,10 +15,6 @@ using namespace fapkit::test;
 
 namespace {
 
-std::string smile() { return (source_dir() / "samples" / "smile.fdt").string(); }
-std::string wave() { return (test_data() / "wave.fap").string(); }
-std::string landmarks(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
-
 std::vector<AuRow> rows_of(const AusRequest& request, std::vector<Warning>* warnings = nullptr) {
   std::vector<AuRow> rows;
   estimate_aus_inputs(request, default_rig(), [&](const AuRow& row) { rows.push_back(row); },
@@ -43,23 +39,23 @@ TEST_CASE("the estimator's units are the library's codes in order") {
 
 TEST_CASE("estimate_aus_inputs shows the lip corner puller in the smile, a table and a pair alike") {
   AusRequest request;
-  request.inputs = {smile()};
-  request.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
+  request.inputs = {smile_table_path()};
+  request.pairs = {{landmark_data_path("default68.pts"), landmark_data_path("smile68.pts")}};
   const std::vector<AuRow> rows = rows_of(request);
   REQUIRE(rows.size() == 2);
-  CHECK(rows[0].input == landmarks("smile68.pts"));  // the pairs first
+  CHECK(rows[0].input == landmark_data_path("smile68.pts"));  // the pairs first
   CHECK(rows[0].frame.empty());
   CHECK(rows[1].what == "table, fitted on all points");
   for (const AuRow& row : rows) CHECK(intensity_of(row, "AU12") > 0.3);
   const std::string report = au_report(rows[1], library_action_unit_codes(), AuScale::unit);
-  CHECK(report.starts_with(smile() + ": table, fitted on all points\n"));
+  CHECK(report.starts_with(smile_table_path() + ": table, fitted on all points\n"));
   CHECK(report.find("AU12") != std::string::npos);
   CHECK(au_report(rows[1], library_action_unit_codes(), AuScale::facs).find("  AU12 ") != std::string::npos);
 }
 
 TEST_CASE("estimate_aus_inputs gives a stream's plateau once, or every frame") {
   AusRequest request;
-  request.inputs = {wave()};
+  request.inputs = {wave_stream_path()};
   CHECK(rows_of(request).size() == 1);
   request.all = true;
   const std::vector<AuRow> every = rows_of(request);
@@ -70,10 +66,10 @@ TEST_CASE("estimate_aus_inputs gives a stream's plateau once, or every frame") {
 TEST_CASE("estimate_aus_inputs refuses every frame of a pair and a picture, before any work") {
   AusRequest pair_frames;
   pair_frames.all = true;
-  pair_frames.pairs = {{landmarks("default68.pts"), landmarks("smile68.pts")}};
+  pair_frames.pairs = {{landmark_data_path("default68.pts"), landmark_data_path("smile68.pts")}};
   CHECK_THROWS_AS(rows_of(pair_frames), InvalidRequest);
   AusRequest picture;
-  picture.inputs = {smile(), (source_dir() / "samples" / "face.png").string()};
+  picture.inputs = {smile_table_path(), (source_dir() / "samples" / "face.png").string()};
   std::size_t seen = 0;
   CHECK_THROWS_AS(estimate_aus_inputs(picture, default_rig(), [&](const AuRow&) { ++seen; }), Error);
   CHECK(seen == 0);

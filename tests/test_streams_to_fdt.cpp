@@ -13,15 +13,9 @@
 using namespace fapkit;
 using namespace fapkit::test;
 
-namespace {
-
-std::string wave() { return (test_data() / "wave.fap").string(); }
-
-}  // namespace
-
 TEST_CASE("streams_to_fdt: one stream's apex, named after its file, as the converter fits it") {
   StreamsToFdtRequest request;
-  request.inputs = {wave()};
+  request.inputs = {wave_stream_path()};
   const StreamsToFdtResult result = streams_to_fdt(default_rig(), request);
   REQUIRE(result.table);
   CHECK(result.failed == 0);
@@ -41,8 +35,8 @@ TEST_CASE("streams_to_fdt: one stream's apex, named after its file, as the conve
 
 TEST_CASE("streams_to_fdt: a folder's streams give their mean, each reported in input order") {
   TempDir folder;
-  write_text(folder / "b.fap", read_text(wave()));
-  write_text(folder / "a.fap", read_text(wave()));
+  write_text(folder / "b.fap", read_text(wave_stream_path()));
+  write_text(folder / "a.fap", read_text(wave_stream_path()));
   StreamsToFdtRequest request;
   request.inputs = {folder.path().string()};
   request.jobs = 2;
@@ -56,7 +50,7 @@ TEST_CASE("streams_to_fdt: a folder's streams give their mean, each reported in 
   CHECK(result.table->expression == expression_from_file(folder.path().string()));
   // Two copies of one stream: their mean is that stream's table, with no spread.
   StreamsToFdtRequest one;
-  one.inputs = {wave()};
+  one.inputs = {wave_stream_path()};
   const Fdt single = *streams_to_fdt(default_rig(), one).table;
   for (std::size_t r = 0; r < region_count; ++r)
     for (std::size_t k = 0; k < 6; ++k) CHECK(result.table->regions[r].a[k] == doctest::Approx(single.regions[r].a[k]));
@@ -69,7 +63,7 @@ TEST_CASE("streams_to_fdt: a failing stream leaves no table, the others are stil
   TempDir folder;
   write_text(folder / "broken.fap", "2.1\n");
   StreamsToFdtRequest request;
-  request.inputs = {wave(), (folder / "broken.fap").string()};
+  request.inputs = {wave_stream_path(), (folder / "broken.fap").string()};
   const StreamsToFdtResult result = streams_to_fdt(default_rig(), request);
   CHECK(result.failed == 1);
   CHECK_FALSE(result.table);
@@ -79,7 +73,7 @@ TEST_CASE("streams_to_fdt: a failing stream leaves no table, the others are stil
   CHECK(result.fits[1].error);
   CHECK_THROWS_AS(std::rethrow_exception(result.fits[1].error), ParseError);
   // A frame past the end fails that stream; a folder without streams is refused outright.
-  request.inputs = {wave()};
+  request.inputs = {wave_stream_path()};
   request.choice = FrameChoice::index;
   request.index = 100000;
   CHECK(streams_to_fdt(default_rig(), request).failed == 1);

@@ -48,9 +48,7 @@ std::optional<FaceDetection> nearest(const std::vector<FaceDetection>& faces, co
 
 // Whether a box is centred in one of the others' boxes: that face is theirs.
 bool elsewhere(const FaceBox& box, std::span<const FaceBox> others) {
-  const Vec2 c = box.centre();
-  return std::any_of(others.begin(), others.end(),
-                     [&](const FaceBox& o) { return c.x >= o.left && c.x <= o.right && c.y >= o.top && c.y <= o.bottom; });
+  return std::any_of(others.begin(), others.end(), [&](const FaceBox& other) { return other.contains(box.centre()); });
 }
 
 }  // namespace

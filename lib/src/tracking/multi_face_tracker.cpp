@@ -34,10 +34,8 @@ std::vector<IdentifiedFace> MultiFaceTracker::track(const Image& picture, long l
   if (frames_++ % every == 0)
     for (const FaceBox& box : searcher_.sure_faces(frame)) {
       // A face a track holds: its box centred in this one, or this one's centred in its box.
-      const bool held = std::any_of(taken.begin(), taken.end(), [&](const FaceBox& t) {
-        const Vec2 c = box.centre(), d = t.centre();
-        return (c.x >= t.left && c.x <= t.right && c.y >= t.top && c.y <= t.bottom) ||
-               (d.x >= box.left && d.x <= box.right && d.y >= box.top && d.y <= box.bottom);
+      const bool held = std::any_of(taken.begin(), taken.end(), [&](const FaceBox& held_box) {
+        return held_box.contains(box.centre()) || box.contains(held_box.centre());
       });
       if (held) continue;
       Track track{next_id_, FaceTracker(options_, detector_), box};

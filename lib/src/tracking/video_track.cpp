@@ -67,46 +67,57 @@ std::string track_csv_row(const TrackedFace& face, int face_id) {
   return openface_csv_row(row, true, 4);
 }
 
-TrackSummary track_video_to_csv(const std::string& video, const std::string& output, const FaceTrackerOptions& options,
-                                const TrackProgress& progress) {
-  VideoTrack track(video, options);
+namespace {
+
+// Every frame of the open video into `output`, whole or not at all: `rows` writes a frame's rows
+// and says whether the frame had a face.
+template <class Rows>
+TrackSummary write_track(VideoReader& reader, const std::string& video, const std::string& output,
+                         const TrackProgress& progress, Rows rows) {
   AtomicOutput out(output);
   out.stream() << track_csv_header();
-  TrackedFace face;
-  while (track.next(face)) {
-    out.stream() << track_csv_row(face);
-    if (progress) progress(track.frames_read(), track.info().frames);
+  TrackSummary summary;
+  for (VideoFrame frame; reader.next(frame);) {
+    if (rows(frame, out.stream())) ++summary.found;
+    if (progress) progress(reader.frames_read(), reader.info().frames);
   }
-  if (track.faces_found() == 0)
-    throw ParseError({video}, fmt::format("no face found in any of its {} frames", track.frames_read()));
+  summary.frames = reader.frames_read();
+  summary.video = reader.info();
+  if (summary.found == 0) throw ParseError({video}, fmt::format("no face found in any of its {} frames", summary.frames));
   if (!out.stream()) throw IoError({output}, "cannot write the track");
   out.commit();
-  return {track.frames_read(), track.faces_found(), 1, track.info()};
+  return summary;
+}
+
+}  // namespace
+
+TrackSummary track_video_to_csv(const std::string& video, const std::string& output, const FaceTrackerOptions& options,
+                                const TrackProgress& progress) {
+  VideoReader reader(video);
+  FaceTracker tracker(options);
+  TrackSummary summary = write_track(reader, video, output, progress, [&](const VideoFrame& frame, std::ostream& out) {
+    const TrackedFace face = tracker.track(frame.image, frame.index, frame.time);
+    out << track_csv_row(face);
+    return face.success;
+  });
+  summary.faces = 1;
+  return summary;
 }
 
 TrackSummary track_video_faces_to_csv(const std::string& video, const std::string& output,
                                       const FaceTrackerOptions& options, const TrackProgress& progress) {
   VideoReader reader(video);
   MultiFaceTracker tracker(options);
-  AtomicOutput out(output);
-  out.stream() << track_csv_header();
-  TrackSummary summary;
   int most = -1;
-  for (VideoFrame frame; reader.next(frame);) {
+  TrackSummary summary = write_track(reader, video, output, progress, [&](const VideoFrame& frame, std::ostream& out) {
     const std::vector<IdentifiedFace> faces = tracker.track(frame.image, frame.index, frame.time);
     for (const IdentifiedFace& face : faces) {
-      out.stream() << track_csv_row(face.face, face.id);
+      out << track_csv_row(face.face, face.id);
       most = std::max(most, face.id);
     }
-    if (!faces.empty()) ++summary.found;
-    if (progress) progress(reader.frames_read(), reader.info().frames);
-  }
-  summary.frames = reader.frames_read();
+    return !faces.empty();
+  });
   summary.faces = most + 1;
-  summary.video = reader.info();
-  if (summary.found == 0) throw ParseError({video}, fmt::format("no face found in any of its {} frames", summary.frames));
-  if (!out.stream()) throw IoError({output}, "cannot write the track");
-  out.commit();
   return summary;
 }
 

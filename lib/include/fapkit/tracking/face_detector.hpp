@@ -23,6 +23,7 @@ struct FaceBox {
   double height() const { return bottom - top; }
   Vec2 centre() const { return {(left + right) / 2, (top + bottom) / 2}; }
   double area() const { return width() * height(); }
+  bool contains(Vec2 p) const { return p.x >= left && p.x <= right && p.y >= top && p.y <= bottom; }
 };
 
 struct FaceDetection {
