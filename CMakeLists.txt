@@ -22,7 +22,7 @@ set(FAPKIT_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefine
 # The code around the library can be compiled at a lower optimisation than the library it
 # exercises, which keeps the build type's: the dev preset compiles the command's thin files and
 # the tests at -O0 (half their compile time under the sanitizers), the release preset the tests at
-# -O1 (the shipped command stays at -O3).
+# -O0 too (the shipped command stays at -O3).
 set(FAPKIT_CLI_CODE_FLAGS "" CACHE STRING "Extra compile flags for the command's own files, e.g. -O0")
 set(FAPKIT_TEST_CODE_FLAGS "" CACHE STRING "Extra compile flags for the tests, e.g. -O1")
 
