@@ -69,6 +69,10 @@ void LandmarkOptions::add_to(CLI::App& command) {
       ->check(number_in(0, 1))
       ->capture_default_str();
   command.add_flag("--2d", flat, "OpenFace: the 2D image landmarks, not the frontalised 3D ones");
+  command.add_option("--face-id", face_id,
+                     "OpenFace tracks of several faces (track --all-faces): this face_id's rows (default: the first "
+                     "row's face)")
+      ->check(whole_number_from(0));
   add_image_size_option(command, image_size);
   regularisation.add_to(command);
   add_model_option(command, tracker.model);
@@ -79,6 +83,7 @@ LandmarkRequest LandmarkOptions::request() const {
   request.layout = layout;
   request.read.min_confidence = min_confidence;
   request.read.frontalise = !flat;
+  request.read.face_id = face_id;
   if (!image_size.empty()) request.read.image_size = parse_image_size(image_size);
   request.fit.pupils = pupils;
   request.fit.fit = regularisation.apply(request.fit.fit);

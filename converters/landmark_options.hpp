@@ -1,6 +1,6 @@
 #pragma once
 // The options every command that reads landmark files shares (--layout, --pupils,
-// --min-confidence, --2d, --image-size, --min-jacobian, --model: images and videos are read
+// --min-confidence, --2d, --face-id, --image-size, --min-jacobian, --model: images and videos are read
 // through the face tracker), and those of the commands that read tracks
 // (--neutral-frame | --neutral, --fps).
 #include <CLI/CLI.hpp>
@@ -34,6 +34,7 @@ struct LandmarkOptions {
   PupilSource pupils = PupilSource::own;
   double min_confidence = LandmarkReadOptions{}.min_confidence;
   bool flat = false;
+  std::optional<long long> face_id;
   std::string image_size;
   FitRegularisationOptions regularisation;
   // Images and videos given for landmark files: --shape-model; the commands that read tracks add

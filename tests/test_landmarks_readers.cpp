@@ -261,6 +261,45 @@ TEST_CASE("OpenFace rows: failed, unsure and other faces skipped with one warnin
   CHECK(warned[0].code == "W-OPENFACE-GAZE-2-Z");
 }
 
+TEST_CASE("a track of several faces: the face_id asked for, or the first row's, and a missing one named") {
+  OpenFaceCsvRow row;
+  row.points = {{10, 20}, {30, 40}, {50, 60}};
+  std::string text = openface_csv_header(3, false);
+  for (int frame = 0; frame < 4; ++frame)
+    for (int face : {2, 5}) {
+      row.frame = frame;
+      row.face_id = face;
+      row.time = frame / 25.0;
+      row.points[0].x = 100 * face + frame;  // which face and frame a set came from
+      text += openface_csv_row(row, false);
+    }
+  auto firsts = [&](std::optional<long long> face_id) {
+    LandmarkReadOptions options;
+    options.frontalise = false;
+    options.face_id = face_id;
+    std::vector<double> xs;
+    for (const LandmarkFrame& set : parse_landmarks(text, "faces.csv", options)) xs.push_back(set.points[0]->x);
+    return xs;
+  };
+  CHECK(firsts(std::nullopt) == std::vector<double>{200, 201, 202, 203});
+  CHECK(firsts(5) == std::vector<double>{500, 501, 502, 503});
+  CHECK(firsts(2) == firsts(std::nullopt));
+  try {
+    firsts(1);
+    FAIL("face_id 1 is in no row");
+  } catch (const ParseError& error) {
+    CHECK(std::string(error.what()) == "faces.csv: no usable row has face_id 1; the face_ids of its usable rows: 2, 5");
+  }
+  // A file without the column is one face, 0.
+  const std::string one = "frame, timestamp, x_0, x_1, x_2, y_0, y_1, y_2\n1, 0, 1, 2, 3, 4, 5, 6\n";
+  LandmarkReadOptions zero;
+  zero.face_id = 0;
+  CHECK(parse_landmarks(one, "one.csv", zero).size() == 1);
+  zero.face_id = 1;
+  CHECK_THROWS_WITH_AS(parse_landmarks(one, "one.csv", zero), doctest::Contains("the face_ids of its usable rows: 0"),
+                       ParseError);
+}
+
 TEST_CASE("malformed landmark files: ParseError at the line, before any use") {
   REQUIRE(malformed_landmark_files().size() >= 15);
   for (const MalformedLandmarks& bad : malformed_landmark_files()) {

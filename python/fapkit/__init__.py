@@ -17,11 +17,12 @@ tolerated quirks of a file are :class:`FapWarning` warnings with their ``code``.
 from __future__ import annotations
 
 import os as _os
+import tempfile as _tempfile
 from dataclasses import dataclass as _dataclass, field as _field
 from typing import TYPE_CHECKING as _TYPE_CHECKING, Union as _Union
 
 if _TYPE_CHECKING:  # annotations only: nothing of typing becomes a name of fapkit
-    from typing import Any, Iterator, List, Optional, Sequence, Tuple, Union
+    from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as _np
 
@@ -514,7 +515,8 @@ def _tracker_options(model: Optional[PathLike] = None, **given) -> "_fapkit.Trac
 
 def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bool] = None,
                 model: Optional[PathLike] = None, min_face: Optional[float] = None,
-                follow: Optional[int] = None, face_index: Optional[int] = None) -> LandmarkTrack:
+                follow: Optional[int] = None, face_index: Optional[int] = None,
+                all_faces: bool = False) -> Union[LandmarkTrack, Dict[int, LandmarkTrack]]:
     """A video's face tracked a frame at a time (as ``fapkit track``, with its options and
     defaults: ``min_face`` the smallest face box found in pixels, the whole frame searched
     every ``every`` frames too, a missed face followed from its landmarks for up to ``follow``
@@ -523,10 +525,35 @@ def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bo
     frames without a face or below the default minimum confidence are left out (counted in
     ``skipped``), points in fapkit's frame (y up) of the ibug68 layout, times from the
     container, the head rotation of each frame. ``model``: dlib's shape predictor (default:
-    where Debian's libdlib-data installs it)."""
+    where Debian's libdlib-data installs it).
+
+    ``all_faces``: every face (``fapkit track --all-faces``), as the rows that command writes
+    read back face by face: a track per ``face_id`` that has a usable row, by face_id."""
     options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow,
                                face_index=face_index)
-    return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
+    if not all_faces:
+        return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
+    with _tempfile.TemporaryDirectory() as folder:
+        rows = _os.path.join(folder, "faces.csv")
+        faces = _fapkit._track_video(_path(path), rows, options, True)["faces"]
+        tracks = {}
+        for face in range(faces):
+            try:
+                tracks[face] = LandmarkTrack(**_fapkit._read_landmark_track(rows, False, options, face))
+            except ParseError:
+                pass  # the face's rows are all below the minimum confidence: no usable set
+        return tracks
+
+
+def track_video_file(video: PathLike, output: PathLike, all_faces: bool = False, every: Optional[int] = None,
+                     smooth: Optional[bool] = None, model: Optional[PathLike] = None, min_face: Optional[float] = None,
+                     follow: Optional[int] = None, face_index: Optional[int] = None) -> dict:
+    """``fapkit track`` itself: the track written to ``output`` (an OpenFace-compatible CSV), whole
+    or not at all, with the command's options and defaults; returns the frames read, the frames
+    with a face, the faces (identities) and the summary line the command prints."""
+    options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow,
+                               face_index=face_index)
+    return _fapkit._track_video(_path(video), _path(output), options, all_faces)
 
 
 def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = None) -> _np.ndarray:
@@ -552,7 +579,8 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
     timestamps'), a :class:`LandmarkTrack` (its points and head rotations) or an array
     (frames, n, 2) in fapkit's frame (``neutral_index`` None: frame 0; ``fps`` None: the
     track's, else 30). A path also takes the command's other options by their names:
-    ``neutral_file``, ``name``, ``min_confidence``, ``flat``, ``pupils``, ``min_jacobian``, and
+    ``neutral_file``, ``name``, ``min_confidence``, ``flat``, ``face_id`` (a track of several
+    faces: whose rows), ``pupils``, ``min_jacobian``, and
     for a video the tracker's ``min_face``, ``every``, ``follow``, ``face_index``, ``smooth``
     (None or left out: the command's default)."""
     rig = _rig_for(face)._rig
@@ -887,7 +915,7 @@ __all__ = [
     "detect_landmarks", "estimate_aus", "evaluate_expressions", "expand_fap2", "expression_library",
     "face_from_points", "fap_to_fdt", "fdt_to_fap", "iter_fap", "landmarks_to_fdt", "load_face", "load_fdt",
     "player_html", "read_fap", "read_image", "read_landmark_track", "read_landmarks", "render_svg",
-    "save_fdt", "stream_to_fdt", "track_to_fap", "track_video", "train_expressions", "validate", "warp",
+    "save_fdt", "stream_to_fdt", "track_to_fap", "track_video", "track_video_file", "train_expressions", "validate", "warp",
     "warp_file", "write_fap", "write_png",
 ]
 del annotations  # the name of the __future__ import above, not the API

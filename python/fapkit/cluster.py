@@ -218,12 +218,17 @@ def _track2fdt_options(parser):
 
 
 def _track(input: str, output: str, options: dict):
-    fapkit._fapkit._track_video(input, output, options["every"], not options["no_smooth"], options["model"])
+    fapkit.track_video_file(input, output, **_given(options, "all_faces", "every", "min_face", "follow", "face_index",
+                                                    "model"), smooth=False if options["no_smooth"] else None)
     return []
 
 
 def _track_video_options(parser):
+    parser.add_argument("--all-faces", action="store_true", help="every face, a row per face and frame under its face_id")
+    parser.add_argument("--min-face", type=float, default=None, help="the smallest face box found, in pixels")
     parser.add_argument("--every", type=int, default=None, help="search the whole frame every N frames too")
+    parser.add_argument("--follow", type=int, default=None, help="frames a missed face is followed from its landmarks")
+    parser.add_argument("--face-index", type=int, default=None, help="the face a track starts on, 0 the largest")
     parser.add_argument("--no-smooth", action="store_true", help="no temporal smoothing of the landmarks")
     parser.add_argument("--model", default=None, help="the shape predictor's model (default: dlib's, from Debian)")
 

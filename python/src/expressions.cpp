@@ -36,6 +36,7 @@ bool landmark_request_option(LandmarkRequest& request, const std::string& name, 
   else if (name == "shape_model") request.tracker.model = py::cast<std::string>(value);
   else if (name == "min_confidence") request.read.min_confidence = py::cast<double>(value);
   else if (name == "flat") request.read.frontalise = !py::cast<bool>(value);
+  else if (name == "face_id") request.read.face_id = py::cast<long long>(value);
   else if (name == "min_jacobian") request.fit.fit.min_jacobian = py::cast<double>(value);
   else if (name == "min_face") request.tracker.min_face = py::cast<double>(value);
   else if (name == "every") request.tracker.detect_every = py::cast<int>(value);

@@ -16,7 +16,7 @@
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_convert.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
-#include "fapkit/tracking/video_track.hpp"
+#include "fapkit/operations/track_video_file.hpp"
 
 namespace fapkit::python {
 namespace {
@@ -177,21 +177,20 @@ class FileCommands {
   FaceRig rig_;
 };
 
-// every, model: None takes FaceTrackerOptions' default, as fapkit track does.
-py::dict track_video(const std::string& video, const std::string& output, std::optional<int> every, bool smooth,
-                     const std::optional<std::string>& model) {
+// fapkit track: the operation's summary, as numbers and as the command's line.
+py::dict track_video(const std::string& video, const std::string& output, const FaceTrackerOptions& tracker,
+                     bool all_faces) {
+  TrackRequest request{tracker, all_faces};
   TrackSummary summary;
   {
     py::gil_scoped_release released;
-    FaceTrackerOptions options;
-    if (every) options.detect_every = *every;
-    options.smooth = smooth;
-    if (model) options.model = *model;
-    summary = track_video_to_csv(video, output, options);
+    summary = track_video_file(video, output, request);
   }
   py::dict result;
   result["frames"] = summary.frames;
   result["found"] = summary.found;
+  result["faces"] = summary.faces;
+  result["summary"] = track_summary_text(video, summary, all_faces);
   return result;
 }
 
@@ -200,8 +199,8 @@ py::dict track_video(const std::string& video, const std::string& output, std::o
 void bind_file_commands(py::module_& module) {
   module.def("_convert_file", &convert_file, py::arg("input"), py::arg("output"), py::arg("dialect"), py::arg("fps"),
              py::arg("keep_frame_numbers"));
-  module.def("_track_video", &track_video, py::arg("video"), py::arg("output"), py::arg("every"), py::arg("smooth"),
-             py::arg("model"));
+  module.def("_track_video", &track_video, py::arg("video"), py::arg("output"), py::arg("tracker"),
+             py::arg("all_faces"));
   py::class_<TrackReading>(module, "_TrackReading")
       .def(py::init([](std::optional<std::string> layout, std::optional<std::size_t> neutral_frame,
                        std::optional<std::string> neutral_file, std::optional<double> fps) {

@@ -105,7 +105,8 @@ py::array_t<double> apply_table(const ParameterArray& parameters, const Referenc
 
 // Every usable set of a landmark file (a track), as (frames, n, 2) with the frame numbers, the
 // times where the file has them (NaN otherwise) and the head rotations (NaN where absent).
-py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerOptions& tracker) {
+py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerOptions& tracker,
+                    std::optional<long long> face_id) {
   Warnings warnings;
   std::vector<LandmarkFrame> frames;
   std::string format;
@@ -115,6 +116,7 @@ py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerO
     LandmarkReadOptions options;
     options.warnings = warnings.sink();
     options.frontalise = frontalise;
+    options.face_id = face_id;
     options.detector = face_tracker_detector(tracker);  // images and videos: the built-in face tracker
     LandmarkReader reader(path, options);
     format = std::string(to_string(reader.format()));
@@ -167,7 +169,8 @@ void bind_landmarks(py::module_& module) {
       .def_readwrite("follow", &FaceTrackerOptions::follow)
       .def_readwrite("face_index", &FaceTrackerOptions::face_index)
       .def_readwrite("smooth", &FaceTrackerOptions::smooth);
-  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("tracker"));
+  module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("tracker"),
+             py::arg("face_id") = py::none());
   module.attr("default_shape_model") = default_shape_model;
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),

@@ -166,6 +166,14 @@ def test_track_writes_what_the_command_line_writes(tmp_path, client):
     assert (summary.ok, summary.failed) == (1, 0)
     assert run_fapkit("track", videos / "face.mp4", "-o", tmp_path / "cli.csv").returncode == 0
     assert (tmp_path / "out" / "face.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    # The command's tracker options, through the same operation.
+    summary = cluster.run("track", [videos], tmp_path / "faces", client=client,
+                          options={"all_faces": True, "every": 1, "no_smooth": True})
+    assert (summary.ok, summary.failed) == (1, 0)
+    assert run_fapkit("track", videos / "face.mp4", "--all-faces", "--every", "1", "--no-smooth",
+                      "-o", tmp_path / "faces.csv").returncode == 0
+    assert (tmp_path / "faces" / "face.csv").read_bytes() == (tmp_path / "faces.csv").read_bytes()
+    assert (tmp_path / "faces.csv").read_bytes() != (tmp_path / "cli.csv").read_bytes()
 
 
 def test_fdt2fap_writes_what_the_command_line_writes(tmp_path, client):

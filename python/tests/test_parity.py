@@ -3,6 +3,10 @@ command (`fapkit classify --format csv`, `aus`, `fap2fdt`) and through the Pytho
 operation, compared value for value (verdict, distance, intensity, the second and its distance;
 units; the table's text), and tables of refusals, each an exit code and the exception Python
 raises for it."""
+import os
+import shutil
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -248,3 +252,88 @@ def test_track2fap_refuses_alike(tmp_path):
         fapkit.track_to_fap(track, min_confidence=0.99)
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.track_to_fap(np.zeros((3, 68, 2)), min_face=20)
+
+
+@pytest.fixture(scope="module")
+def portrait_video(tmp_path_factory):
+    """Four frames of the sample portrait as an MPEG-4 video (skipped without ffmpeg or dlib's model)."""
+    if shutil.which("ffmpeg") is None:
+        pytest.skip("ffmpeg is not installed")
+    if not os.path.exists(fapkit._fapkit.default_shape_model):
+        pytest.skip("dlib's shape predictor model is absent (Debian: libdlib-data)")
+    video = tmp_path_factory.mktemp("video") / "face.mp4"
+    made = subprocess.run(["ffmpeg", "-v", "error", "-loop", "1", "-i", SOURCE_DIR / "samples" / "face.png", "-frames:v",
+                           "4", "-vf", "scale=320:-2", "-r", "10", "-c:v", "mpeg4", video])
+    assert made.returncode == 0
+    return video
+
+
+# (case, the arguments after `track VIDEO -o OUT`, the keyword options of fapkit.track_video_file).
+TRACK_CASES = [
+    ("the defaults", [], {}),
+    ("every face", ["--all-faces"], {"all_faces": True}),
+    ("searched every frame, unsmoothed", ["--every", "1", "--no-smooth"], {"every": 1, "smooth": False}),
+    ("a smallest face and a follow limit", ["--min-face", "80", "--follow", "2"], {"min_face": 80, "follow": 2}),
+]
+
+
+@pytest.mark.parametrize("case, args, options", TRACK_CASES, ids=[case[0] for case in TRACK_CASES])
+def test_track_answers_alike(case, args, options, portrait_video, tmp_path):
+    cli = run_fapkit("track", portrait_video, "-o", tmp_path / "cli.csv", *args)
+    assert cli.returncode == 0, cli.stderr
+    summary = fapkit.track_video_file(portrait_video, tmp_path / "python.csv", **options)
+    assert (tmp_path / "python.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
+    assert summary["summary"] == cli.stderr.strip()
+    assert (summary["frames"], summary["found"], summary["faces"]) == (4, 4, 1)
+
+
+def test_track_refuses_alike(portrait_video, tmp_path):
+    # An output that is not a CSV: refused before the video is opened, nothing written.
+    assert run_fapkit("track", portrait_video, "-o", tmp_path / "t.fap").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument, match="OpenFace-compatible CSV"):
+        fapkit.track_video_file(portrait_video, tmp_path / "t.fap")
+    assert run_fapkit("track", portrait_video, "--all-faces", "--face-index", "1", "-o", tmp_path / "t.csv").returncode == 2
+    with pytest.raises(fapkit.InvalidArgument, match="does not go with all faces"):
+        fapkit.track_video_file(portrait_video, tmp_path / "t.csv", all_faces=True, face_index=1)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_track_video_of_every_face_gives_the_rows_of_each_face_id(portrait_video, tmp_path):
+    assert run_fapkit("track", portrait_video, "--all-faces", "-o", tmp_path / "faces.csv").returncode == 0
+    tracks = fapkit.track_video(portrait_video, all_faces=True)
+    assert list(tracks) == [0]
+    written = fapkit.read_landmark_track(tmp_path / "faces.csv", frontalise=False)
+    np.testing.assert_array_equal(tracks[0].points, written.points)
+    np.testing.assert_array_equal(tracks[0].frame_numbers, written.frame_numbers)
+
+
+@pytest.mark.filterwarnings("ignore::fapkit.FapWarning")  # the rows of the other face, counted
+def test_track2fap_reads_the_face_id_asked_for(tmp_path):
+    # The sample track as face 0 beside a copy of it moved 5 px as face 1, rows interleaved.
+    lines = (SOURCE_DIR / "samples" / "smile-track.csv").read_text().splitlines()
+    header = [name.strip() for name in lines[0].split(",")]
+    rows = []
+    for line in lines[1:]:
+        fields = [field.strip() for field in line.split(",")]
+        rows.append(", ".join(fields))
+        moved = [str(float(value) + 5) if name.startswith(("x_", "y_")) else value for name, value in zip(header, fields)]
+        moved[header.index("face_id")] = "1"
+        rows.append(", ".join(moved))
+    track = tmp_path / "two.csv"
+    track.write_text("\n".join([lines[0]] + rows) + "\n")
+    for face in (0, 1):
+        written = _track2fap_written(tmp_path, track, "--face-id", str(face))
+        python = fapkit.track_to_fap(track, face_id=face)
+        np.testing.assert_array_equal(python.values, written.values)
+    # A face moved as a whole makes the same expression: both faces give one stream.
+    np.testing.assert_array_equal(fapkit.track_to_fap(track, face_id=1).values, fapkit.track_to_fap(track).values)
+    assert run_fapkit("track2fap", track, "--face-id", "2", "-o", tmp_path / "x.fap").returncode == 1
+    with pytest.raises(fapkit.ParseError, match="no usable row has face_id 2; the face_ids of its usable rows: 0, 1"):
+        fapkit.track_to_fap(track, face_id=2)
+
+
+def _track2fap_written(tmp_path, track, *args):
+    out = tmp_path / "cli.fap"
+    cli = run_fapkit("track2fap", track, "-o", out, *args)
+    assert cli.returncode == 0, cli.stderr
+    return fapkit.read_fap(out)

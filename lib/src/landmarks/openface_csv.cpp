@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -125,11 +126,14 @@ bool OpenFaceRows::decode(const std::vector<Field>& row, int line, LandmarkFrame
   const std::optional<double> confidence =
       confidence_ != none ? std::optional<double>(number(row, confidence_, line)) : std::nullopt;
   if (confidence && *confidence < options_.min_confidence) return skip(line, skipped_confidence_), false;
-  if (face_id_ != none) {
-    const long long face = count_field(row[std::size_t(face_id_)], file_, line, names_[std::size_t(face_id_)]);
-    if (face_ && *face_ != face) return skip(line, skipped_faces_), false;
-    face_ = face;
+  const long long face =
+      face_id_ != none ? count_field(row[std::size_t(face_id_)], file_, line, names_[std::size_t(face_id_)]) : 0;
+  if (const std::optional<long long> wanted = options_.face_id ? options_.face_id : face_; wanted && *wanted != face) {
+    if (other_faces_.size() < max_named_faces && std::find(other_faces_.begin(), other_faces_.end(), face) == other_faces_.end())
+      other_faces_.push_back(face);
+    return skip(line, skipped_faces_), false;
   }
+  face_ = face;
   frame.where = {file_, line, 0};
   frame.confidence = confidence;
   frame.number = frame_ != none ? count_field(row[std::size_t(frame_)], file_, line, names_[std::size_t(frame_)]) : 0;
@@ -167,6 +171,13 @@ bool OpenFaceRows::decode(const std::vector<Field>& row, int line, LandmarkFrame
 }
 
 void OpenFaceRows::finish(long long rows_read) const {
+  if (options_.face_id && !face_ && !other_faces_.empty()) {
+    std::vector<long long> faces = other_faces_;
+    std::sort(faces.begin(), faces.end());
+    throw ParseError({file_, 0, 0}, fmt::format("no usable row has face_id {}; the face_ids of its usable rows: {}{}",
+                                                *options_.face_id, fmt::join(faces, ", "),
+                                                faces.size() == max_named_faces ? ", ..." : ""));
+  }
   if (skipped() == 0) return;
   std::vector<std::string> why;
   if (skipped_failed_) why.push_back(fmt::format("{} with success 0", skipped_failed_));

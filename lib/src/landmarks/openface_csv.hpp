@@ -26,6 +26,7 @@ class OpenFaceRows {
 
  private:
   static constexpr int none = -1;
+  static constexpr std::size_t max_named_faces = 5;
   double number(const std::vector<Field>& row, int column, int line) const;
   void skip(int line, long long& counter);
 
@@ -38,7 +39,8 @@ class OpenFaceRows {
   std::array<std::array<int, 3>, 2> gaze_{{{none, none, none}, {none, none, none}}};  // gaze_0, gaze_1
   std::vector<std::array<int, 3>> points_;  // per landmark: x, y (2D) or X, Y, Z (3D) columns
   bool three_d_ = false;
-  std::optional<long long> face_;  // the face_id of the first usable row
+  std::optional<long long> face_;  // the face_id read: options_.face_id, else the first usable row's
+  std::vector<long long> other_faces_;  // the first few other face_ids seen, for the message
   long long skipped_failed_ = 0, skipped_confidence_ = 0, skipped_faces_ = 0;
   int first_skipped_ = 0;
 };

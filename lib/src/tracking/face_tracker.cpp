@@ -116,11 +116,11 @@ void FaceTracker::smooth(TrackedFace& face, bool restart) {
   }
 }
 
-std::vector<FaceBox> FaceTracker::sure_faces(const Image& frame) const {
-  std::vector<FaceBox> boxes;
+std::vector<FaceDetection> FaceTracker::sure_faces(const Image& frame) const {
+  std::vector<FaceDetection> faces;
   for (const Placed& placed : search_whole(frame))
-    if (placed.confidence >= sure_confidence) boxes.push_back(placed.candidate.box);
-  return boxes;
+    if (placed.confidence >= sure_confidence) faces.push_back({placed.candidate.box, placed.candidate.margin.value_or(0)});
+  return faces;
 }
 
 TrackedFace FaceTracker::track(const Image& picture, long long index, double time, const TrackingContext& context) {
@@ -173,10 +173,10 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     // A face starts a track only where the confidence is sure: a false face, once tracked, would
     // be followed.
     if (context.start && !was_tracking) {
-      if (const std::optional<FaceDetection> found = search_near(frame, *context.start)) {
-        Placed started = place(frame, {found->box, found->score});
-        if (started.confidence >= sure_confidence) placed = std::move(started);
-      }
+      face.detected = true;
+      // The whole frame was searched for it (sure_faces), and it is placed as that search placed it.
+      if (Placed started = place(frame, {context.start->box, context.start->score}); started.confidence >= sure_confidence)
+        placed = std::move(started);
     } else if (context.restart || !was_tracking) {
       face.detected = true;
       std::vector<Placed> found = search_whole(frame);

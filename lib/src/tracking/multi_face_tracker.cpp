@@ -32,14 +32,15 @@ std::vector<IdentifiedFace> MultiFaceTracker::track(const Image& picture, long l
 
   const int every = options_.detect_every > 0 ? options_.detect_every : default_new_face_search;
   if (frames_++ % every == 0)
-    for (const FaceBox& box : searcher_.sure_faces(frame)) {
+    for (const FaceDetection& found : searcher_.sure_faces(frame)) {
+      const FaceBox& box = found.box;
       // A face a track holds: its box centred in this one, or this one's centred in its box.
       const bool held = std::any_of(taken.begin(), taken.end(), [&](const FaceBox& held_box) {
         return held_box.contains(box.centre()) || box.contains(held_box.centre());
       });
       if (held) continue;
       Track track{next_id_, FaceTracker(options_, detector_), box};
-      TrackedFace face = track.tracker.track(frame, index, time, {.elsewhere = taken, .start = box, .restart = false});
+      TrackedFace face = track.tracker.track(frame, index, time, {.elsewhere = taken, .start = found, .restart = false});
       if (!face.success) continue;
       ++next_id_;
       track.box = face.box;

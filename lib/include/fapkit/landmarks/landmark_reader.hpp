@@ -16,7 +16,8 @@
 //               x_i, y_i are used (pixels, y down). pose_R* gives the head rotation, gaze_0 /
 //               gaze_1 (subject's right / left eye) the eye rotations relative to the head. Rows
 //               with success 0, a confidence below min_confidence, or another face_id than the
-//               first row's are skipped; one warning at the end counts them.
+//               one read (LandmarkReadOptions::face_id, else the first usable row's; a file
+//               without the column is face 0) are skipped; one warning at the end counts them.
 //   mediapipe_text / mediapipe_json
 //               a NormalizedLandmarkList: "landmark { x: .. y: .. z: .. }" blocks in protobuf
 //               text format, or its JSON form {"landmark": [{"x": .., "y": ..}, ...]} (or the
@@ -84,6 +85,10 @@ struct LandmarkReadOptions {
   // OpenFace: frontalise the 3D landmarks when the file has them with the pose; false: take the
   // 2D image landmarks x_i, y_i.
   bool frontalise = true;
+  // OpenFace tracks of several faces (fapkit track --all-faces, FaceLandmarkVidMulti): the rows
+  // of this face_id; empty: those of the first usable row's. A face_id no usable row has is a
+  // ParseError naming the ones the file has.
+  std::optional<long long> face_id;
   // MediaPipe: the image's size, which normalised coordinates are fractions of.
   std::optional<ImageSize> image_size;
   // Set: the input is read as this format, not told from its content.

@@ -81,8 +81,9 @@ struct TrackedFace {
 // that it never takes theirs, and where its own face starts.
 struct TrackingContext {
   std::span<const FaceBox> elsewhere;  // the other faces' boxes: a detection centred in one is theirs
-  // A face not yet tracked starts in this box (searched around it), not by a whole-frame search.
-  std::optional<FaceBox> start;
+  // A face not yet tracked starts on this detection (one of sure_faces: placed as the tracker of
+  // one face places what its whole-frame search found), not by a whole-frame search.
+  std::optional<FaceDetection> start;
   bool restart = true;  // false: a face once lost is not searched for again (its track ends)
 };
 
@@ -95,9 +96,8 @@ class FaceTracker {
   FaceTracker(const FaceTrackerOptions& options, std::shared_ptr<const FaceDetector> detector);
   // The face in the next frame (grey or colour); frames come in order with rising times.
   TrackedFace track(const Image& frame, long long index, double time, const TrackingContext& context = {});
-  // The boxes of the faces a whole-frame search is sure enough of to start a track on, largest
-  // first.
-  std::vector<FaceBox> sure_faces(const Image& frame) const;
+  // The faces a whole-frame search is sure enough of to start a track on, largest first.
+  std::vector<FaceDetection> sure_faces(const Image& frame) const;
 
  private:
   struct Candidate {
