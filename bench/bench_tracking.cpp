@@ -90,12 +90,14 @@ void decode_only(benchmark::State& state) {
 }
 
 // range(0): FaceTrackerOptions::detect_every (1: the whole frame every frame; 0: tracking);
-// range(1): 0 the 640x480 video, 1 the 1920x1080 one.
+// range(1): 0 the 640x480 video, 1 the 1920x1080 one; range(2): 1 the optical-flow refinement
+// (the default), 0 without.
 void track(benchmark::State& state) {
   const std::string path = video(10, state.range(1) ? full_hd : vga);
   if (path.empty()) return state.SkipWithError("the ffmpeg command is not installed");
   FaceTrackerOptions options;
   options.detect_every = int(state.range(0));
+  options.flow = state.range(2) != 0;
   long long frames = 0, found = 0;
   double widths = 0;
   const std::clock_t start = std::clock();
@@ -129,10 +131,12 @@ int measure_track_rss(const char* path) { return bench::print_peak(track_video_t
 
 BENCHMARK(decode_only)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(track)
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({1, 1})
+    ->Args({0, 0, 1})
+    ->Args({0, 0, 0})
+    ->Args({1, 0, 1})
+    ->Args({0, 1, 1})
+    ->Args({0, 1, 0})
+    ->Args({1, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -57,6 +57,8 @@ void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker) {
                      "For videos: the face a track starts on, 0 the largest (then kept, never swapped for another)")
       ->check(whole_number_from(0))
       ->capture_default_str();
+  command.add_flag("--no-flow{false}", tracker.flow,
+                   "For videos: the landmarks as the shape predictor places them, not refined by optical flow");
   command.add_flag("--no-smooth{false}", tracker.smooth, "For videos: no temporal smoothing (One Euro filter) of the landmarks");
 }
 

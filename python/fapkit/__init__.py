@@ -515,13 +515,14 @@ def _tracker_options(model: Optional[PathLike] = None, **given) -> "_fapkit.Trac
 
 def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bool] = None,
                 model: Optional[PathLike] = None, min_face: Optional[float] = None,
-                follow: Optional[int] = None, face_index: Optional[int] = None,
+                follow: Optional[int] = None, face_index: Optional[int] = None, flow: Optional[bool] = None,
                 all_faces: bool = False) -> Union[LandmarkTrack, Dict[int, LandmarkTrack]]:
     """A video's face tracked a frame at a time (as ``fapkit track``, with its options and
     defaults: ``min_face`` the smallest face box found in pixels, the whole frame searched
     every ``every`` frames too, a missed face followed from its landmarks for up to ``follow``
-    frames, the track started on the ``face_index``-th largest face, One Euro smoothing unless
-    ``smooth`` is false), as the arrays the track readers give:
+    frames, the track started on the ``face_index``-th largest face, the landmarks refined by
+    optical flow unless ``flow`` is false, One Euro smoothing unless ``smooth`` is false), as the
+    arrays the track readers give:
     frames without a face or below the default minimum confidence are left out (counted in
     ``skipped``), points in fapkit's frame (y up) of the ibug68 layout, times from the
     container, the head rotation of each frame. ``model``: dlib's shape predictor (default:
@@ -530,7 +531,7 @@ def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bo
     ``all_faces``: every face (``fapkit track --all-faces``), as the rows that command writes
     read back face by face: a track per ``face_id`` that has a usable row, by face_id."""
     options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow,
-                               face_index=face_index)
+                               face_index=face_index, flow=flow)
     if not all_faces:
         return LandmarkTrack(**_fapkit._read_landmark_track(_path(path), False, options))
     with _tempfile.TemporaryDirectory() as folder:
@@ -547,12 +548,13 @@ def track_video(path: PathLike, every: Optional[int] = None, smooth: Optional[bo
 
 def track_video_file(video: PathLike, output: PathLike, all_faces: bool = False, every: Optional[int] = None,
                      smooth: Optional[bool] = None, model: Optional[PathLike] = None, min_face: Optional[float] = None,
-                     follow: Optional[int] = None, face_index: Optional[int] = None) -> dict:
+                     follow: Optional[int] = None, face_index: Optional[int] = None,
+                     flow: Optional[bool] = None) -> dict:
     """``fapkit track`` itself: the track written to ``output`` (an OpenFace-compatible CSV), whole
     or not at all, with the command's options and defaults; returns the frames read, the frames
     with a face, the faces (identities) and the summary line the command prints."""
     options = _tracker_options(model=model, every=every, smooth=smooth, min_face=min_face, follow=follow,
-                               face_index=face_index)
+                               face_index=face_index, flow=flow)
     return _fapkit._track_video(_path(video), _path(output), options, all_faces)
 
 
@@ -581,7 +583,7 @@ def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[st
     track's, else 30). A path also takes the command's other options by their names:
     ``neutral_file``, ``name``, ``min_confidence``, ``flat``, ``face_id`` (a track of several
     faces: whose rows), ``pupils``, ``min_jacobian``, and
-    for a video the tracker's ``min_face``, ``every``, ``follow``, ``face_index``, ``smooth``
+    for a video the tracker's ``min_face``, ``every``, ``follow``, ``face_index``, ``flow``, ``smooth``
     (None or left out: the command's default)."""
     rig = _rig_for(face)._rig
     if isinstance(track, (str, _os.PathLike)):

@@ -40,6 +40,7 @@ class TrackerOptions:
     every: int
     follow: int
     face_index: int
+    flow: bool
     smooth: bool
     def __init__(self) -> None: ...
 def _read_landmark_track(path: str, frontalise: bool, tracker: TrackerOptions,

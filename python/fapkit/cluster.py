@@ -219,7 +219,8 @@ def _track2fdt_options(parser):
 
 def _track(input: str, output: str, options: dict):
     fapkit.track_video_file(input, output, **_given(options, "all_faces", "every", "min_face", "follow", "face_index",
-                                                    "model"), smooth=False if options["no_smooth"] else None)
+                                                    "model"), smooth=False if options["no_smooth"] else None,
+                            flow=False if options["no_flow"] else None)
     return []
 
 
@@ -229,6 +230,7 @@ def _track_video_options(parser):
     parser.add_argument("--every", type=int, default=None, help="search the whole frame every N frames too")
     parser.add_argument("--follow", type=int, default=None, help="frames a missed face is followed from its landmarks")
     parser.add_argument("--face-index", type=int, default=None, help="the face a track starts on, 0 the largest")
+    parser.add_argument("--no-flow", action="store_true", help="the landmarks not refined by optical flow")
     parser.add_argument("--no-smooth", action="store_true", help="no temporal smoothing of the landmarks")
     parser.add_argument("--model", default=None, help="the shape predictor's model (default: dlib's, from Debian)")
 

@@ -42,6 +42,7 @@ bool landmark_request_option(LandmarkRequest& request, const std::string& name, 
   else if (name == "every") request.tracker.detect_every = py::cast<int>(value);
   else if (name == "follow") request.tracker.follow = py::cast<int>(value);
   else if (name == "face_index") request.tracker.face_index = py::cast<int>(value);
+  else if (name == "flow") request.tracker.flow = py::cast<bool>(value);
   else if (name == "smooth") request.tracker.smooth = py::cast<bool>(value);
   else return false;
   return true;

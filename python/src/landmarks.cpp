@@ -168,6 +168,7 @@ void bind_landmarks(py::module_& module) {
       .def_readwrite("every", &FaceTrackerOptions::detect_every)
       .def_readwrite("follow", &FaceTrackerOptions::follow)
       .def_readwrite("face_index", &FaceTrackerOptions::face_index)
+      .def_readwrite("flow", &FaceTrackerOptions::flow)
       .def_readwrite("smooth", &FaceTrackerOptions::smooth);
   module.def("_read_landmark_track", &read_track, py::arg("path"), py::arg("frontalise"), py::arg("tracker"),
              py::arg("face_id") = py::none());

@@ -273,6 +273,7 @@ TRACK_CASES = [
     ("the defaults", [], {}),
     ("every face", ["--all-faces"], {"all_faces": True}),
     ("searched every frame, unsmoothed", ["--every", "1", "--no-smooth"], {"every": 1, "smooth": False}),
+    ("the landmarks as the predictor places them", ["--no-flow"], {"flow": False}),
     ("a smallest face and a follow limit", ["--min-face", "80", "--follow", "2"], {"min_face": 80, "follow": 2}),
 ]
 

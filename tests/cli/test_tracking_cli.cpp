@@ -320,27 +320,57 @@ TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and 
   CHECK(ratio < 0.3);
 }
 
-TEST_CASE("the corpus photograph smiling as a video, at its size and at half: every frame kept, the neutral at rest") {
+TEST_CASE("the corpus photograph smiling as a video, at its size and at half: Einstein tracked, the smile seen") {
   FAPKIT_REQUIRE_CORPUS();
   FAPKIT_REQUIRE_TRACKER();
   TempDir dir;
-  // The photograph (817x1024, Einstein's face box about 90 pixels) warped through the smile
-  // (tracking_photo.hpp):
-  // 10 frames at rest, 6 rising, 6 held, 6 falling, 5 at rest; H.264 at 25 fps, and the same
-  // scaled to half by ffmpeg.
-  const SmilingPhoto photo = smiling_photo();
+  // The photograph (817x1024, Einstein's face box about 90 pixels, a seated man's about 55) warped
+  // through the library's joy at 0.7, as issue 29 made it (tracking_photo.hpp): 10 frames at rest,
+  // 6 rising, 6 held, 6 falling, 5 at rest; H.264 at 25 fps (ffmpeg's default quality), and the
+  // same scaled to half by ffmpeg.
+  const SmilingPhoto photo = smiling_photo(source_dir() / "specs/expressions/joy.fdt", 0.7);
   const std::vector<double> smile = smile_fractions(10, 6, 6, 5);
   const fs::path frames = dir / "frames";
   fs::create_directories(frames);
   for (std::size_t i = 0; i < smile.size(); ++i)
     write_png(photo.picture(smile[i]), (frames / fmt::format("{:04d}.png", i)).string());
-  for (const std::string scale : {"ceil(iw/2)*2:ceil(ih/2)*2", "iw/2:-2"}) {
+  for (const auto& [scale, factor] : {std::pair{std::string("ceil(iw/2)*2:ceil(ih/2)*2"), 1.0}, {"iw/2:-2", 0.5}}) {
     CAPTURE(scale);
     const std::string video = (dir / "photo.mp4").string();
     const std::string command = fmt::format(
         "ffmpeg -v error -y -framerate 25 -i '{}/%04d.png' -vf 'scale={}' -c:v libx264 -pix_fmt yuv420p '{}'",
         frames.string(), scale, video);
     REQUIRE_MESSAGE(std::system(command.c_str()) == 0, command);
+    // The track is on Einstein, the largest face, in every frame. The compressed video lowers his
+    // detector margin below the seated man's: the track was once on the man, 9 eye distances away.
+    // The mouth's motion since the first frame against the truth's, over the eyes' distance: the
+    // optical flow measures it, the shape predictor alone hardly does.
+    std::map<bool, double> mouth_error;
+    for (const bool flow : {true, false}) {
+      const std::string track = (dir / "photo.csv").string();
+      std::vector<std::string> args{"track", video, "-o", track};
+      if (!flow) args.push_back("--no-flow");
+      REQUIRE(run_fapkit(args).exit_code == 0);
+      LandmarkReadOptions flat;
+      flat.frontalise = false;
+      const std::vector<LandmarkFrame> sets = parse_landmarks(read_text(track), "photo.csv", flat);
+      REQUIRE(sets.size() == smile.size());
+      std::vector<Vec2> first_found, first_truth;
+      double sum = 0;
+      for (std::size_t f = 0; f < sets.size(); ++f) {
+        std::vector<Vec2> found, truth;
+        for (const auto& p : sets[f].points) found.push_back({p->x, -p->y});
+        for (const Vec2 p : photo.truth(smile[f])) truth.push_back(factor * p);
+        CHECK(landmark_error(found, truth) < 0.15);
+        if (f == 0) first_found = found, first_truth = truth;
+        for (std::size_t i = 48; i < 68; ++i)
+          sum += norm((found[i] - first_found[i]) - (truth[i] - first_truth[i])) / norm(truth[45] - truth[36]);
+      }
+      mouth_error[flow] = sum / double(20 * sets.size());
+    }
+    MESSAGE(fmt::format("{}: the mouth's motion off by {:.4f} eye distances with the flow, {:.4f} without", scale,
+                        mouth_error[true], mouth_error[false]));
+    CHECK(mouth_error[true] < 0.6 * mouth_error[false]);
     const std::string fap = (dir / "photo.fap").string();
     const auto made = run_fapkit({"track2fap", video, "-o", fap});
     REQUIRE_MESSAGE(made.exit_code == 0, made.err);
@@ -353,13 +383,16 @@ TEST_CASE("the corpus photograph smiling as a video, at its size and at half: ev
     REQUIRE(stream.frames.size() == smile.size());
     // The head's pose is written (Einstein's head is tilted), as for OpenFace input.
     for (const int number : {48, 49, 50}) CHECK(stream.frames.front().has(number));
-    // Reported, not asserted: on this small face (landmark errors about 8% of the eye corners'
-    // distance) at the fold-free intensity, the transfer's lip-corner FAPs follow the smile
-    // only loosely (correlations from -0.77 to 0.83): the issue's 0.9 is not reached.
+    // The lip corners move one or two pixels at full size and half that at half size, under a
+    // moustache, in a compressed video: the optical flow follows them (the shape predictor alone
+    // gave correlations from -0.77 to 0.83), but not to the issue's 0.9 everywhere. Asserted at
+    // 0.6, reported.
     for (const int number : {53, 54, 59, 60}) {
       std::vector<double> values;
       for (const FapFrame& frame : stream.frames) values.push_back(frame.value(number));
-      MESSAGE(fmt::format("{}: FAP {} correlates {:.3f} with the smile", scale, number, correlation(values, smile)));
+      const double r = correlation(values, smile);
+      MESSAGE(fmt::format("{}: FAP {} correlates {:.3f} with the smile", scale, number, r));
+      CHECK(r > 0.6);
     }
   }
 }

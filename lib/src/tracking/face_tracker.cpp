@@ -26,6 +26,16 @@ constexpr double box_steadiness = 0.05;
 // A detection at least this confident is taken without following the face from its landmarks too.
 constexpr double sure_confidence = 0.9;
 
+// Whether a face the whole-frame search placed may start a track: sure of its landmarks, or a
+// detection at the detector's own threshold whose landmarks pass the floor (a real face whose
+// shape is unusual, a moustache over the mouth or the mouth open, is no false face). A false
+// face, once tracked, would be followed.
+template <class Placed>
+bool may_start(const Placed& placed) {
+  return placed.confidence >= sure_confidence ||
+         (placed.candidate.margin && *placed.candidate.margin >= 0 && placed.confidence >= face_confidence_floor);
+}
+
 bool steady(const FaceBox& box, const FaceBox& previous) {
   const double w = previous.width();
   return norm(box.centre() - previous.centre()) < box_steadiness * w && std::abs(box.width() - w) < box_steadiness * w;
@@ -75,7 +85,9 @@ std::vector<FaceTracker::Placed> FaceTracker::search_whole(const Image& frame) c
   std::vector<Placed> faces;
   for (const FaceDetection& found : detector_->find(frame, search)) {
     const FaceDetection refined = search_near(frame, found.box).value_or(found);
-    Placed placed = place(frame, {refined.box, refined.score});
+    // The face was seen at two scales: the detector's margin is the clearer of the two looks (a
+    // small face's detail, or a compressed video's blocks, can lower either).
+    Placed placed = place(frame, {refined.box, std::max(found.score, refined.score)});
     if (placed.confidence >= face_confidence_floor) faces.push_back(std::move(placed));
   }
   std::stable_sort(faces.begin(), faces.end(),
@@ -119,7 +131,7 @@ void FaceTracker::smooth(TrackedFace& face, bool restart) {
 std::vector<FaceDetection> FaceTracker::sure_faces(const Image& frame) const {
   std::vector<FaceDetection> faces;
   for (const Placed& placed : search_whole(frame))
-    if (placed.confidence >= sure_confidence) faces.push_back({placed.candidate.box, placed.candidate.margin.value_or(0)});
+    if (may_start(placed)) faces.push_back({placed.candidate.box, placed.candidate.margin.value_or(0)});
   return faces;
 }
 
@@ -170,24 +182,24 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     face_.reset();
     face.followed = false;
     placed.reset();
-    // A face starts a track only where the confidence is sure: a false face, once tracked, would
-    // be followed.
+    // A face starts a track only where it may (may_start).
     if (context.start && !was_tracking) {
       face.detected = true;
       // The whole frame was searched for it (sure_faces), and it is placed as that search placed it.
-      if (Placed started = place(frame, {context.start->box, context.start->score}); started.confidence >= sure_confidence)
+      if (Placed started = place(frame, {context.start->box, context.start->score}); may_start(started))
         placed = std::move(started);
     } else if (context.restart || !was_tracking) {
       face.detected = true;
       std::vector<Placed> found = search_whole(frame);
       std::erase_if(found, [&](const Placed& p) {
-        return p.confidence < sure_confidence || elsewhere(p.candidate.box, context.elsewhere);
+        return !may_start(p) || elsewhere(p.candidate.box, context.elsewhere);
       });
       if (std::size_t(options_.face_index) < found.size()) placed = std::move(found[std::size_t(options_.face_index)]);
     }
   }
   if (!usable(placed)) {
     filters_.clear();
+    flow_.reset();
     return face;
   }
   // A face found anew starts its filters afresh; one found again where it was keeps them.
@@ -201,6 +213,10 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
   face.confidence = placed->confidence;
   face.box = box;
   face.points = std::move(placed->points);
+  if (options_.flow) {
+    if (!same_face) flow_.reset();
+    face.points = flow_.refine(frame, face.points);
+  }
   if (options_.smooth) smooth(face, !same_face);
   face.pose = estimate_head_pose(face.points);
   return face;

@@ -6,8 +6,9 @@
 // misses it there (blur, a hand, a turn) the face is followed from its previous landmarks for up
 // to `follow` frames. The 68 landmarks are placed by the shape predictor, checked (face_shape.hpp:
 // the predictor's agreement with itself from a second start, the shape's plausibility as a face)
-// into the frame's confidence, and smoothed over time with a One Euro filter per coordinate
-// (scale-free: coordinates in face widths); the head's pose is estimated from them (head_pose.hpp).
+// into the frame's confidence, refined by optical flow where it is sure (landmark_flow.hpp), and
+// smoothed over time with a One Euro filter per coordinate (scale-free: coordinates in face
+// widths); the head's pose is estimated from them (head_pose.hpp).
 #include <memory>
 #include <optional>
 #include <span>
@@ -16,6 +17,7 @@
 
 #include "fapkit/tracking/face_detector.hpp"
 #include "fapkit/tracking/head_pose.hpp"
+#include "fapkit/tracking/landmark_flow.hpp"
 #include "fapkit/tracking/one_euro.hpp"
 
 namespace fapkit {
@@ -36,6 +38,9 @@ struct FaceTrackerOptions {
   // The face a track starts on (at the start and after the face was lost): the Nth largest of
   // those the whole-frame search is sure of, from 0. Once tracked, a face keeps its identity.
   int face_index = 0;
+  // The landmarks refined by optical flow from the track's anchor frame (landmark_flow.hpp), where
+  // it is sure: motions smaller than the shape predictor's error, and a steadier track.
+  bool flow = true;
   bool smooth = true;
   // In face widths and hertz: still points settle at 1.5 Hz, a point moving at one face width a
   // second is followed at 1.5 + 8 Hz.
@@ -128,6 +133,7 @@ class FaceTracker {
     std::vector<double> look;  // face_patch on the last frame the detector saw it in
   };
   std::optional<Followed> face_;
+  LandmarkFlow flow_;
   std::vector<OneEuroFilter> filters_;  // x and y of each landmark
   double unit_ = 1;                     // the face's width in pixels when its filters started
 };
