@@ -5,8 +5,7 @@
 #include "command.hpp"
 #include "batch_run.hpp"
 #include "fapkit/core/io.hpp"
-#include "fapkit/landmarks/track_to_fdt.hpp"
-#include "fapkit/model/expression_name.hpp"
+#include "fapkit/operations/track_table.hpp"
 #include "landmark_options.hpp"
 #include "fit_options.hpp"
 #include "frame_options.hpp"
@@ -21,30 +20,36 @@ struct Options {
   FrameOptions which;
   bool all = false, quiet = false;
   unsigned jobs = 0;
+
+  TrackTableRequest request() const {
+    TrackTableRequest request;
+    request.landmarks = landmarks.request();
+    request.neutral_frame = tracking.neutral_frame;
+    if (!tracking.neutral_file.empty()) request.neutral_file = tracking.neutral_file;
+    request.fps = tracking.fps;
+    request.choice = which.choice();
+    request.index = which.index();
+    request.expression = expression;
+    if (!regions.empty()) request.regions = regions;
+    request.jobs = jobs;
+    return request;
+  }
 };
 
 int run(const Options& o) {
   if (!o.all) check_fdt_output_path(o.output);
-  const RegionSet regions = o.regions.empty() ? default_regions() : load_regions(o.regions);
-  TrackFdtOptions options;
-  options.source = o.tracking.source(o.landmarks.input(regions));
-  options.fit = o.landmarks.fit();
-  options.threads = o.jobs;
   if (o.all) {
     FdtSequenceWriter writer(o.output, {fdt_sequence_format_for_path(o.output), std::nullopt});
-    const TrackInfo info = track_to_fdt_frames(o.track, writer, options);
+    const TrackInfo info = track_tables(o.track, writer, o.request(), print_warning);
     writer.finish();
     if (!o.quiet) print_track(o.track, info, o.tracking.fps.has_value());
     return 0;
   }
-  options.choice = o.which.choice();
-  options.index = o.which.index();
-  TrackFdt result = track_to_fdt(o.track, options);
+  const TrackFdt result = track_table(o.track, o.request(), print_warning);
   if (!o.quiet) {
     print_track(o.track, result.track, o.tracking.fps.has_value());
     fmt::print(stderr, "{}", fit_report(o.track, o.which.describe(result.chosen), result.fdt));
   }
-  result.fdt.table.expression = o.expression.empty() ? expression_from_file(o.track) : o.expression;
   write_fdt(result.fdt.table, o.output);
   return 0;
 }

@@ -566,6 +566,27 @@ def detect_landmarks(image, all_faces: bool = True, model: Optional[PathLike] = 
     return _fapkit._detect_landmarks(pixels, all_faces, _model(model))
 
 
+def track_to_fdt(track: PathLike, frame: Union[str, int] = "apex", neutral_index: Optional[int] = None,
+                 layout: Optional[str] = None, fps: Optional[float] = None, expression: Optional[str] = None,
+                 regions: Optional[PathLike] = None, model: Optional[PathLike] = None,
+                 **options) -> Tuple[Fdt, dict]:
+    """The Facial Deformation Table of one frame of a tracked landmark sequence on the tracked
+    subject (``fapkit track2fdt``, the same table): ``frame`` "apex", "plateau" or an index of
+    the track's usable frames; the neutral from the rest the track opens with unless
+    ``neutral_index`` or ``neutral_file`` is given; named ``expression``, else after the track's
+    file. The track is a track file, a landmark file, an image or a video (tracked on the way),
+    with the command's other options by their names: ``neutral_file``, ``min_confidence``,
+    ``flat``, ``face_id``, ``pupils``, ``min_jacobian``, and the tracker's. Returns the table and
+    how its frame was chosen and fitted."""
+    if options.get("neutral_file") is not None:
+        options["neutral_file"] = _path(options["neutral_file"])
+    data = _fapkit._track_to_fdt(_path(track), dict(
+        options, frame=frame, neutral_frame=neutral_index, layout=layout, fps=fps, expression=expression,
+        regions=None if regions is None else _path(regions), shape_model=_model(model)))
+    table = data.pop("table")
+    return _fdt_of(table), data
+
+
 def track_to_fap(track, neutral_index: Optional[int] = None, layout: Optional[str] = None,
                  face: Union[PathLike, Face, Rig] = "default", direct: bool = False, fps: Optional[float] = None,
                  model: Optional[PathLike] = None, **options) -> FapStream:
@@ -917,7 +938,7 @@ __all__ = [
     "detect_landmarks", "estimate_aus", "evaluate_expressions", "expand_fap2", "expression_library",
     "face_from_points", "fap_to_fdt", "fdt_to_fap", "iter_fap", "landmarks_to_fdt", "load_face", "load_fdt",
     "player_html", "read_fap", "read_image", "read_landmark_track", "read_landmarks", "render_svg",
-    "save_fdt", "stream_to_fdt", "track_to_fap", "track_video", "track_video_file", "train_expressions", "validate", "warp",
+    "save_fdt", "stream_to_fdt", "track_to_fap", "track_to_fdt", "track_video", "track_video_file", "train_expressions", "validate", "warp",
     "warp_file", "write_fap", "write_png",
 ]
 del annotations  # the name of the __future__ import above, not the API

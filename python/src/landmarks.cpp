@@ -1,5 +1,7 @@
 // Landmark sets as (n, 2) arrays (NaN where a set lacks a point) and the paper's procedure on
 // them: a neutral and an expressive set of one layout -> an FDT with its fit report.
+#include <fmt/core.h>
+
 #include <cmath>
 #include <limits>
 
@@ -9,7 +11,9 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_time.hpp"
+#include "fapkit/operations/track_table.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
+#include "expression_data.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -157,6 +161,45 @@ py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerO
   return result;
 }
 
+// fapkit track2fdt's operation: the chosen frame's table of a track file (or landmark file,
+// image, video), named; its options by the command's long names (landmark_request_option's,
+// neutral_frame, neutral_file, fps, frame, expression, regions).
+py::dict track_to_fdt(const std::string& path, const py::dict& options) {
+  TrackTableRequest request;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "neutral_frame") request.neutral_frame = py::cast<std::size_t>(value);
+    else if (name == "neutral_file") request.neutral_file = py::cast<std::string>(value);
+    else if (name == "fps") request.fps = py::cast<double>(value);
+    else if (name == "frame") {
+      if (py::isinstance<py::int_>(value)) request.choice = FrameChoice::index, request.index = py::cast<std::size_t>(value);
+      else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
+    } else if (name == "expression") request.expression = py::cast<std::string>(value);
+    else if (name == "regions") request.regions = py::cast<std::string>(value);
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("track_to_fdt takes no option {}", name));
+  }
+  Warnings warnings;
+  TrackFdt result;
+  {
+    py::gil_scoped_release released;
+    result = track_table(path, request, warnings.sink());
+  }
+  warnings.emit();
+  py::dict data;
+  data["table"] = fdt_to_python(result.fdt.table);
+  data["frame_index"] = result.chosen.index;
+  data["frame_number"] = result.chosen.frame.number;
+  data["frames"] = result.track.frames;
+  data["neutral_index"] = result.track.neutral.index;
+  data["fps"] = result.track.rate.fps;
+  data["report"] = fit_report_to_python(result.fdt.report);
+  if (result.chosen.plateau)
+    data["plateau"] = py::make_tuple(result.chosen.plateau->first, result.chosen.plateau->last, result.chosen.plateau->cut);
+  return data;
+}
+
 }  // namespace
 
 void bind_landmarks(py::module_& module) {
@@ -177,6 +220,7 @@ void bind_landmarks(py::module_& module) {
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
              py::arg("y_down"), py::arg("min_jacobian") = py::none());
   module.def("_layout_names", &layout_names);
+  module.def("_track_to_fdt", &track_to_fdt, py::arg("path"), py::arg("options"));
   module.def("_apply_fdt", &apply_table, py::arg("parameters"), py::arg("reference"), py::arg("points"), py::arg("layout"),
              py::arg("intensity"), py::arg("y_down"));
 }

@@ -338,3 +338,84 @@ def _track2fap_written(tmp_path, track, *args):
     cli = run_fapkit("track2fap", track, "-o", out, *args)
     assert cli.returncode == 0, cli.stderr
     return fapkit.read_fap(out)
+
+
+# (case, the arguments after `track2fdt TRACK -o OUT.fdt`, the keyword options of fapkit.track_to_fdt).
+TRACK2FDT_CASES = [
+    ("the defaults", [], {}),
+    ("the plateau", ["--plateau"], {"frame": "plateau"}),
+    ("a frame, a neutral frame, a name", ["--frame", "5", "--neutral-frame", "1", "--expression", "hello"],
+     {"frame": 5, "neutral_index": 1, "expression": "hello"}),
+    ("a neutral file", ["--neutral", NEUTRAL_68], {"neutral_file": NEUTRAL_68}),
+    ("a fold bound and the shared pupils", ["--min-jacobian", "0.25", "--pupils", "neutral"],
+     {"min_jacobian": 0.25, "pupils": "neutral"}),
+    ("a confidence floor", ["--min-confidence", "0.5"], {"min_confidence": 0.5}),
+]
+
+
+@pytest.mark.parametrize("case, args, options", TRACK2FDT_CASES, ids=[case[0] for case in TRACK2FDT_CASES])
+def test_track2fdt_answers_alike(case, args, options, tmp_path):
+    track = SOURCE_DIR / "samples" / "smile-track.csv"
+    cli = run_fapkit("track2fdt", track, "-o", tmp_path / "cli.fdt", *args)
+    assert cli.returncode == 0, cli.stderr
+    table, chosen = fapkit.track_to_fdt(track, **options)
+    fapkit.save_fdt(table, tmp_path / "python.fdt")
+    assert (tmp_path / "python.fdt").read_bytes() == (tmp_path / "cli.fdt").read_bytes()
+    assert chosen["frames"] == 121
+    if "frame" in options and isinstance(options["frame"], int):
+        assert chosen["frame_index"] == options["frame"]
+
+
+def test_track2fdt_refuses_alike(tmp_path):
+    track = SOURCE_DIR / "samples" / "smile-track.csv"
+    out = tmp_path / "x.fdt"
+    assert run_fapkit("track2fdt", track, "--min-jacobian", "1.5", "-o", out).returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.track_to_fdt(track, min_jacobian=1.5)
+    with pytest.raises(fapkit.InvalidArgument, match="takes no option loudness"):
+        fapkit.track_to_fdt(track, loudness=3)
+    assert run_fapkit("track2fdt", track, "--neutral-frame", "1", "--neutral", NEUTRAL_68, "-o", out).returncode == 2
+    with pytest.raises(fapkit.InvalidArgument, match="not both"):
+        fapkit.track_to_fdt(track, neutral_index=1, neutral_file=NEUTRAL_68)
+    # Every row of the sample track is at 0.98: a floor above it leaves nothing.
+    assert run_fapkit("track2fdt", track, "--min-confidence", "0.99", "-o", out).returncode == 1
+    with pytest.raises(fapkit.FapkitError):
+        fapkit.track_to_fdt(track, min_confidence=0.99)
+    assert not out.exists()
+
+
+# (case, the arguments after `fdt2fap TABLE -o OUT.fap`, the keyword timing of fapkit.animate).
+FDT2FAP_CASES = [
+    ("the defaults", [], {}),
+    ("a rate and a hold", ["--fps", "10", "--hold", "0.3"], {"fps": 10, "hold": 0.3}),
+    ("half the table, quick", ["--intensity", "0.5", "--onset", "0.1", "--offset", "0.1"],
+     {"intensity": 0.5, "onset": 0.1, "offset": 0.1}),
+]
+
+
+@pytest.mark.parametrize("case, args, timing", FDT2FAP_CASES, ids=[case[0] for case in FDT2FAP_CASES])
+def test_fdt2fap_answers_alike(case, args, timing, tmp_path):
+    cli = run_fapkit("fdt2fap", SMILE, "-o", tmp_path / "cli.fap", *args)
+    assert cli.returncode == 0, cli.stderr
+    stream = fapkit.animate(fapkit.load_fdt(SMILE), **timing)
+    written = fapkit.read_fap(tmp_path / "cli.fap")
+    np.testing.assert_array_equal(stream.values, written.values)
+    np.testing.assert_array_equal(stream.mask, written.mask)
+    assert (stream.fps, stream.name) == (written.fps, written.name)
+    # Written by Python, the same bytes.
+    fapkit.write_fap(tmp_path / "python.fap", stream.values, stream.mask, fps=stream.fps, name=stream.name)
+    assert (tmp_path / "python.fap").read_bytes() == (tmp_path / "cli.fap").read_bytes()
+
+
+def test_validate_answers_alike(tmp_path):
+    import json
+    cases = [WAVE, SOURCE_DIR / "samples" / "smile.fdt"] + sorted((SOURCE_DIR / "tests" / "data" / "malformed").glob("*.fap"))[:8]
+    for path in cases:
+        cli = run_fapkit("validate", "--format", "json", path)
+        record = json.loads(cli.stdout)[0]
+        report = fapkit.validate(path)
+        assert report.valid() == (cli.returncode == 0), path
+        assert sorted(f.code for f in report.errors) == sorted(e["code"] for e in record["errors"]), path
+        assert sorted(f.code for f in report.warnings) == sorted(w["code"] for w in record["warnings"]), path
+        text = run_fapkit("validate", path)
+        assert report.summary == text.stdout.strip(), path
