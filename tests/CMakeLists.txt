@@ -12,7 +12,10 @@ target_include_directories(fapkit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 fapkit_warnings(fapkit_test_support TEST_CODE)
 # PUBLIC: the tests reuse this target's precompiled header, which needs the same flags.
 target_compile_options(fapkit_test_support PUBLIC ${FAPKIT_TEST_CODE_FLAGS})
-target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h>)
+# The headers nearly every test includes: about a tenth of each test file's compile time.
+target_precompile_headers(fapkit_test_support PUBLIC <doctest/doctest.h> <fmt/format.h> <pugixml.hpp> <algorithm>
+                          <array> <cmath> <filesystem> <fstream> <functional> <map> <memory> <optional> <random>
+                          <set> <span> <sstream> <string> <string_view> <vector>)
 # main.cpp defines DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN before including doctest: the
 # precompiled header would include it first and leave the test runner out.
 set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
