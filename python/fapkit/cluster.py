@@ -120,9 +120,11 @@ def _frame_choice(options: dict) -> Tuple[str, int]:
     return ("plateau", 0) if options.get("plateau") else ("apex", 0)
 
 
-def _track_reading(options: dict):
-    return fapkit._fapkit._TrackReading(options.get("layout"), options.get("neutral_frame"), options.get("neutral"),
-                                        options.get("fps"))
+def _track_request(options: dict) -> dict:
+    """The track's reading as fapkit.track_to_fap and fapkit.track_to_fdt take it, by the command's names."""
+    return {"layout": options.get("layout"), "neutral_frame": options.get("neutral_frame"),
+            "neutral_file": options.get("neutral"), "fps": options.get("fps"),
+            "min_confidence": options.get("min_confidence"), "face_id": options.get("face_id")}
 
 
 def _track_options(parser: argparse.ArgumentParser) -> None:
@@ -131,6 +133,8 @@ def _track_options(parser: argparse.ArgumentParser) -> None:
     neutral.add_argument("--neutral-frame", type=int, default=None, help="the track's neutral: this frame")
     neutral.add_argument("--neutral", default=None, help="the neutral: a landmark file of its own")
     parser.add_argument("--fps", type=float, default=None, help="frame rate (default: from the timestamps, else 30)")
+    parser.add_argument("--min-confidence", type=float, default=None, help="OpenFace rows below it are skipped")
+    parser.add_argument("--face-id", type=int, default=None, help="a track of several faces: this face_id's rows")
 
 
 def _convert(input: str, output: str, options: dict):
@@ -193,8 +197,8 @@ def _table_extension(options: dict) -> str:
 
 
 def _track2fap(input: str, output: str, options: dict):
-    return _file_commands(options).track_to_fap(input, output, _track_reading(options), options["direct"],
-                                                options.get("name") or "")
+    return _file_commands(options).track_to_fap(input, output, dict(_track_request(options), direct=options["direct"],
+                                                                     name=options.get("name")))
 
 
 def _track2fap_options(parser):
@@ -206,8 +210,11 @@ def _track2fap_options(parser):
 
 def _track2fdt(input: str, output: str, options: dict):
     choice, index = _frame_choice(options)
-    return _file_commands(options).track_to_fdt(input, output, _track_reading(options), choice, index,
-                                                options.get("expression") or "", 1)
+    request = dict(_track_request(options), expression=options.get("expression"), regions=options.get("regions"),
+                   jobs=1)
+    if choice != "all":
+        request["frame"] = index if choice == "index" else choice
+    return _file_commands(options).track_to_fdt(input, output, request, choice == "all")
 
 
 def _track2fdt_options(parser):

@@ -25,6 +25,26 @@
 #include "table_data.hpp"
 
 namespace fapkit::python {
+
+TrackFapOptions track_fap_options(const py::dict& options, const RegionSet& regions, const WarningSink& warnings) {
+  LandmarkRequest landmarks;
+  TrackFapOptions track;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "neutral_frame") track.source.neutral_frame = py::cast<std::size_t>(value);
+    else if (name == "neutral_file") track.source.neutral_file = py::cast<std::string>(value);
+    else if (name == "fps") track.source.fps = py::cast<double>(value);
+    else if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
+    else if (name == "name") track.name = py::cast<std::string>(value);
+    else if (!landmark_request_option(landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("track_to_fap takes no option {}", name));
+  }
+  track.source.input = landmarks.input(regions, warnings);
+  track.fit = landmarks.fit;
+  return track;
+}
+
 namespace {
 
 
@@ -152,25 +172,11 @@ class Rig {
   // track2fap reads it: the same options (landmark_request_option's, and neutral_frame,
   // neutral_file, fps, direct, name), the same neutral choice, layout, rate and frames.
   py::dict track_file_to_fap(const std::string& path, const py::dict& options) const {
-    LandmarkRequest landmarks;
-    TrackFapOptions track;
-    for (const auto& [key, value] : options) {
-      const std::string name = py::cast<std::string>(key);
-      if (value.is_none()) continue;
-      if (name == "neutral_frame") track.source.neutral_frame = py::cast<std::size_t>(value);
-      else if (name == "neutral_file") track.source.neutral_file = py::cast<std::string>(value);
-      else if (name == "fps") track.source.fps = py::cast<double>(value);
-      else if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
-      else if (name == "name") track.name = py::cast<std::string>(value);
-      else if (!landmark_request_option(landmarks, name, value))
-        throw InvalidArgument({}, fmt::format("track_to_fap takes no option {}", name));
-    }
     Warnings warnings;
+    const TrackFapOptions track = track_fap_options(options, rig_.regions(), warnings.sink());
     FapStream stream;
     {
       py::gil_scoped_release released;
-      track.source.input = landmarks.input(rig_.regions(), warnings.sink());
-      track.fit = landmarks.fit;
       TrackFapSource source(path, rig_, track);
       stream = drained(source, source.header());
     }

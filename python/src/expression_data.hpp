@@ -11,7 +11,9 @@
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/operations/classify_inputs.hpp"
 #include "fapkit/operations/estimate_aus.hpp"
+#include "fapkit/landmarks/track_to_fap.hpp"
 #include "fapkit/operations/landmark_request.hpp"
+#include "fapkit/operations/track_table.hpp"
 
 namespace fapkit::python {
 
@@ -22,6 +24,13 @@ py::dict classification_to_python(const Classification& result);
 // shape_model, min_confidence, flat, min_jacobian, and the tracker's min_face, every, follow,
 // face_index, smooth), set on `request`; false for a key that is none of these.
 bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value);
+// `fapkit track2fdt`'s request from keyword options (landmark_request_option's, neutral_frame,
+// neutral_file, fps, frame: "apex", "plateau" or an index, expression, regions, jobs); None keeps the
+// default, an unknown key is InvalidArgument.
+TrackTableRequest track_table_request(const py::dict& options);
+// `fapkit track2fap`'s options from keyword options (landmark_request_option's, neutral_frame,
+// neutral_file, fps, direct, name), the track read on `regions` with its warnings to `warnings`.
+TrackFapOptions track_fap_options(const py::dict& options, const RegionSet& regions, const WarningSink& warnings);
 // `fapkit classify`'s request from keyword options (library, model, by, all, threshold,
 // unknown_above, weights, min_frames, unmasked, layout, pupils, shape_model); a key left out, or
 // None, keeps ClassifyRequest's default. An unknown key is InvalidArgument.

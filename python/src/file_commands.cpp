@@ -4,18 +4,16 @@
 // (code, text) rather than emitting them, so that a batch can record them per input.
 #include "bindings.hpp"
 #include "enum_names.hpp"
+#include "expression_data.hpp"
 #include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/faces/face.hpp"
 #include "fapkit/faces/regions.hpp"
 #include "fapkit/landmarks/track_to_fap.hpp"
-#include "fapkit/landmarks/track_to_fdt.hpp"
-#include "fapkit/model/expression_name.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_convert.hpp"
-#include "fapkit/tracking/media_landmarks.hpp"
 #include "fapkit/operations/track_video_file.hpp"
 
 namespace fapkit::python {
@@ -49,26 +47,6 @@ WriteOptions write_options(const std::string& dialect, WarningList& warnings) {
   write.warnings = warnings.sink();
   return write;
 }
-
-// How landmark tracks are read: their layout, neutral and rate, the tracker for videos and images.
-struct TrackReading {
-  std::optional<std::string> layout;
-  std::optional<std::size_t> neutral_frame;
-  std::optional<std::string> neutral_file;
-  std::optional<double> fps;
-
-  TrackSourceOptions source(const RegionSet& regions, WarningList& warnings) const {
-    TrackSourceOptions options;
-    options.input.read.warnings = warnings.sink();
-    options.input.layout = layout;
-    options.input.regions = regions;
-    options.input.read.detector = face_tracker_detector();
-    options.neutral_frame = neutral_frame;
-    options.neutral_file = neutral_file;
-    options.fps = fps;
-    return options;
-  }
-};
 
 py::list convert_file(const std::string& input, const std::string& output, const std::string& dialect,
                       std::optional<double> fps, bool keep_frame_numbers) {
@@ -131,16 +109,13 @@ class FileCommands {
     return warnings.to_python();
   }
 
-  py::list track_to_fap_file(const std::string& track, const std::string& output, const TrackReading& reading,
-                             bool direct, const std::string& name) const {
+  // fapkit track2fap's file: options as fapkit.track_to_fap takes them (track_fap_options).
+  py::list track_to_fap_file(const std::string& track, const std::string& output, const py::dict& options) const {
     WarningList warnings;
+    const TrackFapOptions track_options = track_fap_options(options, rig_.regions(), warnings.sink());
     {
       py::gil_scoped_release released;
-      TrackFapOptions options;
-      options.source = reading.source(rig_.regions(), warnings);
-      options.route = direct ? TrackRoute::direct : TrackRoute::transfer;
-      options.name = name;
-      const TrackFapSummary summary = track_to_fap(track, output, rig_, options);
+      const TrackFapSummary summary = track_to_fap(track, output, rig_, track_options);
       if (summary.beyond > 0)
         warnings.sink()({"W-TRACK-RANGE", {output},
                          std::to_string(summary.beyond) + " values beyond their FAP's coding range clamped to it"});
@@ -148,26 +123,20 @@ class FileCommands {
     return warnings.to_python();
   }
 
-  // choice: apex, plateau, index (with index) or all (every frame, a sequence).
-  py::list track_to_fdt_file(const std::string& track, const std::string& output, const TrackReading& reading,
-                             const std::string& choice, std::size_t index, const std::string& expression,
-                             unsigned threads) const {
+  // fapkit track2fdt's file: options as fapkit.track_to_fdt takes them (track_table_request);
+  // `all`: every frame, a sequence.
+  py::list track_to_fdt_file(const std::string& track, const std::string& output, const py::dict& options,
+                             bool all) const {
     WarningList warnings;
+    const TrackTableRequest request = track_table_request(options);
     {
       py::gil_scoped_release released;
-      TrackFdtOptions options;
-      options.source = reading.source(rig_.regions(), warnings);
-      options.threads = threads;
-      if (choice == "all") {
+      if (all) {
         FdtSequenceWriter writer(output, {fdt_sequence_format_for_path(output), std::nullopt});
-        track_to_fdt_frames(track, writer, options);
+        track_tables(track, writer, request, warnings.sink());
         writer.finish();
       } else {
-        options.choice = parse_enum_or_throw<FrameChoice>(choice, "frame");
-        options.index = index;
-        TrackFdt result = track_to_fdt(track, options);
-        result.fdt.table.expression = expression.empty() ? expression_from_file(track) : expression;
-        write_fdt(result.fdt.table, output);
+        write_fdt(track_table(track, request, warnings.sink()).fdt.table, output);
       }
     }
     return warnings.to_python();
@@ -201,22 +170,15 @@ void bind_file_commands(py::module_& module) {
              py::arg("keep_frame_numbers"));
   module.def("_track_video", &track_video, py::arg("video"), py::arg("output"), py::arg("tracker"),
              py::arg("all_faces"));
-  py::class_<TrackReading>(module, "_TrackReading")
-      .def(py::init([](std::optional<std::string> layout, std::optional<std::size_t> neutral_frame,
-                       std::optional<std::string> neutral_file, std::optional<double> fps) {
-             return TrackReading{std::move(layout), neutral_frame, std::move(neutral_file), fps};
-           }),
-           py::arg("layout"), py::arg("neutral_frame"), py::arg("neutral_file"), py::arg("fps"));
   py::class_<FileCommands>(module, "_FileCommands")
       .def(py::init<const std::string&, const std::optional<std::string>&>(), py::arg("face"), py::arg("regions"))
       .def("animate_fdt", &FileCommands::animate_fdt, py::arg("input"), py::arg("output"), py::arg("fps"),
            py::arg("onset"), py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("dialect"))
       .def("stream_to_fdt_sequence", &FileCommands::stream_to_fdt_sequence, py::arg("input"), py::arg("output"),
            py::arg("format"), py::arg("decimals"), py::arg("shared_points"), py::arg("min_jacobian"), py::arg("threads"))
-      .def("track_to_fap", &FileCommands::track_to_fap_file, py::arg("track"), py::arg("output"), py::arg("reading"),
-           py::arg("direct"), py::arg("name"))
-      .def("track_to_fdt", &FileCommands::track_to_fdt_file, py::arg("track"), py::arg("output"), py::arg("reading"),
-           py::arg("choice"), py::arg("index"), py::arg("expression"), py::arg("threads"));
+      .def("track_to_fap", &FileCommands::track_to_fap_file, py::arg("track"), py::arg("output"), py::arg("options"))
+      .def("track_to_fdt", &FileCommands::track_to_fdt_file, py::arg("track"), py::arg("output"), py::arg("options"),
+           py::arg("all"));
 }
 
 }  // namespace fapkit::python

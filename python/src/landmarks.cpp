@@ -161,10 +161,9 @@ py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerO
   return result;
 }
 
-// fapkit track2fdt's operation: the chosen frame's table of a track file (or landmark file,
-// image, video), named; its options by the command's long names (landmark_request_option's,
-// neutral_frame, neutral_file, fps, frame, expression, regions).
-py::dict track_to_fdt(const std::string& path, const py::dict& options) {
+}  // namespace
+
+TrackTableRequest track_table_request(const py::dict& options) {
   TrackTableRequest request;
   for (const auto& [key, value] : options) {
     const std::string name = py::cast<std::string>(key);
@@ -177,9 +176,19 @@ py::dict track_to_fdt(const std::string& path, const py::dict& options) {
       else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
     } else if (name == "expression") request.expression = py::cast<std::string>(value);
     else if (name == "regions") request.regions = py::cast<std::string>(value);
+    else if (name == "jobs") request.jobs = py::cast<unsigned>(value);
     else if (!landmark_request_option(request.landmarks, name, value))
       throw InvalidArgument({}, fmt::format("track_to_fdt takes no option {}", name));
   }
+  return request;
+}
+
+namespace {
+
+// fapkit track2fdt's operation: the chosen frame's table of a track file (or landmark file,
+// image, video), named.
+py::dict track_to_fdt(const std::string& path, const py::dict& options) {
+  const TrackTableRequest request = track_table_request(options);
   Warnings warnings;
   TrackFdt result;
   {

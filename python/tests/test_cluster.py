@@ -138,6 +138,11 @@ def test_outputs_are_the_command_lines_and_bad_inputs_fail_with_its_error(tmp_pa
     ("fap2fdt", "streams/a/*.fap", ["--all"], {"all": True}, ".csv"),
     ("validate", "streams/a/*.fap", [], {}, ".txt"),
     ("track2fdt", "tracks/*.csv", ["--plateau", "--neutral-frame", "0"], {"plateau": True, "neutral_frame": 0}, ".fdt"),
+    ("track2fdt", "tracks/*.csv", ["--frame", "3", "--min-confidence", "0.5", "--expression", "x"],
+     {"frame": 3, "min_confidence": 0.5, "expression": "x"}, ".fdt"),
+    ("track2fdt", "tracks/*.csv", ["--all", "--face-id", "0"], {"all": True, "face_id": 0}, ".csv"),
+    ("track2fap", "tracks/*.csv", ["--direct", "--min-confidence", "0.5", "--fps", "25"],
+     {"direct": True, "min_confidence": 0.5, "fps": 25}, ".fap"),
 ])
 def test_other_commands_write_what_the_command_line_writes(tmp_path, inputs, client, command, inputs_below, arguments,
                                                            options, extension):
