@@ -24,9 +24,7 @@ struct Options {
   TrackTableRequest request() const {
     TrackTableRequest request;
     request.landmarks = landmarks.request();
-    request.neutral_frame = tracking.neutral_frame;
-    if (!tracking.neutral_file.empty()) request.neutral_file = tracking.neutral_file;
-    request.fps = tracking.fps;
+    request.source = tracking.source({});
     request.choice = which.choice();
     request.index = which.index();
     request.expression = expression;

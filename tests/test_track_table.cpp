@@ -26,16 +26,16 @@ TEST_CASE("track table: the library's table of the chosen frame, named after the
   request.expression = "grin";
   request.choice = FrameChoice::index;
   request.index = 7;
-  request.neutral_frame = 2;
+  request.source.neutral_frame = 2;
   const TrackFdt seventh = track_table(track, request);
   CHECK(seventh.fdt.table.expression == "grin");
   CHECK(seventh.chosen.index == 7);
   CHECK(seventh.track.neutral.index == 2);
 
-  request.neutral_file = (source_dir() / "tests/data/landmarks/default68.pts").string();
+  request.source.neutral_file = (source_dir() / "tests/data/landmarks/default68.pts").string();
   CHECK_THROWS_WITH_AS(track_table(track, request), doctest::Contains("not both"), InvalidRequest);
-  request.neutral_frame.reset();
-  CHECK(track_table(track, request).track.neutral.file == *request.neutral_file);
+  request.source.neutral_frame.reset();
+  CHECK(track_table(track, request).track.neutral.file == *request.source.neutral_file);
 }
 
 TEST_CASE("track tables: every frame's table, the track's warnings to the sink") {

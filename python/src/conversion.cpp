@@ -26,16 +26,21 @@
 
 namespace fapkit::python {
 
+bool track_source_option(TrackSourceOptions& source, const std::string& name, const py::handle& value) {
+  if (name == "neutral_frame") source.neutral_frame = py::cast<std::size_t>(value);
+  else if (name == "neutral_file") source.neutral_file = py::cast<std::string>(value);
+  else if (name == "fps") source.fps = py::cast<double>(value);
+  else return false;
+  return true;
+}
+
 TrackFapOptions track_fap_options(const py::dict& options, const RegionSet& regions, const WarningSink& warnings) {
   LandmarkRequest landmarks;
   TrackFapOptions track;
   for (const auto& [key, value] : options) {
     const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
-    if (name == "neutral_frame") track.source.neutral_frame = py::cast<std::size_t>(value);
-    else if (name == "neutral_file") track.source.neutral_file = py::cast<std::string>(value);
-    else if (name == "fps") track.source.fps = py::cast<double>(value);
-    else if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
+    if (value.is_none() || track_source_option(track.source, name, value)) continue;
+    if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
     else if (name == "name") track.name = py::cast<std::string>(value);
     else if (!landmark_request_option(landmarks, name, value))
       throw InvalidArgument({}, fmt::format("track_to_fap takes no option {}", name));

@@ -24,6 +24,9 @@ py::dict classification_to_python(const Classification& result);
 // shape_model, min_confidence, flat, min_jacobian, and the tracker's min_face, every, follow,
 // face_index, smooth), set on `request`; false for a key that is none of these.
 bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value);
+// One keyword option of a track's neutral and rate (neutral_frame, neutral_file, fps), set on
+// `source`; false for a key that is none of these.
+bool track_source_option(TrackSourceOptions& source, const std::string& name, const py::handle& value);
 // `fapkit track2fdt`'s request from keyword options (landmark_request_option's, neutral_frame,
 // neutral_file, fps, frame: "apex", "plateau" or an index, expression, regions, jobs); None keeps the
 // default, an unknown key is InvalidArgument.

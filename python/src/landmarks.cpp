@@ -167,11 +167,8 @@ TrackTableRequest track_table_request(const py::dict& options) {
   TrackTableRequest request;
   for (const auto& [key, value] : options) {
     const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
-    if (name == "neutral_frame") request.neutral_frame = py::cast<std::size_t>(value);
-    else if (name == "neutral_file") request.neutral_file = py::cast<std::string>(value);
-    else if (name == "fps") request.fps = py::cast<double>(value);
-    else if (name == "frame") {
+    if (value.is_none() || track_source_option(request.source, name, value)) continue;
+    if (name == "frame") {
       if (py::isinstance<py::int_>(value)) request.choice = FrameChoice::index, request.index = py::cast<std::size_t>(value);
       else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
     } else if (name == "expression") request.expression = py::cast<std::string>(value);

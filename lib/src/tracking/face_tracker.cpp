@@ -30,10 +30,8 @@ constexpr double sure_confidence = 0.9;
 // detection at the detector's own threshold whose landmarks pass the floor (a real face whose
 // shape is unusual, a moustache over the mouth or the mouth open, is no false face). A false
 // face, once tracked, would be followed.
-template <class Placed>
-bool may_start(const Placed& placed) {
-  return placed.confidence >= sure_confidence ||
-         (placed.candidate.margin && *placed.candidate.margin >= 0 && placed.confidence >= face_confidence_floor);
+bool may_start(double confidence, std::optional<double> margin) {
+  return confidence >= sure_confidence || (margin && *margin >= 0 && confidence >= face_confidence_floor);
 }
 
 bool steady(const FaceBox& box, const FaceBox& previous) {
@@ -131,7 +129,8 @@ void FaceTracker::smooth(TrackedFace& face, bool restart) {
 std::vector<FaceDetection> FaceTracker::sure_faces(const Image& frame) const {
   std::vector<FaceDetection> faces;
   for (const Placed& placed : search_whole(frame))
-    if (may_start(placed)) faces.push_back({placed.candidate.box, placed.candidate.margin.value_or(0)});
+    if (may_start(placed.confidence, placed.candidate.margin))
+      faces.push_back({placed.candidate.box, placed.candidate.margin.value_or(0)});
   return faces;
 }
 
@@ -186,13 +185,14 @@ TrackedFace FaceTracker::track(const Image& picture, long long index, double tim
     if (context.start && !was_tracking) {
       face.detected = true;
       // The whole frame was searched for it (sure_faces), and it is placed as that search placed it.
-      if (Placed started = place(frame, {context.start->box, context.start->score}); may_start(started))
+      if (Placed started = place(frame, {context.start->box, context.start->score});
+          may_start(started.confidence, started.candidate.margin))
         placed = std::move(started);
     } else if (context.restart || !was_tracking) {
       face.detected = true;
       std::vector<Placed> found = search_whole(frame);
       std::erase_if(found, [&](const Placed& p) {
-        return !may_start(p) || elsewhere(p.candidate.box, context.elsewhere);
+        return !may_start(p.confidence, p.candidate.margin) || elsewhere(p.candidate.box, context.elsewhere);
       });
       if (std::size_t(options_.face_index) < found.size()) placed = std::move(found[std::size_t(options_.face_index)]);
     }

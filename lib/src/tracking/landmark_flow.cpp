@@ -30,7 +30,15 @@ bool inside(const GreyPyramid::Level& level, Vec2 p, int reach) {
   return p.x >= margin && p.y >= margin && p.x < level.width - 1 - margin && p.y < level.height - 1 - margin;
 }
 
-// A patch's intensities and gradients, and the structure tensor's inverse.
+Vec2 applied(const LinearMap& m, Vec2 p) { return {m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y}; }
+double determinant(const LinearMap& m) { return m[0] * m[3] - m[1] * m[2]; }
+// The caller keeps the determinant away from 0.
+LinearMap inverted(const LinearMap& m) {
+  const double det = determinant(m);
+  return {m[3] / det, -m[1] / det, -m[2] / det, m[0] / det};
+}
+
+// A patch's intensities and gradients, and its structure tensor.
 struct Template {
   std::vector<double> value, dx, dy;
   double xx = 0, xy = 0, yy = 0;  // the structure tensor
@@ -40,9 +48,7 @@ struct Template {
 // centre + linear o here; its gradients are along that grid.
 Template patch_template(const GreyPyramid::Level& level, Vec2 centre, int window, const LinearMap& linear) {
   Template t;
-  const auto at = [&](double i, double j) {
-    return sample(level, {centre.x + linear[0] * i + linear[1] * j, centre.y + linear[2] * i + linear[3] * j});
-  };
+  const auto at = [&](double i, double j) { return sample(level, centre + applied(linear, {i, j})); };
   for (int j = -window; j <= window; ++j)
     for (int i = -window; i <= window; ++i) {
       const double gx = (at(i + 1, j) - at(i - 1, j)) / 2, gy = (at(i, j + 1) - at(i, j - 1)) / 2;
@@ -102,9 +108,8 @@ GreyPyramid grey_pyramid(const Image& grey, int levels) {
 std::optional<Vec2> follow_patch(const GreyPyramid& before, const GreyPyramid& after, Vec2 from, Vec2 guess,
                                  const LandmarkFlowOptions& options, const LinearMap& linear) {
   // The template is `before` sampled where `after`'s grid maps back to.
-  const double det = linear[0] * linear[3] - linear[1] * linear[2];
-  if (!(std::abs(det) > 1e-6)) return std::nullopt;
-  const LinearMap back{linear[3] / det, -linear[1] / det, -linear[2] / det, linear[0] / det};
+  if (!(std::abs(determinant(linear)) > 1e-6)) return std::nullopt;
+  const LinearMap back = inverted(linear);
   // The template's grid reaches this far from its centre (its gradients one step more).
   const int reach = int(std::ceil((options.window + 1) * std::max({std::abs(back[0]) + std::abs(back[1]),
                                                                     std::abs(back[2]) + std::abs(back[3])})));
@@ -163,23 +168,16 @@ std::vector<Vec2> LandmarkFlow::refine(const Image& grey, std::span<const Vec2> 
   for (std::size_t i = 0; i < detected.size(); ++i) was = was + anchor.detected[i], is = is + detected[i];
   was = (1.0 / double(detected.size())) * was, is = (1.0 / double(detected.size())) * is;
   const LinearMap linear = least_squares_similarity(anchor.detected, was, detected, is).value_or(identity_map);
-  const auto moved = [&](Vec2 p) {
-    const Vec2 d = p - was;
-    return is + Vec2{linear[0] * d.x + linear[1] * d.y, linear[2] * d.x + linear[3] * d.y};
-  };
-  const double det = linear[0] * linear[3] - linear[1] * linear[2];
-  const LinearMap inverse{linear[3] / det, -linear[1] / det, -linear[2] / det, linear[0] / det};
-  const auto moved_back = [&](Vec2 p) {
-    const Vec2 d = p - is;
-    return was + Vec2{inverse[0] * d.x + inverse[1] * d.y, inverse[2] * d.x + inverse[3] * d.y};
-  };
+  const LinearMap inverse = inverted(linear);
+  const auto moved = [&](Vec2 p) { return is + applied(linear, p - was); };
+  const auto moved_back = [&](Vec2 p) { return was + applied(inverse, p - is); };
   LandmarkFlowOptions options = options_;
   options.window = std::max(2, int(std::lround(options.window_share * eyes)));
   // Levels down to an eyes' distance of about 24 pixels at the top, at least two.
   const int levels = 1 + std::max(1, int(std::floor(std::log2(eyes / 24))));
   // The pixels the patches of both frames reach: the anchor's points and this frame's guesses,
   // grown by the top level's patch and the gate.
-  const double scale = std::sqrt(std::abs(det));
+  const double scale = std::sqrt(std::abs(determinant(linear)));
   const double reach = (options.window + 3) * std::pow(2.0, levels - 1) * std::max(1.0, 1 / scale) + options.gate * eyes;
   double x0 = grey.width, y0 = grey.height, x1 = 0, y1 = 0;
   for (std::size_t i = 0; i < detected.size(); ++i)

@@ -17,9 +17,9 @@ namespace fapkit {
 
 struct TrackTableRequest {
   LandmarkRequest landmarks;
-  std::optional<std::size_t> neutral_frame;  // of the track's usable frames; none: chosen from its opening rest
-  std::optional<std::string> neutral_file;   // a landmark file of its own as the neutral
-  std::optional<double> fps;                 // overrides the timestamps
+  // The track's neutral and rate (its input is set from `landmarks`); no neutral given: chosen from
+  // the rest the track opens with.
+  TrackSourceOptions source;
   FrameChoice choice = FrameChoice::apex;
   std::size_t index = 0;  // FrameChoice::index: of the track's usable frames, from 0
   // The table's expression; empty: the track's file name (model/expression_name.hpp).
@@ -28,7 +28,7 @@ struct TrackTableRequest {
   unsigned jobs = 0;                   // track_tables: threads (0: one per core)
 
   // The library's options for this request, warnings of the reading going to `warnings`.
-  TrackFdtOptions fdt_options(const RegionSet& regions, const WarningSink& warnings) const;
+  TrackFdtOptions fdt_options(const WarningSink& warnings) const;
 };
 
 // The chosen frame's table, named. Throws InvalidRequest for a neutral frame and a neutral file
