@@ -8,7 +8,6 @@
 #include <string>
 
 #include "command.hpp"
-#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "model_options.hpp"
 #include "fapkit/expressions/action_unit_blend.hpp"
@@ -25,12 +24,8 @@ struct Options {
 
 int run(const Options& options) {
   const ActionUnitBlender blender(builtin_action_unit_library(), options.model.load_rig());
-  check_fap_output_path(options.output);
   const AuFileReport report = au_file_to_fap(options.input, options.output, blender, {options.fps, print_warning});
-  fmt::print(stderr, "{}: {} frames at {:g} fps from {} action units ({}){}{}\n", options.output, report.frames, report.fps,
-             to_string(report.kind), options.input,
-             report.unfolded_frames ? fmt::format("; {} frames kept from folding", report.unfolded_frames) : "",
-             report.clamped_values ? fmt::format("; {} values held at their range", report.clamped_values) : "");
+  fmt::print(stderr, "{}\n", au_file_summary(report, options.input, options.output));
   return 0;
 }
 

@@ -4,7 +4,6 @@
 #include <optional>
 
 #include "command.hpp"
-#include "fapkit/core/output_path.hpp"
 #include "number_checks.hpp"
 #include "stream_options.hpp"
 #include "fapkit/streams/fap_convert.hpp"
@@ -20,7 +19,6 @@ struct ConvertOptions {
 };
 
 int convert(const ConvertOptions& o) {
-  check_fap_output_path(o.output);
   FapConvertOptions options;
   options.read = StreamInputOptions{}.read_options();
   options.write = o.output_format.write_options();

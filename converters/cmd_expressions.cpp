@@ -15,6 +15,7 @@
 #include "fapkit/core/io.hpp"
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/library.hpp"
+#include "fapkit/operations/labelled_pairs_model.hpp"
 #include "tools/library_build.hpp"
 #include "tools/recognition_evaluation.hpp"
 #include "landmark_options.hpp"
@@ -34,28 +35,23 @@ struct Options {
   LandmarkOptions landmarks;
 };
 
-std::vector<LabelledPair> labelled_pairs(const Options& options) {
-  const std::vector<LabelledPairFiles> files =
-      options.pairs.empty() ? ckplus_pairs(options.ckplus) : read_labelled_pairs(options.pairs);
-  return read_labelled_pair_sets(files, options.landmarks.input(default_rig().regions()));
+LabelledPairsRequest pairs_request(const Options& options) {
+  LabelledPairsRequest request;
+  request.source = options.pairs.empty() ? options.ckplus : options.pairs;
+  request.kind = options.pairs.empty() ? LabelledSource::ckplus : LabelledSource::csv;
+  request.landmarks = options.landmarks.request();
+  request.nearest_table = options.nearest_table;
+  return request;
 }
 
 int train(const Options& options) {
-  check_output_folder_target(options.output);
-  const std::vector<LabelledPair> pairs = labelled_pairs(options);
-  const std::vector<Fdt> tables = labelled_pair_tables(pairs, options.landmarks.fit());
-  const ExpressionModel model = train_expression_model(pairs, tables, options.output, options.landmarks.fit());
-  for (const std::string& path : write_expression_model(model, options.output)) fmt::print(stderr, "{}\n", path);
+  for (const std::string& path : write_labelled_model(pairs_request(options), options.output, print_warning).files)
+    fmt::print(stderr, "{}\n", path);
   return 0;
 }
 
 int evaluate_pairs(const Options& options) {
-  const std::vector<LabelledPair> pairs = labelled_pairs(options);
-  const std::vector<Fdt> tables = labelled_pair_tables(pairs, options.landmarks.fit());
-  const PairClassifyOptions classify{.classify = {}, .pupils = options.landmarks.fit().pupils};
-  const PairEvaluation evaluation = options.nearest_table
-                                        ? evaluate_leave_one_subject_out(pairs, tables, classify, options.landmarks.fit())
-                                        : evaluate_model_leave_one_subject_out(pairs, tables, classify, options.landmarks.fit());
+  const PairEvaluation evaluation = evaluate_labelled_pairs(pairs_request(options), print_warning);
   fmt::print("{}", options.format == "json" ? format_pair_evaluation_json(evaluation)
                                             : format_pair_evaluation_markdown(evaluation));
   return 0;

@@ -6,8 +6,7 @@
 
 #include "command.hpp"
 #include "number_checks.hpp"
-#include "fapkit/landmarks/landmark_pairs.hpp"
-#include "fapkit/model/expression_name.hpp"
+#include "fapkit/operations/landmark_pairs_table.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_options.hpp"
 #include "fit_options.hpp"
@@ -28,21 +27,20 @@ int run(const Options& options) {
     throw UsageError(fmt::format("the inputs are pairs NEUTRAL EXPRESSIVE; {} file{} given", options.inputs.size(),
                                  options.inputs.size() == 1 ? "" : "s"));
   check_fdt_output_path(options.output);
-  const RegionSet regions = options.regions.empty() ? default_regions() : load_regions(options.regions);
-  LandmarkPairOptions pair_options{options.landmarks.input(regions), options.landmarks.fit(), options.frame};
-  std::vector<Fdt> tables;
-  for (std::size_t i = 0; i < options.inputs.size(); i += 2) {
-    const LandmarkPair pair = fit_landmark_pair(options.inputs[i], options.inputs[i + 1], pair_options);
-    if (!options.quiet)
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (std::size_t i = 0; i < options.inputs.size(); i += 2) pairs.emplace_back(options.inputs[i], options.inputs[i + 1]);
+  LandmarkPairsRequest request{options.landmarks.request(), options.frame, options.expression, std::nullopt};
+  if (!options.regions.empty()) request.regions = options.regions;
+  const LandmarkPairsTable result = landmark_pairs_table(pairs, request, print_warning);
+  if (!options.quiet)
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const LandmarkPair& pair = result.pairs[i];
       fmt::print(stderr, "{}", fit_report(pair.describe(),
-                                          fmt::format("against {} (set {}), layout {}", options.inputs[i],
+                                          fmt::format("against {} (set {}), layout {}", pairs[i].first,
                                                       pair.neutral.index, pair.neutral.layout.name),
                                           pair.fdt));
-    tables.push_back(pair.fdt.table);
-  }
-  const std::string name = options.expression.empty() ? expression_from_file(options.inputs[1]) : options.expression;
-  for (Fdt& table : tables) table.expression = name;
-  write_fdt(tables.size() == 1 ? tables.front() : mean_fdt(tables), options.output);
+    }
+  write_fdt(result.table, options.output);
   return 0;
 }
 

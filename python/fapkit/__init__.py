@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os as _os
 import tempfile as _tempfile
+import warnings as _warnings
 from dataclasses import dataclass as _dataclass, field as _field
 from typing import TYPE_CHECKING as _TYPE_CHECKING, Union as _Union
 
@@ -75,6 +76,10 @@ _DEFAULTS: dict = _fapkit._defaults()
 FDT_FORMATS: Tuple[str, ...] = tuple(_fapkit._fdt_formats())
 
 PathLike = _Union[str, _os.PathLike]
+
+
+def _is_path(what) -> bool:
+    return isinstance(what, (str, _os.PathLike))
 
 
 def _path(path: PathLike) -> str:
@@ -222,6 +227,42 @@ def validate(path: PathLike) -> ValidationReport:
     return ValidationReport(file=data["file"], frames=data["frames"],
                             findings=tuple(Finding(**finding) for finding in data["findings"]),
                             summary=data["summary"], strict_summary=data["strict_summary"])
+
+
+def convert_stream(input: PathLike, output: PathLike, dialect: str = "mpeg4", fps: Optional[float] = None,
+                   keep_frame_numbers: bool = False) -> None:
+    """Re-emits a FAP stream canonically, as ``fapkit convert`` does: in ``dialect`` ("mpeg4" or
+    "greta"), resampled to ``fps`` where given, frames numbered 0..n-1 unless
+    ``keep_frame_numbers``. The output is written whole or not at all; the stream's quirks are
+    :class:`FapWarning` warnings."""
+    if fps is not None and keep_frame_numbers:
+        raise InvalidArgument("a resampled stream's frames are numbered anew: fps and keep_frame_numbers exclude "
+                              "each other")
+    for code, text in _fapkit._convert_file(_path(input), _path(output), dialect, fps, keep_frame_numbers):
+        _warnings.warn(FapWarning(text, code), stacklevel=2)
+
+
+@_dataclass(frozen=True)
+class StreamComparison:
+    """Two streams compared FAP by FAP over the frame numbers both have (``fapkit compare``):
+    ``faps`` holds per FAP set in either its ``rms``, ``max`` and ``worst_frame`` (None where
+    nothing differs), ``worst_frames`` the frames that differ most (number, fap, difference)."""
+
+    frames_a: int
+    frames_b: int
+    common_frames: int
+    faps: Tuple[dict, ...]
+    worst_frames: Tuple[dict, ...]
+    record_mismatches: int
+    max_difference: float
+    within: bool  # the command's exit status 0: frames in common, records alike, nothing beyond the tolerance
+
+
+def compare_streams(a: PathLike, b: PathLike, tolerance: float = 0.0) -> StreamComparison:
+    """How far apart two FAP streams are (``fapkit compare A B --tolerance T``), read in step in
+    constant memory."""
+    data = _fapkit._compare(_path(a), _path(b), tolerance)
+    return StreamComparison(**dict(data, faps=tuple(data["faps"]), worst_frames=tuple(data["worst_frames"])))
 
 
 # --- faces ---
@@ -447,12 +488,30 @@ def read_landmarks(path: PathLike, layout: Optional[str] = None, index: int = 0)
 
 
 def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
-                     coordinates: str = "image", min_jacobian: Optional[float] = None) -> Tuple[Fdt, list]:
+                     coordinates: str = "image", min_jacobian: Optional[float] = None, **files) -> Tuple[Fdt, list]:
     """The paper's procedure on one subject: neutral and expressive landmark arrays (n, 2) or
     (n, 3) of one layout (by default the one their count gives: 68 -> ibug68, 468/478 ->
     mediapipe478) -> the FDT of every region, fitted on every landmark the region holds, and
     the fit report per region. coordinates: "image" (pixels, y down, as trackers write them)
-    or "fapkit" (y up). z is not used: frontalise 3D points first."""
+    or "fapkit" (y up). z is not used: frontalise 3D points first.
+
+    Given files (landmark files, images or videos), as ``fapkit landmarks2fdt`` reads them: two
+    paths give the table and its report; two lists of paths, pair by pair, their mean +- std table
+    and the report of each pair. ``files``: frame (the expressive sequence's set; default its
+    apex), expression (default: the first expressive file's name), regions, and how the files are
+    read as for ``classify`` (pupils, shape_model, min_confidence, flat, face_id, the tracker's
+    options)."""
+    one = _is_path(neutral) and _is_path(expressive)
+    several = isinstance(neutral, (list, tuple)) and bool(neutral) and all(map(_is_path, neutral))
+    if one or several:
+        if several and len(neutral) != len(expressive):
+            raise InvalidArgument(f"{len(neutral)} neutral files and {len(expressive)} expressive ones: give pairs")
+        pairs = list(zip(map(_path, neutral), map(_path, expressive))) if several else [(_path(neutral),
+                                                                                         _path(expressive))]
+        data = _fapkit._landmark_files_to_fdt(pairs, dict(files, layout=layout, min_jacobian=min_jacobian))
+        return _fdt_of(data["table"]), data["reports"] if several else data["reports"][0]
+    if files:
+        raise InvalidArgument(f"landmarks_to_fdt takes {', '.join(sorted(files))} only with files")
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
     data = _fapkit._landmarks_to_fdt(_np.asarray(neutral, dtype=_np.float64), _np.asarray(expressive, dtype=_np.float64),
@@ -681,7 +740,7 @@ def _classified_row(row: dict) -> Classification:
 
 
 def _is_pair(what) -> bool:
-    return isinstance(what, tuple) and len(what) == 2 and all(isinstance(p, (str, _os.PathLike)) for p in what)
+    return isinstance(what, tuple) and len(what) == 2 and all(map(_is_path, what))
 
 
 def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
@@ -722,23 +781,28 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     return _classification_of(rig.classify_frame(values, mask, options), part="frame")
 
 
-def train_expressions(pairs: PathLike, output: Optional[PathLike] = None) -> dict:
+def train_expressions(pairs: PathLike, output: Optional[PathLike] = None, **landmarks) -> dict:
     """Tables trained on labelled landmark pairs (``fapkit expressions train``): ``pairs`` is a
     CSV with the header subject,neutral,expressive,label (paths relative to it) or a CK+ folder
     (Landmarks/, Emotion/). Returns one mean +- std :class:`Fdt` per label; with ``output``, writes
-    the model folder there (the tables and discriminant.xml), for ``classify(..., model=output)``."""
-    tables, _has_discriminant = _fapkit._train_expressions(_path(pairs), None if output is None else _path(output))
+    the model folder there (the tables and discriminant.xml), for ``classify(..., model=output)``.
+    ``landmarks``: how the pairs' files are read and fitted, as for ``classify`` (layout, pupils,
+    shape_model, min_confidence, flat, face_id, min_jacobian, and the tracker's options)."""
+    tables, _has_discriminant = _fapkit._train_expressions(_path(pairs), None if output is None else _path(output),
+                                                           landmarks)
     return {table.expression: table for table in map(_fdt_of, tables)}
 
 
-def evaluate_expressions(pairs: PathLike, leave_one_subject_out: bool = True, nearest_table: bool = False) -> dict:
+def evaluate_expressions(pairs: PathLike, leave_one_subject_out: bool = True, nearest_table: bool = False,
+                         **landmarks) -> dict:
     """Leave-one-subject-out recognition over labelled pairs (``fapkit expressions evaluate
     --leave-one-subject-out``): a dict of recognised, total, accuracy, labels and confusion
-    (rows: the pair's label, columns: recognised as), as its json."""
+    (rows: the pair's label, columns: recognised as), as its json. ``landmarks`` as for
+    :func:`train_expressions`."""
     if not leave_one_subject_out:
         raise InvalidArgument("only leave_one_subject_out=True is evaluated: a subject in its own training fold "
                               "measures nothing")
-    return _fapkit._evaluate_expressions(_path(pairs), nearest_table)
+    return _fapkit._evaluate_expressions(_path(pairs), dict(landmarks, nearest_table=nearest_table))
 
 
 def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
@@ -776,6 +840,16 @@ def au_to_fap(aus, face: Union[PathLike, Face, Rig] = "default") -> _np.ndarray:
     unit's table at the intensity its source calls full. Returns (68,) or (frames, 68) values
     (FAP n at index n - 1; 0 where no table moves the FAP)."""
     return _rig_for(face)._rig.au_to_fap(_au_intensities(aus))
+
+
+def au_file_to_fap(input: PathLike, output: PathLike, face: Union[PathLike, Face, Rig] = "default",
+                   fps: Optional[float] = None) -> dict:
+    """``fapkit au2fap INPUT -o OUTPUT``: a file of action-unit intensities per frame (OpenFace,
+    py-feat or frame,AU01,... CSV) to a FAP stream, written whole or not at all. ``fps``: the
+    output's rate (default: the file's timestamps, else 30). Returns the report: kind, fps,
+    frames, held (rows without a face), unfolded_frames, clamped_values, summary (the command's
+    line)."""
+    return _rig_for(face)._rig.au_file_to_fap(_path(input), _path(output), fps)
 
 
 @_dataclass
@@ -934,7 +1008,8 @@ __all__ = [
     "FDT_FORMATS", "FEATURE_POINT_IDS", "Face", "FapChunk", "FapIOError", "FapStream", "FapWarning",
     "FapkitError", "Fdt", "Finding", "InvalidArgument", "LAYOUTS", "LandmarkSet", "LandmarkTrack",
     "PARAMETER_NAMES", "ParseError", "PathLike", "REGION_COUNT", "Rig", "ValidationReport", "animate",
-    "animate_script", "apply_fdt", "au_to_fap", "classify", "classify_segments", "default_rig",
+    "animate_script", "StreamComparison", "apply_fdt", "au_file_to_fap", "au_to_fap", "classify", "classify_segments", "compare_streams",
+    "convert_stream", "default_rig",
     "detect_landmarks", "estimate_aus", "evaluate_expressions", "expand_fap2", "expression_library",
     "face_from_points", "fap_to_fdt", "fdt_to_fap", "iter_fap", "landmarks_to_fdt", "load_face", "load_fdt",
     "player_html", "read_fap", "read_image", "read_landmark_track", "read_landmarks", "render_svg",

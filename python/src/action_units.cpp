@@ -77,6 +77,24 @@ py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_s
   return owned_array(std::move(values), shape);
 }
 
+py::dict au_file_to_fap(const FaceRig& rig, const std::string& input, const std::string& output,
+                        std::optional<double> fps) {
+  Warnings warnings;
+  AuFileReport report;
+  std::string summary;
+  {
+    py::gil_scoped_release released;
+    const ActionUnitBlender blender(builtin_action_unit_library(), rig);
+    report = au_file_to_fap(input, output, blender, {fps, warnings.sink()});
+    summary = au_file_summary(report, input, output);
+  }
+  warnings.emit();
+  return py::dict(py::arg("kind") = std::string(to_string(report.kind)), py::arg("fps") = report.fps,
+                  py::arg("frames") = report.frames, py::arg("held") = report.held,
+                  py::arg("unfolded_frames") = report.unfolded_frames, py::arg("clamped_values") = report.clamped_values,
+                  py::arg("summary") = summary);
+}
+
 py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                              const std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>>& mask) {
   const bool one = values.ndim() == 1;

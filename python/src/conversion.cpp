@@ -369,6 +369,12 @@ void bind_conversion(py::module_& module) {
           "au_to_fap", [](const Rig& rig, const ValueArray& intensities) { return au_to_fap(rig.face_rig(), intensities); },
           py::arg("intensities"))
       .def(
+          "au_file_to_fap",
+          [](const Rig& rig, const std::string& input, const std::string& output, std::optional<double> fps) {
+            return au_file_to_fap(rig.face_rig(), input, output, fps);
+          },
+          py::arg("input"), py::arg("output"), py::arg("fps"))
+      .def(
           "estimate_aus_frames",
           [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask) {
             return estimate_aus_frames(rig.face_rig(), values, mask);

@@ -59,6 +59,10 @@ py::list action_unit_codes();
 // The defaults of the options aus and classify --by aus take (AuOptions, ClassifyOptions).
 py::dict action_unit_defaults();
 py::array au_to_fap(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& intensities);
+// fapkit au2fap: an AU CSV to a FAP stream file; its report (kind, fps, frames, held,
+// unfolded_frames, clamped_values, summary: the command's line).
+py::dict au_file_to_fap(const FaceRig& rig, const std::string& input, const std::string& output,
+                        std::optional<double> fps);
 py::dict estimate_aus_frames(const FaceRig& rig, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
                              const std::optional<py::array_t<bool, py::array::c_style | py::array::forcecast>>& mask);
 py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table);

@@ -11,11 +11,27 @@
 #include "fapkit/expressions/fap2_expansion.hpp"
 #include "fapkit/expressions/recognition.hpp"
 #include "fapkit/landmarks/landmark_pairs.hpp"
+#include "fapkit/operations/labelled_pairs_model.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
 namespace {
+
+// train's and evaluate's request: the pairs' file or folder, landmark_request_option's keywords
+// and nearest_table.
+LabelledPairsRequest labelled_pairs_request(const std::string& source, const py::dict& options) {
+  LabelledPairsRequest request;
+  request.source = source;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "nearest_table") request.nearest_table = py::cast<bool>(value);
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("training and evaluation take no option {}", name));
+  }
+  return request;
+}
 
 }  // namespace
 
@@ -159,36 +175,35 @@ py::dict evaluation_to_python(const PairEvaluation& evaluation) {
 void bind_expressions(py::module_& module) {
   module.def(
       "_train_expressions",
-      [](const std::string& pairs, const std::optional<std::string>& output) {
+      [](const std::string& pairs, const std::optional<std::string>& output, const py::dict& options) {
+        const LabelledPairsRequest request = labelled_pairs_request(pairs, options);
+        Warnings warnings;
         std::optional<ExpressionModel> model;
         {
           py::gil_scoped_release released;
-          const LandmarkInput input = LandmarkInput();
-          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), input);
-          const std::vector<Fdt> tables = labelled_pair_tables(sets);
-          model = train_expression_model(sets, tables, output.value_or(pairs));
-          if (output) write_expression_model(*model, *output);
+          model = output ? write_labelled_model(request, *output, warnings.sink()).model
+                         : train_labelled_model(request, pairs, warnings.sink());
         }
+        warnings.emit();
         py::list tables;
         for (const Fdt& table : model->tables.tables()) tables.append(fdt_to_python(table));
         return py::make_tuple(tables, model->discriminant.has_value());
       },
-      py::arg("pairs"), py::arg("output"));
+      py::arg("pairs"), py::arg("output"), py::arg("options"));
   module.def(
       "_evaluate_expressions",
-      [](const std::string& pairs, bool nearest_table) {
+      [](const std::string& pairs, const py::dict& options) {
+        const LabelledPairsRequest request = labelled_pairs_request(pairs, options);
+        Warnings warnings;
         PairEvaluation evaluation;
         {
           py::gil_scoped_release released;
-          const LandmarkInput input = LandmarkInput();
-          const std::vector<LabelledPair> sets = read_labelled_pair_sets(labelled_pair_files(pairs), input);
-          const std::vector<Fdt> tables = labelled_pair_tables(sets);
-          evaluation = nearest_table ? evaluate_leave_one_subject_out(sets, tables)
-                                     : evaluate_model_leave_one_subject_out(sets, tables);
+          evaluation = evaluate_labelled_pairs(request, warnings.sink());
         }
+        warnings.emit();
         return evaluation_to_python(evaluation);
       },
-      py::arg("pairs"), py::arg("nearest_table"));
+      py::arg("pairs"), py::arg("options"));
   module.def("_action_units", &action_unit_codes);
   module.def("_action_unit_defaults", &action_unit_defaults);
   // The six basic expressions in FAP 2's numbering, neutral left out.

@@ -11,6 +11,7 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_time.hpp"
+#include "fapkit/operations/landmark_pairs_table.hpp"
 #include "fapkit/operations/track_table.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
 #include "expression_data.hpp"
@@ -89,6 +90,34 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
   result["report"] = report;
   result["layout"] = layout_name;
   return result;
+}
+
+// fapkit landmarks2fdt: pairs of files (neutral, expressive) with keyword options
+// (landmark_request_option's, frame, expression, regions) -> the table and each pair's report.
+py::dict pair_files_to_fdt(const std::vector<std::pair<std::string, std::string>>& pairs, const py::dict& options) {
+  LandmarkPairsRequest request;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "frame") request.frame = py::cast<std::size_t>(value);
+    else if (name == "expression") request.expression = py::cast<std::string>(value);
+    else if (name == "regions") request.regions = py::cast<std::string>(value);
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("landmarks_to_fdt takes no option {}", name));
+  }
+  Warnings warnings;
+  std::optional<LandmarkPairsTable> result;
+  {
+    py::gil_scoped_release released;
+    result = landmark_pairs_table(pairs, request, warnings.sink());
+  }
+  warnings.emit();
+  py::list reports;
+  for (const LandmarkPair& pair : result->pairs) reports.append(fit_report_to_python(pair.fdt.report));
+  py::dict out;
+  out["table"] = fdt_to_python(result->table);
+  out["reports"] = reports;
+  return out;
 }
 
 // A landmark set deformed by a table (apply_fdt), in the coordinates it came in.
@@ -225,6 +254,7 @@ void bind_landmarks(py::module_& module) {
   module.def("_read_landmarks", &read_set, py::arg("path"), py::arg("layout"), py::arg("index"));
   module.def("_landmarks_to_fdt", &pair_to_fdt, py::arg("neutral"), py::arg("expressive"), py::arg("layout"),
              py::arg("y_down"), py::arg("min_jacobian") = py::none());
+  module.def("_landmark_files_to_fdt", &pair_files_to_fdt, py::arg("pairs"), py::arg("options"));
   module.def("_layout_names", &layout_names);
   module.def("_track_to_fdt", &track_to_fdt, py::arg("path"), py::arg("options"));
   module.def("_apply_fdt", &apply_table, py::arg("parameters"), py::arg("reference"), py::arg("points"), py::arg("layout"),

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "enum_names.hpp"
 #include "large_buffer.hpp"
+#include "fapkit/streams/fap_compare.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_validate.hpp"
 #include "fapkit/streams/fap_writer.hpp"
@@ -218,6 +219,31 @@ py::dict validate(const std::string& path) {
   return result;
 }
 
+// fapkit compare: the per-FAP differences over the frames both streams have.
+py::dict compare(const std::string& a, const std::string& b, double tolerance) {
+  if (!(tolerance >= 0)) throw InvalidArgument({}, "tolerance must be 0 or more");
+  Warnings warnings;
+  FapComparison comparison;
+  {
+    py::gil_scoped_release released;
+    ReadOptions options;
+    options.warnings = warnings.sink();
+    comparison = compare_fap_files(a, b, options);
+  }
+  warnings.emit();
+  py::list faps, worst;
+  for (const FapDifference& d : comparison.faps)
+    faps.append(py::dict(py::arg("fap") = d.fap, py::arg("rms") = d.rms, py::arg("max") = d.max,
+                         py::arg("worst_frame") = d.max > 0 ? py::object(py::int_(d.worst_frame)) : py::object(py::none())));
+  for (const FrameDifference& f : comparison.worst_frames)
+    worst.append(py::dict(py::arg("number") = f.number, py::arg("fap") = f.fap, py::arg("difference") = f.difference));
+  return py::dict(py::arg("frames_a") = comparison.frames_a, py::arg("frames_b") = comparison.frames_b,
+                  py::arg("common_frames") = comparison.common_frames, py::arg("faps") = faps,
+                  py::arg("worst_frames") = worst, py::arg("record_mismatches") = comparison.record_mismatches,
+                  py::arg("max_difference") = comparison.max_difference,
+                  py::arg("within") = comparison.within(tolerance));
+}
+
 // The C++ streaming reader alone, frame by frame into one FapFrame: the baseline that
 // bench/bench_python.py compares read_fap with.
 std::size_t stream_frames(const std::string& path) {
@@ -243,6 +269,7 @@ void bind_streams(py::module_& module) {
   module.def("_write_fap", &write_stream, py::arg("path"), py::arg("values"), py::arg("mask"), py::arg("fps"),
              py::arg("dialect"), py::arg("name"), py::arg("frame_numbers"));
   module.def("_validate", &validate, py::arg("path"));
+  module.def("_compare", &compare, py::arg("a"), py::arg("b"), py::arg("tolerance"));
 }
 
 }  // namespace fapkit::python

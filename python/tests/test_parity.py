@@ -419,3 +419,218 @@ def test_validate_answers_alike(tmp_path):
         assert sorted(f.code for f in report.warnings) == sorted(w["code"] for w in record["warnings"]), path
         text = run_fapkit("validate", path)
         assert report.summary == text.stdout.strip(), path
+
+
+@pytest.fixture(scope="module")
+def labelled_pairs(tmp_path_factory):
+    return _labelled_pairs(tmp_path_factory.mktemp("labelled"))
+
+
+# (case, the landmark options of `expressions train` and `evaluate`, the same as keywords).
+LABELLED_CASES = [
+    ("the defaults", [], {}),
+    ("the neutral's pupils", ["--pupils", "neutral"], {"pupils": "neutral"}),
+    ("a fold bound", ["--min-jacobian", "0.4"], {"min_jacobian": 0.4}),
+]
+
+
+@pytest.mark.parametrize("case, args, options", LABELLED_CASES, ids=[case[0] for case in LABELLED_CASES])
+def test_training_writes_the_model_the_command_writes(case, args, options, labelled_pairs, tmp_path):
+    cli = run_fapkit("expressions", "train", "--pairs", labelled_pairs, "-o", tmp_path / "cli", *args)
+    assert cli.returncode == 0, cli.stderr
+    tables = fapkit.train_expressions(labelled_pairs, output=tmp_path / "python", **options)
+    written = sorted(path.name for path in (tmp_path / "cli").iterdir())
+    assert written == sorted(path.name for path in (tmp_path / "python").iterdir())
+    assert "discriminant.xml" in written and len(written) == len(tables) + 1
+    for name in written:
+        assert (tmp_path / "cli" / name).read_bytes() == (tmp_path / "python" / name).read_bytes(), name
+    # Trained without a folder, the same tables.
+    in_memory = fapkit.train_expressions(labelled_pairs, **options)
+    for label, table in tables.items():
+        np.testing.assert_array_equal(in_memory[label].parameters, table.parameters)
+
+
+@pytest.mark.parametrize("case, args, options", LABELLED_CASES + [("the nearest table", ["--nearest-table"],
+                                                                    {"nearest_table": True})],
+                         ids=[case[0] for case in LABELLED_CASES] + ["the nearest table"])
+def test_evaluation_answers_alike(case, args, options, labelled_pairs):
+    import json
+    cli = run_fapkit("expressions", "evaluate", "--pairs", labelled_pairs, "--format", "json", *args)
+    assert cli.returncode == 0, cli.stderr
+    expected = json.loads(cli.stdout)
+    evaluation = fapkit.evaluate_expressions(labelled_pairs, **options)
+    for key in ("recognised", "total", "labels", "confusion"):
+        assert evaluation[key] == expected[key], key
+
+
+def test_training_and_evaluation_refuse_alike(labelled_pairs, tmp_path):
+    # A model folder where a file is.
+    (tmp_path / "taken").write_text("a file\n")
+    assert run_fapkit("expressions", "train", "--pairs", labelled_pairs, "-o", tmp_path / "taken").returncode == 1
+    with pytest.raises(fapkit.FapkitError):
+        fapkit.train_expressions(labelled_pairs, output=tmp_path / "taken")
+    # A pairs file that is not there.
+    missing = tmp_path / "missing.csv"
+    assert run_fapkit("expressions", "evaluate", "--pairs", missing).returncode == 1
+    with pytest.raises(fapkit.FapIOError):
+        fapkit.evaluate_expressions(missing)
+    # An option neither knows.
+    assert run_fapkit("expressions", "train", "--pairs", labelled_pairs, "-o", tmp_path / "m", "--colour", "red").returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.train_expressions(labelled_pairs, colour="red")
+
+
+LANDMARKS = SOURCE_DIR / "tests" / "data" / "landmarks"
+# (case, the pairs given to `landmarks2fdt`, its options, the same as keywords).
+LANDMARKS2FDT_CASES = [
+    ("one pair", [(NEUTRAL_68, SMILE_68)], [], {}),
+    ("one pair named", [(NEUTRAL_68, SMILE_68)], ["--expression", "grin"], {"expression": "grin"}),
+    ("two pairs, their mean", [(NEUTRAL_68, SMILE_68), (LANDMARKS / "default68.txt", LANDMARKS / "smile68.txt")], [], {}),
+    ("a sequence's set", [(LANDMARKS / "default-fp.csv", LANDMARKS / "smile-fp-sequence.csv")], ["--frame", "1"],
+     {"frame": 1}),
+    ("a sequence's apex, the neutral's pupils", [(LANDMARKS / "default-fp.csv", LANDMARKS / "smile-fp-sequence.csv")],
+     ["--pupils", "neutral"], {"pupils": "neutral"}),
+    ("a fold bound", [(NEUTRAL_68, SMILE_68)], ["--min-jacobian", "0.5"], {"min_jacobian": 0.5}),
+]
+
+
+@pytest.mark.parametrize("case, pairs, args, options", LANDMARKS2FDT_CASES, ids=[case[0] for case in LANDMARKS2FDT_CASES])
+def test_landmarks2fdt_answers_alike(case, pairs, args, options, tmp_path):
+    files = [path for pair in pairs for path in pair]
+    cli = run_fapkit("landmarks2fdt", *files, "-o", tmp_path / "cli.fdt", *args)
+    assert cli.returncode == 0, cli.stderr
+    if len(pairs) == 1:
+        table, report = fapkit.landmarks_to_fdt(*pairs[0], **options)
+        assert len(report) == fapkit.REGION_COUNT
+    else:
+        table, reports = fapkit.landmarks_to_fdt([n for n, _ in pairs], [e for _, e in pairs], **options)
+        assert len(reports) == len(pairs)
+    table.save(tmp_path / "python.fdt")
+    assert (tmp_path / "python.fdt").read_bytes() == (tmp_path / "cli.fdt").read_bytes()
+
+
+def test_landmarks2fdt_refuses_alike(tmp_path):
+    missing = tmp_path / "missing.pts"
+    assert run_fapkit("landmarks2fdt", NEUTRAL_68, missing, "-o", tmp_path / "out.fdt").returncode == 1
+    with pytest.raises(fapkit.FapIOError):
+        fapkit.landmarks_to_fdt(NEUTRAL_68, missing)
+    # Past the sequence's last set.
+    sequence = (LANDMARKS / "default-fp.csv", LANDMARKS / "smile-fp-sequence.csv")
+    assert run_fapkit("landmarks2fdt", *sequence, "--frame", "99", "-o", tmp_path / "out.fdt").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.landmarks_to_fdt(*sequence, frame=99)
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.landmarks_to_fdt([NEUTRAL_68], [SMILE_68, SMILE_68])
+    assert not (tmp_path / "out.fdt").exists()
+
+
+@pytest.fixture(scope="module")
+def smiles(tmp_path_factory):
+    """The sample smile animated at full and at half intensity."""
+    folder = tmp_path_factory.mktemp("smiles")
+    for name, intensity in [("full", "1"), ("half", "0.5")]:
+        assert run_fapkit("fdt2fap", SMILE, "-o", folder / f"{name}.fap", "--intensity", intensity).returncode == 0
+    return folder
+
+
+# (case, the options of `convert`, the same as keywords).
+CONVERT_CASES = [
+    ("the defaults", [], {}),
+    ("Greta's dialect", ["--dialect", "greta"], {"dialect": "greta"}),
+    ("resampled", ["--fps", "50"], {"fps": 50}),
+    ("the source's numbers", ["--keep-frame-numbers"], {"keep_frame_numbers": True}),
+]
+
+
+@pytest.mark.parametrize("case, args, options", CONVERT_CASES, ids=[case[0] for case in CONVERT_CASES])
+def test_convert_writes_the_bytes_the_command_writes(case, args, options, tmp_path):
+    assert run_fapkit("convert", WAVE, "-o", tmp_path / "cli.fap", *args).returncode == 0
+    fapkit.convert_stream(WAVE, tmp_path / "python.fap", **options)
+    assert (tmp_path / "python.fap").read_bytes() == (tmp_path / "cli.fap").read_bytes()
+
+
+def test_convert_refuses_alike(tmp_path):
+    # An output whose name says another format, refused before anything is read.
+    assert run_fapkit("convert", WAVE, "-o", tmp_path / "out.png").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.convert_stream(WAVE, tmp_path / "out.png")
+    missing = tmp_path / "missing.fap"
+    assert run_fapkit("convert", missing, "-o", tmp_path / "out.fap").returncode == 1
+    with pytest.raises(fapkit.FapIOError):
+        fapkit.convert_stream(missing, tmp_path / "out.fap")
+    assert run_fapkit("convert", WAVE, "-o", tmp_path / "out.fap", "--fps", "50", "--keep-frame-numbers").returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.convert_stream(WAVE, tmp_path / "out.fap", fps=50, keep_frame_numbers=True)
+    assert not list(tmp_path.iterdir())
+
+
+def _command_comparison(a, b, tolerance):
+    """`fapkit compare`'s printout as numbers: frames, each FAP's rms and max, the largest difference."""
+    result = run_fapkit("compare", a, b, "--tolerance", tolerance)
+    lines = result.stdout.splitlines()
+    frames = [int(word) for word in lines[0].replace(",", " ").split() if word.isdigit()]
+    faps = {}
+    for line in lines[2:]:
+        words = line.split()
+        if len(words) == 5 and words[0].isdigit():
+            faps[int(words[0])] = (float(words[2]), float(words[3]))
+    largest = float(lines[-1].split()[2])
+    return result.returncode, frames, faps, largest
+
+
+@pytest.mark.parametrize("pair, tolerance", [(("full", "full"), "0"), (("full", "half"), "0"), (("full", "half"), "1000")],
+                         ids=["itself", "half the smile", "half the smile, tolerated"])
+def test_compare_answers_alike(pair, tolerance, smiles):
+    a, b = (smiles / f"{name}.fap" for name in pair)
+    code, frames, faps, largest = _command_comparison(a, b, tolerance)
+    comparison = fapkit.compare_streams(a, b, tolerance=float(tolerance))
+    assert code == (0 if comparison.within else 1)
+    assert frames == [comparison.frames_a, comparison.frames_b, comparison.common_frames]
+    assert faps == {d["fap"]: (round(d["rms"], 3), round(d["max"], 3)) for d in comparison.faps}
+    assert largest == comparison.max_difference
+    assert (comparison.max_difference > 0) == (pair[0] != pair[1])
+
+
+def test_compare_refuses_alike(smiles, tmp_path):
+    missing = tmp_path / "missing.fap"
+    assert run_fapkit("compare", smiles / "full.fap", missing).returncode == 1
+    with pytest.raises(fapkit.FapIOError):
+        fapkit.compare_streams(smiles / "full.fap", missing)
+    assert run_fapkit("compare", smiles / "full.fap", smiles / "half.fap", "--tolerance", "-1").returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.compare_streams(smiles / "full.fap", smiles / "half.fap", tolerance=-1)
+
+
+AU_FILES = SOURCE_DIR / "tests" / "data" / "fuzz" / "au_csv"
+# (case, the AU file, the options of `au2fap`, the same as keywords).
+AU2FAP_CASES = [
+    ("OpenFace's columns", AU_FILES / "openface.csv", [], {}),
+    ("plain columns", AU_FILES / "plain.csv", [], {}),
+    ("plain columns at a rate", AU_FILES / "plain.csv", ["--fps", "12.5"], {"fps": 12.5}),
+    ("a face from a file", AU_FILES / "plain.csv", ["--face", SOURCE_DIR / "specs" / "neutral_face.xml"],
+     {"face": SOURCE_DIR / "specs" / "neutral_face.xml"}),
+]
+
+
+@pytest.mark.parametrize("case, aus, args, options", AU2FAP_CASES, ids=[case[0] for case in AU2FAP_CASES])
+def test_au2fap_writes_the_bytes_the_command_writes(case, aus, args, options, tmp_path):
+    # The stream is named after its file: one name in two folders.
+    (tmp_path / "cli").mkdir()
+    (tmp_path / "python").mkdir()
+    cli_out, python_out = tmp_path / "cli" / "out.fap", tmp_path / "python" / "out.fap"
+    cli = run_fapkit("au2fap", aus, "-o", cli_out, *args)
+    assert cli.returncode == 0, cli.stderr
+    report = fapkit.au_file_to_fap(aus, python_out, **options)
+    assert python_out.read_bytes() == cli_out.read_bytes()
+    assert report["summary"].replace(str(python_out), str(cli_out)) == cli.stderr.strip().splitlines()[-1]
+    assert report["frames"] == len(fapkit.read_fap(cli_out))
+
+
+def test_au2fap_refuses_alike(tmp_path):
+    assert run_fapkit("au2fap", AU_FILES / "plain.csv", "-o", tmp_path / "out.csv").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.au_file_to_fap(AU_FILES / "plain.csv", tmp_path / "out.csv")
+    assert run_fapkit("au2fap", WAVE, "-o", tmp_path / "out.fap").returncode == 1
+    with pytest.raises(fapkit.ParseError):
+        fapkit.au_file_to_fap(WAVE, tmp_path / "out.fap")
+    assert not list(tmp_path.iterdir())

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/faces/spec.hpp"
 #include "fapkit/model/fold.hpp"
 #include "fapkit/landmarks/track_time.hpp"
@@ -77,6 +78,7 @@ BlendedFrame ActionUnitBlender::frame(std::span<const double> intensities) const
 
 AuFileReport au_file_to_fap(const std::string& input, const std::string& output, const ActionUnitBlender& blender,
                             const AuFileOptions& options) {
+  check_fap_output_path(output);
   if (blender.units() != library_action_unit_count)
     throw InvalidArgument({}, fmt::format("the blender has {} units, the AU reader gives {}", blender.units(),
                                           library_action_unit_count));
@@ -127,6 +129,13 @@ AuFileReport au_file_to_fap(const std::string& input, const std::string& output,
                       fmt::format("{} row{} without a face (success 0) hold the frame before", report.held,
                                   report.held == 1 ? "" : "s")});
   return report;
+}
+
+std::string au_file_summary(const AuFileReport& report, const std::string& input, const std::string& output) {
+  return fmt::format("{}: {} frames at {:g} fps from {} action units ({}){}{}", output, report.frames, report.fps,
+                     to_string(report.kind), input,
+                     report.unfolded_frames ? fmt::format("; {} frames kept from folding", report.unfolded_frames) : "",
+                     report.clamped_values ? fmt::format("; {} values held at their range", report.clamped_values) : "");
 }
 
 }  // namespace fapkit

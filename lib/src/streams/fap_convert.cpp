@@ -1,10 +1,12 @@
 #include "fapkit/streams/fap_convert.hpp"
 
+#include "fapkit/core/output_path.hpp"
 #include "fapkit/streams/fap_resample.hpp"
 
 namespace fapkit {
 
 void convert_fap_file(const std::string& input, const std::string& output, const FapConvertOptions& options) {
+  check_fap_output_path(output);
   if (options.fps && input == "-") {
     const StoredFapStream stream = read_fap_store(input, options.read);
     FapWriter writer(output, resampled_header(stream.header, *options.fps), options.write);

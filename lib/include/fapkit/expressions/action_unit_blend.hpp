@@ -71,7 +71,13 @@ struct AuFileReport {
 // (fapkit au2fap): one frame per row, numbered from 0. A row without a face (OpenFace success
 // 0) holds the frame before, with one warning that counts them (W-AU-NO-FACE). Written whole or
 // not at all: a bad row leaves `output` untouched. Throws what the reader throws.
+// Throws InvalidArgument, before reading, for an output whose extension says another format
+// (check_fap_output_path).
 AuFileReport au_file_to_fap(const std::string& input, const std::string& output, const ActionUnitBlender& blender,
                             const AuFileOptions& options = {});
+
+// au2fap's report line: "OUT: N frames at F fps from KIND action units (IN)", then the frames
+// the fold bound blended and the values held at their range where there are any.
+std::string au_file_summary(const AuFileReport& report, const std::string& input, const std::string& output);
 
 }  // namespace fapkit

@@ -19,6 +19,8 @@ struct FapConvertOptions {
 };
 
 // Reads input ("-": standard input) and writes output whole or not at all ("-": standard output).
+// Throws InvalidArgument, before reading, for an output whose extension says another format
+// (check_fap_output_path).
 void convert_fap_file(const std::string& input, const std::string& output, const FapConvertOptions& options);
 
 }  // namespace fapkit
