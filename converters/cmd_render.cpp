@@ -1,31 +1,18 @@
 // fapkit render INPUT -o OUT.svg [--face FACE] [--frame N | --apex | --plateau] [--labels] [--field]: a
 // picture of a face, of an FDT on a face (--field: through its dense field), of one frame of a
 // FAP stream on a face, or of a landmark set (one set of a track: --frame N), as SVG.
-#include <fmt/core.h>
-
-#include <filesystem>
 #include <memory>
 
 #include "command.hpp"
-#include "fapkit/core/output_path.hpp"
-#include "number_checks.hpp"
-#include "stream_options.hpp"
-#include "fapkit/conversion/frame_choice.hpp"
-#include "fapkit/core/file_kind.hpp"
-#include "fapkit/faces/face.hpp"
-#include "fapkit/streams/fap_reader.hpp"
-#include "fapkit/model/fdt.hpp"
 #include "fapkit/core/io.hpp"
-#include "fapkit/landmarks/landmark_input.hpp"
-#include "fapkit/pictures/render.hpp"
-#include "fapkit/pictures/render_landmarks.hpp"
+#include "fapkit/core/output_path.hpp"
+#include "fapkit/operations/render_file.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
+#include "number_checks.hpp"
 
 namespace fapkit::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct RenderCommandOptions {
   std::string input, output;
@@ -35,60 +22,17 @@ struct RenderCommandOptions {
   bool apex = false, plateau = false, labels = false, field = false;
 };
 
-// A landmark set: the layout's points, regions and pupils.
-std::string render_landmarks(const RenderCommandOptions& o, Legend legend) {
-  const RegionSet regions = o.model.load_regions();
-  const LandmarkFileSet set = read_landmark_set(o.input, o.landmarks.input(regions), o.frame.value_or(0));
-  if (set.frames > 1 || o.frame)
-    legend.frame = fmt::format("set {} (frame {}, line {})", set.index, set.frame.number, set.frame.where.line);
-  legend.face = fmt::format("layout {} ({} points)", set.layout.name, set.frame.count());
-  return render_landmarks_svg(set.frame, set.layout, legend, {o.labels}, regions);
-}
-
 int render(const RenderCommandOptions& o) {
   check_output_path(o.output, {".svg"}, "an SVG picture");
-  const FileKind& kind = o.input == default_face_path ? file_kind_named("face_xml") : detect_file_kind_of(o.input);
-  const FileFamily family = kind.family;
-  if (o.field && family != FileFamily::fdt) {
-    throw UsageError(fmt::format("--field draws an FDT; {} is {}", o.input, kind.description));
-  }
-  Legend legend{fs::path(o.input).filename().string(), {}, {}, {}};
-  if (family == FileFamily::landmarks) {
-    if (o.apex || o.plateau) {
-      throw UsageError(fmt::format("--{} is for FAP streams; a landmark track's set is chosen with --frame N",
-                                   o.apex ? "apex" : "plateau"));
-    }
-    write_file_atomic(o.output, render_landmarks(o, legend));
-    return 0;
-  }
-  Scene scene;
-  if (family == FileFamily::stream || family == FileFamily::fdt) {
-    const FaceRig rig = o.model.load_rig();
-    legend.face = o.model.describe_face(rig.face());
-    if (family == FileFamily::fdt) {
-      const Fdt table = read_fdt(o.input);
-      legend.expression = table.expression;
-      scene = o.field ? fdt_field_scene(rig, table) : fdt_scene(rig, table);
-    } else {
-      FapReader reader(o.input, StreamInputOptions{default_unmasked_policy}.read_options());
-      const FrameChoice choice = o.plateau ? FrameChoice::plateau : o.apex ? FrameChoice::apex : FrameChoice::index;
-      const ChosenFrame chosen = choose_frame(reader, FapToFdtConverter(rig), choice, o.frame.value_or(0));
-      legend.frame = fmt::format("{} of {} (number {}){}", chosen.index, chosen.stream_frames, chosen.frame.number,
-                                 chosen.plateau ? fmt::format(", plateau median of frames {}..{}", chosen.plateau->first,
-                                                              chosen.plateau->last)
-                                 : o.apex       ? std::string(", apex")
-                                                : std::string());
-      legend.expression = reader.header().name;
-      scene = frame_scene(rig, chosen.frame);
-    }
-  } else {
-    // Not checked: a picture is how one finds what is wrong with a face. A file of another
-    // kind is refused by the face reader, which names what it is.
-    const Face face = load_face(o.input, print_warning);
-    legend.face = ModelOptions{o.input, {}}.describe_face(face);
-    scene = face_scene(face);
-  }
-  write_file_atomic(o.output, render_svg(scene, legend, {o.labels}, o.model.load_regions()));
+  RenderRequest request;
+  request.face = o.model.face;
+  if (!o.model.regions.empty()) request.regions = o.model.regions;
+  request.landmarks = o.landmarks.request();
+  request.choice = o.plateau ? FrameChoice::plateau : o.apex ? FrameChoice::apex : FrameChoice::index;
+  request.frame = o.frame;
+  request.labels = o.labels;
+  request.field = o.field;
+  write_file_atomic(o.output, render_file_svg(o.input, request, print_warning));
   return 0;
 }
 

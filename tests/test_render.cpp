@@ -9,6 +9,8 @@
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/model/normalize.hpp"
+#include "fapkit/faces/face_label.hpp"
+#include "fapkit/operations/render_file.hpp"
 #include "fapkit/pictures/render.hpp"
 #include "support.hpp"
 
@@ -232,4 +234,29 @@ TEST_CASE("fapkit render --plateau draws the plateau's median frame, as fap2fdt 
                                               chosen.plateau->last)) != std::string::npos);
   CHECK(run_fapkit({"render", wave, "--plateau", "--apex"}).exit_code == 2);
   CHECK(run_fapkit({"render", wave, "--plateau", "--frame", "2"}).exit_code == 2);
+}
+
+TEST_CASE("render_file_svg: fapkit render's picture of a file, on a face loaded or prepared, refusals") {
+  const std::string smile = smile_table_path(), wave = wave_stream_path();
+  RenderRequest request;
+  const std::string table = render_file_svg(smile, request);
+  CHECK(table.find("smile.fdt") != std::string::npos);
+  CHECK(table.find("(built in)") != std::string::npos);
+  // The same face prepared already, labelled as the command labels the built-in one.
+  CHECK(render_file_svg(smile, request, default_rig(), face_label(default_face().name, std::string(default_face_path))) == table);
+  // A stream's apex names its frame; a landmark set its layout.
+  request.choice = FrameChoice::apex;
+  CHECK(render_file_svg(wave, request).find(", apex") != std::string::npos);
+  CHECK_THROWS_WITH_AS(render_file_svg(landmark_data_path("smile68.pts"), request), doctest::Contains("--apex"),
+                       InvalidRequest);
+  request.choice = FrameChoice::index;
+  CHECK(render_file_svg(landmark_data_path("smile68.pts"), request).find("layout ibug68 (68 points)") != std::string::npos);
+  request.field = true;
+  CHECK_THROWS_WITH_AS(render_file_svg(wave, request), doctest::Contains("--field draws an FDT"), InvalidRequest);
+  CHECK(render_file_svg(smile, request) != table);
+  // A face that does not load is not loaded for a picture that needs none.
+  request.field = false;
+  request.face = "no-such-face.xml";
+  CHECK_NOTHROW(render_file_svg(landmark_data_path("smile68.pts"), request));
+  CHECK_THROWS_AS(render_file_svg(smile, request), IoError);
 }

@@ -970,16 +970,24 @@ def warp_file(image: PathLike, table: PathLike, output: PathLike, landmarks: Opt
 
 
 def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default", field: bool = False,
-               labels: bool = False, title: str = "") -> str:
-    """An SVG picture, as ``fapkit render`` draws it: a table (an :class:`Fdt`, a (16, 12) array
-    or a path) on the face, through its dense field with ``field``; one frame's FAP values (68,)
-    with ``mask``; or, with nothing, the face alone. ``labels`` writes each point's id."""
+               labels: bool = False, title: str = "", frame: Union[None, int, str] = None, **landmarks) -> str:
+    """An SVG picture, as ``fapkit render`` draws it: a table (an :class:`Fdt` or a (16, 12)
+    array) on the face, through its dense field with ``field``; one frame's FAP values (68,) with
+    ``mask``; or, with nothing, the face alone. ``labels`` writes each point's id.
+
+    A path is drawn as the command draws it, its kind told from its content: a face, a table, a
+    stream's frame ``frame`` (an index, "apex" or "plateau"; default 0), or a landmark file's set
+    ``frame`` (``landmarks``: how it is read, as for ``classify``); the legend names the file."""
     prepared = _rig_for(face)
     rig = prepared._rig
     # A face from a file is labelled as fapkit render labels it.
-    label = _fapkit._face_label(prepared.face.name, _path(face)) if isinstance(face, (str, _os.PathLike)) else ""
-    if isinstance(what, (str, _os.PathLike)):
-        what = load_fdt(what)
+    label = _fapkit._face_label(prepared.face.name, _path(face)) if _is_path(face) else ""
+    if _is_path(what):
+        if title:
+            raise InvalidArgument("a file's picture is titled with its name: give no title")
+        return rig.render_file(_path(what), dict(landmarks, frame=frame, field=field, labels=labels), label)
+    if frame is not None or landmarks:
+        raise InvalidArgument("frame and the landmark options are for a file: give its path")
     if what is None:
         return rig.render(None, "", None, None, field, labels, title, label)
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:

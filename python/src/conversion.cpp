@@ -423,6 +423,12 @@ void bind_conversion(py::module_& module) {
           py::arg("parameters"), py::arg("expression"), py::arg("values"), py::arg("mask"), py::arg("field"),
           py::arg("labels"), py::arg("title"), py::arg("face_label"), py::arg("reference") = py::none())
       .def(
+          "render_file",
+          [](const Rig& rig, const std::string& path, const py::dict& options, const std::string& face_label) {
+            return render_file(rig.face_rig(), path, options, face_label);
+          },
+          py::arg("path"), py::arg("options"), py::arg("face_label"))
+      .def(
           "player_of_file",
           [](const Rig& rig, const std::string& path, const std::string& title) {
             return player_of_file(rig.face_rig(), path, title);

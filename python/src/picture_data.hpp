@@ -19,6 +19,10 @@ using NumberArray = py::array_t<std::int64_t, py::array::c_style | py::array::fo
 // go into the legend.
 std::string render_picture(const FaceRig& rig, const std::optional<Fdt>& table, const std::optional<FapFrame>& frame,
                            bool field, bool labels, const std::string& title, const std::string& face_label);
+// fapkit render of a file (operations/render_file.hpp) on the prepared face, with keyword options:
+// frame (an index, "apex" or "plateau"), labels, field and landmark_request_option's.
+std::string render_file(const FaceRig& rig, const std::string& path, const py::dict& options,
+                        const std::string& face_label);
 // The player page of a .fap file (read in one pass), or of frames given as arrays (values and
 // mask frames x 68, frame numbers).
 std::string player_of_file(const FaceRig& rig, const std::string& path, const std::string& title);

@@ -1,5 +1,7 @@
 // Pictures from Python: face images as numpy arrays (height x width x channels, uint8), read and
 // written as PNG/JPEG, warped by a table as `fapkit warp` does; SVG renders and the player.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,10 +12,12 @@
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/pictures/player.hpp"
 #include "fapkit/pictures/render.hpp"
+#include "fapkit/operations/render_file.hpp"
 #include "fapkit/operations/warp_image.hpp"
 #include "fapkit/pictures/warp.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
+#include "expression_data.hpp"
 #include "table_data.hpp"
 
 namespace fapkit::python {
@@ -187,6 +191,30 @@ std::string render_picture(const FaceRig& rig, const std::optional<Fdt>& table, 
     scene = face_scene(rig.face());
   }
   return render_svg(scene, legend, {labels}, rig.regions());
+}
+
+std::string render_file(const FaceRig& rig, const std::string& path, const py::dict& options,
+                        const std::string& face_label) {
+  RenderRequest request;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none()) continue;
+    if (name == "frame") {
+      if (py::isinstance<py::int_>(value)) request.frame = py::cast<std::size_t>(value);
+      else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
+    } else if (name == "labels") request.labels = py::cast<bool>(value);
+    else if (name == "field") request.field = py::cast<bool>(value);
+    else if (!landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("render_svg takes no option {}", name));
+  }
+  Warnings warnings;
+  std::string svg;
+  {
+    py::gil_scoped_release released;
+    svg = render_file_svg(path, request, rig, face_label, warnings.sink());
+  }
+  warnings.emit();
+  return svg;
 }
 
 std::string player_of_file(const FaceRig& rig, const std::string& path, const std::string& title) {

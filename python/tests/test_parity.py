@@ -634,3 +634,41 @@ def test_au2fap_refuses_alike(tmp_path):
     with pytest.raises(fapkit.ParseError):
         fapkit.au_file_to_fap(WAVE, tmp_path / "out.fap")
     assert not list(tmp_path.iterdir())
+
+
+NEUTRAL_FACE_XML = SOURCE_DIR / "specs" / "neutral_face.xml"
+# (case, the input of `render`, its options, the keywords of fapkit.render_svg).
+RENDER_CASES = [
+    ("the built-in face", "default", [], {}),
+    ("a face file, labelled", NEUTRAL_FACE_XML, ["--labels"], {"labels": True}),
+    ("a table", SMILE, [], {}),
+    ("a table through its field", SMILE, ["--field"], {"field": True}),
+    ("a table on a face file", SMILE, ["--face", NEUTRAL_FACE_XML], {"face": NEUTRAL_FACE_XML}),
+    ("a stream's frame", WAVE, ["--frame", "3"], {"frame": 3}),
+    ("a stream's apex", WAVE, ["--apex"], {"frame": "apex"}),
+    ("a stream's plateau", WAVE, ["--plateau"], {"frame": "plateau"}),
+    ("a landmark set", SMILE_68, ["--labels"], {"labels": True}),
+    ("a track's set", SOURCE_DIR / "samples" / "smile-track.csv", ["--frame", "5"], {"frame": 5}),
+]
+
+
+@pytest.mark.parametrize("case, what, args, options", RENDER_CASES, ids=[case[0] for case in RENDER_CASES])
+def test_render_draws_the_picture_the_command_draws(case, what, args, options, tmp_path):
+    cli = run_fapkit("render", what, "-o", tmp_path / "cli.svg", *args)
+    assert cli.returncode == 0, cli.stderr
+    assert fapkit.render_svg(what, **options) == (tmp_path / "cli.svg").read_text()
+
+
+def test_render_refuses_alike(tmp_path):
+    out = tmp_path / "out.svg"
+    assert run_fapkit("render", WAVE, "--field", "-o", out).returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.render_svg(WAVE, field=True)
+    assert run_fapkit("render", SMILE_68, "--apex", "-o", out).returncode == 2
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.render_svg(SMILE_68, frame="apex")
+    missing = tmp_path / "missing.fdt"
+    assert run_fapkit("render", missing, "-o", out).returncode == 1
+    with pytest.raises(fapkit.FapIOError):
+        fapkit.render_svg(missing)
+    assert not out.exists()

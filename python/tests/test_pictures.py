@@ -75,8 +75,11 @@ def test_render_svg_is_what_fapkit_render_draws(tmp_path):
     for field in (False, True):
         args = ["render", SMILE, "-o", out] + (["--field"] if field else [])
         assert run_fapkit(*args).returncode == 0
-        drawn = fapkit.render_svg(SMILE, field=field, title="smile.fdt")
-        assert drawn == out.read_text()
+        assert fapkit.render_svg(SMILE, field=field) == out.read_text()
+        # The table in memory, titled with the file's name, is the same picture.
+        assert fapkit.render_svg(fapkit.load_fdt(SMILE), field=field, title="smile.fdt") == out.read_text()
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.render_svg(SMILE, title="a file's picture is titled by its name")
     face = fapkit.render_svg(labels=True)
     assert face.startswith("<?xml") and ">3.5<" in face
     values, mask = fapkit.fdt_to_fap(fapkit.load_fdt(SMILE))
