@@ -16,11 +16,8 @@
 #include "enum_option.hpp"
 #include "fapkit/conversion/evaluation.hpp"
 #include "fapkit/core/io.hpp"
-#include "fapkit/landmarks/landmark_apply.hpp"
-#include "fapkit/landmarks/landmark_input.hpp"
-#include "fapkit/landmarks/landmark_writer.hpp"
+#include "fapkit/operations/apply_table_file.hpp"
 #include "fapkit/model/fdt.hpp"
-#include "fapkit/tracking/media_landmarks.hpp"
 #include "landmark_options.hpp"
 #include "model_options.hpp"
 
@@ -81,21 +78,12 @@ int compare(const FdtOptions& options) {
 }
 
 int apply(const FdtOptions& options) {
-  check_output_folder(options.output);
-  const Fdt table = read_fdt(options.file);
-  LandmarkInput input;
-  input.read.warnings = print_warning;
-  input.read.frontalise = false;  // the set is written back as the file holds it
-  input.layout = options.layout;
-  if (!options.image_size.empty()) input.read.image_size = parse_image_size(options.image_size);
-  FaceTrackerOptions tracker;
-  tracker.model = options.shape_model;
-  input.read.detector = face_tracker_detector(tracker);
-  const LandmarkFileSet set = read_landmark_set(options.landmarks, input);
-  check_output_path(options.output, landmark_format_extensions(set.format),
-                    fmt::format("the landmark format it read ({})", to_string(set.format)));
-  const LandmarkFrame moved = apply_fdt(table, set.frame, set.layout, options.intensity);
-  write_file_atomic(options.output, format_landmarks(moved, set.format, {input.read.image_size}));
+  ApplyTableRequest request;
+  request.landmarks.layout = options.layout;
+  if (!options.image_size.empty()) request.landmarks.read.image_size = parse_image_size(options.image_size);
+  request.landmarks.tracker.model = options.shape_model;
+  request.intensity = options.intensity;
+  apply_table_file(read_fdt(options.file), options.landmarks, options.output, request, print_warning);
   return 0;
 }
 

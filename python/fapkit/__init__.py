@@ -520,14 +520,24 @@ def landmarks_to_fdt(neutral, expressive, layout: Optional[str] = None,
 
 
 def apply_fdt(table, points, layout: Optional[str] = None, intensity: float = 1.0,
-              coordinates: str = "image") -> _np.ndarray:
+              coordinates: str = "image", output: Optional[PathLike] = None, **landmarks) -> _np.ndarray:
     """A person's landmark set (n, 2) deformed by a table (an :class:`Fdt`, a (16, 12) array or a
     path), as ``fapkit fdt apply`` does: each region's map evaluated where the table was fitted
     (its reference neutral; docs/fitting.md), scaled by ``intensity``. Returns the moved set in
-    the same coordinates ("image": y down, or "fapkit": y up)."""
+    the same coordinates ("image": y down, or "fapkit": y up).
+
+    ``points`` may be a landmark file (or an image, read through the face tracker), read as the
+    command reads it (``landmarks``: shape_model and the tracker's options); with ``output`` the
+    moved set is written there in the file's own format, whole or not at all."""
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
-    table = load_fdt(table) if isinstance(table, (str, _os.PathLike)) else table
+    table = load_fdt(table) if _is_path(table) else table
+    if _is_path(points):
+        return _fapkit._apply_fdt_to_file(_parameters(table), _reference(table), _path(points),
+                                          None if output is None else _path(output), intensity,
+                                          coordinates == "image", dict(landmarks, layout=layout))
+    if output is not None or landmarks:
+        raise InvalidArgument("output and the reading options are for a landmark file: give its path")
     return _fapkit._apply_fdt(_parameters(table), _reference(table), _np.asarray(points, dtype=_np.float64), layout,
                               intensity, coordinates == "image")
 

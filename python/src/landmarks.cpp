@@ -11,6 +11,7 @@
 #include "fapkit/landmarks/landmark_pairs.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/track_time.hpp"
+#include "fapkit/operations/apply_table_file.hpp"
 #include "fapkit/operations/landmark_pairs_table.hpp"
 #include "fapkit/operations/track_table.hpp"
 #include "fapkit/tracking/media_landmarks.hpp"
@@ -130,6 +131,35 @@ py::array_t<double> apply_table(const ParameterArray& parameters, const Referenc
     py::gil_scoped_release released;
     moved = apply_fdt(table, set, resolve_layout(layout, LandmarkFormat::xy, set), intensity);
   }
+  if (y_down)
+    for (auto& p : moved.points)
+      if (p) p->y = -p->y;
+  return points_of(moved);
+}
+
+// fapkit fdt apply on a landmark file (an image through the tracker), with keyword options
+// (landmark_request_option's); with an output, the moved set written there as the command
+// writes it. Returns the moved set in the coordinates asked for.
+py::array_t<double> apply_table_to_file(const ParameterArray& parameters, const ReferenceList& reference,
+                                        const std::string& landmarks, const std::optional<std::string>& output,
+                                        double intensity, bool y_down, const py::dict& options) {
+  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+  ApplyTableRequest request;
+  request.intensity = intensity;
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (!value.is_none() && !landmark_request_option(request.landmarks, name, value))
+      throw InvalidArgument({}, fmt::format("apply_fdt takes no option {}", name));
+  }
+  Warnings warnings;
+  LandmarkFrame moved;
+  {
+    py::gil_scoped_release released;
+    moved = (output ? apply_table_file(table, landmarks, *output, request, warnings.sink())
+                    : apply_table_to_landmarks(table, landmarks, request, warnings.sink()))
+                .moved;
+  }
+  warnings.emit();
   if (y_down)
     for (auto& p : moved.points)
       if (p) p->y = -p->y;
@@ -257,6 +287,8 @@ void bind_landmarks(py::module_& module) {
   module.def("_landmark_files_to_fdt", &pair_files_to_fdt, py::arg("pairs"), py::arg("options"));
   module.def("_layout_names", &layout_names);
   module.def("_track_to_fdt", &track_to_fdt, py::arg("path"), py::arg("options"));
+  module.def("_apply_fdt_to_file", &apply_table_to_file, py::arg("parameters"), py::arg("reference"),
+             py::arg("landmarks"), py::arg("output"), py::arg("intensity"), py::arg("y_down"), py::arg("options"));
   module.def("_apply_fdt", &apply_table, py::arg("parameters"), py::arg("reference"), py::arg("points"), py::arg("layout"),
              py::arg("intensity"), py::arg("y_down"));
 }

@@ -672,3 +672,38 @@ def test_render_refuses_alike(tmp_path):
     with pytest.raises(fapkit.FapIOError):
         fapkit.render_svg(missing)
     assert not out.exists()
+
+
+# (case, the landmark file, its output's extension, the options of `fdt apply`, the same as keywords).
+APPLY_CASES = [
+    ("a .pts set", SMILE_68, ".pts", [], {}),
+    ("a CK+ text set, half the table", LANDMARKS / "default68.txt", ".txt", ["--intensity", "0.5"], {"intensity": 0.5}),
+    ("a feature-point CSV, exaggerated", LANDMARKS / "default-fp.csv", ".csv", ["--intensity", "1.5"], {"intensity": 1.5}),
+    ("a layout named", NEUTRAL_68, ".pts", ["--layout", "ibug68"], {"layout": "ibug68"}),
+]
+
+
+@pytest.mark.parametrize("case, points, extension, args, options", APPLY_CASES, ids=[case[0] for case in APPLY_CASES])
+def test_fdt_apply_writes_the_set_the_command_writes(case, points, extension, args, options, tmp_path):
+    cli_out, python_out = tmp_path / f"cli{extension}", tmp_path / f"python{extension}"
+    cli = run_fapkit("fdt", "apply", SMILE, points, "-o", cli_out, *args)
+    assert cli.returncode == 0, cli.stderr
+    moved = fapkit.apply_fdt(SMILE, points, output=python_out, **options)
+    assert python_out.read_bytes() == cli_out.read_bytes()
+    # The returned set is the one written: in image coordinates (y down), or in fapkit's as read back.
+    np.testing.assert_array_equal(moved, fapkit.apply_fdt(SMILE, points, **options))
+    upright = fapkit.apply_fdt(SMILE, points, coordinates="fapkit", **options)
+    np.testing.assert_array_equal(upright[:, 1], -moved[:, 1])
+    written = fapkit.read_landmarks(cli_out).points
+    np.testing.assert_allclose(upright[~np.isnan(upright[:, 0])], written[~np.isnan(written[:, 0])], atol=1e-5)
+
+
+def test_fdt_apply_refuses_alike(tmp_path):
+    # A name whose extension says another format than the one read.
+    assert run_fapkit("fdt", "apply", SMILE, SMILE_68, "-o", tmp_path / "out.png").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.apply_fdt(SMILE, SMILE_68, output=tmp_path / "out.png")
+    assert run_fapkit("fdt", "apply", SMILE, SMILE_68, "-o", tmp_path / "out.pts", "--intensity", "-1").returncode == 1
+    with pytest.raises(fapkit.InvalidArgument):
+        fapkit.apply_fdt(SMILE, SMILE_68, output=tmp_path / "out.pts", intensity=-1)
+    assert not list(tmp_path.iterdir())
