@@ -339,12 +339,14 @@ def _fdt_of(data) -> Fdt:
                reference=reference)
 
 
-def _reference(table):
-    return table.reference if isinstance(table, Fdt) else None
-
-
-def _parameters(table) -> _np.ndarray:
-    return _np.asarray(table.parameters if isinstance(table, Fdt) else table, dtype=_np.float64)
+def _as_fdt(table) -> Fdt:
+    """A table handed to the library whole: an :class:`Fdt` as it is (its fitted points and
+    reference decide with its maps), a path read, a (16, 12) array as parameters alone."""
+    if isinstance(table, Fdt):
+        return table
+    if _is_path(table):
+        return load_fdt(table)
+    return Fdt(parameters=_np.asarray(table, dtype=_np.float64))
 
 
 def load_fdt(path: PathLike) -> Fdt:
@@ -354,8 +356,8 @@ def load_fdt(path: PathLike) -> Fdt:
 
 def save_fdt(table: Fdt, path: PathLike, format: Optional[str] = None) -> None:
     """Writes an FDT whole or not at all; the format follows the extension unless given."""
-    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _parameters(table), table.std, table.points, format,
-                      table.reference)
+    _fapkit._save_fdt(_path(path), table.expression, table.subjects, _np.asarray(table.parameters, dtype=_np.float64),
+                      table.std, table.points, format, table.reference)
 
 
 # --- conversion ---
@@ -388,15 +390,13 @@ class Rig:
 
     def fdt_to_fap(self, table) -> Tuple[_np.ndarray, _np.ndarray]:
         """The FAP values (68,) a table gives this face, unrounded, and the mask of those it sets."""
-        return self._rig.fdt_to_fap(_parameters(table), _reference(table))
+        return self._rig.fdt_to_fap(_as_fdt(table))
 
     def animate(self, table: Fdt, fps: float = _DEFAULTS["fps"], onset: float = _DEFAULTS["onset"],
                 hold: float = _DEFAULTS["hold"], offset: float = _DEFAULTS["offset"],
                 intensity: float = _DEFAULTS["intensity"]) -> FapStream:
         """The table as an animation: raised-cosine onset, hold, offset; integer FAP values."""
-        expression = table.expression if isinstance(table, Fdt) else ""
-        return _stream_of(self._rig.animate(_parameters(table), expression, fps, onset, hold, offset, intensity,
-                                            _reference(table)))
+        return _stream_of(self._rig.animate(_as_fdt(table), fps, onset, hold, offset, intensity))
 
     def stream_to_fdt(self, path: Union[PathLike, Sequence[PathLike]], frame: Union[str, int] = "apex",
                       shared_points: bool = False, min_jacobian: Optional[float] = None,
@@ -415,7 +415,7 @@ class Rig:
 
     def compare(self, a, b, fap_points_only: bool = False) -> dict:
         """How far apart two tables move this face's owned points (RMS, normalised units), per region."""
-        return self._rig.compare(_parameters(a), _parameters(b), fap_points_only, _reference(a), _reference(b))
+        return self._rig.compare(_as_fdt(a), _as_fdt(b), fap_points_only)
 
 
 _default_rig: Optional[Rig] = None
@@ -531,14 +531,13 @@ def apply_fdt(table, points, layout: Optional[str] = None, intensity: float = 1.
     moved set is written there in the file's own format, whole or not at all."""
     if coordinates not in ("image", "fapkit"):
         raise InvalidArgument(f'coordinates must be "image" or "fapkit", not "{coordinates}"')
-    table = load_fdt(table) if _is_path(table) else table
     if _is_path(points):
-        return _fapkit._apply_fdt_to_file(_parameters(table), _reference(table), _path(points),
+        return _fapkit._apply_fdt_to_file(_as_fdt(table), _path(points),
                                           None if output is None else _path(output), intensity,
                                           coordinates == "image", dict(landmarks, layout=layout))
     if output is not None or landmarks:
         raise InvalidArgument("output and the reading options are for a landmark file: give its path")
-    return _fapkit._apply_fdt(_parameters(table), _reference(table), _np.asarray(points, dtype=_np.float64), layout,
+    return _fapkit._apply_fdt(_as_fdt(table), _np.asarray(points, dtype=_np.float64), layout,
                               intensity, coordinates == "image")
 
 
@@ -784,8 +783,7 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
         (row,) = rig.classify_inputs([_path(what)], [], options)
         return _classified_row(row)
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
-        points = what.points if isinstance(what, Fdt) else None
-        return _classification_of(rig.classify_table(_parameters(what), points, _reference(what), options))
+        return _classification_of(rig.classify_table(_as_fdt(what), options))
     values = _np.asarray(what, dtype=_np.float64)
     mask = None if mask is None else _np.asarray(mask, dtype=bool)
     return _classification_of(rig.classify_frame(values, mask, options), part="frame")
@@ -901,8 +899,7 @@ def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", 
     if isinstance(what, (str, _os.PathLike)):
         return AuEstimate(**rig.estimate_aus_inputs([_path(what)], [], options))
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
-        points = what.points if isinstance(what, Fdt) else None
-        return AuEstimate(**rig.estimate_aus_table(_parameters(what), points, _reference(what)))
+        return AuEstimate(**rig.estimate_aus_table(_as_fdt(what)))
     values = _np.asarray(what, dtype=_np.float64)
     return AuEstimate(**rig.estimate_aus_frames(values, None if mask is None else _np.asarray(mask, dtype=bool)))
 
@@ -955,14 +952,12 @@ def warp(image, landmarks, table, layout: Optional[str] = None, intensity: float
             raise InvalidArgument("landmarks=None finds them in the image: give the image as a path")
         landmarks = image
     pixels = read_image(image) if isinstance(image, (str, _os.PathLike)) else _np.asarray(image, dtype=_np.uint8)
-    table = load_fdt(table) if isinstance(table, (str, _os.PathLike)) else table
-    parameters = _parameters(table)
     if isinstance(landmarks, (str, _os.PathLike)):
         points, landmark_file = None, _path(landmarks)
     else:
         points, landmark_file = _np.asarray(landmarks, dtype=_np.float64), None
-    picture, check = _fapkit._warp(pixels, points, landmark_file, layout, parameters, intensity, reach, grid, side_by_side,
-                                   _reference(table), allow_folds, _model(shape_model))
+    picture, check = _fapkit._warp(pixels, points, landmark_file, layout, _as_fdt(table), intensity, reach, grid,
+                                   side_by_side, allow_folds, _model(shape_model))
     if pixels.ndim == 2 and picture.shape[2] == 1:
         picture = picture[:, :, 0]
     return picture, check
@@ -999,13 +994,11 @@ def render_svg(what=None, mask=None, face: Union[PathLike, Face, Rig] = "default
     if frame is not None or landmarks:
         raise InvalidArgument("frame and the landmark options are for a file: give its path")
     if what is None:
-        return rig.render(None, "", None, None, field, labels, title, label)
+        return rig.render(None, None, None, field, labels, title, label)
     if isinstance(what, Fdt) or _np.shape(what) == _TABLE_SHAPE:
-        expression = what.expression if isinstance(what, Fdt) else ""
-        return rig.render(_parameters(what), expression, None, None, field, labels, title, label, _reference(what))
+        return rig.render(_as_fdt(what), None, None, field, labels, title, label)
     values = _np.asarray(what, dtype=_np.float64)
-    return rig.render(None, "", values, None if mask is None else _np.asarray(mask, dtype=bool), field, labels, title,
-                      label)
+    return rig.render(None, values, None if mask is None else _np.asarray(mask, dtype=bool), field, labels, title, label)
 
 
 def player_html(stream, face: Union[PathLike, Face, Rig] = "default", title: Optional[str] = None) -> str:

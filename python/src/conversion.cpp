@@ -110,8 +110,8 @@ class Rig {
     return out;
   }
 
-  py::tuple fdt_to_fap(const ParameterArray& parameters, const ReferenceList& reference) const {
-    const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+  py::tuple fdt_to_fap(const py::object& fdt) const {
+    const Fdt table = fdt_of(fdt);
     FapFrame frame;
     {
       py::gil_scoped_release released;
@@ -120,9 +120,8 @@ class Rig {
     return frame_arrays(frame);
   }
 
-  py::dict animate(const ParameterArray& parameters, const std::string& expression, double fps, double onset,
-                   double hold, double offset, double intensity, const ReferenceList& reference) const {
-    Fdt table = fdt_from_python(expression, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+  py::dict animate(const py::object& fdt, double fps, double onset, double hold, double offset, double intensity) const {
+    const Fdt table = fdt_of(fdt);
     FapStream stream;
     {
       py::gil_scoped_release released;
@@ -235,11 +234,8 @@ class Rig {
     return stream_to_python(stream);
   }
 
-  py::dict compare(const ParameterArray& a, const ParameterArray& b, bool fap_points_only, const ReferenceList& reference_a,
-                   const ReferenceList& reference_b) const {
-    const FdtDifference difference = compare_fdt(fdt_from_python({}, std::nullopt, a, std::nullopt, std::nullopt, reference_a),
-                                                 fdt_from_python({}, std::nullopt, b, std::nullopt, std::nullopt, reference_b), rig_,
-                                                 fap_points_only);
+  py::dict compare(const py::object& a, const py::object& b, bool fap_points_only) const {
+    const FdtDifference difference = compare_fdt(fdt_of(a), fdt_of(b), rig_, fap_points_only);
     py::dict result;
     result["rms"] = difference.rms;
     result["points"] = difference.points;
@@ -329,26 +325,22 @@ void bind_conversion(py::module_& module) {
            py::arg("points"), py::arg("regions"))
       .def("fap_to_fdt", &Rig::fap_to_fdt, py::arg("values"), py::arg("mask"), py::arg("shared_points"),
            py::arg("out") = py::none(), py::arg("min_jacobian") = py::none())
-      .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("parameters"), py::arg("reference") = py::none())
-      .def("animate", &Rig::animate, py::arg("parameters"), py::arg("expression"), py::arg("fps"), py::arg("onset"),
-           py::arg("hold"), py::arg("offset"), py::arg("intensity"), py::arg("reference") = py::none())
+      .def("fdt_to_fap", &Rig::fdt_to_fap, py::arg("table"))
+      .def("animate", &Rig::animate, py::arg("table"), py::arg("fps"), py::arg("onset"),
+           py::arg("hold"), py::arg("offset"), py::arg("intensity"))
       .def("streams_to_fdt", &Rig::streams_to_fdt, py::arg("paths"), py::arg("choice"), py::arg("index"),
            py::arg("shared_points"), py::arg("min_jacobian"), py::arg("expression"), py::arg("jobs"))
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("head"), py::arg("neutral_index"),
            py::arg("layout"), py::arg("direct"), py::arg("fps"))
       .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("options"))
-      .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"),
-           py::arg("reference_a") = py::none(), py::arg("reference_b") = py::none())
+      .def("compare", &Rig::compare, py::arg("a"), py::arg("b"), py::arg("fap_points_only"))
       .def("info", &Rig::info)
       .def(
           "classify_table",
-          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const ReferenceList& reference, const py::dict& options) {
-            return classify_table(rig.face_rig(),
-                                  fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference),
-                                  classify_request(options));
+          [](const Rig& rig, const py::object& table, const py::dict& options) {
+            return classify_table(rig.face_rig(), fdt_of(table), classify_request(options));
           },
-          py::arg("parameters"), py::arg("points"), py::arg("reference"), py::arg("options"))
+          py::arg("table"), py::arg("options"))
       .def(
           "classify_frame",
           [](const Rig& rig, const ValueArray& values, const std::optional<MaskArray>& mask, const py::dict& options) {
@@ -382,12 +374,8 @@ void bind_conversion(py::module_& module) {
           py::arg("values"), py::arg("mask"))
       .def(
           "estimate_aus_table",
-          [](const Rig& rig, const ParameterArray& parameters, const std::optional<std::string>& points,
-             const ReferenceList& reference) {
-            return estimate_aus_table(rig.face_rig(),
-                                      fdt_from_python({}, std::nullopt, parameters, std::nullopt, points, reference));
-          },
-          py::arg("parameters"), py::arg("points"), py::arg("reference") = py::none())
+          [](const Rig& rig, const py::object& table) { return estimate_aus_table(rig.face_rig(), fdt_of(table)); },
+          py::arg("table"))
       .def(
           "estimate_aus_inputs",
           [](const Rig& rig, const std::vector<std::string>& inputs, const std::vector<std::array<std::string, 2>>& pairs,
@@ -411,17 +399,17 @@ void bind_conversion(py::module_& module) {
           py::arg("path"), py::arg("library"), py::arg("fps"))
       .def(
           "render",
-          [](const Rig& rig, const std::optional<ParameterArray>& parameters, const std::string& expression,
-             const std::optional<ValueArray>& values, const std::optional<MaskArray>& mask, bool field, bool labels,
-             const std::string& title, const std::string& face_label, const ReferenceList& reference) {
+          [](const Rig& rig, const py::object& fdt, const std::optional<ValueArray>& values,
+             const std::optional<MaskArray>& mask, bool field, bool labels, const std::string& title,
+             const std::string& face_label) {
             std::optional<Fdt> table;
-            if (parameters) table = fdt_from_python(expression, std::nullopt, *parameters, std::nullopt, std::nullopt, reference);
+            if (!fdt.is_none()) table = fdt_of(fdt);
             std::optional<FapFrame> frame;
             if (values) frame = Rig::frame_of(*values, mask);
             return render_picture(rig.face_rig(), table, frame, field, labels, title, face_label);
           },
-          py::arg("parameters"), py::arg("expression"), py::arg("values"), py::arg("mask"), py::arg("field"),
-          py::arg("labels"), py::arg("title"), py::arg("face_label"), py::arg("reference") = py::none())
+          py::arg("table"), py::arg("values"), py::arg("mask"), py::arg("field"), py::arg("labels"), py::arg("title"),
+          py::arg("face_label"))
       .def(
           "render_file",
           [](const Rig& rig, const std::string& path, const py::dict& options, const std::string& face_label) {

@@ -122,9 +122,9 @@ py::dict pair_files_to_fdt(const std::vector<std::pair<std::string, std::string>
 }
 
 // A landmark set deformed by a table (apply_fdt), in the coordinates it came in.
-py::array_t<double> apply_table(const ParameterArray& parameters, const ReferenceList& reference, const PointArray& points,
-                                const std::optional<std::string>& layout, double intensity, bool y_down) {
-  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+py::array_t<double> apply_table(const py::object& fdt, const PointArray& points, const std::optional<std::string>& layout,
+                                double intensity, bool y_down) {
+  const Fdt table = fdt_of(fdt);
   const LandmarkFrame set = frame_of(points, y_down, "points");
   LandmarkFrame moved;
   {
@@ -140,10 +140,10 @@ py::array_t<double> apply_table(const ParameterArray& parameters, const Referenc
 // fapkit fdt apply on a landmark file (an image through the tracker), with keyword options
 // (landmark_request_option's); with an output, the moved set written there as the command
 // writes it. Returns the moved set in the coordinates asked for.
-py::array_t<double> apply_table_to_file(const ParameterArray& parameters, const ReferenceList& reference,
-                                        const std::string& landmarks, const std::optional<std::string>& output,
-                                        double intensity, bool y_down, const py::dict& options) {
-  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+py::array_t<double> apply_table_to_file(const py::object& fdt, const std::string& landmarks,
+                                        const std::optional<std::string>& output, double intensity, bool y_down,
+                                        const py::dict& options) {
+  const Fdt table = fdt_of(fdt);
   ApplyTableRequest request;
   request.intensity = intensity;
   for (const auto& [key, value] : options) {
@@ -287,10 +287,10 @@ void bind_landmarks(py::module_& module) {
   module.def("_landmark_files_to_fdt", &pair_files_to_fdt, py::arg("pairs"), py::arg("options"));
   module.def("_layout_names", &layout_names);
   module.def("_track_to_fdt", &track_to_fdt, py::arg("path"), py::arg("options"));
-  module.def("_apply_fdt_to_file", &apply_table_to_file, py::arg("parameters"), py::arg("reference"),
-             py::arg("landmarks"), py::arg("output"), py::arg("intensity"), py::arg("y_down"), py::arg("options"));
-  module.def("_apply_fdt", &apply_table, py::arg("parameters"), py::arg("reference"), py::arg("points"), py::arg("layout"),
-             py::arg("intensity"), py::arg("y_down"));
+  module.def("_apply_fdt_to_file", &apply_table_to_file, py::arg("table"), py::arg("landmarks"), py::arg("output"),
+             py::arg("intensity"), py::arg("y_down"), py::arg("options"));
+  module.def("_apply_fdt", &apply_table, py::arg("table"), py::arg("points"), py::arg("layout"), py::arg("intensity"),
+             py::arg("y_down"));
 }
 
 }  // namespace fapkit::python

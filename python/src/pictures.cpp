@@ -58,10 +58,10 @@ LandmarkFrame pixel_frame(const ValueArray& points) {
 
 py::tuple warp(const ByteArray& pixels, const std::optional<ValueArray>& landmarks,
                const std::optional<std::string>& landmark_file, const std::optional<std::string>& layout,
-               const ParameterArray& parameters, double intensity, double reach, bool grid, bool side_by_side,
-               const ReferenceList& reference, bool allow_folds, const std::string& shape_model) {
+               const py::object& fdt, double intensity, double reach, bool grid, bool side_by_side, bool allow_folds,
+               const std::string& shape_model) {
   Image image = image_from_python(pixels);
-  const Fdt table = fdt_from_python({}, std::nullopt, parameters, std::nullopt, std::nullopt, reference);
+  const Fdt table = fdt_of(fdt);
   Warnings warnings;
   Image picture;
   FieldCheck check;
@@ -144,9 +144,8 @@ void bind_pictures(py::module_& module) {
   });
   module.def("_detect_landmarks", &detect_landmarks, py::arg("image"), py::arg("all_faces"), py::arg("model"));
   module.def("_warp", &warp, py::arg("image"), py::arg("landmarks"), py::arg("landmark_file"), py::arg("layout"),
-             py::arg("parameters"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"),
-             py::arg("reference") = py::none(), py::arg("allow_folds") = false,
-             py::arg("shape_model") = std::string(default_shape_model));
+             py::arg("table"), py::arg("intensity"), py::arg("reach"), py::arg("grid"), py::arg("side_by_side"),
+             py::arg("allow_folds") = false, py::arg("shape_model") = std::string(default_shape_model));
   module.def(
       "_warp_image_file",
       [](const std::string& image, const std::string& landmarks, const std::string& table, const std::string& output,

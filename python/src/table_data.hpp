@@ -25,5 +25,10 @@ using ReferenceList = std::optional<std::vector<std::vector<std::tuple<std::stri
 Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, const ParameterArray& parameters,
                     const std::optional<ParameterArray>& std_dev, const std::optional<std::string>& points = std::nullopt,
                     const ReferenceList& reference = std::nullopt);
+// A table handed over from Python whole: a fapkit.Fdt with every field it holds (expression,
+// subjects, parameters, std, points, reference), or a (16, 12) array of parameters alone. A
+// table's fields decide more than its maps (the points it was fitted on say which points a warp
+// or a comparison holds it to), so no binding takes the parameters apart from them.
+Fdt fdt_of(const py::handle& table);
 
 }  // namespace fapkit::python

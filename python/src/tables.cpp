@@ -79,6 +79,17 @@ Fdt fdt_from_python(const std::string& expression, std::optional<int> subjects, 
   return table;
 }
 
+Fdt fdt_of(const py::handle& table) {
+  if (!py::hasattr(table, "parameters")) return fdt_from_python({}, std::nullopt, py::cast<ParameterArray>(table), std::nullopt);
+  const py::object std_dev = table.attr("std"), subjects = table.attr("subjects"), points = table.attr("points");
+  return fdt_from_python(py::cast<std::string>(table.attr("expression")),
+                         subjects.is_none() ? std::nullopt : std::optional<int>(py::cast<int>(subjects)),
+                         py::cast<ParameterArray>(table.attr("parameters")),
+                         std_dev.is_none() ? std::nullopt : std::optional<ParameterArray>(py::cast<ParameterArray>(std_dev)),
+                         points.is_none() ? std::nullopt : std::optional<std::string>(py::cast<std::string>(points)),
+                         py::cast<ReferenceList>(table.attr("reference")));
+}
+
 void bind_tables(py::module_& module) {
   module.def("_load_fdt", [](const std::string& path) {
     Fdt table;

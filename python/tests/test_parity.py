@@ -707,3 +707,24 @@ def test_fdt_apply_refuses_alike(tmp_path):
     with pytest.raises(fapkit.InvalidArgument):
         fapkit.apply_fdt(SMILE, SMILE_68, output=tmp_path / "out.pts", intensity=-1)
     assert not list(tmp_path.iterdir())
+
+
+def test_a_table_in_memory_warps_as_its_file_warps(tmp_path):
+    # The table crosses into the library whole: the library's tables were fitted on FAP-carried
+    # points only, which decides which landmarks the field holds to its maps; given as parameters and
+    # reference alone, a warp of the corpus's video/single_face.jpg was judged folding at 0.82 of
+    # surprise where the command found it fold-free to 1.27, and every picture here differed.
+    face, points = SOURCE_DIR / "samples" / "face.png", SOURCE_DIR / "samples" / "face.pts"
+    image, landmarks = fapkit.read_image(face), fapkit.read_landmarks(points).points * [1, -1]
+    for name, table in fapkit.expression_library().items():
+        assert table.points == "fap", name
+        table.save(tmp_path / f"{name}.fdt")
+        cli = run_fapkit("warp", face, tmp_path / f"{name}.fdt", "--landmarks", points, "--allow-folds", "-q",
+                         "-o", tmp_path / f"{name}.png")
+        assert cli.returncode == 0, cli.stderr
+        picture, check = fapkit.warp(image, landmarks, table, allow_folds=True)
+        np.testing.assert_array_equal(picture, fapkit.read_image(tmp_path / f"{name}.png"), err_msg=name)
+        # The fold check as the command reports it ("fold-free up to intensity X" or "at any intensity").
+        reported = fapkit.warp_file(face, tmp_path / f"{name}.fdt", tmp_path / "again.png", landmarks=points,
+                                    allow_folds=True)
+        assert f"{check['fold_free_intensity']:.3g}" in reported or check["fold_free_intensity"] == float("inf"), name
