@@ -385,14 +385,14 @@ TEST_CASE("the corpus photograph smiling as a video, at its size and at half: Ei
     for (const int number : {48, 49, 50}) CHECK(stream.frames.front().has(number));
     // The lip corners move one or two pixels at full size and half that at half size, under a
     // moustache, in a compressed video: the optical flow follows them (the shape predictor alone
-    // gave correlations from -0.77 to 0.83), but not to the issue's 0.9 everywhere. Asserted at
-    // 0.6, reported.
+    // gave correlations from -0.77 to 0.83; the flow smoothed at 1.5 Hz 0.70 to 0.95, at 3 Hz
+    // 0.79 to 0.96), but not to the issue's 0.9 everywhere. Asserted at 0.75, reported.
     for (const int number : {53, 54, 59, 60}) {
       std::vector<double> values;
       for (const FapFrame& frame : stream.frames) values.push_back(frame.value(number));
       const double r = correlation(values, smile);
       MESSAGE(fmt::format("{}: FAP {} correlates {:.3f} with the smile", scale, number, r));
-      CHECK(r > 0.6);
+      CHECK(r > 0.75);
     }
   }
 }

@@ -42,9 +42,13 @@ struct FaceTrackerOptions {
   // it is sure: motions smaller than the shape predictor's error, and a steadier track.
   bool flow = true;
   bool smooth = true;
-  // In face widths and hertz: still points settle at 1.5 Hz, a point moving at one face width a
-  // second is followed at 1.5 + 8 Hz.
-  OneEuroParameters smoothing{1.5, 8.0, 1.0};
+  // In face widths and hertz: still points settle at 3 Hz, a point moving at one face width a
+  // second is followed at 3 + 8 Hz. With the optical flow the landmarks are steady enough that a
+  // lower cutoff mostly delays an expression: at 1.5 Hz the lip corners of the corpus photograph
+  // smiling at half size (tests/cli/test_tracking_cli.cpp) lagged so that their FAPs correlated
+  // 0.70 to 0.87 with the smile, at 3 Hz 0.79 to 0.93; the corpus video's landmark jitter (mean
+  // second difference) is then 0.0043 of the eye distance, 0.0033 at 1.5 Hz, 0.0114 unsmoothed.
+  OneEuroParameters smoothing{3.0, 8.0, 1.0};
 };
 
 // Below this confidence a detection or a followed face is taken for no face.
