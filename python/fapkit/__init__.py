@@ -400,16 +400,18 @@ class Rig:
 
     def stream_to_fdt(self, path: Union[PathLike, Sequence[PathLike]], frame: Union[str, int] = "apex",
                       shared_points: bool = False, min_jacobian: Optional[float] = None,
-                      expression: Optional[str] = None, jobs: int = 0) -> Tuple[Fdt, Union[dict, List[dict]]]:
+                      expression: Optional[str] = None, jobs: int = 0,
+                      exact: bool = False) -> Tuple[Fdt, Union[dict, List[dict]]]:
         """The FDT of one frame of a .fap file, read in one streaming pass: frame is "apex",
         "plateau" or a frame index. Returns the table and how its frame was chosen and fitted.
         Several files or a folder, as ``fapkit fap2fdt`` takes them: the mean table of theirs
         (read on ``jobs`` threads, 0 one per core) and a list of those, one per stream; the table
-        is named ``expression``, else after the first file."""
+        is named ``expression``, else after the first file. ``exact``: the paper's plain least
+        squares (fap2fdt --exact; not with ``min_jacobian``)."""
         choice, index = ("index", int(frame)) if isinstance(frame, int) else (frame, 0)
         several = not isinstance(path, (str, _os.PathLike))
         paths = [_path(p) for p in path] if several else [_path(path)]
-        data = self._rig.streams_to_fdt(paths, choice, index, shared_points, min_jacobian, expression or "", jobs)
+        data = self._rig.streams_to_fdt(paths, choice, index, shared_points, min_jacobian, exact, expression or "", jobs)
         fits = data["fits"]
         return _fdt_of(data["table"]), fits if several or len(fits) > 1 else fits[0]
 
@@ -456,10 +458,10 @@ def animate(table: Fdt, face: Union[PathLike, Face, Rig] = "default", **timing) 
 def stream_to_fdt(path: Union[PathLike, Sequence[PathLike]], frame: Union[str, int] = "apex",
                   face: Union[PathLike, Face, Rig] = "default", shared_points: bool = False,
                   min_jacobian: Optional[float] = None, expression: Optional[str] = None,
-                  jobs: int = 0) -> Tuple[Fdt, Union[dict, List[dict]]]:
+                  jobs: int = 0, exact: bool = False) -> Tuple[Fdt, Union[dict, List[dict]]]:
     """The FDT of a stream's apex, plateau or indexed frame, or the mean of several streams' (a
     list, or a folder), as ``fapkit fap2fdt``."""
-    return _rig_for(face).stream_to_fdt(path, frame, shared_points, min_jacobian, expression, jobs)
+    return _rig_for(face).stream_to_fdt(path, frame, shared_points, min_jacobian, expression, jobs, exact)
 
 
 # --- landmarks ---
@@ -755,7 +757,7 @@ def _is_pair(what) -> bool:
 def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
              threshold: Optional[float] = None, weights: Optional[str] = None, model: Optional[PathLike] = None,
              by: Optional[str] = None, unknown_above: Optional[float] = None, layout: Optional[str] = None,
-             shape_model: Optional[PathLike] = None):
+             shape_model: Optional[PathLike] = None, **reading):
     """Which expression ``what`` shows, as ``fapkit classify`` finds it (one library operation
     answers both):
 
@@ -770,10 +772,13 @@ def classify(what, mask=None, library: Optional[PathLike] = None, face: Union[Pa
     ranks pairs, tables and streams, its tables give the intensities.
     ``by="aus"``: the emotion prototypes over the action units ``what`` shows (no library or
     model). ``threshold``, ``unknown_above`` (default: each table's own limit) and ``weights``
-    ("per_region" or "per_point") default as the command's options.
+    ("per_region" or "per_point") default as the command's options. ``reading``: how a stream and
+    landmark files are read and a pair fitted, as the command's options (unmasked, pupils,
+    min_confidence, flat for --2d, face_id, image_size, min_jacobian or exact, the tracker's).
     Returns a :class:`Classification`; for all of a stream's segments see :func:`classify_segments`."""
-    options = dict(library=None if library is None else _path(library), model=None if model is None else _path(model),
-                   by=by, threshold=threshold, unknown_above=unknown_above, weights=weights, layout=layout,
+    options = dict(reading, library=None if library is None else _path(library),
+                   model=None if model is None else _path(model), by=by, threshold=threshold,
+                   unknown_above=unknown_above, weights=weights, layout=layout,
                    shape_model=None if shape_model is None else _path(shape_model))
     rig = _rig_for(face)._rig
     if _is_pair(what):
@@ -816,13 +821,13 @@ def evaluate_expressions(pairs: PathLike, leave_one_subject_out: bool = True, ne
 def classify_segments(path: PathLike, library: Optional[PathLike] = None, face: Union[PathLike, Face, Rig] = "default",
                       threshold: Optional[float] = None, min_frames: Optional[int] = None, weights: Optional[str] = None,
                       model: Optional[PathLike] = None, by: Optional[str] = None,
-                      unknown_above: Optional[float] = None) -> list:
+                      unknown_above: Optional[float] = None, **reading) -> list:
     """Each segment of a stream (a run of at least ``min_frames`` frames moving ``threshold`` or
     more), classified by its plateau, as ``fapkit classify --all``. A stream without a segment
     gives one neutral classification of its apex (part "no_segment"). Options as :func:`classify`."""
-    options = dict(library=None if library is None else _path(library), model=None if model is None else _path(model),
-                   by=by, threshold=threshold, unknown_above=unknown_above, weights=weights, min_frames=min_frames,
-                   all=True)
+    options = dict(reading, library=None if library is None else _path(library),
+                   model=None if model is None else _path(model), by=by, threshold=threshold,
+                   unknown_above=unknown_above, weights=weights, min_frames=min_frames, all=True)
     return [_classified_row(row) for row in _rig_for(face)._rig.classify_inputs([_path(path)], [], options)]
 
 
@@ -879,7 +884,7 @@ class AuEstimate:
 
 def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", all_frames: bool = False,
                  dead_band: Optional[float] = None, layout: Optional[str] = None,
-                 shape_model: Optional[PathLike] = None) -> AuEstimate:
+                 shape_model: Optional[PathLike] = None, **reading) -> AuEstimate:
     """Action-unit intensities that ``what`` shows, as ``fapkit aus`` estimates them (one library
     operation answers both; the non-negative combination of the units' appearance measures
     nearest the input's own):
@@ -890,9 +895,13 @@ def estimate_aus(what, mask=None, face: Union[PathLike, Face, Rig] = "default", 
       ``dead_band`` (default: the library's AuOptions), ``layout`` and ``shape_model`` as the
       command's --layout and --shape-model;
     - FAP values (68,) or (frames, 68), with ``mask`` of the same shape (default: FAPs 3..68 set);
-    - an :class:`Fdt` or a (16, 12) array."""
+    - an :class:`Fdt` or a (16, 12) array.
+
+    ``reading``: a track's neutral and rate (neutral_frame, neutral_file, fps) and how landmark
+    files are read, as the command's options (pupils, min_confidence, flat for --2d, face_id,
+    image_size, min_jacobian or exact, the tracker's)."""
     rig = _rig_for(face)._rig
-    options = dict(all=all_frames, dead_band=dead_band, layout=layout,
+    options = dict(reading, all=all_frames, dead_band=dead_band, layout=layout,
                    shape_model=None if shape_model is None else _path(shape_model))
     if _is_pair(what):
         return AuEstimate(**rig.estimate_aus_inputs([], [(_path(what[0]), _path(what[1]))], options))

@@ -133,8 +133,9 @@ class Rig {
   // fapkit fap2fdt's operation: the table of one frame of each stream (their mean for several),
   // and per stream how its frame was chosen and fitted.
   py::dict streams_to_fdt(const std::vector<std::string>& paths, const std::string& choice, std::size_t index,
-                          bool shared_points, std::optional<double> min_jacobian, const std::string& expression,
-                          unsigned jobs) const {
+                          bool shared_points, std::optional<double> min_jacobian, bool exact,
+                          const std::string& expression, unsigned jobs) const {
+    if (exact && min_jacobian) throw InvalidArgument({}, "exact and min_jacobian exclude each other");
     StreamsToFdtRequest request{.inputs = paths,
                                 .choice = parse_enum_or_throw<FrameChoice>(choice, "frame"),
                                 .index = index,
@@ -143,6 +144,7 @@ class Rig {
                                 .jobs = jobs};
     request.convert.use_shared_points = shared_points;
     if (min_jacobian) request.convert.fit.min_jacobian = *min_jacobian;
+    if (exact) request.convert.fit = request.convert.fit.exact();
     StreamsToFdtResult result;
     {
       py::gil_scoped_release released;
@@ -329,7 +331,7 @@ void bind_conversion(py::module_& module) {
       .def("animate", &Rig::animate, py::arg("table"), py::arg("fps"), py::arg("onset"),
            py::arg("hold"), py::arg("offset"), py::arg("intensity"))
       .def("streams_to_fdt", &Rig::streams_to_fdt, py::arg("paths"), py::arg("choice"), py::arg("index"),
-           py::arg("shared_points"), py::arg("min_jacobian"), py::arg("expression"), py::arg("jobs"))
+           py::arg("shared_points"), py::arg("min_jacobian"), py::arg("exact"), py::arg("expression"), py::arg("jobs"))
       .def("track_to_fap", &Rig::track_to_fap, py::arg("track"), py::arg("head"), py::arg("neutral_index"),
            py::arg("layout"), py::arg("direct"), py::arg("fps"))
       .def("track_file_to_fap", &Rig::track_file_to_fap, py::arg("path"), py::arg("options"))

@@ -20,10 +20,13 @@ namespace fapkit::python {
 // A classification as a dict: neutral, unknown, tied, verdict, motion, margin, ranking
 // (expression, distance, intensity, points, limit; nearest first).
 py::dict classification_to_python(const Classification& result);
-// One keyword option of how landmark files, images and videos are read (layout, pupils,
-// shape_model, min_confidence, flat, min_jacobian, and the tracker's min_face, every, follow,
-// face_index, smooth), set on `request`; false for a key that is none of these.
+// One keyword option of how landmark files, images and videos are read and fitted (layout,
+// pupils, shape_model, min_confidence, flat, face_id, image_size (width, height), min_jacobian or
+// exact, and the tracker's min_face, every, follow, face_index, flow, smooth), set on `request`;
+// false for a key that is none of these.
 bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value);
+// The keywords landmark_request_option takes.
+std::vector<std::string> landmark_request_options();
 // One keyword option of a track's neutral and rate (neutral_frame, neutral_file, fps), set on
 // `source`; false for a key that is none of these.
 bool track_source_option(TrackSourceOptions& source, const std::string& name, const py::handle& value);

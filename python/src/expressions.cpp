@@ -46,22 +46,64 @@ py::dict classification_to_python(const Classification& result) {
                   py::arg("margin") = result.margin(), py::arg("ranking") = ranking);
 }
 
+namespace {
+
+// As the command's --min-jacobian and --exact, which exclude each other (exact() drops the
+// cross-validation and the bound), in either order.
+void set_fit_rule(LandmarkRequest& request, bool exact, const py::handle& value) {
+  const bool was_exact = !request.fit.fit.cross_validate;
+  const bool was_bound = request.fit.fit.min_jacobian != default_min_jacobian;
+  if (exact ? was_bound : was_exact) throw InvalidArgument({}, "exact and min_jacobian exclude each other");
+  if (!exact) request.fit.fit.min_jacobian = py::cast<double>(value);
+  else if (py::cast<bool>(value)) request.fit.fit = request.fit.fit.exact();
+}
+
+struct LandmarkKeyword {
+  std::string_view name;
+  void (*set)(LandmarkRequest&, const py::handle&);
+};
+
+// Every keyword of how landmark files, images and videos are read and fitted, with the command's
+// option it stands for: the one list the bindings read and _landmark_options() shows.
+const LandmarkKeyword landmark_keywords[] = {
+    {"layout", [](LandmarkRequest& r, const py::handle& v) { r.layout = py::cast<std::string>(v); }},  // --layout
+    {"pupils", [](LandmarkRequest& r, const py::handle& v) {  // --pupils
+       r.fit.pupils = parse_enum_or_throw<PupilSource>(py::cast<std::string>(v), "pupils");
+     }},
+    {"shape_model", [](LandmarkRequest& r, const py::handle& v) { r.tracker.model = py::cast<std::string>(v); }},
+    {"min_confidence", [](LandmarkRequest& r, const py::handle& v) { r.read.min_confidence = py::cast<double>(v); }},
+    {"flat", [](LandmarkRequest& r, const py::handle& v) { r.read.frontalise = !py::cast<bool>(v); }},  // --2d
+    {"face_id", [](LandmarkRequest& r, const py::handle& v) { r.read.face_id = py::cast<long long>(v); }},
+    {"image_size", [](LandmarkRequest& r, const py::handle& v) {
+       const auto [width, height] = py::cast<std::pair<double, double>>(v);
+       if (!(width > 0) || !(height > 0)) throw InvalidArgument({}, "image_size is (width, height) in pixels, both above 0");
+       r.read.image_size = ImageSize{width, height};
+     }},
+    {"min_jacobian", [](LandmarkRequest& r, const py::handle& v) { set_fit_rule(r, false, v); }},
+    {"exact", [](LandmarkRequest& r, const py::handle& v) { set_fit_rule(r, true, v); }},
+    {"min_face", [](LandmarkRequest& r, const py::handle& v) { r.tracker.min_face = py::cast<double>(v); }},
+    {"every", [](LandmarkRequest& r, const py::handle& v) { r.tracker.detect_every = py::cast<int>(v); }},
+    {"follow", [](LandmarkRequest& r, const py::handle& v) { r.tracker.follow = py::cast<int>(v); }},
+    {"face_index", [](LandmarkRequest& r, const py::handle& v) { r.tracker.face_index = py::cast<int>(v); }},
+    {"flow", [](LandmarkRequest& r, const py::handle& v) { r.tracker.flow = py::cast<bool>(v); }},      // --no-flow
+    {"smooth", [](LandmarkRequest& r, const py::handle& v) { r.tracker.smooth = py::cast<bool>(v); }},  // --no-smooth
+};
+
+}  // namespace
+
 bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value) {
-  if (name == "layout") request.layout = py::cast<std::string>(value);
-  else if (name == "pupils") request.fit.pupils = parse_enum_or_throw<PupilSource>(py::cast<std::string>(value), "pupils");
-  else if (name == "shape_model") request.tracker.model = py::cast<std::string>(value);
-  else if (name == "min_confidence") request.read.min_confidence = py::cast<double>(value);
-  else if (name == "flat") request.read.frontalise = !py::cast<bool>(value);
-  else if (name == "face_id") request.read.face_id = py::cast<long long>(value);
-  else if (name == "min_jacobian") request.fit.fit.min_jacobian = py::cast<double>(value);
-  else if (name == "min_face") request.tracker.min_face = py::cast<double>(value);
-  else if (name == "every") request.tracker.detect_every = py::cast<int>(value);
-  else if (name == "follow") request.tracker.follow = py::cast<int>(value);
-  else if (name == "face_index") request.tracker.face_index = py::cast<int>(value);
-  else if (name == "flow") request.tracker.flow = py::cast<bool>(value);
-  else if (name == "smooth") request.tracker.smooth = py::cast<bool>(value);
-  else return false;
-  return true;
+  for (const LandmarkKeyword& keyword : landmark_keywords)
+    if (keyword.name == name) {
+      keyword.set(request, value);
+      return true;
+    }
+  return false;
+}
+
+std::vector<std::string> landmark_request_options() {
+  std::vector<std::string> names;
+  for (const LandmarkKeyword& keyword : landmark_keywords) names.emplace_back(keyword.name);
+  return names;
 }
 
 ClassifyRequest classify_request(const py::dict& options) {
@@ -204,6 +246,7 @@ void bind_expressions(py::module_& module) {
         return evaluation_to_python(evaluation);
       },
       py::arg("pairs"), py::arg("options"));
+  module.def("_landmark_options", &landmark_request_options);
   module.def("_action_units", &action_unit_codes);
   module.def("_action_unit_defaults", &action_unit_defaults);
   // The six basic expressions in FAP 2's numbering, neutral left out.

@@ -37,6 +37,8 @@ CASES = [
     ("a stream's plateau", [WAVE], WAVE, {}),
     ("a stream's segments", ["--all", WAVE], WAVE, {"all": True}),
     ("a landmark pair", ["--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {}),
+    ("a landmark pair, the neutral's pupils, exact fits", ["--pair", NEUTRAL_68, SMILE_68, "--pupils", "neutral", "--exact"],
+     (NEUTRAL_68, SMILE_68), {"pupils": "neutral", "exact": True}),
     ("a table by action units", ["--by", "aus", SMILE], SMILE, {"by": "aus"}),
     ("a stream by action units", ["--by", "aus", WAVE], WAVE, {"by": "aus"}),
     ("a pair by action units", ["--by", "aus", "--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {"by": "aus"}),
@@ -110,7 +112,11 @@ AUS_CASES = [
     ("a stream's plateau", [WAVE], WAVE, {}),
     ("a stream's every frame", ["--all", WAVE], WAVE, {"all_frames": True}),
     ("a landmark pair", ["--pair", NEUTRAL_68, SMILE_68], (NEUTRAL_68, SMILE_68), {}),
+    ("a landmark pair, the neutral's pupils", ["--pair", NEUTRAL_68, SMILE_68, "--pupils", "neutral"],
+     (NEUTRAL_68, SMILE_68), {"pupils": "neutral"}),
     ("a track", [SOURCE_DIR / "samples" / "smile-track.csv"], SOURCE_DIR / "samples" / "smile-track.csv", {}),
+    ("a track's neutral frame and rate", ["--neutral-frame", "3", "--fps", "20", SOURCE_DIR / "samples" / "smile-track.csv"],
+     SOURCE_DIR / "samples" / "smile-track.csv", {"neutral_frame": 3, "fps": 20}),
 ]
 
 
@@ -156,6 +162,7 @@ FAP2FDT_CASES = [
      {"frame": "plateau", "expression": "hello"}),
     ("a frame with shared points", ["--frame", "12", "--shared-points", WAVE], WAVE, {"frame": 12, "shared_points": True}),
     ("a fold bound", ["--min-jacobian", "0.25", "SMILE"], "SMILE", {"min_jacobian": 0.25}),
+    ("the paper's plain least squares", ["--exact", "SMILE"], "SMILE", {"exact": True}),
     ("two streams' mean", ["SMILE", WAVE], ["SMILE", WAVE], {}),
     ("a folder's mean on one thread", ["-j", "1", "FOLDER"], "FOLDER", {"jobs": 1}),
 ]
@@ -491,6 +498,7 @@ LANDMARKS2FDT_CASES = [
     ("a sequence's apex, the neutral's pupils", [(LANDMARKS / "default-fp.csv", LANDMARKS / "smile-fp-sequence.csv")],
      ["--pupils", "neutral"], {"pupils": "neutral"}),
     ("a fold bound", [(NEUTRAL_68, SMILE_68)], ["--min-jacobian", "0.5"], {"min_jacobian": 0.5}),
+    ("the paper's plain least squares", [(NEUTRAL_68, SMILE_68)], ["--exact"], {"exact": True}),
 ]
 
 
@@ -507,6 +515,16 @@ def test_landmarks2fdt_answers_alike(case, pairs, args, options, tmp_path):
         assert len(reports) == len(pairs)
     table.save(tmp_path / "python.fdt")
     assert (tmp_path / "python.fdt").read_bytes() == (tmp_path / "cli.fdt").read_bytes()
+
+
+def test_exact_and_a_fold_bound_exclude_each_other_alike(tmp_path):
+    assert run_fapkit("landmarks2fdt", NEUTRAL_68, SMILE_68, "--exact", "--min-jacobian", "0.2",
+                      "-o", tmp_path / "out.fdt").returncode == 2
+    for options in ({"exact": True, "min_jacobian": 0.2}, {"min_jacobian": 0.2, "exact": True}):
+        with pytest.raises(fapkit.InvalidArgument):
+            fapkit.landmarks_to_fdt(NEUTRAL_68, SMILE_68, **options)
+        with pytest.raises(fapkit.InvalidArgument):
+            fapkit.stream_to_fdt(WAVE, **options)
 
 
 def test_landmarks2fdt_refuses_alike(tmp_path):
@@ -728,3 +746,70 @@ def test_a_table_in_memory_warps_as_its_file_warps(tmp_path):
         reported = fapkit.warp_file(face, tmp_path / f"{name}.fdt", tmp_path / "again.png", landmarks=points,
                                     allow_folds=True)
         assert f"{check['fold_free_intensity']:.3g}" in reported or check["fold_free_intensity"] == float("inf"), name
+
+
+# Every option of a command is a keyword of its Python call, so that a new option cannot be
+# added to one and not the other: per command, the call, the options whose keyword is named
+# otherwise, the keywords its **options take beyond the landmark reading's (fapkit._fapkit.
+# _landmark_options(), the one list the bindings read), and the options that are the command's
+# own, each with why.
+_RENAMED_EVERYWHERE = {"2d": "flat", "no-flow": "flow", "no-smooth": "smooth", "regions": "face"}  # a Rig holds regions
+_PRINTING = {"help", "output", "quiet", "format"}  # Python returns the result; the command prints or writes it
+OPTION_PARITY = [
+    (["landmarks2fdt"], fapkit.landmarks_to_fdt, {"regions": "regions"}, {"expression", "frame", "regions"}, set()),
+    (["track2fdt"], fapkit.track_to_fdt,
+     {"apex": "frame", "plateau": "frame", "neutral-frame": "neutral_index", "neutral": "neutral_file",
+      "shape-model": "model", "regions": "regions"}, {"neutral_file", "jobs"},
+     {"all"}),  # every frame's table as a sequence file: fapkit.cluster's track2fdt --all
+    (["track2fap"], fapkit.track_to_fap,
+     {"neutral-frame": "neutral_index", "neutral": "neutral_file", "shape-model": "model"}, {"neutral_file", "name"},
+     set()),
+    (["classify"], fapkit.classify, {"pair": "what", "all": "classify_segments"}, {"unmasked"}, set()),
+    (["aus"], fapkit.estimate_aus, {"pair": "what", "all": "all_frames", "neutral": "neutral_file"},
+     {"neutral_frame", "neutral_file", "fps"}, {"scale"}),  # the letters FACS prints; Python has the numbers
+    (["au2fap"], fapkit.au_file_to_fap, {}, set(), set()),
+    (["convert"], fapkit.convert_stream, {}, set(), set()),
+    (["compare"], fapkit.compare_streams, {}, set(), set()),
+    (["fap2fdt"], fapkit.stream_to_fdt, {"apex": "frame", "plateau": "frame"}, set(),
+     {"all", "decimals"}),  # every frame's table: fapkit.fap_to_fdt of read_fap's values; decimals: printing
+    (["fdt2fap"], fapkit.animate, {}, {"fps", "onset", "hold", "offset", "intensity"},
+     {"dialect"}),  # the stream's writing: fapkit.write_fap(dialect=...)
+    (["warp"], fapkit.warp_file, {}, set(), set()),
+    (["track"], fapkit.track_video_file, {"shape-model": "model"}, set(), set()),
+    (["validate"], fapkit.validate, {}, set(),
+     {"strict", "verbose", "jobs"}),  # ValidationReport.valid(strict=True); the findings are all there
+    (["player"], fapkit.player_html, {}, set(), set()),
+    (["render"], fapkit.render_svg, {"apex": "frame", "plateau": "frame"}, set(), set()),
+    (["expressions", "train"], fapkit.train_expressions, {"ckplus": "pairs"}, set(), set()),
+    (["expressions", "evaluate"], fapkit.evaluate_expressions, {"ckplus": "pairs"}, set(),
+     {"table-i", "into"}),  # the library's own leave-one-source-out evaluation, a build tool (docs/recognition.md)
+    (["fdt", "apply"], fapkit.apply_fdt, {}, set(), set()),
+]
+
+
+def _command_options(command):
+    import re
+    text = run_fapkit(*command, "--help").stdout
+    return {name for line in text.splitlines() for name in re.findall(r"^  (?:-\w,)?--([a-z0-9-]+)", line)}
+
+
+@pytest.mark.parametrize("command, call, renamed, keywords, own", OPTION_PARITY,
+                         ids=[" ".join(case[0]) for case in OPTION_PARITY])
+def test_every_option_of_a_command_is_a_keyword_of_its_call(command, call, renamed, keywords, own):
+    import inspect
+    parameters = inspect.signature(call).parameters
+    takes_more = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values())
+    accepted = set(parameters) | (set(fapkit._fapkit._landmark_options()) | keywords if takes_more else set())
+    missing = []
+    for option in sorted(_command_options(command) - _PRINTING - own):
+        name = renamed.get(option, _RENAMED_EVERYWHERE.get(option, option.replace("-", "_")))
+        if name not in accepted and not (option in renamed and hasattr(fapkit, name)):  # another call
+            missing.append(f"--{option} ({name})")
+    assert not missing, f"{' '.join(command)}: no keyword of fapkit.{call.__name__} for " + ", ".join(missing)
+
+
+def test_the_reading_keywords_are_the_landmark_options_of_the_commands():
+    # Each keyword the bindings read stands for an option every landmark command has.
+    options = _command_options(["landmarks2fdt"]) | _command_options(["track"])
+    named = {_RENAMED_EVERYWHERE.get(o, o.replace("-", "_")) for o in options} | {"shape_model"}
+    assert set(fapkit._fapkit._landmark_options()) <= named | {"flat"}
