@@ -45,12 +45,11 @@ std::string npy_header(long long frames) {
   return header;
 }
 
-void append_double_le(std::string& out, double value) {
+char* put_double_le(char* at, double value) {
   std::uint64_t bits = std::bit_cast<std::uint64_t>(value);
   if constexpr (std::endian::native == std::endian::big) bits = __builtin_bswap64(bits);
-  char bytes[8];
-  std::memcpy(bytes, &bits, 8);
-  out.append(bytes, 8);
+  std::memcpy(at, &bits, 8);
+  return at + 8;
 }
 
 }  // namespace
@@ -68,29 +67,51 @@ FdtSequenceFormatter::FdtSequenceFormatter(FdtSequenceOptions options) : options
 }
 
 void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& table) const {
+  // A frame's bytes are made in a buffer on the stack and appended at once: an append per
+  // number cost more than the copy.
   if (options_.format == FdtSequenceFormat::npy) {
-    for (const QuadraticMap& map : table.regions)
-      for (double value : map.parameters()) append_double_le(out, value);
+    constexpr std::size_t map_bytes = quadratic_parameter_count * sizeof(double);
+    char bytes[region_count * map_bytes];
+    char* at = bytes;
+    for (const QuadraticMap& map : table.regions) {
+      if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(at, map.a.data(), sizeof map.a);
+        std::memcpy(at + sizeof map.a, map.b.data(), sizeof map.b);
+        at += map_bytes;
+      } else {
+        for (double value : map.parameters()) at = put_double_le(at, value);
+      }
+    }
+    out.append(bytes, sizeof bytes);
     return;
   }
+  // Room for the longest number: fixed decimals of the largest double take 326 characters
+  // (the shortest form at most 24). The text goes to `out` whenever less than that is left.
+  constexpr std::ptrdiff_t number_room = 400;  // a number, the row's end and the next row's start
+  char text[8192];
+  char* const text_end = text + sizeof text;
+  char* at = text;
   char prefix[32];
-  char* end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
-  *end++ = ',';
+  char* prefix_end = std::to_chars(prefix, prefix + sizeof prefix, frame).ptr;
+  *prefix_end++ = ',';
+  const std::size_t prefix_size = static_cast<std::size_t>(prefix_end - prefix);
   for (int region = 1; region <= region_count; ++region) {
-    out.append(prefix, end);
-    char digits[4];
-    out.append(digits, std::to_chars(digits, digits + sizeof digits, region).ptr);
-    for (double value : table.region(region).parameters()) {
-      char text[64];
-      text[0] = ',';
-      // + 0.0 writes -0 as 0. Formatting the doubles is most of fap2fdt --all's cost.
-      const auto written = options_.decimals ? std::to_chars(text + 1, text + sizeof text, value + 0.0,
-                                                             std::chars_format::fixed, *options_.decimals)
-                                             : std::to_chars(text + 1, text + sizeof text, value + 0.0);
-      out.append(text, written.ptr);
-    }
-    out += '\n';
+    std::memcpy(at, prefix, prefix_size);
+    at = std::to_chars(at + prefix_size, text_end, region).ptr;
+    const QuadraticMap& map = table.region(region);
+    for (const auto* half : {&map.a, &map.b})
+      for (double value : *half) {
+        if (text_end - at < number_room) out.append(text, at), at = text;
+        *at++ = ',';
+        // + 0.0 writes -0 as 0. Formatting the doubles is most of fap2fdt --all's cost.
+        at = (options_.decimals
+                  ? std::to_chars(at, text_end, value + 0.0, std::chars_format::fixed, *options_.decimals)
+                  : std::to_chars(at, text_end, value + 0.0))
+                 .ptr;
+      }
+    *at++ = '\n';
   }
+  out.append(text, at);
 }
 
 struct FdtSequenceWriter::Impl {
