@@ -1,6 +1,7 @@
 #include "fapkit/model/fold.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fapkit {
 namespace {
@@ -93,6 +94,72 @@ JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull
     const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
                           (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
     if (inside(hull, stationary)) consider(stationary);
+  }
+  return best;
+}
+
+
+namespace {
+
+// Candidate `index` of min_jacobian's search, computed as it computes it: 2 i is vertex i,
+// 2 i + 1 the stationary point of the edge from it (when it has one), 2 n the interior
+// stationary point (when there is one). False where the candidate does not exist.
+bool jacobian_candidate(const Quadratic& det, std::span<const Vec2> hull, std::size_t index, double& value) {
+  const std::size_t i = index / 2;
+  if (i < hull.size()) {
+    const Vec2 start = hull[i];
+    if (index % 2 == 0) {
+      value = det(start);
+      return true;
+    }
+    const Vec2 edge = hull[(i + 1) % hull.size()] - start;
+    const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
+    const double slope = dot(det.gradient(start), edge);
+    if (!(curvature > 0)) return false;
+    const double t = -slope / (2 * curvature);
+    if (!(t > 0 && t < 1)) return false;
+    value = det(start + t * edge);
+    return true;
+  }
+  if (index != 2 * hull.size()) return false;
+  const double hessian_det = 4 * det.xx * det.yy - det.xy * det.xy;
+  if (!(hull.size() >= 3 && det.xx > 0 && hessian_det > 0)) return false;
+  const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
+                        (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
+  if (!inside(hull, stationary)) return false;
+  value = det(stationary);
+  return true;
+}
+
+}  // namespace
+
+double min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound, double clear_by,
+                                 std::size_t& hint) {
+  if (hull.empty()) return min_jacobian(map, hull).value;
+  const Quadratic det = determinant_polynomial(map);
+  // min_jacobian starts from vertex 0 and takes a candidate only when it is smaller: a NaN there
+  // stays its answer, a NaN elsewhere is passed over. Otherwise its answer is the least
+  // candidate, whatever the order they are looked at in.
+  double best = det(hull[0]);
+  if (std::isnan(best)) return best;
+  const auto clearly_below = [&](double value) { return value < bound && std::abs(value - bound) > clear_by; };
+  if (clearly_below(best)) {
+    hint = 0;
+    return best;
+  }
+  const std::size_t candidates = 2 * hull.size() + 1;
+  double value = 0;
+  if (hint != 0 && hint < candidates && jacobian_candidate(det, hull, hint, value)) {
+    if (clearly_below(value)) return value;
+    if (value < best) best = value;
+  }
+  for (std::size_t index = 1; index < candidates; ++index) {
+    if (index == hint || !jacobian_candidate(det, hull, index, value)) continue;
+    if (clearly_below(value)) {
+      hint = index;
+      return value;
+    }
+    if (value < best) best = value;
   }
   return best;
 }

@@ -542,6 +542,7 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
   const Eigen::Matrix<double, 3, 2> rotated =
       shared.schur_vectors.transpose() * (rhs.topRows<3>() - shared.second_from_affine * rhs.bottomRows<3>());
   constexpr double clear_by = 1e-6;
+  std::size_t hint = 0;
   const auto holds = [&](double damping) {
     std::array<double, 3> shrink;
     for (int k = 0; k < 3; ++k) shrink[std::size_t(k)] = 1 / (shared.schur_values(k) + damping * mean_square_);
@@ -555,7 +556,8 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
       map.a[std::size_t(row)] = identity_a[std::size_t(row)] + x;
       map.b[std::size_t(row)] = identity_b[std::size_t(row)] + y;
     }
-    const double fast = min_jacobian(map, hull_).value;
+    // A fold clearly below the bound is usually found at the first point looked at.
+    const double fast = min_jacobian_unless_below(map, hull_, bound, clear_by, hint);
     if (std::abs(fast - bound) > clear_by) return fast > bound;
     return min_jacobian(damped(right, damping), hull_).value >= bound;
   };
