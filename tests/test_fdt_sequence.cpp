@@ -4,13 +4,17 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "fap_text.hpp"
 #include "fapkit/conversion/stream_to_fdt_sequence.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
+#include "src/core/shortest_decimal.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -57,6 +61,44 @@ TEST_CASE("csv: header, 16 rows per frame, the shortest decimals that read back 
   auto back = parse_fdt_sequence_csv(text, "s.csv");
   CHECK(back == frames);
   CHECK(read_fdt_sequence_csv((dir / "s.csv").string()) == frames);
+}
+
+TEST_CASE("the csv's shortest decimals: std::to_chars's characters") {
+  // The writer's own formatting (core/shortest_decimal.hpp) against the standard library's, on
+  // the values that take each of its paths: integers, powers of ten and two and their
+  // neighbours, both forms' lengths on either side of each other, random bit patterns.
+  long long mismatches = 0;
+  const auto check = [&](double value) {
+    char expected[64], got[64];
+    const char* expected_end = std::to_chars(expected, expected + sizeof expected, value).ptr;
+    const char* got_end = fapkit::detail::to_chars_shortest(got, got + sizeof got, value);
+    if (std::string_view(expected, expected_end) != std::string_view(got, got_end) && ++mismatches <= 10)
+      FAIL_CHECK(fmt::format("{:a}: {} from std::to_chars, {} from to_chars_shortest", value,
+                             std::string_view(expected, expected_end), std::string_view(got, got_end)));
+  };
+  for (double value : {0.0, -0.0, 1.0, 0.1, 1e21, 1e22, 1e23, 123456789012345678.0, 9007199254740993.0, 1e100,
+                       std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+                       std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::quiet_NaN()})
+    check(value), check(-value);
+  for (int exponent = -325; exponent <= 309; ++exponent)
+    for (int digits : {1, 2, 9, 10, 99, 123, 1000, 4567, 99999}) {
+      const double value = digits * std::pow(10.0, exponent);
+      check(value), check(-value), check(std::nextafter(value, 0.0)), check(std::nextafter(value, 2 * value + 1));
+    }
+  for (int exponent = -1074; exponent <= 1023; ++exponent) {
+    const double value = std::ldexp(1.0, exponent);
+    check(value), check(std::nextafter(value, 0.0)), check(std::nextafter(value, 4 * value + 1)), check(3 * value);
+  }
+  for (int i = 0; i < 100000; ++i) check(i), check(i / 1024.0), check(i * 1e-6), check(i * 1e12);
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> near_one(-2, 2);
+  for (int i = 0; i < 300000; ++i) {
+    check(std::bit_cast<double>(random()));
+    const double value = near_one(random);
+    check(value), check(value * 1e-3), check(value * 1e5), check(value * 1e17);
+  }
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("csv --decimals: every number with that many decimals") {

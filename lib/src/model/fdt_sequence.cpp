@@ -11,6 +11,7 @@
 #include <ostream>
 
 #include "core/file_kind_registry.hpp"
+#include "core/shortest_decimal.hpp"
 #include "core/text_input.hpp"
 #include "fapkit/core/error.hpp"
 #include "fapkit/core/io.hpp"
@@ -104,10 +105,9 @@ void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& 
         if (text_end - at < number_room) out.append(text, at), at = text;
         *at++ = ',';
         // + 0.0 writes -0 as 0. Formatting the doubles is most of fap2fdt --all's cost.
-        at = (options_.decimals
-                  ? std::to_chars(at, text_end, value + 0.0, std::chars_format::fixed, *options_.decimals)
-                  : std::to_chars(at, text_end, value + 0.0))
-                 .ptr;
+        at = options_.decimals
+                 ? std::to_chars(at, text_end, value + 0.0, std::chars_format::fixed, *options_.decimals).ptr
+                 : detail::to_chars_shortest(at, text_end, value + 0.0);
       }
     *at++ = '\n';
   }
