@@ -84,22 +84,31 @@ template <class Visit>
 void FapToFdtConverter::fit_regions(const FapFrame& frame, Visit&& visit) const {
   RigPoints moved;
   targets(frame, moved);
-  const auto seen = observed(frame);
-  std::array<int, 64> points;
+  // Which points are observed depends on the mask alone: found again when it changes.
+  if (!observed_mask_ || *observed_mask_ != frame.mask) {
+    observed_mask_.reset();
+    const auto seen = observed(frame);
+    for (int region = 1; region <= region_count; ++region) {
+      // The fit takes the region's observed candidates; the key names that subset for the cache.
+      ObservedPoints& subset = observed_points_[at(region - 1)];
+      subset.count = 0;
+      subset.key = 0;
+      const auto& candidates = candidates_[at(region - 1)];
+      for (std::size_t position = 0; position < candidates.size(); ++position) {
+        const int point = candidates[position];
+        if (!seen[at(point)]) continue;
+        subset.key |= std::uint64_t{1} << position;
+        subset.points[subset.count++] = point;
+      }
+    }
+    observed_mask_ = frame.mask;
+  }
   std::array<Vec2, 64> goal;
   for (int region = 1; region <= region_count; ++region) {
-    // The fit takes the region's observed candidates; the key names that subset for the cache.
-    std::size_t count = 0;
-    std::uint64_t key = 0;
-    const auto& candidates = candidates_[at(region - 1)];
-    for (std::size_t position = 0; position < candidates.size(); ++position) {
-      const int point = candidates[position];
-      if (!seen[at(point)]) continue;
-      key |= std::uint64_t{1} << position;
-      points[count] = point;
-      goal[count++] = moved[at(point)];
-    }
-    visit(region, fitter(region, key, {points.data(), count}), std::span<const Vec2>(goal.data(), count));
+    const ObservedPoints& subset = observed_points_[at(region - 1)];
+    for (std::size_t i = 0; i < subset.count; ++i) goal[i] = moved[at(subset.points[i])];
+    visit(region, fitter(region, subset.key, {subset.points.data(), subset.count}),
+          std::span<const Vec2>(goal.data(), subset.count));
   }
 }
 

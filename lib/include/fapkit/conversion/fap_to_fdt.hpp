@@ -8,6 +8,7 @@
 // with value 0 (it stays put and counts); a point no present FAP can move is unknown and stays
 // out of the fit.
 #include <array>
+#include <bitset>
 #include <optional>
 #include <cstdint>
 #include <span>
@@ -102,6 +103,14 @@ class FapToFdtConverter {
   mutable std::array<std::unordered_map<std::uint64_t, ObservedFit>, region_count> fitters_;
   // The last fitter used per region: a stream's mask rarely changes between frames.
   mutable std::array<std::pair<std::uint64_t, const ObservedFit*>, region_count> last_{};
+  // Each region's observed candidates (the key of the subset, the points) for the last mask.
+  struct ObservedPoints {
+    std::uint64_t key = 0;
+    std::size_t count = 0;
+    std::array<int, 64> points;
+  };
+  mutable std::optional<std::bitset<fap_count + 1>> observed_mask_;
+  mutable std::array<ObservedPoints, region_count> observed_points_;
 };
 
 }  // namespace fapkit
