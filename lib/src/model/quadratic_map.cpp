@@ -546,8 +546,9 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
   const auto holds = [&](double damping) {
     std::array<double, 3> shrink;
     for (int k = 0; k < 3; ++k) shrink[std::size_t(k)] = 1 / (shared.schur_values(k) + damping * mean_square_);
+    // The constant terms (row 5) do not enter the Jacobian: left as the identity's.
     QuadraticMap map;
-    for (int row = 0; row < 6; ++row) {
+    for (int row = 0; row < 5; ++row) {
       double x = undamped(row, 0), y = undamped(row, 1);
       for (int k = 0; k < 3; ++k) {
         const double w = shared.weights(row, k) * shrink[std::size_t(k)];
