@@ -32,7 +32,7 @@ Quadratic minus(Quadratic p, Quadratic q) {
 }
 
 // det [dx'/dx dx'/dy; dy'/dx dy'/dy], each entry affine in the point.
-Quadratic determinant_polynomial(const QuadraticMap& m) {
+inline Quadratic determinant_polynomial(const QuadraticMap& m) {
   const Affine xx{2 * m.a[0], m.a[1], m.a[3]}, xy{m.a[1], 2 * m.a[2], m.a[4]};
   const Affine yx{2 * m.b[0], m.b[1], m.b[3]}, yy{m.b[1], 2 * m.b[2], m.b[4]};
   return minus(product(xx, yy), product(xy, yx));
@@ -40,7 +40,7 @@ Quadratic determinant_polynomial(const QuadraticMap& m) {
 
 bool inside(std::span<const Vec2> hull, Vec2 p) {
   for (std::size_t i = 0; i < hull.size(); ++i)
-    if (cross(hull[i], hull[(i + 1) % hull.size()], p) < 0) return false;
+    if (cross(hull[i], hull[i + 1 < hull.size() ? i + 1 : 0], p) < 0) return false;
   return true;
 }
 
@@ -78,7 +78,7 @@ JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull
     if (value < best.value) best = {value, p};
   };
   for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Vec2 start = hull[i], edge = hull[(i + 1) % hull.size()] - start;
+    const Vec2 start = hull[i], edge = hull[i + 1 < hull.size() ? i + 1 : 0] - start;
     consider(start);
     // det(start + t edge) = curvature t² + slope t + det(start)
     const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
@@ -112,7 +112,7 @@ bool jacobian_candidate(const Quadratic& det, std::span<const Vec2> hull, std::s
       value = det(start);
       return true;
     }
-    const Vec2 edge = hull[(i + 1) % hull.size()] - start;
+    const Vec2 edge = hull[i + 1 < hull.size() ? i + 1 : 0] - start;
     const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
     const double slope = dot(det.gradient(start), edge);
     if (!(curvature > 0)) return false;
