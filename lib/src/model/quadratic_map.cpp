@@ -477,16 +477,108 @@ QuadraticFitter::RightSide QuadraticFitter::right_side(std::span<const Vec2> tar
 
 namespace {
 
-QuadraticMap damped_map(const Eigen::Matrix<double, 6, 6>& expansion, const Eigen::LDLT<Eigen::Matrix<double, 6, 6>>& normal,
-                        const std::array<double, 12>& right) {
-  const Eigen::Matrix<double, 6, 2> rhs = Eigen::Map<const Eigen::Matrix<double, 6, 2>>(right.data());
-  const Eigen::Matrix<double, 6, 2> coefficients = expansion * normal.solve(rhs);
+using Normal = Eigen::Matrix<double, 6, 6>;
+using Coefficients = Eigen::Matrix<double, 6, 2>;
+
+QuadraticMap map_of(const Normal& expansion, const Coefficients& solution) {
+  const Coefficients coefficients = expansion * solution;
   QuadraticMap map;
   for (int k = 0; k < 6; ++k) {
     map.a[k] = identity_a[k] + coefficients(k, 0);
     map.b[k] = identity_b[k] + coefficients(k, 1);
   }
   return map;
+}
+
+QuadraticMap damped_map(const Normal& expansion, const Eigen::LDLT<Normal>& normal, const std::array<double, 12>& right) {
+  const Coefficients rhs = Eigen::Map<const Coefficients>(right.data());
+  return map_of(expansion, normal.solve(rhs));
+}
+
+// normal.ldlt().solve(rhs) as Eigen 3.4 computes it, operation for operation in the same order,
+// so the same bits, without its general blocked kernels (which cost ten times the arithmetic at
+// this size): the pivoted factorisation of Cholesky/LDLT.h (ldlt_inplace<Lower>::unblocked: its
+// dot products summed from the first term on), then the permuted unit-lower, diagonal and
+// unit-upper solves of LDLT::_solve_impl, the triangular ones as triangular_solve_matrix does
+// them for 6 rows (panels of 4 and 2 rows: within a panel row by row, below it the panel's
+// terms summed from 0 and subtracted at once). False, nothing solved, where a pivot is 0 or not
+// finite: Eigen's own path handles those. tests/test_fit_golden.cpp pins the fits it gives.
+bool eigen_ldlt_solve(Normal m, const Coefficients& rhs, Coefficients& x) {
+  constexpr int n = 6;
+  std::array<int, n> transpositions;
+  std::array<double, n> temp;
+  for (int k = 0; k < n; ++k) {
+    // The largest diagonal entry of the corner, the first of equals.
+    int biggest = k;
+    double largest = std::abs(m(k, k));
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(m(i, i)) > largest) largest = std::abs(m(i, i)), biggest = i;
+    transpositions[std::size_t(k)] = biggest;
+    if (biggest != k) {  // the swap within the lower triangle
+      for (int j = 0; j < k; ++j) std::swap(m(k, j), m(biggest, j));
+      for (int i = biggest + 1; i < n; ++i) std::swap(m(i, k), m(i, biggest));
+      std::swap(m(k, k), m(biggest, biggest));
+      for (int i = k + 1; i < biggest; ++i) {
+        const double swapped = m(i, k);
+        m(i, k) = m(biggest, i);
+        m(biggest, i) = swapped;
+      }
+    }
+    if (k > 0) {
+      for (int j = 0; j < k; ++j) temp[std::size_t(j)] = m(j, j) * m(k, j);
+      double sum = m(k, 0) * temp[0];
+      for (int j = 1; j < k; ++j) sum += m(k, j) * temp[std::size_t(j)];
+      m(k, k) -= sum;
+      for (int i = k + 1; i < n; ++i) {
+        double row = m(i, 0) * temp[0];
+        for (int j = 1; j < k; ++j) row += m(i, j) * temp[std::size_t(j)];
+        m(i, k) -= row;
+      }
+    }
+    const double pivot = m(k, k);
+    if (!(std::abs(pivot) > 0) || !std::isfinite(pivot)) return false;
+    for (int i = k + 1; i < n; ++i) m(i, k) /= pivot;
+  }
+  x = rhs;
+  for (int k = 0; k < n; ++k)
+    if (const int j = transpositions[std::size_t(k)]; j != k) x.row(k).swap(x.row(j));
+  for (int c = 0; c < 2; ++c) {
+    // L: rows 0..3, each subtracted from the later rows of the panel; rows 4 and 5 less the
+    // panel's sum; then row 5 less row 4's term.
+    for (int i = 0; i < 4; ++i)
+      for (int r = i + 1; r < 4; ++r) x(r, c) -= x(i, c) * m(r, i);
+    for (int r = 4; r < 6; ++r) {
+      double sum = 0;
+      for (int i = 0; i < 4; ++i) sum += m(r, i) * x(i, c);
+      x(r, c) -= sum;
+    }
+    x(5, c) -= x(4, c) * m(5, 4);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (std::abs(m(i, i)) > std::numeric_limits<double>::min())
+      x.row(i) /= m(i, i);
+    else
+      x.row(i).setZero();
+  }
+  for (int c = 0; c < 2; ++c) {
+    // L^T (U(i, j) = m(j, i)): rows 5..2, each less the sum of the panel's later rows' terms;
+    // rows 1 and 0 less the sum over rows 2..5; then row 0 less row 1's term.
+    for (int i = 5; i >= 2; --i) {
+      double sum = 0;
+      for (int j = i + 1; j < 6; ++j) sum += m(j, i) * x(j, c);
+      x(i, c) = x(i, c) - sum;
+    }
+    for (int r = 0; r < 2; ++r) {
+      double sum = 0;
+      for (int j = 2; j < 6; ++j) sum += m(j, r) * x(j, c);
+      x(r, c) -= sum;
+    }
+    x(1, c) = x(1, c) - 0.0;
+    x(0, c) = x(0, c) - (0.0 + m(1, 0) * x(1, c));
+  }
+  for (int k = n - 1; k >= 0; --k)
+    if (const int j = transpositions[std::size_t(k)]; j != k) x.row(k).swap(x.row(j));
+  return true;
 }
 
 }  // namespace
@@ -496,6 +588,9 @@ QuadraticMap QuadraticFitter::damped(const RightSide& right, double damping) con
   // least-squares fit, not to the identity.
   Shared::Normal normal = shared_->normal;
   normal.diagonal().head<3>().array() += damping * mean_square_;
+  Coefficients solution;
+  if (eigen_ldlt_solve(normal, Eigen::Map<const Coefficients>(right.data()), solution))
+    return map_of(shared_->expansion, solution);
   return damped_map(shared_->expansion, normal.ldlt(), right);
 }
 
