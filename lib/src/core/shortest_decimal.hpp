@@ -7,6 +7,7 @@
 // numbers is most of fap2fdt --all's time with CSV output.
 #include <fmt/format.h>
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -25,10 +26,31 @@ inline constexpr char two_digits[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+inline constexpr std::uint64_t powers_of_ten[] = {1ull,
+                                                  10ull,
+                                                  100ull,
+                                                  1000ull,
+                                                  10000ull,
+                                                  100000ull,
+                                                  1000000ull,
+                                                  10000000ull,
+                                                  100000000ull,
+                                                  1000000000ull,
+                                                  10000000000ull,
+                                                  100000000000ull,
+                                                  1000000000000ull,
+                                                  10000000000000ull,
+                                                  100000000000000ull,
+                                                  1000000000000000ull,
+                                                  10000000000000000ull,
+                                                  100000000000000000ull,
+                                                  1000000000000000000ull,
+                                                  10000000000000000000ull};
+
+// The digits of n > 0: floor(log10 n) + 1, from its bit length (1233 / 4096 < log10 2).
 inline int decimal_length(std::uint64_t n) {
-  int length = 1;
-  while (n >= 10000) n /= 10000, length += 4;
-  return length + (n >= 10) + (n >= 100) + (n >= 1000);
+  const int guess = ((64 - std::countl_zero(n)) * 1233) >> 12;
+  return guess + (n >= powers_of_ten[guess]);
 }
 
 inline void write_two(char* at, unsigned n) { std::memcpy(at, two_digits + 2 * n, 2); }
