@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace fapkit::detail {
 
@@ -90,8 +93,42 @@ std::optional<Integer> parse_integer(std::string_view text) {
 }
 }  // namespace
 
+namespace {
+
+// The leading digits (up to 8) of the 8 bytes at p, and their count: eight bytes at a time, as
+// a stream's numbers are short (fast_float's and simdjson's eight-digit parse).
+inline int leading_digits(const char* p, std::uint32_t& value) {
+  std::uint64_t bytes;
+  std::memcpy(&bytes, p, 8);
+  if constexpr (std::endian::native != std::endian::little) bytes = __builtin_bswap64(bytes);
+  const std::uint64_t digits = bytes ^ 0x3030303030303030;  // '0'..'9' -> 0..9
+  // Bit 7 of a byte: it is not a digit (above 9 once its own bit 7 is dropped, or bit 7 set).
+  const std::uint64_t not_digit = (((digits & 0x7f7f7f7f7f7f7f7f) + 0x7676767676767676) | digits) & 0x8080808080808080;
+  const int count = not_digit ? std::countr_zero(not_digit) / 8 : 8;
+  if (count == 0) return 0;
+  // Leading zeros in place of the bytes after the digits, then pairs, then fours.
+  std::uint64_t x = digits << (8 * (8 - count));
+  x = x * 10 + (x >> 8);
+  x = (((x & 0x000000ff000000ff) * (100 + (1000000ull << 32))) +
+       (((x >> 16) & 0x000000ff000000ff) * (1 + (10000ull << 32)))) >> 32;
+  value = static_cast<std::uint32_t>(x);
+  return count;
+}
+
+}  // namespace
+
 bool scan_long(const char*& p, const char* end, long long& value, bool sign) {
   if (p == end || (*p == '-' ? !sign : static_cast<unsigned char>(*p - '0') > 9)) return false;
+  // Numbers of up to 7 digits with a byte after them (a stream's values), eight bytes at a time;
+  // the rest as from_chars reads them.
+  if (const char* digits = p + (*p == '-'); end - digits >= 8) {
+    std::uint32_t magnitude = 0;
+    if (const int count = leading_digits(digits, magnitude); count > 0 && count < 8) {
+      value = *p == '-' ? -static_cast<long long>(magnitude) : static_cast<long long>(magnitude);
+      p = digits + count;
+      return true;
+    }
+  }
   auto [stop, error] = std::from_chars(p, end, value);
   if (error != std::errc()) return false;
   p = stop;
