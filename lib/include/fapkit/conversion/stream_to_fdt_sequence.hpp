@@ -1,8 +1,8 @@
 #pragma once
 // Every frame of a stream as a table, into an FDT sequence (fapkit fap2fdt --all), on several
 // threads: the stream is read ahead in chunks of frames while worker threads fit and format the
-// chunk before (each with its own converter); chunks are written in stream order, so the file is
-// the same whatever the thread count.
+// chunks before (each with its own converter); the worker that finishes a chunk writes the
+// complete chunks in stream order, so the file is the same whatever the thread count.
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/model/fdt_sequence.hpp"
 #include "fapkit/streams/fap_reader.hpp"
