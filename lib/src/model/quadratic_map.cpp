@@ -495,9 +495,9 @@ QuadraticMap damped_map(const Normal& expansion, const Eigen::LDLT<Normal>& norm
   return map_of(expansion, normal.solve(rhs));
 }
 
-// normal.ldlt().solve(rhs) as Eigen 3.4 computes it, operation for operation in the same order,
-// so the same bits, without its general blocked kernels (which cost ten times the arithmetic at
-// this size): the pivoted factorisation of Cholesky/LDLT.h (ldlt_inplace<Lower>::unblocked: its
+// normal.ldlt().solve(rhs) as Eigen 3.4 computes it (SSE2, no fused multiply-adds: this build's
+// flags), operation for operation in the same order, so the same bits, without its general
+// blocked kernels (which cost ten times the arithmetic at this size): the pivoted factorisation of Cholesky/LDLT.h (ldlt_inplace<Lower>::unblocked: its
 // dot products summed from the first term on), then the permuted unit-lower, diagonal and
 // unit-upper solves of LDLT::_solve_impl, the triangular ones as triangular_solve_matrix does
 // them for 6 rows (panels of 4 and 2 rows: within a panel row by row, below it the panel's
