@@ -101,6 +101,29 @@ TEST_CASE("the csv's shortest decimals: std::to_chars's characters") {
   CHECK(mismatches == 0);
 }
 
+TEST_CASE("csv: a similarity's repeated numbers, as std::to_chars writes them") {
+  // b5 = a4 and b4 = -a5: the writer copies those numbers' text (and flips the sign).
+  TempDir dir;
+  FdtSequenceFrame frame{7, {}};
+  frame.table.region(10).a = {0, 0, 0, 1.0123456789, -0.1234567891, 3.5};
+  frame.table.region(10).b = {0, 0, 0, 0.1234567891, 1.0123456789, -2.25};
+  frame.table.region(11).a = {0, 0, 0, 0.987654321, 2.5e-7, 1e-30};
+  frame.table.region(11).b = {0, 0, 0, -2.5e-7, 0.987654321, 0};
+  frame.table.region(12).a = {0, 0, 0, 1, -0.0, 0};
+  frame.table.region(12).b = {0, 0, 0, 0.0, 1, 0};
+  const std::string text = write_all({frame}, dir / "s.csv");
+  for (int region : {10, 11, 12}) {
+    std::string row = fmt::format("\n7,{}", region);
+    for (double value : frame.table.region(region).parameters()) {
+      char number[64];
+      row += ',';
+      row.append(number, std::to_chars(number, number + sizeof number, value + 0.0).ptr);
+    }
+    CHECK(text.find(row + "\n") != std::string::npos);
+  }
+  CHECK(parse_fdt_sequence_csv(text, "s.csv") == std::vector<FdtSequenceFrame>{frame});
+}
+
 TEST_CASE("csv --decimals: every number with that many decimals") {
   TempDir dir;
   FdtSequenceFrame frame{0, {}};
