@@ -32,7 +32,7 @@ TEST_CASE("landmark pairs table: one pair's fit, several pairs' mean, named") {
   CHECK(two.table.region(4).parameters() == mean.region(4).parameters());
 }
 
-TEST_CASE("landmark pairs table: a sequence's set, past its last refused; no pair refused") {
+TEST_CASE("landmark pairs table: a sequence's set, past its last refused, and no pair refused") {
   const std::pair<std::string, std::string> sequence{landmark_data_path("default-fp.csv"),
                                                      landmark_data_path("smile-fp-sequence.csv")};
   LandmarkPairsRequest request;
