@@ -12,6 +12,7 @@
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "corpus_heads.hpp"
+#include "labelled_pair_files.hpp"
 #include "labelled_population.hpp"
 #include "landmark_files.hpp"
 #include "support.hpp"
@@ -29,20 +30,6 @@ std::vector<Face> population_faces() {
   for (Face& head : corpus_heads_in_68_landmarks([](const std::string& why) { MESSAGE("left out of the population: " << why); }))
     faces.push_back(std::move(head));
   return faces;
-}
-
-// Pairs of the population written as .pts files with a pairs CSV beside them.
-fs::path write_pairs_csv(const fs::path& dir, const std::vector<LabelledPair>& pairs) {
-  std::string csv = "subject,neutral,expressive,label\n";
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const std::string neutral = fmt::format("sets/{}_n.pts", i), expressive = fmt::format("sets/{}_e.pts", i);
-    fs::create_directories(dir / "sets");
-    write_text(dir / neutral, pts_text(present(pairs[i].neutral)));
-    write_text(dir / expressive, pts_text(present(pairs[i].expressive)));
-    csv += fmt::format("{},{},{},{}\n", pairs[i].subject, neutral, expressive, pairs[i].label);
-  }
-  write_text(dir / "pairs.csv", csv);
-  return dir / "pairs.csv";
 }
 
 }  // namespace

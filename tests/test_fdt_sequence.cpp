@@ -102,7 +102,7 @@ TEST_CASE("the csv's shortest decimals: std::to_chars's characters") {
 }
 
 TEST_CASE("csv: a similarity's repeated numbers, as std::to_chars writes them") {
-  // b5 = a4 and b4 = -a5: the writer copies those numbers' text (and flips the sign).
+  // b5 = a4 and b4 = -a5, -0 among them: each number written as std::to_chars writes it.
   TempDir dir;
   FdtSequenceFrame frame{7, {}};
   frame.table.region(10).a = {0, 0, 0, 1.0123456789, -0.1234567891, 3.5};

@@ -9,7 +9,7 @@
 #include "fapkit/faces/face.hpp"
 #include "fapkit/operations/labelled_pairs_model.hpp"
 #include "labelled_population.hpp"
-#include "landmark_files.hpp"
+#include "labelled_pair_files.hpp"
 #include "support.hpp"
 
 using namespace fapkit;
@@ -17,17 +17,9 @@ using namespace fapkit::test;
 
 namespace {
 
-// A small population as .pts files with a pairs CSV beside them.
+// A small population as files: 7 expressions on 3 faces (the base and 2 variants).
 fs::path population_csv(const fs::path& dir) {
-  const std::vector<LabelledPair> pairs = labelled_population({default_face()}, {.variants = 2, .intensities = 1});
-  std::string csv = "subject,neutral,expressive,label\n";
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    write_text(dir / fmt::format("{}_n.pts", i), pts_text(present(pairs[i].neutral)));
-    write_text(dir / fmt::format("{}_e.pts", i), pts_text(present(pairs[i].expressive)));
-    csv += fmt::format("{},{}_n.pts,{}_e.pts,{}\n", pairs[i].subject, i, i, pairs[i].label);
-  }
-  write_text(dir / "pairs.csv", csv);
-  return dir / "pairs.csv";
+  return write_pairs_csv(dir, labelled_population({default_face()}, {.variants = 2, .intensities = 1}));
 }
 
 }  // namespace
@@ -37,7 +29,7 @@ TEST_CASE("labelled pairs: the library's model and evaluation on the request's r
   LabelledPairsRequest request;
   request.source = population_csv(dir.path()).string();
   const LabelledPairsRead read = read_labelled_pairs_of(request);
-  REQUIRE(read.pairs.size() == 21);  // 7 expressions, 3 faces (the base and 2 variants)
+  REQUIRE(read.pairs.size() == 21);
   CHECK(read.tables.size() == read.pairs.size());
   CHECK(read.tables.front().expression == read.pairs.front().label);
 

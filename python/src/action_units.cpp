@@ -128,17 +128,15 @@ py::dict estimate_aus_table(const FaceRig& rig, const Fdt& table) {
 
 AusRequest aus_request(const py::dict& options) {
   AusRequest request;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
+  read_keywords(options, "estimate_aus", request.landmarks, [&](const std::string& name, const py::handle& value) {
     if (name == "all") request.all = py::cast<bool>(value);
     else if (name == "dead_band") request.au.landmark_dead_band = py::cast<double>(value);
     else if (name == "neutral_frame") request.neutral_frame = py::cast<std::size_t>(value);
     else if (name == "neutral_file") request.neutral_file = py::cast<std::string>(value);
     else if (name == "fps") request.fps = py::cast<double>(value);
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("estimate_aus takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   return request;
 }
 

@@ -37,14 +37,13 @@ bool track_source_option(TrackSourceOptions& source, const std::string& name, co
 TrackFapOptions track_fap_options(const py::dict& options, const RegionSet& regions, const WarningSink& warnings) {
   LandmarkRequest landmarks;
   TrackFapOptions track;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none() || track_source_option(track.source, name, value)) continue;
+  read_keywords(options, "track_to_fap", landmarks, [&](const std::string& name, const py::handle& value) {
+    if (track_source_option(track.source, name, value)) return true;
     if (name == "direct") track.route = py::cast<bool>(value) ? TrackRoute::direct : TrackRoute::transfer;
     else if (name == "name") track.name = py::cast<std::string>(value);
-    else if (!landmark_request_option(landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("track_to_fap takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   track.source.input = landmarks.input(regions, warnings);
   track.fit = landmarks.fit;
   return track;

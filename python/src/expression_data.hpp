@@ -1,8 +1,11 @@
 #pragma once
 // The expression bindings that work on a prepared face; conversion.cpp binds them as methods
 // of the Python Rig.
+#include <fmt/format.h>
+
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "bindings.hpp"
 #include "fapkit/conversion/face_rig.hpp"
@@ -27,6 +30,17 @@ py::dict classification_to_python(const Classification& result);
 bool landmark_request_option(LandmarkRequest& request, const std::string& name, const py::handle& value);
 // The keywords landmark_request_option takes.
 std::vector<std::string> landmark_request_options();
+// Each keyword option that is not None: `take(name, value)` first (true: taken), then the
+// landmark reading's keywords (landmark_request_option); any other is InvalidArgument ("`call`
+// takes no option NAME").
+template <class Take>
+void read_keywords(const py::dict& options, std::string_view call, LandmarkRequest& landmarks, Take&& take) {
+  for (const auto& [key, value] : options) {
+    const std::string name = py::cast<std::string>(key);
+    if (value.is_none() || take(name, value) || landmark_request_option(landmarks, name, value)) continue;
+    throw InvalidArgument({}, fmt::format("{} takes no option {}", call, name));
+  }
+}
 // One keyword option of a track's neutral and rate (neutral_frame, neutral_file, fps), set on
 // `source`; false for a key that is none of these.
 bool track_source_option(TrackSourceOptions& source, const std::string& name, const py::handle& value);

@@ -23,13 +23,12 @@ namespace {
 LabelledPairsRequest labelled_pairs_request(const std::string& source, const py::dict& options) {
   LabelledPairsRequest request;
   request.source = source;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
-    if (name == "nearest_table") request.nearest_table = py::cast<bool>(value);
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("training and evaluation take no option {}", name));
-  }
+  read_keywords(options, "train_expressions or evaluate_expressions", request.landmarks,
+                [&](const std::string& name, const py::handle& value) {
+                  if (name != "nearest_table") return false;
+                  request.nearest_table = py::cast<bool>(value);
+                  return true;
+                });
   return request;
 }
 
@@ -108,9 +107,7 @@ std::vector<std::string> landmark_request_options() {
 
 ClassifyRequest classify_request(const py::dict& options) {
   ClassifyRequest request;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
+  read_keywords(options, "classify", request.landmarks, [&](const std::string& name, const py::handle& value) {
     if (name == "library") request.library = py::cast<std::string>(value);
     else if (name == "model") request.model = py::cast<std::string>(value);
     else if (name == "by") request.by = parse_enum_or_throw<ClassifyBy>(py::cast<std::string>(value), "by");
@@ -120,9 +117,9 @@ ClassifyRequest classify_request(const py::dict& options) {
     else if (name == "weights") request.weights = parse_enum_or_throw<PointWeights>(py::cast<std::string>(value), "weights");
     else if (name == "min_frames") request.min_frames = py::cast<std::size_t>(value);
     else if (name == "unmasked") request.unmasked = parse_enum_or_throw<UnmaskedPolicy>(py::cast<std::string>(value), "unmasked");
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("classify takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   return request;
 }
 

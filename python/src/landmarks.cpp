@@ -97,26 +97,24 @@ py::dict pair_to_fdt(const PointArray& neutral, const PointArray& expressive, co
 // (landmark_request_option's, frame, expression, regions) -> the table and each pair's report.
 py::dict pair_files_to_fdt(const std::vector<std::pair<std::string, std::string>>& pairs, const py::dict& options) {
   LandmarkPairsRequest request;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
+  read_keywords(options, "landmarks_to_fdt", request.landmarks, [&](const std::string& name, const py::handle& value) {
     if (name == "frame") request.frame = py::cast<std::size_t>(value);
     else if (name == "expression") request.expression = py::cast<std::string>(value);
     else if (name == "regions") request.regions = py::cast<std::string>(value);
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("landmarks_to_fdt takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   Warnings warnings;
-  std::optional<LandmarkPairsTable> result;
+  LandmarkPairsTable result;
   {
     py::gil_scoped_release released;
     result = landmark_pairs_table(pairs, request, warnings.sink());
   }
   warnings.emit();
   py::list reports;
-  for (const LandmarkPair& pair : result->pairs) reports.append(fit_report_to_python(pair.fdt.report));
+  for (const LandmarkPair& pair : result.pairs) reports.append(fit_report_to_python(pair.fdt.report));
   py::dict out;
-  out["table"] = fdt_to_python(result->table);
+  out["table"] = fdt_to_python(result.table);
   out["reports"] = reports;
   return out;
 }
@@ -146,11 +144,7 @@ py::array_t<double> apply_table_to_file(const py::object& fdt, const std::string
   const Fdt table = fdt_of(fdt);
   ApplyTableRequest request;
   request.intensity = intensity;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (!value.is_none() && !landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("apply_fdt takes no option {}", name));
-  }
+  read_keywords(options, "apply_fdt", request.landmarks, [](const std::string&, const py::handle&) { return false; });
   Warnings warnings;
   LandmarkFrame moved;
   {
@@ -224,18 +218,17 @@ py::dict read_track(const std::string& path, bool frontalise, const FaceTrackerO
 
 TrackTableRequest track_table_request(const py::dict& options) {
   TrackTableRequest request;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none() || track_source_option(request.source, name, value)) continue;
+  read_keywords(options, "track_to_fdt", request.landmarks, [&](const std::string& name, const py::handle& value) {
+    if (track_source_option(request.source, name, value)) return true;
     if (name == "frame") {
       if (py::isinstance<py::int_>(value)) request.choice = FrameChoice::index, request.index = py::cast<std::size_t>(value);
       else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
     } else if (name == "expression") request.expression = py::cast<std::string>(value);
     else if (name == "regions") request.regions = py::cast<std::string>(value);
     else if (name == "jobs") request.jobs = py::cast<unsigned>(value);
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("track_to_fdt takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   return request;
 }
 

@@ -195,17 +195,15 @@ std::string render_picture(const FaceRig& rig, const std::optional<Fdt>& table, 
 std::string render_file(const FaceRig& rig, const std::string& path, const py::dict& options,
                         const std::string& face_label) {
   RenderRequest request;
-  for (const auto& [key, value] : options) {
-    const std::string name = py::cast<std::string>(key);
-    if (value.is_none()) continue;
+  read_keywords(options, "render_svg", request.landmarks, [&](const std::string& name, const py::handle& value) {
     if (name == "frame") {
       if (py::isinstance<py::int_>(value)) request.frame = py::cast<std::size_t>(value);
       else request.choice = parse_enum_or_throw<FrameChoice>(py::cast<std::string>(value), "frame");
     } else if (name == "labels") request.labels = py::cast<bool>(value);
     else if (name == "field") request.field = py::cast<bool>(value);
-    else if (!landmark_request_option(request.landmarks, name, value))
-      throw InvalidArgument({}, fmt::format("render_svg takes no option {}", name));
-  }
+    else return false;
+    return true;
+  });
   Warnings warnings;
   std::string svg;
   {

@@ -99,46 +99,14 @@ void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& 
   for (int region = 1; region <= region_count; ++region) {
     std::memcpy(at, prefix, prefix_size);
     at = std::to_chars(at + prefix_size, text_end, region).ptr;
-    const QuadraticMap& map = table.region(region);
-    // A similarity's b5 is its a4 and its b4 minus its a5 (x' = s x - t y, y' = t x + s y): in
-    // the shortest form their text is copied, not made again.
-    const char* a4_text = nullptr;
-    const char* a5_text = nullptr;
-    std::size_t a4_size = 0, a5_size = 0;
-    for (const auto* half : {&map.a, &map.b})
-      for (std::size_t k = 0; k < 6; ++k) {
-        const double value = (*half)[k] + 0.0;  // + 0.0 writes -0 as 0
-        if (text_end - at < number_room) out.append(text, at), at = text, a4_text = a5_text = nullptr;
-        *at++ = ',';
-        if (options_.decimals) {
-          at = std::to_chars(at, text_end, value, std::chars_format::fixed, *options_.decimals).ptr;
-          continue;
-        }
-        const bool is_b = half == &map.b;
-        if (is_b && k == 4 && a4_text && std::bit_cast<std::uint64_t>(value) == std::bit_cast<std::uint64_t>(map.a[3] + 0.0)) {
-          std::memcpy(at, a4_text, a4_size);
-          at += a4_size;
-          continue;
-        }
-        if (is_b && k == 3 && a5_text && map.a[4] + 0.0 != 0 &&
-            std::bit_cast<std::uint64_t>(value) == std::bit_cast<std::uint64_t>(-(map.a[4] + 0.0))) {
-          // The same digits, the other sign.
-          if (*a5_text == '-') {
-            std::memcpy(at, a5_text + 1, a5_size - 1);
-            at += a5_size - 1;
-          } else {
-            *at = '-';
-            std::memcpy(at + 1, a5_text, a5_size);
-            at += a5_size + 1;
-          }
-          continue;
-        }
-        char* const start = at;
-        // Formatting the doubles is most of fap2fdt --all's cost.
-        at = detail::to_chars_shortest(at, text_end, value);
-        if (!is_b && k == 3) a4_text = start, a4_size = static_cast<std::size_t>(at - start);
-        if (!is_b && k == 4) a5_text = start, a5_size = static_cast<std::size_t>(at - start);
-      }
+    for (double value : table.region(region).parameters()) {
+      if (text_end - at < number_room) out.append(text, at), at = text;
+      *at++ = ',';
+      value += 0.0;  // writes -0 as 0
+      // Formatting the doubles is most of fap2fdt --all's cost.
+      at = options_.decimals ? std::to_chars(at, text_end, value, std::chars_format::fixed, *options_.decimals).ptr
+                             : detail::to_chars_shortest(at, text_end, value);
+    }
     *at++ = '\n';
   }
   out.append(text, at);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fapkit {
 namespace {
@@ -68,70 +69,48 @@ std::vector<Vec2> convex_hull(std::span<const Vec2> points) {
   return hull;
 }
 
+namespace {
+
+// Candidate `index` of the search for the least determinant over a hull: 2 i is vertex i, 2 i + 1
+// the stationary point of the edge from it (where it has one inside the edge), 2 n the interior
+// stationary point (where there is one inside the hull).
+std::optional<Vec2> jacobian_candidate(const Quadratic& det, std::span<const Vec2> hull, std::size_t index) {
+  const std::size_t i = index / 2;
+  if (i < hull.size()) {
+    const Vec2 start = hull[i];
+    if (index % 2 == 0) return start;
+    // det(start + t edge) = curvature t² + slope t + det(start)
+    const Vec2 edge = hull[i + 1 < hull.size() ? i + 1 : 0] - start;
+    const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
+    const double slope = dot(det.gradient(start), edge);
+    if (!(curvature > 0)) return std::nullopt;
+    const double t = -slope / (2 * curvature);
+    if (!(t > 0 && t < 1)) return std::nullopt;
+    return start + t * edge;
+  }
+  // Interior minimum: the stationary point of a positive definite quadratic.
+  const double hessian_det = 4 * det.xx * det.yy - det.xy * det.xy;
+  if (index != 2 * hull.size() || !(hull.size() >= 3 && det.xx > 0 && hessian_det > 0)) return std::nullopt;
+  const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
+                        (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
+  if (!inside(hull, stationary)) return std::nullopt;
+  return stationary;
+}
+
+}  // namespace
+
 JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull) {
   JacobianMinimum best;
   if (hull.empty()) return best;
   const Quadratic det = determinant_polynomial(map);
   best = {det(hull[0]), hull[0]};
-  const auto consider = [&](Vec2 p) {
-    const double value = det(p);
-    if (value < best.value) best = {value, p};
-  };
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Vec2 start = hull[i], edge = hull[i + 1 < hull.size() ? i + 1 : 0] - start;
-    consider(start);
-    // det(start + t edge) = curvature t² + slope t + det(start)
-    const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
-    const double slope = dot(det.gradient(start), edge);
-    if (curvature > 0) {
-      const double t = -slope / (2 * curvature);
-      if (t > 0 && t < 1) consider(start + t * edge);
+  for (std::size_t index = 1; index <= 2 * hull.size(); ++index)
+    if (const auto p = jacobian_candidate(det, hull, index)) {
+      const double value = det(*p);
+      if (value < best.value) best = {value, *p};
     }
-  }
-  // Interior minimum: the stationary point of a positive definite quadratic.
-  const double hessian_det = 4 * det.xx * det.yy - det.xy * det.xy;
-  if (hull.size() >= 3 && det.xx > 0 && hessian_det > 0) {
-    const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
-                          (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
-    if (inside(hull, stationary)) consider(stationary);
-  }
   return best;
 }
-
-
-namespace {
-
-// Candidate `index` of min_jacobian's search, computed as it computes it: 2 i is vertex i,
-// 2 i + 1 the stationary point of the edge from it (when it has one), 2 n the interior
-// stationary point (when there is one). False where the candidate does not exist.
-bool jacobian_candidate(const Quadratic& det, std::span<const Vec2> hull, std::size_t index, double& value) {
-  const std::size_t i = index / 2;
-  if (i < hull.size()) {
-    const Vec2 start = hull[i];
-    if (index % 2 == 0) {
-      value = det(start);
-      return true;
-    }
-    const Vec2 edge = hull[i + 1 < hull.size() ? i + 1 : 0] - start;
-    const double curvature = det.xx * edge.x * edge.x + det.xy * edge.x * edge.y + det.yy * edge.y * edge.y;
-    const double slope = dot(det.gradient(start), edge);
-    if (!(curvature > 0)) return false;
-    const double t = -slope / (2 * curvature);
-    if (!(t > 0 && t < 1)) return false;
-    value = det(start + t * edge);
-    return true;
-  }
-  if (index != 2 * hull.size()) return false;
-  const double hessian_det = 4 * det.xx * det.yy - det.xy * det.xy;
-  if (!(hull.size() >= 3 && det.xx > 0 && hessian_det > 0)) return false;
-  const Vec2 stationary{(-2 * det.yy * det.x + det.xy * det.y) / hessian_det,
-                        (det.xy * det.x - 2 * det.xx * det.y) / hessian_det};
-  if (!inside(hull, stationary)) return false;
-  value = det(stationary);
-  return true;
-}
-
-}  // namespace
 
 double min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound, double clear_by,
                                  std::size_t& hint) {
@@ -149,12 +128,16 @@ double min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> 
   }
   const std::size_t candidates = 2 * hull.size() + 1;
   double value = 0;
-  if (hint != 0 && hint < candidates && jacobian_candidate(det, hull, hint, value)) {
-    if (clearly_below(value)) return value;
-    if (value < best) best = value;
-  }
+  if (hint != 0 && hint < candidates)
+    if (const auto p = jacobian_candidate(det, hull, hint)) {
+      value = det(*p);
+      if (clearly_below(value)) return value;
+      if (value < best) best = value;
+    }
   for (std::size_t index = 1; index < candidates; ++index) {
-    if (index == hint || !jacobian_candidate(det, hull, index, value)) continue;
+    const auto p = index == hint ? std::nullopt : jacobian_candidate(det, hull, index);
+    if (!p) continue;
+    value = det(*p);
     if (clearly_below(value)) {
       hint = index;
       return value;

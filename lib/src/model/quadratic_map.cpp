@@ -562,18 +562,18 @@ bool eigen_ldlt_solve(Normal m, const Coefficients& rhs, Coefficients& x) {
   }
   for (int c = 0; c < 2; ++c) {
     // L^T (U(i, j) = m(j, i)): rows 5..2, each less the sum of the panel's later rows' terms;
-    // rows 1 and 0 less the sum over rows 2..5; then row 0 less row 1's term.
+    // rows 1 and 0 less the sum over rows 2..5; then row 0 less row 1's term (row 1 has none).
     for (int i = 5; i >= 2; --i) {
       double sum = 0;
       for (int j = i + 1; j < 6; ++j) sum += m(j, i) * x(j, c);
-      x(i, c) = x(i, c) - sum;
+      x(i, c) -= sum;
     }
     for (int r = 0; r < 2; ++r) {
       double sum = 0;
       for (int j = 2; j < 6; ++j) sum += m(j, r) * x(j, c);
       x(r, c) -= sum;
     }
-    x(1, c) = x(1, c) - 0.0;
+    // Eigen sums row 0's last panel term from 0.0, which turns a -0 product into +0.
     x(0, c) = x(0, c) - (0.0 + m(1, 0) * x(1, c));
   }
   for (int k = n - 1; k >= 0; --k)

@@ -1,6 +1,6 @@
 #include "fapkit/operations/labelled_pairs_model.hpp"
 
-#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/faces/regions.hpp"
 #include "fapkit/core/output_path.hpp"
 
 namespace fapkit {
@@ -19,7 +19,7 @@ std::vector<LabelledPairFiles> pair_files(const LabelledPairsRequest& request) {
 
 LabelledPairsRead read_labelled_pairs_of(const LabelledPairsRequest& request, const WarningSink& warnings) {
   LabelledPairsRead read;
-  read.pairs = read_labelled_pair_sets(pair_files(request), request.landmarks.input(default_rig().regions(), warnings));
+  read.pairs = read_labelled_pair_sets(pair_files(request), request.landmarks.input(default_regions(), warnings));
   read.tables = labelled_pair_tables(read.pairs, request.landmarks.fit);
   return read;
 }
