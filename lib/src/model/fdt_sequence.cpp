@@ -74,15 +74,8 @@ void FdtSequenceFormatter::append(std::string& out, long long frame, const Fdt& 
     constexpr std::size_t map_bytes = quadratic_parameter_count * sizeof(double);
     char bytes[region_count * map_bytes];
     char* at = bytes;
-    for (const QuadraticMap& map : table.regions) {
-      if constexpr (std::endian::native == std::endian::little) {
-        std::memcpy(at, map.a.data(), sizeof map.a);
-        std::memcpy(at + sizeof map.a, map.b.data(), sizeof map.b);
-        at += map_bytes;
-      } else {
-        for (double value : map.parameters()) at = put_double_le(at, value);
-      }
-    }
+    for (const QuadraticMap& map : table.regions)
+      for (double value : map.parameters()) at = put_double_le(at, value);
     out.append(bytes, sizeof bytes);
     return;
   }
