@@ -65,8 +65,9 @@ void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker) {
 void LandmarkOptions::add_to(CLI::App& command) {
   add_layout_option(command, layout);
   add_enum_option(command, "--pupils", pupils,
-                  "Whose pupils normalise an expressive set: own (the paper; the head may move) or neutral (sets "
-                  "already in one frame)");
+                  "Whose pupils normalise an expressive set: aligned (the neutral's, carried by the sets' rigid "
+                  "landmarks; the head may move), own (the paper) or neutral (sets already in one frame). "
+                  "Default: aligned to name a pair by the nearest table, own to fit a table");
   command.add_option("--min-confidence", min_confidence, "OpenFace rows below this confidence are skipped")
       ->check(number_in(0, 1))
       ->capture_default_str();

@@ -31,7 +31,7 @@ void add_tracker_options(CLI::App& command, FaceTrackerOptions& tracker);
 
 struct LandmarkOptions {
   std::optional<std::string> layout;
-  PupilSource pupils = PupilSource::own;
+  std::optional<PupilSource> pupils{};
   double min_confidence = LandmarkReadOptions{}.min_confidence;
   bool flat = false;
   std::optional<long long> face_id;

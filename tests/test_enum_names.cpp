@@ -39,7 +39,7 @@ TEST_CASE("each enum's table names every value once, and the names parse back") 
   check_round_trip<UnmaskedPolicy>({"hold", "zero"});
   check_round_trip<ExpressionCombine>({"add", "frame", "expression"});
   check_round_trip<FrameChoice>({"index", "apex", "plateau"});
-  check_round_trip<PupilSource>({"own", "neutral"});
+  check_round_trip<PupilSource>({"aligned", "own", "neutral"});
   check_round_trip<PointWeights>({"per_region", "per_point"});
   check_round_trip<FdtFormat>({"xml", "csv", "table"});
   check_round_trip<FittedPoints>({"fap", "dense"});

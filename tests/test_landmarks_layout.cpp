@@ -1,7 +1,8 @@
-// Landmark layouts: the built-in tables, the loader's checks, sides on real files, and the
-// 68-point pupil estimate's bias on a squint.
+// Landmark layouts: the built-in tables, the loader's checks, sides on real files, the
+// 68-point pupil estimate's bias on a squint, and pupils aligned on the rigid landmarks.
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
@@ -135,11 +136,12 @@ TEST_CASE("layouts by point count, fp takes the regions' owners") {
 
 TEST_CASE("a user's layout file, and the loader's checks") {
   const LandmarkLayout ok = parse_layout(layout_xml(pupils_0_1 + "<landmark index=\"2\" fp=\"8.3\" region=\"15\"/>"
-                                                                 "<derived fp=\"2.1\" from=\"2 3\"/>"),
+                                                                 "<derived fp=\"2.1\" from=\"2 3\"/><rigid from=\"0 1 3\"/>"),
                                          "mine.xml");
   CHECK(ok.name == "test");
   CHECK(ok.landmarks[2].region == 15);
   CHECK(ok.derived.front().from == std::vector<int>{2, 3});
+  CHECK(ok.rigid == std::vector<int>{0, 1, 3});
 
   struct Bad {
     std::string text, expected;
@@ -157,6 +159,9 @@ TEST_CASE("a user's layout file, and the loader's checks") {
       {layout_xml(pupils_0_1 + "<pupil fp=\"3.5\" from=\"1 2 3\"/>"), "the midpoint of two"},
       {layout_xml(pupils_0_1 + "<landmark index=\"0\" fp=\"3.6\"/>"), "a pupil is given by <pupil> rules"},
       {layout_xml(pupils_0_1 + "<point index=\"2\"/>"), "unknown element"},
+      {layout_xml(pupils_0_1 + "<rigid from=\"0 1\"/><rigid from=\"2 3\"/>"), "<rigid> is given twice"},
+      {layout_xml(pupils_0_1 + "<rigid from=\"2\"/>"), "two landmarks or more"},
+      {layout_xml(pupils_0_1 + "<rigid from=\"2 7\"/>"), "\"7\" is no landmark index (0..3)"},
       {layout_xml(pupils_0_1, "4 x"), "\"x\" is no point count"},
       {"<layout version=\"2\" name=\"t\" points=\"4\"/>", "version 2 is not supported"},
       {"<layout version=\"1\" name=\"fp\" points=\"4\"/>", "a layout needs a name"},
@@ -203,6 +208,75 @@ TEST_CASE("the 68-point pupils do not follow the lids: bias on a synthetic squin
   const Vec2 offset = before[0] - frontal(*default_face().at("3.6"));
   CHECK(offset.x == doctest::Approx(1.0));
   CHECK(offset.y == doctest::Approx(0.75));
+}
+
+TEST_CASE("aligned pupils: a moved head exactly, and less of the eye corners' noise than the own pupils") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  const PupilFrame at_rest = landmark_pupil_frame(neutral, layout);
+  // The whole set turned by 0.2 rad, grown 1.3 times and moved: the neutral's own normalised points.
+  const auto moved_by = [](const LandmarkFrame& set, double angle, double scale, Vec2 shift) {
+    LandmarkFrame out = set;
+    for (auto& p : out.points)
+      *p = shift + scale * Vec2{std::cos(angle) * p->x - std::sin(angle) * p->y, std::sin(angle) * p->x + std::cos(angle) * p->y};
+    return out;
+  };
+  const LandmarkFrame moved = moved_by(neutral, 0.2, 1.3, {40, -25});
+  const PupilFrame aligned = aligned_pupil_frame(moved, neutral, layout);
+  double worst = 0;
+  for (std::size_t i = 0; i < 68; ++i)
+    worst = std::max(worst, norm(aligned.forward(*moved.points[i]) - at_rest.forward(*neutral.points[i])));
+  CHECK(worst < 1e-9);
+  // Noise on every landmark (1.5% of the pupil distance): the motion the frame adds to the brows,
+  // nose tip and mouth, which stay put, over 200 draws.
+  std::mt19937 random(5);
+  std::normal_distribution<double> gauss(0, 0.015 * 63);
+  double own_error = 0, aligned_error = 0;
+  for (int draw = 0; draw < 200; ++draw) {
+    LandmarkFrame noisy = moved;
+    for (auto& p : noisy.points) *p = *p + Vec2{gauss(random), gauss(random)};
+    const PupilFrame own = landmark_pupil_frame(noisy, layout), carried = aligned_pupil_frame(noisy, neutral, layout);
+    for (int i : {19, 24, 30, 48, 54, 57}) {
+      const Vec2 truth = at_rest.forward(*neutral.points[std::size_t(i)]);
+      own_error += norm(own.forward(*moved.points[std::size_t(i)]) - truth);
+      aligned_error += norm(carried.forward(*moved.points[std::size_t(i)]) - truth);
+    }
+  }
+  MESSAGE("the frame's error at brows, nose tip and mouth: own pupils " << own_error / 1200 << ", aligned "
+                                                                        << aligned_error / 1200 << " half pupil distances");
+  CHECK(aligned_error < 0.6 * own_error);
+  // A layout that names no rigid landmarks: the set's own pupils.
+  LandmarkLayout plain = layout;
+  plain.rigid.clear();
+  const PupilFrame fallback = aligned_pupil_frame(moved, neutral, plain), own = landmark_pupil_frame(moved, plain);
+  CHECK(norm(fallback.origin() - own.origin()) == 0);
+  CHECK(fallback.scale() == own.scale());
+}
+
+TEST_CASE("the rigid landmarks measure a pair's noise: none on a moved head, both sets' on a noisy one") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  LandmarkFrame moved = neutral;
+  for (auto& p : moved.points) *p = Vec2{1.2 * p->x + 0.3 * p->y + 7, -0.3 * p->x + 1.2 * p->y - 4};
+  REQUIRE(rigid_landmark_noise(moved, neutral, layout));
+  CHECK(*rigid_landmark_noise(moved, neutral, layout) < 1e-20);
+  // Noise of 1% of the pupil distance (0.63 on the built-in face, whose half pupil distance is
+  // 31.5) on every landmark of both sets: 2 (0.63 / 31.5)^2 = 0.0008 per coordinate.
+  std::mt19937 random(11);
+  std::normal_distribution<double> gauss(0, 0.63);
+  double sum = 0;
+  constexpr int draws = 400;
+  for (int draw = 0; draw < draws; ++draw) {
+    LandmarkFrame a = neutral, b = moved;
+    for (auto& p : a.points) *p = *p + Vec2{gauss(random), gauss(random)};
+    // The moved set is 1.237 times larger (1.2^2 + 0.3^2 = 1.53): its noise too.
+    for (auto& p : b.points) *p = *p + std::sqrt(1.53) * Vec2{gauss(random), gauss(random)};
+    sum += *rigid_landmark_noise(b, a, layout);
+  }
+  CHECK(sum / draws == doctest::Approx(0.0008).epsilon(0.1));
+  LandmarkLayout two = layout;
+  two.rigid = {36, 45};
+  CHECK(!rigid_landmark_noise(moved, neutral, two));
 }
 
 // The portrait faces the camera: every listed landmark is on its region's and its feature

@@ -47,6 +47,33 @@ TEST_CASE("pair recognition: a neutral deformed by a library table is that table
   }
 }
 
+TEST_CASE("pair recognition: a shipped table is compared on the feature points FAPs move, not where its maps extrapolate") {
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  // The neutral's pupils: apply_fdt moves every landmark by the table's maps, the rigid ones too.
+  const PairClassifier classifier(builtin_expression_library(), {.classify = {}, .pupils = PupilSource::neutral});
+  const Fdt& joy = builtin_expression_library().get("joy");
+  REQUIRE(joy.points == FittedPoints::fap);
+  const LandmarkFrame smile = apply_fdt(joy, neutral, layout, 0.6);
+  // The jaw line between the jaw's corners and the chin, the brows between their three points
+  // and the outer lips between corner and middle: no FAP moves them, so moving them further
+  // changes nothing; the lids' and lips' derived points (means of two landmarks) count.
+  LandmarkFrame moved = smile;
+  for (int i : {2, 3, 4, 6, 10, 12, 13, 14, 18, 20, 23, 25})
+    *moved.points[std::size_t(i)] = *moved.points[std::size_t(i)] + Vec2{2.5, -1.5};
+  const Classification before = classifier.classify(neutral, smile, layout), after = classifier.classify(neutral, moved, layout);
+  REQUIRE(before.ranking.size() == after.ranking.size());
+  for (std::size_t k = 0; k < before.ranking.size(); ++k) {
+    CAPTURE(before.ranking[k].expression);
+    CHECK(after.ranking[k].expression == before.ranking[k].expression);
+    CHECK(after.ranking[k].distance == doctest::Approx(before.ranking[k].distance).epsilon(1e-12));
+  }
+  CHECK(before.verdict() == "joy");
+  LandmarkFrame lids = smile;
+  *lids.points[37] = *lids.points[37] + Vec2{0, 3};
+  CHECK(classifier.classify(neutral, lids, layout).ranking.front().distance != doctest::Approx(before.ranking.front().distance));
+}
+
 TEST_CASE("pair recognition: a motion no table explains is unknown, and no name order breaks a tie") {
   const LandmarkLayout& layout = builtin_layout("ibug68");
   const LandmarkFrame neutral = ibug68_on(default_face());

@@ -437,12 +437,15 @@ class Manifest:
                         self.rows[row["input"]] = row
         elif os.path.exists(self.path):
             os.remove(self.path)
-        fresh = not os.path.exists(self.path)
+        if not os.path.exists(self.path):
+            # Made whole with its header, then appended to: whoever reads it meanwhile (a user
+            # watching the run) never finds it empty.
+            temporary = self.path + ".tmp"
+            with open(temporary, "w", newline="", encoding="utf-8") as file:
+                csv.DictWriter(file, MANIFEST_COLUMNS).writeheader()
+            os.replace(temporary, self.path)
         self._file = open(self.path, "a", newline="", encoding="utf-8")
         self._writer = csv.DictWriter(self._file, MANIFEST_COLUMNS, restval="")
-        if fresh:
-            self._writer.writeheader()
-            self._file.flush()
 
     def done(self, input: str, output: str) -> Optional[dict]:
         """The row that says the input is done (its output still as the row recorded it), or None."""

@@ -223,6 +223,24 @@ def test_a_worker_killed_while_it_works_loses_nothing(tmp_path, inputs, client):
     client.wait_for_workers(2, timeout=30)  # the nanny restarted it, for the tests that follow
 
 
+def test_a_new_manifest_holds_its_header_before_it_is_opened_for_rows(tmp_path, monkeypatch):
+    # A run's manifest was first created empty, then given its header: a reader in between (the
+    # resume test polling it) found a file without columns.
+    seen = []
+    real_open = open
+
+    def watching_open(path, mode="r", *args, **kwargs):
+        if str(path).endswith(cluster.MANIFEST) and "a" in mode:
+            seen.append(pathlib.Path(path).read_bytes() if os.path.exists(path) else None)
+        return real_open(path, mode, *args, **kwargs)
+
+    monkeypatch.setattr("builtins.open", watching_open)
+    manifest = cluster.Manifest(str(tmp_path), resume=False)
+    manifest.close([])
+    assert seen == [(",".join(cluster.MANIFEST_COLUMNS) + "\r\n").encode()]
+    assert not list(tmp_path.glob("*.tmp"))
+
+
 def test_resume_after_an_interrupted_run_runs_only_the_missing_inputs(tmp_path, inputs, client):
     out = tmp_path / "out"
     command = [sys.executable, "-m", "fapkit.cluster", "convert", str(inputs / "streams"), "-o", str(out),

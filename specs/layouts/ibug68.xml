@@ -103,6 +103,10 @@
   <landmark index="66" fp="2.3" region="13"/>    <!-- middle of the lower lip's inner contour -->
   <landmark index="67" fp="2.9" region="13"/>    <!-- lower inner lip between the middle and the right corner -->
 
+  <!-- The landmarks a pair's sets are aligned on (pupils aligned): what expressions move least.
+       The eye corners, the nasal bridge and ridge above the tip, and the outline at eye and cheek
+       level, which widen the base for rotation and scale beyond the corners' 4 points. -->
+  <rigid from="0 1 15 16 27 28 29 36 39 42 45"/>
   <derived fp="3.2" from="37 38"/>  <!-- right upper lid margin, middle -->
   <derived fp="3.4" from="40 41"/>  <!-- right lower lid margin, middle -->
   <derived fp="3.1" from="43 44"/>  <!-- left upper lid margin, middle -->

@@ -35,6 +35,8 @@
   the image size; without it the image is taken to be square.
 -->
 <layout version="1" name="mediapipe478" points="468 478">
+  <!-- aligned pupils: the eye corners, the nasal bridge and ridge, the oval at eye and cheek level -->
+  <rigid from="33 133 362 263 168 6 197 127 234 356 454"/>
   <pupil fp="3.6" from="468"/>     <!-- right iris centre (478 points) -->
   <pupil fp="3.5" from="473"/>     <!-- left iris centre (478 points) -->
   <pupil fp="3.6" from="33 133"/>  <!-- right eye corners (468 points) -->

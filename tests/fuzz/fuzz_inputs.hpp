@@ -34,6 +34,7 @@
 #include "fapkit/model/fdt.hpp"
 #include "fapkit/faces/regions.hpp"
 #include "fapkit/landmarks/landmark_reader.hpp"
+#include "fapkit/landmarks/layout.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/pictures/image.hpp"
 #include "fapkit/tracking/video_reader.hpp"
@@ -187,6 +188,26 @@ inline void regions(std::string_view input) {
     if (std::find(owned.begin(), owned.end(), point) == owned.end()) violated("owners[] names a region that does not own the point");
   }
   exercise_conversions(default_face(), set);
+}
+
+// A landmark layout: what the loader accepts has its landmarks, derived, pupil and rigid indices
+// inside its largest point count, and a pupil rule for each eye.
+inline void layout(std::string_view input) {
+  LandmarkLayout parsed;
+  if (!accepted([&] { parsed = parse_layout(input, "fuzz_layout.xml"); })) return;
+  const std::size_t size = parsed.landmarks.size();
+  const auto inside = [&](const std::vector<int>& indices) {
+    return std::all_of(indices.begin(), indices.end(), [&](int i) { return i >= 0 && std::size_t(i) < size; });
+  };
+  for (const DerivedPoint& derived : parsed.derived)
+    if (!inside(derived.from)) violated("a derived point's landmark outside the layout was accepted");
+  for (const PupilRule& rule : parsed.pupils)
+    if (!inside(rule.from)) violated("a pupil's landmark outside the layout was accepted");
+  if (!inside(parsed.rigid) || parsed.rigid.size() == 1) violated("a rigid landmark outside the layout, or one alone, was accepted");
+  for (const char* id : {"3.5", "3.6"})
+    if (std::none_of(parsed.pupils.begin(), parsed.pupils.end(),
+                     [&](const PupilRule& rule) { return rule.feature_point == feature_point_index(id); }))
+      violated("a layout without a rule for one pupil was accepted");
 }
 
 // A landmark file read as one format, frame at a time: what the reader accepts has finite points,
@@ -362,7 +383,7 @@ inline constexpr Target targets[] = {
     {"fap_text", fap_text},     {"fap_reader", fap_reader},         {"fdt_xml", fdt_xml},
     {"fdt_csv", fdt_csv},       {"fdt_table", fdt_table},           {"face_xml", face_xml},
     {"face_csv", face_csv},     {"greta_fdps", greta_fdps},         {"greta_vertices", greta_vertices},
-    {"visage_fdp", visage_fdp}, {"regions", regions},
+    {"visage_fdp", visage_fdp}, {"regions", regions},   {"layout", layout},
     {"landmarks_pts", landmarks_pts}, {"landmarks_xy", landmarks_xy},
     {"landmarks_fp_csv", landmarks_fp_csv}, {"landmarks_fp_sequence", landmarks_fp_sequence},
     {"landmarks_openface", landmarks_openface}, {"landmarks_mediapipe_text", landmarks_mediapipe_text},

@@ -157,28 +157,11 @@ std::uint64_t side_rows(FaceSide side) {
   return rows;
 }
 
-// Values by landmark index as values by feature point: each landmark that is one, and each derived
-// point (the mean of its landmarks), where the layout gives them and every landmark has a value.
 PointMotion by_feature_point(const std::vector<std::optional<Vec2>>& values, const LandmarkLayout& layout) {
   PointMotion points;
-  for (std::size_t i = 0; i < values.size() && i < layout.landmarks.size(); ++i) {
-    const int point = layout.landmarks[i].feature_point;
-    if (point < 0 || !values[i]) continue;
-    points.displacement[std::size_t(point)] = *values[i];
-    points.known.set(std::size_t(point));
-  }
-  for (const DerivedPoint& derived : layout.derived) {
-    if (derived.feature_point < 0 || derived.from.empty()) continue;
-    Vec2 sum{};
-    bool all = true;
-    for (int from : derived.from) {
-      if (std::size_t(from) >= values.size() || !values[std::size_t(from)]) all = false;
-      else sum = sum + *values[std::size_t(from)];
-    }
-    if (!all) continue;
-    points.displacement[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
-    points.known.set(std::size_t(derived.feature_point));
-  }
+  const std::vector<std::optional<Vec2>> by_point = feature_point_values(values, layout);
+  for (std::size_t point = 0; point < by_point.size(); ++point)
+    if (by_point[point]) points.displacement[point] = *by_point[point], points.known.set(point);
   return points;
 }
 

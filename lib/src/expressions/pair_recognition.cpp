@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "fapkit/conversion/face_rig.hpp"
 
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
@@ -13,7 +14,9 @@ std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutr
   check_landmarks(neutral, layout);
   check_landmarks(expressive, layout);
   const PupilFrame from = landmark_pupil_frame(neutral, layout);
-  const PupilFrame to = pupils == PupilSource::own ? landmark_pupil_frame(expressive, layout) : from;
+  const PupilFrame to = pupils == PupilSource::neutral ? from
+                        : pupils == PupilSource::own   ? landmark_pupil_frame(expressive, layout)
+                                                       : aligned_pupil_frame(expressive, neutral, layout);
   std::vector<std::optional<Vec2>> motion(neutral.points.size());
   for (std::size_t i = 0; i < neutral.points.size() && i < expressive.points.size(); ++i)
     if (neutral.points[i] && expressive.points[i] && i < layout.landmarks.size() && layout.landmarks[i].region > 0)
@@ -23,7 +26,7 @@ std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutr
 
 IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
-                                    PointWeights weights) {
+                                    PointWeights weights, std::optional<double> noise) {
   const std::size_t count = std::min(motion.size(), table.size());
   const auto both = [&](std::size_t i) { return i < layout.landmarks.size() && motion[i] && table[i]; };
   std::vector<WeightedMotion> points;
@@ -37,11 +40,32 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
     const std::vector<double> shares = region_weights(regions);
     for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
   }
-  return fit_weighted_intensity(points);
+  return fit_weighted_intensity(points, noise);
+}
+
+
+IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
+                                         const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                         const std::bitset<feature_point_count>& known, PointWeights weights,
+                                         std::optional<double> noise) {
+  const std::vector<std::optional<Vec2>> input = feature_point_values(motion, layout);
+  const std::vector<std::optional<Vec2>> reference = feature_point_values(table, layout);
+  std::vector<WeightedMotion> points;
+  std::vector<int> regions;
+  for (std::size_t point = 0; point < input.size(); ++point)
+    if (known[point] && input[point] && reference[point] && default_regions().owner(int(point)) > 0) {
+      points.push_back({*input[point], *reference[point]});
+      regions.push_back(default_regions().owner(int(point)));
+    }
+  if (weights == PointWeights::per_region) {
+    const std::vector<double> shares = region_weights(regions);
+    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
+  }
+  return fit_weighted_intensity(points, noise);
 }
 
 PairClassifier::PairClassifier(ExpressionLibrary library, PairClassifyOptions options)
-    : library_(std::move(library)), options_(options) {}
+    : library_(std::move(library)), options_(options), fap_carried_(fap_carried_points(default_rig())) {}
 
 Classification PairClassifier::classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
                                         const LandmarkLayout& layout) const {
@@ -49,10 +73,17 @@ Classification PairClassifier::classify(const LandmarkFrame& neutral, const Land
   double largest = 0;
   for (const auto& d : motion)
     if (d) largest = std::max(largest, norm(*d));
+  // With aligned pupils the rigid landmarks' residual is the motion's noise; the own pupils add
+  // their frame's error to every point, which only the residual's median sees.
+  const std::optional<double> noise =
+      options_.pupils == PupilSource::aligned ? rigid_landmark_noise(expressive, neutral, layout) : std::nullopt;
   std::vector<ExpressionMatch> matches;
   for (const Fdt& table : library_.tables()) {
-    const IntensityFit fit = fit_landmark_intensity(motion, fdt_landmark_displacements(table, neutral, layout), layout,
-                                                    options_.classify.weights);
+    const std::vector<std::optional<Vec2>> displacements = fdt_landmark_displacements(table, neutral, layout);
+    const IntensityFit fit =
+        table.points == FittedPoints::fap
+            ? fit_feature_point_intensity(motion, displacements, layout, fap_carried_, options_.classify.weights, noise)
+            : fit_landmark_intensity(motion, displacements, layout, options_.classify.weights, noise);
     matches.push_back({table.expression, fit.distance, fit.intensity, fit.points, unknown_limit(fit, table_spread(table))});
   }
   return ranked_classification(std::move(matches), largest, options_.classify);

@@ -71,7 +71,7 @@ PointMotion frame_motion(const FaceRig& rig, const FapFrame& frame) {
   return motion;
 }
 
-IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points) {
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise) {
   double uu = 0, uv = 0, vv = 0, weight = 0, plain_uv = 0, plain_vv = 0;
   IntensityFit fit;
   fit.points = points.size();
@@ -95,7 +95,7 @@ IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points) {
   // |r|^2 of 2-D Gaussian noise of variance sigma^2 per coordinate has the median 2 ln 2 sigma^2.
   const auto middle = residuals.begin() + std::ptrdiff_t(residuals.size() / 2);
   std::nth_element(residuals.begin(), middle, residuals.end());
-  const double sigma2 = *middle / (2 * std::log(2.0));
+  const double sigma2 = noise ? *noise : *middle / (2 * std::log(2.0));
   fit.noise_share = 2 * sigma2 * weight / uu;
   // Whether the table's motion is in the input, by the test that sees it best in noise of the
   // same size at every point (every point counting once, whatever the distance's weights): the

@@ -23,7 +23,7 @@ PupilFrame checked_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout&
 
 LandmarkFdtFitter::LandmarkFdtFitter(const LandmarkFrame& neutral, LandmarkLayout layout, LandmarkFitOptions options)
     : layout_(std::move(layout)), options_(options), pupils_(checked_pupil_frame(neutral, layout_)),
-      neutral_(normalise(neutral, pupils_)) {
+      neutral_set_(neutral), neutral_(normalise(neutral, pupils_)) {
   for (std::size_t i = 0; i < neutral_.size(); ++i)
     if (neutral_[i] && layout_.landmarks[i].region > 0) members_[std::size_t(layout_.landmarks[i].region - 1)].push_back(int(i));
   for (std::size_t k = 0; k < members_.size(); ++k) {
@@ -37,11 +37,13 @@ LandmarkFdtFitter::LandmarkFdtFitter(const LandmarkFrame& neutral, LandmarkLayou
 }
 
 std::vector<std::optional<Vec2>> LandmarkFdtFitter::normalised(const LandmarkFrame& frame) const {
-  if (options_.pupils == PupilSource::neutral) {
-    check_landmarks(frame, layout_);
-    return normalise(frame, pupils_);
+  check_landmarks(frame, layout_);
+  switch (options_.pupils.value_or(PupilSource::own)) {
+    case PupilSource::neutral: return normalise(frame, pupils_);
+    case PupilSource::aligned: return normalise(frame, aligned_pupil_frame(frame, neutral_set_, layout_));
+    case PupilSource::own: break;
   }
-  return normalise(frame, checked_pupil_frame(frame, layout_));
+  return normalise(frame, landmark_pupil_frame(frame, layout_));
 }
 
 template <class Visit>

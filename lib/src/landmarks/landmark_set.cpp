@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fapkit/model/point_alignment.hpp"
+
 namespace fapkit {
 namespace {
 
@@ -99,18 +101,92 @@ void check_landmarks(const LandmarkFrame& frame, const LandmarkLayout& layout) {
                 "coordinates (y down) read as y up, or the other way round?");
 }
 
+namespace {
+
+// The least-squares similarity from the neutral set's rigid landmarks to the expressive set's,
+// over those both have, and what it leaves of them.
+struct RigidFit {
+  Vec2 from_centre, to_centre;
+  std::array<double, 4> matrix{};
+  std::size_t points = 0;
+  double residual = 0;  // sum of squares, in the expressive set's units
+
+  Vec2 carry(Vec2 p) const {
+    const Vec2 d = p - from_centre;
+    return to_centre + Vec2{matrix[0] * d.x + matrix[1] * d.y, matrix[2] * d.x + matrix[3] * d.y};
+  }
+};
+
+std::optional<RigidFit> fit_rigid(const LandmarkFrame& expressive, const LandmarkFrame& neutral, const LandmarkLayout& layout) {
+  std::vector<Vec2> from, to;
+  for (int index : layout.rigid) {
+    const std::size_t i = std::size_t(index);
+    if (i < neutral.points.size() && i < expressive.points.size() && neutral.points[i] && expressive.points[i])
+      from.push_back(*neutral.points[i]), to.push_back(*expressive.points[i]);
+  }
+  if (from.size() < 2) return std::nullopt;
+  RigidFit fit;
+  fit.points = from.size();
+  for (std::size_t k = 0; k < from.size(); ++k)
+    fit.from_centre = fit.from_centre + (1.0 / double(from.size())) * from[k],
+    fit.to_centre = fit.to_centre + (1.0 / double(to.size())) * to[k];
+  const auto matrix = least_squares_similarity(from, fit.from_centre, to, fit.to_centre);
+  if (!matrix) return std::nullopt;
+  fit.matrix = *matrix;
+  for (std::size_t k = 0; k < from.size(); ++k) {
+    const Vec2 r = to[k] - fit.carry(from[k]);
+    fit.residual += dot(r, r);
+  }
+  return fit;
+}
+
+}  // namespace
+
+PupilFrame aligned_pupil_frame(const LandmarkFrame& expressive, const LandmarkFrame& neutral, const LandmarkLayout& layout) {
+  if (const auto rigid = fit_rigid(expressive, neutral, layout)) {
+    const auto pupils = landmark_pupils(neutral, layout);
+    const Vec2 right = rigid->carry(pupils[0]), left = rigid->carry(pupils[1]);
+    if (norm(left - right) > 0) return PupilFrame(right, left);
+  }
+  return landmark_pupil_frame(expressive, layout);
+}
+
+std::optional<double> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
+                                           const LandmarkLayout& layout) {
+  const auto rigid = fit_rigid(expressive, neutral, layout);
+  if (!rigid || rigid->points < 3) return std::nullopt;
+  const auto pupils = landmark_pupils(neutral, layout);
+  const double scale = 0.5 * norm(rigid->carry(pupils[1]) - rigid->carry(pupils[0]));  // units per normalised unit
+  if (!(scale > 0)) return std::nullopt;
+  return rigid->residual / (2.0 * double(rigid->points) - 4) / (scale * scale);
+}
+
+std::vector<std::optional<Vec2>> feature_point_values(const std::vector<std::optional<Vec2>>& by_landmark,
+                                                      const LandmarkLayout& layout) {
+  std::vector<std::optional<Vec2>> values(static_cast<std::size_t>(feature_point_count));
+  for (std::size_t i = 0; i < by_landmark.size() && i < layout.landmarks.size(); ++i)
+    if (by_landmark[i] && layout.landmarks[i].feature_point >= 0)
+      values[std::size_t(layout.landmarks[i].feature_point)] = by_landmark[i];
+  for (const DerivedPoint& derived : layout.derived) {
+    if (derived.feature_point < 0 || derived.from.empty()) continue;
+    Vec2 sum;
+    bool all = true;
+    for (int from : derived.from)
+      if (std::size_t(from) < by_landmark.size() && by_landmark[std::size_t(from)]) sum = sum + *by_landmark[std::size_t(from)];
+      else all = false;
+    if (all) values[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
+  }
+  return values;
+}
+
 Face landmark_face(const LandmarkFrame& frame, const LandmarkLayout& layout, const std::string& name) {
   Face face;
   face.name = name;
   face.source = frame.where.file;
   auto place = [&](int point, Vec2 at) { face.points[std::size_t(point)] = Vec3{at.x, at.y, 0}; };
-  for (std::size_t i = 0; i < frame.points.size() && i < layout.landmarks.size(); ++i)
-    if (frame.points[i] && layout.landmarks[i].feature_point >= 0) place(layout.landmarks[i].feature_point, *frame.points[i]);
-  for (const DerivedPoint& derived : layout.derived)
-    if (std::all_of(derived.from.begin(), derived.from.end(), [&](int index) {
-          return std::size_t(index) < frame.points.size() && frame.points[std::size_t(index)];
-        }))
-      place(derived.feature_point, mean_of(frame, derived.from));
+  const std::vector<std::optional<Vec2>> points = feature_point_values(frame.points, layout);
+  for (std::size_t point = 0; point < points.size(); ++point)
+    if (points[point]) place(int(point), *points[point]);
   const int ids[] = {feature_point_index("3.6"), feature_point_index("3.5")};
   for (int id : ids)
     if (const PupilRule* rule = usable_rule(frame, layout, id)) place(id, mean_of(frame, rule->from));

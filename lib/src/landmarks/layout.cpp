@@ -140,8 +140,12 @@ LandmarkLayout parse_layout(std::string_view text, const std::string& source) {
       if (rule.from.size() > 2)
         xml.fail(node, "a pupil is one landmark (an iris centre) or the midpoint of two (the eye's corners)");
       layout.pupils.push_back(std::move(rule));
+    } else if (element == "rigid") {
+      if (!layout.rigid.empty()) xml.fail(node, "<rigid> is given twice");
+      layout.rigid = read_indices(xml, node, size);
+      if (layout.rigid.size() < 2) xml.fail(node, "<rigid> needs two landmarks or more to align on");
     } else {
-      xml.fail(node, "unknown element: <layout> holds <landmark>, <derived> and <pupil>");
+      xml.fail(node, "unknown element: <layout> holds <landmark>, <derived>, <pupil> and <rigid>");
     }
   }
   for (const PupilRule& rule : layout.pupils)
@@ -184,6 +188,9 @@ LandmarkLayout feature_point_layout(const RegionSet& regions) {
     }
     layout.landmarks[std::size_t(point)] = {point, std::max(regions.owner(point), 0)};
   }
+  // The eye corners, the nose's top at eye level and the outline there.
+  for (const char* id : {"3.7", "3.8", "3.11", "3.12", "9.6", "9.7", "10.9", "10.10"})
+    layout.rigid.push_back(feature_point_index(id));
   return layout;
 }
 

@@ -7,10 +7,12 @@
 // made and nothing is carried to another face.
 //
 // The displacements are in pupil-normalised units: the neutral's landmarks in the neutral's
-// pupil frame, the expressive's in its own (PupilSource::own) or the neutral's. The distance is
+// pupil frame, the expressive's in the neutral's aligned on their rigid landmarks
+// (PupilSource::aligned), its own (PupilSource::own) or the neutral's. The distance is
 // recognition.hpp's, |u - s v| / |u| with u the observed and v the table's displacement, each
 // landmark weighing 1 / (the landmarks of its region the pair has) under PointWeights::per_region,
 // so that every region counts once.
+#include <bitset>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +27,9 @@ namespace fapkit {
 
 struct PairClassifyOptions {
   ClassifyOptions classify;
-  PupilSource pupils = PupilSource::own;
+  // Aligned: the pair's motion without the noise that the expressive set's own four eye corners
+  // put into every point (docs/recognition.md, "Aligned pupils").
+  PupilSource pupils = PupilSource::aligned;
 };
 
 // The observed motion of a pair: each region landmark's normalised displacement, by landmark
@@ -36,11 +40,28 @@ std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutr
 
 // The intensity and distance of one table's displacements `table` against the observed `motion`
 // (both by landmark index, as above), weighted as `weights` says over the layout's regions.
+// `noise` as for fit_weighted_intensity.
 IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
-                                    PointWeights weights = PointWeights::per_region);
+                                    PointWeights weights = PointWeights::per_region, std::optional<double> noise = {});
 
-// Classifies pairs by a library's tables. Thread-safe.
+// The same over feature points (landmark_set.hpp's feature_point_values: the layout's
+// feature-point landmarks and derived points, a derived point the mean of its landmarks), only
+// those in `known`, each in the region that owns it.
+IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
+                                         const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                         const std::bitset<feature_point_count>& known,
+                                         PointWeights weights = PointWeights::per_region,
+                                         std::optional<double> noise = {});
+
+// Classifies pairs by a library's tables. A table fitted on the points FAPs move
+// (FittedPoints::fap: the shipped library) knows those points only, and its maps elsewhere
+// extrapolate (along a jaw line, between two lip points, at the eye corners): it is compared on
+// the feature points FAPs move that the layout gives (fit_feature_point_intensity), as a FAP
+// frame is (recognition.hpp, known_points). Any other table is compared on every region
+// landmark (fit_landmark_intensity). With aligned pupils the pair's noise is what its rigid
+// landmarks show (rigid_landmark_noise) where the layout names them, not what a table leaves
+// unexplained: a motion no table explains is then not taken for noise. Thread-safe.
 class PairClassifier {
  public:
   explicit PairClassifier(ExpressionLibrary library, PairClassifyOptions options = {});
@@ -53,6 +74,7 @@ class PairClassifier {
  private:
   ExpressionLibrary library_;
   PairClassifyOptions options_;
+  std::bitset<feature_point_count> fap_carried_;  // the default rig's: what a FAP-fitted table knows
 };
 
 }  // namespace fapkit

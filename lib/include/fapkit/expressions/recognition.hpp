@@ -108,7 +108,9 @@ struct WeightedMotion {
   double weight = 1;
 };
 // The intensity fit over the points (fit_intensity and fit_landmark_intensity weigh them).
-IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points);
+// `noise`: the input's noise, the variance per coordinate, where something else measured it (a
+// landmark pair's rigid landmarks); otherwise the residual's median estimates it (IntensityFit).
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise = {});
 
 // The same distance between feature vectors (a discriminant's features, action units): for the
 // input x and the reference m, |x - s m| / |x| at the best s >= 0, summed term by term as

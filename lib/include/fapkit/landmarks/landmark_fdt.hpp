@@ -21,19 +21,26 @@ namespace fapkit {
 
 // Whose pupils normalise an expressive set.
 enum class PupilSource {
-  own,      // its own (the paper): right when the head may move between the sets
+  // The neutral set's, carried onto the expressive set by the similarity that best matches the
+  // two sets' rigid landmarks (LandmarkLayout::rigid; aligned_pupil_frame): the head may move
+  // between the sets, and a dozen landmarks place the frame where the pupils' four eye corners
+  // (own) let their noise move every point of the face together.
+  aligned,
+  own,      // its own (the paper)
   neutral,  // the neutral set's: for sets already in one frame (registered images, frontalised
-            // 3D), where the expressive set's own pupil estimate would only add its noise
+            // 3D), where any estimate from the expressive set would only add its noise
 };
-inline constexpr EnumName<PupilSource> pupil_source_names[] = {{PupilSource::own, "own"},
-                                                               {PupilSource::neutral, "neutral"}};
+inline constexpr EnumName<PupilSource> pupil_source_names[] = {
+    {PupilSource::aligned, "aligned"}, {PupilSource::own, "own"}, {PupilSource::neutral, "neutral"}};
 constexpr std::span<const EnumName<PupilSource>> enum_names(PupilSource) { return pupil_source_names; }
 
 struct LandmarkFitOptions {
   // As for FAP streams (ConvertOptions): lip and lid contours lie in thin bands, so singular
   // values below largest / max_condition are dropped (reported per region).
   FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8};
-  PupilSource pupils = PupilSource::own;
+  // Unset: own, the paper's, for a fitted table (a table a discriminant was trained on is
+  // fitted so again); a pair classified by the nearest table takes PairClassifyOptions' default.
+  std::optional<PupilSource> pupils{};
 };
 
 // Fits tables of one neutral set against many expressive sets (a subject's photos, the frames
@@ -70,6 +77,7 @@ class LandmarkFdtFitter {
   LandmarkLayout layout_;
   LandmarkFitOptions options_;
   PupilFrame pupils_;
+  LandmarkFrame neutral_set_;  // as given: what aligned pupils match
   std::vector<std::optional<Vec2>> neutral_;
   std::array<std::vector<int>, region_count> members_;  // region landmarks the neutral set has
   std::vector<QuadraticFitter> fitters_;                 // one per region, over members_

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fapkit/faces/face.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
@@ -38,6 +39,26 @@ void check_landmarks(const LandmarkFrame& frame, const LandmarkLayout& layout);
 std::array<Vec2, 2> landmark_pupils(const LandmarkFrame& frame, const LandmarkLayout& layout);
 // PupilFrame(3.6, 3.5) of the set. Throws ParseError at frame.where when the pupils coincide.
 PupilFrame landmark_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout& layout);
+
+// The frame that normalises `expressive` as PupilSource::aligned says: the neutral set's pupils
+// carried onto the expressive set by the least-squares similarity from the neutral's rigid
+// landmarks (LandmarkLayout::rigid) to the expressive's, over those both sets have; the
+// expressive set's own pupil frame where they share fewer than two. Throws as
+// landmark_pupil_frame.
+PupilFrame aligned_pupil_frame(const LandmarkFrame& expressive, const LandmarkFrame& neutral, const LandmarkLayout& layout);
+// The pair's landmark noise as its rigid landmarks show it: what the similarity of
+// aligned_pupil_frame leaves of them, over its 2n - 4 degrees of freedom: the variance per
+// coordinate of a landmark's motion (both sets' noise), in the neutral's normalised units
+// squared. None where the sets share fewer than three rigid landmarks. An expression that moves
+// them makes it larger.
+std::optional<double> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
+                                           const LandmarkLayout& layout);
+
+// Values by landmark index (positions, displacements) as values by dense feature-point index:
+// each landmark that is a feature point, and each derived point (the mean of its landmarks)
+// where all of its landmarks have a value; empty elsewhere. The pupils are not among them.
+std::vector<std::optional<Vec2>> feature_point_values(const std::vector<std::optional<Vec2>>& by_landmark,
+                                                      const LandmarkLayout& layout);
 
 // The feature points the set gives (its feature-point landmarks, derived points and pupils) as a
 // face with z = 0, named `name` and located at the set's file.

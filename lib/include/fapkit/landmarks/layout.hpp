@@ -43,6 +43,9 @@ struct LandmarkLayout {
   std::vector<LayoutLandmark> landmarks;  // by index; size = the largest count (84 for "fp")
   std::vector<DerivedPoint> derived;
   std::vector<PupilRule> pupils;
+  // Landmarks that expressions move least (eye corners, nose bridge, the outline at eye level):
+  // a pair's sets are aligned on them (PupilSource::aligned). Empty: the layout names none.
+  std::vector<int> rigid;
 
   bool by_feature_point() const { return counts.empty(); }
   bool accepts(std::size_t count) const;
@@ -68,8 +71,8 @@ LandmarkLayout feature_point_layout(const RegionSet& regions = default_regions()
 LandmarkLayout load_layout(const std::string& name_or_path, const RegionSet& regions = default_regions());
 // Checks: root <layout version="1" name=".." points="N [N...]">; landmark indices below the
 // largest count, each given once; regions 1..16; known feature points, each given by at most one
-// landmark or derived point; derived and pupil landmarks that exist; a rule for each pupil that
-// every allowed count can use.
+// landmark or derived point; derived, pupil and rigid landmarks that exist; a rule for each
+// pupil that every allowed count can use; at most one <rigid from="..">, of two landmarks or more.
 LandmarkLayout parse_layout(std::string_view text, const std::string& source = {});
 
 // The built-in layout for a point count: 68 -> ibug68, 468 or 478 -> mediapipe478; nullptr

@@ -1,0 +1,3 @@
+#include "fuzz_main.hpp"
+
+FAPKIT_FUZZ_TARGET(layout)
