@@ -271,6 +271,24 @@ TEST_CASE("track --all-faces: a pan across the corpus group, each person one fac
   CHECK(run_fapkit({"track", video, "--all-faces", "--face-index", "1", "-o", (dir / "x.csv").string()}).exit_code == 2);
 }
 
+TEST_CASE("classify --pair on the corpus smile video: joy by the shipped library, whatever the pupils") {
+  FAPKIT_REQUIRE_CORPUS();
+  FAPKIT_REQUIRE_TRACKER();
+  // A real person smiling: its apex lies 0.57 from joy's table on the points the table knows, a
+  // little beyond joy's sources (their median 0.46); the limit's allowance for how displays
+  // differ, the residual's, names it joy. With the rigid landmarks' noise as that allowance too,
+  // it was unknown.
+  const std::string video = (corpus_dir() / "video" / "single_face.mp4").string();
+  for (const char* pupils : {"aligned", "own"}) {
+    CAPTURE(pupils);
+    const auto made = run_fapkit({"classify", "--pair", video, video, "--pupils", pupils, "--format", "csv"});
+    REQUIRE_MESSAGE(made.exit_code == 0, made.err);
+    MESSAGE(made.out);
+    CHECK(made.out.find(",joy,") != std::string::npos);
+    CHECK(made.out.find("unknown") == std::string::npos);
+  }
+}
+
 TEST_CASE("track2fap: the corpus smile's neutral is the rest it opens with, and its mouth corners rise") {
   FAPKIT_REQUIRE_CORPUS();
   FAPKIT_REQUIRE_TRACKER();

@@ -73,8 +73,8 @@ Classification PairClassifier::classify(const LandmarkFrame& neutral, const Land
   double largest = 0;
   for (const auto& d : motion)
     if (d) largest = std::max(largest, norm(*d));
-  // With aligned pupils the rigid landmarks' residual is the motion's noise; the own pupils add
-  // their frame's error to every point, which only the residual's median sees.
+  // With aligned pupils the rigid landmarks' residual is the motion's measurement noise; the own
+  // pupils add their frame's error to every point, which only the residual's median sees.
   const std::optional<double> noise =
       options_.pupils == PupilSource::aligned ? rigid_landmark_noise(expressive, neutral, layout) : std::nullopt;
   std::vector<ExpressionMatch> matches;

@@ -95,11 +95,14 @@ IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std:
   // |r|^2 of 2-D Gaussian noise of variance sigma^2 per coordinate has the median 2 ln 2 sigma^2.
   const auto middle = residuals.begin() + std::ptrdiff_t(residuals.size() / 2);
   std::nth_element(residuals.begin(), middle, residuals.end());
-  const double sigma2 = noise ? *noise : *middle / (2 * std::log(2.0));
-  fit.noise_share = 2 * sigma2 * weight / uu;
+  const double residual_sigma2 = *middle / (2 * std::log(2.0));
+  fit.noise_share = 2 * residual_sigma2 * weight / uu;
   // Whether the table's motion is in the input, by the test that sees it best in noise of the
   // same size at every point (every point counting once, whatever the distance's weights): the
-  // input's projection on it, sum u.v, against the noise's, whose deviation is sigma |v|.
+  // input's projection on it, sum u.v, against the noise's, whose deviation is sigma |v|; sigma
+  // the measured noise where given (a motion no table explains is then no noise), else the
+  // residual's.
+  const double sigma2 = noise ? *noise : residual_sigma2;
   fit.significant = uv > 0 && (sigma2 == 0 || plain_uv >= significant_z * std::sqrt(sigma2 * plain_vv));
   return fit;
 }

@@ -59,9 +59,10 @@ IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>&
 // extrapolate (along a jaw line, between two lip points, at the eye corners): it is compared on
 // the feature points FAPs move that the layout gives (fit_feature_point_intensity), as a FAP
 // frame is (recognition.hpp, known_points). Any other table is compared on every region
-// landmark (fit_landmark_intensity). With aligned pupils the pair's noise is what its rigid
-// landmarks show (rigid_landmark_noise) where the layout names them, not what a table leaves
-// unexplained: a motion no table explains is then not taken for noise. Thread-safe.
+// landmark (fit_landmark_intensity). With aligned pupils, whether a table's motion is in the
+// pair is judged against the noise its rigid landmarks show (rigid_landmark_noise) where the
+// layout names them, not against what the table leaves unexplained: a motion no table explains
+// is then no noise. Thread-safe.
 class PairClassifier {
  public:
   explicit PairClassifier(ExpressionLibrary library, PairClassifyOptions options = {});

@@ -59,9 +59,10 @@ struct IntensityFit {
   // table misses moves the median little), as a share of the input's weighted energy |u|^2
   // (the energy such noise leaves at every point, 2 sigma^2 times the weights' sum).
   double noise_share = 0;
-  // Whether the table's motion stands out of that noise: the input's projection on it (every
-  // point counting once, the test that sees it best in such noise) is at least significant_z
-  // standard deviations of the noise's projection.
+  // Whether the table's motion stands out of the noise (the measured noise where
+  // fit_weighted_intensity is given it, else the residual's): the input's projection on it
+  // (every point counting once, the test that sees it best in such noise) is at least
+  // significant_z standard deviations of the noise's projection.
   bool significant = true;
 };
 
@@ -108,8 +109,10 @@ struct WeightedMotion {
   double weight = 1;
 };
 // The intensity fit over the points (fit_intensity and fit_landmark_intensity weigh them).
-// `noise`: the input's noise, the variance per coordinate, where something else measured it (a
-// landmark pair's rigid landmarks); otherwise the residual's median estimates it (IntensityFit).
+// `noise`: the input's measurement noise, the variance per coordinate, where something else
+// measured it (a landmark pair's rigid landmarks): the significance test takes it instead of the
+// residual's median, which also holds how a display differs from the table and so stays the
+// noise_share, the limit's allowance (unknown_limit).
 IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise = {});
 
 // The same distance between feature vectors (a discriminant's features, action units): for the
