@@ -67,7 +67,7 @@ void LandmarkOptions::add_to(CLI::App& command) {
   add_enum_option(command, "--pupils", pupils,
                   "Whose pupils normalise an expressive set: aligned (the neutral's, carried by the sets' rigid "
                   "landmarks; the head may move), own (the paper) or neutral (sets already in one frame). "
-                  "Default: aligned to name a pair by the nearest table, own to fit a table");
+                  "Default: aligned to name a pair by the nearest table, own to fit a table or read action units");
   command.add_option("--min-confidence", min_confidence, "OpenFace rows below this confidence are skipped")
       ->check(number_in(0, 1))
       ->capture_default_str();

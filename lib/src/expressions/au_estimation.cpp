@@ -297,8 +297,8 @@ SidedAuEstimate ActionUnitEstimator::estimate_sides(const PointMotion& input, do
 }
 
 SidedAuEstimate ActionUnitEstimator::estimate_pair(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
-                                                   const LandmarkLayout& layout) const {
-  PointMotion motion = landmark_point_motion(neutral, expressive, layout);
+                                                   const LandmarkLayout& layout, PupilSource pupils) const {
+  PointMotion motion = landmark_point_motion(neutral, expressive, layout, pupils);
   // FACS's intensities are the face's own: a brow raised by a share of the subject's eye-nose
   // separation is raised as much as the rig's by the same share. So each point's motion is
   // scaled by the rig's FAP unit over the subject's, as MPEG-4 scales FAPs: the brows' height and
@@ -317,8 +317,9 @@ SidedAuEstimate ActionUnitEstimator::estimate_pair(const LandmarkFrame& neutral,
   return estimate_sides(motion, options_.landmark_dead_band);
 }
 
-PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) {
-  return by_feature_point(landmark_pair_motion(neutral, expressive, layout), layout);
+PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout,
+                                  PupilSource pupils) {
+  return by_feature_point(landmark_pair_motion(neutral, expressive, layout, pupils), layout);
 }
 
 std::string present_units(const AuEstimate& estimate, const std::vector<std::string>& units) {

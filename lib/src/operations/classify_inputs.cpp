@@ -35,6 +35,7 @@ InputClassifier::InputClassifier(const ClassifyRequest& request, FaceRig rig)
     if (!request.library.empty() || !request.model.empty())
       throw InvalidRequest({}, "classifying by action units reads them against fixed prototypes: it takes no library or model");
     units_.emplace(builtin_action_unit_library(), rig_, options_);
+    au_pupils_ = request.landmarks.fit.pupils.value_or(default_au_pupils);
     return;
   }
   if (!request.model.empty()) model_ = load_expression_model(request.model);
@@ -71,7 +72,7 @@ Classification InputClassifier::classify(const Fdt& table) const {
 Classification InputClassifier::classify(const LandmarkPair& pair) const {
   // Action units are read from the pair's landmarks directly; the tables deform the subject's
   // own neutral (the follow-up's procedure), a model's discriminant ranks the pair's table.
-  if (units_) return units_->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
+  if (units_) return units_->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout, au_pupils_);
   return pairs_->classify(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout);
 }
 

@@ -60,13 +60,14 @@ void track_input(const AusRequest& request, const std::string& input, const Acti
   track.source.neutral_file = request.neutral_file;
   track.source.fps = request.fps;
   track.fit = request.landmarks.fit;
+  const PupilSource pupils = request.landmarks.fit.pupils.value_or(default_au_pupils);
   if (request.all) {
     TrackSource source(input, track.source);
     const LandmarkFrame neutral = source.neutral().frame;
     LandmarkFrame frame;
     while (source.next(frame))
       rows.add({input, std::to_string(frame.number), fmt::format("frame {}", frame.number),
-                estimator.estimate_pair(neutral, frame, source.layout())});
+                estimator.estimate_pair(neutral, frame, source.layout(), pupils)});
     return;
   }
   const TrackSource source(input, track.source);
@@ -75,7 +76,7 @@ void track_input(const AusRequest& request, const std::string& input, const Acti
   const PlateauOf<LandmarkFrame>& plateau = *result.chosen.plateau;
   rows.add({input, std::to_string(plateau.median.number),
             fmt::format("plateau median of frames {}..{} around frame {}", plateau.first, plateau.last, plateau.apex),
-            estimator.estimate_pair(source.neutral().frame, plateau.median, source.layout())});
+            estimator.estimate_pair(source.neutral().frame, plateau.median, source.layout(), pupils)});
 }
 
 }  // namespace
@@ -100,7 +101,8 @@ std::size_t estimate_aus_inputs(const AusRequest& request, const FaceRig& rig, c
   for (const auto& [neutral, expressive] : request.pairs) {
     const LandmarkPair pair = fit_landmark_pair(neutral, expressive, pair_options);
     rows.add({expressive, "", fmt::format("{} against {}, layout {}", pair.describe(), neutral, pair.neutral.layout.name),
-              estimator.estimate_pair(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout)});
+              estimator.estimate_pair(pair.neutral.frame, pair.expressive.frame, pair.neutral.layout,
+                                      request.landmarks.fit.pupils.value_or(default_au_pupils))});
   }
   for (std::size_t i = 0; i < request.inputs.size(); ++i) {
     const std::string& input = request.inputs[i];

@@ -47,8 +47,9 @@ class ActionUnitEmotionClassifier {
   Classification classify(const FapFrame& frame) const { return classify(frame_motion(estimator_.rig(), frame)); }
   Classification classify(const Fdt& table) const { return classify(table_motion(estimator_.rig(), table)); }
   // A landmark pair read directly, with the estimator's landmark dead band.
-  Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout) const {
-    return classify(estimator_.estimate_pair(neutral, expressive, layout));
+  Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout,
+                          PupilSource pupils = default_au_pupils) const {
+    return classify(estimator_.estimate_pair(neutral, expressive, layout, pupils));
   }
 
   const ActionUnitEstimator& estimator() const { return estimator_; }

@@ -25,10 +25,17 @@
 
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/recognition.hpp"
+#include "fapkit/landmarks/landmark_fdt.hpp"
 #include "fapkit/landmarks/landmark_frame.hpp"
 #include "fapkit/landmarks/layout.hpp"
 
 namespace fapkit {
+
+// How a landmark pair's expressive set is normalised for action units unless asked otherwise:
+// by its own pupils, the paper's way. The units' synthetic displays on 68 landmarks move the
+// outline at eye level with the cheeks, which aligned pupils (PupilSource::aligned) would take
+// for head motion.
+inline constexpr PupilSource default_au_pupils = PupilSource::own;
 
 // Which measures an estimate uses: all, or one side's (x > 0 in the pupil frame is the subject's
 // left) with the midline measures on both, for units FACS scores per side (R12, L14).
@@ -103,8 +110,9 @@ class ActionUnitEstimator {
   // A landmark pair read directly (landmark_point_motion), each point's motion scaled from the
   // neutral's face units to the rig's (FaceUnits: the brows and nose by the eye-nose separation,
   // the lips by the mouth's width and its distance to the nose), with the options' dead band.
+  // `pupils` normalise the expressive set (landmark_point_motion).
   SidedAuEstimate estimate_pair(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
-                                const LandmarkLayout& layout) const;
+                                const LandmarkLayout& layout, PupilSource pupils = default_au_pupils) const;
 
   // The units' codes, in the order of AuEstimate::intensity.
   const std::vector<std::string>& units() const { return names_; }
@@ -130,10 +138,12 @@ class ActionUnitEstimator {
 
 // A landmark pair as point motion, read directly (no fit): each landmark that is a feature point,
 // and each derived point (the mean of its landmarks), moves by its displacement, the neutral in
-// its own pupil frame and the expressive in its own (the eye corners' midpoints for 68 points),
-// so that a head turned in the picture plane or a face nearer the camera moves nothing. Knows
-// the feature points the layout gives. Throws ParseError as landmark_pair_motion.
-PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout);
+// its own pupil frame and the expressive as `pupils` says (landmark_pair_motion; own: the eye
+// corners' midpoints for 68 points), so that a head turned in the picture plane or a face nearer
+// the camera moves nothing. Knows the feature points the layout gives. Throws ParseError as
+// landmark_pair_motion.
+PointMotion landmark_point_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout,
+                                  PupilSource pupils = default_au_pupils);
 
 // The units FACS scores per side (R/L prefixes) and fapkit aus gives L and R columns for: the
 // brow, lid and lip-corner units 1, 2, 4, 5, 6, 7, 12, 14, 15, 20 and 43.

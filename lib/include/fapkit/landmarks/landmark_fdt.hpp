@@ -39,7 +39,8 @@ struct LandmarkFitOptions {
   // values below largest / max_condition are dropped (reported per region).
   FitOptions fit{.rank_tolerance = 1e-10, .max_condition = 1e8};
   // Unset: own, the paper's, for a fitted table (a table a discriminant was trained on is
-  // fitted so again); a pair classified by the nearest table takes PairClassifyOptions' default.
+  // fitted so again); a pair classified by the nearest table takes PairClassifyOptions' default,
+  // a pair's action units default_au_pupils.
   std::optional<PupilSource> pupils{};
 };
 

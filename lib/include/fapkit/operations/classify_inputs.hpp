@@ -79,6 +79,7 @@ class InputClassifier {
   std::optional<ExpressionClassifier> tables_;
   std::optional<ExpressionModelClassifier> pairs_;
   std::optional<ActionUnitEmotionClassifier> units_;
+  PupilSource au_pupils_ = default_au_pupils;  // how units_ normalise a pair
   std::optional<FapToFdtConverter> to_table_;
   std::optional<LandmarkLayout> layout_;  // the discriminant's
   bool discriminates() const { return model_ && model_->discriminant && !units_; }
