@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include "fapkit/conversion/face_rig.hpp"
 
+#include "fapkit/conversion/face_rig.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
 #include "fapkit/landmarks/landmark_set.hpp"
 
@@ -36,13 +36,8 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
       points.push_back({*motion[i], *table[i]});
       regions.push_back(layout.landmarks[i].region);
     }
-  if (weights == PointWeights::per_region) {
-    const std::vector<double> shares = region_weights(regions);
-    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
-  }
-  return fit_weighted_intensity(points, noise);
+  return fit_weighted_intensity(std::move(points), regions, weights, noise);
 }
-
 
 IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
                                          const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
@@ -57,11 +52,7 @@ IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>&
       points.push_back({*input[point], *reference[point]});
       regions.push_back(default_regions().owner(int(point)));
     }
-  if (weights == PointWeights::per_region) {
-    const std::vector<double> shares = region_weights(regions);
-    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
-  }
-  return fit_weighted_intensity(points, noise);
+  return fit_weighted_intensity(std::move(points), regions, weights, noise);
 }
 
 PairClassifier::PairClassifier(ExpressionLibrary library, PairClassifyOptions options)

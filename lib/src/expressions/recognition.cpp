@@ -134,6 +134,15 @@ std::vector<double> region_weights(std::span<const int> point_regions) {
   return weights;
 }
 
+IntensityFit fit_weighted_intensity(std::vector<WeightedMotion> points, std::span<const int> point_regions,
+                                    PointWeights weights, std::optional<double> noise) {
+  if (weights == PointWeights::per_region) {
+    const std::vector<double> shares = region_weights(point_regions);
+    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
+  }
+  return fit_weighted_intensity(points, noise);
+}
+
 IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const PointMotion& table, PointWeights weights) {
   const PointSet common = input.known & table.known;
   std::vector<WeightedMotion> points;
@@ -143,11 +152,7 @@ IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const P
       points.push_back({input.displacement[p], table.displacement[p]});
       regions.push_back(rig.regions().owner(int(p)));
     }
-  if (weights == PointWeights::per_region) {
-    const std::vector<double> shares = region_weights(regions);
-    for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];
-  }
-  return fit_weighted_intensity(points);
+  return fit_weighted_intensity(std::move(points), regions, weights);
 }
 
 double table_spread(const Fdt& table) {

@@ -114,6 +114,9 @@ struct WeightedMotion {
 // residual's median, which also holds how a display differs from the table and so stays the
 // noise_share, the limit's allowance (unknown_limit).
 IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise = {});
+// The same with the weights `weights` gives the points of `point_regions` (each point's region).
+IntensityFit fit_weighted_intensity(std::vector<WeightedMotion> points, std::span<const int> point_regions,
+                                    PointWeights weights, std::optional<double> noise = {});
 
 // The same distance between feature vectors (a discriminant's features, action units): for the
 // input x and the reference m, |x - s m| / |x| at the best s >= 0, summed term by term as
