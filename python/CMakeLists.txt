@@ -20,7 +20,10 @@ if(FAPKIT_BUILD_TESTS)
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_tests PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FAPKIT_BIN=$<TARGET_FILE:fapkit_cli>;FAPKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR};FAPKIT_CORPUS_DIR=${FAPKIT_CORPUS_DIR}"
-    SKIP_RETURN_CODE 77 TIMEOUT 600)
+    SKIP_RETURN_CODE 77 TIMEOUT 600
+    # The longest test (about 90 s): first, so that the others run beside it. Added last, a fresh
+    # build's ctest (which has no timings yet) started it last and ran it alone.
+    COST 1000)
 endif()
 
 install(TARGETS _fapkit LIBRARY DESTINATION ${FAPKIT_PYTHON_INSTALL_DIR}/fapkit)

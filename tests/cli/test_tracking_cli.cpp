@@ -278,10 +278,12 @@ TEST_CASE("classify --pair on the corpus smile video: joy by the shipped library
   // little beyond joy's sources (their median 0.46); the limit's allowance for how displays
   // differ, the residual's, names it joy. With the rigid landmarks' noise as that allowance too,
   // it was unknown.
-  const std::string video = (corpus_dir() / "video" / "single_face.mp4").string();
+  const TempDir dir;
+  const std::string track = (dir / "smile.csv").string();
+  REQUIRE(run_fapkit({"track", (corpus_dir() / "video" / "single_face.mp4").string(), "-o", track}).exit_code == 0);
   for (const char* pupils : {"aligned", "own"}) {
     CAPTURE(pupils);
-    const auto made = run_fapkit({"classify", "--pair", video, video, "--pupils", pupils, "--format", "csv"});
+    const auto made = run_fapkit({"classify", "--pair", track, track, "--pupils", pupils, "--format", "csv"});
     REQUIRE_MESSAGE(made.exit_code == 0, made.err);
     MESSAGE(made.out);
     CHECK(made.out.find(",joy,") != std::string::npos);
