@@ -40,18 +40,18 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
 }
 
 IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
-                                         const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                         const std::vector<std::optional<Vec2>>& table,
                                          const std::bitset<feature_point_count>& known, PointWeights weights,
                                          std::optional<double> noise) {
-  const std::vector<std::optional<Vec2>> input = feature_point_values(motion, layout);
-  const std::vector<std::optional<Vec2>> reference = feature_point_values(table, layout);
   std::vector<WeightedMotion> points;
   std::vector<int> regions;
-  for (std::size_t point = 0; point < input.size(); ++point)
-    if (known[point] && input[point] && reference[point] && default_regions().owner(int(point)) > 0) {
-      points.push_back({*input[point], *reference[point]});
-      regions.push_back(default_regions().owner(int(point)));
+  for (std::size_t point = 0; point < motion.size() && point < table.size(); ++point) {
+    const int region = default_regions().owner(int(point));
+    if (known[point] && motion[point] && table[point] && region > 0) {
+      points.push_back({*motion[point], *table[point]});
+      regions.push_back(region);
     }
+  }
   return fit_weighted_intensity(std::move(points), regions, weights, noise);
 }
 
@@ -68,12 +68,14 @@ Classification PairClassifier::classify(const LandmarkFrame& neutral, const Land
   // pupils add their frame's error to every point, which only the residual's median sees.
   const std::optional<double> noise =
       options_.pupils == PupilSource::aligned ? rigid_landmark_noise(expressive, neutral, layout) : std::nullopt;
+  const std::vector<std::optional<Vec2>> motion_by_point = feature_point_values(motion, layout);
   std::vector<ExpressionMatch> matches;
   for (const Fdt& table : library_.tables()) {
     const std::vector<std::optional<Vec2>> displacements = fdt_landmark_displacements(table, neutral, layout);
     const IntensityFit fit =
         table.points == FittedPoints::fap
-            ? fit_feature_point_intensity(motion, displacements, layout, fap_carried_, options_.classify.weights, noise)
+            ? fit_feature_point_intensity(motion_by_point, feature_point_values(displacements, layout), fap_carried_,
+                                          options_.classify.weights, noise)
             : fit_landmark_intensity(motion, displacements, layout, options_.classify.weights, noise);
     matches.push_back({table.expression, fit.distance, fit.intensity, fit.points, unknown_limit(fit, table_spread(table))});
   }

@@ -127,9 +127,7 @@ std::optional<RigidFit> fit_rigid(const LandmarkFrame& expressive, const Landmar
   if (from.size() < 2) return std::nullopt;
   RigidFit fit;
   fit.points = from.size();
-  for (std::size_t k = 0; k < from.size(); ++k)
-    fit.from_centre = fit.from_centre + (1.0 / double(from.size())) * from[k],
-    fit.to_centre = fit.to_centre + (1.0 / double(to.size())) * to[k];
+  fit.from_centre = centroid(from), fit.to_centre = centroid(to);
   const auto matrix = least_squares_similarity(from, fit.from_centre, to, fit.to_centre);
   if (!matrix) return std::nullopt;
   fit.matrix = *matrix;

@@ -18,6 +18,12 @@ PrincipalAxis principal_axis(std::span<const Vec2> points, Vec2 centre) {
   return {{std::cos(angle), std::sin(angle)}, std::sqrt(half + gap), std::sqrt(std::max(0.0, half - gap))};
 }
 
+Vec2 centroid(std::span<const Vec2> points) {
+  Vec2 sum;
+  for (const Vec2& p : points) sum = sum + p;
+  return (1.0 / double(points.size())) * sum;
+}
+
 std::optional<std::array<double, 4>> least_squares_similarity(std::span<const Vec2> from, Vec2 from_centre,
                                                               std::span<const Vec2> to, Vec2 to_centre) {
   double sr = 0, si = 0, spread = 0;

@@ -14,12 +14,6 @@ std::string path_data(const std::vector<Vec2>& pixels, bool closed) {
   return d;
 }
 
-Vec2 centroid(const std::vector<Vec2>& points) {
-  Vec2 sum;
-  for (Vec2 p : points) sum = sum + p;
-  return (1.0 / double(points.size())) * sum;
-}
-
 void draw_regions(SvgWriter& svg, const RegionSet& regions, const RegionPixels& points) {
   svg.line("<g id=\"regions\">");
   for (const Region& region : regions.regions) {

@@ -13,6 +13,7 @@
 
 #include "fapkit/core/geometry.hpp"
 #include "fapkit/faces/regions.hpp"
+#include "fapkit/model/point_alignment.hpp"
 #include "fapkit/pictures/render.hpp"
 #include "pictures/outline.hpp"
 
@@ -64,7 +65,6 @@ class SvgWriter {
 std::string colour_of_region(int number);
 // SVG path data through the pixels.
 std::string path_data(const std::vector<Vec2>& pixels, bool closed);
-Vec2 centroid(const std::vector<Vec2>& points);
 
 // The XML declaration, the <svg> element of that size, its title and a white background.
 void start_document(SvgWriter& svg, double width, double height, const std::string& title);

@@ -7,17 +7,12 @@
 #include <numbers>
 
 #include "fapkit/core/error.hpp"
+#include "fapkit/model/point_alignment.hpp"
 
 namespace fapkit {
 namespace {
 
 constexpr std::size_t outer_eye_right = 36, outer_eye_left = 45;
-
-Vec2 centroid(const std::vector<Vec2>& points) {
-  Vec2 sum;
-  for (const Vec2& p : points) sum = sum + p;
-  return (1.0 / double(points.size())) * sum;
-}
 
 void check_pair(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   if (a.size() != b.size() || a.size() < 2)
@@ -32,15 +27,8 @@ double Similarity::angle() const { return std::atan2(b, a); }
 Similarity align_shapes(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
   check_pair(from, to);
   const Vec2 cf = centroid(from), ct = centroid(to);
-  double sxx = 0, sxy = 0, norm2 = 0;
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    const Vec2 p = from[i] - cf, q = to[i] - ct;
-    sxx += p.x * q.x + p.y * q.y;
-    sxy += p.x * q.y - p.y * q.x;
-    norm2 += p.x * p.x + p.y * p.y;
-  }
   Similarity s;
-  if (norm2 > 0) s.a = sxx / norm2, s.b = sxy / norm2;
+  if (const auto m = least_squares_similarity(from, cf, to, ct)) s.a = (*m)[0], s.b = (*m)[2];
   s.shift = ct - Vec2{s.a * cf.x - s.b * cf.y, s.b * cf.x + s.a * cf.y};
   return s;
 }

@@ -45,11 +45,11 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
                                     PointWeights weights = PointWeights::per_region, std::optional<double> noise = {});
 
-// The same over feature points (landmark_set.hpp's feature_point_values: the layout's
-// feature-point landmarks and derived points, a derived point the mean of its landmarks), only
-// those in `known`, each in the region that owns it.
+// The same over feature points, both motions by dense feature-point index (landmark_set.hpp's
+// feature_point_values: the layout's feature-point landmarks and derived points, a derived point
+// the mean of its landmarks), only those in `known`, each in the region that owns it.
 IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
-                                         const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
+                                         const std::vector<std::optional<Vec2>>& table,
                                          const std::bitset<feature_point_count>& known,
                                          PointWeights weights = PointWeights::per_region,
                                          std::optional<double> noise = {});

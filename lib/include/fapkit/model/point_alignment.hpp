@@ -10,6 +10,9 @@
 
 namespace fapkit {
 
+// The mean of the points (they must not be empty).
+Vec2 centroid(std::span<const Vec2> points);
+
 struct PrincipalAxis {
   Vec2 direction;                // unit vector of the largest spread
   double along = 0, across = 0;  // RMS spread along and across it
