@@ -25,10 +25,12 @@ target_compile_definitions(fapkit_test_support PUBLIC
   FAPKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FAPKIT_BIN="$<IF:$<TARGET_EXISTS:fapkit_cli>,$<TARGET_FILE:fapkit_cli>,fapkit>")
 
-# Tests labelled release_only, which scripts/test leaves out of the sanitizer build: the
-# tracking commands' tests run the face detector on many frames through the fapkit command,
-# which takes minutes under ASan, and test_tracking covers the same library code there.
-set(FAPKIT_RELEASE_ONLY_TESTS test_tracking_cli)
+# Tests labelled release_only, which scripts/test leaves out of the sanitizer build, since they
+# take minutes under ASan and other tests cover their code there: the tracking commands' tests
+# run the face detector on many frames through the fapkit command (test_tracking runs the same
+# library code); the malformed inputs start the command hundreds of times (the fuzzers and the
+# readers' tests read such inputs under ASan).
+set(FAPKIT_RELEASE_ONLY_TESTS test_tracking_cli test_malformed_cli)
 
 # The command's own tests (they run the fapkit executable) are under cli/.
 file(GLOB FAPKIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)

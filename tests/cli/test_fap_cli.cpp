@@ -2,11 +2,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "fap_text.hpp"
 #include "fapkit/streams/fap_convert.hpp"
@@ -196,93 +193,6 @@ TEST_CASE("compare: identical within 0, a changed value exceeds") {
   CHECK(contains(differ.out, "frames: 2 in A, 2 in B, 2 in common"));
   CHECK(contains(differ.out, "frame 1: FAP 3 (open_jaw) differs by 5"));
   CHECK(run_fapkit({"compare", (dir / "a.fap").string(), (dir / "b.fap").string(), "--tolerance", "5"}).exit_code == 0);
-}
-
-namespace {
-
-struct Malformed {
-  std::string name;
-  std::string text;
-  int line, column;
-  std::string says;
-};
-
-// The cases of tests/data/malformed/index.tsv (shared with the Python tests), and one made here
-// that is too big to keep as a file.
-const std::vector<Malformed>& malformed_table() {
-  static const std::vector<Malformed> table = [] {
-    const fs::path folder = source_dir() / "tests" / "data" / "malformed";
-    std::vector<Malformed> cases;
-    std::ifstream index(folder / "index.tsv");
-    for (std::string row; std::getline(index, row);) {
-      if (row.empty() || row.front() == '#') continue;
-      std::vector<std::string> field;
-      std::istringstream fields(row);
-      for (std::string part; std::getline(fields, part, '\t');) field.push_back(part);
-      REQUIRE(field.size() == 5);
-      std::ifstream file(folder / field[0], std::ios::binary);
-      REQUIRE(file);
-      const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-      cases.push_back({field[4], text, std::stoi(field[1]), std::stoi(field[2]), field[3]});
-    }
-    cases.push_back({"100 MB line", std::string(100u << 20, '1'), 1, 1048577, "longer than"});
-    return cases;
-  }();
-  return table;
-}
-
-}  // namespace
-
-// "file:line:column: ", or "file:line: " for a problem of a whole data line.
-std::string place(const std::string& path, const Malformed& m) {
-  return m.column > 0 ? fmt::format("{}:{}:{}: ", path, m.line, m.column) : fmt::format("{}:{}: ", path, m.line);
-}
-
-TEST_CASE("malformed input: validate says invalid with line and column") {
-  REQUIRE(malformed_table().size() >= 25);
-  for (const Malformed& m : malformed_table()) {
-    INFO(m.name);
-    TempDir in;
-    auto path = (in / "bad.fap").string();
-    write_text(path, m.text);
-    CommandResult v = run_fapkit({"validate", path});
-    INFO(v.out);
-    CHECK(v.exit_code == 1);
-    CHECK(count_lines(v.out) == 1);
-    CHECK(contains(v.out, ": invalid: " + place(path, m)));
-    CHECK(contains(v.out, m.says));
-  }
-}
-
-TEST_CASE("malformed input: every command that reads a stream exits 1 with one message and writes nothing") {
-  for (const Malformed& m : malformed_table()) {
-    INFO(m.name);
-    TempDir in, out;
-    auto path = (in / "bad.fap").string();
-    write_text(path, m.text);
-    const std::vector<std::vector<std::string>> commands = {
-        {"convert", path, "-o", (out / "out.fap").string()},
-        {"convert", path, "-o", (out / "out.fap").string(), "--fps", "50"},
-        {"info", path},
-        {"fap2fdt", path, "-o", (out / "out.fdt").string()},
-        {"fap2fdt", path, "--all", "-o", (out / "out.csv").string()},
-        {"roundtrip", path},
-        {"render", path, "-o", (out / "out.svg").string()},
-        {"player", path, "-o", (out / "out.html").string()},
-        {"compare", path, path},
-    };
-    for (const auto& command : commands) {
-      INFO(fmt::format("{}", fmt::join(command, " ")));
-      CommandResult r = run_fapkit(command);
-      INFO(r.err);
-      CHECK(r.exit_code == 1);
-      CHECK(contains(r.err, "fapkit: error: " + place(path, m)));
-      CHECK(contains(r.err, m.says));
-      CHECK(count_occurrences(r.err, "fapkit: error: ") == 1);
-      CHECK(std::filesystem::is_empty(out.path()));
-      CHECK(std::distance(std::filesystem::directory_iterator(in.path()), std::filesystem::directory_iterator()) == 1);
-    }
-  }
 }
 
 TEST_CASE("a file of another kind given as a stream is named for what it is") {

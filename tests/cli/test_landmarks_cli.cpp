@@ -1,6 +1,5 @@
 // The landmark commands: landmarks2fdt, track2fap, track2fdt on the fixtures and the sample
-// track, a user's layout file, and every malformed landmark file through every command (exit 1,
-// file:line, no output).
+// track, and a user's layout file (malformed landmark files: tests/cli/test_malformed_cli.cpp).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +9,6 @@
 #include "fapkit/landmarks/landmark_writer.hpp"
 #include "fapkit/model/fdt.hpp"
 #include "landmark_faces.hpp"
-#include "landmark_malformed.hpp"
 #include "landmark_track.hpp"
 #include "support.hpp"
 
@@ -179,43 +177,6 @@ TEST_CASE("track2fdt takes fap2fdt's frame options, the plateau of standard inpu
                               " < " + quoted(sample_track());
   REQUIRE(std::system(command.c_str()) == 0);
   CHECK(read_fdt((dir / "stdin.fdt").string()).regions == read_fdt((dir / "file.fdt").string()).regions);
-}
-
-TEST_CASE("malformed landmark files through every command: exit 1, file:line, no output file") {
-  TempDir dir;
-  for (const MalformedLandmarks& bad : malformed_landmark_files()) {
-    const fs::path path = dir / bad.name;
-    write_text(path, bad.text);
-    const std::vector<std::vector<std::string>> commands = {
-        {"landmarks2fdt", path.string(), path.string(), "-o"},
-        {"landmarks2fdt", fixture("default68.pts"), path.string(), "-o"},
-        {"track2fap", path.string(), "-o"},
-        {"track2fdt", path.string(), "-o"},
-        {"track2fdt", path.string(), "--all", "-o"},
-    };
-    for (std::vector<std::string> args : commands) {
-      const fs::path out = dir / "out";
-      args.push_back(out.string());
-      const CommandResult r = run_fapkit(args);
-      INFO(bad.name << ": " << args[0] << " " << args[1] << "\n" << r.err);
-      // A pair whose good neutral is a 68-point set: files of other layouts fail on the layout.
-      CHECK(r.exit_code == 1);
-      if (args[1] == path.string()) CHECK(contains(r.err, bad.name + ":" + std::to_string(bad.line)));
-      else CHECK(contains(r.err, bad.name + ":"));
-      CHECK(!fs::exists(out));
-    }
-  }
-  // An OpenFace file whose every row failed.
-  OpenFaceColumns columns;
-  columns.every_block = false;
-  OpenFaceRow row;
-  row.model = ibug68_model(default_face());
-  row.success = 0;
-  write_text(dir / "failed.csv", openface_header(columns) + openface_line(row, columns) + openface_line(row, columns));
-  const CommandResult r = run_fapkit({"track2fap", (dir / "failed.csv").string(), "-o", (dir / "out").string()});
-  CHECK(r.exit_code == 1);
-  CHECK(contains(r.err, "failed.csv: no usable landmark set: all 2 rows were skipped"));
-  CHECK(!fs::exists(dir / "out"));
 }
 
 TEST_CASE("render draws landmark files: every point in its region's colour, the regions, the pupils") {

@@ -13,11 +13,16 @@ foreach(layer IN LISTS FAPKIT_LAYERS)
   target_link_options(fapkit_${layer} INTERFACE -fsanitize=${FAPKIT_FUZZ_SANITIZERS})
 endforeach()
 
+# Every target reads through fuzz_inputs.hpp, whose readers reach up to the tracking layer (the
+# video reader); none needs the operations above it. `fuzz_targets` builds the targets and only
+# what they link, which is what scripts/fuzz builds.
+add_custom_target(fuzz_targets)
 file(GLOB FAPKIT_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(source IN LISTS FAPKIT_FUZZ_SOURCES)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE fapkit::fapkit)
+  add_dependencies(fuzz_targets ${name})
+  target_link_libraries(${name} PRIVATE fapkit::tracking)
   fapkit_warnings(${name})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${sanitizer_flags})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
