@@ -209,21 +209,21 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
                       pairs.size(), library_right, library_unknown, default_spread, fixed_right, fixed_unknown, own_right,
                       own_unknown, model_unknown, neutral_named, fixed_neutral_named, own_neutral_named,
                       model_neutral_named));
-  // The goals (at most 5% of the expressive pairs unknown, no neutral pair named) are not met
-  // yet: docs/recognition.md says by how much and why. What the spread and noise rule holds to,
-  // with the tables compared on the points they know and the noise the rigid landmarks show: most
-  // displays named, at most 3% of the neutral pairs. One limit of 0.9 for every table names about
+  // The goal of at most 5% of the expressive pairs unknown is not met yet: docs/recognition.md
+  // says by how much and why. What the spread and noise rule holds to, with the tables compared on
+  // the points they know and the noise the rigid landmarks show, their alignment's error counted:
+  // most displays named, no neutral pair. One limit of 0.9 for every table names about
   // as many here, but names any motion a table explains a tenth of (a jaw alone:
   // test_pair_recognition). The model's limit is its labels' spread (their worst training pair),
   // which noise reaches: it calls no neutral pair unknown.
-  CHECK(double(library_right) >= 0.75 * double(pairs.size()));  // 171 of 210 with the corpus's heads, 116 of 140 without
-  CHECK(double(library_unknown) <= 0.25 * double(pairs.size()));  // 38, 24
+  CHECK(double(library_right) >= 0.75 * double(pairs.size()));  // 171 of 210 with the corpus's heads, 117 of 140 without
+  CHECK(double(library_unknown) <= 0.25 * double(pairs.size()));  // 39, 23
   // Aligned pupils (the default) take the noise of the expressive set's own four eye corners out
   // of every point: more displays named, fewer neutral pairs (docs/recognition.md).
   CHECK(library_right > own_right);
   CHECK(library_unknown < own_unknown);
   CHECK(neutral_named <= own_neutral_named);
-  CHECK(double(neutral_named) <= 0.03 * double(pairs.size()));  // 3 of 210 with the corpus's heads, 3 of 140 without
+  CHECK(neutral_named == 0);  // with the corpus's heads and without
   CHECK(double(model_unknown) <= 0.05 * double(pairs.size()));
 }
 

@@ -258,8 +258,21 @@ TEST_CASE("the rigid landmarks measure a pair's noise: none on a moved head, bot
   const LandmarkFrame neutral = ibug68_on(default_face());
   LandmarkFrame moved = neutral;
   for (auto& p : moved.points) *p = Vec2{1.2 * p->x + 0.3 * p->y + 7, -0.3 * p->x + 1.2 * p->y - 4};
-  REQUIRE(rigid_landmark_noise(moved, neutral, layout));
-  CHECK(*rigid_landmark_noise(moved, neutral, layout) < 1e-20);
+  const auto still = rigid_landmark_noise(moved, neutral, layout);
+  REQUIRE(still);
+  CHECK(still->variance < 1e-20);
+  // The alignment's own error is of the 11 rigid landmarks, about their centre in the neutral's
+  // normalised frame (the pupils at -1 and 1): between the eyes, a little below them.
+  CHECK(still->points == 11);
+  const PupilFrame frame = landmark_pupil_frame(neutral, layout);
+  std::vector<Vec2> rigid;
+  double spread = 0;
+  for (int index : layout.rigid) rigid.push_back(frame.forward(*neutral.points[std::size_t(index)]));
+  for (const Vec2 p : rigid) spread += dot(p - centroid(rigid), p - centroid(rigid));
+  CHECK(norm(still->centre - centroid(rigid)) < 1e-12);
+  CHECK(std::abs(still->centre.x) < 0.05);
+  CHECK(still->centre.y < 0);
+  CHECK(still->spread == doctest::Approx(spread));
   // Noise of 1% of the pupil distance (0.63 on the built-in face, whose half pupil distance is
   // 31.5) on every landmark of both sets: 2 (0.63 / 31.5)^2 = 0.0008 per coordinate.
   std::mt19937 random(11);
@@ -271,7 +284,7 @@ TEST_CASE("the rigid landmarks measure a pair's noise: none on a moved head, bot
     for (auto& p : a.points) *p = *p + Vec2{gauss(random), gauss(random)};
     // The moved set is 1.237 times larger (1.2^2 + 0.3^2 = 1.53): its noise too.
     for (auto& p : b.points) *p = *p + std::sqrt(1.53) * Vec2{gauss(random), gauss(random)};
-    sum += *rigid_landmark_noise(b, a, layout);
+    sum += rigid_landmark_noise(b, a, layout)->variance;
   }
   CHECK(sum / draws == doctest::Approx(0.0008).epsilon(0.1));
   LandmarkLayout two = layout;

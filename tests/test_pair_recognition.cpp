@@ -2,9 +2,13 @@
 // fitted intensity, compared with the expressive set; unknown above the limit; ties as ties.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <random>
+
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/pair_recognition.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
+#include "fapkit/landmarks/landmark_set.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "landmark_faces.hpp"
 #include "landmark_files.hpp"
@@ -72,6 +76,47 @@ TEST_CASE("pair recognition: a shipped table is compared on the feature points F
   LandmarkFrame lids = smile;
   *lids.points[37] = *lids.points[37] + Vec2{0, 3};
   CHECK(classifier.classify(neutral, lids, layout).ranking.front().distance != doctest::Approx(before.ranking.front().distance));
+}
+
+TEST_CASE("pair recognition: in noise alone a table's significance is standard normal, the alignment's error counted") {
+  // Two noisy copies of one neutral set (1.5% of the pupil distance on every landmark of each):
+  // the pair's motion is noise, aligned on the rigid landmarks. How many deviations each shipped
+  // table's motion stands out of it is then standard normal if the test knows the noise: every
+  // point's own (a derived point the mean of two landmarks) and the alignment's error, which moves
+  // the mouth and brows together, far from the rigid landmarks' centre.
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const LandmarkFrame neutral = ibug68_on(default_face());
+  const auto fap_carried = fap_carried_points(default_rig());
+  std::mt19937 random(5);
+  std::normal_distribution<double> gauss(0, 0.015 * 63);
+  const auto noisy = [&] {
+    LandmarkFrame set = neutral;
+    for (auto& p : set.points) *p = *p + Vec2{gauss(random), gauss(random)};
+    return set;
+  };
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    double sum = 0, squares = 0, plain_squares = 0;
+    constexpr int draws = 300;
+    for (int draw = 0; draw < draws; ++draw) {
+      const LandmarkFrame a = noisy(), b = noisy();
+      const auto motion = feature_point_values(landmark_pair_motion(a, b, layout, PupilSource::aligned), layout);
+      const auto moves = feature_point_values(fdt_landmark_displacements(table, a, layout), layout);
+      const auto noise = pair_motion_noise(a, b, layout);
+      REQUIRE(noise);
+      const double z = fit_feature_point_intensity(motion, moves, fap_carried, PointWeights::per_region, noise->by_point).deviations;
+      // The same noise at every point, each on its own: the test as it was.
+      const MotionNoise plain{{noise->by_point.noise.variance, 0, {}, 0}, {}, {}};
+      const double plain_z = fit_feature_point_intensity(motion, moves, fap_carried, PointWeights::per_region, plain).deviations;
+      sum += z, squares += z * z, plain_squares += plain_z * plain_z;
+    }
+    const double mean = sum / draws, deviation = std::sqrt(squares / draws - mean * mean);
+    MESSAGE(fmt::format("{}: mean {:.3f}, deviation {:.3f}; without the alignment's error {:.3f}", table.expression, mean,
+                        deviation, std::sqrt(plain_squares / draws)));
+    CHECK(std::abs(mean) < 0.2);
+    CHECK(deviation == doctest::Approx(1).epsilon(0.15));
+    CHECK(std::sqrt(plain_squares / draws) > 1.25);
+  }
 }
 
 TEST_CASE("pair recognition: a motion no table explains is unknown, and no name order breaks a tie") {

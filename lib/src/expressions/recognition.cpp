@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,13 +73,51 @@ PointMotion frame_motion(const FaceRig& rig, const FapFrame& frame) {
   return motion;
 }
 
-IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise) {
-  double uu = 0, uv = 0, vv = 0, weight = 0, plain_uv = 0, plain_vv = 0;
+namespace {
+
+// How many deviations of the noise the input's projection on the table's motion stands out, in
+// the noise's own metric: with the noise's covariance C, v' C^-1 u / sqrt(v' C^-1 v), which is
+// standard normal where the input is noise alone. C = variance (D + B B'): D the points' own
+// shares, B the alignment's four errors (a shift in x and in y, a scale, a turn about its centre)
+// as each moves the points, scaled to unit variance; C^-1 by Woodbury's identity, through the
+// 4 x 4 matrix I + B' D^-1 B.
+double projection_deviations(std::span<const WeightedMotion> points, const AlignedNoise& noise) {
+  using Vector4 = Eigen::Vector4d;
+  double vu = 0, vv = 0;
+  Vector4 bv = Vector4::Zero(), bu = Vector4::Zero();
+  Eigen::Matrix4d inner = Eigen::Matrix4d::Identity();
+  const bool aligned = noise.points > 0 && noise.spread > 0;
+  const double by_count = aligned ? 1 / std::sqrt(double(noise.points)) : 0, by_spread = aligned ? 1 / std::sqrt(noise.spread) : 0;
+  for (const WeightedMotion& p : points) {
+    const double share = p.variance_share;
+    vu += dot(p.table, p.input) / share, vv += dot(p.table, p.table) / share;
+    if (!aligned) continue;
+    const Vec2 r = p.at - noise.centre;
+    // The point's displacement under each unit error: columns of its two rows of B.
+    Eigen::Matrix<double, 2, 4> b;
+    b << by_count, 0, by_spread * r.x, -by_spread * r.y,  //
+        0, by_count, by_spread * r.y, by_spread * r.x;
+    bv += b.transpose() * Eigen::Vector2d(p.table.x, p.table.y) / share;
+    bu += b.transpose() * Eigen::Vector2d(p.input.x, p.input.y) / share;
+    inner += b.transpose() * b / share;
+  }
+  if (aligned) {
+    const Eigen::LDLT<Eigen::Matrix4d> solve(inner);
+    vu -= bv.dot(solve.solve(bu));
+    vv -= bv.dot(solve.solve(bv));
+  }
+  return vv > 0 ? vu / std::sqrt(noise.variance * vv) : 0;
+}
+
+}  // namespace
+
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, const std::optional<AlignedNoise>& noise) {
+  double uu = 0, uv = 0, vv = 0, weight = 0;
   IntensityFit fit;
   fit.points = points.size();
   for (const WeightedMotion& p : points) {
     uu += p.weight * dot(p.input, p.input), uv += p.weight * dot(p.input, p.table), vv += p.weight * dot(p.table, p.table);
-    plain_uv += dot(p.input, p.table), plain_vv += dot(p.table, p.table), weight += p.weight;
+    weight += p.weight;
   }
   if (uu == 0) return fit;
   fit.intensity = vv > 0 ? std::max(0.0, uv / vv) : 0.0;
@@ -97,13 +137,11 @@ IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std:
   std::nth_element(residuals.begin(), middle, residuals.end());
   const double residual_sigma2 = *middle / (2 * std::log(2.0));
   fit.noise_share = 2 * residual_sigma2 * weight / uu;
-  // Whether the table's motion is in the input, by the test that sees it best in noise of the
-  // same size at every point (every point counting once, whatever the distance's weights): the
-  // input's projection on it, sum u.v, against the noise's, whose deviation is sigma |v|; sigma
-  // the measured noise where given (a motion no table explains is then no noise), else the
-  // residual's.
-  const double sigma2 = noise ? *noise : residual_sigma2;
-  fit.significant = uv > 0 && (sigma2 == 0 || plain_uv >= significant_z * std::sqrt(sigma2 * plain_vv));
+  // Whether the table's motion is in the input, against the measured noise where given (a motion
+  // no table explains is then no noise), else the residual's, the same at every point.
+  const AlignedNoise against = noise ? *noise : AlignedNoise{residual_sigma2, 0, {}, 0};
+  fit.deviations = against.variance > 0 ? projection_deviations(points, against) : 0;
+  fit.significant = uv > 0 && (against.variance == 0 || fit.deviations >= significant_z);
   return fit;
 }
 
@@ -135,7 +173,7 @@ std::vector<double> region_weights(std::span<const int> point_regions) {
 }
 
 IntensityFit fit_weighted_intensity(std::vector<WeightedMotion> points, std::span<const int> point_regions,
-                                    PointWeights weights, std::optional<double> noise) {
+                                    PointWeights weights, const std::optional<AlignedNoise>& noise) {
   if (weights == PointWeights::per_region) {
     const std::vector<double> shares = region_weights(point_regions);
     for (std::size_t k = 0; k < points.size(); ++k) points[k].weight = shares[k];

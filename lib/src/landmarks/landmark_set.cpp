@@ -149,14 +149,26 @@ PupilFrame aligned_pupil_frame(const LandmarkFrame& expressive, const LandmarkFr
   return landmark_pupil_frame(expressive, layout);
 }
 
-std::optional<double> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
-                                           const LandmarkLayout& layout) {
+std::optional<AlignedNoise> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
+                                                 const LandmarkLayout& layout) {
   const auto rigid = fit_rigid(expressive, neutral, layout);
   if (!rigid || rigid->points < 3) return std::nullopt;
   const auto pupils = landmark_pupils(neutral, layout);
   const double scale = 0.5 * norm(rigid->carry(pupils[1]) - rigid->carry(pupils[0]));  // units per normalised unit
   if (!(scale > 0)) return std::nullopt;
-  return rigid->residual / (2.0 * double(rigid->points) - 4) / (scale * scale);
+  const PupilFrame frame = landmark_pupil_frame(neutral, layout);
+  AlignedNoise noise;
+  noise.variance = rigid->residual / (2.0 * double(rigid->points) - 4) / (scale * scale);
+  noise.points = rigid->points;
+  noise.centre = frame.forward(rigid->from_centre);
+  for (int index : layout.rigid) {
+    const std::size_t i = std::size_t(index);
+    if (i < neutral.points.size() && i < expressive.points.size() && neutral.points[i] && expressive.points[i]) {
+      const Vec2 d = frame.forward(*neutral.points[i]) - noise.centre;
+      noise.spread += dot(d, d);
+    }
+  }
+  return noise;
 }
 
 std::vector<std::optional<Vec2>> feature_point_values(const std::vector<std::optional<Vec2>>& by_landmark,
@@ -175,6 +187,15 @@ std::vector<std::optional<Vec2>> feature_point_values(const std::vector<std::opt
     if (all) values[std::size_t(derived.feature_point)] = (1.0 / double(derived.from.size())) * sum;
   }
   return values;
+}
+
+std::vector<std::size_t> feature_point_landmark_counts(const LandmarkLayout& layout) {
+  std::vector<std::size_t> counts(static_cast<std::size_t>(feature_point_count));
+  for (const LayoutLandmark& landmark : layout.landmarks)
+    if (landmark.feature_point >= 0) counts[std::size_t(landmark.feature_point)] = 1;
+  for (const DerivedPoint& derived : layout.derived)
+    if (derived.feature_point >= 0) counts[std::size_t(derived.feature_point)] = derived.from.size();
+  return counts;
 }
 
 Face landmark_face(const LandmarkFrame& frame, const LandmarkLayout& layout, const std::string& name) {

@@ -38,12 +38,32 @@ struct PairClassifyOptions {
 std::vector<std::optional<Vec2>> landmark_pair_motion(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
                                                       const LandmarkLayout& layout, PupilSource pupils = PupilSource::own);
 
+// The noise a motion was measured with, where something measured it (a pair's rigid landmarks:
+// rigid_landmark_noise), and what the significance test needs of the motion's points beside it:
+// where they are in the noise's frame and each one's share of its variance (1 / k for the mean
+// of k landmarks), by the motion's index; shares left empty are 1.
+struct MotionNoise {
+  AlignedNoise noise;
+  std::vector<std::optional<Vec2>> at;
+  std::vector<double> variance_share;
+};
+
+// The noise of a pair's motion with aligned pupils, as its rigid landmarks show it
+// (rigid_landmark_noise), for the motion by landmark index (landmark_pair_motion) and by feature
+// point (feature_point_values of it); none where the layout's rigid landmarks cannot say.
+struct PairNoise {
+  MotionNoise by_landmark, by_point;
+};
+std::optional<PairNoise> pair_motion_noise(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
+                                           const LandmarkLayout& layout);
+
 // The intensity and distance of one table's displacements `table` against the observed `motion`
 // (both by landmark index, as above), weighted as `weights` says over the layout's regions.
 // `noise` as for fit_weighted_intensity.
 IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
-                                    PointWeights weights = PointWeights::per_region, std::optional<double> noise = {});
+                                    PointWeights weights = PointWeights::per_region,
+                                    const std::optional<MotionNoise>& noise = {});
 
 // The same over feature points, both motions by dense feature-point index (landmark_set.hpp's
 // feature_point_values: the layout's feature-point landmarks and derived points, a derived point
@@ -52,7 +72,7 @@ IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>&
                                          const std::vector<std::optional<Vec2>>& table,
                                          const std::bitset<feature_point_count>& known,
                                          PointWeights weights = PointWeights::per_region,
-                                         std::optional<double> noise = {});
+                                         const std::optional<MotionNoise>& noise = {});
 
 // Classifies pairs by a library's tables. A table fitted on the points FAPs move
 // (FittedPoints::fap: the shipped library) knows those points only, and its maps elsewhere
@@ -61,8 +81,8 @@ IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>&
 // frame is (recognition.hpp, known_points). Any other table is compared on every region
 // landmark (fit_landmark_intensity). With aligned pupils, whether a table's motion is in the
 // pair is judged against the noise its rigid landmarks show (rigid_landmark_noise) where the
-// layout names them, not against what the table leaves unexplained: a motion no table explains
-// is then no noise. Thread-safe.
+// layout names them, and the error their alignment leaves, not against what the table leaves
+// unexplained: a motion no table explains is then no noise. Thread-safe.
 class PairClassifier {
  public:
   explicit PairClassifier(ExpressionLibrary library, PairClassifyOptions options = {});

@@ -22,6 +22,7 @@
 #include "fapkit/conversion/fap_to_fdt.hpp"
 #include "fapkit/conversion/frame_choice.hpp"
 #include "fapkit/expressions/library.hpp"
+#include "fapkit/model/point_alignment.hpp"
 #include "fapkit/streams/fap_reader.hpp"
 #include "fapkit/streams/fap_stream.hpp"
 
@@ -60,16 +61,19 @@ struct IntensityFit {
   // (the energy such noise leaves at every point, 2 sigma^2 times the weights' sum).
   double noise_share = 0;
   // Whether the table's motion stands out of the noise (the measured noise where
-  // fit_weighted_intensity is given it, else the residual's): the input's projection on it
-  // (every point counting once, the test that sees it best in such noise) is at least
-  // significant_z standard deviations of the noise's projection.
+  // fit_weighted_intensity is given it, else the residual's): the input's projection on it, in
+  // the metric of that noise (the test that sees it best in such noise), is at least
+  // significant_z standard deviations of the noise's projection (`deviations` of them; standard
+  // normal where the input is that noise alone; 0 where the noise is none).
   bool significant = true;
+  double deviations = 0;
 };
 
 // A table's motion is in the input when its projection stands this many noise deviations out:
-// one-sided, for Gaussian noise once in 30,000 for one table; the pupil frame's own error moves
-// all points together and makes the tails heavier (on the synthetic population, 3 of 210 neutral
-// pairs pass it at 4, 3 at 5, which calls 9 more of its 210 displays unknown).
+// one-sided, for Gaussian noise of known size once in 30,000 for one table; a noise measured on
+// 11 rigid landmarks (18 degrees of freedom) is itself uncertain, which makes it once in about
+// 2,400. On the synthetic population (docs/recognition.md) 0 of 210 neutral pairs are named at 4,
+// 1 at 3.5 and 3 at 3, which name 4 and 9 more of the 210 displays.
 inline constexpr double significant_z = 4;
 // The noise a residual may hold, in multiples of what its median says: the median of some
 // dozens of points is known to about a fifth, and real trackers' noise is not Gaussian.
@@ -103,20 +107,27 @@ IntensityFit fit_intensity(const FaceRig& rig, const PointMotion& input, const P
 // number of the points in its region; `point_regions` holds each point's region.
 std::vector<double> region_weights(std::span<const int> point_regions);
 
-// One point of a comparison: the input's and the table's displacement, and the point's weight.
+// One point of a comparison: the input's and the table's displacement, and the point's weight;
+// for the significance test against a measured noise, where the point is (in the frame the
+// noise's alignment is in) and its share of that noise's variance (1 / k for the mean of k
+// landmarks).
 struct WeightedMotion {
   Vec2 input, table;
   double weight = 1;
+  Vec2 at{};
+  double variance_share = 1;
 };
 // The intensity fit over the points (fit_intensity and fit_landmark_intensity weigh them).
-// `noise`: the input's measurement noise, the variance per coordinate, where something else
-// measured it (a landmark pair's rigid landmarks): the significance test takes it instead of the
+// `noise`: the input's measurement noise where something else measured it (a landmark pair's
+// rigid landmarks), with the error of the alignment that put its sets in one frame: the
+// significance test then weighs the points by that noise (generalised least squares: a part of
+// the table's motion that the alignment's error could make counts less) instead of taking the
 // residual's median, which also holds how a display differs from the table and so stays the
 // noise_share, the limit's allowance (unknown_limit).
-IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, std::optional<double> noise = {});
+IntensityFit fit_weighted_intensity(std::span<const WeightedMotion> points, const std::optional<AlignedNoise>& noise = {});
 // The same with the weights `weights` gives the points of `point_regions` (each point's region).
 IntensityFit fit_weighted_intensity(std::vector<WeightedMotion> points, std::span<const int> point_regions,
-                                    PointWeights weights, std::optional<double> noise = {});
+                                    PointWeights weights, const std::optional<AlignedNoise>& noise = {});
 
 // The same distance between feature vectors (a discriminant's features, action units): for the
 // input x and the reference m, |x - s m| / |x| at the best s >= 0, summed term by term as

@@ -11,6 +11,7 @@
 #include "fapkit/landmarks/landmark_reader.hpp"
 #include "fapkit/landmarks/layout.hpp"
 #include "fapkit/model/normalize.hpp"
+#include "fapkit/model/point_alignment.hpp"
 
 namespace fapkit {
 
@@ -47,18 +48,24 @@ PupilFrame landmark_pupil_frame(const LandmarkFrame& frame, const LandmarkLayout
 // landmark_pupil_frame.
 PupilFrame aligned_pupil_frame(const LandmarkFrame& expressive, const LandmarkFrame& neutral, const LandmarkLayout& layout);
 // The pair's landmark noise as its rigid landmarks show it: what the similarity of
-// aligned_pupil_frame leaves of them, over its 2n - 4 degrees of freedom: the variance per
-// coordinate of a landmark's motion (both sets' noise), in the neutral's normalised units
-// squared. None where the sets share fewer than three rigid landmarks. An expression that moves
-// them makes it larger.
-std::optional<double> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
-                                           const LandmarkLayout& layout);
+// aligned_pupil_frame leaves of them, over its 2n - 4 degrees of freedom, is the variance per
+// coordinate of a landmark's motion (both sets' noise); that similarity's own error is of the
+// rigid landmarks' number and spread about their centre. All in the neutral's normalised units.
+// None where the sets share fewer than three rigid landmarks. An expression that moves them makes
+// the variance larger.
+std::optional<AlignedNoise> rigid_landmark_noise(const LandmarkFrame& expressive, const LandmarkFrame& neutral,
+                                                 const LandmarkLayout& layout);
 
 // Values by landmark index (positions, displacements) as values by dense feature-point index:
 // each landmark that is a feature point, and each derived point (the mean of its landmarks)
 // where all of its landmarks have a value; empty elsewhere. The pupils are not among them.
 std::vector<std::optional<Vec2>> feature_point_values(const std::vector<std::optional<Vec2>>& by_landmark,
                                                       const LandmarkLayout& layout);
+
+// How many landmarks each feature point's value of feature_point_values is the mean of, by dense
+// feature-point index: 1 for a feature-point landmark, a derived point's landmarks, 0 where the
+// layout gives no value.
+std::vector<std::size_t> feature_point_landmark_counts(const LandmarkLayout& layout);
 
 // The feature points the set gives (its feature-point landmarks, derived points and pupils) as a
 // face with z = 0, named `name` and located at the set's file.

@@ -27,4 +27,18 @@ PrincipalAxis principal_axis(std::span<const Vec2> points, Vec2 centre);
 std::optional<std::array<double, 4>> least_squares_similarity(std::span<const Vec2> from, Vec2 from_centre,
                                                               std::span<const Vec2> to, Vec2 to_centre);
 
+// The noise of a motion measured between two point sets put in one frame by such a similarity:
+// independent noise of `variance` per coordinate at every point, and the similarity's own error,
+// which moves every point together. Fitted on `points` points with independent noise of the same
+// variance, about their centroid `centre`, whose squared distances from it sum to `spread`, the
+// similarity is off by a shift of variance `variance / points` in each direction and by a scale
+// and a turn about the centre each of variance `variance / spread` (their estimates are
+// uncorrelated about the centroid). points == 0: the frame has no error of its own.
+struct AlignedNoise {
+  double variance = 0;
+  std::size_t points = 0;
+  Vec2 centre;
+  double spread = 0;
+};
+
 }  // namespace fapkit
