@@ -49,3 +49,48 @@ TEST_CASE("a pipe (like /dev/null) is written in place, not replaced by a file")
   CHECK(fs::is_fifo(fifo));
   CHECK(entries(dir.path()) == 1);
 }
+
+TEST_CASE("releasing what was written from the page cache keeps every byte, and the header rewritten last") {
+  TempDir dir;
+  const fs::path path = dir / "large.bin";
+  // Past several of release_written's 8 MiB steps, in writes of uneven sizes.
+  std::string expected = "header..";
+  {
+    AtomicOutput out(path.string());
+    out.stream() << expected;
+    out.release_written();
+    for (int part = 0; part < 30; ++part) {
+      const std::string piece(std::size_t(1 << 20) + std::size_t(part) * 4099, char('a' + part % 26));
+      out.stream().write(piece.data(), static_cast<std::streamsize>(piece.size()));
+      out.release_written();
+      expected += piece;
+    }
+    out.stream().seekp(0);
+    out.stream() << "HEADER!!";
+    out.commit();
+  }
+  expected.replace(0, 8, "HEADER!!");
+  CHECK(read_file(path.string()) == expected);
+  CHECK(entries(dir.path()) == 1);
+}
+
+TEST_CASE("releasing what was written does nothing to standard output or a pipe") {
+  TempDir dir;
+  const fs::path fifo = dir / "pipe";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo);
+    std::ostringstream text;
+    text << in.rdbuf();
+    received = text.str();
+  });
+  {
+    AtomicOutput out(fifo.string());
+    out.stream() << "through the pipe\n";
+    out.release_written();
+    out.commit();
+  }
+  reader.join();
+  CHECK(received == "through the pipe\n");
+}

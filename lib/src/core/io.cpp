@@ -1,5 +1,8 @@
 #include "fapkit/core/io.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -42,11 +45,22 @@ std::string read_file(const std::string& path) {
   return std::move(content).str();
 }
 
+// release_written's step: the writing out of each this many bytes is started at once, and the
+// step before it dropped from the cache at the next (by then on the disk, unless the disk lags).
+constexpr std::streamoff release_step = 8 << 20;
+
 struct AtomicOutput::State {
   std::string temporary;
   std::ofstream file;
   bool to_stdout = false;
   bool committed = false;
+  // release_written: the temporary opened again (the stream does not give its own), the start
+  // of the bytes not yet sent to the disk, and the start of the step sent last.
+  int release_descriptor = -1;
+  std::streamoff unsent = 0, sent_last = 0;
+  ~State() {
+    if (release_descriptor >= 0) ::close(release_descriptor);
+  }
 };
 
 AtomicOutput::AtomicOutput(std::string path) : path_(std::move(path)), state_(std::make_unique<State>()) {
@@ -80,6 +94,24 @@ AtomicOutput::~AtomicOutput() {
 const std::string& AtomicOutput::temporary_path() const { return state_->temporary; }
 
 std::ostream& AtomicOutput::stream() { return state_->to_stdout ? std::cout : state_->file; }
+
+void AtomicOutput::release_written() {
+  State& state = *state_;
+  if (state.temporary.empty() || state.committed) return;  // standard output, a device or a pipe
+  if (!state.file.flush()) return;  // the failure is the stream's to report
+  const std::streamoff written = state.file.tellp();
+  if (written < state.unsent + release_step) return;
+  if (state.release_descriptor < 0) {
+    state.release_descriptor = ::open(state.temporary.c_str(), O_WRONLY | O_CLOEXEC);
+    if (state.release_descriptor < 0) return;  // then the pages stay cached, as without this
+  }
+  // Both calls are advice: a failure changes what stays cached, never what is written.
+  ::sync_file_range(state.release_descriptor, state.unsent, written - state.unsent, SYNC_FILE_RANGE_WRITE);
+  if (state.sent_last > 0)  // a length of 0 would name the whole file
+    ::posix_fadvise(state.release_descriptor, 0, state.sent_last, POSIX_FADV_DONTNEED);
+  state.sent_last = state.unsent;
+  state.unsent = written;
+}
 
 void AtomicOutput::commit() {
   if (state_->to_stdout) {

@@ -134,11 +134,13 @@ struct FdtSequenceWriter::Impl {
     }
     flush();  // a large text goes to the file as it is, without a copy into the block
     out->stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+    out->release_written();
   }
 
   void flush() {
     out->stream().write(block.data(), static_cast<std::streamsize>(block.size()));
     block.clear();
+    out->release_written();
   }
 
   void finish() {
