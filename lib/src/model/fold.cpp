@@ -112,37 +112,36 @@ JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull
   return best;
 }
 
-double min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound, double clear_by,
-                                 std::size_t& hint) {
-  if (hull.empty()) return min_jacobian(map, hull).value;
+JacobianMinimum min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound,
+                                          double clear_by, std::size_t& hint) {
+  if (hull.empty()) return min_jacobian(map, hull);
   const Quadratic det = determinant_polynomial(map);
   // min_jacobian starts from vertex 0 and takes a candidate only when it is smaller: a NaN there
   // stays its answer, a NaN elsewhere is passed over. Otherwise its answer is the least
   // candidate, whatever the order they are looked at in.
-  double best = det(hull[0]);
-  if (std::isnan(best)) return best;
+  JacobianMinimum best{det(hull[0]), hull[0]};
+  if (std::isnan(best.value)) return best;
   const auto clearly_below = [&](double value) { return value < bound && std::abs(value - bound) > clear_by; };
-  if (clearly_below(best)) {
+  if (clearly_below(best.value)) {
     hint = 0;
     return best;
   }
   const std::size_t candidates = 2 * hull.size() + 1;
-  double value = 0;
   if (hint != 0 && hint < candidates)
     if (const auto p = jacobian_candidate(det, hull, hint)) {
-      value = det(*p);
-      if (clearly_below(value)) return value;
-      if (value < best) best = value;
+      const double value = det(*p);
+      if (clearly_below(value)) return {value, *p};
+      if (value < best.value) best = {value, *p};
     }
   for (std::size_t index = 1; index < candidates; ++index) {
     const auto p = index == hint ? std::nullopt : jacobian_candidate(det, hull, index);
     if (!p) continue;
-    value = det(*p);
+    const double value = det(*p);
     if (clearly_below(value)) {
       hint = index;
-      return value;
+      return {value, *p};
     }
-    if (value < best) best = value;
+    if (value < best.value) best = {value, *p};
   }
   return best;
 }

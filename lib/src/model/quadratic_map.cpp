@@ -637,10 +637,44 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
   const Eigen::Matrix<double, 3, 2> rotated =
       shared.schur_vectors.transpose() * (rhs.topRows<3>() - shared.second_from_affine * rhs.bottomRows<3>());
   constexpr double clear_by = 1e-6;
+  const auto clearly_below = [&](double value) { return value < bound && std::abs(value - bound) > clear_by; };
+  // The elimination's Jacobian at a point is affine in the shrink factors: written out for the
+  // point that last showed a fold clearly, it shows the next damping's fold there, where there is
+  // one, from a dozen products, before the map is made and the hull searched (most dampings
+  // looked at fold, mostly at the same point).
+  struct FoldWitness {
+    bool known = false;
+    // dx'/dx, dx'/dy, dy'/dx, dy'/dy at the point: the constant part, then one per shrink factor.
+    std::array<std::array<double, 4>, 4> entries;
+  } witness;
+  const auto watch = [&](Vec2 p) {
+    // The monomials' derivatives at p along x and along y (rows 0..4: x², xy, y², x, y).
+    const std::array<std::array<double, 5>, 2> along{{{2 * p.x, p.y, 0, 1, 0}, {0, p.x, 2 * p.y, 0, 1}}};
+    for (int column = 0; column < 2; ++column)
+      for (std::size_t axis = 0; axis < 2; ++axis) {
+        std::array<double, 4>& entry = witness.entries[2 * std::size_t(column) + axis];
+        entry.fill(0);
+        for (int row = 0; row < 5; ++row) {
+          const double d = along[axis][std::size_t(row)];
+          entry[0] += d * ((column == 0 ? identity_a : identity_b)[std::size_t(row)] + undamped(row, column));
+          for (int k = 0; k < 3; ++k) entry[std::size_t(k) + 1] += d * shared.weights(row, k) * rotated(k, column);
+        }
+      }
+    witness.known = true;
+  };
+  const auto witness_determinant = [&](const std::array<double, 3>& shrink) {
+    std::array<double, 4> jacobian;
+    for (std::size_t e = 0; e < 4; ++e) {
+      const std::array<double, 4>& entry = witness.entries[e];
+      jacobian[e] = entry[0] + entry[1] * shrink[0] + entry[2] * shrink[1] + entry[3] * shrink[2];
+    }
+    return jacobian[0] * jacobian[3] - jacobian[1] * jacobian[2];
+  };
   std::size_t hint = 0;
   const auto holds = [&](double damping) {
     std::array<double, 3> shrink;
     for (int k = 0; k < 3; ++k) shrink[std::size_t(k)] = 1 / (shared.schur_values(k) + damping * mean_square_);
+    if (witness.known && clearly_below(witness_determinant(shrink))) return false;
     // The constant terms (row 5) do not enter the Jacobian: left as the identity's.
     QuadraticMap map;
     for (int row = 0; row < 5; ++row) {
@@ -652,9 +686,12 @@ QuadraticFitter::Solution QuadraticFitter::lift_by_damping(std::span<const Vec2>
       map.a[std::size_t(row)] = identity_a[std::size_t(row)] + x;
       map.b[std::size_t(row)] = identity_b[std::size_t(row)] + y;
     }
-    // A fold clearly below the bound is usually found at the first point looked at.
-    const double fast = min_jacobian_unless_below(map, hull_, bound, clear_by, hint);
-    if (std::abs(fast - bound) > clear_by) return fast > bound;
+    // Elsewhere, a fold clearly below the bound is usually found at the first point looked at.
+    const JacobianMinimum fast = min_jacobian_unless_below(map, hull_, bound, clear_by, hint);
+    if (std::abs(fast.value - bound) > clear_by) {
+      if (fast.value < bound) watch(fast.where);
+      return fast.value > bound;
+    }
     return min_jacobian(damped(right, damping), hull_).value >= bound;
   };
   double low = start.ridge, high = std::max(least, 10 * start.ridge);

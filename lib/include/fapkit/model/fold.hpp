@@ -51,12 +51,12 @@ struct JacobianMinimum {
 // exact, no sampling. `hull` as convex_hull gives it (1 or 2 vertices: a point or a segment).
 JacobianMinimum min_jacobian(const QuadraticMap& map, std::span<const Vec2> hull);
 
-// min_jacobian(map, hull).value, unless one of the points it looks at shows that value clearly
-// below `bound` (below it, and |value - bound| > clear_by): then that point's value, which the
-// minimum does not exceed. `hint` names the point that showed it (kept from call to call, it
-// is looked at first: a search's maps tend to fold in one place).
-double min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound, double clear_by,
-                                 std::size_t& hint);
+// min_jacobian(map, hull), unless one of the points it looks at shows a value clearly below
+// `bound` (below it, and |value - bound| > clear_by): then that point and its value, which the
+// minimum does not exceed. `hint` names the candidate that showed it (kept from call to call,
+// it is looked at first: a search's maps tend to fold in one place).
+JacobianMinimum min_jacobian_unless_below(const QuadraticMap& map, std::span<const Vec2> hull, double bound,
+                                          double clear_by, std::size_t& hint);
 
 // The one search for how much of a blend keeps a fold bound: the boundary in [0, 1] of `keeps`,
 // which holds on one side of it (at 0 when keeps_at_zero, else at 1) and fails on the other,
