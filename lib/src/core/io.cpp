@@ -45,8 +45,9 @@ std::string read_file(const std::string& path) {
   return std::move(content).str();
 }
 
-// release_written's step: the writing out of each this many bytes is started at once, and the
-// step before it dropped from the cache at the next (by then on the disk, unless the disk lags).
+// release_written works in steps of this many bytes: each step is sent to the disk once it is
+// complete, and the steps before the last one sent leave the cache (on the disk by then, unless
+// it lags).
 constexpr std::streamoff release_step = 8 << 20;
 
 struct AtomicOutput::State {

@@ -26,12 +26,11 @@ class AtomicOutput {
 
   std::ostream& stream();
   // For outputs of gigabytes that nothing reads back at once (fap2fdt --all): called after each
-  // large write, it has the kernel write what went in so far to the disk and drop from the page
-  // cache what is already there. Filling the cache with fresh pages cost the kernel more than
-  // all of fap2fdt --all's parsing (2.0-2.9 s of system time for 1.5 GB on the project's
-  // virtual machine, 0.3-0.4 s this way); the pages it frees are the next ones written. Where
-  // the disk lags, its pages stay cached as before: the writer never waits for it here.
-  // Nothing for standard output, a device or a pipe.
+  // large write, it has the kernel send what went in so far to the disk and drop from the page
+  // cache what is already there, so that the pages freed are the next ones written. Filling the
+  // cache with fresh pages cost the kernel more than all of fap2fdt --all's parsing
+  // (docs/benchmarks.md). Where the disk lags, its pages stay cached as before: nothing here
+  // waits for the disk to finish. Nothing for standard output, a device or a pipe.
   void release_written();
   void commit();
   const std::string& path() const { return path_; }
