@@ -25,6 +25,13 @@ class AtomicOutput {
   AtomicOutput& operator=(const AtomicOutput&) = delete;
 
   std::ostream& stream();
+  // For outputs of gigabytes that nothing reads back at once (fap2fdt --all): called after each
+  // large write, it has the kernel send what went in so far to the disk and drop from the page
+  // cache what is already there, so that the pages freed are the next ones written. Filling the
+  // cache with fresh pages cost the kernel more than all of fap2fdt --all's parsing
+  // (docs/benchmarks.md). Where the disk lags, its pages stay cached as before: nothing here
+  // waits for the disk to finish. Nothing for standard output, a device or a pipe.
+  void release_written();
   void commit();
   const std::string& path() const { return path_; }
   // The file being written (empty for standard output, a device or a pipe), to read back
