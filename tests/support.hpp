@@ -3,6 +3,7 @@
 // absent), scratch folders, and running the fapkit command.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <pugixml.hpp>
 #include <string>
@@ -20,6 +21,17 @@ inline fs::path test_data() { return FAPKIT_TEST_DATA; }
 inline std::string smile_table_path() { return (source_dir() / "samples" / "smile.fdt").string(); }
 inline std::string wave_stream_path() { return (test_data() / "wave.fap").string(); }
 inline std::string landmark_data_path(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
+
+// What the tests ask of a command's text output.
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+inline std::size_t count_lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+inline std::size_t count_occurrences(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
 
 // The corpus folder beside the checkout, or empty when this clone has none.
 fs::path corpus_dir();

@@ -13,10 +13,6 @@ using namespace fapkit::test;
 
 namespace {
 
-std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::string good_fap(int value) { return "2.1 x 25 1\n" + mask_line({3}) + "\n0 " + std::to_string(value) + "\n"; }
 
 }  // namespace

@@ -15,6 +15,21 @@ namespace {
 std::size_t entries(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
+
+// What a reader of the named pipe `fifo` receives while `write` writes into it.
+template <class Write>
+std::string received_through(const fs::path& fifo, Write write) {
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo);
+    std::ostringstream text;
+    text << in.rdbuf();
+    received = text.str();
+  });
+  write();
+  reader.join();
+  return received;
+}
 }  // namespace
 
 TEST_CASE("a file is written whole through a temporary, abandoned, nothing is left") {
@@ -36,16 +51,7 @@ TEST_CASE("a pipe (like /dev/null) is written in place, not replaced by a file")
   TempDir dir;
   const fs::path fifo = dir / "pipe";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  std::string received;
-  std::thread reader([&] {
-    std::ifstream in(fifo);
-    std::ostringstream text;
-    text << in.rdbuf();
-    received = text.str();
-  });
-  write_file_atomic(fifo.string(), "through the pipe\n");
-  reader.join();
-  CHECK(received == "through the pipe\n");
+  CHECK(received_through(fifo, [&] { write_file_atomic(fifo.string(), "through the pipe\n"); }) == "through the pipe\n");
   CHECK(fs::is_fifo(fifo));
   CHECK(entries(dir.path()) == 1);
 }
@@ -78,19 +84,10 @@ TEST_CASE("releasing what was written does nothing to standard output or a pipe"
   TempDir dir;
   const fs::path fifo = dir / "pipe";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  std::string received;
-  std::thread reader([&] {
-    std::ifstream in(fifo);
-    std::ostringstream text;
-    text << in.rdbuf();
-    received = text.str();
-  });
-  {
-    AtomicOutput out(fifo.string());
-    out.stream() << "through the pipe\n";
-    out.release_written();
-    out.commit();
-  }
-  reader.join();
-  CHECK(received == "through the pipe\n");
+  CHECK(received_through(fifo, [&] {
+          AtomicOutput out(fifo.string());
+          out.stream() << "through the pipe\n";
+          out.release_written();
+          out.commit();
+        }) == "through the pipe\n");
 }

@@ -19,8 +19,6 @@ using namespace fapkit::test;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::vector<Warning> warnings_of(const std::string& text, LandmarkReadOptions options = {}) {
   std::vector<Warning> seen;
   options.warnings = [&](const Warning& w) { seen.push_back(w); };

@@ -104,10 +104,13 @@ TEST_CASE("pair recognition: in noise alone a table's significance is standard n
       const auto moves = feature_point_values(fdt_landmark_displacements(table, a, layout), layout);
       const auto noise = pair_motion_noise(a, b, layout);
       REQUIRE(noise);
-      const double z = fit_feature_point_intensity(motion, moves, fap_carried, PointWeights::per_region, noise->by_point).deviations;
+      const auto deviations = [&](const MotionNoise& of) {
+        return fit_feature_point_intensity(motion, moves, fap_carried, PointWeights::per_region, &of).deviations;
+      };
+      const double z = deviations(noise->by_point);
       // The same noise at every point, each on its own: the test as it was.
       const MotionNoise plain{{noise->by_point.noise.variance, 0, {}, 0}, {}, {}};
-      const double plain_z = fit_feature_point_intensity(motion, moves, fap_carried, PointWeights::per_region, plain).deviations;
+      const double plain_z = deviations(plain);
       sum += z, squares += z * z, plain_squares += plain_z * plain_z;
     }
     const double mean = sum / draws, deviation = std::sqrt(squares / draws - mean * mean);

@@ -14,8 +14,6 @@ namespace {
 std::string sample(const std::string& name) { return (source_dir() / "samples" / name).string(); }
 std::string wave() { return (test_data() / "wave.fap").string(); }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 struct OutputCase {
   std::vector<std::string> args;  // the command and its inputs; "-o OUT" is appended
   std::string right_name;         // an output name the command takes

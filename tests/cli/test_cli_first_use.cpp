@@ -22,8 +22,6 @@ using namespace fapkit::test;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::string wave() { return (test_data() / "wave.fap").string(); }
 std::string smile() { return (source_dir() / "samples/smile.fdt").string(); }
 std::string face_png() { return (source_dir() / "samples/face.png").string(); }

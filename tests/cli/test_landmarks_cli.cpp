@@ -17,9 +17,7 @@ using namespace fapkit::test;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::string fixture(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
+std::string fixture(const std::string& name) { return landmark_data_path(name); }
 std::string sample_track() { return (source_dir() / "samples/smile-track.csv").string(); }
 
 // ibug68 with two more landmarks, 68 and 69, that are the pupils: a user's layout file, made from

@@ -20,18 +20,6 @@ using namespace fapkit::test;
 
 namespace {
 
-std::size_t count_lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::size_t count_occurrences(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
-
-std::string fixture(const std::string& name) { return (test_data() / "landmarks" / name).string(); }
-
 struct Malformed {
   std::string name;
   std::string text;
@@ -124,7 +112,7 @@ TEST_CASE("malformed landmark files through every command: exit 1, file:line, no
     write_text(path, bad.text);
     const std::vector<std::vector<std::string>> commands = {
         {"landmarks2fdt", path.string(), path.string(), "-o"},
-        {"landmarks2fdt", fixture("default68.pts"), path.string(), "-o"},
+        {"landmarks2fdt", landmark_data_path("default68.pts"), path.string(), "-o"},
         {"track2fap", path.string(), "-o"},
         {"track2fdt", path.string(), "-o"},
         {"track2fdt", path.string(), "--all", "-o"},

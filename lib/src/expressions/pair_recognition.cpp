@@ -28,7 +28,7 @@ namespace {
 
 // The point `index` of a comparison: its displacements, and where it is and its share of the
 // noise where a noise is given.
-WeightedMotion weighted_motion(Vec2 input, Vec2 table, std::size_t index, const std::optional<MotionNoise>& noise) {
+WeightedMotion weighted_motion(Vec2 input, Vec2 table, std::size_t index, const MotionNoise* noise) {
   WeightedMotion point{input, table};
   if (noise) {
     if (index < noise->at.size() && noise->at[index]) point.at = *noise->at[index];
@@ -37,7 +37,7 @@ WeightedMotion weighted_motion(Vec2 input, Vec2 table, std::size_t index, const 
   return point;
 }
 
-std::optional<AlignedNoise> noise_of(const std::optional<MotionNoise>& noise) {
+std::optional<AlignedNoise> noise_of(const MotionNoise* noise) {
   return noise ? std::optional<AlignedNoise>(noise->noise) : std::nullopt;
 }
 
@@ -59,7 +59,7 @@ std::optional<PairNoise> pair_motion_noise(const LandmarkFrame& neutral, const L
 
 IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
-                                    PointWeights weights, const std::optional<MotionNoise>& noise) {
+                                    PointWeights weights, const MotionNoise* noise) {
   const std::size_t count = std::min(motion.size(), table.size());
   const auto both = [&](std::size_t i) { return i < layout.landmarks.size() && motion[i] && table[i]; };
   std::vector<WeightedMotion> points;
@@ -75,7 +75,7 @@ IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& moti
 IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>& motion,
                                          const std::vector<std::optional<Vec2>>& table,
                                          const std::bitset<feature_point_count>& known, PointWeights weights,
-                                         const std::optional<MotionNoise>& noise) {
+                                         const MotionNoise* noise) {
   std::vector<WeightedMotion> points;
   std::vector<int> regions;
   for (std::size_t point = 0; point < motion.size() && point < table.size(); ++point) {
@@ -101,8 +101,8 @@ Classification PairClassifier::classify(const LandmarkFrame& neutral, const Land
   // pupils add their frame's error to every point, which only the residual's median sees.
   const std::optional<PairNoise> noise =
       options_.pupils == PupilSource::aligned ? pair_motion_noise(neutral, expressive, layout) : std::nullopt;
-  const auto by_landmark = noise ? std::optional<MotionNoise>(noise->by_landmark) : std::nullopt;
-  const auto by_point = noise ? std::optional<MotionNoise>(noise->by_point) : std::nullopt;
+  const MotionNoise* by_landmark = noise ? &noise->by_landmark : nullptr;
+  const MotionNoise* by_point = noise ? &noise->by_point : nullptr;
   const std::vector<std::optional<Vec2>> motion_by_point = feature_point_values(motion, layout);
   std::vector<ExpressionMatch> matches;
   for (const Fdt& table : library_.tables()) {

@@ -110,6 +110,7 @@ struct RigidFit {
   std::array<double, 4> matrix{};
   std::size_t points = 0;
   double residual = 0;  // sum of squares, in the expressive set's units
+  double spread = 0;    // the neutral's rigid landmarks' squared distances from their centre, summed
 
   Vec2 carry(Vec2 p) const {
     const Vec2 d = p - from_centre;
@@ -132,8 +133,9 @@ std::optional<RigidFit> fit_rigid(const LandmarkFrame& expressive, const Landmar
   if (!matrix) return std::nullopt;
   fit.matrix = *matrix;
   for (std::size_t k = 0; k < from.size(); ++k) {
-    const Vec2 r = to[k] - fit.carry(from[k]);
+    const Vec2 r = to[k] - fit.carry(from[k]), d = from[k] - fit.from_centre;
     fit.residual += dot(r, r);
+    fit.spread += dot(d, d);
   }
   return fit;
 }
@@ -161,13 +163,7 @@ std::optional<AlignedNoise> rigid_landmark_noise(const LandmarkFrame& expressive
   noise.variance = rigid->residual / (2.0 * double(rigid->points) - 4) / (scale * scale);
   noise.points = rigid->points;
   noise.centre = frame.forward(rigid->from_centre);
-  for (int index : layout.rigid) {
-    const std::size_t i = std::size_t(index);
-    if (i < neutral.points.size() && i < expressive.points.size() && neutral.points[i] && expressive.points[i]) {
-      const Vec2 d = frame.forward(*neutral.points[i]) - noise.centre;
-      noise.spread += dot(d, d);
-    }
-  }
+  noise.spread = rigid->spread / (frame.scale() * frame.scale());
   return noise;
 }
 

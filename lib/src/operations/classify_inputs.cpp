@@ -42,7 +42,8 @@ InputClassifier::InputClassifier(const ClassifyRequest& request, FaceRig rig)
   const ExpressionLibrary library = model_ ? model_->tables : expression_library(request.library);
   tables_.emplace(library, rig_, options_);
   pairs_.emplace(model_ ? *model_ : ExpressionModel{library, {}},
-                 PairClassifyOptions{options_, request.landmarks.fit.pupils.value_or(PairClassifyOptions{}.pupils)}, request.landmarks.fit);
+                 PairClassifyOptions{options_, request.landmarks.fit.pupils.value_or(default_pair_pupils)},
+                 request.landmarks.fit);
   if (discriminates()) {
     to_table_.emplace(rig_);
     // A table or a stream's frame is ranked on the model's own layout, "fp" as well as the

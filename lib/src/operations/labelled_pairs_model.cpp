@@ -40,7 +40,8 @@ WrittenModel write_labelled_model(const LabelledPairsRequest& request, const std
 
 PairEvaluation evaluate_labelled_pairs(const LabelledPairsRequest& request, const WarningSink& warnings) {
   const LabelledPairsRead read = read_labelled_pairs_of(request, warnings);
-  const PairClassifyOptions classify{.classify = {}, .pupils = request.landmarks.fit.pupils.value_or(PairClassifyOptions{}.pupils)};
+  const PairClassifyOptions classify{.classify = {},
+                                     .pupils = request.landmarks.fit.pupils.value_or(default_pair_pupils)};
   return request.nearest_table
              ? evaluate_leave_one_subject_out(read.pairs, read.tables, classify, request.landmarks.fit)
              : evaluate_model_leave_one_subject_out(read.pairs, read.tables, classify, request.landmarks.fit);

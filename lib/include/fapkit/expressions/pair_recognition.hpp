@@ -25,11 +25,14 @@
 
 namespace fapkit {
 
+// How a pair is normalised to be named by the nearest table: aligned, the pair's motion without
+// the noise that the expressive set's own four eye corners put into every point
+// (docs/recognition.md, "Aligned pupils").
+inline constexpr PupilSource default_pair_pupils = PupilSource::aligned;
+
 struct PairClassifyOptions {
   ClassifyOptions classify;
-  // Aligned: the pair's motion without the noise that the expressive set's own four eye corners
-  // put into every point (docs/recognition.md, "Aligned pupils").
-  PupilSource pupils = PupilSource::aligned;
+  PupilSource pupils = default_pair_pupils;
 };
 
 // The observed motion of a pair: each region landmark's normalised displacement, by landmark
@@ -59,11 +62,11 @@ std::optional<PairNoise> pair_motion_noise(const LandmarkFrame& neutral, const L
 
 // The intensity and distance of one table's displacements `table` against the observed `motion`
 // (both by landmark index, as above), weighted as `weights` says over the layout's regions.
-// `noise` as for fit_weighted_intensity.
+// `noise` (none: null) as for fit_weighted_intensity.
 IntensityFit fit_landmark_intensity(const std::vector<std::optional<Vec2>>& motion,
                                     const std::vector<std::optional<Vec2>>& table, const LandmarkLayout& layout,
                                     PointWeights weights = PointWeights::per_region,
-                                    const std::optional<MotionNoise>& noise = {});
+                                    const MotionNoise* noise = nullptr);
 
 // The same over feature points, both motions by dense feature-point index (landmark_set.hpp's
 // feature_point_values: the layout's feature-point landmarks and derived points, a derived point
@@ -72,7 +75,7 @@ IntensityFit fit_feature_point_intensity(const std::vector<std::optional<Vec2>>&
                                          const std::vector<std::optional<Vec2>>& table,
                                          const std::bitset<feature_point_count>& known,
                                          PointWeights weights = PointWeights::per_region,
-                                         const std::optional<MotionNoise>& noise = {});
+                                         const MotionNoise* noise = nullptr);
 
 // Classifies pairs by a library's tables. A table fitted on the points FAPs move
 // (FittedPoints::fap: the shipped library) knows those points only, and its maps elsewhere
