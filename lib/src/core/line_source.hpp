@@ -27,7 +27,7 @@ class LineSource {
 
   // The buffer is left uninitialised: zero-filling it costs more than reading a short file.
   LineSource(Read read, std::size_t max_length)
-      : read_(std::move(read)), max_length_(max_length), buffer_(new char[chunk]), capacity_(chunk) {
+      : read_(std::move(read)), max_length_(max_length), buffer_(new char[first_chunk]), capacity_(first_chunk) {
     data_ = buffer_.get();
   }
   // name: the stream's name for the message of a read failure (kept by reference).
@@ -60,8 +60,11 @@ class LineSource {
   }
 
  private:
-  // Large reads: a syscall per MiB costs nothing beside parsing it.
+  // Large reads: a syscall per MiB costs nothing beside parsing it. A reader starts at 64 KiB,
+  // since most inputs are short: under the sanitizers every 1 MiB block is mapped afresh with
+  // its shadow, which made the fuzzers' readers of short inputs ten times slower.
   static constexpr std::size_t chunk = 1 << 20;
+  static constexpr std::size_t first_chunk = 1 << 16;
 
   static Read stream_read(std::istream& in, const std::string& name) {
     return [&in, &name](char* into, std::size_t most) -> std::size_t {
@@ -78,23 +81,27 @@ class LineSource {
       scanned_ -= begin_;
       begin_ = 0;
     }
-    // Grows only while one line is longer than a chunk, and never past the line limit.
-    if (capacity_ - end_ < chunk / 2) {
-      std::unique_ptr<char[]> larger(new char[end_ + chunk]);
+    // Grows while reads come back full, up to a chunk, and past it only while one line is
+    // longer than a chunk, never past the line limit.
+    if (capacity_ < step_ || capacity_ - end_ < step_ / 2) {
+      std::unique_ptr<char[]> larger(new char[end_ + step_]);
       std::memcpy(larger.get(), buffer_.get(), end_);
       buffer_ = std::move(larger);
-      capacity_ = end_ + chunk;
+      capacity_ = end_ + step_;
       data_ = buffer_.get();
     }
-    const std::size_t got = read_(buffer_.get() + end_, capacity_ - end_);
+    const std::size_t most = capacity_ - end_;
+    const std::size_t got = read_(buffer_.get() + end_, most);
     end_ += got;
     eof_ = got == 0;
+    if (got == most && step_ < chunk) step_ *= 2;
   }
 
   Read read_;
   std::size_t max_length_;
   std::unique_ptr<char[]> buffer_;
   std::size_t capacity_ = 0;
+  std::size_t step_ = first_chunk;
   const char* data_ = nullptr;
   std::size_t begin_ = 0, end_ = 0, scanned_ = 0;
   bool eof_ = false;
