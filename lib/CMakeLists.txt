@@ -72,7 +72,11 @@ include(${PROJECT_SOURCE_DIR}/cmake/tracking_dependencies.cmake)
 target_link_libraries(fapkit_tracking PRIVATE PkgConfig::DLIB PkgConfig::FFMPEG)
 # dlib's detector and predictor are templates compiled into face_detector.cpp: unoptimised (the
 # Debug preset) they are too slow for the tests, so that file is optimised in every build type.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/face_detector.cpp PROPERTIES COMPILE_OPTIONS -O2)
+# It is compiled without the sanitizers too: under them dlib's HOG scanning took 92% of the
+# tracking tests' time (their ASan run: 113 s of processor time, 46 s after). The file's own code
+# is the glue around dlib, which the release tests run.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/face_detector.cpp PROPERTIES COMPILE_OPTIONS
+  "-O2;-fno-sanitize=all")
 
 add_library(fapkit INTERFACE)
 add_library(fapkit::fapkit ALIAS fapkit)
