@@ -216,14 +216,17 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
   // as many here, but names any motion a table explains a tenth of (a jaw alone:
   // test_pair_recognition). The model's limit is its labels' spread (their worst training pair),
   // which noise reaches: it calls no neutral pair unknown.
-  CHECK(double(library_right) >= 0.75 * double(pairs.size()));  // 171 of 210 with the corpus's heads, 117 of 140 without
-  CHECK(double(library_unknown) <= 0.25 * double(pairs.size()));  // 39, 23
+  CHECK(double(library_right) >= 0.8 * double(pairs.size()));  // 178 of 210 with the corpus's heads, 118 of 140 without
+  CHECK(double(library_unknown) <= 0.2 * double(pairs.size()));  // 32, 22
   // Aligned pupils (the default) take the noise of the expressive set's own four eye corners out
   // of every point: more displays named, fewer neutral pairs (docs/recognition.md).
   CHECK(library_right > own_right);
   CHECK(library_unknown < own_unknown);
   CHECK(neutral_named <= own_neutral_named);
-  CHECK(neutral_named == 0);  // with the corpus's heads and without
+  // Noise alone passes the significance test about once in 2,400 tests of a table (the rigid
+  // landmarks' t-distribution of 18 degrees of freedom at significant_z): about 0.6 of these
+  // 1,470 tests (210 neutral pairs, 7 tables). 1 with the corpus's heads and 1 without.
+  CHECK(neutral_named <= 1);
   CHECK(double(model_unknown) <= 0.05 * double(pairs.size()));
 }
 

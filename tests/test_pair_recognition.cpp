@@ -5,6 +5,9 @@
 #include <cmath>
 #include <random>
 
+#include "fapkit/conversion/face_rig.hpp"
+#include "fapkit/conversion/fap_geometry.hpp"
+#include "fapkit/conversion/fdt_to_fap.hpp"
 #include "fapkit/expressions/library.hpp"
 #include "fapkit/expressions/pair_recognition.hpp"
 #include "fapkit/landmarks/landmark_apply.hpp"
@@ -209,4 +212,31 @@ TEST_CASE("fapkit classify --pair: own neutral deformed by each table, unknown a
   // The limit is an option.
   const auto lenient = run_fapkit({"classify", "--format", "csv", "--unknown-above", "1.5", "--library", library.string(), "--pair", n, odd});
   CHECK(lines_of(lenient.out).at(1).starts_with(odd + ",alpha|zeta,1.0000,"));
+}
+
+TEST_CASE("a table's display on a face of other proportions lies near the table: each map read at the same point") {
+  // The shipped tables' FAP frames on the built-in face, applied to the wider face (20% wider,
+  // 10% shorter) in its own FAPU, without noise. Read where the pupil frame alone put them, the
+  // wider face's chin was the built-in face's lower lip, and disgust's map lifted the chin its
+  // display lowers: 0.84 from its table at intensity 0.33, surprise 0.65 at 0.60.
+  const LandmarkLayout& layout = builtin_layout("ibug68");
+  const FdtToFapConverter to_fap(default_rig());
+  const Face face = wide_face();
+  const FaceRig rig(face);
+  const PairClassifier classifier(builtin_expression_library());
+  const LandmarkFrame neutral = ibug68_on(face);
+  for (const Fdt& table : builtin_expression_library().tables()) {
+    CAPTURE(table.expression);
+    const LandmarkFrame expressive = ibug68_on(apply_faps(rig, to_fap.convert(table)).face);
+    const Classification result = classifier.classify(neutral, expressive, layout);
+    REQUIRE(!result.ranking.empty());
+    CHECK(result.verdict() == table.expression);
+    const ExpressionMatch& own = result.ranking.front();
+    CHECK(own.distance < 0.4);
+    CHECK(own.intensity == doctest::Approx(1).epsilon(0.25));
+    // The chin (landmark 8) moves the way the display moves it.
+    const auto predicted = fdt_landmark_displacements(table, neutral, layout);
+    const auto observed = landmark_pair_motion(neutral, expressive, layout, PupilSource::aligned);
+    if (std::abs(observed[8]->y) > 0.02) CHECK(predicted[8]->y * observed[8]->y > 0);
+  }
 }

@@ -72,8 +72,8 @@ struct IntensityFit {
 // A table's motion is in the input when its projection stands this many noise deviations out:
 // one-sided, for Gaussian noise of known size once in 30,000 for one table; a noise measured on
 // 11 rigid landmarks (18 degrees of freedom) is itself uncertain, which makes it once in about
-// 2,400. On the synthetic population (docs/recognition.md) 0 of 210 neutral pairs are named at 4,
-// 1 at 3.5 and 3 at 3, which name 4 and 9 more of the 210 displays.
+// 2,400. On the synthetic population (docs/recognition.md) 1 of 210 neutral pairs is named at 4
+// (0.6 expected over its 7 tables).
 inline constexpr double significant_z = 4;
 // The noise a residual may hold, in multiples of what its median says: the median of some
 // dozens of points is known to about a fifth, and real trackers' noise is not Gaussian.
