@@ -71,10 +71,8 @@ std::vector<ActionUnitEmotionClassifier::PrototypeMatch> ActionUnitEmotionClassi
         for (std::size_t offset : offsets)
           for (const auto& [unit, intensity] : alternative) p[offset + unit] = intensity;
         const ScaledMatch match = scaled_match(a, p);
-        // A distance is at most 1, and exactly 1 only at scale 0: the first alternative stands
-        // where none comes nearer.
-        if (best.units.empty() || match.distance < best.match.distance) {
-          best.match.distance = match.distance, best.match.intensity = match.scale;
+        if (match.distance < best.match.distance || best.units.empty()) {
+          if (match.distance < best.match.distance) best.match.distance = match.distance, best.match.intensity = match.scale;
           best.units = std::move(p);
         }
       }
@@ -84,22 +82,19 @@ std::vector<ActionUnitEmotionClassifier::PrototypeMatch> ActionUnitEmotionClassi
   return matches;
 }
 
-Classification ActionUnitEmotionClassifier::ranked(std::span<const PrototypeMatch> prototypes,
-                                                   const SidedAuEstimate& units) const {
-  std::vector<ExpressionMatch> matches;
-  for (const PrototypeMatch& prototype : prototypes) matches.push_back(prototype.match);
-  return ranked_classification(std::move(matches), units.both.motion, options_);
-}
-
 Classification ActionUnitEmotionClassifier::classify(const SidedAuEstimate& units) const {
-  return ranked(match_prototypes(units), units);
+  std::vector<ExpressionMatch> matches;
+  for (PrototypeMatch& prototype : match_prototypes(units)) matches.push_back(std::move(prototype.match));
+  return ranked_classification(std::move(matches), units.both.motion, options_);
 }
 
 Classification ActionUnitEmotionClassifier::classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive,
                                                      const LandmarkLayout& layout, PupilSource pupils) const {
   const SidedAuEstimate units = estimator_.estimate_pair(neutral, expressive, layout, pupils);
   const std::vector<PrototypeMatch> prototypes = match_prototypes(units);
-  Classification result = ranked(prototypes, units);
+  std::vector<ExpressionMatch> matches;
+  for (const PrototypeMatch& prototype : prototypes) matches.push_back(prototype.match);
+  Classification result = ranked_classification(std::move(matches), units.both.motion, options_);
   if (result.neutral || result.unknown || result.ranking.empty() || options_.unknown_above) return result;
   const std::optional<PairNoise> noise = pair_motion_noise(neutral, expressive, layout);
   if (!noise) return result;

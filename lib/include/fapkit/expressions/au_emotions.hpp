@@ -69,7 +69,6 @@ class ActionUnitEmotionClassifier {
     std::vector<double> units;
   };
   std::vector<PrototypeMatch> match_prototypes(const SidedAuEstimate& units) const;
-  Classification ranked(std::span<const PrototypeMatch> prototypes, const SidedAuEstimate& units) const;
 
   ActionUnitEstimator estimator_;
   ClassifyOptions options_;
