@@ -5,8 +5,6 @@
 #include <random>
 #include <set>
 
-#include "fapkit/expressions/action_units.hpp"
-#include "fapkit/expressions/au_emotions.hpp"
 #include "fapkit/expressions/expression_model.hpp"
 #include "fapkit/expressions/expression_training.hpp"
 #include "fapkit/expressions/pair_evaluation.hpp"
@@ -173,8 +171,6 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
   own_pupils.pupils = PupilSource::own;
   const PairClassifier library_own(builtin_expression_library(), own_pupils);
   const ExpressionModelClassifier model(train_expression_model(pairs, labelled_pair_tables(pairs), "population", {}, false));
-  const ActionUnitEmotionClassifier by_aus(builtin_action_unit_library(), default_rig());
-  std::size_t aus_right = 0, aus_unknown = 0, aus_neutral_named = 0;
   std::mt19937 random(23);
   std::uniform_real_distribution<double> noise(0.005, 0.02);
   std::normal_distribution<double> gauss(0, 1);
@@ -192,9 +188,6 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
     own_unknown += by_own.unknown;
     own_right += by_own.verdict() == pair.label;
     model_unknown += model.classify(pair.neutral, pair.expressive, pair.layout).unknown;
-    const Classification from_units = by_aus.classify(pair.neutral, pair.expressive, pair.layout);
-    aus_right += from_units.verdict() == pair.label;
-    aus_unknown += from_units.unknown;
     LandmarkFrame still = pair.neutral;
     Vec2 right, left;  // the eyes' centres: their six landmarks' means
     for (std::size_t i = 0; i < 6; ++i) right = right + (1.0 / 6) * *still.points[36 + i], left = left + (1.0 / 6) * *still.points[42 + i];
@@ -208,11 +201,7 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
     own_neutral_named += !(neutral_own.unknown || neutral_own.neutral);
     const Classification by_model = model.classify(pair.neutral, still, pair.layout);
     model_neutral_named += !(by_model.unknown || by_model.neutral);
-    const Classification still_units = by_aus.classify(pair.neutral, still, pair.layout);
-    aus_neutral_named += !(still_units.unknown || still_units.neutral);
   }
-  MESSAGE(fmt::format("by action units (classify --by aus): {} right, {} unknown; {} neutral pairs named an expression",
-                      aus_right, aus_unknown, aus_neutral_named));
   MESSAGE(fmt::format("{} expressive pairs: the library names {} right, {} unknown (with one limit of {} for every table: "
                       "{} right, {} unknown; with each set's own pupils: {} right, {} unknown); the model {} unknown; "
                       "neutral pairs named an expression: {} by the library ({} with the one limit, {} with own pupils), "
@@ -239,11 +228,6 @@ TEST_CASE("unknown from each table's spread and the pair's noise: expressive pai
   // 1,470 tests (210 neutral pairs, 7 tables). 1 with the corpus's heads and 1 without.
   CHECK(neutral_named <= 1);
   CHECK(double(model_unknown) <= 0.05 * double(pairs.size()));
-  // By action units, a pair's emotion must stand out of the pair's noise too (au_emotions.hpp):
-  // without that test about 130 of the 210 neutral pairs were named an emotion, and 140 displays
-  // right; with it 2 and 107 (docs/action-units.md).
-  CHECK(double(aus_neutral_named) <= 0.015 * double(pairs.size()));
-  CHECK(double(aus_right) >= 0.45 * double(pairs.size()));
 }
 
 TEST_CASE("fapkit expressions train and evaluate --pairs: the json of evaluate is pinned") {

@@ -32,9 +32,6 @@ struct EmotionPrototype {
 // The seven prototypes above, in that order.
 std::span<const EmotionPrototype> emotion_prototypes();
 
-// The sets of noise alone a landmark pair's emotion is judged against.
-inline constexpr int au_noise_draws = 64;
-
 class ActionUnitEmotionClassifier {
  public:
   // units: the action-unit library; its tables must hold every unit a prototype names.
@@ -49,27 +46,16 @@ class ActionUnitEmotionClassifier {
   }
   Classification classify(const FapFrame& frame) const { return classify(frame_motion(estimator_.rig(), frame)); }
   Classification classify(const Fdt& table) const { return classify(table_motion(estimator_.rig(), table)); }
-  // A landmark pair read directly, with the estimator's landmark dead band. Where the pair's
-  // rigid landmarks measure its noise (pair_motion_noise) and no unknown_above is given, the
-  // named emotion must also stand out of that noise, as the library's tables must: the pair's
-  // units projected on the named prototype (its nearest alternative, as a unit vector) at least
-  // significant_z deviations above what au_noise_draws sets of the neutral with that noise alone
-  // give (the same draws for every pair); else the pair is unknown.
+  // A landmark pair read directly, with the estimator's landmark dead band.
   Classification classify(const LandmarkFrame& neutral, const LandmarkFrame& expressive, const LandmarkLayout& layout,
-                          PupilSource pupils = default_au_pupils) const;
+                          PupilSource pupils = default_au_pupils) const {
+    return classify(estimator_.estimate_pair(neutral, expressive, layout, pupils));
+  }
 
   const ActionUnitEstimator& estimator() const { return estimator_; }
   const ClassifyOptions& options() const { return options_; }
 
  private:
-  // Per prototype, its nearest alternative to `units` as a = (left, right) is matched, and that
-  // match: the prototype's units at their intensity on the sides it is shown on.
-  struct PrototypeMatch {
-    ExpressionMatch match;
-    std::vector<double> units;
-  };
-  std::vector<PrototypeMatch> match_prototypes(const SidedAuEstimate& units) const;
-
   ActionUnitEstimator estimator_;
   ClassifyOptions options_;
   // Per prototype, per alternative: (estimator index, intensity).
